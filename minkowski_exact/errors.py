@@ -1,0 +1,70 @@
+"""Typed errors of minkowski_exact and their command-line exit codes.
+
+Every error a user can provoke is a subclass of :class:`MinkowskiError`; the CLI maps it to
+the exit status of DESIGN.md (2 bad input, 3 point on the envelope, 4 non-generic) and
+prints its one-line message, never a traceback.
+
+>>> from minkowski_exact.errors import CurveSpecError
+>>> CurveSpecError("two parameters").exit_code
+2
+"""
+
+from __future__ import annotations
+
+
+class MinkowskiError(Exception):
+    """Base class of all errors raised on purpose by minkowski_exact."""
+
+    exit_code: int = 2
+    hint: str = ""
+
+
+class CurveSpecError(MinkowskiError, ValueError):
+    """A curve specification cannot be parsed or is not of a supported form."""
+
+    hint = 'a curve is "X(t), Y(t)" or "X(t), Y(t); t in [a, b]" in SymPy syntax'
+
+
+class RegularityError(MinkowskiError, ValueError):
+    """A parameterization is not regular: alpha'(t) = 0 somewhere on its domain."""
+
+    hint = "reparameterize the curve so that its derivative never vanishes"
+
+
+class WindowError(MinkowskiError, ValueError):
+    """A window (xmin, xmax, ymin, ymax) is empty, unbounded where it must not be, or missing."""
+
+    hint = "give --window XMIN XMAX YMIN YMAX with XMIN < XMAX and YMIN < YMAX"
+
+
+class NonGenericError(MinkowskiError):
+    """The configuration violates the genericity assumptions (paper Definition 1)."""
+
+    exit_code = 4
+    hint = "perturb one curve slightly (e.g. change a radius) to obtain a generic pair"
+
+
+class OnEnvelopeError(MinkowskiError):
+    """The query point lies on the envelope, where the covering degree is undefined."""
+
+    exit_code = 3
+    hint = "pick a point off the envelope"
+
+
+class PrecisionCapError(MinkowskiError):
+    """A certificate could not be obtained below the working-precision cap."""
+
+    exit_code = 4
+    hint = "the input is (nearly) degenerate; raise the precision cap or perturb the input"
+
+
+class ComplexityLimitError(MinkowskiError):
+    """An elimination would exceed the documented degree limit; refused before starting."""
+
+    hint = "use curves of lower degree or raise the documented limit explicitly"
+
+
+class InternalConsistencyError(MinkowskiError, AssertionError):
+    """Two independent certified routes disagree. This is a bug: please report it."""
+
+    exit_code = 1
