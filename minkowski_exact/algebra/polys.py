@@ -1,0 +1,356 @@
+"""Exact polynomials in FLINT types: conversion from/to SymPy, normal forms, factors,
+resultants, exact substitution and arb (ball) evaluation.
+
+Everything here is exact (``fmpz``/``fmpq``) except the ``eval_*_arb`` functions, which
+return balls guaranteed to contain the exact value. The python-flint 0.9.0 pitfalls are
+wrapped here, each in one place:
+
+* ``fmpz_mpoly.factor`` may raise ``OverflowError`` on big inputs: :func:`irreducible_factors`
+  and :func:`squarefree_part` fall back to ``fmpq_mpoly``.
+* ``fmpz_mpoly.__call__`` accepts integers only: :func:`eval_mpoly_arb` sums terms in arb.
+* ``fmpq_poly.__call__`` rejects arb: :func:`eval_poly_arb` evaluates the integer numerator.
+
+>>> ring = mpoly_ring(("x", "y"))
+>>> x, y = ring.gens()
+>>> resultant(x**2 + y**2 - 1, y - x**2, "y")
+x^4 + x^2 - 1
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Iterator, Sequence
+from functools import cache
+
+import flint
+import sympy
+from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_mpoly, fmpz_poly
+
+__all__ = [
+    "arb_prec",
+    "arb_to_fmpq_interval",
+    "eval_mpoly_arb",
+    "eval_poly_arb",
+    "fmpq_poly_to_sympy",
+    "irreducible_factors",
+    "mpoly_ring",
+    "mpoly_to_sympy",
+    "primitive_part",
+    "resultant",
+    "squarefree_part",
+    "substitute",
+    "sympy_to_fmpq_poly",
+    "sympy_to_mpoly",
+    "to_fmpz_poly",
+]
+
+
+@contextlib.contextmanager
+def arb_prec(bits: int) -> Iterator[None]:
+    """Temporarily set the global arb working precision (python-flint keeps it global).
+
+    >>> with arb_prec(200):
+    ...     flint.ctx.prec
+    200
+    """
+    old = flint.ctx.prec
+    flint.ctx.prec = int(bits)
+    try:
+        yield
+    finally:
+        flint.ctx.prec = old
+
+
+def _dyadic_to_fmpq(x: arb) -> fmpq:
+    """The exact value of an exact (radius 0) arb, i.e. a dyadic number, as fmpq."""
+    m, e = x.man_exp()
+    return fmpq(fmpz(m) << int(e)) if e >= 0 else fmpq(fmpz(m), fmpz(1) << int(-e))
+
+
+def arb_to_fmpq_interval(x: arb) -> tuple[fmpq, fmpq]:
+    """Exact rational endpoints ``(mid - rad, mid + rad)`` of a finite arb ball.
+
+    >>> arb_to_fmpq_interval(arb(1))
+    (1, 1)
+    """
+    if not x.is_finite():
+        raise ValueError(f"arb ball {x} is not finite")
+    mid = _dyadic_to_fmpq(x.mid())
+    rad = _dyadic_to_fmpq(x.rad())
+    return mid - rad, mid + rad
+
+
+@cache
+def mpoly_ring(names: tuple[str, ...]) -> flint.fmpz_mpoly_ctx:
+    """The (cached) integer polynomial ring in ``names`` with lex ordering.
+
+    >>> mpoly_ring(("u", "v")).names()
+    ('u', 'v')
+    """
+    return flint.fmpz_mpoly_ctx.get(tuple(names), "lex")
+
+
+@cache
+def _fmpq_ring(names: tuple[str, ...]) -> flint.fmpq_mpoly_ctx:
+    return fmpq_mpoly_ctx.get(tuple(names), "lex")
+
+
+def _to_fmpq(c: sympy.Expr) -> fmpq:
+    c = sympy.nsimplify(c) if isinstance(c, sympy.Float) else c
+    if not isinstance(c, sympy.Rational):
+        raise ValueError(f"coefficient {c} is not rational")
+    return fmpq(int(c.p), int(c.q))
+
+
+def _clear_denominators(coeffs: dict[tuple[int, ...], fmpq]) -> dict[tuple[int, ...], fmpz]:
+    den = fmpz(1)
+    for c in coeffs.values():
+        den = den.lcm(c.q)
+    return {k: (c * den).p for k, c in coeffs.items() if c != 0}
+
+
+def sympy_to_mpoly(expr: sympy.Expr, gens: Sequence[sympy.Symbol], ring) -> fmpz_mpoly:
+    """Primitive integer polynomial (leading coefficient > 0) proportional to ``expr``.
+
+    A rational function is replaced by its numerator; rational coefficients are cleared.
+
+    >>> u, v = sympy.symbols("u v")
+    >>> sympy_to_mpoly(u**2 / 2 - v / 3, [u, v], mpoly_ring(("u", "v")))
+    3*u^2 - 2*v
+    """
+    numer, _ = sympy.fraction(sympy.together(sympy.sympify(expr)))
+    names = ring.names()
+    try:
+        index = [names.index(str(g)) for g in gens]
+    except ValueError as err:
+        raise ValueError(f"generators {gens} are not all variables of {names}") from err
+    try:
+        poly = sympy.Poly(sympy.expand(numer), *gens, domain="QQ")
+    except (sympy.PolynomialError, sympy.CoercionFailed) as err:
+        msg = f"{expr} is not a polynomial with rational coefficients in {gens}"
+        raise ValueError(msg) from err
+    coeffs: dict[tuple[int, ...], fmpq] = {}
+    for monom, c in poly.terms():
+        key = [0] * len(names)
+        for i, e in zip(index, monom, strict=True):
+            key[i] = int(e)
+        coeffs[tuple(key)] = _to_fmpq(c)
+    return primitive_part(ring.from_dict(_clear_denominators(coeffs)))
+
+
+def mpoly_to_sympy(p: fmpz_mpoly | fmpq_mpoly, gens: Sequence[sympy.Symbol]) -> sympy.Expr:
+    """The SymPy expression of ``p``; ``gens`` are the ring's variables in ring order.
+
+    >>> u, v = sympy.symbols("u v")
+    >>> mpoly_to_sympy(mpoly_ring(("u", "v")).gens()[0] * 2, [u, v])
+    2*u
+    """
+    out = sympy.Integer(0)
+    for monom, c in p.to_dict().items():
+        c = fmpq(c)
+        term = sympy.Rational(int(c.p), int(c.q))
+        for g, e in zip(gens, monom, strict=True):
+            term *= g**e
+        out += term
+    return out
+
+
+def sympy_to_fmpq_poly(expr: sympy.Expr, t: sympy.Symbol) -> fmpq_poly:
+    """Univariate rational polynomial of ``expr`` in ``t`` (exact, not normalised).
+
+    >>> t = sympy.Symbol("t")
+    >>> sympy_to_fmpq_poly(t**2 / 2 - 1, t)
+    1/2*x^2 + (-1)
+    """
+    try:
+        poly = sympy.Poly(sympy.expand(sympy.sympify(expr)), t, domain="QQ")
+    except (sympy.PolynomialError, sympy.CoercionFailed) as err:
+        raise ValueError(f"{expr} is not a polynomial with rational coefficients in {t}") from err
+    return fmpq_poly([_to_fmpq(c) for c in reversed(poly.all_coeffs())])
+
+
+def fmpq_poly_to_sympy(p: fmpq_poly | fmpz_poly, t: sympy.Symbol) -> sympy.Expr:
+    """SymPy expression of a univariate FLINT polynomial in ``t``.
+
+    >>> fmpq_poly_to_sympy(fmpq_poly([1, 0, 3]), sympy.Symbol("t"))
+    3*t**2 + 1
+    """
+    out = sympy.Integer(0)
+    for i, c in enumerate(p.coeffs()):
+        c = fmpq(c)
+        out += sympy.Rational(int(c.p), int(c.q)) * t**i
+    return out
+
+
+def primitive_part(p: fmpz_poly | fmpz_mpoly) -> fmpz_poly | fmpz_mpoly:
+    """``p`` divided by its content, with positive leading coefficient (0 stays 0).
+
+    >>> primitive_part(fmpz_poly([4, -6]))
+    3*x + (-2)
+    """
+    if p.is_zero():
+        return p
+    if isinstance(p, fmpz_mpoly):
+        _, q = p.primitive()
+    else:
+        q = p / p.content()
+    return -q if q.leading_coefficient() < 0 else q
+
+
+def to_fmpz_poly(p: fmpz_mpoly | fmpq_poly | fmpz_poly) -> fmpz_poly:
+    """Primitive univariate integer polynomial of ``p`` (an mpoly may use one variable only).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> to_fmpz_poly(2 * y**2 - 4)
+    x^2 + (-2)
+    """
+    if isinstance(p, fmpz_poly):
+        return primitive_part(p)
+    if isinstance(p, fmpq_poly):
+        return primitive_part(p.numer())
+    if isinstance(p, fmpz_mpoly):
+        used = [i for i, d in enumerate(p.degrees()) if d > 0]
+        if len(used) > 1:
+            raise ValueError(f"{p} is not univariate")
+        k = used[0] if used else 0
+        coeffs = [0] * (p.degrees()[k] + 1) if p.degrees() else [0]
+        for monom, c in p.to_dict().items():
+            coeffs[monom[k] if monom else 0] = c
+        return primitive_part(fmpz_poly(coeffs))
+    raise TypeError(f"cannot convert {type(p).__name__} to fmpz_poly")
+
+
+def _to_fmpq_mpoly(p: fmpz_mpoly) -> fmpq_mpoly:
+    return _fmpq_ring(p.context().names()).from_dict(p.to_dict())
+
+
+def _from_fmpq_mpoly(p: fmpq_mpoly, ring) -> fmpz_mpoly:
+    return primitive_part(
+        ring.from_dict(_clear_denominators({k: fmpq(c) for k, c in p.to_dict().items()}))
+    )
+
+
+def _mpoly_factorization(p: fmpz_mpoly, squarefree: bool) -> list[tuple[fmpz_mpoly, int]]:
+    """Wraps the python-flint 0.9.0 pitfall: fmpz_mpoly.factor may raise OverflowError
+    where fmpq_mpoly.factor works, so fall back to it and convert the factors back."""
+    try:
+        _, facs = p.factor_squarefree() if squarefree else p.factor()
+        return [(primitive_part(f), int(e)) for f, e in facs if not f.is_constant()]
+    except OverflowError:
+        q = _to_fmpq_mpoly(p)
+        _, facs = q.factor_squarefree() if squarefree else q.factor()
+        ring = p.context()
+        return [(_from_fmpq_mpoly(f, ring), int(e)) for f, e in facs if not f.is_constant()]
+
+
+def irreducible_factors(p: fmpz_poly | fmpz_mpoly) -> list[tuple[fmpz_poly | fmpz_mpoly, int]]:
+    """Non-constant irreducible factors (primitive, leading coefficient > 0) with multiplicity.
+
+    >>> irreducible_factors(fmpz_poly([-2, 0, 1]) * fmpz_poly([3, 1]) ** 2)
+    [(x + 3, 2), (x^2 + (-2), 1)]
+    """
+    if isinstance(p, fmpz_mpoly):
+        return _mpoly_factorization(p, squarefree=False)
+    _, facs = p.factor()
+    return sorted(
+        ((primitive_part(f), int(e)) for f, e in facs if f.degree() > 0),
+        key=lambda fe: (fe[0].degree(), [int(c) for c in fe[0].coeffs()]),
+    )
+
+
+def squarefree_part(p: fmpz_poly | fmpz_mpoly) -> fmpz_poly | fmpz_mpoly:
+    """Primitive squarefree part (product of the distinct non-constant factors).
+
+    >>> squarefree_part(fmpz_poly([-1, 1]) ** 3 * 6)
+    x + (-1)
+    """
+    if isinstance(p, fmpz_mpoly):
+        out = p.context().constant(1)
+        for f, _ in _mpoly_factorization(p, squarefree=True):
+            out *= f
+        return primitive_part(out)
+    if p.degree() <= 0:
+        return fmpz_poly([1]) if not p.is_zero() else p
+    _, facs = p.factor_squarefree()
+    out = fmpz_poly([1])
+    for f, _ in facs:
+        out *= f
+    return primitive_part(out)
+
+
+def resultant(f: fmpz_mpoly, g: fmpz_mpoly, var: str) -> fmpz_mpoly:
+    """The exact resultant of ``f`` and ``g`` with respect to ``var`` (same ring, not
+    normalised).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> resultant(x * y - 1, y - x, "y")
+    -x^2 + 1
+    """
+    return f.resultant(g, var)
+
+
+def substitute(p: fmpz_mpoly, var: str, value: fmpq | int) -> fmpz_mpoly:
+    """Exact ``p`` with ``var = value``, denominators cleared, primitive (same ring).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> substitute(x**2 + y, "x", fmpq(1, 2))
+    4*y + 1
+    """
+    value = fmpq(value)
+    k = p.context().variable_to_index(var)
+    d = p.degrees()[k]
+    a, b = value.p, value.q
+    out: dict[tuple[int, ...], fmpz] = {}
+    for monom, c in p.to_dict().items():
+        e = monom[k]
+        key = (*monom[:k], 0, *monom[k + 1 :])
+        out[key] = out.get(key, fmpz(0)) + c * a**e * b ** (d - e)
+    return primitive_part(p.context().from_dict({m: c for m, c in out.items() if c != 0}))
+
+
+def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb:
+    """Ball enclosing ``p`` at arb values (a dict by variable name or a sequence in ring
+    order); every variable occurring in ``p`` needs a value.
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> eval_mpoly_arb(x * y + 1, {"x": arb(2), "y": arb(3)})
+    7.00000000000000
+    """
+    names = p.context().names()
+    degrees = p.degrees()
+    if isinstance(values, dict):
+        missing = [n for n, d in zip(names, degrees, strict=True) if d > 0 and n not in values]
+        if missing:
+            raise KeyError(f"no value for variable(s) {missing}")
+        seq = [values.get(n) for n in names]
+    else:
+        seq = list(values)
+        if len(seq) != len(names):
+            raise ValueError(f"expected {len(names)} values, got {len(seq)}")
+    # Powers once per variable, then a plain term sum: fmpz_mpoly.__call__ takes ints only.
+    powers = []
+    for x, d in zip(seq, degrees, strict=True):
+        pw = [arb(1)]
+        for _ in range(d):
+            pw.append(pw[-1] * x)
+        powers.append(pw)
+    total = arb(0)
+    for monom, c in p.terms():
+        term = arb(c)
+        for pw, e in zip(powers, monom, strict=True):
+            if e:
+                term *= pw[e]
+        total += term
+    return total
+
+
+def eval_poly_arb(p: fmpz_poly | fmpq_poly, x: arb) -> arb:
+    """Ball enclosing the univariate ``p`` at the ball ``x`` (Horner in arb).
+
+    >>> eval_poly_arb(fmpq_poly([1, 1], 2), arb(3))
+    2.00000000000000
+    """
+    if isinstance(p, fmpq_poly):
+        # fmpq_poly.__call__ rejects arb: evaluate the integer numerator instead.
+        return p.numer()(x) / arb(p.denom())
+    return p(x)

@@ -1,0 +1,154 @@
+"""Command line of minkowski_exact (``minkowski-exact``).
+
+One function per subcommand (``_cmd_<name>``), registered in :func:`build_parser`; every
+handler runs inside :func:`_run`, which turns a :class:`MinkowskiError` into its exit status
+and a one-line ``error: ...`` (plus ``hint: ...``) on stderr, with a traceback only under
+``--debug``.
+
+>>> main(["curve", "t, t^2"])  # doctest: +ELLIPSIS
+x(t) = t
+...
+0
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable
+from typing import Any
+
+import sympy
+
+from minkowski_exact import __version__
+from minkowski_exact.curves import Curve
+from minkowski_exact.errors import MinkowskiError
+
+__all__ = ["build_parser", "curve_summary", "main"]
+
+Handler = Callable[[argparse.Namespace], int]
+
+
+def curve_summary(curve: Curve) -> dict[str, Any]:
+    """Everything ``curve`` reports, as JSON-ready values (exact numbers as strings).
+
+    >>> curve_summary(Curve.circle())["point_at_infinity"]
+    ['-1', '0']
+    """
+    x, y = curve.as_sympy()
+    assert curve.domain is not None  # always set once a Curve is constructed
+    bounds = curve.domain.bounds
+    infinity = curve.point_at_infinity()
+    return {
+        "param": curve.param,
+        "x": str(x),
+        "y": str(y),
+        "domain": {
+            "kind": curve.domain.kind,
+            "bounds": None if bounds is None else [str(b) for b in bounds],
+        },
+        "degree": curve.degree,
+        "closed": curve.is_closed,
+        "polynomial": curve.is_polynomial,
+        "point_at_infinity": None if infinity is None else [str(v) for v in infinity],
+        "linear_component": curve.has_linear_component(),
+        "trig": curve.trig,
+        "angle": str(curve.theta_offset + 2 * sympy.atan(curve.symbol)) if curve.trig else None,
+    }
+
+
+def _cmd_curve(args: argparse.Namespace) -> int:
+    """``curve SPEC [--json]``: the exact rational form of a curve and its properties."""
+    curve = Curve.parse(args.spec)
+    assert curve.domain is not None
+    info = curve_summary(curve)
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return 0
+    p = info["param"]
+    yes_no = {True: "yes", False: "no"}
+    infinity = info["point_at_infinity"]
+    lines = [
+        f"x({p}) = {info['x']}",
+        f"y({p}) = {info['y']}",
+        f"domain: {curve.domain.describe(p)}",
+        f"degree: {info['degree']}",
+        f"closed: {yes_no[info['closed']]}",
+        "point at infinity: "
+        + (f"{p} = oo -> ({infinity[0]}, {infinity[1]})" if infinity else "none"),
+        f"linear component: {yes_no[info['linear_component']]}",
+    ]
+    if info["trig"]:
+        lines.append(f"trigonometric input: angle t = {info['angle']}")
+    print("\n".join(lines))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with all subcommands.
+
+    >>> build_parser().parse_args(["curve", "t, t^2"]).spec
+    't, t^2'
+    """
+    parser = argparse.ArgumentParser(
+        prog="minkowski-exact",
+        description="Exact, certified Minkowski sums of planar parametric curves.",
+    )
+    parser.add_argument("--version", action="version", version=f"minkowski-exact {__version__}")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of errors")
+    # Subcommands accept --debug too; SUPPRESS keeps them from resetting the global flag.
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument(
+        "--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks of errors"
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    curve = sub.add_parser(
+        "curve",
+        parents=[common],
+        help="show the exact rational form of a curve",
+        description='Parse a curve spec "X(t), Y(t)" or "X(t), Y(t); t in [a, b]" and show '
+        "its exact rational form, domain, degree and properties.",
+    )
+    curve.add_argument("spec", help='curve, e.g. "cos(t), sin(t)" or "t, t^4; t in [-1, 1]"')
+    curve.add_argument("--json", action="store_true", help="print one JSON object")
+    curve.set_defaults(handler=_cmd_curve)
+    return parser
+
+
+def _run(handler: Handler, args: argparse.Namespace) -> int:
+    """Run a handler; map typed errors to exit codes and one-line messages on stderr."""
+    try:
+        return handler(args)
+    except MinkowskiError as exc:
+        if args.debug:
+            raise
+        print(f"error: {exc}", file=sys.stderr)
+        if exc.hint:
+            print(f"hint: {exc.hint}", file=sys.stderr)
+        return exc.exit_code
+    except Exception as exc:  # a bug, not a user mistake: say so, keep the trace for --debug
+        if args.debug:
+            raise
+        print(f"internal error: {type(exc).__name__}: {exc} (rerun with --debug)", file=sys.stderr)
+        return 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``minkowski-exact``; returns the exit status.
+
+    >>> main(["--version"])
+    minkowski-exact 0.1.0
+    0
+    """
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version and usage errors (status 2)
+        return exc.code if isinstance(exc.code, int) else 2
+    return _run(args.handler, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,902 @@
+"""Exact planar rational parametric curves: representation, parsing, presets, domains.
+
+A :class:`Curve` is ``x(t) = X(t)/W(t), y(t) = Y(t)/W(t)`` with ``X, Y, W`` exact FLINT
+``fmpq_poly`` (one common denominator, ``gcd(X, Y, W) = 1``, ``W`` monic), a parameter name
+and a :class:`Domain`: ``closed`` (the real line plus the point at infinity ``t = oo``),
+``line`` (the whole real line) or ``arc`` (a bounded interval ``[a, b]`` with rational ends).
+
+Everything a later stage decides about a curve (poles, regularity, zero curvature) is
+decided exactly: gcds over Q, exact rational roots from the factorisation over Q, and
+FLINT's certified isolation for the irrational ones.
+
+Trigonometric input (``cos(t), sin(t)``) is converted exactly by ``s = tan((t - m)/2)``
+(``m`` is :attr:`Curve.theta_offset`, ``0`` unless an arc needs another origin); the new
+parameter is always named ``s``, :attr:`Curve.trig` is ``True`` and the original angle is
+``t = m + 2*atan(s)``. The point ``t = m + pi`` is ``s = oo``, kept by the closed domain and
+reached through :meth:`Curve.chart_at_infinity`.
+
+>>> c = Curve.parse("cos(t), sin(t)")
+>>> c.as_sympy()
+((1 - s**2)/(s**2 + 1), 2*s/(s**2 + 1))
+>>> c.domain.kind, c.point_at_infinity()
+('closed', (-1, 0))
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from functools import cmp_to_key
+from math import comb
+from typing import Any
+
+import flint
+import sympy
+from flint import arb, fmpq, fmpq_poly, fmpz, fmpz_poly
+from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
+
+from minkowski_exact.errors import CurveSpecError, PrecisionCapError, RegularityError
+
+__all__ = ["Curve", "Domain", "to_fmpq"]
+
+# Refining an isolating ball against a rational arc endpoint always terminates (an
+# irrational root is never rational); the cap only guards against a runaway loop.
+_PREC_CAP = 1 << 14
+
+ExactNumber = int | Fraction | str | fmpq | fmpz | sympy.Rational | float
+
+
+def to_fmpq(value: Any) -> fmpq:
+    """Convert an exact number to ``fmpq``; floats are read from their decimal repr.
+
+    Accepts ``int``, ``Fraction``, ``fmpq``, ``fmpz``, a SymPy ``Rational`` and strings such
+    as ``"3/10"`` or ``"0.3"``. A float ``0.1`` means the decimal it prints as, ``1/10``.
+
+    >>> to_fmpq("0.3"), to_fmpq(0.1), to_fmpq(Fraction(-2, 4))
+    (3/10, 1/10, -1/2)
+    """
+    if isinstance(value, bool):
+        raise CurveSpecError(f"{value!r} is not a number")
+    if isinstance(value, fmpq):
+        return value
+    if isinstance(value, int | fmpz):
+        return fmpq(value)
+    if isinstance(value, Fraction):
+        return fmpq(value.numerator, value.denominator)
+    if isinstance(value, float):
+        return to_fmpq(repr(value))
+    if isinstance(value, str):
+        try:
+            value = sympy.Rational(value.strip())
+        except (TypeError, ValueError) as exc:
+            raise CurveSpecError(f"{value!r} is not an exact rational number") from exc
+    if isinstance(value, sympy.Basic) and value.is_Rational:
+        return fmpq(int(value.p), int(value.q))
+    raise CurveSpecError(f"{value!r} is not an exact rational number (give e.g. 3/10 or '0.3')")
+
+
+@dataclass(frozen=True)
+class Domain:
+    """The parameter domain of a curve: ``closed``, ``line`` or ``arc``.
+
+    ``bounds`` is ``(a, b)`` (``fmpq``) for an arc and ``None`` otherwise. ``line`` on a curve
+    with a finite limit at infinity denotes the open chart without that point (what
+    :meth:`Curve.chart_at_infinity` returns); curves built without a domain are closed.
+
+    >>> Domain.arc(0, "1/2")
+    Domain(kind='arc', bounds=(0, 1/2))
+    >>> Domain.closed().contains(fmpq(7))
+    True
+    """
+
+    kind: str
+    bounds: tuple[fmpq, fmpq] | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("closed", "line", "arc") or (self.kind == "arc") != bool(self.bounds):
+            raise CurveSpecError(f"invalid domain {self.kind!r}: use closed, line or arc(a, b)")
+
+    @classmethod
+    def closed(cls) -> Domain:
+        """The real line plus ``t = oo``. ``Domain.closed().kind == 'closed'``."""
+        return cls("closed")
+
+    @classmethod
+    def line(cls) -> Domain:
+        """The whole real line. ``Domain.line().bounds is None``."""
+        return cls("line")
+
+    @classmethod
+    def arc(cls, a: ExactNumber, b: ExactNumber) -> Domain:
+        """The interval ``[a, b]``, ``a < b`` exact rationals. ``Domain.arc(0, 1).bounds``."""
+        lo, hi = to_fmpq(a), to_fmpq(b)
+        if not lo < hi:
+            raise CurveSpecError(f"an arc [a, b] needs a < b, got [{lo}, {hi}]")
+        return cls("arc", (lo, hi))
+
+    def contains(self, t: fmpq) -> bool:
+        """Whether the finite parameter ``t`` is in the domain.
+
+        >>> Domain.arc(0, 1).contains(fmpq(2))
+        False
+        """
+        if self.bounds is None:
+            return True
+        return self.bounds[0] <= t <= self.bounds[1]
+
+    def describe(self, param: str = "t") -> str:
+        """Human-readable domain.
+
+        >>> Domain.arc(0, 1).describe("t")
+        't in [0, 1]'
+        """
+        if self.kind == "closed":
+            return f"closed: {param} in R plus {param} = oo"
+        if self.kind == "line":
+            return f"line: {param} in R"
+        assert self.bounds is not None
+        return f"{param} in [{self.bounds[0]}, {self.bounds[1]}]"
+
+
+# --- certified real roots -------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _RealRoot:
+    """A real root of an irreducible factor over Q: exact if rational, else an isolating ball.
+
+    ``index`` is the root's rank among the factor's real roots, so that a re-isolation at
+    higher precision finds the same root again.
+    """
+
+    factor: fmpq_poly
+    index: int
+    ball: arb
+    exact: fmpq | None
+
+    def refined(self, prec: int) -> _RealRoot:
+        with flint.ctx.workprec(prec):
+            ball = _isolate_real(self.factor)[self.index]
+        return _RealRoot(self.factor, self.index, ball, None)
+
+    def describe(self, param: str) -> str:
+        if self.exact is not None:
+            return f"{param} = {self.exact}"
+        poly = _poly_to_sympy(self.factor, sympy.Symbol(param))
+        return f"{param} ≈ {self.ball.mid().str(10, radius=False)} (a root of {poly})"
+
+
+def _isolate_real(f: fmpq_poly) -> list[arb]:
+    """Isolating balls of the real roots of the squarefree ``f``, ascending (certified)."""
+    roots = fmpz_poly(f.numer()).complex_roots()
+    balls = [r.real for r, _ in roots if r.imag.is_zero()]
+    # Isolating balls are pairwise disjoint, so ``<`` between them is always decided.
+    return sorted(balls, key=cmp_to_key(lambda a, b: -1 if a < b else 1))
+
+
+def _real_roots(p: fmpq_poly) -> list[_RealRoot]:
+    """All real roots of a nonzero polynomial, each certified (exact or isolated)."""
+    if p.degree() < 1:
+        return []
+    found: list[_RealRoot] = []
+    for f, _ in p.factor()[1]:
+        if f.degree() == 1:
+            c0, c1 = f.coeffs()
+            root = -c0 / c1
+            found.append(_RealRoot(f, 0, arb(root), root))
+        else:
+            found.extend(_RealRoot(f, i, b, None) for i, b in enumerate(_isolate_real(f)))
+    return found
+
+
+def _root_in_domain(root: _RealRoot, domain: Domain) -> bool:
+    """Decide exactly whether a real root lies in the (finite part of the) domain."""
+    if domain.bounds is None:
+        return True
+    if root.exact is not None:
+        return domain.contains(root.exact)
+    a, b = domain.bounds
+    prec = flint.ctx.prec
+    while root.ball.contains(a) or root.ball.contains(b):
+        prec *= 2
+        if prec > _PREC_CAP:
+            raise PrecisionCapError(f"cannot separate a root of {root.factor} from {a} or {b}")
+        root = root.refined(prec)
+    return bool(root.ball > a and root.ball < b)
+
+
+# --- polynomial helpers -----------------------------------------------------------------
+
+
+def _poly_to_sympy(p: fmpq_poly, t: sympy.Symbol) -> sympy.Expr:
+    coeffs = [sympy.Rational(int(c.p), int(c.q)) for c in p.coeffs()]
+    return sympy.Add(*(c * t**i for i, c in enumerate(coeffs)))
+
+
+def _sympy_to_poly(expr: sympy.Expr, t: sympy.Symbol) -> fmpq_poly:
+    poly = sympy.Poly(expr, t)
+    coeffs = poly.all_coeffs()[::-1]
+    for c in coeffs:
+        if not c.is_Rational:
+            raise CurveSpecError(f"coefficient {c} is not a rational number")
+    return fmpq_poly([fmpq(int(c.p), int(c.q)) for c in coeffs])
+
+
+def _reverse(p: fmpq_poly, d: int) -> fmpq_poly:
+    """``s**d * p(-1/s)``: the polynomial ``p`` in the chart ``s = -1/t``."""
+    out = [fmpq(0)] * (d + 1)
+    for i, c in enumerate(p.coeffs()):
+        out[d - i] = c if i % 2 == 0 else -c
+    return fmpq_poly(out)
+
+
+def _reduce(nums: Sequence[fmpq_poly], den: fmpq_poly) -> tuple[fmpq_poly, ...]:
+    """Divide numerators and denominator by their gcd and make the denominator monic."""
+    g = den
+    for n in nums:
+        g = g.gcd(n)
+    scale = fmpq_poly([den.leading_coefficient()]) * g
+    return tuple(divmod(p, scale)[0] for p in (*nums, den))
+
+
+def _horner_arb(p: fmpq_poly, t: arb) -> arb:
+    acc = arb(0)
+    for c in reversed(p.coeffs()):
+        acc = acc * t + arb(c)
+    return acc
+
+
+# --- the curve --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Curve:
+    """An exact rational parametric curve ``(X(t)/W(t), Y(t)/W(t))`` on a :class:`Domain`.
+
+    Construction normalises (``gcd(X, Y, W) = 1``, ``W`` monic), picks the domain when it
+    is ``None`` (closed when ``deg X, deg Y <= deg W``, else the whole line) and checks it:
+    no pole on the domain and ``alpha'(t) != 0`` everywhere, including ``t = oo`` for a
+    closed curve (:meth:`check_regular`).
+
+    >>> c = Curve(fmpq_poly([0, 1]), fmpq_poly([0, 0, 0, 0, 1]), fmpq_poly([1]))
+    >>> c.domain.kind, c.degree, c.is_polynomial
+    ('line', 4, True)
+    """
+
+    X: fmpq_poly
+    Y: fmpq_poly
+    W: fmpq_poly
+    param: str = "t"
+    domain: Domain | None = None
+    trig: bool = False
+    theta_offset: sympy.Expr = field(default=sympy.Integer(0))
+
+    def __post_init__(self) -> None:
+        X, Y, W = (fmpq_poly(p) for p in (self.X, self.Y, self.W))
+        if W.is_zero():
+            raise CurveSpecError("the common denominator W is zero")
+        g = X.gcd(Y).gcd(W)
+        scale = fmpq_poly([W.leading_coefficient()]) * g
+        X, Y, W = (divmod(p, scale)[0] for p in (X, Y, W))
+        object.__setattr__(self, "X", X)
+        object.__setattr__(self, "Y", Y)
+        object.__setattr__(self, "W", W)
+        bounded = max(X.degree(), Y.degree()) <= W.degree()
+        if self.domain is None:
+            object.__setattr__(self, "domain", Domain.closed() if bounded else Domain.line())
+        elif self.domain.kind == "closed" and not bounded:
+            raise CurveSpecError(
+                "a closed curve needs a finite limit at t -> ±oo (deg X, deg Y <= deg W)"
+            )
+        self._check_poles()
+        self.check_regular()
+
+    def __hash__(self) -> int:
+        return hash(
+            (
+                str(self.X),
+                str(self.Y),
+                str(self.W),
+                self.param,
+                self.domain,
+                self.trig,
+                str(self.theta_offset),
+            )
+        )
+
+    # -- construction ------------------------------------------------------------------
+
+    @classmethod
+    def parse(cls, spec: str) -> Curve:
+        """Parse the CLI syntax ``"X(t), Y(t)"`` or ``"X(t), Y(t); t in [a, b]"``.
+
+        SymPy syntax, one parameter of any name, ``^`` accepted as power, decimals exact.
+
+        >>> Curve.parse("0.3*t, t^2; t in [0, 1]").as_sympy()
+        (3*t/10, t**2)
+        """
+        if not isinstance(spec, str) or not spec.strip():
+            raise CurveSpecError('empty curve specification: expected "X(t), Y(t)"')
+        if not _ALLOWED.fullmatch(spec) or "__" in spec:
+            raise CurveSpecError(
+                f"unexpected characters in {spec!r}: use numbers, one parameter name, "
+                "+ - * / ^ ( ) and sin/cos"
+            )
+        curve_part, _, range_part = spec.partition(";")
+        if ";" in range_part:
+            raise CurveSpecError("more than one ';' in the curve specification")
+        coords = _split_top_level(curve_part)
+        if len(coords) != 2:
+            raise CurveSpecError(
+                f'expected two comma-separated coordinates "X(t), Y(t)", got {len(coords)}'
+            )
+        x_expr, y_expr = (_parse_expr(c) for c in coords)
+        symbols = x_expr.free_symbols | y_expr.free_symbols
+        bounds = None
+        if range_part.strip():
+            name, bounds = _parse_range(range_part)
+            symbols.add(sympy.Symbol(name))
+        if len(symbols) > 1:
+            names = ", ".join(sorted(str(s) for s in symbols))
+            raise CurveSpecError(
+                f"more than one parameter ({names}): a curve has exactly one parameter"
+            )
+        if not symbols:
+            raise CurveSpecError(f"{spec!r} is constant: a curve needs a parameter such as t")
+        return cls._build(x_expr, y_expr, symbols.pop(), bounds)
+
+    @classmethod
+    def from_sympy(
+        cls,
+        x_expr: sympy.Expr | str,
+        y_expr: sympy.Expr | str,
+        t: sympy.Symbol | str,
+        domain: Domain | tuple[Any, Any] | None = None,
+    ) -> Curve:
+        """Build a curve from SymPy expressions in the symbol ``t``.
+
+        ``domain`` is a :class:`Domain`, a pair ``(a, b)`` (SymPy numbers; multiples of pi
+        allowed for trigonometric curves) or ``None`` (closed or the whole line).
+
+        >>> t = sympy.Symbol("t")
+        >>> Curve.from_sympy(1 / (1 + t**2), t / (1 + t**2), t).domain.kind
+        'closed'
+        """
+        t = sympy.Symbol(t) if isinstance(t, str) else t
+        x_expr, y_expr = (sympy.sympify(e) for e in (x_expr, y_expr))
+        extra = (x_expr.free_symbols | y_expr.free_symbols) - {t}
+        if extra:
+            raise CurveSpecError(f"unexpected symbols {sorted(map(str, extra))} besides {t}")
+        if isinstance(domain, Domain):
+            if domain.kind != "arc":
+                return cls._build(x_expr, y_expr, t, None, domain.kind)
+            assert domain.bounds is not None
+            domain = tuple(sympy.Rational(int(v.p), int(v.q)) for v in domain.bounds)
+        bounds = None if domain is None else tuple(sympy.sympify(v) for v in domain)
+        return cls._build(x_expr, y_expr, t, bounds)
+
+    @classmethod
+    def _build(
+        cls,
+        x_expr: sympy.Expr,
+        y_expr: sympy.Expr,
+        t: sympy.Symbol,
+        bounds: tuple[sympy.Expr, sympy.Expr] | None,
+        kind: str | None = None,
+    ) -> Curve:
+        """Curve from expressions; ``bounds`` is a range, ``kind`` a forced unbounded domain."""
+        for e in (x_expr, y_expr):
+            if e.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan):
+                raise CurveSpecError("a coordinate is undefined (division by zero)")
+            if e.has(sympy.I):
+                raise CurveSpecError(f"{e} is complex: coordinates must be real")
+            funcs = [f for f in e.atoms(sympy.Function) if not isinstance(f, sympy.sin | sympy.cos)]
+            if funcs:
+                raise CurveSpecError(
+                    f"unsupported function {sorted(map(str, funcs))[0]}: a coordinate must be a "
+                    f"rational function of {t} or a polynomial in sin/cos of integer multiples "
+                    f"of {t}"
+                )
+        if x_expr.has(sympy.sin, sympy.cos) or y_expr.has(sympy.sin, sympy.cos):
+            if kind == "line":
+                raise CurveSpecError(
+                    "a trigonometric curve is periodic: omit the domain or give a range"
+                )
+            return _build_trig(x_expr, y_expr, t, bounds)
+        X, Y, W = _rational_polys(x_expr, y_expr, t)
+        domain = None if kind is None else Domain(kind)
+        if bounds is not None:
+            for v in bounds:
+                if not v.is_Rational:
+                    raise CurveSpecError(f"range bound {v} is not a rational number")
+            domain = Domain.arc(*(to_fmpq(v) for v in bounds))
+        return cls(X, Y, W, str(t), domain)
+
+    @classmethod
+    def circle(cls, r: ExactNumber = 1, center: tuple[ExactNumber, ExactNumber] = (0, 0)) -> Curve:
+        """Circle of radius ``r``: ``center + r((1-s²)/(1+s²), 2s/(1+s²))``, closed, trig.
+
+        >>> Curve.circle(2, (1, 0)).as_sympy()
+        ((3 - s**2)/(s**2 + 1), 4*s/(s**2 + 1))
+        """
+        return cls.ellipse(r, r, center)
+
+    @classmethod
+    def ellipse(
+        cls, a: ExactNumber, b: ExactNumber, center: tuple[ExactNumber, ExactNumber] = (0, 0)
+    ) -> Curve:
+        """Ellipse ``center + (a(1-s²)/(1+s²), 2bs/(1+s²))`` with semi-axes ``a, b > 0``.
+
+        >>> Curve.ellipse(2, 1).point_at_infinity()
+        (-2, 0)
+        """
+        a, b = to_fmpq(a), to_fmpq(b)
+        if not (a > 0 and b > 0):
+            raise CurveSpecError(f"semi-axes must be positive, got {a}, {b}")
+        cx, cy = (to_fmpq(v) for v in center)
+        W = fmpq_poly([1, 0, 1])
+        X = fmpq_poly([a, 0, -a]) + cx * W
+        Y = fmpq_poly([0, 2 * b]) + cy * W
+        return cls(X, Y, W, "s", Domain.closed(), trig=True)
+
+    @classmethod
+    def polynomial(
+        cls,
+        x: Sequence[ExactNumber] | sympy.Expr | str,
+        y: Sequence[ExactNumber] | sympy.Expr | str,
+        domain: Domain | None = None,
+    ) -> Curve:
+        """Polynomial curve from coefficient lists (constant term first) or expressions.
+
+        Expressions (SymPy or strings) must be polynomials in one common symbol; coefficient
+        lists use the parameter ``t``. The domain defaults to the whole line.
+
+        >>> Curve.polynomial([0, 1], [0, 0, 0, 0, 1]).as_sympy()
+        (t, t**4)
+        >>> Curve.polynomial("u", "u**2 - 1").param
+        'u'
+        """
+        if isinstance(x, str | sympy.Basic) and isinstance(y, str | sympy.Basic):
+            x_expr, y_expr = (_parse_expr(e) if isinstance(e, str) else e for e in (x, y))
+            symbols = x_expr.free_symbols | y_expr.free_symbols
+            if len(symbols) != 1:
+                raise CurveSpecError("a polynomial curve needs exactly one parameter")
+            curve = cls.from_sympy(x_expr, y_expr, symbols.pop(), domain or Domain.line())
+            if not curve.is_polynomial:
+                raise CurveSpecError(f"{x}, {y} is not a polynomial curve")
+            return curve
+        X, Y = (fmpq_poly([to_fmpq(c) for c in coeffs]) for coeffs in (x, y))
+        return cls(X, Y, fmpq_poly([1]), "t", domain or Domain.line())
+
+    @classmethod
+    def bezier(cls, control_points: Sequence[tuple[ExactNumber, ExactNumber]]) -> Curve:
+        """Polynomial Bézier curve on ``t in [0, 1]``.
+
+        >>> Curve.bezier([(0, 0), (1, 2), (2, 0)]).as_sympy()
+        (2*t, -4*t**2 + 4*t)
+        """
+        return cls.rational_bezier(control_points, [1] * len(control_points))
+
+    @classmethod
+    def rational_bezier(
+        cls,
+        control_points: Sequence[tuple[ExactNumber, ExactNumber]],
+        weights: Sequence[ExactNumber],
+    ) -> Curve:
+        """Rational Bézier curve on ``t in [0, 1]`` with exact weights.
+
+        >>> Curve.rational_bezier([(1, 0), (1, 1), (0, 1)], [1, 1, 2]).as_sympy()
+        ((1 - t**2)/(t**2 + 1), 2*t/(t**2 + 1))
+        """
+        if len(control_points) < 2 or len(weights) != len(control_points):
+            raise CurveSpecError("need at least two control points and one weight for each")
+        n = len(control_points) - 1
+        X = Y = W = fmpq_poly([0])
+        for i, ((px, py), w) in enumerate(zip(control_points, weights, strict=True)):
+            bernstein = fmpq_poly([1, -1]) ** (n - i) * fmpq_poly([0, 1]) ** i * comb(n, i)
+            basis = bernstein * to_fmpq(w)
+            X, Y, W = X + basis * to_fmpq(px), Y + basis * to_fmpq(py), W + basis
+        return cls(X, Y, W, "t", Domain.arc(0, 1))
+
+    # -- basic properties ----------------------------------------------------------------
+
+    @property
+    def degree(self) -> int:
+        """``max(deg X, deg Y, deg W)``. ``Curve.circle().degree == 2``."""
+        return max(self.X.degree(), self.Y.degree(), self.W.degree())
+
+    @property
+    def is_closed(self) -> bool:
+        """Whether the domain is closed. ``Curve.circle().is_closed is True``."""
+        return self._domain.kind == "closed"
+
+    @property
+    def is_polynomial(self) -> bool:
+        """Whether ``W = 1``. ``Curve.parse("t, t^2").is_polynomial is True``."""
+        return self.W.degree() == 0
+
+    @property
+    def has_point_at_infinity(self) -> bool:
+        """Whether ``t = oo`` is a point of the curve. ``Curve.circle().has_point_at_infinity``."""
+        return self.is_closed
+
+    @property
+    def symbol(self) -> sympy.Symbol:
+        """The parameter as a SymPy symbol. ``Curve.circle().symbol == sympy.Symbol('s')``."""
+        return sympy.Symbol(self.param)
+
+    @property
+    def _domain(self) -> Domain:
+        assert self.domain is not None  # set by __post_init__
+        return self.domain
+
+    def as_sympy(self) -> tuple[sympy.Expr, sympy.Expr]:
+        """``(x(t), y(t))`` as SymPy expressions, each coordinate in lowest terms.
+
+        >>> Curve.parse("t, 1/(1+t^2)").as_sympy()
+        (t, 1/(t**2 + 1))
+        """
+        t = self.symbol
+        coords = []
+        for p in (self.X, self.Y):
+            num, den = _reduce([p], self.W)
+            coords.append(_poly_to_sympy(num, t) / _poly_to_sympy(den, t))
+        return coords[0], coords[1]
+
+    # -- evaluation ----------------------------------------------------------------------
+
+    def point(self, t: ExactNumber) -> tuple[fmpq, fmpq]:
+        """The exact point at the finite parameter ``t`` of the domain.
+
+        >>> Curve.circle().point(1)
+        (0, 1)
+        """
+        t = to_fmpq(t)
+        if not self._domain.contains(t):
+            raise ValueError(f"{self.param} = {t} is outside the domain {self._domain.describe()}")
+        w = self.W(t)
+        return self.X(t) / w, self.Y(t) / w
+
+    def point_arb(self, t: arb) -> tuple[arb, arb]:
+        """Ball enclosures of ``(x(t), y(t))`` for a ball ``t``.
+
+        >>> x, y = Curve.circle().point_arb(arb(1))
+        >>> x.contains(0) and y.contains(1)
+        True
+        """
+        w = _horner_arb(self.W, t)
+        return _horner_arb(self.X, t) / w, _horner_arb(self.Y, t) / w
+
+    def point_at_infinity(self) -> tuple[fmpq, fmpq] | None:
+        """The exact point ``t = oo`` of a closed curve, else ``None``.
+
+        >>> Curve.circle(3).point_at_infinity()
+        (-3, 0)
+        """
+        if not self.has_point_at_infinity:
+            return None
+        return self.chart_at_infinity().point(0)
+
+    def chart_at_infinity(self) -> Curve:
+        """The same curve in the chart ``s = -1/t`` (parameter ``<param>_inf``), domain line.
+
+        ``s = 0`` is ``t = oo``: ``X~(s) = s^d X(-1/s)`` etc. with ``d = deg W``.
+
+        >>> Curve.circle().chart_at_infinity().as_sympy()
+        ((s_inf**2 - 1)/(s_inf**2 + 1), -2*s_inf/(s_inf**2 + 1))
+        """
+        if not self.has_point_at_infinity:
+            raise CurveSpecError("only a closed curve has a point at infinity")
+        d = self.W.degree()
+        X, Y, W = (_reverse(p, d) for p in (self.X, self.Y, self.W))
+        return Curve(X, Y, W, f"{self.param}_inf", Domain.line(), self.trig, self.theta_offset)
+
+    # -- derivatives and curvature -------------------------------------------------------
+
+    def derivative(self) -> tuple[fmpq_poly, fmpq_poly, fmpq_poly]:
+        """``(dX, dY, W²)`` with ``x' = dX/W²``, ``y' = dY/W²``, ``dX = X'W - XW'``.
+
+        >>> Curve.parse("t, t^4").derivative()
+        (1, 4*x^3, 1)
+        """
+        X, Y, W = self.X, self.Y, self.W
+        dW = W.derivative()
+        return X.derivative() * W - X * dW, Y.derivative() * W - Y * dW, W * W
+
+    def second_derivative(self) -> tuple[fmpq_poly, fmpq_poly, fmpq_poly]:
+        """``(ddX, ddY, W³)`` with ``x'' = ddX/W³``, ``ddX = dX'W - 2 dX W'``.
+
+        >>> Curve.parse("t, t^4").second_derivative()
+        (0, 12*x^2, 1)
+        """
+        dX, dY, _ = self.derivative()
+        W, dW = self.W, self.W.derivative()
+        return dX.derivative() * W - 2 * dX * dW, dY.derivative() * W - 2 * dY * dW, W**3
+
+    def tangent(self) -> tuple[fmpq_poly, fmpq_poly]:
+        """``(dX, dY)``: a polynomial tangent vector, a positive multiple of ``alpha'``.
+
+        >>> Curve.circle().tangent()
+        ((-4)*x, (-2)*x^2 + 2)
+        """
+        dX, dY, _ = self.derivative()
+        return dX, dY
+
+    def speed_squared(self) -> fmpq_poly:
+        """``S = dX² + dY²`` so that ``|alpha'|² = S/W⁴`` (positive on the domain).
+
+        >>> Curve.parse("t, t^4").speed_squared()
+        16*x^6 + 1
+        """
+        dX, dY = self.tangent()
+        return dX * dX + dY * dY
+
+    def curvature_numerator(self) -> fmpq_poly:
+        """``C = dX dY' - dY dX'``: its real roots are exactly the zero-curvature parameters.
+
+        The sign of ``C`` is the sign of the signed curvature (``kappa = W² C / S^(3/2)``).
+
+        >>> Curve.parse("t, t^4").curvature_numerator()
+        12*x^2
+        """
+        dX, dY = self.tangent()
+        return dX * dY.derivative() - dY * dX.derivative()
+
+    def signed_curvature(self) -> tuple[fmpq_poly, fmpq_poly]:
+        """``(N, S)`` with ``kappa = (x'y'' - y'x'')/|alpha'|³ = N / S^(3/2)``.
+
+        ``N = W² C`` (see :meth:`curvature_numerator`), ``S`` = :meth:`speed_squared`; both
+        polynomials, ``S > 0`` on the domain.
+
+        >>> Curve.parse("t, t^4").signed_curvature()
+        (12*x^2, 16*x^6 + 1)
+        """
+        return self.W * self.W * self.curvature_numerator(), self.speed_squared()
+
+    def curvature_squared(self) -> tuple[fmpq_poly, fmpq_poly]:
+        """``kappa²`` as a reduced exact rational function ``(num, den)``, ``den`` monic.
+
+        >>> Curve.circle("3/2").curvature_squared()
+        (4/9, 1)
+        """
+        N, S = self.signed_curvature()
+        num, den = _reduce([N * N], S**3)
+        return num, den
+
+    def curvature_vector(self) -> tuple[fmpq_poly, fmpq_poly, fmpq_poly]:
+        """``(kx, ky, k_den)``: ``k = (alpha'' - (alpha'.alpha''/|alpha'|²) alpha')/|alpha'|²``.
+
+        In the plane ``k = C W² (-dY, dX) / S²``; returned reduced with ``k_den`` monic.
+
+        >>> Curve.circle().curvature_vector()
+        (x^2 + (-1), (-2)*x, x^2 + 1)
+        """
+        dX, dY = self.tangent()
+        factor = self.curvature_numerator() * self.W * self.W
+        S = self.speed_squared()
+        kx, ky, den = _reduce([-factor * dY, factor * dX], S * S)
+        return kx, ky, den
+
+    def has_linear_component(self) -> bool:
+        """Whether the curve is (a piece of) a straight line: ``C`` is identically zero.
+
+        A rational curve is irreducible, so a straight piece makes the whole curve straight;
+        a constant coordinate is the special case of an axis-parallel line.
+
+        >>> Curve.parse("t, 2*t + 1").has_linear_component()
+        True
+        """
+        return self.curvature_numerator().is_zero()
+
+    # -- checks --------------------------------------------------------------------------
+
+    def _angle(self, s: fmpq | None) -> str:
+        """For a trigonometric curve, the original angle of ``s`` (``None`` is ``s = oo``)."""
+        if not self.trig:
+            return ""
+        if s is None:
+            angle = self.theta_offset + sympy.pi
+        else:
+            angle = self.theta_offset + 2 * sympy.atan(sympy.Rational(int(s.p), int(s.q)))
+        return f", angle t = {angle}"
+
+    def _check_poles(self) -> None:
+        for root in _real_roots(self.W):
+            if _root_in_domain(root, self._domain):
+                raise CurveSpecError(
+                    f"the denominator {_poly_to_sympy(self.W, self.symbol)} vanishes at "
+                    f"{root.describe(self.param)}{self._angle(root.exact)}: the curve has a "
+                    "pole on its domain"
+                )
+
+    def check_regular(self) -> None:
+        """Raise :class:`RegularityError` unless ``alpha'(t) != 0`` on the whole domain.
+
+        Decided exactly: real roots of ``gcd(dX, dY)`` in the domain, and for a closed curve
+        the chart at infinity at ``s = 0``.
+
+        >>> Curve.parse("t^2, t^3")
+        Traceback (most recent call last):
+        ...
+        minkowski_exact.errors.RegularityError: alpha'(t) = 0 at t = 0: ...
+        """
+        dX, dY = self.tangent()
+        if dX.is_zero() and dY.is_zero():
+            raise CurveSpecError("the curve is a single point: a curve needs a parameter")
+        p = self.param
+        for root in _real_roots(dX.gcd(dY)):
+            if _root_in_domain(root, self._domain):
+                raise RegularityError(
+                    f"alpha'({p}) = 0 at {root.describe(p)}{self._angle(root.exact)}: the "
+                    "parameterization is not regular there (a cusp or a stop)"
+                )
+        if self.is_closed:
+            d = self.W.degree()
+            X, Y, W = (_reverse(q, d) for q in (self.X, self.Y, self.W))
+            dW0 = W.derivative()(fmpq(0))
+            w0 = W(fmpq(0))
+            dx0 = X.derivative()(fmpq(0)) * w0 - X(fmpq(0)) * dW0
+            dy0 = Y.derivative()(fmpq(0)) * w0 - Y(fmpq(0)) * dW0
+            if dx0 == 0 and dy0 == 0:
+                raise RegularityError(
+                    f"alpha'({p}) = 0 at {p} = oo{self._angle(None)} (the point at infinity, "
+                    f"{p}_inf = 0 in the chart {p}_inf = -1/{p}): the parameterization is not "
+                    "regular there"
+                )
+
+
+# --- parsing helpers ------------------------------------------------------------------
+
+_ALLOWED = re.compile(r"[\w\s+\-*/^().,\[\];]*")
+_DECIMAL = re.compile(
+    r"(?<![\w.])(\d+\.\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)(?![\w.])"
+)
+_RANGE = re.compile(r"\s*([A-Za-z_]\w*)\s+in\s*\[(.*)\]\s*")
+# Only these names mean something; every other name becomes a symbol or an unknown
+# function, and evaluation gets no builtins.
+_GLOBALS: dict[str, Any] = {
+    "__builtins__": {},
+    **{n: getattr(sympy, n) for n in ("Symbol", "Integer", "Rational", "Float", "Function")},
+    **{n: getattr(sympy, n) for n in ("sin", "cos", "tan", "sqrt", "exp", "log", "pi", "E", "I")},
+}
+_TRANSFORMS = (*standard_transformations, convert_xor)
+
+
+def _split_top_level(text: str) -> list[str]:
+    """Split at commas outside parentheses and brackets."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            parts.append(text[start:i])
+            start = i + 1
+    parts.append(text[start:])
+    return [p.strip() for p in parts]
+
+
+def _parse_expr(text: str) -> sympy.Expr:
+    """Parse one coordinate; decimal literals become the exact rational they spell."""
+    if not text.strip():
+        raise CurveSpecError('empty coordinate: expected "X(t), Y(t)"')
+    exact = _DECIMAL.sub(lambda m: f"Rational('{m.group(1)}')", text)
+    try:
+        expr = parse_expr(
+            exact, global_dict=dict(_GLOBALS), local_dict={}, transformations=_TRANSFORMS
+        )
+    except Exception as exc:  # SymPy raises many kinds (SyntaxError, TypeError, TokenError)
+        raise CurveSpecError(f"cannot parse {text.strip()!r} as a SymPy expression") from exc
+    if not isinstance(expr, sympy.Expr):
+        raise CurveSpecError(f"{text.strip()!r} is not an expression")
+    return expr
+
+
+def _parse_range(text: str) -> tuple[str, tuple[sympy.Expr, sympy.Expr]]:
+    m = _RANGE.fullmatch(text)
+    bounds = _split_top_level(m.group(2)) if m else []
+    if not m or len(bounds) != 2:
+        raise CurveSpecError(f"cannot read the range {text.strip()!r}: expected 't in [a, b]'")
+    a, b = (_parse_expr(v) for v in bounds)
+    for v in (a, b):
+        if v.free_symbols or not v.is_real:
+            raise CurveSpecError(f"range bound {v} is not a real number")
+    return m.group(1), (a, b)
+
+
+def _rational_parts(expr: sympy.Expr, t: sympy.Symbol) -> tuple[fmpq_poly, fmpq_poly]:
+    """Numerator and denominator of a rational function of ``t`` with rational coefficients."""
+    num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
+    if not (num.is_polynomial(t) and den.is_polynomial(t)):
+        powers = [p for p in expr.atoms(sympy.Pow) if not p.exp.is_Integer]
+        what = f"the power {powers[0]}" if powers else str(expr)
+        raise CurveSpecError(f"{what} is not a rational function of {t}")
+    return _sympy_to_poly(num, t), _sympy_to_poly(den, t)
+
+
+def _rational_polys(
+    x_expr: sympy.Expr, y_expr: sympy.Expr, t: sympy.Symbol
+) -> tuple[fmpq_poly, fmpq_poly, fmpq_poly]:
+    """``(X, Y, W)`` over the least common denominator ``W``."""
+    (xn, xd), (yn, yd) = (_rational_parts(e, t) for e in (x_expr, y_expr))
+    W = xd * divmod(yd, xd.gcd(yd))[0]
+    return xn * divmod(W, xd)[0], yn * divmod(W, yd)[0], W
+
+
+def _multiple_of(arg: sympy.Expr, t: sympy.Symbol) -> int:
+    k = sympy.expand(arg) / t
+    if not (k.is_Integer and k != 0):
+        raise CurveSpecError(
+            f"trigonometric argument {arg} is not an integer multiple of {t} "
+            "(only sin/cos of k*t with integer k are supported)"
+        )
+    return int(k)
+
+
+def _build_trig(
+    x_expr: sympy.Expr,
+    y_expr: sympy.Expr,
+    t: sympy.Symbol,
+    bounds: tuple[sympy.Expr, sympy.Expr] | None,
+) -> Curve:
+    """Exact rational form of a trigonometric curve by ``s = tan((t - m)/2)``."""
+    s = sympy.Symbol("s")
+    pi = sympy.pi
+    closed = bounds is None or sympy.simplify(bounds[1] - bounds[0] - 2 * pi) == 0
+    if closed:
+        a0 = sympy.Integer(0) if bounds is None else bounds[0]
+        offsets = [a0 + pi] if bounds is not None else [a0]
+        s_bounds = None
+    else:
+        assert bounds is not None
+        a, b = bounds
+        if not (b - a).is_positive or (b - a - 2 * pi).is_positive:
+            raise CurveSpecError(f"the range [{a}, {b}] must have a < b <= a + 2*pi")
+        offsets = [sympy.Integer(0), pi / 2, pi, -pi / 2]
+    hint = (
+        "a trigonometric range [a, b] needs the half-angle tangents tan((a - m)/2), "
+        "tan((b - m)/2) rational for m in {0, pi/2, pi, -pi/2}, e.g. [0, pi/2] or [0, pi]"
+    )
+    for m in offsets:
+        if not (sympy.cos(m).is_Rational and sympy.sin(m).is_Rational):
+            continue
+        if closed:
+            break
+        lo, hi = bounds[0] - m, bounds[1] - m
+        if (lo + pi).is_positive and (pi - hi).is_positive:
+            tlo, thi = sympy.tan(lo / 2), sympy.tan(hi / 2)
+            if tlo.is_Rational and thi.is_Rational:
+                s_bounds = (tlo, thi)
+                break
+    else:
+        if closed:
+            hint = f"a full-period range [a, a + 2*pi] needs cos(a), sin(a) rational, got a = {a0}"
+        raise CurveSpecError(hint)
+    C, S = sympy.Dummy("C"), sympy.Dummy("S")
+    replace: dict[sympy.Expr, sympy.Expr] = {}
+    for e in (x_expr, y_expr):
+        for atom in e.atoms(sympy.sin, sympy.cos):
+            k = _multiple_of(atom.args[0], t)
+            ck, sk = sympy.cos(k * m), sympy.sin(k * m)
+            cos_ku = sympy.chebyshevt(abs(k), C)
+            sin_ku = sympy.sign(k) * S * sympy.chebyshevu(abs(k) - 1, C)
+            # t = m + u: expand cos(k m + k u), sin(k m + k u); cos/sin(k m) are rational.
+            if isinstance(atom, sympy.cos):
+                replace[atom] = ck * cos_ku - sk * sin_ku
+            else:
+                replace[atom] = sk * cos_ku + ck * sin_ku
+    half = {C: (1 - s**2) / (1 + s**2), S: 2 * s / (1 + s**2)}
+    exprs = []
+    for e in (x_expr, y_expr):
+        e = e.xreplace(replace)
+        if e.has(t):
+            raise CurveSpecError(
+                f"({x_expr}, {y_expr}) mixes {t} itself with sin/cos of {t}: a trigonometric "
+                f"curve must be a function of sin(k*{t}), cos(k*{t}) only"
+            )
+        exprs.append(e.xreplace(half))
+    domain = Domain.closed() if s_bounds is None else Domain.arc(*map(to_fmpq, s_bounds))
+    return Curve(*_rational_polys(*exprs, s), "s", domain, trig=True, theta_offset=m)

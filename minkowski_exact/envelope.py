@@ -1,0 +1,690 @@
+"""The envelope Γ of a convolution and its certified characteristic points (paper §4-§5).
+
+Γ is the image under f(u, v) of the curve J(u, v) = 0 of the parameter plane. Every point
+reported here is found as a certified solution (u, v) of an exact polynomial system in the
+parameters, so it has real generating parameters in the curves' domains by construction;
+the implicit equation F(x, y) = 0 is only a container used to list the candidate vertical
+lines of self-intersections (the roots of disc_y F · lc_y F) and to certify coincidences.
+
+Characteristic points (Definitions 2-5) in a window R:
+
+* ``turning_horizontal`` / ``turning_vertical``: n·alpha'(u) = n·beta'(v) = 0 (Lemma 7);
+* ``cusp``: k(u) + k(v) = 0 with k(u) != 0 (Definition 3 (ii));
+* ``inflection``: a curvature vector vanishes at a J = 0 pair (Definition 3 (i));
+* ``self_intersection``: two distinct pairs with the same image, both on J = 0;
+* ``border``: Γ meets a side of R.
+
+Self-intersections: a point of Γ with two distinct preimages is a singular point of F, so
+its x is a root of D(x) = disc_y F · lc_y F. For each irreducible factor m of D the system
+{m(x(u, v)) = 0, J = 0} gives every point of Γ on those vertical lines. Two of them on the
+same line with overlapping y enclosures are proved equal by a Krawczyk test on the
+4-unknown system f(u1, v1) = f(u2, v2), J(u1, v1) = J(u2, v2) = 0: its unique solution in
+the product box maps to a singular point of F, whose x is a root of D inside the isolating
+interval of the line, so it is that line, and the two preimages are the fiber points.
+
+>>> from minkowski_exact.curves import Curve
+>>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+>>> sorted({p.kind for p in env.characteristic_points()})
+['turning_horizontal', 'turning_vertical']
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from flint import arb, fmpq, fmpz_mpoly
+
+from .algebra.krawczyk import box_to_arb, krawczyk_unique
+from .algebra.polys import (
+    arb_prec,
+    eval_mpoly_arb,
+    irreducible_factors,
+    mpoly_ring,
+    resultant,
+    squarefree_part,
+    to_fmpz_poly,
+)
+from .algebra.real_algebraic import RealAlgebraic, real_roots
+from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
+from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
+from .curves import Curve
+from .errors import NonGenericError, WindowError
+
+__all__ = [
+    "KIND_ORDER",
+    "CharacteristicPoint",
+    "Envelope",
+    "Preimage",
+    "Window",
+    "parse_window",
+]
+
+KIND_ORDER = (
+    "self_intersection",
+    "cusp",
+    "turning_horizontal",
+    "turning_vertical",
+    "inflection",
+    "endpoint",
+    "border",
+)
+
+Window = tuple[fmpq, fmpq, fmpq, fmpq]
+
+_RING = mpoly_ring(RING_NAMES)
+_X, _Y, _U, _V = _RING.gens()
+_PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
+_START_BITS = 64
+
+
+def parse_window(window: Sequence[object] | None) -> Window | None:
+    """A window (xmin, xmax, ymin, ymax) of exact rationals, or None.
+
+    >>> parse_window(["-1/4", "1/4", "0.75", "5/4"])
+    (-1/4, 1/4, 3/4, 5/4)
+    """
+    if window is None:
+        return None
+    from .curves import to_fmpq
+
+    if len(window) != 4:
+        raise WindowError("a window is four numbers XMIN XMAX YMIN YMAX")
+    try:
+        xmin, xmax, ymin, ymax = (to_fmpq(w) for w in window)
+    except Exception as exc:  # noqa: BLE001 - any parse failure is a user error here
+        raise WindowError(f"window bounds must be exact rationals: {exc}") from None
+    if not (xmin < xmax and ymin < ymax):
+        raise WindowError(f"empty window: need XMIN < XMAX and YMIN < YMAX, got {window}")
+    return xmin, xmax, ymin, ymax
+
+
+@dataclass
+class Preimage:
+    """One generating parameter pair (u, v) of an envelope point, in charts (a, b).
+
+    ``u`` and ``v`` are exact real algebraic numbers (roots of eliminants); ``box`` is an
+    isolating box of the system that found them (positive width in each variable).
+    """
+
+    chart_a: Chart
+    chart_b: Chart
+    u: RealAlgebraic
+    v: RealAlgebraic
+    box: dict[str, tuple[fmpq, fmpq]]
+
+    def same_as(self, other: Preimage) -> bool:
+        """Exact equality of the parameter pairs (same charts, equal algebraic numbers)."""
+        return (
+            self.chart_a == other.chart_a
+            and self.chart_b == other.chart_b
+            and self.u == other.u
+            and self.v == other.v
+        )
+
+    def parameter_text(self, digits: int = 6) -> tuple[str, str]:
+        """Human-readable u and v (``inf`` for the point at infinity of a closed curve)."""
+        return _param_text(self.chart_a, self.u, digits), _param_text(self.chart_b, self.v, digits)
+
+
+def _param_text(chart: Chart, value: RealAlgebraic, digits: int) -> str:
+    if chart.at_infinity:
+        return "inf"
+    lo, hi = value.enclosure(digits)
+    return lo if lo == hi else f"{float(value):.{digits}f}"
+
+
+@dataclass
+class CharacteristicPoint:
+    """A certified characteristic point of Γ.
+
+    ``x``/``y`` are arb balls that provably contain the exact coordinates; ``preimages``
+    lists every generating pair found (two or more for a self-intersection). ``x_exact``
+    is the exact x-coordinate when the point lies on a candidate line of D (a root of an
+    irreducible factor of disc_y F · lc_y F).
+    """
+
+    kind: str
+    also: tuple[str, ...]
+    preimages: list[Preimage]
+    x: arb
+    y: arb
+    x_exact: RealAlgebraic | None = None
+    kinds: set[str] = field(default_factory=set, repr=False)
+
+    def to_json(self, digits: int = 12) -> dict:
+        """The DESIGN.md record: kind, x/y decimal enclosures, params, also."""
+        out = {
+            "kind": self.kind,
+            "x": list(_arb_strings(self.x, digits)),
+            "y": list(_arb_strings(self.y, digits)),
+            "params": [
+                [*p.u.enclosure(digits), *p.v.enclosure(digits)] for p in self.preimages
+            ],
+        }
+        if self.also:
+            out["also"] = list(self.also)
+        return out
+
+
+def _arb_strings(b: arb, digits: int) -> tuple[str, str]:
+    """Outward-rounded decimal strings of a ball's endpoints."""
+    from .algebra.polys import arb_to_fmpq_interval
+
+    lo, hi = arb_to_fmpq_interval(b)
+    return (RealAlgebraic.from_rational(lo).enclosure(digits)[0],
+            RealAlgebraic.from_rational(hi).enclosure(digits)[1])
+
+
+class Envelope:
+    """The envelope of ``convolution`` (default: Minkowski sum) of two curves in a window.
+
+    >>> from minkowski_exact.curves import Curve
+    >>> env = Envelope(Curve.parse("cos(t), sin(t)"), Curve.parse("t, t**4"),
+    ...                window=(fmpq(-1, 4), fmpq(1, 4), fmpq(3, 4), fmpq(5, 4)))
+    >>> len(env.characteristic_points())
+    13
+    """
+
+    def __init__(
+        self,
+        a: Curve,
+        b: Curve,
+        window: Window | None = None,
+        convolution: Convolution | None = None,
+        *,
+        prec_cap: int = DEFAULT_PREC_CAP,
+        progress: Callable[[str], None] | None = None,
+    ) -> None:
+        self.a, self.b = a, b
+        self.convolution = convolution or MinkowskiSum()
+        self.charts_a, self.charts_b = charts(a), charts(b)
+        self.prec_cap = prec_cap
+        self._progress = progress or (lambda message: None)
+        for curve in (a, b):
+            if curve.has_linear_component():
+                raise NonGenericError(
+                    f"the curve {curve.as_sympy()} has a straight-line piece or a constant "
+                    "coordinate: its envelope has whole arcs of parallel tangents"
+                )
+        self.window = window if window is not None else self._default_window()
+
+    # -- exact data per chart pair ------------------------------------------------------
+
+    @cached_property
+    def chart_pairs(self) -> list[tuple[Chart, Chart]]:
+        return [(ca, cb) for ca in self.charts_a for cb in self.charts_b]
+
+    def _map(self, ca: Chart, cb: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
+        return self.convolution.sum_map(ca, cb)
+
+    def _jacobian(self, ca: Chart, cb: Chart) -> fmpz_mpoly:
+        jac = self.convolution.jacobian(ca, cb)
+        if jac.is_zero():
+            raise NonGenericError("the Jacobian condition vanishes identically")
+        return jac
+
+    def point_ball(self, pre: Preimage, bits: int = _START_BITS) -> tuple[arb, arb]:
+        """Balls containing f(u, v) for a preimage, refined to about ``bits`` bits.
+
+        The parameters are refined first, then f is evaluated in arb.
+        """
+        pre.u.refine_bits(bits)
+        pre.v.refine_bits(bits)
+        nx, ny, den = self._map(pre.chart_a, pre.chart_b)
+        with arb_prec(bits + 64):
+            vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64)}
+            d = eval_mpoly_arb(den, vals)
+            return eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
+
+    # -- solving ----------------------------------------------------------------------
+
+    def _solve(
+        self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
+        known: Sequence[Preimage] = (),
+    ) -> list[Preimage]:
+        """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains."""
+        domain = {"u": (ca.lo, ca.hi), "v": (cb.lo, cb.hi)}
+        known_values = [{"u": p.u, "v": p.v} for p in known
+                        if p.chart_a == ca and p.chart_b == cb]
+        nx, ny, den = self._map(ca, cb)
+        xmin, xmax, ymin, ymax = (arb(w) for w in self.window)
+
+        def outside(ub: arb, vb: arb) -> bool:
+            # At-infinity charts count only at s = 0; boxes away from it repeat the main chart.
+            if (ca.at_infinity and not ub.contains(0)) or (cb.at_infinity and not vb.contains(0)):
+                return True
+            # Certainly outside the closed window: nothing in this box is reported.
+            vals = {"u": ub, "v": vb}
+            d = eval_mpoly_arb(den, vals)
+            xb, yb = eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
+            return bool(xb < xmin or xb > xmax or yb < ymin or yb > ymax)
+
+        sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap, known=known_values,
+                        outside=outside)
+        out = []
+        for s in sols:
+            u, v = s.values["u"], s.values["v"]
+            # At-infinity charts count only at s = 0; elsewhere they repeat the main chart.
+            if (ca.at_infinity and u != 0) or (cb.at_infinity and v != 0):
+                continue
+            out.append(Preimage(ca, cb, u, v, dict(s.box)))
+        return out
+
+    def _locate(self, pre: Preimage, exact_side: str | None = None) -> bool:
+        """Whether f(pre) lies in the closed window; the ``exact_side`` coordinate is known
+        to be on a side and is not tested. Raises WindowError if it sits on a side."""
+        xmin, xmax, ymin, ymax = self.window
+        bits = _START_BITS
+        while bits <= self.prec_cap:
+            xb, yb = self.point_ball(pre, bits)
+            decided = []
+            for name, ball, lo, hi in (("x", xb, xmin, xmax), ("y", yb, ymin, ymax)):
+                if name == exact_side:
+                    continue
+                if ball < arb(lo) or ball > arb(hi):
+                    return False
+                decided.append(ball > arb(lo) and ball < arb(hi))
+            if all(decided):
+                return True
+            bits *= 2
+        raise WindowError(
+            "a characteristic point of the envelope lies on a side of the window; "
+            "move the window slightly"
+        )
+
+    # -- the implicit equation ----------------------------------------------------------
+
+    @cached_property
+    def implicit_equation(self) -> fmpz_mpoly:
+        """F(x, y): the product of the irreducible factors of the eliminant that contain
+        arcs of the real envelope (each certified by a witness point of Γ on it).
+
+        Eliminating (u, v) from {x·D = Nx, y·D = Ny, J = 0} also produces extraneous
+        factors (pairs with different u for x and y, or complex parameters); a factor is
+        kept only when a point f(u0, v0) of Γ with rational u0 lies on it and on no other
+        factor. Sampling one u0 in every interval between the critical u-values of J = 0
+        meets every real branch, so no envelope component is missed.
+        """
+        ca, cb = self.chart_pairs[0]
+        nx, ny, den = self._map(ca, cb)
+        jac = self._jacobian(ca, cb)
+        first, second = ("u", "v") if jac.degrees()[2] <= jac.degrees()[3] else ("v", "u")
+        self._progress("eliminating the parameters (implicit envelope)")
+        ex = resultant(nx - _X * den, jac, first)
+        ey = resultant(ny - _Y * den, jac, first)
+        eliminant = resultant(ex, ey, second)
+        factors = [f for f, _ in irreducible_factors(eliminant)
+                   if f.degrees()[0] + f.degrees()[1] > 0]
+        kept = self._witnessed_factors(factors, ca, cb, jac)
+        if not kept:
+            return _RING.from_dict({(0, 0, 0, 0): 1})
+        out = kept[0]
+        for f in kept[1:]:
+            out = out * f
+        return out
+
+    def _witnessed_factors(
+        self, factors: list[fmpz_mpoly], ca: Chart, cb: Chart, jac: fmpz_mpoly
+    ) -> list[fmpz_mpoly]:
+        critical = squarefree_part(
+            resultant(jac, jac.derivative("v"), "v") * _leading_coefficient(jac, 3)
+        )
+        if cb.lo is not None:
+            for end in (cb.lo, cb.hi):
+                critical = critical * _substitute_v(jac, end)
+        crit_poly = to_fmpz_poly(squarefree_part(critical)) if not critical.is_constant() \
+            else None
+        roots = real_roots(crit_poly, ca.lo, ca.hi) if crit_poly is not None else []
+        samples = _samples_between(roots, ca.lo, ca.hi)
+        kept: list[fmpz_mpoly] = []
+        for u0 in samples:
+            jv = to_fmpz_poly(_substitute_u(jac, u0))
+            for v0 in real_roots(jv, cb.lo, cb.hi):
+                pre = Preimage(ca, cb, RealAlgebraic.from_rational(u0), v0, {})
+                owner = self._owning_factor(pre, factors)
+                if owner is not None and not any(owner == k for k in kept):
+                    kept.append(owner)
+        return kept
+
+    def _owning_factor(self, pre: Preimage, factors: list[fmpz_mpoly]) -> fmpz_mpoly | None:
+        bits = _START_BITS
+        while bits <= 1024:
+            xb, yb = self.point_ball(pre, bits)
+            with arb_prec(bits + 64):
+                live = [f for f in factors if eval_mpoly_arb(f, {"x": xb, "y": yb}).contains(0)]
+            if len(live) == 1:
+                return live[0]
+            if not live:
+                raise NonGenericError("no eliminant factor vanishes at an envelope point (bug?)")
+            bits *= 2
+        return None  # the sample sits on two components; another sample covers its branch
+
+    @cached_property
+    def candidate_lines(self) -> list[tuple[fmpz_mpoly, list[RealAlgebraic]]]:
+        """Irreducible factors m(x) of disc_y F · lc_y F with their real roots in the
+        window's x-range: the vertical lines that can carry singular points."""
+        f = self.implicit_equation
+        if f.degrees()[1] == 0:
+            raise NonGenericError("the envelope contains a vertical line")
+        self._progress("discriminant of the implicit envelope")
+        disc = f.discriminant("y") * _leading_coefficient(f, 1)
+        xmin, xmax, _, _ = self.window
+        out = []
+        for m, _ in irreducible_factors(disc):
+            roots = real_roots(to_fmpz_poly(m), xmin, xmax)
+            if roots:
+                out.append((m, roots))
+        return out
+
+    # -- characteristic points ---------------------------------------------------------
+
+    def characteristic_points(self) -> list[CharacteristicPoint]:
+        """All characteristic points of Γ in the window, certified and merged by point."""
+        return list(self._points)
+
+    @cached_property
+    def _points(self) -> list[CharacteristicPoint]:
+        found: list[tuple[str, list[Preimage], RealAlgebraic | None]] = []
+        conv = self.convolution
+        special: list[Preimage] = []
+        for ca, cb in self.chart_pairs:
+            jac = self._jacobian(ca, cb)
+            self._progress(f"turning points and cusps ({ca.label}, {cb.label})")
+            for kind, normal in (("turning_horizontal", "y"), ("turning_vertical", "x")):
+                # Univariate conditions: their squarefree parts have the same zeros, and
+                # simple ones (t**4 gives a triple root otherwise).
+                fa, fb = (squarefree_part(p) for p in conv.turning(ca, cb, normal))
+                for pre in self._solve(fa, fb, ca, cb):
+                    special.append(pre)
+                    if self._locate(pre):
+                        found.append((kind, [pre], None))
+            kx, ky = conv.curvature_sum(ca, cb)
+            za = conv.zero_curvature(ca, "u")
+            for pre in self._solve(kx, ky, ca, cb):
+                # k(u) = k(v) = 0 also solves k(u) + k(v) = 0: that is case (i), below.
+                if _sign_at(za, "u", pre.u) == 0:
+                    continue
+                special.append(pre)
+                if self._locate(pre):
+                    found.append(("cusp", [pre], None))
+            for var, curv in (("u", za), ("v", conv.zero_curvature(cb, "v"))):
+                if curv.is_constant():
+                    continue
+                for pre in self._solve(squarefree_part(curv), jac, ca, cb):
+                    if self._locate(pre):
+                        found.append(("inflection", [pre], None))
+            found.extend(self._border_points(ca, cb, jac))
+        found.extend(self._self_intersections(special))
+        return self._merge(found)
+
+    def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly):
+        nx, ny, den = self._map(ca, cb)
+        xmin, xmax, ymin, ymax = self.window
+        for side, num, value in (("x", nx, xmin), ("x", nx, xmax), ("y", ny, ymin),
+                                 ("y", ny, ymax)):
+            eq = num * value.q - den * value.p
+            for pre in self._solve(eq, jac, ca, cb):
+                if self._locate(pre, exact_side=side):
+                    yield "border", [pre], None
+
+    def _self_intersections(self, special: list[Preimage]):
+        lines = self.candidate_lines
+        all_roots = [r for _, roots in lines for r in roots]
+        for m, roots in lines:
+            self._progress(f"points of the envelope on {len(roots)} candidate line(s)")
+            fiber: dict[int, list[Preimage]] = {}
+            for ca, cb in self.chart_pairs:
+                nx, _, den = self._map(ca, cb)
+                g = _compose_x(m, nx, den)
+                for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=special):
+                    k = self._line_of(pre, roots, all_roots)
+                    if k is not None:
+                        fiber.setdefault(k, []).append(pre)
+            for k, pres in fiber.items():
+                for group in self._coincident_groups(pres, roots[k], all_roots):
+                    if len(group) > 1 and self._locate(group[0]):
+                        yield "self_intersection", group, roots[k]
+
+    def _line_of(self, pre: Preimage, roots: list[RealAlgebraic],
+                 all_roots: list[RealAlgebraic]) -> int | None:
+        """Index of the root of m (in the window) that is the x of f(pre), or None when
+        that x lies outside the window's x-range.
+
+        x(pre) is a root of m; once its ball meets the isolating interval of exactly one
+        root of D in the window, that root is x(pre).
+        """
+        bits = _START_BITS
+        while bits <= self.prec_cap:
+            xb, _ = self.point_ball(pre, bits)
+            if xb < arb(self.window[0]) or xb > arb(self.window[1]):
+                return None
+            hit = _unique_hit(xb, all_roots, bits)
+            if hit is not None:
+                return next((i for i, r in enumerate(roots) if r is hit), None)
+            bits *= 2
+        raise NonGenericError("cannot separate two candidate vertical lines")
+
+    def _coincident_groups(self, pres: list[Preimage], line: RealAlgebraic,
+                           all_roots: list[RealAlgebraic]) -> list[list[Preimage]]:
+        """Partition the fiber points of one line into points of the plane (exactly)."""
+        parent = list(range(len(pres)))
+
+        def find(i: int) -> int:
+            while parent[i] != i:
+                i = parent[i]
+            return i
+
+        for i in range(len(pres)):
+            for j in range(i + 1, len(pres)):
+                if find(i) != find(j) and self._same_point(pres[i], pres[j], line, all_roots):
+                    parent[find(j)] = find(i)
+        groups: dict[int, list[Preimage]] = {}
+        for i, p in enumerate(pres):
+            groups.setdefault(find(i), []).append(p)
+        return list(groups.values())
+
+    def _same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
+                    all_roots: list[RealAlgebraic]) -> bool:
+        bits = _START_BITS
+        system = self._pair_system(p, q)
+        while bits <= self.prec_cap:
+            _, yp = self.point_ball(p, bits)
+            _, yq = self.point_ball(q, bits)
+            if not yp.overlaps(yq):
+                return False
+            self._separate_charts(p, q, bits)
+            box = {"u1": _interval(p.u, p.box["u"]), "v1": _interval(p.v, p.box["v"]),
+                   "u2": _interval(q.u, q.box["u"]), "v2": _interval(q.v, q.box["v"])}
+            if self._x_stays_on_line(p, box, line, all_roots, bits) and krawczyk_unique(
+                system, ("u1", "v1", "u2", "v2"), box, bits + 64
+            ):
+                return True
+            bits *= 2
+        raise NonGenericError(
+            "two branches of the envelope touch without crossing (tangential self-contact) "
+            f"near x ≈ {float(line):.6g}"
+        )
+
+    def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
+                         line: RealAlgebraic, all_roots: list[RealAlgebraic], bits: int) -> bool:
+        """Whether x over the (u1, v1) part of ``box`` can only be the root ``line`` of D:
+        its ball meets no other isolating interval of the roots of D in the window."""
+        nx, _, den = self._map(p.chart_a, p.chart_b)
+        with arb_prec(bits + 64):
+            b = box_to_arb(box)
+            vals = {"u": b["u1"], "v": b["v1"]}
+            xb = eval_mpoly_arb(nx, vals) / eval_mpoly_arb(den, vals)
+        if not (xb > arb(self.window[0]) and xb < arb(self.window[1])):
+            return False
+        return _unique_hit(xb, all_roots, bits) is line
+
+    def _separate_charts(self, p: Preimage, q: Preimage, bits: int) -> None:
+        """Refine an at-infinity parameter until its t-range is disjoint from the other
+        chart's bounded interval, so that the two preimages are distinct parameter points."""
+        for a, b, name in ((p.chart_a, q.chart_a, "u"), (p.chart_b, q.chart_b, "v")):
+            if a.at_infinity != b.at_infinity:
+                fin, inf_ = (p, q) if b.at_infinity else (q, p)
+                val_fin = getattr(fin, name)
+                bound = max(abs(val_fin.lo), abs(val_fin.hi)) + 1
+                getattr(inf_, name).refine(fmpq(1) / (2 * bound))
+
+    def _pair_system(self, p: Preimage, q: Preimage) -> list[fmpz_mpoly]:
+        nx1, ny1, d1 = (_rename(e, "u1", "v1") for e in self._map(p.chart_a, p.chart_b))
+        nx2, ny2, d2 = (_rename(e, "u2", "v2") for e in self._map(q.chart_a, q.chart_b))
+        j1 = _rename(self._jacobian(p.chart_a, p.chart_b), "u1", "v1")
+        j2 = _rename(self._jacobian(q.chart_a, q.chart_b), "u2", "v2")
+        return [nx1 * d2 - nx2 * d1, ny1 * d2 - ny2 * d1, j1, j2]
+
+    def _merge(self, found) -> list[CharacteristicPoint]:
+        """One record per point of the plane: records sharing a preimage are merged."""
+        records: list[tuple[set[str], list[Preimage], RealAlgebraic | None]] = []
+        for kind, pres, x_exact in found:
+            hit = [r for r in records if any(p.same_as(q) for p in pres for q in r[1])]
+            kinds, merged, xe = {kind}, list(pres), x_exact
+            for r in hit:
+                kinds |= r[0]
+                merged += [q for q in r[1] if not any(q.same_as(p) for p in merged)]
+                xe = xe or r[2]
+                records.remove(r)
+            records.append((kinds, merged, xe))
+        out = []
+        for kinds, pres, xe in records:
+            ordered = [k for k in KIND_ORDER if k in kinds]
+            xb, yb = self.point_ball(pres[0], 64)
+            out.append(CharacteristicPoint(ordered[0], tuple(ordered[1:]), pres, xb, yb, xe,
+                                           set(kinds)))
+        out.sort(key=lambda c: (float(c.x.mid()), float(c.y.mid())))  # display order only
+        return out
+
+    # -- default window -----------------------------------------------------------------
+
+    def _default_window(self) -> Window:
+        """For two closed curves: a box strictly containing α ⊕ β (so no border points)."""
+        if not (self.a.is_closed and self.b.is_closed):
+            raise WindowError(
+                "the envelope of a curve that is not closed is unbounded: give a window "
+                "(--window XMIN XMAX YMIN YMAX)"
+            )
+        bounds = [_curve_box(c) for c in (self.a, self.b)]
+        return (
+            bounds[0][0] + bounds[1][0] - 1,
+            bounds[0][1] + bounds[1][1] + 1,
+            bounds[0][2] + bounds[1][2] - 1,
+            bounds[0][3] + bounds[1][3] + 1,
+        )
+
+
+# -- small exact helpers -----------------------------------------------------------------
+
+
+def _curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
+    """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve, from its critical points."""
+    from .curves import to_fmpq
+
+    dx, dy, _ = curve.derivative()
+    out = []
+    for num, coord in ((dx, 0), (dy, 1)):
+        values = []
+        for r in real_roots(_fmpz(num)):
+            with arb_prec(128):
+                values.append(curve.point_arb(r.to_arb(128))[coord])
+        inf_pt = curve.chart_at_infinity().point(fmpq(0))[coord]
+        values.append(arb(inf_pt))
+        lo = min(int(v.lower().floor().unique_fmpz()) for v in values)
+        hi = max(int(v.upper().ceil().unique_fmpz()) for v in values)
+        out += [to_fmpq(lo), to_fmpq(hi)]
+    return out[0], out[1], out[2], out[3]
+
+
+def _fmpz(p):
+    from flint import fmpz_poly
+
+    return fmpz_poly([int(c * p.denom()) for c in p.coeffs()])
+
+
+def _leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
+    d = p.degrees()[index]
+    terms = {m: c for m, c in p.to_dict().items() if m[index] == d}
+    return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
+
+
+def _substitute_u(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
+    from .algebra.polys import substitute
+
+    return substitute(p, "u", value)
+
+
+def _substitute_v(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
+    from .algebra.polys import substitute
+
+    return substitute(p, "v", value)
+
+
+def _sign_at(p: fmpz_mpoly, var: str, value: RealAlgebraic) -> int:
+    if p.is_constant():
+        return 0 if p.is_zero() else 1
+    return value.sign_at(to_fmpz_poly(p))
+
+
+def _samples_between(roots: list[RealAlgebraic], lo: fmpq | None, hi: fmpq | None) -> list[fmpq]:
+    """One rational in every open interval cut from [lo, hi] by the sorted roots."""
+    from .algebra.real_algebraic import rational_above, rational_below, rational_between
+
+    if not roots:
+        if lo is not None and hi is not None:
+            return [(lo + hi) / 2]
+        if lo is not None:
+            return [lo + 1]
+        return [hi - 1] if hi is not None else [fmpq(0)]
+    out = []
+    first = rational_below(roots[0])
+    if lo is None or first > lo:
+        out.append(first if lo is None else (lo + first) / 2 if first > lo else first)
+    out += [rational_between(a, b) for a, b in zip(roots, roots[1:], strict=False)]
+    last = rational_above(roots[-1])
+    if hi is None or last < hi:
+        out.append(last if hi is None else (last + hi) / 2)
+    return out
+
+
+def _compose_x(m: fmpz_mpoly, nx: fmpz_mpoly, den: fmpz_mpoly) -> fmpz_mpoly:
+    """Numerator of m(Nx/D): sum of c_k Nx^k D^(d-k)."""
+    d = m.degrees()[0]
+    total = _RING.from_dict({})
+    for monom, c in m.to_dict().items():
+        k = monom[0]
+        total += int(c) * nx**k * den ** (d - k)
+    return total
+
+
+def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
+    """p(u, v) of the main ring as a polynomial of the pair ring in (u_name, v_name)."""
+    names = _PAIR_RING.names()
+    iu, iv = names.index(u_name), names.index(v_name)
+    out = {}
+    for monom, c in p.to_dict().items():
+        exps = [0, 0, 0, 0]
+        exps[iu], exps[iv] = monom[2], monom[3]
+        out[tuple(exps)] = c
+    return _PAIR_RING.from_dict(out)
+
+
+def _interval(value: RealAlgebraic, isolating: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+    """The current interval of ``value``, widened inside ``isolating`` if it is a point."""
+    lo, hi = value.lo, value.hi
+    if lo < hi:
+        return lo, hi
+    a, b = isolating
+    return (lo + a) / 2, (hi + b) / 2
+
+
+def _unique_hit(ball: arb, roots: list[RealAlgebraic], bits: int) -> RealAlgebraic | None:
+    """The only root whose isolating interval meets ``ball`` (after refining), or None."""
+    hits = []
+    for r in roots:
+        r.refine_bits(bits)
+        if ball.overlaps(r.to_arb(bits + 64)):
+            hits.append(r)
+    return hits[0] if len(hits) == 1 else None
