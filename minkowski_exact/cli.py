@@ -16,14 +16,21 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
+from collections import Counter
 from collections.abc import Callable
 from typing import Any
 
 import sympy
+from flint import arb
+from rich.console import Console
+from rich.table import Table
 
 from minkowski_exact import __version__
 from minkowski_exact.curves import Curve
-from minkowski_exact.errors import MinkowskiError
+from minkowski_exact.envelope import Envelope, minkowski_sum
+from minkowski_exact.errors import CurveSpecError, MinkowskiError
+from minkowski_exact.examples import EXAMPLES
 
 __all__ = ["build_parser", "curve_summary", "main"]
 
@@ -85,6 +92,72 @@ def _cmd_curve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _progress_printer() -> Callable[[str], None]:
+    """Progress lines on stderr, shown once a computation has run for about a second."""
+    start = time.monotonic()
+
+    def report(message: str) -> None:
+        elapsed = time.monotonic() - start
+        if elapsed >= 1.0:
+            print(f"[{elapsed:6.1f} s] {message} ...", file=sys.stderr, flush=True)
+
+    return report
+
+
+def _print_points(env: Envelope, args: argparse.Namespace, title: str | None = None) -> int:
+    """Shared output of ``points`` and ``example``: a rich table or the JSON contract."""
+    points = env.characteristic_points()
+    if args.json:
+        payload = {
+            "window": [str(w) for w in env.window],
+            "points": [p.to_json(args.digits) for p in points],
+        }
+        print(json.dumps(payload, indent=2))
+        return 0
+    window = ", ".join(str(w) for w in env.window)
+    table = Table(title=title or f"characteristic points in [{window}]")
+    for column in ("#", "kind", "x", "y", "u", "v"):
+        table.add_column(column, justify="right" if column == "#" else "left")
+    digits = min(args.digits, 6)  # the table is for reading; --json has the enclosures
+    for i, p in enumerate(points, 1):
+        kind = p.kind + (f" (+{', '.join(p.also)})" if p.also else "")
+        params = [pre.parameter_text(digits) for pre in p.preimages]
+        table.add_row(
+            str(i),
+            kind,
+            _mid_text(p.x, digits),
+            _mid_text(p.y, digits),
+            "\n".join(u for u, _ in params),
+            "\n".join(v for _, v in params),
+        )
+    Console().print(table)
+    counts = Counter(p.kind for p in points)
+    print(f"{len(points)} points: " + ", ".join(f"{n} {k}" for k, n in sorted(counts.items())))
+    return 0
+
+
+def _mid_text(ball: arb, digits: int) -> str:
+    """A ball's midpoint for display; the certified enclosure is in --json."""
+    return f"{float(ball.mid()):.{digits}f}"
+
+
+def _cmd_points(args: argparse.Namespace) -> int:
+    """``points A B [--window ...] [--json] [--digits N]``: certified characteristic points."""
+    env = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    return _print_points(env, args)
+
+
+def _cmd_example(args: argparse.Namespace) -> int:
+    """``example NAME``: run one of the paper's examples and print its table."""
+    ex = EXAMPLES.get(args.name)
+    if ex is None:
+        raise CurveSpecError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
+    env = minkowski_sum(ex.a, ex.b, ex.window, progress=_progress_printer())
+    if not args.json:
+        print(f"{ex.title}\n  A = {ex.a}\n  B = {ex.b}")
+    return _print_points(env, args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with all subcommands.
 
@@ -114,7 +187,40 @@ def build_parser() -> argparse.ArgumentParser:
     curve.add_argument("spec", help='curve, e.g. "cos(t), sin(t)" or "t, t^4; t in [-1, 1]"')
     curve.add_argument("--json", action="store_true", help="print one JSON object")
     curve.set_defaults(handler=_cmd_curve)
+
+    points = sub.add_parser(
+        "points",
+        parents=[common],
+        help="certified characteristic points of the envelope of A ⊕ B",
+        description="Turning points, cusps, inflections, self-intersections and border "
+        "points of the Minkowski sum envelope, each certified (paper §5).",
+    )
+    points.add_argument("a", help='first curve, e.g. "cos(t), sin(t)"')
+    points.add_argument("b", help='second curve, e.g. "t, t^4"')
+    _add_output_options(points, window=True)
+    points.set_defaults(handler=_cmd_points)
+
+    example = sub.add_parser(
+        "example",
+        parents=[common],
+        help="run one of the paper's examples (" + ", ".join(EXAMPLES) + ")",
+        description="Run one of the paper's examples: " + "; ".join(
+            f"{k}: {e.title}" for k, e in EXAMPLES.items()),
+    )
+    example.add_argument("name", help="example name: " + ", ".join(EXAMPLES))
+    _add_output_options(example, window=False)
+    example.set_defaults(handler=_cmd_example)
     return parser
+
+
+def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
+    if window:
+        p.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                       help="rectangle with rational corners (default: whole envelope of "
+                       "two closed curves)")
+    p.add_argument("--json", action="store_true", help="print the JSON of DESIGN.md")
+    p.add_argument("--digits", type=int, default=12,
+                   help="width of the printed enclosures: 10^-DIGITS (default 12)")
 
 
 def _run(handler: Handler, args: argparse.Namespace) -> int:

@@ -26,8 +26,8 @@ u^2 - 8*u*v^3 - 1
 from __future__ import annotations
 
 from dataclasses import dataclass
-from math import lcm
 from functools import cached_property
+from math import lcm
 
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly
 

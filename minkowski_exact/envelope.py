@@ -30,6 +30,8 @@ interval of the line, so it is that line, and the two preimages are the fiber po
 
 from __future__ import annotations
 
+import itertools
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -58,6 +60,7 @@ __all__ = [
     "Envelope",
     "Preimage",
     "Window",
+    "minkowski_sum",
     "parse_window",
 ]
 
@@ -93,7 +96,7 @@ def parse_window(window: Sequence[object] | None) -> Window | None:
         raise WindowError("a window is four numbers XMIN XMAX YMIN YMAX")
     try:
         xmin, xmax, ymin, ymax = (to_fmpq(w) for w in window)
-    except Exception as exc:  # noqa: BLE001 - any parse failure is a user error here
+    except Exception as exc:
         raise WindowError(f"window bounds must be exact rationals: {exc}") from None
     if not (xmin < xmax and ymin < ymax):
         raise WindowError(f"empty window: need XMIN < XMAX and YMIN < YMAX, got {window}")
@@ -129,10 +132,16 @@ class Preimage:
 
 
 def _param_text(chart: Chart, value: RealAlgebraic, digits: int) -> str:
+    """For display: the parameter, or the angle θ = offset + 2·atan(s) of a trig curve."""
+    curve = chart.curve
+    if curve.trig:
+        offset = float(curve.theta_offset)
+        theta = offset + (math.pi if chart.at_infinity else 2 * math.atan(float(value)))
+        theta = math.remainder(theta, 2 * math.pi)
+        return f"θ={theta:.{digits}f}"
     if chart.at_infinity:
-        return "inf"
-    lo, hi = value.enclosure(digits)
-    return lo if lo == hi else f"{float(value):.{digits}f}"
+        return f"{curve.param}=inf"
+    return f"{float(value):.{digits}f}"
 
 
 @dataclass
@@ -175,6 +184,28 @@ def _arb_strings(b: arb, digits: int) -> tuple[str, str]:
     lo, hi = arb_to_fmpq_interval(b)
     return (RealAlgebraic.from_rational(lo).enclosure(digits)[0],
             RealAlgebraic.from_rational(hi).enclosure(digits)[1])
+
+
+def minkowski_sum(
+    a: Curve | str,
+    b: Curve | str,
+    window: Sequence[object] | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> Envelope:
+    """The certified envelope analysis of the Minkowski sum of two curves.
+
+    ``a``/``b`` are :class:`Curve` objects or spec strings; ``window`` is
+    ``(xmin, xmax, ymin, ymax)`` of exact rationals (ints, strings, fmpq) or None for a
+    window containing the whole envelope of two closed curves.
+
+    >>> s = minkowski_sum("cos(t), sin(t)", "t, t**4", ("-1/4", "1/4", "3/4", "5/4"))
+    >>> sorted(p.kind for p in s.characteristic_points()).count("self_intersection")
+    6
+    """
+    ca = a if isinstance(a, Curve) else Curve.parse(a)
+    cb = b if isinstance(b, Curve) else Curve.parse(b)
+    return Envelope(ca, cb, parse_window(window), progress=progress)
 
 
 class Envelope:
@@ -296,8 +327,12 @@ class Envelope:
 
     # -- the implicit equation ----------------------------------------------------------
 
-    @cached_property
     def implicit_equation(self) -> fmpz_mpoly:
+        """F(x, y) as a polynomial of the ring ``RING_NAMES`` (only x and y occur)."""
+        return self._implicit
+
+    @cached_property
+    def _implicit(self) -> fmpz_mpoly:
         """F(x, y): the product of the irreducible factors of the eliminant that contain
         arcs of the real envelope (each certified by a witness point of Γ on it).
 
@@ -365,7 +400,7 @@ class Envelope:
     def candidate_lines(self) -> list[tuple[fmpz_mpoly, list[RealAlgebraic]]]:
         """Irreducible factors m(x) of disc_y F · lc_y F with their real roots in the
         window's x-range: the vertical lines that can carry singular points."""
-        f = self.implicit_equation
+        f = self._implicit
         if f.degrees()[1] == 0:
             raise NonGenericError("the envelope contains a vertical line")
         self._progress("discriminant of the implicit envelope")
@@ -409,7 +444,7 @@ class Envelope:
                 special.append(pre)
                 if self._locate(pre):
                     found.append(("cusp", [pre], None))
-            for var, curv in (("u", za), ("v", conv.zero_curvature(cb, "v"))):
+            for curv in (za, conv.zero_curvature(cb, "v")):
                 if curv.is_constant():
                     continue
                 for pre in self._solve(squarefree_part(curv), jac, ca, cb):
@@ -642,7 +677,7 @@ def _samples_between(roots: list[RealAlgebraic], lo: fmpq | None, hi: fmpq | Non
     first = rational_below(roots[0])
     if lo is None or first > lo:
         out.append(first if lo is None else (lo + first) / 2 if first > lo else first)
-    out += [rational_between(a, b) for a, b in zip(roots, roots[1:], strict=False)]
+    out += [rational_between(a, b) for a, b in itertools.pairwise(roots)]
     last = rational_above(roots[-1])
     if hi is None or last < hi:
         out.append(last if hi is None else (last + hi) / 2)

@@ -109,7 +109,7 @@ def test_arb_evaluation():
         val = eval_mpoly_arb(u**2 * v - 3, {"u": arb(2), "v": arb(fmpq(1, 3))})
         assert (val - (arb(4) / 3 - 3)).contains(0) and val.rad() < 2**-100
         assert eval_mpoly_arb(u + v, [arb(1), arb(2)]) == 3
-        assert eval_poly_arb(fmpq_poly([1, 1], 3), arb(2)) .contains(1)
+        assert eval_poly_arb(fmpq_poly([1, 1], 3), arb(2)).contains(1)
         assert eval_poly_arb(fmpz_poly([-2, 0, 1]), arb(2).sqrt()).contains(0)
     with pytest.raises(KeyError):
         eval_mpoly_arb(u + v, {"u": arb(1)})

@@ -277,6 +277,18 @@ class RealAlgebraic:
             _decimal(fmpz((self._hi * scale).ceil()), digits + 1),
         )
 
+    def __neg__(self) -> RealAlgebraic:
+        """The number -self (root of poly(-x), mirrored interval).
+
+        >>> -RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2) < 0
+        True
+        """
+        if self._q is not None:
+            return RealAlgebraic.from_rational(-self._q)
+        mirrored = fmpz_poly([c if i % 2 == 0 else -c for i, c in enumerate(self._poly.coeffs())])
+        mirrored = -mirrored if mirrored.leading_coefficient() < 0 else mirrored
+        return RealAlgebraic._trusted(mirrored, -self._hi, -self._lo, minimal=self._minimal)
+
     def __float__(self) -> float:
         """A float near the value, for display only (never decides anything)."""
         return float(self._q) if self._q is not None else float(self.to_arb().mid())

@@ -1,0 +1,38 @@
+"""The paper's examples, ready to run (``minkowski-exact example NAME``).
+
+>>> EXAMPLES["star"].window
+('-1/4', '1/4', '3/4', '5/4')
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["EXAMPLES", "Example"]
+
+
+@dataclass(frozen=True)
+class Example:
+    """Two curve specs, a window (or None for the whole envelope) and what it shows."""
+
+    a: str
+    b: str
+    window: tuple[str, str, str, str] | None
+    title: str
+
+
+EXAMPLES: dict[str, Example] = {
+    "star": Example(
+        "cos(t), sin(t)",
+        "t, t**4",
+        ("-1/4", "1/4", "3/4", "5/4"),
+        "Paper Examples 1 and 3: unit circle ⊕ (t, t⁴), the five-point star "
+        "(13 characteristic points)",
+    ),
+    "circles": Example(
+        "cos(t), sin(t)",
+        "1/2*cos(t), 1/2*sin(t)",
+        None,
+        "Paper Example 2: circles of radii 1 and 1/2, an annulus (8 turning points)",
+    ),
+}

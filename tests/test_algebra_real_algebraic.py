@@ -1,0 +1,180 @@
+"""Tests of minkowski_exact.algebra.real_algebraic against closed forms and exact facts."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from fractions import Fraction
+
+import mpmath
+import pytest
+from flint import fmpq, fmpq_poly, fmpz_poly
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact.algebra.polys import mpoly_ring
+from minkowski_exact.algebra.real_algebraic import (
+    RealAlgebraic,
+    rational_above,
+    rational_below,
+    rational_between,
+    real_roots,
+    real_roots_with_multiplicity,
+)
+
+X = fmpz_poly([0, 1])
+SQRT2 = fmpz_poly([-2, 0, 1])
+
+
+def _mp(q: fmpq) -> mpmath.mpf:
+    return mpmath.mpf(int(q.p)) / int(q.q)
+
+
+def _inside(r: RealAlgebraic, value: mpmath.mpf) -> bool:
+    return _mp(r.lo) <= value <= _mp(r.hi)
+
+
+def test_eq11_closed_forms():
+    # Eq. (11): y^3 - y^2 - (9/8) y + 283/256 = 0, denominators cleared.
+    p = fmpz_poly([283, -288, -256, 256])
+    roots = real_roots(p)
+    assert len(roots) == 3
+    assert roots[0] < 0 < roots[1] < roots[2]
+    y0, y2 = roots[1], roots[2]
+    with mpmath.workdps(50):
+        cos3phi = mpmath.mpf(-4537) / (560 * mpmath.sqrt(70))
+        phi = mpmath.acos(cos3phi) / 3  # acos in [0, pi]: 0 <= 3 phi < pi
+        r = mpmath.sqrt(mpmath.mpf(35) / 18)
+        y0_closed = mpmath.mpf(1) / 3 + r * mpmath.cos(phi + 4 * mpmath.pi / 3)
+        y2_closed = mpmath.mpf(1) / 3 + r * mpmath.cos(phi)
+        for root, closed in ((y0, y0_closed), (y2, y2_closed)):
+            root.refine(fmpq(1, 10**35))
+            assert root.hi - root.lo <= fmpq(1, 10**35)
+            assert _inside(root, closed)
+        assert mpmath.nstr(y0_closed, 15) == "0.92665821808115"
+        assert mpmath.nstr(y2_closed, 15) == "1.12951466716331"
+    assert y0.enclosure(12) == ("0.9266582180811", "0.9266582180812")
+    lo, hi = (Fraction(s) for s in y2.enclosure(12))
+    assert hi - lo <= Fraction(1, 10**12)
+    assert lo <= Fraction(mpmath.nstr(y2_closed, 40)) <= hi
+
+
+def test_star_cusp_and_axis_polynomials():
+    t6 = fmpz_poly([0, 0, 0, 0, 0, 0, 1])
+    cusp = (16 * t6 + 1) * fmpz_poly(
+        [1, 0, 0, 0, -144, 0, 48, 0, 0, 0, 0, 0, 768] + [0] * 5 + [4096]
+    )
+    roots = real_roots(cusp)
+    assert [f"{float(r):.4f}" for r in roots] == ["-0.7317", "-0.2908", "0.2908", "0.7317"]
+    assert roots[0] == -roots[3] and roots[1] == -roots[2]
+    axis = real_roots(fmpz_poly([1, 0, 0, 0, -16, 0, 16]))
+    assert [f"{float(r):.4f}" for r in axis] == ["-0.9630", "-0.5463", "0.5463", "0.9630"]
+
+
+def test_equality_across_polynomials_and_hash():
+    a = real_roots(SQRT2, 0)[0]
+    b = RealAlgebraic(fmpz_poly([4, 0, -4, 0, 1]), 1, 2)
+    assert a == b and hash(a) == hash(b)
+    assert len({a, b}) == 1
+    assert b.minimal_polynomial() == SQRT2
+
+
+def test_close_numbers_are_ordered():
+    q = fmpq(math.isqrt(2 * 10**80) + 10**10, 10**40)  # about 1e-30 above sqrt 2
+    above = real_roots(fmpz_poly([-q.p, q.q]))[0]
+    fresh = RealAlgebraic(SQRT2, 1, 2)
+    assert fresh != above and fresh < above and above > fresh
+    assert fresh.compare(above) == -1 and above.compare(fresh) == 1
+    assert fresh < q and q > fresh  # against a plain fmpq too
+    assert RealAlgebraic(SQRT2, 1, 2).compare(q - fmpq(2, 10**30)) == 1
+
+
+def test_rationals_and_ints():
+    half = RealAlgebraic.from_rational(fmpq(1, 2))
+    assert half == fmpq(1, 2) and half.is_rational() and hash(half) == hash(fmpq(1, 2))
+    assert RealAlgebraic.from_rational(3) == 3 and hash(RealAlgebraic.from_rational(3)) == hash(3)
+    r = RealAlgebraic(SQRT2 * fmpz_poly([-1, 3]), 0, 1)  # the root 1/3 of a reducible poly
+    assert r.as_rational() == fmpq(1, 3)
+    assert RealAlgebraic(SQRT2, 1, 2).as_rational() is None
+    assert half <= half and half >= fmpq(1, 2) and not half < fmpq(1, 2)
+
+
+def test_constructor_rejects_non_isolating_interval():
+    with pytest.raises(ValueError):
+        RealAlgebraic(SQRT2, -2, 2)
+    with pytest.raises(ValueError):
+        RealAlgebraic(SQRT2, 2, 3)
+
+
+def test_sign_at_exact_zero_and_nonzero():
+    sqrt2 = RealAlgebraic(SQRT2, 1, 2)
+    assert sqrt2.sign_at(fmpz_poly([-4, 0, 0, 0, 1])) == 0  # x^4 - 4
+    assert sqrt2.sign_at(fmpq_poly([-3, 2], 7)) == -1
+    assert sqrt2.sign_at(fmpz_poly([-1, 1])) == 1
+    # x - q with q 1e-40 below sqrt 2: decided by refinement, not by a float.
+    q = fmpq(math.isqrt(2 * 10**80), 10**40)
+    assert RealAlgebraic(SQRT2, 1, 2).sign_at(fmpz_poly([-q.p, q.q])) == 1
+    assert RealAlgebraic.from_rational(2).sign_at(SQRT2) == 1
+    assert sqrt2.sign_at(5) == 1
+
+
+def test_refine_and_to_arb():
+    r = RealAlgebraic(SQRT2, 1, 2).refine_bits(500)
+    assert r.hi - r.lo <= fmpq(1, 2**500)
+    assert r.sign_at(SQRT2) == 0
+    ball = r.to_arb()
+    assert (ball * ball - 2).contains(0) and ball.rad() < fmpq(1, 2**490)
+    assert "root of x^2 + (-2)" in repr(r)
+
+
+def test_bounds_are_exact():
+    p = (X - 1) * (X - 2) * SQRT2
+    assert [float(r) for r in real_roots(p, 1, 2)] == [1.0, 1.4142135623730951, 2.0]
+    assert [float(r) for r in real_roots(p, 1, 2, lo_open=True, hi_open=True)] == [
+        1.4142135623730951
+    ]
+    sqrt2 = RealAlgebraic(SQRT2, 1, 2)
+    assert len(real_roots(SQRT2 * (X - 3), sqrt2, None, lo_open=True)) == 1
+    assert real_roots(fmpz_poly([1, 0, 1])) == []
+
+
+def test_multiplicity_and_mpoly_input():
+    p = (X - 1) ** 3 * SQRT2**2
+    assert [(float(r), m) for r, m in real_roots_with_multiplicity(p)] == [
+        (-1.4142135623730951, 2),
+        (1.0, 3),
+        (1.4142135623730951, 2),
+    ]
+    _, v = mpoly_ring(("u", "v")).gens()
+    assert len(real_roots(v**2 - 2)) == 2
+
+
+def test_rational_helpers():
+    sqrt2 = RealAlgebraic(SQRT2, 1, 2)
+    sqrt3 = RealAlgebraic(fmpz_poly([-3, 0, 1]), 1, 2)
+    q = rational_between(sqrt2, sqrt3)
+    assert sqrt2 < q < sqrt3 and q.q <= 8
+    assert rational_between(1, 2) == fmpq(3, 2)
+    assert rational_below(sqrt2) < sqrt2 and rational_above(sqrt2) > sqrt2
+    assert rational_below(fmpq(1, 2)) < fmpq(1, 2) < rational_above(fmpq(1, 2))
+    with pytest.raises(ValueError):
+        rational_between(sqrt3, sqrt2)
+
+
+@settings(deadline=None, max_examples=50)
+@given(
+    st.lists(
+        st.tuples(st.integers(1, 9), st.integers(-20, 20), st.integers(1, 3)),
+        min_size=1,
+        max_size=5,
+    )
+)
+def test_products_of_linear_factors(factors):
+    p = fmpz_poly([1])
+    for m, k, e in factors:
+        p *= fmpz_poly([-k, m]) ** e
+    expected = sorted({fmpq(k, m) for m, k, _ in factors})
+    roots = real_roots(p)
+    assert len(roots) == len(expected)
+    assert all(r == q for r, q in zip(roots, expected, strict=True))
+    assert all(a < b for a, b in itertools.pairwise(roots))
