@@ -3,8 +3,40 @@
 >>> import minkowski_exact
 >>> minkowski_exact.__version__
 '0.1.0'
+>>> minkowski_exact.Curve.parse("t, t**4").degree
+4
 """
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # set before the imports: the CLI reads it
+
+from .curves import Curve, Domain
+from .envelope import CharacteristicPoint, Envelope, minkowski_sum
+from .errors import (
+    ComplexityLimitError,
+    CurveSpecError,
+    MinkowskiError,
+    NonGenericError,
+    OnEnvelopeError,
+    PrecisionCapError,
+    RegularityError,
+    WindowError,
+)
+
+__all__ = [
+    "CharacteristicPoint",
+    "ComplexityLimitError",
+    "Curve",
+    "CurveSpecError",
+    "Domain",
+    "Envelope",
+    "MinkowskiError",
+    "NonGenericError",
+    "OnEnvelopeError",
+    "PrecisionCapError",
+    "RegularityError",
+    "WindowError",
+    "__version__",
+    "minkowski_sum",
+]

@@ -3,11 +3,14 @@ exact substitution, arb evaluation, and pins of the python-flint 0.9.0 pitfalls.
 
 from __future__ import annotations
 
+import doctest
+
 import flint
 import pytest
 import sympy
 from flint import arb, fmpq, fmpq_poly, fmpz_poly
 
+from minkowski_exact.algebra import polys, real_algebraic, systems
 from minkowski_exact.algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
@@ -146,3 +149,9 @@ def test_pitfall_real_roots_not_implemented():
     except NotImplementedError:
         return
     pytest.fail("python-flint fixed real_roots: simplify wrapper")
+
+
+@pytest.mark.parametrize("module", [polys, real_algebraic, systems])
+def test_docstring_examples(module):
+    result = doctest.testmod(module)
+    assert result.failed == 0 and result.attempted > 0

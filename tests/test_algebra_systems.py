@@ -1,0 +1,122 @@
+"""Tests of minkowski_exact.algebra.systems.solve_2d: certified counts and closed forms."""
+
+from __future__ import annotations
+
+import itertools
+import random
+
+import mpmath
+import pytest
+from flint import arb, fmpq
+
+from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring
+from minkowski_exact.algebra.systems import DEFAULT_PREC_CAP, Solution2D, solve_2d
+from minkowski_exact.errors import NonGenericError, PrecisionCapError
+
+RING = mpoly_ring(("u", "v"))
+u, v = RING.gens()
+UV = ("u", "v")
+
+
+def _mp(q: fmpq) -> mpmath.mpf:
+    return mpmath.mpf(int(q.p)) / int(q.q)
+
+
+def _check_inside(sol: Solution2D, name: str, closed: mpmath.mpf) -> None:
+    r = sol.values[name].refine(fmpq(1, 10**20))
+    assert _mp(r.lo) <= closed <= _mp(r.hi)
+    lo, hi = sol.box[name]
+    assert _mp(lo) <= closed <= _mp(hi)
+
+
+def test_circle_and_parabola_closed_forms():
+    sols = solve_2d(u**2 + v**2 - 1, v - u**2, UV)
+    assert len(sols) == 2
+    with mpmath.workdps(40):
+        v0 = (mpmath.sqrt(5) - 1) / 2
+        u0 = mpmath.sqrt(v0)
+        for sol, sign in zip(sols, (-1, 1), strict=True):
+            assert sol.multiplicity == 1
+            _check_inside(sol, "u", sign * u0)
+            _check_inside(sol, "v", v0)
+    assert sols[0].values["v"] == sols[1].values["v"]
+    assert sols[0].values["u"] == -sols[1].values["u"]
+
+
+def test_tangential_solution_is_an_error_not_two_solutions():
+    with pytest.raises(NonGenericError, match="tangential"):
+        solve_2d(v - u**2, v, UV)
+    with pytest.raises(NonGenericError, match="tangential"):
+        solve_2d(u**2 + v**2 - 2, u + v - 2, UV)  # line tangent to the circle at (1, 1)
+
+
+def test_no_real_solution():
+    assert solve_2d(u**2 + v**2 + 1, v - u**2, UV) == []
+    assert solve_2d(u**2 + v**2 - 1, v - 2, UV) == []
+    assert solve_2d(RING.constant(3), v - u, UV) == []
+
+
+def test_common_factor_is_not_zero_dimensional():
+    with pytest.raises(NonGenericError, match="u - v"):
+        solve_2d((u - v) * (u + 1), (u - v) * (v + 3), UV)
+    with pytest.raises(NonGenericError):
+        solve_2d(RING.constant(0), RING.constant(0), UV)
+
+
+def test_domain_restriction_closed_bounds():
+    sols = solve_2d(u**2 + v**2 - 1, v - u**2, UV, {"u": (0, None)})
+    assert len(sols) == 1 and sols[0].values["u"] > 0
+    diag = solve_2d(u - v, u + v - 1, UV, {"u": (fmpq(1, 2), 1)})
+    assert len(diag) == 1 and diag[0].values["u"] == fmpq(1, 2)
+    assert solve_2d(u - v, u + v - 1, UV, {"v": (0, fmpq(1, 2))})[0].values["v"] == fmpq(1, 2)
+    assert solve_2d(u - v, u + v - 1, UV, {"u": (None, fmpq(49, 100))}) == []
+
+
+def test_several_solutions_above_one_root_and_sorting():
+    sols = solve_2d(u**2 + v**2 - 1, u, UV)
+    assert [(s.values["u"], s.values["v"]) for s in sols] == [(0, -1), (0, 1)]
+    grid = solve_2d((u - 1) * (u - 2) * (u - 3), (v - 1) * (2 * v + 1), UV)
+    assert [(s.values["u"].as_rational(), s.values["v"].as_rational()) for s in grid] == [
+        (fmpq(a), fmpq(b)) for a in (1, 2, 3) for b in (fmpq(-1, 2), 1)
+    ]
+
+
+def test_ring_with_extra_unused_variable():
+    a, b, w = mpoly_ring(("a", "b", "w")).gens()
+    assert len(solve_2d(a**2 + b**2 - 1, b - a**2, ("a", "b"))) == 2
+    with pytest.raises(ValueError):
+        solve_2d(a**2 + b**2 - w, b - a**2, ("a", "b"))
+
+
+def test_close_solutions_need_precision():
+    f, g = u**2 + v**2 - 1, 10**80 * (v - 1) + 5  # v = 1 - 5e-80, so u = ±1e-40 roughly
+    with pytest.raises((PrecisionCapError, NonGenericError)):
+        solve_2d(f, g, UV, prec_cap=64)
+    sols = solve_2d(f, g, UV)
+    assert len(sols) == 2
+    assert sols[0].values["u"] < 0 < sols[1].values["u"]
+    assert DEFAULT_PREC_CAP == 2048
+
+
+def test_random_systems_solutions_check_out():
+    rng = random.Random(7)
+    for _ in range(5):
+
+        def rand_poly():
+            return sum(
+                (rng.randint(-5, 5) * u**i * v**j for i in range(5) for j in range(5 - i)),
+                RING.constant(0),
+            )
+
+        f, g = rand_poly(), rand_poly()
+        sols = solve_2d(f, g, UV)
+        pairs = [(s.values["u"], s.values["v"]) for s in sols]
+        for (ua, va), (ub, vb) in itertools.pairwise(pairs):
+            assert ua < ub or (ua == ub and va < vb)  # exact comparisons
+        for s in sols:
+            # Independent check: f and g vanish on the refined point within arb error.
+            with arb_prec(256):
+                point = {k: r.refine_bits(200).to_arb() for k, r in s.values.items()}
+                assert eval_mpoly_arb(f, point).contains(0)
+                assert eval_mpoly_arb(g, point).contains(0)
+                assert all(arb(lo) <= point[k] <= arb(hi) for k, (lo, hi) in s.box.items())
