@@ -48,6 +48,10 @@ def test_tangential_solution_is_an_error_not_two_solutions():
         solve_2d(v - u**2, v, UV)
     with pytest.raises(NonGenericError, match="tangential"):
         solve_2d(u**2 + v**2 - 2, u + v - 2, UV)  # line tangent to the circle at (1, 1)
+    with pytest.raises(NonGenericError, match=r"-1\.414"):
+        solve_2d(v - (u**2 - 2) ** 2, v, UV)  # tangency at the irrational u = -sqrt 2
+    # The same curve crossed transversally: three simple solutions, none dropped.
+    assert len(solve_2d(v - (u**2 - 2) ** 2, v * (u - 5) + u**3, UV)) == 3
 
 
 def test_no_real_solution():
