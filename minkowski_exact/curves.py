@@ -28,22 +28,17 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import cmp_to_key
 from math import comb
 from typing import Any
 
-import flint
 import sympy
-from flint import arb, fmpq, fmpq_poly, fmpz, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz
 from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
-from minkowski_exact.errors import CurveSpecError, PrecisionCapError, RegularityError
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
+from minkowski_exact.errors import CurveSpecError, RegularityError
 
 __all__ = ["Curve", "Domain", "to_fmpq"]
-
-# Refining an isolating ball against a rational arc endpoint always terminates (an
-# irrational root is never rational); the cap only guards against a runaway loop.
-_PREC_CAP = 1 << 14
 
 ExactNumber = int | Fraction | str | fmpq | fmpz | sympy.Rational | float
 
@@ -143,68 +138,20 @@ class Domain:
 # --- certified real roots -------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class _RealRoot:
-    """A real root of an irreducible factor over Q: exact if rational, else an isolating ball.
-
-    ``index`` is the root's rank among the factor's real roots, so that a re-isolation at
-    higher precision finds the same root again.
-    """
-
-    factor: fmpq_poly
-    index: int
-    ball: arb
-    exact: fmpq | None
-
-    def refined(self, prec: int) -> _RealRoot:
-        with flint.ctx.workprec(prec):
-            ball = _isolate_real(self.factor)[self.index]
-        return _RealRoot(self.factor, self.index, ball, None)
-
-    def describe(self, param: str) -> str:
-        if self.exact is not None:
-            return f"{param} = {self.exact}"
-        poly = _poly_to_sympy(self.factor, sympy.Symbol(param))
-        return f"{param} ≈ {self.ball.mid().str(10, radius=False)} (a root of {poly})"
-
-
-def _isolate_real(f: fmpq_poly) -> list[arb]:
-    """Isolating balls of the real roots of the squarefree ``f``, ascending (certified)."""
-    roots = fmpz_poly(f.numer()).complex_roots()
-    balls = [r.real for r, _ in roots if r.imag.is_zero()]
-    # Isolating balls are pairwise disjoint, so ``<`` between them is always decided.
-    return sorted(balls, key=cmp_to_key(lambda a, b: -1 if a < b else 1))
-
-
-def _real_roots(p: fmpq_poly) -> list[_RealRoot]:
-    """All real roots of a nonzero polynomial, each certified (exact or isolated)."""
+def _roots_in_domain(p: fmpq_poly, domain: Domain) -> list[RealAlgebraic]:
+    """The real roots of ``p`` in the (finite part of the) domain, decided exactly."""
     if p.degree() < 1:
         return []
-    found: list[_RealRoot] = []
-    for f, _ in p.factor()[1]:
-        if f.degree() == 1:
-            c0, c1 = f.coeffs()
-            root = -c0 / c1
-            found.append(_RealRoot(f, 0, arb(root), root))
-        else:
-            found.extend(_RealRoot(f, i, b, None) for i, b in enumerate(_isolate_real(f)))
-    return found
+    lo, hi = domain.bounds or (None, None)
+    return real_roots(p, lo, hi)
 
 
-def _root_in_domain(root: _RealRoot, domain: Domain) -> bool:
-    """Decide exactly whether a real root lies in the (finite part of the) domain."""
-    if domain.bounds is None:
-        return True
-    if root.exact is not None:
-        return domain.contains(root.exact)
-    a, b = domain.bounds
-    prec = flint.ctx.prec
-    while root.ball.contains(a) or root.ball.contains(b):
-        prec *= 2
-        if prec > _PREC_CAP:
-            raise PrecisionCapError(f"cannot separate a root of {root.factor} from {a} or {b}")
-        root = root.refined(prec)
-    return bool(root.ball > a and root.ball < b)
+def _describe_root(root: RealAlgebraic, param: str) -> str:
+    q = root.as_rational()
+    if q is not None:
+        return f"{param} = {q}"
+    poly = _poly_to_sympy(fmpq_poly(root.minimal_polynomial()), sympy.Symbol(param))
+    return f"{param} ≈ {float(root):.10g} (a root of {poly})"
 
 
 # --- polynomial helpers -----------------------------------------------------------------
@@ -703,13 +650,12 @@ class Curve:
         return f", angle t = {angle}"
 
     def _check_poles(self) -> None:
-        for root in _real_roots(self.W):
-            if _root_in_domain(root, self._domain):
-                raise CurveSpecError(
-                    f"the denominator {_poly_to_sympy(self.W, self.symbol)} vanishes at "
-                    f"{root.describe(self.param)}{self._angle(root.exact)}: the curve has a "
-                    "pole on its domain"
-                )
+        for root in _roots_in_domain(self.W, self._domain):
+            raise CurveSpecError(
+                f"the denominator {_poly_to_sympy(self.W, self.symbol)} vanishes at "
+                f"{_describe_root(root, self.param)}{self._angle(root.as_rational())}: the "
+                "curve has a pole on its domain"
+            )
 
     def check_regular(self) -> None:
         """Raise :class:`RegularityError` unless ``alpha'(t) != 0`` on the whole domain.
@@ -726,12 +672,11 @@ class Curve:
         if dX.is_zero() and dY.is_zero():
             raise CurveSpecError("the curve is a single point: a curve needs a parameter")
         p = self.param
-        for root in _real_roots(dX.gcd(dY)):
-            if _root_in_domain(root, self._domain):
-                raise RegularityError(
-                    f"alpha'({p}) = 0 at {root.describe(p)}{self._angle(root.exact)}: the "
-                    "parameterization is not regular there (a cusp or a stop)"
-                )
+        for root in _roots_in_domain(dX.gcd(dY), self._domain):
+            raise RegularityError(
+                f"alpha'({p}) = 0 at {_describe_root(root, p)}{self._angle(root.as_rational())}:"
+                " the parameterization is not regular there (a cusp or a stop)"
+            )
         if self.is_closed:
             d = self.W.degree()
             X, Y, W = (_reverse(q, d) for q in (self.X, self.Y, self.W))

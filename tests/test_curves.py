@@ -242,7 +242,8 @@ def test_irrational_singular_parameter_is_located() -> None:
 
 
 def test_trig_singularity_names_the_angle() -> None:
-    with pytest.raises(RegularityError, match="angle t = pi/2"):
+    # x = 1 is constant and y' = cos t vanishes at ±pi/2; the lowest root is named first.
+    with pytest.raises(RegularityError, match="angle t = -pi/2"):
         Curve.parse("cos(t)^2 + sin(t)^2, sin(t)")
 
 
