@@ -349,6 +349,12 @@ class Envelope:
         self._progress("eliminating the parameters (implicit envelope)")
         ex = resultant(nx - _X * den, jac, first)
         ey = resultant(ny - _Y * den, jac, first)
+        # ex, ey have no y resp. no x, so a common factor depends on the remaining parameter
+        # alone (e.g. a common denominator): it carries no arc of Γ and would make the
+        # resultant vanish identically.
+        common = ex.gcd(ey)
+        if not common.is_constant():
+            ex, ey = ex / common, ey / common
         eliminant = resultant(ex, ey, second)
         factors = [f for f, _ in irreducible_factors(eliminant)
                    if f.degrees()[0] + f.degrees()[1] > 0]

@@ -12,7 +12,7 @@ from fractions import Fraction
 
 import mpmath
 import pytest
-from flint import arb, fmpq, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz_poly
 
 from minkowski_exact.algebra.polys import (
     arb_to_fmpq_interval,
@@ -159,9 +159,6 @@ def test_star_off_axis_self_intersections(star_points, x, y, t1, t2):
     ts = [param_ball(pre.v) for pre in p.preimages]
     assert sorted(rounds_to(b, t) for b in ts for t in (t1, t2)) == [False, False, True, True]
     assert any(rounds_to(b, t1) for b in ts) and any(rounds_to(b, t2) for b in ts)
-    # Both preimages map to the same point (up to the enclosures).
-    star_x = [p.x.overlaps(b) for b in (p.x,)]
-    assert all(star_x)
 
 
 def test_star_self_intersection_preimages_map_to_the_point(star, star_points):
@@ -287,20 +284,13 @@ def test_tall_window_has_lower_turning_point_but_not_the_isolated_point():
     for p in pts:
         assert not (abs(float(p.x.mid())) < 0.01 and abs(float(p.y.mid()) + 1.056173) < 0.01)
     # The upper window's thirteen points are all still there.
-    kinds = Counter(p.kind for p in pts if float(p.y.mid()) > q("3/4"))
+    kinds = Counter(p.kind for p in pts if p.y > arb(q("3/4")))
     assert kinds == {"self_intersection": 6, "cusp": 4, "turning_horizontal": 1, "border": 2}
 
 
 # -- 4. Paper Example 2: two circles ------------------------------------------------------
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=NonGenericError,
-    reason="Envelope._implicit: ex and ey share the factor (v²+1)² (the circles' common "
-    "denominator), so resultant(ex, ey) is identically 0 and _owning_factor raises "
-    "NonGenericError('no eliminant factor vanishes at an envelope point (bug?)')",
-)
 def test_two_circles_example2():
     env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
     pts = env.characteristic_points()
@@ -333,46 +323,45 @@ def test_ellipse_circle_cusps_lie_on_the_evolute(ellipse_sum):
 
     The inner offset has a cusp where ρ(θ) = (4 sin²θ + cos²θ)^{3/2}/2 = r, at the centre
     of curvature α(θ) + r·n_inner(θ), i.e. on the evolute (3/2 cos³θ, −3 sin³θ).
+    (r = 1 = b would be non-generic, see below.)
     """
-    r = fmpq(3, 4)
     pts = ellipse_sum.characteristic_points()
     cusps = of_kind(pts, "cusp")
     assert len(cusps) == 4
-    mpmath.mp.dps = 30
-    rm = mpmath.mpf(3) / 4
-    theta0 = mpmath.findroot(
-        lambda th: (4 * mpmath.sin(th) ** 2 + mpmath.cos(th) ** 2) ** 1.5 - 2 * rm, 0.3
-    )
-    expected = []
-    for th in (theta0, -theta0, mpmath.pi - theta0, mpmath.pi + theta0):
-        ex, ey = 2 * mpmath.cos(th), mpmath.sin(th)
-        speed = mpmath.sqrt(mpmath.cos(th) ** 2 + 4 * mpmath.sin(th) ** 2)
-        nx, ny = -mpmath.cos(th) / speed, -2 * mpmath.sin(th) / speed  # inward unit normal
-        px, py = ex + rm * nx, ey + rm * ny
-        assert abs(px - mpmath.mpf(3) / 2 * mpmath.cos(th) ** 3) < mpmath.mpf(10) ** -25
-        assert abs(py + 3 * mpmath.sin(th) ** 3) < mpmath.mpf(10) ** -25
-        expected.append((px, py))
-    # ρ(θ) = r exactly, in the ellipse chart s = tan(θ/2) (the ellipse is argument a → u):
-    # 4·(16s² + (1 − s²)²)³ − 16r²·4·(1 + s²)⁶ / 4 … written with integers for r = 3/4.
-    s = fmpz_poly([0, 1])
-    w = 1 + s**2
-    rho_eq = 4 * (16 * s**2 + (1 - s**2) ** 2) ** 3 - 9 * w**6
-    assert 4 * r * r * 4 == 9  # (2r)² = 9/4
-    matched = set()
-    for c in cusps:
-        (pre,) = c.preimages
-        assert pre.u.sign_at(rho_eq) == 0
-        xb, yb = ellipse_sum.point_ball(pre, 128)
-        hits = [
-            i for i, (px, py) in enumerate(expected)
-            if xb.contains(arb(mpmath.nstr(px, 30))) or xb.overlaps(arb(mpmath.nstr(px, 30)))
-            if yb.overlaps(arb(mpmath.nstr(py, 30)))
-        ]
-        assert len(hits) == 1, (c, hits)
-        px, py = expected[hits[0]]
-        assert abs(mpmath.mpf(xb.mid().str(30, radius=False)) - px) < mpmath.mpf(10) ** -25
-        assert abs(mpmath.mpf(yb.mid().str(30, radius=False)) - py) < mpmath.mpf(10) ** -25
-        matched.add(hits[0])
+    tol = mpmath.mpf(10) ** -40
+    with mpmath.workdps(50):
+        rm = mpmath.mpf(3) / 4
+        theta0 = mpmath.findroot(
+            lambda th: (4 * mpmath.sin(th) ** 2 + mpmath.cos(th) ** 2) ** 3 - (2 * rm) ** 2,
+            0.3,
+        )
+        expected = []
+        for th in (theta0, -theta0, mpmath.pi - theta0, mpmath.pi + theta0):
+            c, sn = mpmath.cos(th), mpmath.sin(th)
+            speed = mpmath.sqrt(c**2 + 4 * sn**2)
+            px, py = 2 * c - rm * c / speed, sn - rm * 2 * sn / speed  # α + r·n_inner
+            assert abs(px - mpmath.mpf(3) / 2 * c**3) < tol
+            assert abs(py + 3 * sn**3) < tol
+            expected.append((px, py))
+
+        def inside(ball: arb, value) -> bool:
+            lo, hi = arb_to_fmpq_interval(ball)
+            lo_m, hi_m = (mpmath.mpf(int(e.p)) / int(e.q) for e in (lo, hi))
+            return lo_m - tol <= value <= hi_m + tol
+
+        # ρ(θ) = r exactly, in the ellipse chart s = tan(θ/2) (the ellipse is the first
+        # argument, so its parameter is u): (16s² + (1 − s²)²)³ = (2r)²(1 + s²)⁶.
+        s = fmpz_poly([0, 1])
+        rho_eq = 4 * (16 * s**2 + (1 - s**2) ** 2) ** 3 - 9 * (1 + s**2) ** 6
+        matched = set()
+        for cusp in cusps:
+            (pre,) = cusp.preimages
+            assert pre.u.sign_at(rho_eq) == 0
+            xb, yb = ellipse_sum.point_ball(pre, 160)
+            assert xb.rad() < 1e-42 and yb.rad() < 1e-42
+            hits = [i for i, (px, py) in enumerate(expected) if inside(xb, px) and inside(yb, py)]
+            assert len(hits) == 1, (cusp, hits)
+            matched.add(hits[0])
     assert matched == {0, 1, 2, 3}
 
 
@@ -460,6 +449,12 @@ def test_translating_the_circle_translates_the_points(star_points):
         assert len(m.preimages) == len(p.preimages)
         for pre in p.preimages:
             assert any(pre.u == n.u and pre.v == n.v for n in m.preimages)
-        if p.x_exact is not None and p.x_exact == 0:
-            assert m.x_exact is None or m.x_exact == shift
+        # Candidate lines move too: x_exact' is a root of m(x − 1/3), m the original's poly.
+        assert (p.x_exact is None) == (m.x_exact is None)
+        if p.x_exact is not None:
+            moved_poly = fmpq_poly(p.x_exact.poly.coeffs())(fmpq_poly([-shift, 1]))
+            assert m.x_exact.sign_at(moved_poly) == 0
+            assert (m.x_exact.to_arb() - p.x_exact.to_arb() - arb(shift)).contains(0)
+            if p.x_exact == 0:
+                assert m.x_exact == shift
     assert not unmatched

@@ -1,13 +1,15 @@
 """Krawczyk test: prove that a square polynomial system has exactly one root in a box.
 
-For f: R^n -> R^n, a box X, its midpoint m and any real matrix Y (here an approximate inverse
-of the Jacobian at m), the Krawczyk operator
+For f: R^n -> R^n, a box X, a point m of X and any real matrix Y (here an approximate
+inverse of the Jacobian at m), the Krawczyk operator
 
     K(X) = m - Y f(m) + (I - Y Df(X)) (X - m)
 
-satisfies: if K(X) lies in the interior of X, then X contains exactly one root of f
-(Krawczyk 1969, Moore 1977). Everything is evaluated in arb ball arithmetic, so the test is
-a proof; a failed test proves nothing (refine the box or raise the precision).
+satisfies: if K(X) lies in the interior of X, then X contains exactly one root of f, and
+that root lies in K(X) (Krawczyk 1969, Moore 1977). Everything is evaluated in arb ball
+arithmetic, so the test is a proof; a failed test proves nothing (refine the box or raise
+the precision). The same class also proves that a box holds no root (an enclosure of some
+f_i, direct or mean-value form, excludes zero).
 
 >>> from flint import fmpq
 >>> from minkowski_exact.algebra.polys import mpoly_ring
@@ -23,28 +25,106 @@ from collections.abc import Mapping, Sequence
 
 from flint import arb, arb_mat, fmpq, fmpz_mpoly
 
-from .polys import arb_prec, eval_mpoly_arb
+from .polys import MpolyEvaluator, arb_prec, arb_to_fmpq_interval
 
-__all__ = ["box_to_arb", "krawczyk_unique"]
+__all__ = ["SquareSystem", "box_to_arb", "krawczyk_unique"]
+
+Box = Mapping[str, tuple[fmpq, fmpq]]
 
 
-def box_to_arb(box: Mapping[str, tuple[fmpq, fmpq]]) -> dict[str, arb]:
-    """The arb balls enclosing each rational interval of a box (at the current precision).
+def box_to_arb(box: Box) -> dict[str, arb]:
+    """Arb balls enclosing each rational interval of a box (at the current precision).
 
     >>> box_to_arb({"u": (fmpq(0), fmpq(1))})["u"].contains(fmpq(1, 2))
     True
     """
-    out = {}
-    for name, (lo, hi) in box.items():
-        lo_b, hi_b = arb(lo), arb(hi)
-        out[name] = lo_b.union(hi_b)
-    return out
+    return {name: arb(lo).union(arb(hi)) for name, (lo, hi) in box.items()}
+
+
+class SquareSystem:
+    """n polynomials in n variables, prepared for repeated tests on boxes.
+
+    >>> from minkowski_exact.algebra.polys import mpoly_ring
+    >>> (x,) = mpoly_ring(("x",)).gens()
+    >>> system = SquareSystem([x**2 - 2], ("x",))
+    >>> system.decide({"x": (fmpq(1), fmpq(2))}), system.decide({"x": (fmpq(2), fmpq(3))})
+    (True, False)
+    """
+
+    def __init__(self, polys: Sequence[fmpz_mpoly], variables: Sequence[str]):
+        if len(polys) != len(variables):
+            raise ValueError("the Krawczyk test needs a square system")
+        self.variables = tuple(variables)
+        self._f = [MpolyEvaluator(p) for p in polys]
+        self._jac = [[MpolyEvaluator(p.derivative(v)) for v in self.variables] for p in polys]
+
+    def _at_mid(self, balls: dict[str, arb]) -> tuple[dict[str, arb], list[arb]]:
+        # Dyadic midpoints are exact, so f(m) is as tight as the precision allows.
+        mid = {name: b.mid() for name, b in balls.items()}
+        return mid, [f(mid) for f in self._f]
+
+    def excludes(self, box: Box) -> bool:
+        """True when some equation provably has no zero on the box (at the current precision)."""
+        balls = box_to_arb(box)
+        if any(not f(balls).contains(0) for f in self._f):
+            return True
+        mid, f_mid = self._at_mid(balls)
+        # Mean-value form f(m) + Df(X)(X - m): much tighter than the direct one on small boxes.
+        for value, row in zip(f_mid, self._jac, strict=True):
+            mean = value
+            for d, name in zip(row, self.variables, strict=True):
+                mean += d(balls) * (balls[name] - mid[name])
+            if not mean.contains(0):
+                return True
+        return False
+
+    def unique_root(self, box: Box) -> bool:
+        """True when the Krawczyk test proves exactly one root in the box."""
+        if any(box[name][0] >= box[name][1] for name in self.variables):
+            return False
+        n = len(self.variables)
+        balls = box_to_arb(box)
+        mid, f_mid = self._at_mid(balls)
+        jac_box = [[d(balls) for d in row] for row in self._jac]
+        jac_mid = arb_mat([[d(mid) for d in row] for row in self._jac])
+        try:
+            y_mat = jac_mid.mid().inv().mid()  # any Y is valid; J(m)^-1 makes I - Y J small
+        except ZeroDivisionError:
+            return False
+        y = y_mat.tolist()
+        if not all(e.is_finite() for row in y for e in row):
+            return False
+        for i, name in enumerate(self.variables):
+            k_i = mid[name] - sum((y[i][j] * f_mid[j] for j in range(n)), arb(0))
+            for j, name_j in enumerate(self.variables):
+                a_ij = (1 if i == j else 0) - sum((y[i][k] * jac_box[k][j] for k in range(n)),
+                                                  arb(0))
+                k_i += a_ij * (balls[name_j] - mid[name_j])
+            # Compare with the exact box: K(X) inside it means the root is in the box itself.
+            if not k_i.is_finite():
+                return False
+            lo, hi = arb_to_fmpq_interval(k_i)
+            if not (box[name][0] < lo and hi < box[name][1]):
+                return False
+        return True
+
+    def decide(self, box: Box) -> bool | None:
+        """False: no root in the box; True: exactly one (Krawczyk); None: undecided."""
+        if self.excludes(box):
+            return False
+        return True if self.unique_root(box) else None
+
+    def looks_singular(self, box: Box) -> bool:
+        """Whether the enclosure of the Jacobian determinant over the box contains 0 (the
+        box may hold a multiple root; used to word errors, never to decide a result)."""
+        balls = box_to_arb(box)
+        return arb_mat([[d(balls) for d in row] for row in self._jac]).det().contains(0)
 
 
 def krawczyk_unique(
     polys: Sequence[fmpz_mpoly],
     variables: Sequence[str],
-    box: Mapping[str, tuple[fmpq, fmpq]],
+    box: Box,
     prec: int = 128,
 ) -> bool:
     """True when the Krawczyk test proves that ``box`` holds exactly one root of ``polys``.
@@ -59,35 +139,5 @@ def krawczyk_unique(
     >>> krawczyk_unique([x**2 - 2], ("x",), {"x": (fmpq(-2), fmpq(2))})
     False
     """
-    n = len(variables)
-    if len(polys) != n:
-        raise ValueError("the Krawczyk test needs a square system")
-    if any(box[name][0] >= box[name][1] for name in variables):
-        return False
     with arb_prec(prec):
-        x_box = box_to_arb(box)
-        mid = {name: arb((box[name][0] + box[name][1]) / 2) for name in variables}
-        # Evaluation points may carry variables that do not move (none here), so one dict.
-        f_mid = [eval_mpoly_arb(p, mid) for p in polys]
-        jac_box = [[eval_mpoly_arb(p.derivative(name), x_box) for name in variables] for p in polys]
-        jac_mid = arb_mat(
-            [[eval_mpoly_arb(p.derivative(name), mid) for name in variables] for p in polys]
-        )
-        try:
-            # Any matrix Y works; the midpoint inverse makes (I - Y Df(X)) small.
-            y_mat = jac_mid.mid().inv().mid()
-        except ZeroDivisionError:
-            return False
-        if not all(e.is_finite() for row in y_mat.tolist() for e in row):
-            return False
-        y = y_mat.tolist()
-        for i, name in enumerate(variables):
-            k_i = mid[name] - sum((y[i][j] * f_mid[j] for j in range(n)), arb(0))
-            for j, name_j in enumerate(variables):
-                a_ij = (arb(1) if i == j else arb(0)) - sum(
-                    (y[i][k] * jac_box[k][j] for k in range(n)), arb(0)
-                )
-                k_i += a_ij * (x_box[name_j] - mid[name_j])
-            if not x_box[name].contains_interior(k_i):
-                return False
-    return True
+        return SquareSystem(polys, variables).unique_root(box)

@@ -27,6 +27,7 @@ import sympy
 from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_mpoly, fmpz_poly
 
 __all__ = [
+    "MpolyEvaluator",
     "arb_prec",
     "arb_to_fmpq_interval",
     "eval_mpoly_arb",
@@ -308,40 +309,86 @@ def substitute(p: fmpz_mpoly, var: str, value: fmpq | int) -> fmpz_mpoly:
     return primitive_part(p.context().from_dict({m: c for m, c in out.items() if c != 0}))
 
 
+class MpolyEvaluator:
+    """``p`` prepared for repeated evaluation on arb balls (the hot path of the solvers).
+
+    Terms are grouped by the exponents of all occurring variables but the last; each group
+    is an fmpz_poly in the last variable, evaluated by FLINT in C, and the groups are
+    combined by Horner's rule in the other variables. The result encloses p at the balls.
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> MpolyEvaluator(x**2 * y + 3 * y + 1)({"x": arb(2), "y": arb(3)})
+    22.0000000000000
+    """
+
+    __slots__ = ("_constant", "_groups", "_names")
+
+    def __init__(self, p: fmpz_mpoly):
+        names = p.context().names()
+        occurring = [i for i, d in enumerate(p.degrees()) if d > 0]
+        self._names = [names[i] for i in occurring]
+        self._constant = None
+        if not occurring:
+            self._constant = arb(p.leading_coefficient()) if not p.is_zero() else arb(0)
+            self._groups = {}
+            return
+        *outer, last = occurring
+        coeffs: dict[tuple[int, ...], dict[int, fmpz]] = {}
+        for monom, c in p.terms():
+            coeffs.setdefault(tuple(monom[i] for i in outer), {})[monom[last]] = c
+        self._groups = {
+            key: fmpz_poly([terms.get(k, 0) for k in range(max(terms) + 1)])
+            for key, terms in coeffs.items()
+        }
+
+    def __call__(self, values: dict[str, arb]) -> arb:
+        if self._constant is not None:
+            return self._constant
+        *outer, last = self._names
+        try:
+            xs = [values[n] for n in outer]
+            t = values[last]
+        except KeyError as exc:
+            raise KeyError(f"no value for variable {exc}") from None
+        if not outer:
+            return self._groups[()](t)
+        if len(outer) == 1:
+            # Horner in the single outer variable over the dense exponent range.
+            x = xs[0]
+            top = max(k[0] for k in self._groups)
+            acc = arb(0)
+            for k in range(top, -1, -1):
+                acc *= x
+                g = self._groups.get((k,))
+                if g is not None:
+                    acc += g(t)
+            return acc
+        total = arb(0)
+        for key, g in self._groups.items():
+            term = g(t)
+            for x, e in zip(xs, key, strict=True):
+                if e:
+                    term *= x**e
+            total += term
+        return total
+
+
 def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb:
     """Ball enclosing ``p`` at arb values (a dict by variable name or a sequence in ring
-    order); every variable occurring in ``p`` needs a value.
+    order); every variable occurring in ``p`` needs a value. For repeated evaluation of
+    one polynomial, build a :class:`MpolyEvaluator` once.
 
     >>> x, y = mpoly_ring(("x", "y")).gens()
     >>> eval_mpoly_arb(x * y + 1, {"x": arb(2), "y": arb(3)})
     7.00000000000000
     """
-    names = p.context().names()
-    degrees = p.degrees()
-    if isinstance(values, dict):
-        missing = [n for n, d in zip(names, degrees, strict=True) if d > 0 and n not in values]
-        if missing:
-            raise KeyError(f"no value for variable(s) {missing}")
-        seq = [values.get(n) for n in names]
-    else:
+    if not isinstance(values, dict):
         seq = list(values)
+        names = p.context().names()
         if len(seq) != len(names):
             raise ValueError(f"expected {len(names)} values, got {len(seq)}")
-    # Powers once per variable, then a plain term sum: fmpz_mpoly.__call__ takes ints only.
-    powers = []
-    for x, d in zip(seq, degrees, strict=True):
-        pw = [arb(1)]
-        for _ in range(d):
-            pw.append(pw[-1] * x)
-        powers.append(pw)
-    total = arb(0)
-    for monom, c in p.terms():
-        term = arb(c)
-        for pw, e in zip(powers, monom, strict=True):
-            if e:
-                term *= pw[e]
-        total += term
-    return total
+        values = dict(zip(names, seq, strict=True))
+    return MpolyEvaluator(p)(values)
 
 
 def eval_poly_arb(p: fmpz_poly | fmpq_poly, x: arb) -> arb:

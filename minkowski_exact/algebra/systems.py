@@ -25,10 +25,9 @@ from dataclasses import dataclass
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
+from minkowski_exact.algebra.krawczyk import SquareSystem
 from minkowski_exact.algebra.polys import (
     arb_prec,
-    arb_to_fmpq_interval,
-    eval_mpoly_arb,
     resultant,
     to_fmpz_poly,
 )
@@ -80,9 +79,6 @@ class _Slot:
     def ball(self) -> arb:
         return arb(self.lo).union(arb(self.hi))
 
-    def center(self) -> arb:
-        return arb((self.lo + self.hi) / 2)
-
 
 def _slots(eliminant: fmpz_poly, lo: fmpq | None, hi: fmpq | None) -> list[_Slot]:
     """Slots of all real roots, made pairwise disjoint, then restricted to [lo, hi]."""
@@ -97,62 +93,6 @@ def _slots(eliminant: fmpz_poly, lo: fmpq | None, hi: fmpq | None) -> list[_Slot
         for s in slots
         if (lo is None or s.root.compare(lo) >= 0) and (hi is None or s.root.compare(hi) <= 0)
     ]
-
-
-def _strictly_inside(k: arb, lo: fmpq, hi: fmpq) -> bool:
-    if not k.is_finite():
-        return False
-    k_lo, k_hi = arb_to_fmpq_interval(k)
-    return lo < k_lo and k_hi < hi
-
-
-class _System:
-    """f, g and their Jacobian, evaluated in arb on boxes."""
-
-    def __init__(self, f: fmpz_mpoly, g: fmpz_mpoly, u: str, v: str):
-        self.u, self.v = u, v
-        self.f, self.g = f, g
-        self.jac = ((f.derivative(u), f.derivative(v)), (g.derivative(u), g.derivative(v)))
-
-    def at(self, p: fmpz_mpoly, xu: arb, xv: arb) -> arb:
-        return eval_mpoly_arb(p, {self.u: xu, self.v: xv})
-
-    def decide(self, su: _Slot, sv: _Slot) -> bool | None:
-        """False: no solution in the box; True: Krawczyk proves one; None: undecided."""
-        xu, xv = su.ball(), sv.ball()
-        fx, gx = self.at(self.f, xu, xv), self.at(self.g, xu, xv)
-        if not fx.contains(0) or not gx.contains(0):
-            return False
-        mu, mv = su.center(), sv.center()
-        fm, gm = self.at(self.f, mu, mv), self.at(self.g, mu, mv)
-        jx = [[self.at(p, xu, xv) for p in row] for row in self.jac]
-        du, dv = xu - mu, xv - mv
-        # Mean-value form: much tighter than the naive enclosure on small boxes.
-        for val, row in ((fm, jx[0]), (gm, jx[1])):
-            if not (val + row[0] * du + row[1] * dv).contains(0):
-                return False
-        jm = [[self.at(p, mu, mv).mid() for p in row] for row in self.jac]
-        det = jm[0][0] * jm[1][1] - jm[0][1] * jm[1][0]
-        if det.contains(0):
-            return None
-        # Y ~ J(m)^-1: any real matrix is valid in the Krawczyk operator, so use midpoints.
-        y = [
-            [(jm[1][1] / det).mid(), (-jm[0][1] / det).mid()],
-            [(-jm[1][0] / det).mid(), (jm[0][0] / det).mid()],
-        ]
-        k = []
-        for i, center in enumerate((mu, mv)):
-            yi = y[i]
-            newton = center - (yi[0] * fm + yi[1] * gm)
-            c0 = (1 if i == 0 else 0) - (yi[0] * jx[0][0] + yi[1] * jx[1][0])
-            c1 = (1 if i == 1 else 0) - (yi[0] * jx[0][1] + yi[1] * jx[1][1])
-            k.append(newton + c0 * du + c1 * dv)
-        inside_u = _strictly_inside(k[0], su.lo, su.hi)
-        return True if inside_u and _strictly_inside(k[1], sv.lo, sv.hi) else None
-
-    def looks_singular(self, su: _Slot, sv: _Slot) -> bool:
-        jm = [[self.at(p, su.center(), sv.center()) for p in row] for row in self.jac]
-        return (jm[0][0] * jm[1][1] - jm[0][1] * jm[1][0]).contains(0)
 
 
 def _check_variables(p: fmpz_mpoly, variables: tuple[str, str]) -> None:
@@ -209,7 +149,7 @@ def solve_2d(
     }
     u_slots = _slots(to_fmpz_poly(resultant(f, g, v)), *bounds[u])
     v_slots = _slots(to_fmpz_poly(resultant(f, g, u)), *bounds[v])
-    system = _System(f, g, u, v)
+    system = SquareSystem([f, g], (u, v))
     pending = [(i, j) for i in range(len(u_slots)) for j in range(len(v_slots))]
     accepted: list[tuple[int, int]] = []
     given = [
@@ -231,14 +171,16 @@ def solve_2d(
             for i, j in pending:
                 if outside is not None and outside(u_slots[i].ball(), v_slots[j].ball()):
                     continue
-                verdict = system.decide(u_slots[i], v_slots[j])
+                verdict = system.decide(_box(u, u_slots[i], v, v_slots[j]))
                 if verdict is None:
                     undecided.append((i, j))
                 elif verdict:
                     accepted.append((i, j))
         pending = undecided
         if pending and prec >= prec_cap:
-            _raise_undecided(system, u_slots[pending[0][0]], v_slots[pending[0][1]], prec_cap)
+            with arb_prec(prec_cap):
+                _raise_undecided(system, u_slots[pending[0][0]], v_slots[pending[0][1]],
+                                 prec_cap)
         bits *= 2
     accepted.sort()
     given_set = set(given)
@@ -258,11 +200,16 @@ def solve_2d(
     ]
 
 
-def _raise_undecided(system: _System, su: _Slot, sv: _Slot, prec_cap: int) -> None:
-    where = f"({system.u}, {system.v}) ≈ ({float(su.root):.12g}, {float(sv.root):.12g})"
-    if system.looks_singular(su, sv):
+def _box(u: str, su: _Slot, v: str, sv: _Slot) -> dict[str, tuple[fmpq, fmpq]]:
+    return {u: (su.lo, su.hi), v: (sv.lo, sv.hi)}
+
+
+def _raise_undecided(system: SquareSystem, su: _Slot, sv: _Slot, prec_cap: int) -> None:
+    u, v = system.variables
+    where = f"({u}, {v}) ≈ ({float(su.root):.12g}, {float(sv.root):.12g})"
+    if system.looks_singular(_box(u, su, v, sv)):
         raise NonGenericError(f"tangential/multiple solution of the system near {where}")
     raise PrecisionCapError(
-        f"box {system.u} in [{su.lo}, {su.hi}], {system.v} in [{sv.lo}, {sv.hi}] near {where} "
+        f"box {u} in [{su.lo}, {su.hi}], {v} in [{sv.lo}, {sv.hi}] near {where} "
         f"undecided at prec_cap={prec_cap} bits"
     )
