@@ -56,7 +56,7 @@ class Chart:
     (s = -1/t) only s = 0 counts; solving uses s in [-1/2, 1/2].
 
     >>> [c.label for c in charts(Curve.parse("cos(t), sin(t)"))]
-    ['s', 's=inf']
+    ['s', 's_inf']
     """
 
     curve: Curve
@@ -66,7 +66,8 @@ class Chart:
 
     @property
     def label(self) -> str:
-        return f"{self.curve.param}=inf" if self.at_infinity else self.curve.param
+        """The chart's parameter name (``s_inf`` = -1/s for the chart at infinity)."""
+        return self.curve.param
 
 
 def charts(curve: Curve) -> list[Chart]:
