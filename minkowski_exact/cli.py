@@ -241,6 +241,16 @@ def _run(handler: Handler, args: argparse.Namespace) -> int:
         return 1
 
 
+def _protect_negative_numbers(argv: list[str]) -> list[str]:
+    """argparse takes "-1/4" for an option; a leading space keeps numbers positional.
+
+    >>> _protect_negative_numbers(["--window", "-1/4", "1/4"])
+    ['--window', ' -1/4', '1/4']
+    """
+    return [f" {a}" if len(a) > 1 and a[0] == "-" and (a[1].isdigit() or a[1] == ".") else a
+            for a in argv]
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``minkowski-exact``; returns the exit status.
 
@@ -249,8 +259,9 @@ def main(argv: list[str] | None = None) -> int:
     0
     """
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = parser.parse_args(argv)
+        args = parser.parse_args(_protect_negative_numbers(argv))
     except SystemExit as exc:  # --help, --version and usage errors (status 2)
         return exc.code if isinstance(exc.code, int) else 2
     return _run(args.handler, args)
