@@ -427,9 +427,21 @@ class Envelope:
 
     @cached_property
     def _points(self) -> list[CharacteristicPoint]:
+        found, _ = self._local_points
+        found = list(found)
+        for k, line_groups in self._candidate_fibers.items():
+            for group in line_groups:
+                if len(group) > 1 and self._locate(group[0]):
+                    found.append(("self_intersection", group, self._line_roots[k]))
+        return self._merge(found)
+
+    @cached_property
+    def _local_points(self) -> tuple[list, list[tuple[str, Preimage]]]:
+        """Turning points, cusps, inflections and border points (each from one pair), and
+        every turning/cusp pair found, in the window or not (``special``)."""
         found: list[tuple[str, list[Preimage], RealAlgebraic | None]] = []
+        special: list[tuple[str, Preimage]] = []
         conv = self.convolution
-        special: list[Preimage] = []
         for ca, cb in self.chart_pairs:
             jac = self._jacobian(ca, cb)
             self._progress(f"turning points and cusps ({ca.label}, {cb.label})")
@@ -438,7 +450,7 @@ class Envelope:
                 # simple ones (t**4 gives a triple root otherwise).
                 fa, fb = (squarefree_part(p) for p in conv.turning(ca, cb, normal))
                 for pre in self._solve(fa, fb, ca, cb):
-                    special.append(pre)
+                    special.append((kind, pre))
                     if self._locate(pre):
                         found.append((kind, [pre], None))
             kx, ky = conv.curvature_sum(ca, cb)
@@ -447,7 +459,7 @@ class Envelope:
                 # k(u) = k(v) = 0 also solves k(u) + k(v) = 0: that is case (i), below.
                 if _sign_at(za, "u", pre.u) == 0:
                     continue
-                special.append(pre)
+                special.append(("cusp", pre))
                 if self._locate(pre):
                     found.append(("cusp", [pre], None))
             for curv in (za, conv.zero_curvature(cb, "v")):
@@ -457,8 +469,66 @@ class Envelope:
                     if self._locate(pre):
                         found.append(("inflection", [pre], None))
             found.extend(self._border_points(ca, cb, jac))
-        found.extend(self._self_intersections(special))
-        return self._merge(found)
+        return found, special
+
+    def critical_preimages(self) -> list[Preimage]:
+        """Pairs where x restricted to J = 0 is critical: cusps and vertical turning points.
+
+        These are the only points of Γ with a vertical tangent or a tangent reversal; all
+        other points on a vertical line are simple solutions of the fiber system.
+        """
+        return [p for kind, p in self._local_points[1] if kind in ("cusp", "turning_vertical")]
+
+    @cached_property
+    def _line_roots(self) -> list[RealAlgebraic]:
+        """The roots of D in the window's x-range, over all candidate factors."""
+        return [r for _, roots in self.candidate_lines for r in roots]
+
+    @cached_property
+    def _candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
+        """The points of Γ in the window on each candidate line (keyed by its index in
+        ``_line_roots``), as groups of preimages: one group per point of the plane."""
+        out: dict[int, list[list[Preimage]]] = {}
+        offset = 0
+        for m, roots in self.candidate_lines:
+            self._progress(f"points of the envelope on {len(roots)} candidate line(s)")
+            groups = self._fiber_groups(m, roots, self._line_roots)
+            out.update({offset + k: g for k, g in groups.items()})
+            offset += len(roots)
+        return out
+
+    def fiber_at(self, line: RealAlgebraic) -> list[list[Preimage]]:
+        """The points of Γ in the window on the vertical line x = ``line``, as groups of
+        generating pairs (one group per point, exactly: a self-intersection is one group).
+
+        >>> from minkowski_exact.curves import Curve
+        >>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+        >>> len(env.fiber_at(RealAlgebraic.from_rational(0)))
+        4
+        """
+        for k, r in enumerate(self._line_roots):
+            if r == line:
+                return self._candidate_fibers.get(k, [])
+        m = _RING.from_dict({(i, 0, 0, 0): c for i, c in
+                             enumerate(line.minimal_polynomial().coeffs()) if c != 0})
+        groups = self._fiber_groups(m, [line], [*self._line_roots, line])
+        return groups.get(0, [])
+
+    def _fiber_groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
+                      all_roots: list[RealAlgebraic]) -> dict[int, list[list[Preimage]]]:
+        fiber: dict[int, list[Preimage]] = {}
+        # Cusps and vertical turning points are double solutions of the fiber system;
+        # they are certified already, so they are passed as known solutions.
+        known = [p for _, p in self._local_points[1]]
+        for ca, cb in self.chart_pairs:
+            nx, _, den = self._map(ca, cb)
+            g = _compose_x(m, nx, den)
+            for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=known):
+                k = self._line_of(pre, roots, all_roots)
+                if k is not None:
+                    fiber.setdefault(k, []).append(pre)
+        return {k: self._coincident_groups(pres, roots[k], all_roots)
+                for k, pres in fiber.items()}
 
     def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly):
         nx, ny, den = self._map(ca, cb)
@@ -469,24 +539,6 @@ class Envelope:
             for pre in self._solve(eq, jac, ca, cb):
                 if self._locate(pre, exact_side=side):
                     yield "border", [pre], None
-
-    def _self_intersections(self, special: list[Preimage]):
-        lines = self.candidate_lines
-        all_roots = [r for _, roots in lines for r in roots]
-        for m, roots in lines:
-            self._progress(f"points of the envelope on {len(roots)} candidate line(s)")
-            fiber: dict[int, list[Preimage]] = {}
-            for ca, cb in self.chart_pairs:
-                nx, _, den = self._map(ca, cb)
-                g = _compose_x(m, nx, den)
-                for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=special):
-                    k = self._line_of(pre, roots, all_roots)
-                    if k is not None:
-                        fiber.setdefault(k, []).append(pre)
-            for k, pres in fiber.items():
-                for group in self._coincident_groups(pres, roots[k], all_roots):
-                    if len(group) > 1 and self._locate(group[0]):
-                        yield "self_intersection", group, roots[k]
 
     def _line_of(self, pre: Preimage, roots: list[RealAlgebraic],
                  all_roots: list[RealAlgebraic]) -> int | None:
