@@ -46,13 +46,14 @@ from .algebra.polys import (
     mpoly_ring,
     resultant,
     squarefree_part,
+    substitute,
     to_fmpz_poly,
 )
 from .algebra.real_algebraic import RealAlgebraic, real_roots
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
 from .curves import Curve
-from .errors import NonGenericError, WindowError
+from .errors import NonGenericError, PrecisionCapError, WindowError
 
 __all__ = [
     "KIND_ORDER",
@@ -116,6 +117,8 @@ class Preimage:
     u: RealAlgebraic
     v: RealAlgebraic
     box: dict[str, tuple[fmpq, fmpq]]
+    #: for a border point: the window side it solves exactly ("left", "right", ...)
+    side: str | None = None
 
     def same_as(self, other: Preimage) -> bool:
         """Exact equality of the parameter pairs (same charts, equal algebraic numbers)."""
@@ -161,6 +164,11 @@ class CharacteristicPoint:
     y: arb
     x_exact: RealAlgebraic | None = None
     kinds: set[str] = field(default_factory=set, repr=False)
+
+    @property
+    def side(self) -> str | None:
+        """The window side a border point lies on (``left``/``right``/``bottom``/``top``)."""
+        return next((p.side for p in self.preimages if p.side is not None), None)
 
     def to_json(self, digits: int = 12) -> dict:
         """The DESIGN.md record: kind, x/y decimal enclosures, params, also."""
@@ -240,6 +248,7 @@ class Envelope:
                     "coordinate: its envelope has whole arcs of parallel tangents"
                 )
         self.window = window if window is not None else self._default_window()
+        self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
 
     # -- exact data per chart pair ------------------------------------------------------
 
@@ -268,6 +277,59 @@ class Envelope:
             vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64)}
             d = eval_mpoly_arb(den, vals)
             return eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
+
+    def flow_derivatives(self, pre: Preimage, bits: int = _START_BITS) -> tuple[arb, arb]:
+        """Balls of (dx/ds, dy/ds) along J = 0 at a preimage, for the flow
+        V = (J_v, -J_u) of the parameter plane. Their ratio is the slope of Γ there; both
+        vanish exactly at cusps and the first at vertical turning points.
+        """
+        pre.u.refine_bits(bits)
+        pre.v.refine_bits(bits)
+        nx, ny, den = self._map(pre.chart_a, pre.chart_b)
+        jac = self._jacobian(pre.chart_a, pre.chart_b)
+        with arb_prec(bits + 64):
+            vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64)}
+            ju, jv = (eval_mpoly_arb(jac.derivative(n), vals) for n in ("u", "v"))
+            d = eval_mpoly_arb(den, vals)
+            d_flow = jv * eval_mpoly_arb(den.derivative("u"), vals) - ju * eval_mpoly_arb(
+                den.derivative("v"), vals)
+            out = []
+            for num in (nx, ny):
+                n_flow = jv * eval_mpoly_arb(num.derivative("u"), vals) - ju * eval_mpoly_arb(
+                    num.derivative("v"), vals)
+                out.append((n_flow * d - eval_mpoly_arb(num, vals) * d_flow) / (d * d))
+            return out[0], out[1]
+
+    def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
+        """+1 if Γ near a critical pair (cusp or vertical turning point on x = ``line``)
+        lies to the right of the line, -1 if to the left (sign of d²x/ds² along J = 0)."""
+        nx, _, den = self._map(pre.chart_a, pre.chart_b)
+        jac = self._jacobian(pre.chart_a, pre.chart_b)
+        ju, jv = jac.derivative("u"), jac.derivative("v")
+        h = nx - _X * den  # D·(x(u, v) - x): vanishes with its first flow derivative here
+
+        def flow(p: fmpz_mpoly) -> fmpz_mpoly:
+            return jv * p.derivative("u") - ju * p.derivative("v")
+
+        h2 = flow(flow(h))
+        bits = _START_BITS
+        while bits <= self.prec_cap:
+            pre.u.refine_bits(bits)
+            pre.v.refine_bits(bits)
+            line.refine_bits(bits)
+            with arb_prec(bits + 64):
+                vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64),
+                        "x": line.to_arb(bits + 64)}
+                value = eval_mpoly_arb(h2, vals) * eval_mpoly_arb(den, vals)
+            if value > 0:
+                return 1
+            if value < 0:
+                return -1
+            bits *= 2
+        raise NonGenericError(
+            "a cusp or vertical tangent of the envelope is degenerate (higher order contact "
+            f"with the vertical line x ≈ {float(line):.6g})"
+        )
 
     # -- solving ----------------------------------------------------------------------
 
@@ -303,7 +365,7 @@ class Envelope:
             out.append(Preimage(ca, cb, u, v, dict(s.box)))
         return out
 
-    def _locate(self, pre: Preimage, exact_side: str | None = None) -> bool:
+    def in_window(self, pre: Preimage, exact_side: str | None = None) -> bool:
         """Whether f(pre) lies in the closed window; the ``exact_side`` coordinate is known
         to be on a side and is not tested. Raises WindowError if it sits on a side."""
         xmin, xmax, ymin, ymax = self.window
@@ -431,7 +493,7 @@ class Envelope:
         found = list(found)
         for k, line_groups in self._candidate_fibers.items():
             for group in line_groups:
-                if len(group) > 1 and self._locate(group[0]):
+                if len(group) > 1 and self.in_window(group[0]):
                     found.append(("self_intersection", group, self._line_roots[k]))
         return self._merge(found)
 
@@ -451,7 +513,7 @@ class Envelope:
                 fa, fb = (squarefree_part(p) for p in conv.turning(ca, cb, normal))
                 for pre in self._solve(fa, fb, ca, cb):
                     special.append((kind, pre))
-                    if self._locate(pre):
+                    if self.in_window(pre):
                         found.append((kind, [pre], None))
             kx, ky = conv.curvature_sum(ca, cb)
             za = conv.zero_curvature(ca, "u")
@@ -460,13 +522,13 @@ class Envelope:
                 if _sign_at(za, "u", pre.u) == 0:
                     continue
                 special.append(("cusp", pre))
-                if self._locate(pre):
+                if self.in_window(pre):
                     found.append(("cusp", [pre], None))
             for curv in (za, conv.zero_curvature(cb, "v")):
                 if curv.is_constant():
                     continue
                 for pre in self._solve(squarefree_part(curv), jac, ca, cb):
-                    if self._locate(pre):
+                    if self.in_window(pre):
                         found.append(("inflection", [pre], None))
             found.extend(self._border_points(ca, cb, jac))
         return found, special
@@ -509,10 +571,19 @@ class Envelope:
         for k, r in enumerate(self._line_roots):
             if r == line:
                 return self._candidate_fibers.get(k, [])
-        m = _RING.from_dict({(i, 0, 0, 0): c for i, c in
-                             enumerate(line.minimal_polynomial().coeffs()) if c != 0})
-        groups = self._fiber_groups(m, [line], [*self._line_roots, line])
-        return groups.get(0, [])
+        minimal = line.minimal_polynomial()
+        key = str(minimal)
+        if key not in self._other_fibers:
+            # All real roots of the minimal polynomial in the window: the fiber system
+            # finds the points on every one of them, and each must be told apart.
+            roots = real_roots(minimal, self.window[0], self.window[1])
+            m = _RING.from_dict({(i, 0, 0, 0): c for i, c in enumerate(minimal.coeffs())
+                                 if c != 0})
+            groups = self._fiber_groups(m, roots, [*self._line_roots, *roots])
+            self._other_fibers[key] = (roots, groups)
+        roots, groups = self._other_fibers[key]
+        k = next(i for i, r in enumerate(roots) if r == line)
+        return groups.get(k, [])
 
     def _fiber_groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
                       all_roots: list[RealAlgebraic]) -> dict[int, list[list[Preimage]]]:
@@ -533,11 +604,12 @@ class Envelope:
     def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly):
         nx, ny, den = self._map(ca, cb)
         xmin, xmax, ymin, ymax = self.window
-        for side, num, value in (("x", nx, xmin), ("x", nx, xmax), ("y", ny, ymin),
-                                 ("y", ny, ymax)):
+        for side, num, value in (("left", nx, xmin), ("right", nx, xmax),
+                                 ("bottom", ny, ymin), ("top", ny, ymax)):
             eq = num * value.q - den * value.p
             for pre in self._solve(eq, jac, ca, cb):
-                if self._locate(pre, exact_side=side):
+                pre.side = side
+                if self.in_window(pre, exact_side="x" if side in ("left", "right") else "y"):
                     yield "border", [pre], None
 
     def _line_of(self, pre: Preimage, roots: list[RealAlgebraic],
@@ -651,6 +723,53 @@ class Envelope:
         out.sort(key=lambda c: (float(c.x.mid()), float(c.y.mid())))  # display order only
         return out
 
+    def exact_x(self, point: CharacteristicPoint) -> RealAlgebraic:
+        """The x-coordinate of a characteristic point as an exact real algebraic number.
+
+        Singular points and vertical tangents lie on the lines of D; border points on the
+        top/bottom sides have x a root of F(x, y_side); other points get x from the
+        minimal polynomials of their parameters by resultants.
+        """
+        if point.x_exact is not None:
+            return point.x_exact
+        pre = point.preimages[0]
+        xmin, xmax, ymin, ymax = self.window
+        if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
+            candidates = self._line_roots
+        elif point.side in ("left", "right"):
+            return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
+        elif point.side in ("bottom", "top"):
+            side = ymin if point.side == "bottom" else ymax
+            candidates = real_roots(to_fmpz_poly(_substitute_y(self._implicit, side)))
+        else:
+            candidates = real_roots(self._x_polynomial(pre))
+        bits = _START_BITS
+        while bits <= self.prec_cap:
+            xb, _ = self.point_ball(pre, bits)
+            hit = _unique_hit(xb, candidates, bits)
+            if hit is not None:
+                point.x_exact = hit
+                return hit
+            bits *= 2
+        raise PrecisionCapError("cannot identify the exact x of a characteristic point")
+
+    def _x_polynomial(self, pre: Preimage):
+        """An integer polynomial vanishing at x(u0, v0), by resultants with the minimal
+        polynomials of u0 and v0."""
+        nx, _, den = self._map(pre.chart_a, pre.chart_b)
+        eq = _X * den - nx
+        for var, value in (("v", pre.v), ("u", pre.u)):
+            q = value.as_rational()
+            if q is not None:
+                eq = substitute(eq, var, q)
+            else:
+                k = RING_NAMES.index(var)
+                minimal = _RING.from_dict({tuple(i if j == k else 0 for j in range(4)): c
+                                           for i, c in enumerate(
+                                               value.minimal_polynomial().coeffs()) if c != 0})
+                eq = resultant(eq, minimal, var)
+        return to_fmpz_poly(squarefree_part(eq))
+
     # -- default window -----------------------------------------------------------------
 
     def _default_window(self) -> Window:
@@ -704,15 +823,15 @@ def _leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
 
 
 def _substitute_u(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
-    from .algebra.polys import substitute
-
     return substitute(p, "u", value)
 
 
 def _substitute_v(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
-    from .algebra.polys import substitute
-
     return substitute(p, "v", value)
+
+
+def _substitute_y(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
+    return substitute(p, "y", value)
 
 
 def _sign_at(p: fmpz_mpoly, var: str, value: RealAlgebraic) -> int:

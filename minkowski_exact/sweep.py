@@ -1,0 +1,342 @@
+"""Curve description sweep (paper §6, Theorem 1): a planar graph isotopic to Γ in R.
+
+1. Critical lines: the distinct x-coordinates (exact real algebraic numbers) of all
+   characteristic points, plus the window's left and right sides.
+2. On each critical line, every point of Γ in R (``Envelope.fiber_at``): the
+   characteristic points and the regular crossings, each with its generating pairs.
+3. Between two consecutive lines, Γ ∩ R is a union of disjoint x- and y-monotone arcs
+   that run from the left line to the right line (no characteristic point inside). Their
+   number is the number of points of Γ on a rational line x = c inside the strip, and
+   their bottom-to-top order never changes. At a point of a critical line, each
+   generating pair contributes one arc to each side (ordered by the slope of Γ) unless it
+   is critical for x along J = 0 (a cusp or vertical tangent), which sends two arcs to one
+   side (the sign of d²x/ds²). So the k-th arc of a strip leaves the left line at the
+   point that owns the k-th right-going arc, and meets the right line likewise — all
+   decided exactly or by arb signs, no float comparisons.
+4. Each arc becomes two graph edges through its sample point on x = c, so the graph is
+   simple and straight-line; its rotation system comes from the same orders and is
+   checked by networkx (``PlanarEmbedding.check_structure``: Euler's formula on every
+   component).
+
+>>> from minkowski_exact.curves import Curve
+>>> from minkowski_exact.envelope import Envelope
+>>> from flint import fmpq
+>>> sw = Sweep(Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2))))
+>>> len(sw.arcs), sw.face_count
+(8, 3)
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import networkx as nx
+from flint import arb, fmpq
+
+from .algebra.real_algebraic import RealAlgebraic, rational_between
+from .envelope import CharacteristicPoint, Envelope, Preimage
+from .errors import InternalConsistencyError, NonGenericError
+
+__all__ = ["Arc", "Sweep", "Vertex"]
+
+_START_BITS = 64
+
+
+@dataclass
+class Vertex:
+    """A vertex of the graph: a point of Γ on a critical line, or an arc's sample point.
+
+    ``kind`` is the characteristic kind, ``"regular"`` for other crossings of a critical
+    line, or ``"sample"``; ``x``/``y`` are certified balls.
+    """
+
+    id: tuple
+    kind: str
+    x: arb
+    y: arb
+    preimages: list[Preimage]
+    point: CharacteristicPoint | None = None
+    also: tuple[str, ...] = ()
+
+
+@dataclass
+class Arc:
+    """A monotone arc of Γ ∩ R between two consecutive critical lines.
+
+    ``left``/``right`` are vertex ids; ``left_pair``/``right_pair`` the generating pairs at
+    its ends, ``sample`` its sample vertex on x = ``sample_x`` with ``sample_pair``;
+    ``y_direction`` is +1 when y increases with x along the arc, -1 otherwise.
+    """
+
+    id: int
+    strip: int
+    left: tuple
+    right: tuple
+    sample: tuple
+    sample_x: fmpq
+    left_pair: Preimage
+    right_pair: Preimage
+    sample_pair: Preimage
+    y_direction: int
+
+
+@dataclass
+class _Branch:
+    """One arc leaving a line point to one side, with the pair it comes from."""
+
+    vertex: tuple
+    pair: Preimage
+    slope: arb | None = field(default=None, repr=False)
+
+
+class Sweep:
+    """The certified curve description of an :class:`Envelope` in its window."""
+
+    def __init__(self, envelope: Envelope, progress: Callable[[str], None] | None = None):
+        self.envelope = envelope
+        self._progress = progress or envelope._progress
+
+    # -- critical lines ------------------------------------------------------------------
+
+    @cached_property
+    def lines(self) -> list[RealAlgebraic]:
+        """Sorted distinct x of the characteristic points and of the window's sides."""
+        env = self.envelope
+        xmin, xmax = env.window[0], env.window[1]
+        xs = [RealAlgebraic.from_rational(xmin), RealAlgebraic.from_rational(xmax)]
+        for p in env.characteristic_points():
+            x = env.exact_x(p)
+            if not any(x == q for q in xs):
+                xs.append(x)
+        return sorted(xs, key=functools.cmp_to_key(lambda a, b: a.compare(b)))
+
+    # -- the graph -----------------------------------------------------------------------
+
+    @cached_property
+    def _built(self) -> tuple[dict[tuple, Vertex], list[Arc], nx.PlanarEmbedding]:
+        env = self.envelope
+        vertices: dict[tuple, Vertex] = {}
+        right_of: list[list[_Branch]] = []
+        left_of: list[list[_Branch]] = []
+        records = env.characteristic_points()
+        critical = env.critical_preimages()
+        last = len(self.lines) - 1
+        for i, line in enumerate(self.lines):
+            self._progress(f"sweep: points on critical line {i + 1} of {len(self.lines)}")
+            groups = self._points_on_line(line)
+            rights: list[_Branch] = []
+            lefts: list[_Branch] = []
+            for k, group in enumerate(groups):
+                vid = ("p", i, k)
+                point = next((r for r in records
+                              if any(p.same_as(q) for p in group for q in r.preimages)), None)
+                x, y = env.point_ball(group[0])
+                kind = point.kind if point is not None else "regular"
+                vertices[vid] = Vertex(vid, kind, x, y, group, point,
+                                       point.also if point is not None else ())
+                side = self._side_of_window(point)
+                r, left = self._branches(vid, group, line, critical, side)
+                rights += r if i < last else []
+                lefts += left if i > 0 else []
+            right_of.append(rights)
+            left_of.append(lefts)
+        arcs: list[Arc] = []
+        for i in range(last):
+            self._progress(f"sweep: connecting strip {i + 1} of {last}")
+            arcs += self._connect_strip(i, right_of[i], left_of[i + 1], vertices)
+        embedding = self._embedding(vertices, arcs, right_of, left_of)
+        return vertices, arcs, embedding
+
+    def _points_on_line(self, line: RealAlgebraic) -> list[list[Preimage]]:
+        """Groups (points of the plane) of Γ ∩ R on the line, sorted by y exactly."""
+        env = self.envelope
+        xmin, xmax = env.window[0], env.window[1]
+        # On the window's own sides x is exact; only y is tested there.
+        exact = "x" if line in (xmin, xmax) else None
+        groups = [g for g in env.fiber_at(line) if self._in_window(g, exact)]
+        return _sorted_by(groups, lambda g, bits: env.point_ball(g[0], bits)[1])
+
+    def _in_window(self, group: list[Preimage], exact: str | None) -> bool:
+        """Border points are in the window by construction; others are located."""
+        if any(b.same_as(g) for g in group for b in self._border_pairs):
+            return True
+        return self.envelope.in_window(group[0], exact_side=exact)
+
+    @cached_property
+    def _border_pairs(self) -> list[Preimage]:
+        return [q for p in self.envelope.characteristic_points() if p.side is not None
+                for q in p.preimages if q.side is not None]
+
+    @staticmethod
+    def _side_of_window(point: CharacteristicPoint | None) -> int:
+        """+1 on the top side, -1 on the bottom side, 0 otherwise."""
+        side = point.side if point is not None else None
+        return {"top": 1, "bottom": -1}.get(side, 0)
+
+    def _branches(self, vid: tuple, group: list[Preimage], line: RealAlgebraic,
+                  critical: list[Preimage], side: int) -> tuple[list[_Branch], list[_Branch]]:
+        """Arcs leaving a line point to the right and to the left, each bottom to top."""
+        env = self.envelope
+        right: list[_Branch] = []
+        left: list[_Branch] = []
+        regular: list[_Branch] = []
+        for pair in group:
+            if any(pair.same_as(c) for c in critical):
+                if len(group) > 1:
+                    raise NonGenericError(
+                        "several branches of the envelope meet at a cusp or vertical tangent "
+                        f"(x ≈ {float(line):.6g})"
+                    )
+                if side != 0:
+                    raise NonGenericError("a cusp or vertical tangent lies on the window side")
+                to = right if env.fold_side(pair, line) > 0 else left
+                to += [_Branch(vid, pair), _Branch(vid, pair)]
+            else:
+                regular.append(_Branch(vid, pair, self._slope(pair)))
+        if regular:
+            regular = _sorted_by(regular, lambda b, bits: self._slope(b.pair, bits))
+            for b in regular:
+                b.slope = self._slope(b.pair)
+            # To the right, a smaller slope is lower; to the left, a larger one.
+            right += [b for b in regular if side == 0 or _sign(b.slope) == -side]
+            left += [b for b in reversed(regular) if side == 0 or _sign(b.slope) == side]
+        return right, left
+
+    def _slope(self, pair: Preimage, bits: int = _START_BITS) -> arb:
+        while bits <= self.envelope.prec_cap:
+            dx, dy = self.envelope.flow_derivatives(pair, bits)
+            if not dx.contains(0):
+                return dy / dx
+            bits *= 2
+        raise NonGenericError("a vertical tangent of the envelope is not a turning point")
+
+    def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
+                       vertices: dict[tuple, Vertex]) -> list[Arc]:
+        env = self.envelope
+        c = rational_between(self.lines[i], self.lines[i + 1])
+        samples = [g for g in env.fiber_at(RealAlgebraic.from_rational(c))
+                   if env.in_window(g[0])]
+        if any(len(g) > 1 for g in samples):
+            raise InternalConsistencyError("a self-intersection inside a strip")
+        samples = _sorted_by(samples, lambda g, bits: env.point_ball(g[0], bits)[1])
+        if not (len(samples) == len(rights) == len(lefts)):
+            raise InternalConsistencyError(
+                f"strip {i}: {len(rights)} arcs leave the left line, {len(samples)} cross "
+                f"x = {c}, {len(lefts)} reach the right line"
+            )
+        arcs = []
+        for k, (start, group, end) in enumerate(zip(rights, samples, lefts, strict=True)):
+            sid = ("s", i, k)
+            x, y = env.point_ball(group[0])
+            vertices[sid] = Vertex(sid, "sample", x, y, group)
+            direction = _sign(self._slope(group[0]))
+            arcs.append(Arc(len(arcs), i, start.vertex, end.vertex, sid, c, start.pair,
+                            end.pair, group[0], direction))
+        return arcs
+
+    def _embedding(self, vertices: dict[tuple, Vertex], arcs: list[Arc],
+                   right_of: list[list[_Branch]],
+                   left_of: list[list[_Branch]]) -> nx.PlanarEmbedding:
+        """Rotation system: around a line point, counter-clockwise, the right-going arcs
+        bottom to top, then the left-going arcs top to bottom."""
+        emb = nx.PlanarEmbedding()
+        for vid, vertex in vertices.items():
+            emb.add_node(vid, vertex=vertex)
+        out: dict[tuple, list[tuple]] = {}
+        by_start = {}
+        by_end = {}
+        for arc in arcs:
+            by_start.setdefault(arc.left, []).append(arc.sample)
+            by_end.setdefault(arc.right, []).append(arc.sample)
+            out[arc.sample] = [arc.right, arc.left]
+        for vid in vertices:
+            if vid[0] == "p":
+                # by_start lists arcs in strip order = bottom-to-top right-going arcs.
+                out[vid] = by_start.get(vid, []) + list(reversed(by_end.get(vid, [])))
+        for vid, ring in out.items():
+            previous = None
+            for w in ring:
+                emb.add_half_edge(vid, w, cw=previous) if previous is not None else \
+                    emb.add_half_edge(vid, w)
+                previous = w
+        try:
+            emb.check_structure()
+        except nx.NetworkXException as exc:
+            raise InternalConsistencyError(
+                f"the sweep's rotation system is not planar: {exc}"
+            ) from exc
+        return emb
+
+    # -- public views --------------------------------------------------------------------
+
+    @property
+    def vertices(self) -> dict[tuple, Vertex]:
+        """All vertices by id."""
+        return self._built[0]
+
+    @property
+    def arcs(self) -> list[Arc]:
+        """The monotone arcs (each is two graph edges through its sample vertex)."""
+        return self._built[1]
+
+    def graph(self) -> nx.PlanarEmbedding:
+        """The graph G with its planar embedding; node attribute ``vertex``."""
+        return self._built[2]
+
+    @cached_property
+    def faces(self) -> list[list[tuple]]:
+        """Faces of the embedding (vertex cycles); the outer faces of the components are
+        merged into one unbounded face by Euler's formula (see :attr:`face_count`)."""
+        emb = self.graph()
+        seen: set[tuple] = set()
+        faces = []
+        for v, w in emb.edges():
+            if (v, w) not in seen:
+                faces.append(emb.traverse_face(v, w, mark_half_edges=seen))
+        return faces
+
+    @property
+    def face_count(self) -> int:
+        """Faces of G in the plane: V - E + F = 1 + C (C components, isolated points
+        included)."""
+        emb = self.graph()
+        v, e = emb.number_of_nodes(), emb.number_of_edges() // 2
+        plain = nx.Graph()  # to_undirected() would deep-copy the arb attributes
+        plain.add_nodes_from(emb.nodes)
+        plain.add_edges_from(emb.edges())
+        c = nx.number_connected_components(plain)
+        f = 1 + c - v + e
+        isolated = sum(1 for n in emb.nodes if emb.degree(n) == 0)
+        # Per component with edges, the traversal finds E_i - V_i + 2 faces, one outer each.
+        if len(self.faces) - (c - isolated) + 1 != f:
+            raise InternalConsistencyError("Euler's formula fails on the sweep graph")
+        return f
+
+
+def _sign(ball: arb) -> int:
+    if ball > 0:
+        return 1
+    if ball < 0:
+        return -1
+    raise NonGenericError("a horizontal tangent of the envelope is not a turning point")
+
+
+def _sorted_by(items: list, key: Callable[[object, int], arb]) -> list:
+    """Sort items by certified comparison of the balls ``key(item, bits)`` (the values
+    are distinct; precision doubles until each compared pair separates)."""
+
+    def cmp(a, b) -> int:
+        bits = _START_BITS
+        while bits <= 4096:
+            ka, kb = key(a, bits), key(b, bits)
+            if ka < kb:
+                return -1
+            if ka > kb:
+                return 1
+            bits *= 2
+        raise NonGenericError("two points of the envelope cannot be ordered")
+
+    return sorted(items, key=functools.cmp_to_key(cmp))
