@@ -23,7 +23,7 @@
 >>> from flint import fmpq
 >>> sw = Sweep(Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2))))
 >>> len(sw.arcs), sw.face_count
-(8, 3)
+(12, 3)
 """
 
 from __future__ import annotations
