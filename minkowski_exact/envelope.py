@@ -336,8 +336,11 @@ class Envelope:
     def _solve(
         self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
         known: Sequence[Preimage] = (),
+        *,
+        in_window_only: bool = True,
     ) -> list[Preimage]:
-        """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains."""
+        """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains (and
+        with their image in the window, unless ``in_window_only`` is False)."""
         domain = {"u": (ca.lo, ca.hi), "v": (cb.lo, cb.hi)}
         known_values = [{"u": p.u, "v": p.v} for p in known
                         if p.chart_a == ca and p.chart_b == cb]
@@ -348,6 +351,8 @@ class Envelope:
             # At-infinity charts count only at s = 0; boxes away from it repeat the main chart.
             if (ca.at_infinity and not ub.contains(0)) or (cb.at_infinity and not vb.contains(0)):
                 return True
+            if not in_window_only:
+                return False
             # Certainly outside the closed window: nothing in this box is reported.
             vals = {"u": ub, "v": vb}
             d = eval_mpoly_arb(den, vals)

@@ -29,6 +29,7 @@
 from __future__ import annotations
 
 import functools
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -98,6 +99,7 @@ class Sweep:
     def __init__(self, envelope: Envelope, progress: Callable[[str], None] | None = None):
         self.envelope = envelope
         self._progress = progress or envelope._progress
+        self.frame_chains: dict[str, list[tuple]] = {}
 
     # -- critical lines ------------------------------------------------------------------
 
@@ -112,6 +114,11 @@ class Sweep:
             if not any(x == q for q in xs):
                 xs.append(x)
         return sorted(xs, key=functools.cmp_to_key(lambda a, b: a.compare(b)))
+
+    @cached_property
+    def strip_x(self) -> list[fmpq]:
+        """A rational x strictly inside each strip: where its arcs are counted and sampled."""
+        return [rational_between(a, b) for a, b in itertools.pairwise(self.lines)]
 
     # -- the graph -----------------------------------------------------------------------
 
@@ -147,7 +154,7 @@ class Sweep:
         for i in range(last):
             self._progress(f"sweep: connecting strip {i + 1} of {last}")
             arcs += self._connect_strip(i, right_of[i], left_of[i + 1], vertices)
-        embedding = self._embedding(vertices, arcs, right_of, left_of)
+        embedding = self._embedding(vertices, arcs)
         return vertices, arcs, embedding
 
     def _points_on_line(self, line: RealAlgebraic) -> list[list[Preimage]]:
@@ -216,7 +223,7 @@ class Sweep:
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
                        vertices: dict[tuple, Vertex]) -> list[Arc]:
         env = self.envelope
-        c = rational_between(self.lines[i], self.lines[i + 1])
+        c = self.strip_x[i]
         samples = [g for g in env.fiber_at(RealAlgebraic.from_rational(c))
                    if env.in_window(g[0])]
         if any(len(g) > 1 for g in samples):
@@ -238,29 +245,47 @@ class Sweep:
         return arcs
 
     def _embedding(self, vertices: dict[tuple, Vertex], arcs: list[Arc],
-                   right_of: list[list[_Branch]],
-                   left_of: list[list[_Branch]]) -> nx.PlanarEmbedding:
-        """Rotation system: around a line point, counter-clockwise, the right-going arcs
-        bottom to top, then the left-going arcs top to bottom."""
+                   frame: bool = False) -> nx.PlanarEmbedding:
+        """The rotation system of G (and of the window's frame when ``frame``).
+
+        Around a vertex, counter-clockwise from straight down: right-going arcs bottom to
+        top, then left-going arcs top to bottom, with the frame's edges at their angles
+        (down -90°, right 0°, up 90°, left 180°). Arcs leave a top-side point downwards
+        (angles in (-90°, 0°) and (180°, 270°)) and a bottom-side point upwards.
+        """
+        angles: dict[tuple, list[tuple[float, tuple]]] = {vid: [] for vid in vertices}
+        starts: dict[tuple, list[tuple]] = {}
+        ends: dict[tuple, list[tuple]] = {}
+        for arc in arcs:  # strip order within a strip is bottom to top
+            starts.setdefault(arc.left, []).append(arc.sample)
+            ends.setdefault(arc.right, []).append(arc.sample)
+            angles[arc.sample] = [(0.0, arc.right), (180.0, arc.left)]
+        frame_edges = self._frame_edges(vertices) if frame else {}
+        for vid, vertex in vertices.items():
+            if vid[0] != "p":
+                continue
+            side = self._side_of_window(vertex.point)
+            lo_r, hi_r = {1: (-90.0, 0.0), -1: (0.0, 90.0)}.get(side, (-90.0, 90.0))
+            lo_l, hi_l = {1: (180.0, 270.0), -1: (90.0, 180.0)}.get(side, (90.0, 270.0))
+            right = starts.get(vid, [])
+            left = list(reversed(ends.get(vid, [])))
+            # Placeholder angles that only encode the certified orders within each range.
+            angles[vid] += [(lo_r + (hi_r - lo_r) * (k + 1) / (len(right) + 1), w)
+                            for k, w in enumerate(right)]
+            angles[vid] += [(lo_l + (hi_l - lo_l) * (k + 1) / (len(left) + 1), w)
+                            for k, w in enumerate(left)]
+        for vid, ring in frame_edges.items():
+            angles.setdefault(vid, []).extend(ring)
         emb = nx.PlanarEmbedding()
         for vid, vertex in vertices.items():
             emb.add_node(vid, vertex=vertex)
-        out: dict[tuple, list[tuple]] = {}
-        by_start = {}
-        by_end = {}
-        for arc in arcs:
-            by_start.setdefault(arc.left, []).append(arc.sample)
-            by_end.setdefault(arc.right, []).append(arc.sample)
-            out[arc.sample] = [arc.right, arc.left]
-        for vid in vertices:
-            if vid[0] == "p":
-                # by_start lists arcs in strip order = bottom-to-top right-going arcs.
-                out[vid] = by_start.get(vid, []) + list(reversed(by_end.get(vid, [])))
-        for vid, ring in out.items():
+        for vid, ring in angles.items():
             previous = None
-            for w in ring:
-                emb.add_half_edge(vid, w, cw=previous) if previous is not None else \
+            for _, w in sorted(ring, key=lambda aw: (aw[0] + 90.0) % 360.0):
+                if previous is None:
                     emb.add_half_edge(vid, w)
+                else:
+                    emb.add_half_edge(vid, w, cw=previous)
                 previous = w
         try:
             emb.check_structure()
@@ -269,6 +294,40 @@ class Sweep:
                 f"the sweep's rotation system is not planar: {exc}"
             ) from exc
         return emb
+
+    def _frame_edges(self, vertices: dict[tuple, Vertex]) -> dict[tuple, list]:
+        """The window's sides as graph edges: corners plus the points of Γ on each side,
+        consecutive ones joined; returns the (angle, neighbour) entries per vertex and adds
+        the corner vertices."""
+        env = self.envelope
+        xmin, xmax, ymin, ymax = env.window
+        corners = {}
+        for name, (x, y) in {"bl": (xmin, ymin), "br": (xmax, ymin), "tl": (xmin, ymax),
+                             "tr": (xmax, ymax)}.items():
+            cid = ("c", name)
+            corners[name] = cid
+            vertices[cid] = Vertex(cid, "corner", arb(x), arb(y), [])
+        last = len(self.lines) - 1
+        left = [corners["bl"], *sorted((v for v in vertices if v[0] == "p" and v[1] == 0),
+                                       key=lambda v: v[2]), corners["tl"]]
+        right = [corners["br"], *sorted((v for v in vertices if v[0] == "p" and v[1] == last),
+                                        key=lambda v: v[2]), corners["tr"]]
+        on_side = {1: [], -1: []}
+        for vid, vertex in vertices.items():
+            if vid[0] == "p" and 0 < vid[1] < last:
+                side = self._side_of_window(vertex.point)
+                if side:
+                    on_side[side].append(vid)
+        bottom = [corners["bl"], *sorted(on_side[-1], key=lambda v: v[1]), corners["br"]]
+        top = [corners["tl"], *sorted(on_side[1], key=lambda v: v[1]), corners["tr"]]
+        self.frame_chains = {"l": left, "r": right, "b": bottom, "t": top}
+        ring: dict[tuple, list] = {}
+        for chain, forward, backward in ((left, 90.0, 270.0), (right, 90.0, 270.0),
+                                         (bottom, 0.0, 180.0), (top, 0.0, 180.0)):
+            for a, b in itertools.pairwise(chain):
+                ring.setdefault(a, []).append((forward, b))
+                ring.setdefault(b, []).append((backward, a))
+        return ring
 
     # -- public views --------------------------------------------------------------------
 
@@ -285,6 +344,14 @@ class Sweep:
     def graph(self) -> nx.PlanarEmbedding:
         """The graph G with its planar embedding; node attribute ``vertex``."""
         return self._built[2]
+
+    @cached_property
+    def framed(self) -> tuple[dict[tuple, Vertex], nx.PlanarEmbedding]:
+        """G plus the window's frame (corners and side segments): the arrangement whose
+        faces inside R carry a covering degree. Returns (vertices, embedding); the sides
+        are then in ``frame_chains`` ("l", "r", "b", "t"), each in increasing order."""
+        vertices = dict(self.vertices)
+        return vertices, self._embedding(vertices, self.arcs, frame=True)
 
     @cached_property
     def faces(self) -> list[list[tuple]]:

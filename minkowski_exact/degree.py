@@ -1,0 +1,323 @@
+"""Covering degree of every face and the Minkowski sum boundary (paper §4, §7 steps 2-3).
+
+Two independent routes, which must agree on every cell (DESIGN.md rule 6):
+
+* the crossing rule, Lemma 5 / eq. (14): crossing an arc of Γ upwards (n = (0, 1)) changes
+  the degree by 2·sign[(k(u0) + k(v0))·n] at the arc's sample pair (u0, v0);
+* a direct exact count, :func:`degree_at`: the number of pairs (u, v) in the domains with
+  alpha(u) + beta(v) = z, for a rational z, by certified solving of a 2x2 system.
+
+The window cuts the plane, so the lowest cell of a strip need not have degree 0: each strip
+is seeded by the exact count at its lowest cell, then the crossing rule carries the degree
+upwards and the exact count re-checks every cell. Cells (strip × interval between two arcs)
+are merged into the faces of the arrangement G ∪ ∂R; a face's cells must agree too.
+
+>>> from flint import fmpq
+>>> from minkowski_exact.curves import Curve
+>>> from minkowski_exact.envelope import Envelope
+>>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+>>> degree_at(env, (0, 0)), degree_at(env, (fmpq(3, 4), 0)), degree_at(env, (2, 0))
+(0, 2, 0)
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from flint import fmpq
+
+from .algebra.polys import arb_prec, arb_to_fmpq_interval, substitute, to_fmpz_poly
+from .algebra.real_algebraic import rational_between, real_roots
+from .curves import to_fmpq
+from .envelope import Envelope
+from .errors import InternalConsistencyError, NonGenericError, OnEnvelopeError
+from .sweep import Arc, Sweep
+
+__all__ = ["Cell", "Degrees", "Face", "degree_at"]
+
+_START_BITS = 64
+
+
+def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
+    """The covering degree at a rational point z: how many pairs (u, v) in the domains have
+    alpha(u) + beta(v) = z (parameters at infinity of closed curves included).
+
+    Raises :class:`OnEnvelopeError` when z lies on Γ (where the degree is undefined).
+
+    >>> from minkowski_exact.curves import Curve
+    >>> env = Envelope(Curve.parse("cos(t), sin(t)"), Curve.parse("t, t**4"),
+    ...                window=(fmpq(-1, 4), fmpq(1, 4), fmpq(3, 4), fmpq(5, 4)))
+    >>> [degree_at(env, (0, y)) for y in ("-2", "-1/2", "1/2", "0.95", "1.05", "1.2")]
+    [0, 2, 2, 6, 4, 0]
+    """
+    x0, y0 = (to_fmpq(c) for c in point)
+    on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
+    count = 0
+    for ca, cb in envelope.chart_pairs:
+        nx, ny, den = envelope.convolution.sum_map(ca, cb)
+        fx = nx * x0.q - den * x0.p
+        fy = ny * y0.q - den * y0.p
+        try:
+            count += len(envelope._solve(fx, fy, ca, cb, in_window_only=False))
+        except NonGenericError as exc:
+            # Off Γ the map f is a local diffeomorphism at every preimage, so the system
+            # has simple solutions only; a multiple one means z is a singular value.
+            if on_implicit.is_zero():
+                raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from exc
+            raise
+    if on_implicit.is_zero() and _on_envelope(envelope, x0, y0):
+        raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope")
+    return count
+
+
+def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
+    """Whether a rational point of F = 0 has a real generating pair on J = 0."""
+    for ca, cb in envelope.chart_pairs:
+        nx, _, den = envelope.convolution.sum_map(ca, cb)
+        fx = nx * x0.q - den * x0.p
+        jac = envelope.convolution.jacobian(ca, cb)
+        for pre in envelope._solve(fx, jac, ca, cb, in_window_only=False):
+            bits = _START_BITS
+            while bits <= envelope.prec_cap:
+                _, yb = envelope.point_ball(pre, bits)
+                if not yb.contains(y0):
+                    break
+                # y(pre) = y0 exactly iff y0 is the root of F(x0, y) inside the ball.
+                fy = to_fmpz_poly(substitute(envelope.implicit_equation(), "x", x0))
+                roots = [r for r in real_roots(fy) if yb.overlaps(r.to_arb(bits + 64))]
+                if len(roots) == 1:
+                    if roots[0] == y0:
+                        return True
+                    break
+                bits *= 2
+    return False
+
+
+@dataclass
+class Cell:
+    """The part of a strip between two consecutive arcs (or an arc and the frame)."""
+
+    strip: int
+    index: int
+    sample: tuple[fmpq, fmpq]
+    below: Arc | None
+    above: Arc | None
+    degree: int = 0
+
+
+@dataclass
+class Face:
+    """A face of G ∪ ∂R: its covering degree, a rational sample point inside, its cells.
+
+    ``unbounded`` marks the face outside the window; its degree is known (0) only when the
+    window contains the whole envelope, else None.
+    """
+
+    id: int
+    degree: int | None
+    sample: tuple[fmpq, fmpq] | None
+    unbounded: bool
+    cells: list[Cell] = field(default_factory=list, repr=False)
+
+
+class Degrees:
+    """Face degrees of a sweep, certified by both routes, and the boundary subgraph."""
+
+    def __init__(self, sweep: Sweep):
+        self.sweep = sweep
+        self.envelope = sweep.envelope
+
+    @cached_property
+    def cells(self) -> list[Cell]:
+        """Every cell, with its degree from the crossing rule (checked by the exact count)."""
+        env, sw = self.envelope, self.sweep
+        ymin, ymax = env.window[2], env.window[3]
+        by_strip: dict[int, list[Arc]] = {}
+        for arc in sw.arcs:
+            by_strip.setdefault(arc.strip, []).append(arc)
+        out = []
+        for i, c in enumerate(sw.strip_x):
+            env._progress(f"degrees: strip {i + 1} of {len(sw.strip_x)}")
+            arcs = by_strip.get(i, [])
+            bounds = [ymin] + [b for arc in arcs for b in self._y_interval(arc)] + [ymax]
+            samples = [rational_between(bounds[2 * k], bounds[2 * k + 1])
+                       for k in range(len(arcs) + 1)]
+            degree = degree_at(env, (c, samples[0]))
+            for k, y in enumerate(samples):
+                below = arcs[k - 1] if k > 0 else None
+                above = arcs[k] if k < len(arcs) else None
+                if below is not None:
+                    degree += self._crossing(below)
+                    counted = degree_at(env, (c, y))
+                    if counted != degree:
+                        raise InternalConsistencyError(
+                            f"crossing rule gives degree {degree}, the exact count {counted} "
+                            f"at ({c}, {y})"
+                        )
+                out.append(Cell(i, k, (c, y), below, above, degree))
+        return out
+
+    def _y_interval(self, arc: Arc) -> tuple[fmpq, fmpq]:
+        """Rational bounds of the sample point's y, narrow enough to separate it from the
+        neighbouring samples (balls of distinct points eventually separate)."""
+        bits = _START_BITS
+        lo, hi = arb_to_fmpq_interval(self.envelope.point_ball(arc.sample_pair, bits)[1])
+        while hi - lo > fmpq(1, 2**bits) and bits <= self.envelope.prec_cap:
+            bits *= 2
+            lo, hi = arb_to_fmpq_interval(self.envelope.point_ball(arc.sample_pair, bits)[1])
+        return lo, hi
+
+    def _crossing(self, arc: Arc) -> int:
+        """Degree change crossing ``arc`` upwards, eq. (14), certified in arb."""
+        env = self.envelope
+        pair = arc.sample_pair
+        bits = _START_BITS
+        while bits <= env.prec_cap:
+            pair.u.refine_bits(bits)
+            pair.v.refine_bits(bits)
+            with arb_prec(bits + 64):
+                change = env.convolution.degree_change(
+                    pair.chart_a, pair.chart_b, pair.u.to_arb(bits + 64),
+                    pair.v.to_arb(bits + 64))
+            if change is not None:
+                return change
+            bits *= 2
+        raise NonGenericError("k(u) + k(v) is orthogonal to the crossing direction on an arc")
+
+    @cached_property
+    def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]]]:
+        sw = self.sweep
+        emb = sw.framed[1]
+        face_of: dict[tuple, int] = {}
+        traversal = 0
+        for v, w in emb.edges():
+            if (v, w) not in face_of:
+                for a, b in _face_half_edges(emb, v, w):
+                    face_of[(a, b)] = traversal
+                traversal += 1
+        parent = list(range(traversal))
+
+        def find(i: int) -> int:
+            while parent[i] != i:
+                parent[i] = parent[parent[i]]
+                i = parent[i]
+            return i
+
+        cell_face: list[tuple[Cell, int]] = []
+        for cell in self.cells:
+            lower = face_of[self._lower_half_edge(cell)]
+            upper = face_of[self._upper_half_edge(cell)]
+            parent[find(upper)] = find(lower)
+            cell_face.append((cell, lower))
+        outer = find(face_of[self._outside_half_edge()])
+        groups: dict[int, list[Cell]] = {}
+        for cell, f in cell_face:
+            groups.setdefault(find(f), []).append(cell)
+        if outer in groups:
+            raise InternalConsistencyError("a cell of the window joins the outside face")
+        faces = []
+        index: dict[int, int] = {}
+        for root, cells in groups.items():
+            degrees = {c.degree for c in cells}
+            if len(degrees) != 1:
+                raise InternalConsistencyError(f"one face, several degrees {sorted(degrees)}")
+            index[root] = len(faces)
+            faces.append(Face(len(faces), cells[0].degree, cells[0].sample, False, cells))
+        index[outer] = len(faces)
+        faces.append(Face(len(faces), self._outside_degree(), self._outside_sample(), True))
+        arc_faces = {}
+        for arc in sw.arcs:
+            below = index[find(face_of[(arc.right, arc.sample)])]
+            above = index[find(face_of[(arc.sample, arc.right)])]
+            arc_faces[arc.id] = (below, above)
+        return faces, arc_faces
+
+    def _lower_half_edge(self, cell: Cell) -> tuple:
+        if cell.below is not None:
+            return (cell.below.sample, cell.below.right)  # its left side is above it
+        p, q = self._frame_segment(cell.strip, "b")
+        return (p, q)
+
+    def _upper_half_edge(self, cell: Cell) -> tuple:
+        if cell.above is not None:
+            return (cell.above.right, cell.above.sample)  # its left side is below it
+        p, q = self._frame_segment(cell.strip, "t")
+        return (q, p)
+
+    def _frame_segment(self, strip: int, side: str) -> tuple[tuple, tuple]:
+        """The frame edge of the bottom ("b") or top ("t") side spanning a strip."""
+        chain = self.sweep.frame_chains[side]
+        last = len(self.sweep.lines) - 1
+        for p, q in itertools.pairwise(chain):
+            if _line(p, last) <= strip and _line(q, last) >= strip + 1:
+                return p, q
+        raise InternalConsistencyError("no frame edge below/above a strip")
+
+    def _outside_half_edge(self) -> tuple:
+        p, q = self._frame_segment(0, "b")
+        return (q, p)  # leftwards along the bottom side: its left is outside the window
+
+    def _window_contains_envelope(self) -> bool:
+        return self.envelope.a.is_closed and self.envelope.b.is_closed and not any(
+            p.kind == "border" or "border" in p.also
+            for p in self.envelope.characteristic_points()) and not any(
+            v[0] == "p" and v[1] in (0, len(self.sweep.lines) - 1)
+            for v in self.sweep.vertices)
+
+    def _outside_sample(self) -> tuple[fmpq, fmpq]:
+        xmin, _, ymin, _ = self.envelope.window
+        return (xmin - 1, ymin - 1)
+
+    def _outside_degree(self) -> int | None:
+        if not self._window_contains_envelope():
+            return None
+        return degree_at(self.envelope, self._outside_sample())
+
+    # -- public views --------------------------------------------------------------------
+
+    @property
+    def faces(self) -> list[Face]:
+        """The faces of G ∪ ∂R (the last one is outside the window)."""
+        return self._faces[0]
+
+    def arc_faces(self, arc: Arc) -> tuple[Face, Face]:
+        """The faces below and above an arc."""
+        below, above = self._faces[1][arc.id]
+        return self.faces[below], self.faces[above]
+
+    def is_boundary(self, arc: Arc) -> bool:
+        """Paper §7 step 3: the arc separates a face of degree 0 from a non-zero one."""
+        below, above = self.arc_faces(arc)
+        return (below.degree == 0) != (above.degree == 0)
+
+    def boundary(self) -> list[Arc]:
+        """The arcs of the boundary subgraph G_b."""
+        return [a for a in self.sweep.arcs if self.is_boundary(a)]
+
+    def internal(self) -> list[Arc]:
+        """The arcs of the internal subgraph G_i (between two faces of positive degree)."""
+        return [a for a in self.sweep.arcs if not self.is_boundary(a)]
+
+
+def _line(vid: tuple, last: int) -> int:
+    if vid[0] == "c":
+        return 0 if vid[1].endswith("l") else last
+    return vid[1]
+
+
+def _face_half_edges(emb, v, w) -> list[tuple]:
+    """The half-edges of the face to the left of (v, w).
+
+    The sweep stores rotations counter-clockwise (``ccw`` = next by increasing angle), so
+    the face on the left continues at w with the neighbour clockwise from v. (networkx's
+    own ``next_face_half_edge`` follows ``ccw``, i.e. the face on the right.)
+    """
+    out = [(v, w)]
+    a, b = w, emb[w][v]["cw"]
+    while (a, b) != (v, w):
+        out.append((a, b))
+        a, b = b, emb[b][a]["cw"]
+    return out
