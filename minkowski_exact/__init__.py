@@ -11,8 +11,9 @@ from __future__ import annotations
 
 __version__ = "0.1.0"  # set before the imports: the CLI reads it
 
+from .analysis import MinkowskiSumAnalysis, minkowski_sum
 from .curves import Curve, Domain
-from .envelope import CharacteristicPoint, Envelope, minkowski_sum
+from .envelope import CharacteristicPoint, Envelope
 from .errors import (
     ComplexityLimitError,
     CurveSpecError,
@@ -32,6 +33,7 @@ __all__ = [
     "Domain",
     "Envelope",
     "MinkowskiError",
+    "MinkowskiSumAnalysis",
     "NonGenericError",
     "OnEnvelopeError",
     "PrecisionCapError",

@@ -27,8 +27,9 @@ from rich.console import Console
 from rich.table import Table
 
 from minkowski_exact import __version__
-from minkowski_exact.curves import Curve
-from minkowski_exact.envelope import Envelope, minkowski_sum
+from minkowski_exact.analysis import minkowski_sum
+from minkowski_exact.curves import Curve, to_fmpq
+from minkowski_exact.envelope import Envelope
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
 
@@ -147,6 +148,40 @@ def _cmd_points(args: argparse.Namespace) -> int:
     return _print_points(env, args)
 
 
+def _cmd_graph(args: argparse.Namespace) -> int:
+    """``graph A B [--window ...] [--json]``: the planar graph, its faces and degrees."""
+    analysis = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    doc = analysis.graph_json(args.digits)
+    if args.json:
+        print(json.dumps(doc, indent=2))
+        return 0
+    boundary = sum(1 for e in doc["edges"] if e["boundary"])
+    print(f"window [{', '.join(doc['window'])}]: {len(doc['vertices'])} vertices on "
+          f"{len(analysis.sweep.lines)} critical lines, {len(doc['edges'])} monotone arcs "
+          f"({boundary} on the boundary), {len(doc['faces'])} faces")
+    table = Table(title="faces (degree = covering degree; certified twice)")
+    for column in ("face", "degree", "sample point", "arcs"):
+        table.add_column(column)
+    for f in doc["faces"]:
+        arcs = sum(1 for e in doc["edges"] if f["id"] in (e["face_below"], e["face_above"]))
+        label = "outside the window" if f["unbounded"] else ", ".join(f["sample"])
+        degree = "-" if f["degree"] is None else str(f["degree"])
+        table.add_row(str(f["id"]), degree, label, str(arcs))
+    Console().print(table)
+    return 0
+
+
+def _cmd_degree(args: argparse.Namespace) -> int:
+    """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
+    a, b = Curve.parse(args.a), Curve.parse(args.b)
+    x, y = (to_fmpq(v) for v in (args.x, args.y))
+    # The count needs no window; one around the point keeps unbounded envelopes legal.
+    window = args.window or (x - 1, x + 1, y - 1, y + 1)
+    degree = minkowski_sum(a, b, window).degree_at((x, y))
+    print(json.dumps({"degree": degree}) if args.json else f"degree at ({x}, {y}): {degree}")
+    return 0
+
+
 def _cmd_example(args: argparse.Namespace) -> int:
     """``example NAME``: run one of the paper's examples and print its table."""
     ex = EXAMPLES.get(args.name)
@@ -199,6 +234,35 @@ def build_parser() -> argparse.ArgumentParser:
     points.add_argument("b", help='second curve, e.g. "t, t^4"')
     _add_output_options(points, window=True)
     points.set_defaults(handler=_cmd_points)
+
+    graph = sub.add_parser(
+        "graph",
+        parents=[common],
+        help="planar graph isotopic to the envelope, face degrees and boundary",
+        description="The curve description graph of the envelope in the window (paper §6), "
+        "every face's covering degree (crossing rule and exact count) and the boundary "
+        "arcs (paper §7).",
+    )
+    graph.add_argument("a", help="first curve")
+    graph.add_argument("b", help="second curve")
+    _add_output_options(graph, window=True)
+    graph.set_defaults(handler=_cmd_graph)
+
+    degree = sub.add_parser(
+        "degree",
+        parents=[common],
+        help="covering degree at a point (exit 3 on the envelope)",
+        description="How many pairs (u, v) have alpha(u) + beta(v) = (X, Y): an exact count. "
+        "Exit status 3 if the point lies on the envelope.",
+    )
+    degree.add_argument("a", help="first curve")
+    degree.add_argument("b", help="second curve")
+    degree.add_argument("x", help="x of the point (exact rational, e.g. 1/3 or 0.25)")
+    degree.add_argument("y", help="y of the point")
+    degree.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                        help=argparse.SUPPRESS)
+    degree.add_argument("--json", action="store_true", help='print {"degree": N}')
+    degree.set_defaults(handler=_cmd_degree)
 
     example = sub.add_parser(
         "example",

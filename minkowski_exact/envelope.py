@@ -41,6 +41,7 @@ from flint import arb, fmpq, fmpz_mpoly
 from .algebra.krawczyk import box_to_arb, krawczyk_unique
 from .algebra.polys import (
     arb_prec,
+    arb_to_fmpq_interval,
     eval_mpoly_arb,
     irreducible_factors,
     mpoly_ring,
@@ -61,7 +62,8 @@ __all__ = [
     "Envelope",
     "Preimage",
     "Window",
-    "minkowski_sum",
+    "ball_strings",
+    "pairs_json",
     "parse_window",
 ]
 
@@ -174,46 +176,29 @@ class CharacteristicPoint:
         """The DESIGN.md record: kind, x/y decimal enclosures, params, also."""
         out = {
             "kind": self.kind,
-            "x": list(_arb_strings(self.x, digits)),
-            "y": list(_arb_strings(self.y, digits)),
-            "params": [
-                [*p.u.enclosure(digits), *p.v.enclosure(digits)] for p in self.preimages
-            ],
+            "x": list(ball_strings(self.x, digits)),
+            "y": list(ball_strings(self.y, digits)),
+            "params": pairs_json(self.preimages, digits),
         }
         if self.also:
             out["also"] = list(self.also)
         return out
 
 
-def _arb_strings(b: arb, digits: int) -> tuple[str, str]:
-    """Outward-rounded decimal strings of a ball's endpoints."""
-    from .algebra.polys import arb_to_fmpq_interval
+def pairs_json(pairs: Sequence[Preimage], digits: int) -> list[list[str]]:
+    """``[u_lo, u_hi, v_lo, v_hi]`` decimal enclosures of generating pairs (DESIGN.md)."""
+    return [[*p.u.enclosure(digits), *p.v.enclosure(digits)] for p in pairs]
 
+
+def ball_strings(b: arb, digits: int) -> tuple[str, str]:
+    """Outward-rounded decimal strings of a ball's endpoints.
+
+    >>> ball_strings(arb(1), 3)
+    ('1.000', '1.000')
+    """
     lo, hi = arb_to_fmpq_interval(b)
     return (RealAlgebraic.from_rational(lo).enclosure(digits)[0],
             RealAlgebraic.from_rational(hi).enclosure(digits)[1])
-
-
-def minkowski_sum(
-    a: Curve | str,
-    b: Curve | str,
-    window: Sequence[object] | None = None,
-    *,
-    progress: Callable[[str], None] | None = None,
-) -> Envelope:
-    """The certified envelope analysis of the Minkowski sum of two curves.
-
-    ``a``/``b`` are :class:`Curve` objects or spec strings; ``window`` is
-    ``(xmin, xmax, ymin, ymax)`` of exact rationals (ints, strings, fmpq) or None for a
-    window containing the whole envelope of two closed curves.
-
-    >>> s = minkowski_sum("cos(t), sin(t)", "t, t**4", ("-1/4", "1/4", "3/4", "5/4"))
-    >>> sorted(p.kind for p in s.characteristic_points()).count("self_intersection")
-    6
-    """
-    ca = a if isinstance(a, Curve) else Curve.parse(a)
-    cb = b if isinstance(b, Curve) else Curve.parse(b)
-    return Envelope(ca, cb, parse_window(window), progress=progress)
 
 
 class Envelope:

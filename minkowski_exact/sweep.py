@@ -154,6 +154,8 @@ class Sweep:
         for i in range(last):
             self._progress(f"sweep: connecting strip {i + 1} of {last}")
             arcs += self._connect_strip(i, right_of[i], left_of[i + 1], vertices)
+        for k, arc in enumerate(arcs):
+            arc.id = k  # strips number their arcs from 0; ids are global
         embedding = self._embedding(vertices, arcs)
         return vertices, arcs, embedding
 

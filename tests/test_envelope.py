@@ -21,8 +21,9 @@ from minkowski_exact.algebra.polys import (
     to_fmpz_poly,
 )
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
+from minkowski_exact.analysis import minkowski_sum
 from minkowski_exact.curves import Curve
-from minkowski_exact.envelope import KIND_ORDER, Envelope, minkowski_sum, parse_window
+from minkowski_exact.envelope import KIND_ORDER, Envelope, parse_window
 from minkowski_exact.errors import NonGenericError, WindowError
 
 STAR_WINDOW = ("-1/4", "1/4", "3/4", "5/4")

@@ -1,0 +1,135 @@
+"""The public entry point: one object per curve pair and window, every stage on demand.
+
+``minkowski_sum(a, b, window)`` returns a :class:`MinkowskiSumAnalysis`: the envelope
+and its characteristic points (:class:`~minkowski_exact.envelope.Envelope`), the sweep
+graph (:class:`~minkowski_exact.sweep.Sweep`) and the face degrees
+(:class:`~minkowski_exact.degree.Degrees`), each computed the first time it is asked for.
+
+>>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+>>> sorted(f.degree for f in s.faces())
+[0, 0, 0, 2]
+>>> s.degree_at(("3/4", 0))
+2
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from functools import cached_property
+
+import networkx as nx
+
+from .curves import Curve
+from .degree import Degrees, Face, degree_at
+from .envelope import Envelope, ball_strings, pairs_json, parse_window
+from .sweep import Arc, Sweep, Vertex
+
+__all__ = ["MinkowskiSumAnalysis", "minkowski_sum"]
+
+
+def minkowski_sum(
+    a: Curve | str,
+    b: Curve | str,
+    window: Sequence[object] | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> MinkowskiSumAnalysis:
+    """The certified analysis of the Minkowski sum of two curves.
+
+    ``a``/``b`` are :class:`Curve` objects or spec strings; ``window`` is
+    ``(xmin, xmax, ymin, ymax)`` of exact rationals (ints, strings, fmpq) or None for a
+    window containing the whole envelope of two closed curves.
+
+    >>> s = minkowski_sum("cos(t), sin(t)", "t, t**4", ("-1/4", "1/4", "3/4", "5/4"))
+    >>> sorted(p.kind for p in s.characteristic_points()).count("self_intersection")
+    6
+    """
+    ca = a if isinstance(a, Curve) else Curve.parse(a)
+    cb = b if isinstance(b, Curve) else Curve.parse(b)
+    return MinkowskiSumAnalysis(ca, cb, parse_window(window), progress=progress)
+
+
+class MinkowskiSumAnalysis(Envelope):
+    """Envelope, graph, degrees and boundary of α ⊕ β in a window (see module docstring)."""
+
+    @cached_property
+    def sweep(self) -> Sweep:
+        """The curve description (paper §6)."""
+        return Sweep(self)
+
+    @cached_property
+    def degrees(self) -> Degrees:
+        """The face degrees (paper §7)."""
+        return Degrees(self.sweep)
+
+    def graph(self) -> nx.PlanarEmbedding:
+        """The planar graph G isotopic to Γ in the window (node attribute ``vertex``)."""
+        return self.sweep.graph()
+
+    def edges(self) -> list[Arc]:
+        """The monotone arcs of Γ in the window (each is two edges of :meth:`graph`)."""
+        return self.sweep.arcs
+
+    def faces(self) -> list[Face]:
+        """Faces of G plus the window's frame with their covering degrees; the last one is
+        the outside of the window."""
+        return self.degrees.faces
+
+    def degree_at(self, point: Sequence[object]) -> int:
+        """The covering degree at a rational point (exact count of preimages).
+
+        Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ.
+        """
+        return degree_at(self, point)
+
+    def boundary(self) -> list[Arc]:
+        """The arcs separating a face of degree 0 from a face of non-zero degree."""
+        return self.degrees.boundary()
+
+    def internal_edges(self) -> list[Arc]:
+        """The arcs between two faces of positive degree (paper §7 step 3, G_i)."""
+        return self.degrees.internal()
+
+    def graph_json(self, digits: int = 12) -> dict:
+        """The ``graph --json`` document of DESIGN.md: vertices, edges, faces."""
+        names = {vid: _vertex_name(vid) for vid in self.sweep.vertices}
+        vertices = [
+            _vertex_json(names[vid], v, digits)
+            for vid, v in self.sweep.vertices.items() if vid[0] == "p"
+        ]
+        edges = []
+        for arc in self.edges():
+            below, above = self.degrees.arc_faces(arc)
+            sample = self.sweep.vertices[arc.sample]
+            edges.append({
+                "id": arc.id,
+                "source": names[arc.left],
+                "target": names[arc.right],
+                "sample": {"x": str(arc.sample_x), "y": list(ball_strings(sample.y, digits)),
+                           "params": pairs_json(sample.preimages, digits)},
+                "y_direction": arc.y_direction,
+                "degree_below": below.degree,
+                "degree_above": above.degree,
+                "face_below": below.id,
+                "face_above": above.id,
+                "boundary": self.degrees.is_boundary(arc),
+            })
+        faces = [
+            {"id": f.id, "degree": f.degree, "unbounded": f.unbounded,
+             "sample": None if f.sample is None else [str(c) for c in f.sample]}
+            for f in self.faces()
+        ]
+        return {"window": [str(w) for w in self.window], "vertices": vertices,
+                "edges": edges, "faces": faces}
+
+
+def _vertex_name(vid: tuple) -> str:
+    return f"{vid[0]}{vid[1]}" if vid[0] == "c" else f"{vid[0]}{vid[1]}.{vid[2]}"
+
+
+def _vertex_json(name: str, v: Vertex, digits: int) -> dict:
+    out = {"id": name, "kind": v.kind, "x": list(ball_strings(v.x, digits)),
+           "y": list(ball_strings(v.y, digits)), "params": pairs_json(v.preimages, digits)}
+    if v.also:
+        out["also"] = list(v.also)
+    return out
