@@ -50,7 +50,13 @@ from .algebra.polys import (
     substitute,
     to_fmpz_poly,
 )
-from .algebra.real_algebraic import RealAlgebraic, real_roots
+from .algebra.real_algebraic import (
+    RealAlgebraic,
+    rational_above,
+    rational_below,
+    rational_between,
+    real_roots,
+)
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
 from .curves import Curve
@@ -82,6 +88,7 @@ Window = tuple[fmpq, fmpq, fmpq, fmpq]
 _RING = mpoly_ring(RING_NAMES)
 _X, _Y, _U, _V = _RING.gens()
 _PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
+_WITNESS_TRIES = 12
 _START_BITS = 64
 
 
@@ -430,15 +437,28 @@ class Envelope:
         crit_poly = to_fmpz_poly(squarefree_part(critical)) if not critical.is_constant() \
             else None
         roots = real_roots(crit_poly, ca.lo, ca.hi) if crit_poly is not None else []
-        samples = _samples_between(roots, ca.lo, ca.hi)
+        ends: list = [ca.lo, *roots, ca.hi]
         kept: list[fmpz_mpoly] = []
-        for u0 in samples:
-            jv = to_fmpz_poly(_substitute_u(jac, u0))
-            for v0 in real_roots(jv, cb.lo, cb.hi):
-                pre = Preimage(ca, cb, RealAlgebraic.from_rational(u0), v0, {})
-                owner = self._owning_factor(pre, factors)
-                if owner is not None and not any(owner == k for k in kept):
-                    kept.append(owner)
+        for a, b in itertools.pairwise(ends):
+            if a is not None and b is not None and not a < b:
+                continue  # a root on the domain's end: no open interval there
+            # Over an open interval between critical values every branch of J = 0 crosses
+            # each vertical line; a sample where two factors meet is replaced by another.
+            for u0 in itertools.islice(_rationals_inside(a, b), _WITNESS_TRIES):
+                owners = []
+                for v0 in real_roots(to_fmpz_poly(_substitute_u(jac, u0)), cb.lo, cb.hi):
+                    pre = Preimage(ca, cb, RealAlgebraic.from_rational(u0), v0, {})
+                    owners.append(self._owning_factor(pre, factors))
+                if all(o is not None for o in owners):
+                    for o in owners:
+                        if not any(o == k for k in kept):
+                            kept.append(o)
+                    break
+            else:
+                raise NonGenericError(
+                    "two components of the implicit envelope meet on every sampled line: "
+                    "cannot tell which one carries the envelope"
+                )
         return kept
 
     def _owning_factor(self, pre: Preimage, factors: list[fmpz_mpoly]) -> fmpz_mpoly | None:
@@ -830,25 +850,38 @@ def _sign_at(p: fmpz_mpoly, var: str, value: RealAlgebraic) -> int:
     return value.sign_at(to_fmpz_poly(p))
 
 
-def _samples_between(roots: list[RealAlgebraic], lo: fmpq | None, hi: fmpq | None) -> list[fmpq]:
-    """One rational in every open interval cut from [lo, hi] by the sorted roots."""
-    from .algebra.real_algebraic import rational_above, rational_below, rational_between
+def _rationals_inside(a, b):
+    """Rationals strictly inside (a, b) (bounds rational, real algebraic or None for
+    infinite), simplest first, then spreading out: an endless generator.
 
-    if not roots:
-        if lo is not None and hi is not None:
-            return [(lo + hi) / 2]
-        if lo is not None:
-            return [lo + 1]
-        return [hi - 1] if hi is not None else [fmpq(0)]
-    out = []
-    first = rational_below(roots[0])
-    if lo is None or first > lo:
-        out.append(first if lo is None else (lo + first) / 2 if first > lo else first)
-    out += [rational_between(a, b) for a, b in itertools.pairwise(roots)]
-    last = rational_above(roots[-1])
-    if hi is None or last < hi:
-        out.append(last if hi is None else (last + hi) / 2)
-    return out
+    >>> list(itertools.islice(_rationals_inside(fmpq(0), fmpq(1)), 3))
+    [1/2, 1/3, 2/3]
+    """
+    if a is None and b is None:
+        a, b = fmpq(-1), fmpq(1)
+        yield fmpq(0)
+    if a is None:
+        start = rational_below(b)
+        yield start
+        step = 1
+        while True:
+            yield start - step
+            step += 1
+    if b is None:
+        start = rational_above(a)
+        yield start
+        step = 1
+        while True:
+            yield start + step
+            step += 1
+    frontier = [(a, b)]
+    while True:
+        nxt = []
+        for lo, hi in frontier:
+            q = rational_between(lo, hi)
+            yield q
+            nxt += [(lo, q), (q, hi)]
+        frontier = nxt
 
 
 def _compose_x(m: fmpz_mpoly, nx: fmpz_mpoly, den: fmpz_mpoly) -> fmpz_mpoly:

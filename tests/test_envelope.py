@@ -459,3 +459,13 @@ def test_translating_the_circle_translates_the_points(star_points):
             if p.x_exact == 0:
                 assert m.x_exact == shift
     assert not unmatched
+
+
+def test_implicit_equation_is_the_same_squarefree_curve_in_both_orders(star):
+    """Regression: two witnesses of one factor were both kept, so F came out squared in the
+    order (t, t⁴) ⊕ circle and its discriminant vanished identically."""
+    other = minkowski_sum("t, t**4", "cos(t), sin(t)", STAR_WINDOW)
+    f = star.implicit_equation()
+    assert other.implicit_equation() == f
+    assert f.gcd(f.derivative("y")).is_constant()
+    assert f.degrees()[:2] == (14, 8)

@@ -1,0 +1,565 @@
+"""The sweep (paper §6, Theorem 1): a certified planar graph isotopic to Γ in the window.
+
+Expected values are the paper's (Example 3) or are recomputed here independently of the
+library: the points of Γ on a rational vertical or horizontal line are counted with SymPy
+from the parameter system {x(u, v) = c, J(u, v) = 0} (resp. y = h), never with the
+library's fibers. The star (unit circle ⊕ (t, t⁴)) is computed once per module.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import Counter
+from fractions import Fraction
+
+import networkx as nx
+import pytest
+import sympy
+from flint import arb, fmpq
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic
+from minkowski_exact.analysis import minkowski_sum
+from minkowski_exact.curves import Curve
+from minkowski_exact.envelope import Envelope
+from minkowski_exact.errors import NonGenericError, WindowError
+from minkowski_exact.sweep import Sweep
+
+STAR_WINDOW = ("-1/4", "1/4", "3/4", "5/4")
+SINGULAR = {"cusp", "self_intersection"}
+DIGITS = 60  # working precision of the independent SymPy evaluations
+
+
+# -- helpers ------------------------------------------------------------------------------
+
+
+def q(text: str | int) -> fmpq:
+    f = Fraction(text)
+    return fmpq(f.numerator, f.denominator)
+
+
+def certified_sign(ball_at, start: int = 64, cap: int = 4096) -> int:
+    """The sign of the exact value enclosed by ``ball_at(bits)``, raising precision until
+    the ball excludes zero."""
+    bits = start
+    while bits <= cap:
+        b = ball_at(bits)
+        if b > 0:
+            return 1
+        if b < 0:
+            return -1
+        bits *= 2
+    raise AssertionError("the sign could not be certified")
+
+
+def line_ball(line: RealAlgebraic, bits: int = 128) -> arb:
+    line.refine_bits(bits)
+    return line.to_arb()
+
+
+def line_index(sw: Sweep, x: arb) -> int:
+    """The unique critical line whose exact value the ball ``x`` can contain."""
+    hits = [i for i, line in enumerate(sw.lines) if x.overlaps(line_ball(line))]
+    assert len(hits) == 1, f"x ball {x} meets lines {hits}"
+    return hits[0]
+
+
+def undirected(sw: Sweep) -> nx.Graph:
+    emb = sw.graph()
+    g = nx.Graph()
+    g.add_nodes_from(emb.nodes)
+    g.add_edges_from(emb.edges())
+    return g
+
+
+def check_euler(sw: Sweep) -> tuple[int, int]:
+    """Euler's formula for the embedding, recomputed from the rotation system: every
+    component with edges is a sphere (E_i − V_i + 2 face cycles), and in the plane
+    V − E + F = 1 + C. Returns (F, C)."""
+    emb = sw.graph()
+    emb.check_structure()
+    for v, w in emb.edges():
+        assert emb.has_edge(w, v), "half-edge without twin"
+    g = undirected(sw)
+    v_count, e_count = g.number_of_nodes(), g.number_of_edges()
+    assert 2 * e_count == emb.number_of_edges()
+    seen: set[tuple] = set()
+    cycles: dict[int, int] = Counter()
+    component_of = {}
+    components = list(nx.connected_components(g))
+    for k, comp in enumerate(components):
+        for n in comp:
+            component_of[n] = k
+    for v, w in emb.edges():
+        if (v, w) not in seen:
+            emb.traverse_face(v, w, mark_half_edges=seen)
+            cycles[component_of[v]] += 1
+    with_edges = 0
+    for k, comp in enumerate(components):
+        sub = g.subgraph(comp)
+        if sub.number_of_edges():
+            with_edges += 1
+            assert cycles[k] == sub.number_of_edges() - sub.number_of_nodes() + 2
+    faces = sum(cycles.values()) - with_edges + 1
+    c = len(components)
+    assert v_count - e_count + faces == 1 + c
+    assert sw.face_count == faces
+    return faces, c
+
+
+def check_arcs(sw: Sweep) -> None:
+    """Every arc runs from lines[strip] to lines[strip + 1], through its sample point on
+    x = sample_x strictly inside the strip, and is x- and y-monotone (the sample's y lies
+    strictly between the ends' y, whose order is ``y_direction``). Arcs of a strip are
+    listed bottom to top and never cross (their order at both lines agrees)."""
+    env = sw.envelope
+    g = undirected(sw)
+    arc_edges = set()
+    for arc in sw.arcs:
+        lo, hi = sw.lines[arc.strip], sw.lines[arc.strip + 1]
+        assert lo < RealAlgebraic.from_rational(arc.sample_x) < hi
+        left, right, sample = (sw.vertices[k] for k in (arc.left, arc.right, arc.sample))
+        assert sample.kind == "sample" and left.kind != "sample" and right.kind != "sample"
+        xl = env.point_ball(arc.left_pair, 128)[0]
+        xr = env.point_ball(arc.right_pair, 128)[0]
+        xs = env.point_ball(arc.sample_pair, 128)[0]
+        assert line_index(sw, xl) == arc.strip and line_index(sw, left.x) == arc.strip
+        assert line_index(sw, xr) == arc.strip + 1 and line_index(sw, right.x) == arc.strip + 1
+        assert xs.overlaps(arb(arc.sample_x)) and sample.x.overlaps(arb(arc.sample_x))
+        assert xl < xs < xr  # x-monotone: the ends are on the two sides of the sample
+        # The generating pairs belong to the vertices they are attached to.
+        assert any(arc.left_pair.same_as(p) for p in left.preimages)
+        assert any(arc.right_pair.same_as(p) for p in right.preimages)
+        assert any(arc.sample_pair.same_as(p) for p in sample.preimages)
+
+        def dy(a, b):
+            return lambda bits: env.point_ball(b, bits)[1] - env.point_ball(a, bits)[1]
+
+        assert arc.y_direction in (1, -1)
+        assert certified_sign(dy(arc.left_pair, arc.right_pair)) == arc.y_direction
+        assert certified_sign(dy(arc.left_pair, arc.sample_pair)) == arc.y_direction
+        assert certified_sign(dy(arc.sample_pair, arc.right_pair)) == arc.y_direction
+        arc_edges |= {frozenset((arc.left, arc.sample)), frozenset((arc.sample, arc.right))}
+    # The graph is exactly the arcs' two edges each; every sample has degree 2.
+    assert {frozenset(e) for e in g.edges()} == arc_edges
+    assert len(arc_edges) == 2 * len(sw.arcs)
+    for vid, vertex in sw.vertices.items():
+        assert sw.graph().nodes[vid]["vertex"] is vertex
+        if vertex.kind == "sample":
+            assert g.degree(vid) == 2
+    # Bottom-to-top order inside each strip, preserved from line to line (disjoint arcs).
+    by_strip: dict[int, list] = {}
+    for arc in sw.arcs:
+        by_strip.setdefault(arc.strip, []).append(arc)
+    for arcs in by_strip.values():
+        for a, b in itertools.pairwise(arcs):
+            assert (
+                certified_sign(
+                    lambda bits, a=a, b=b: (
+                        env.point_ball(b.sample_pair, bits)[1]
+                        - env.point_ball(a.sample_pair, bits)[1]
+                    )
+                )
+                == 1
+            )
+            for end in ("left", "right"):
+                va, vb = getattr(a, end), getattr(b, end)
+                if va != vb:
+                    pa, pb = getattr(a, end + "_pair"), getattr(b, end + "_pair")
+                    assert (
+                        certified_sign(
+                            lambda bits, pa=pa, pb=pb: (
+                                env.point_ball(pb, bits)[1] - env.point_ball(pa, bits)[1]
+                            )
+                        )
+                        == 1
+                    )
+
+
+# -- the star, independently (SymPy on the parameter system) -------------------------------
+#
+# Unit circle in the library's chart: (cos θ, sin θ) = ((1 − u²)/(1 + u²), 2u/(1 + u²)),
+# u = tan(θ/2); β(v) = (v, v⁴). Tangents parallel: cos θ + 4v³ sin θ = 0, i.e.
+# J(u, v) = u² − 8uv³ − 1 = 0. The point u = ∞ (θ = π) has a vertical tangent, never
+# parallel to (1, 4v³), so it is not on Γ.
+
+U, V = sympy.symbols("u v")
+J_STAR = U**2 - 8 * U * V**3 - 1
+
+
+def _real_params(eq: sympy.Expr, u_of_v) -> list[tuple[sympy.Float, sympy.Float]]:
+    """Real solutions (u, v) of {eq = 0, J = 0}: v runs over the real roots of the
+    squarefree resultant in u; on J = 0 the first equation is linear in u (u_of_v)."""
+    res = sympy.Poly(sympy.resultant(sympy.expand(eq), J_STAR, U), V)
+    out = []
+    for root in sympy.Poly(res.sqf_part(), V).real_roots():
+        v0 = root.evalf(DIGITS)
+        u0 = u_of_v(v0)
+        assert abs(eq.subs({U: u0, V: v0})) < sympy.Float(10) ** (20 - DIGITS)
+        assert abs(J_STAR.subs({U: u0, V: v0})) < sympy.Float(10) ** (20 - DIGITS)
+        out.append((u0, v0))
+    return out
+
+
+def star_points_on_vertical(c: fmpq) -> list[sympy.Float]:
+    """y of the points of Γ on x = c with ymin < y < ymax."""
+    cs = sympy.Rational(int(c.p), int(c.q))
+    # x = c: (1 − u²) + (v − c)(1 + u²) = 0; with u² = 8uv³ + 1 it gives
+    # u = (v − c) / (4v³(1 + c − v)).
+    eq = (1 - U**2) + (V - cs) * (1 + U**2)
+    sols = _real_params(eq, lambda v0: (v0 - cs) / (4 * v0**3 * (1 + cs - v0)))
+    ys = sorted(2 * u0 / (1 + u0**2) + v0**4 for u0, v0 in sols)
+    return _inside(ys, sympy.Rational(3, 4), sympy.Rational(5, 4))
+
+
+def star_points_on_horizontal(h: fmpq) -> list[sympy.Float]:
+    """x of the points of Γ on y = h with xmin < x < xmax."""
+    hs = sympy.Rational(int(h.p), int(h.q))
+    # y = h: 2u + (v⁴ − h)(1 + u²) = 0; with u² = 8uv³ + 1 it gives
+    # u = −(v⁴ − h) / (1 + 4v³(v⁴ − h)).
+    eq = 2 * U + (V**4 - hs) * (1 + U**2)
+    sols = _real_params(eq, lambda v0: -(v0**4 - hs) / (1 + 4 * v0**3 * (v0**4 - hs)))
+    xs = sorted((1 - u0**2) / (1 + u0**2) + v0 for u0, v0 in sols)
+    return _inside(xs, sympy.Rational(-1, 4), sympy.Rational(1, 4))
+
+
+def sym_ball(w: sympy.Float) -> arb:
+    """A ball around a SymPy value computed with DIGITS digits (error far below 1e-40)."""
+    return arb(sympy.Float(w, DIGITS).__str__(), 1e-40)
+
+
+def _inside(values, lo, hi) -> list:
+    margin = sympy.Float(10) ** -20
+    for w in values:
+        assert abs(w - lo) > margin and abs(w - hi) > margin, "too close to a side"
+    return [w for w in values if lo < w < hi]
+
+
+# -- fixtures -----------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def star():
+    return minkowski_sum("cos(t), sin(t)", "t, t**4", STAR_WINDOW)
+
+
+@pytest.fixture(scope="module")
+def star_sweep(star):
+    return Sweep(star)
+
+
+@pytest.fixture(scope="module")
+def circles():
+    return Sweep(Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2))))
+
+
+# -- 1. Paper Example 3 -------------------------------------------------------------------
+
+
+def test_star_characteristic_points_are_vertices(star, star_sweep):
+    points = star.characteristic_points()
+    assert len(points) == 13
+    with_point = [v for v in star_sweep.vertices.values() if v.point is not None]
+    assert len(with_point) == 13
+    for p in points:
+        (vertex,) = [v for v in with_point if v.point is p]
+        assert vertex.kind == p.kind and vertex.also == p.also
+        assert vertex.x.overlaps(p.x) and vertex.y.overlaps(p.y)
+        assert all(any(a.same_as(b) for b in vertex.preimages) for a in p.preimages)
+        # It sits on the critical line of its exact x.
+        assert star_sweep.lines[line_index(star_sweep, vertex.x)] == star.exact_x(p)
+    kinds = Counter(v.kind for v in star_sweep.vertices.values())
+    assert kinds == {
+        "self_intersection": 6,
+        "cusp": 4,
+        "turning_horizontal": 1,
+        "border": 2,
+        "regular": 20,
+        "sample": 38,
+    }
+    for v in star_sweep.vertices.values():
+        assert (v.point is None) == (v.kind in ("regular", "sample"))
+
+
+def test_star_critical_lines(star, star_sweep):
+    lines = star_sweep.lines
+    xs = {star.exact_x(p) for p in star.characteristic_points()} | {
+        RealAlgebraic.from_rational(q("-1/4")),
+        RealAlgebraic.from_rational(q("1/4")),
+    }
+    assert len(lines) == len(xs) == 13  # ±0.0317 border, 0 shared by three points
+    assert all(a < b for a, b in itertools.pairwise(lines))
+    assert all(any(line == x for x in xs) for line in lines)
+    assert [line == -other for line, other in zip(lines, reversed(lines), strict=True)] == [
+        True
+    ] * 13  # the picture is symmetric in x
+
+
+def test_star_euler(star_sweep):
+    faces, components = check_euler(star_sweep)
+    # Γ ∩ R is connected; 6 bounded faces: on x = 0 the degree-6 region (0.9267 < y < 1)
+    # and the degree-4 region (1 < y < 1.1295), and two small regions on each side (the
+    # loop of the cusp at x ≈ ±0.1929 and the swallowtail of the cusp at x ≈ ±0.1113).
+    assert components == 1
+    assert faces == 7
+
+
+def test_star_arcs_are_monotone_between_consecutive_lines(star_sweep):
+    check_arcs(star_sweep)
+    per_strip = Counter(a.strip for a in star_sweep.arcs)
+    assert [per_strip[i] for i in range(12)] == [0, 2, 4, 4, 4, 5, 5, 4, 4, 4, 2, 0]
+
+
+def test_star_monotone_segments_as_in_the_paper(star_sweep):
+    """The paper cuts Γ into 28 monotone segments with vertical lines through the singular
+    points only (cusps and self-intersections). The sweep also draws lines through the two
+    border points (x ≈ ±0.0317) and the window sides, so an arc that crosses such a line
+    is cut at a "regular" vertex. Merging the two arcs at every regular vertex of a line
+    through no singular point (one arc on each side) undoes exactly those extra cuts.
+
+    What comes out is 30 segments, not 28: 28 run from a singular line to the next one
+    (2 + 4 + 4 + 4 in the four strips on each side of x = 0, as in the paper's Fig. 7),
+    and 2 more run from a border point (±0.0317, 5/4) down to the self-intersection
+    (0, 1.1295) — they end on the window's top, not on a singular line, and are not among
+    the paper's 28. The 38 computed arcs are these 30 segments cut at the 8 regular
+    crossings of the lines x ≈ ±0.0317 (the window sides carry no point of Γ).
+    """
+    sw = star_sweep
+    line_of = {vid: line_index(sw, v.x) for vid, v in sw.vertices.items() if v.kind != "sample"}
+    singular_lines = {
+        line_of[vid]
+        for vid, v in sw.vertices.items()
+        if v.kind in SINGULAR or SINGULAR & set(v.also)
+    }
+    assert len(singular_lines) == 9
+    non_singular = [i for i in range(len(sw.lines)) if i not in singular_lines]
+    assert len(non_singular) == 4  # two window sides, two border lines
+
+    arcs = dict(enumerate(sw.arcs))
+    parent = {k: k for k in arcs}
+
+    def find(k):
+        while parent[k] != k:
+            k = parent[k]
+        return k
+
+    merges = 0
+    for vid, v in sw.vertices.items():
+        if v.kind != "regular" or line_of[vid] in singular_lines:
+            continue
+        ending = [k for k, a in arcs.items() if a.right == vid]
+        starting = [k for k, a in arcs.items() if a.left == vid]
+        assert len(ending) == len(starting) == 1
+        # Γ is smooth and transversal to the line there: the merged piece stays monotone.
+        assert arcs[ending[0]].y_direction == arcs[starting[0]].y_direction
+        parent[find(ending[0])] = find(starting[0])
+        merges += 1
+    segments: dict[int, list] = {}
+    for k, a in arcs.items():
+        segments.setdefault(find(k), []).append(a)
+    assert merges == 8
+    assert len(sw.arcs) == 38 == len(segments) + merges
+    assert len(segments) == 30
+
+    between_singular = 0
+    from_border = 0
+    for parts in segments.values():
+        first = min(parts, key=lambda a: a.strip)
+        last = max(parts, key=lambda a: a.strip)
+        ends = (sw.vertices[first.left], sw.vertices[last.right])
+        if all(line_of[e.id] in singular_lines for e in ends):
+            between_singular += 1
+        else:
+            assert sorted(e.kind for e in ends) == ["border", "self_intersection"]
+            from_border += 1
+    assert (between_singular, from_border) == (28, 2)
+
+
+def test_star_arc_ids_are_unique(star_sweep):
+    ids = [a.id for a in star_sweep.arcs]
+    assert len(set(ids)) == len(ids)
+    assert ids == list(range(len(ids)))
+
+
+# -- 3. Isotopy against an independent count -----------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "c",
+    [
+        "-9/40",
+        "-3/20",
+        "-1/12",
+        "-9/200",
+        "-7/200",
+        "-1/64",
+        "1/50",
+        "1/27",
+        "1/20",
+        "3/20",
+        "9/40",
+    ],
+)
+def test_star_vertical_lines_against_sympy(star_sweep, c):
+    sw = star_sweep
+    cq = q(c)
+    strips = [i for i in range(len(sw.lines) - 1) if sw.lines[i] < cq < sw.lines[i + 1]]
+    assert len(strips) == 1, "c must not be critical"
+    ys = star_points_on_vertical(cq)
+    assert len(ys) == sum(1 for a in sw.arcs if a.strip == strips[0])
+
+
+def test_star_sample_points_against_sympy(star_sweep):
+    """On each strip's own sample line the y-values agree one by one (bottom to top)."""
+    sw = star_sweep
+    for strip in sorted({a.strip for a in sw.arcs}):
+        arcs = [a for a in sw.arcs if a.strip == strip]
+        c = arcs[0].sample_x
+        ys = star_points_on_vertical(c)
+        assert len(ys) == len(arcs)
+        for arc, y in zip(arcs, ys, strict=True):
+            assert arc.sample_x == c
+            assert sw.vertices[arc.sample].y.overlaps(sym_ball(y))
+            assert sw.envelope.point_ball(arc.sample_pair, 128)[1].overlaps(sym_ball(y))
+
+
+@pytest.mark.parametrize(
+    "h",
+    [
+        "4/5",
+        "17/20",
+        "9/10",
+        "23/25",
+        "47/50",
+        "24/25",
+        "99/100",
+        "201/200",
+        "21/20",
+        "11/10",
+        "6/5",
+    ],
+)
+def test_star_horizontal_lines_against_sympy(star_sweep, h):
+    sw = star_sweep
+    hq = q(h)
+    hb = arb(hq)
+    crossing = []
+    for arc in sw.arcs:
+        yl, yr = sw.vertices[arc.left].y, sw.vertices[arc.right].y
+        assert not yl.overlaps(hb) and not yr.overlaps(hb), "h must avoid vertex y's"
+        if (yl < hb) != (yr < hb):
+            crossing.append(arc.strip)
+    xs = star_points_on_horizontal(hq)
+    assert len(xs) == len(crossing)
+    # And each crossing lies in the strip of a crossing arc (same multiset of strips).
+    found = []
+    for x in xs:
+        xb = sym_ball(x)
+        inside = [
+            i
+            for i in range(len(sw.lines) - 1)
+            if line_ball(sw.lines[i]) < xb < line_ball(sw.lines[i + 1])
+        ]
+        assert len(inside) == 1
+        found.append(inside[0])
+    assert Counter(found) == Counter(crossing)
+
+
+# -- 2. Two concentric circles --------------------------------------------------------------
+
+
+def test_two_circles(circles):
+    sw = circles
+    assert len(sw.arcs) == 12
+    faces, components = check_euler(sw)
+    assert components == 2  # the offsets of radius 3/2 and 1/2, two closed curves
+    assert faces == 3  # outside, annulus, hole
+    check_arcs(sw)
+    # Critical lines: x = ±3/2, ±1/2 (vertical turning points), 0 (horizontal ones) and
+    # the window's sides; strips hold 0, 2, 4, 4, 2, 0 arcs.
+    inner = [float(x) for x in sw.lines[1:-1]]
+    assert inner == [-1.5, -0.5, 0.0, 0.5, 1.5]
+    per_strip = Counter(a.strip for a in sw.arcs)
+    assert [per_strip[i] for i in range(len(sw.lines) - 1)] == [0, 2, 4, 4, 2, 0]
+    kinds = Counter(v.kind for v in sw.vertices.values())
+    # x = ±1/2 also cross the outer circle twice each: four regular vertices.
+    assert kinds == {"turning_vertical": 4, "turning_horizontal": 4, "regular": 4, "sample": 12}
+    # The leftmost points (θ = π) are the circles' point at infinity of s = tan(θ/2).
+    for x in (-1.5, -0.5):
+        (v,) = [
+            v
+            for v in sw.vertices.values()
+            if v.kind == "turning_vertical" and abs(float(v.x.mid()) - x) < 1e-9
+        ]
+        assert any(p.chart_a.at_infinity for p in v.preimages)
+        assert sw.graph().degree(v.id) == 4  # two arcs to the right (two half-edges each)
+    # Each closed curve is one cycle: every non-sample vertex has two arcs.
+    g = undirected(sw)
+    assert all(d == 2 for _, d in g.degree())
+
+
+# -- Minkowski sum is commutative: the same Γ whichever curve comes first ----------------
+
+@pytest.mark.parametrize(
+    ("a", "b", "window"),
+    [
+        ("t, 2*t**2", "cos(t), sin(t)", ("-1", "1", "-9/10", "2")),
+        # Regression: a duplicated witness made F = F_true² (D = 0, no lines) in one order.
+        ("t, 2*t**2 + t**3", "cos(t), sin(t)", ("-1", "1", "-9/10", "2")),
+        ("t, t**4", "cos(t), sin(t)", STAR_WINDOW),
+    ],
+)
+def test_sweep_does_not_depend_on_the_order_of_the_curves(a, b, window):
+    one = Sweep(minkowski_sum(a, b, window))
+    other = Sweep(minkowski_sum(b, a, window))
+    assert [x == y for x, y in zip(one.lines, other.lines, strict=True)] == [True] * len(one.lines)
+    assert Counter(a.strip for a in one.arcs) == Counter(a.strip for a in other.arcs)
+    assert one.face_count == other.face_count
+    kinds = Counter(v.kind for v in one.vertices.values())
+    assert kinds == Counter(v.kind for v in other.vertices.values())
+
+
+# -- 4. Property-based: polynomial curve ⊕ circle or ellipse -------------------------------
+
+WINDOWS = [("-1", "1", "-1", "2"), ("-1", "1", "-9/10", "2"), ("-3/4", "5/4", "-7/8", "3/2")]
+OTHERS = {
+    "circle 1/3": lambda: Curve.circle(fmpq(1, 3)),
+    "circle 1/2": lambda: Curve.circle(fmpq(1, 2)),
+    "circle 1": lambda: Curve.circle(1),
+    "ellipse 1/2, 1/3": lambda: Curve.ellipse(fmpq(1, 2), fmpq(1, 3)),
+}
+
+
+def test_random_sums_satisfy_the_invariants():
+    stats = Counter()
+
+    @settings(
+        max_examples=8,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+    )
+    @given(
+        a=st.integers(1, 3),
+        b=st.integers(-1, 1),
+        other=st.sampled_from(sorted(OTHERS)),
+        window=st.sampled_from(WINDOWS),
+    )
+    def check(a, b, other, window):
+        stats["total"] += 1
+        curve = Curve.parse(f"t, {a}*t**2 + {b}*t**3")
+        try:
+            sw = Sweep(minkowski_sum(curve, OTHERS[other](), window))
+            sw.arcs  # noqa: B018 - builds the graph
+        except (NonGenericError, WindowError):
+            stats["refused"] += 1
+            assume(False)
+        check_euler(sw)
+        check_arcs(sw)
+        assert sw.lines[0] == q(window[0]) and sw.lines[-1] == q(window[1])
+
+    check()
+    assert stats["total"] >= 4
+    assert stats["refused"] * 2 <= stats["total"], stats
