@@ -223,46 +223,34 @@ def build_parser() -> argparse.ArgumentParser:
     curve.add_argument("--json", action="store_true", help="print one JSON object")
     curve.set_defaults(handler=_cmd_curve)
 
-    points = sub.add_parser(
-        "points",
-        parents=[common],
+    points = _add_pair_command(
+        sub, common, "points", _cmd_points,
         help="certified characteristic points of the envelope of A ⊕ B",
         description="Turning points, cusps, inflections, self-intersections and border "
         "points of the Minkowski sum envelope, each certified (paper §5).",
     )
-    points.add_argument("a", help='first curve, e.g. "cos(t), sin(t)"')
-    points.add_argument("b", help='second curve, e.g. "t, t^4"')
     _add_output_options(points, window=True)
-    points.set_defaults(handler=_cmd_points)
 
-    graph = sub.add_parser(
-        "graph",
-        parents=[common],
+    graph = _add_pair_command(
+        sub, common, "graph", _cmd_graph,
         help="planar graph isotopic to the envelope, face degrees and boundary",
         description="The curve description graph of the envelope in the window (paper §6), "
         "every face's covering degree (crossing rule and exact count) and the boundary "
         "arcs (paper §7).",
     )
-    graph.add_argument("a", help="first curve")
-    graph.add_argument("b", help="second curve")
     _add_output_options(graph, window=True)
-    graph.set_defaults(handler=_cmd_graph)
 
-    degree = sub.add_parser(
-        "degree",
-        parents=[common],
+    degree = _add_pair_command(
+        sub, common, "degree", _cmd_degree,
         help="covering degree at a point (exit 3 on the envelope)",
         description="How many pairs (u, v) have alpha(u) + beta(v) = (X, Y): an exact count. "
         "Exit status 3 if the point lies on the envelope.",
     )
-    degree.add_argument("a", help="first curve")
-    degree.add_argument("b", help="second curve")
     degree.add_argument("x", help="x of the point (exact rational, e.g. 1/3 or 0.25)")
     degree.add_argument("y", help="y of the point")
     degree.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help=argparse.SUPPRESS)
     degree.add_argument("--json", action="store_true", help='print {"degree": N}')
-    degree.set_defaults(handler=_cmd_degree)
 
     example = sub.add_parser(
         "example",
@@ -275,6 +263,16 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output_options(example, window=False)
     example.set_defaults(handler=_cmd_example)
     return parser
+
+
+def _add_pair_command(sub, common: argparse.ArgumentParser, name: str, handler: Handler,
+                      **texts: str) -> argparse.ArgumentParser:
+    """A subcommand taking two curve specs A and B."""
+    p = sub.add_parser(name, parents=[common], **texts)
+    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)"')
+    p.add_argument("b", help='second curve, e.g. "t, t^4"')
+    p.set_defaults(handler=handler)
+    return p
 
 
 def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
