@@ -22,6 +22,7 @@ from .errors import (
     OnEnvelopeError,
     PrecisionCapError,
     RegularityError,
+    UnsupportedError,
     WindowError,
 )
 
@@ -38,6 +39,7 @@ __all__ = [
     "OnEnvelopeError",
     "PrecisionCapError",
     "RegularityError",
+    "UnsupportedError",
     "WindowError",
     "__version__",
     "minkowski_sum",

@@ -32,9 +32,9 @@ from flint import fmpq
 from .algebra.polys import arb_prec, arb_to_fmpq_interval, substitute, to_fmpz_poly
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
-from .envelope import Envelope
+from .envelope import Envelope, curve_box
 from .errors import InternalConsistencyError, NonGenericError, OnEnvelopeError
-from .sweep import Arc, Sweep
+from .sweep import Arc, Sweep, left_face_cycles, rotation
 
 __all__ = ["Cell", "Degrees", "Face", "degree_at"]
 
@@ -129,6 +129,8 @@ class Degrees:
     def __init__(self, sweep: Sweep):
         self.sweep = sweep
         self.envelope = sweep.envelope
+        #: face index (in ``faces``) on the left of each half-edge of ``sweep.framed``
+        self.half_edge_faces: dict[tuple, int] = {}
 
     @cached_property
     def cells(self) -> list[Cell]:
@@ -192,12 +194,11 @@ class Degrees:
         sw = self.sweep
         emb = sw.framed[1]
         face_of: dict[tuple, int] = {}
-        traversal = 0
-        for v, w in emb.edges():
-            if (v, w) not in face_of:
-                for a, b in _face_half_edges(emb, v, w):
-                    face_of[(a, b)] = traversal
-                traversal += 1
+        cycles = left_face_cycles(rotation(emb))
+        for k, cycle in enumerate(cycles):
+            for half_edge in cycle:
+                face_of[half_edge] = k
+        traversal = len(cycles)
         parent = list(range(traversal))
 
         def find(i: int) -> int:
@@ -233,6 +234,7 @@ class Degrees:
             below = index[find(face_of[(arc.right, arc.sample)])]
             above = index[find(face_of[(arc.sample, arc.right)])]
             arc_faces[arc.id] = (below, above)
+        self.half_edge_faces = {he: index[find(k)] for he, k in face_of.items()}
         return faces, arc_faces
 
     def _lower_half_edge(self, cell: Cell) -> tuple:
@@ -261,11 +263,15 @@ class Degrees:
         return (q, p)  # leftwards along the bottom side: its left is outside the window
 
     def _window_contains_envelope(self) -> bool:
-        return self.envelope.a.is_closed and self.envelope.b.is_closed and not any(
-            p.kind == "border" or "border" in p.also
-            for p in self.envelope.characteristic_points()) and not any(
-            v[0] == "p" and v[1] in (0, len(self.sweep.lines) - 1)
-            for v in self.sweep.vertices)
+        """Whether R strictly contains α ⊕ β ⊂ box(α) + box(β) (two closed curves): then
+        the outside of R holds no point of Γ, is connected, and has degree 0 far away."""
+        env = self.envelope
+        if not (env.a.is_closed and env.b.is_closed):
+            return False
+        a, b = curve_box(env.a), curve_box(env.b)
+        xmin, xmax, ymin, ymax = env.window
+        return (xmin < a[0] + b[0] and a[1] + b[1] < xmax
+                and ymin < a[2] + b[2] and a[3] + b[3] < ymax)
 
     def _outside_sample(self) -> tuple[fmpq, fmpq]:
         xmin, _, ymin, _ = self.envelope.window
@@ -306,18 +312,3 @@ def _line(vid: tuple, last: int) -> int:
     if vid[0] == "c":
         return 0 if vid[1].endswith("l") else last
     return vid[1]
-
-
-def _face_half_edges(emb, v, w) -> list[tuple]:
-    """The half-edges of the face to the left of (v, w).
-
-    The sweep stores rotations counter-clockwise (``ccw`` = next by increasing angle), so
-    the face on the left continues at w with the neighbour clockwise from v. (networkx's
-    own ``next_face_half_edge`` follows ``ccw``, i.e. the face on the right.)
-    """
-    out = [(v, w)]
-    a, b = w, emb[w][v]["cw"]
-    while (a, b) != (v, w):
-        out.append((a, b))
-        a, b = b, emb[b][a]["cw"]
-    return out

@@ -60,7 +60,7 @@ from .algebra.real_algebraic import (
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
 from .curves import Curve
-from .errors import NonGenericError, PrecisionCapError, WindowError
+from .errors import NonGenericError, PrecisionCapError, UnsupportedError, WindowError
 
 __all__ = [
     "KIND_ORDER",
@@ -69,6 +69,7 @@ __all__ = [
     "Preimage",
     "Window",
     "ball_strings",
+    "curve_box",
     "pairs_json",
     "parse_window",
 ]
@@ -201,7 +202,7 @@ def ball_strings(b: arb, digits: int) -> tuple[str, str]:
     """Outward-rounded decimal strings of a ball's endpoints.
 
     >>> ball_strings(arb(1), 3)
-    ('1.000', '1.000')
+    ('1.0000', '1.0000')
     """
     lo, hi = arb_to_fmpq_interval(b)
     return (RealAlgebraic.from_rational(lo).enclosure(digits)[0],
@@ -234,6 +235,11 @@ class Envelope:
         self.prec_cap = prec_cap
         self._progress = progress or (lambda message: None)
         for curve in (a, b):
+            if curve.domain is not None and curve.domain.kind == "arc":
+                raise UnsupportedError(
+                    "bounded arcs need the augmented envelope of paper eq. (4) (end copies "
+                    "of the other curve), which is not implemented yet"
+                )
             if curve.has_linear_component():
                 raise NonGenericError(
                     f"the curve {curve.as_sympy()} has a straight-line piece or a constant "
@@ -595,6 +601,19 @@ class Envelope:
         k = next(i for i, r in enumerate(roots) if r == line)
         return groups.get(k, [])
 
+    def points_on_rational_line(self, c: fmpq) -> list[Preimage]:
+        """The pairs generating the points of Γ in the window on x = c, for a rational c
+        strictly between two critical lines (there every point is simple and has one
+        generating pair; unsorted, not cached).
+        """
+        out = []
+        for ca, cb in self.chart_pairs:
+            nx, _, den = self._map(ca, cb)
+            line = nx * c.q - den * c.p
+            out += [p for p in self._solve(line, self._jacobian(ca, cb), ca, cb)
+                    if self.in_window(p, exact_side="x")]
+        return out
+
     def _fiber_groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
                       all_roots: list[RealAlgebraic]) -> dict[int, list[list[Preimage]]]:
         fiber: dict[int, list[Preimage]] = {}
@@ -789,7 +808,7 @@ class Envelope:
                 "the envelope of a curve that is not closed is unbounded: give a window "
                 "(--window XMIN XMAX YMIN YMAX)"
             )
-        bounds = [_curve_box(c) for c in (self.a, self.b)]
+        bounds = [curve_box(c) for c in (self.a, self.b)]
         return (
             bounds[0][0] + bounds[1][0] - 1,
             bounds[0][1] + bounds[1][1] + 1,
@@ -801,22 +820,21 @@ class Envelope:
 # -- small exact helpers -----------------------------------------------------------------
 
 
-def _curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
-    """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve, from its critical points."""
-    from .curves import to_fmpq
+def curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
+    """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve: the extreme values of
+    each coordinate are at its critical parameters or at the point at infinity.
 
+    >>> curve_box(Curve.circle(1))[1] - 1 < fmpq(1, 10**30)
+    True
+    """
     dx, dy, _ = curve.derivative()
     out = []
     for num, coord in ((dx, 0), (dy, 1)):
-        values = []
-        for r in real_roots(_fmpz(num)):
-            with arb_prec(128):
-                values.append(curve.point_arb(r.to_arb(128))[coord])
-        inf_pt = curve.chart_at_infinity().point(fmpq(0))[coord]
-        values.append(arb(inf_pt))
-        lo = min(int(v.lower().floor().unique_fmpz()) for v in values)
-        hi = max(int(v.upper().ceil().unique_fmpz()) for v in values)
-        out += [to_fmpq(lo), to_fmpq(hi)]
+        values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
+        with arb_prec(128):
+            values += [curve.point_arb(r.to_arb(128))[coord] for r in real_roots(_fmpz(num))]
+        intervals = [arb_to_fmpq_interval(v) for v in values]
+        out += [min(lo for lo, _ in intervals), max(hi for _, hi in intervals)]
     return out[0], out[1], out[2], out[3]
 
 

@@ -64,6 +64,12 @@ class ComplexityLimitError(MinkowskiError):
     hint = "use curves of lower degree or raise the documented limit explicitly"
 
 
+class UnsupportedError(MinkowskiError):
+    """Valid input that this version cannot treat yet (e.g. bounded arcs)."""
+
+    hint = "see the README's 'Limits and known gaps'"
+
+
 class InternalConsistencyError(MinkowskiError, AssertionError):
     """Two independent certified routes disagree. This is a bug: please report it."""
 

@@ -41,7 +41,7 @@ from .algebra.real_algebraic import RealAlgebraic, rational_between
 from .envelope import CharacteristicPoint, Envelope, Preimage
 from .errors import InternalConsistencyError, NonGenericError
 
-__all__ = ["Arc", "Sweep", "Vertex"]
+__all__ = ["Arc", "Sweep", "Vertex", "left_face_cycles", "rotation", "sorted_by_balls"]
 
 _START_BITS = 64
 
@@ -166,7 +166,7 @@ class Sweep:
         # On the window's own sides x is exact; only y is tested there.
         exact = "x" if line in (xmin, xmax) else None
         groups = [g for g in env.fiber_at(line) if self._in_window(g, exact)]
-        return _sorted_by(groups, lambda g, bits: env.point_ball(g[0], bits)[1])
+        return sorted_by_balls(groups, lambda g, bits: env.point_ball(g[0], bits)[1])
 
     def _in_window(self, group: list[Preimage], exact: str | None) -> bool:
         """Border points are in the window by construction; others are located."""
@@ -206,7 +206,7 @@ class Sweep:
             else:
                 regular.append(_Branch(vid, pair, self._slope(pair)))
         if regular:
-            regular = _sorted_by(regular, lambda b, bits: self._slope(b.pair, bits))
+            regular = sorted_by_balls(regular, lambda b, bits: self._slope(b.pair, bits))
             for b in regular:
                 b.slope = self._slope(b.pair)
             # To the right, a smaller slope is lower; to the left, a larger one.
@@ -222,15 +222,18 @@ class Sweep:
             bits *= 2
         raise NonGenericError("a vertical tangent of the envelope is not a turning point")
 
+    def points_across(self, c: fmpq) -> list[Preimage]:
+        """The pairs of the points of Γ ∩ R on x = c inside a strip, bottom to top (the
+        k-th is on the strip's k-th arc)."""
+        env = self.envelope
+        return sorted_by_balls(env.points_on_rational_line(c),
+                               lambda p, bits: env.point_ball(p, bits)[1])
+
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
                        vertices: dict[tuple, Vertex]) -> list[Arc]:
         env = self.envelope
         c = self.strip_x[i]
-        samples = [g for g in env.fiber_at(RealAlgebraic.from_rational(c))
-                   if env.in_window(g[0])]
-        if any(len(g) > 1 for g in samples):
-            raise InternalConsistencyError("a self-intersection inside a strip")
-        samples = _sorted_by(samples, lambda g, bits: env.point_ball(g[0], bits)[1])
+        samples = [[p] for p in self.points_across(c)]
         if not (len(samples) == len(rights) == len(lefts)):
             raise InternalConsistencyError(
                 f"strip {i}: {len(rights)} arcs leave the left line, {len(samples)} cross "
@@ -393,7 +396,7 @@ def _sign(ball: arb) -> int:
     raise NonGenericError("a horizontal tangent of the envelope is not a turning point")
 
 
-def _sorted_by(items: list, key: Callable[[object, int], arb]) -> list:
+def sorted_by_balls(items: list, key: Callable[[object, int], arb]) -> list:
     """Sort items by certified comparison of the balls ``key(item, bits)`` (the values
     are distinct; precision doubles until each compared pair separates)."""
 
@@ -409,3 +412,34 @@ def _sorted_by(items: list, key: Callable[[object, int], arb]) -> list:
         raise NonGenericError("two points of the envelope cannot be ordered")
 
     return sorted(items, key=functools.cmp_to_key(cmp))
+
+
+def rotation(emb: nx.PlanarEmbedding) -> dict[tuple, list[tuple]]:
+    """Each vertex's neighbours in counter-clockwise order (the sweep's convention)."""
+    return {v: list(reversed(list(emb.neighbors_cw_order(v)))) for v in emb.nodes}
+
+
+def left_face_cycles(ring: dict[tuple, list[tuple]]) -> list[list[tuple]]:
+    """The face cycles of a rotation system, each as its half-edges (v, w) with the face on
+    their left: at w the walk goes on to the neighbour clockwise from v.
+
+    >>> square = {0: [1, 3], 1: [2, 0], 2: [3, 1], 3: [0, 2]}  # counter-clockwise rings
+    >>> sorted(len(c) for c in left_face_cycles(square))
+    [4, 4]
+    """
+    position = {v: {w: i for i, w in enumerate(ws)} for v, ws in ring.items()}
+    seen: set[tuple] = set()
+    cycles = []
+    for v, ws in ring.items():
+        for w in ws:
+            if (v, w) in seen:
+                continue
+            cycle = []
+            a, b = v, w
+            while (a, b) not in seen:
+                seen.add((a, b))
+                cycle.append((a, b))
+                around = ring[b]
+                a, b = b, around[(position[b][a] - 1) % len(around)]
+            cycles.append(cycle)
+    return cycles

@@ -58,51 +58,70 @@ class SquareSystem:
         self._f = [MpolyEvaluator(p) for p in polys]
         self._jac = [[MpolyEvaluator(p.derivative(v)) for v in self.variables] for p in polys]
 
-    def _at_mid(self, balls: dict[str, arb]) -> tuple[dict[str, arb], list[arb]]:
+    def _at_mid(self, balls: dict[str, arb],
+                params: Mapping[str, arb]) -> tuple[dict[str, arb], list[arb]]:
         # Dyadic midpoints are exact, so f(m) is as tight as the precision allows.
         mid = {name: b.mid() for name, b in balls.items()}
-        return mid, [f(mid) for f in self._f]
+        return mid, [f({**params, **mid}) for f in self._f]
 
-    def excludes(self, box: Box) -> bool:
-        """True when some equation provably has no zero on the box (at the current precision)."""
+    def excludes(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
+        """True when some equation provably has no zero on the box (at the current
+        precision); ``params`` gives balls for variables that are not unknowns."""
+        params = params or {}
         balls = box_to_arb(box)
-        if any(not f(balls).contains(0) for f in self._f):
+        at_box = {**params, **balls}
+        if any(not f(at_box).contains(0) for f in self._f):
             return True
-        mid, f_mid = self._at_mid(balls)
+        mid, f_mid = self._at_mid(balls, params)
         # Mean-value form f(m) + Df(X)(X - m): much tighter than the direct one on small boxes.
         for value, row in zip(f_mid, self._jac, strict=True):
             mean = value
             for d, name in zip(row, self.variables, strict=True):
-                mean += d(balls) * (balls[name] - mid[name])
+                mean += d(at_box) * (balls[name] - mid[name])
             if not mean.contains(0):
                 return True
         return False
 
-    def unique_root(self, box: Box) -> bool:
-        """True when the Krawczyk test proves exactly one root in the box."""
-        if any(box[name][0] >= box[name][1] for name in self.variables):
-            return False
+    def krawczyk_image(self, balls: Mapping[str, arb],
+                       params: Mapping[str, arb] | None = None) -> dict[str, arb] | None:
+        """The Krawczyk operator K(X) of the box of balls ``balls`` (None if the midpoint
+        Jacobian is not invertible). K(X) inside X proves one root in X for every value of
+        the ``params`` balls; the root then lies in K(X)."""
+        params = params or {}
         n = len(self.variables)
-        balls = box_to_arb(box)
-        mid, f_mid = self._at_mid(balls)
-        jac_box = [[d(balls) for d in row] for row in self._jac]
-        jac_mid = arb_mat([[d(mid) for d in row] for row in self._jac])
+        mid, f_mid = self._at_mid(dict(balls), params)
+        at_box = {**params, **balls}
+        at_mid = {**params, **mid}
+        jac_box = [[d(at_box) for d in row] for row in self._jac]
+        jac_mid = arb_mat([[d(at_mid).mid() for d in row] for row in self._jac])
         try:
-            y_mat = jac_mid.mid().inv().mid()  # any Y is valid; J(m)^-1 makes I - Y J small
+            y_mat = jac_mid.inv().mid()  # any Y is valid; J(m)^-1 makes I - Y J small
         except ZeroDivisionError:
-            return False
+            return None
         y = y_mat.tolist()
         if not all(e.is_finite() for row in y for e in row):
-            return False
+            return None
+        out = {}
         for i, name in enumerate(self.variables):
             k_i = mid[name] - sum((y[i][j] * f_mid[j] for j in range(n)), arb(0))
             for j, name_j in enumerate(self.variables):
                 a_ij = (1 if i == j else 0) - sum((y[i][k] * jac_box[k][j] for k in range(n)),
                                                   arb(0))
                 k_i += a_ij * (balls[name_j] - mid[name_j])
-            # Compare with the exact box: K(X) inside it means the root is in the box itself.
             if not k_i.is_finite():
-                return False
+                return None
+            out[name] = k_i
+        return out
+
+    def unique_root(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
+        """True when the Krawczyk test proves exactly one root in the box."""
+        if any(box[name][0] >= box[name][1] for name in self.variables):
+            return False
+        image = self.krawczyk_image(box_to_arb(box), params)
+        if image is None:
+            return False
+        # Compare with the exact box: K(X) inside it means the root is in the box itself.
+        for name, k_i in image.items():
             lo, hi = arb_to_fmpq_interval(k_i)
             if not (box[name][0] < lo and hi < box[name][1]):
                 return False

@@ -1,0 +1,268 @@
+"""Certified polylines of envelope arcs (paper §7 step 4).
+
+An arc of the sweep is x- and y-monotone between its end vertices, so between two of its
+points P and Q it stays in their axis-parallel bounding box; so does the segment PQ. Every
+point of that box is within h = |Δx·Δy| / sqrt(Δx² + Δy²) of the diagonal PQ, and every
+point of PQ is within h of the arc (the arc crosses each perpendicular to PQ inside the
+box). So the Hausdorff distance between the sub-arc and PQ is at most h, plus the radii of
+the enclosures of P and Q and the rounding of their midpoints to floats.
+
+Points inside a strip are computed exactly where they belong: the k-th arc of a strip meets
+the rational line x = c in the k-th point of Γ ∩ R on that line (bottom to top), a certified
+solution of {x(u, v) = c, J(u, v) = 0}. Knots are added at rational midpoints until every
+segment's bound is below the tolerance (adaptive: many where the arc bends or turns
+vertical, few where it is flat).
+
+>>> from minkowski_exact.analysis import minkowski_sum
+>>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+>>> line = approximate_arc(s.sweep, s.edges()[0], 1e-3)
+>>> line.bound <= 1e-3
+True
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+from flint import arb, fmpq
+
+from .algebra.krawczyk import SquareSystem
+from .algebra.polys import MpolyEvaluator, arb_prec, eval_mpoly_arb
+from .algebra.real_algebraic import RealAlgebraic
+from .convolution import Chart
+from .envelope import _X, Preimage
+from .errors import PrecisionCapError
+from .sweep import Arc, Sweep
+
+__all__ = ["Polyline", "approximate_arc", "hausdorff_bound"]
+
+# Relative size of float rounding of a knot's midpoint, added to every bound.
+_FLOAT_ROUNDING = 4 * 2.0**-52
+_MAX_KNOTS = 200_000
+
+
+@dataclass
+class _Knot:
+    """A point of the arc: its x (exact), enclosures, and the generating pair's balls in
+    ``charts`` when it is an interior point (None at the end vertices)."""
+
+    x_value: fmpq | RealAlgebraic
+    x: arb
+    y: arb
+    charts: tuple[Chart, Chart] | None = None
+    uv: dict[str, arb] | None = None
+
+
+@dataclass
+class Polyline:
+    """A certified approximation of one arc, from its left vertex to its right vertex.
+
+    ``points`` are float pairs; ``sample_index`` is where the arc's sample vertex sits (the
+    graph splits each arc there); ``bound`` is a proven upper bound on the Hausdorff
+    distance between the arc and the polyline.
+    """
+
+    arc: Arc
+    points: list[tuple[float, float]]
+    sample_index: int
+    bound: float
+
+
+def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
+    """Upper bound on the distance between a monotone arc from p to q and the segment pq,
+    the enclosures' radii and float rounding included.
+
+    >>> round(hausdorff_bound((arb(0), arb(0)), (arb(1), arb(1))), 12)
+    0.707106781187
+    """
+    dx, dy = abs(q[0] - p[0]), abs(q[1] - p[1])
+    h = min(dx.upper(), dy.upper())
+    if dx > 0 and dy > 0:
+        h = min(h, (dx * dy / (dx * dx + dy * dy).sqrt()).upper())
+    slack = sum((c.rad() for c in (*p, *q)), arb(0)) * 2
+    scale = max(abs(c).upper() for c in (*p, *q))
+    return float((h + slack + scale * _FLOAT_ROUNDING).upper()) * (1 + 1e-15)
+
+
+class _ArcApproximator:
+    def __init__(self, sweep: Sweep, arc: Arc, tol: float):
+        self.sweep, self.arc, self.tol = sweep, arc, tol
+        self.env = sweep.envelope
+        # Enclosures a hundred times tighter than the tolerance keep the slack small.
+        self.bits = max(64, math.ceil(math.log2(100.0 / tol)) + 8)
+        self._systems: dict[tuple[Chart, Chart], SquareSystem] = {}
+        self._curvature: dict[tuple[Chart, Chart], tuple] = {}
+
+    @cached_property
+    def index_in_strip(self) -> int:
+        return [a.id for a in self.sweep.arcs if a.strip == self.arc.strip].index(self.arc.id)
+
+    def knot_at_vertex(self, vid: tuple, line: RealAlgebraic) -> _Knot:
+        vertex = self.sweep.vertices[vid]
+        x, y = self.env.point_ball(vertex.preimages[0], self.bits)
+        return _Knot(line, x, y)
+
+    def knot_at(self, c: fmpq, pair: Preimage | None = None) -> _Knot:
+        """The arc's point on x = c from a certified solve of the whole line (slow path)."""
+        if pair is None:
+            pairs = self.sweep.points_across(c)
+            pair = pairs[self.index_in_strip]
+        x, y = self.env.point_ball(pair, self.bits)
+        uv = {"u": pair.u.to_arb(self.bits + 64), "v": pair.v.to_arb(self.bits + 64)}
+        return _Knot(c, x, y, (pair.chart_a, pair.chart_b), uv)
+
+    def _system(self, charts: tuple[Chart, Chart]) -> SquareSystem:
+        if charts not in self._systems:
+            nx, _, den = self.env._map(*charts)
+            jac = self.env._jacobian(*charts)
+            self._systems[charts] = SquareSystem([nx - _X * den, jac], ("u", "v"))
+        return self._systems[charts]
+
+    def continued(self, start: _Knot, c: fmpq) -> _Knot | None:
+        """The arc's point on x = c by certified continuation from ``start``: a Krawczyk
+        test with x ranging over the whole interval between them proves one solution per
+        x in a box holding start's pair, so the branch through start reaches c inside it.
+        None when the test fails (the caller then solves the line)."""
+        if start.uv is None:
+            return None
+        system = self._system(start.charts)
+        x_range = start.x.union(arb(c))
+        # Predictor (heuristic only: the proof below does not depend on it).
+        nx, _, den = self.env._map(*start.charts)
+        jac = self.env._jacobian(*start.charts)
+        mid = {k: b.mid() for k, b in start.uv.items()}
+        g = nx - _X * den
+        at = {**mid, "x": start.x.mid()}
+        a = [[float(eval_mpoly_arb(p.derivative(v), at).mid()) for v in ("u", "v")]
+             for p in (g, jac)]
+        rhs = float(eval_mpoly_arb(den, at).mid()) * float(arb(c) - start.x.mid())
+        det = a[0][0] * a[1][1] - a[0][1] * a[1][0]
+        step = (a[1][1] * rhs / det, -a[1][0] * rhs / det) if det != 0 else (0.0, 0.0)
+        for widen in (0.5, 2.0, 8.0):
+            box = {}
+            for k, d in zip(("u", "v"), step, strict=True):
+                lo = min(float(mid[k]), float(mid[k]) + d)
+                hi = max(float(mid[k]), float(mid[k]) + d)
+                pad = widen * (hi - lo) + 1e-3 * abs(d) + 4 * float(start.uv[k].rad()) + 1e-30
+                box[k] = arb(lo).union(arb(hi)).union(start.uv[k]) + arb(0, pad)
+            image = system.krawczyk_image(box, {"x": x_range})
+            if image is None or not all(box[k].contains_interior(image[k]) for k in box):
+                continue
+            return self._polish(system, start.charts, c, image)
+        return None
+
+    def _polish(self, system: SquareSystem, charts: tuple[Chart, Chart], c: fmpq,
+                box: dict[str, arb]) -> _Knot | None:
+        """Contract the box at x = c by Krawczyk iterations until the point is tight."""
+        target = arb(self.tol) / 1000
+        for _ in range(60):
+            image = system.krawczyk_image(box, {"x": arb(c)})
+            if image is None:
+                return None
+            box = {k: image[k].intersection(box[k]) for k in box}
+            x, y = self._point(charts, box)
+            if x.rad() < target and y.rad() < target:
+                return _Knot(c, x, y, charts, box)
+        return None
+
+    def _second_derivative(self, charts: tuple[Chart, Chart]):
+        """Evaluators of (num, P1, D) with y''(x) = num·D² / P1³ along J = 0, where
+        P1 = D·V·∇Nx − Nx·V·∇D, Q1 likewise for y, V = (J_v, −J_u) and
+        num = P1·V·∇Q1 − Q1·V·∇P1 (implicit differentiation of y as a function of x)."""
+        if charts not in self._curvature:
+            nx, ny, den = self.env._map(*charts)
+            jac = self.env._jacobian(*charts)
+            ju, jv = jac.derivative("u"), jac.derivative("v")
+
+            def flow(p):
+                return jv * p.derivative("u") - ju * p.derivative("v")
+
+            p1 = den * flow(nx) - nx * flow(den)
+            q1 = den * flow(ny) - ny * flow(den)
+            num = p1 * flow(q1) - q1 * flow(p1)
+            self._curvature[charts] = tuple(MpolyEvaluator(e) for e in (num, p1, den))
+        return self._curvature[charts]
+
+    def curvature_bound(self, p: _Knot, q: _Knot) -> float | None:
+        """Δx²/8 · max |y''| over the sub-arc from p to q (plus enclosure slack), with the
+        branch enclosed by a Krawczyk box valid for every x between them; None if that
+        box cannot be proven or y'' is unbounded there (near a vertical tangent)."""
+        if p.uv is None or q.uv is None or p.charts != q.charts:
+            return None
+        system = self._system(p.charts)
+        x_range = p.x.union(q.x)
+        hull = {k: p.uv[k].union(q.uv[k]) for k in ("u", "v")}
+        box = {k: b + arb(0, float(b.rad()) + 1e-30) for k, b in hull.items()}
+        image = system.krawczyk_image(box, {"x": x_range})
+        if image is None or not all(box[k].contains_interior(image[k]) for k in box):
+            return None
+        num, p1, den = (e(box) for e in self._second_derivative(p.charts))
+        if p1.contains(0):
+            return None
+        y2 = abs(num * den * den / (p1 * p1 * p1))
+        dx = abs(q.x - p.x)
+        slack = sum((c.rad() for c in (p.x, p.y, q.x, q.y)), arb(0)) * 2
+        scale = max(abs(c).upper() for c in (p.x, p.y, q.x, q.y))
+        value = dx * dx / 8 * y2 + slack + scale * _FLOAT_ROUNDING
+        return float(value.upper()) * (1 + 1e-15) if value.is_finite() else None
+
+    def _point(self, charts: tuple[Chart, Chart], uv: dict[str, arb]) -> tuple[arb, arb]:
+        nx, ny, den = self.env._map(*charts)
+        d = eval_mpoly_arb(den, uv)
+        return eval_mpoly_arb(nx, uv) / d, eval_mpoly_arb(ny, uv) / d
+
+    def run(self) -> Polyline:
+        lines = self.sweep.lines
+        left = self.knot_at_vertex(self.arc.left, lines[self.arc.strip])
+        right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
+        sample = self.knot_at(self.arc.sample_x, self.arc.sample_pair)
+        knots = [left, sample, right]
+        bound = 0.0
+        k = 0
+        while k < len(knots) - 1:
+            p, q = knots[k], knots[k + 1]
+            b = hausdorff_bound((p.x, p.y), (q.x, q.y))
+            if b > self.tol:
+                b = min(b, self.curvature_bound(p, q) or b)
+            if b <= self.tol:
+                bound = max(bound, b)
+                k += 1
+                continue
+            if len(knots) > _MAX_KNOTS:
+                raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
+            c = _rational_midpoint(p.x_value, q.x_value)
+            knot = self.continued(p, c) or self.continued(q, c) or self.knot_at(c)
+            knots.insert(k + 1, knot)
+        index = next(i for i, kn in enumerate(knots) if kn is sample)
+        points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
+        return Polyline(self.arc, points, index, bound)
+
+
+def approximate_arc(sweep: Sweep, arc: Arc, tol: float = 1e-6) -> Polyline:
+    """A polyline within Hausdorff distance ``tol`` of ``arc`` (certified; see module doc).
+
+    The reported ``bound`` (≤ tol) is the one actually achieved.
+    """
+    if not tol > 0:
+        raise ValueError("the tolerance must be positive")
+    with arb_prec(max(64, math.ceil(math.log2(100.0 / tol)) + 72)):
+        return _ArcApproximator(sweep, arc, tol).run()
+
+
+def _rational_midpoint(a: fmpq | RealAlgebraic, b: fmpq | RealAlgebraic) -> fmpq:
+    """A rational strictly between a < b, near their middle."""
+    lo = a if isinstance(a, fmpq) else None
+    hi = b if isinstance(b, fmpq) else None
+    bits = 8
+    while True:
+        if lo is None:
+            a.refine_bits(bits)
+        if hi is None:
+            b.refine_bits(bits)
+        upper_a = lo if lo is not None else a.hi
+        lower_b = hi if hi is not None else b.lo
+        if upper_a < lower_b:
+            return (upper_a + lower_b) / 2
+        bits *= 2

@@ -1,0 +1,593 @@
+"""Covering degrees and the boundary subgraph (paper §4 Lemmas 5-6, §7 steps 2-3).
+
+Expected degrees are the paper's (Examples 1 and 3) or are recounted here independently of
+the library: when one of the two curves is a circle of radius r centred at the origin, a
+point z has exactly one preimage pair (u, v) per parameter u of the other curve with
+|z − α(u)|² = r² (the circle point β(v) = z − α(u) is then determined). So the covering
+degree at a rational z is the number of distinct real roots of one exact univariate
+polynomial, counted with SymPy's ``real_roots`` (plus the parameter at infinity of a
+rational closed curve, checked by hand). The star (unit circle ⊕ (t, t⁴)) is computed
+once per module.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from fractions import Fraction
+
+import pytest
+import sympy
+from flint import arb, fmpq
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact import Curve, OnEnvelopeError, minkowski_sum
+from minkowski_exact.cli import main
+from minkowski_exact.degree import degree_at
+from minkowski_exact.envelope import Envelope
+from minkowski_exact.errors import NonGenericError, WindowError
+
+STAR_A, STAR_B = "cos(t), sin(t)", "t, t**4"
+STAR_WINDOW = ("-1/4", "1/4", "3/4", "5/4")
+U = sympy.Symbol("u")
+
+
+# -- helpers ------------------------------------------------------------------------------
+
+
+def q(text: str | int | Fraction) -> fmpq:
+    f = Fraction(text)
+    return fmpq(f.numerator, f.denominator)
+
+
+def rat(c: object) -> sympy.Rational:
+    f = Fraction(str(c))
+    return sympy.Rational(f.numerator, f.denominator)
+
+
+def distinct_real_roots(expr: sympy.Expr) -> int:
+    """The number of distinct real roots of a polynomial in U, asserting they are simple
+    (a multiple real root would put the point on Γ, where the degree is undefined)."""
+    poly = sympy.Poly(sympy.expand(expr), U)
+    roots = sympy.real_roots(poly)
+    assert len(set(roots)) == len(roots), f"multiple real root: the test point lies on Γ ({poly})"
+    return len(roots)
+
+
+def count_around_circle(x_of_u: sympy.Expr, y_of_u: sympy.Expr, r: object, z) -> int:
+    """Independent degree of (polynomial curve u ↦ (x(u), y(u)), u ∈ ℝ) ⊕ circle(r) at z:
+    the real roots u of |z − α(u)|² − r²."""
+    zx, zy = (rat(c) for c in z)
+    return distinct_real_roots((zx - x_of_u) ** 2 + (zy - y_of_u) ** 2 - rat(r) ** 2)
+
+
+def star_count(z) -> int:
+    """Independent degree of the star: the circle is the unit circle, the other curve
+    (v, v⁴), so the count is the real roots v of (x − v)² + (y − v⁴)² − 1 (degree 8)."""
+    return count_around_circle(U, U**4, 1, z)
+
+
+def ellipse_count(a: object, b: object, r: object, z) -> int:
+    """Independent degree of ellipse(a, b) ⊕ circle(r) at z: α(u) = (a(1−u²), 2bu)/(1+u²)
+    is cleared of its denominator, and u = ∞ (θ = π, α = (−a, 0)) is added by hand."""
+    a, b, r = rat(a), rat(b), rat(r)
+    zx, zy = (rat(c) for c in z)
+    w = 1 + U**2
+    poly = (zx * w - a * (1 - U**2)) ** 2 + (zy * w - 2 * b * U) ** 2 - r**2 * w**2
+    count = distinct_real_roots(poly)
+    if (zx + a) ** 2 + zy**2 == r**2:  # the coefficient of u⁴: a root at u = ∞
+        assert sympy.Poly(sympy.expand(poly), U).degree() == 3, "double root at infinity"
+        count += 1
+    return count
+
+
+def y_below(ball: arb, y: fmpq) -> bool:
+    """Whether the exact value enclosed by ``ball`` is < y (certified both ways)."""
+    d = ball - arb(y.p) / arb(y.q)
+    assert d < 0 or d > 0, f"cannot separate {ball} from {y}"
+    return bool(d < 0)
+
+
+def locate(s, x: fmpq, y: fmpq):
+    """The face containing (x, y), for x one of the sweep's strip sample abscissae: the
+    cell whose lower and upper arcs (or frame sides) have sample points below / above."""
+    sw = s.sweep
+    assert x in sw.strip_x, "locate() works on a strip's sample line"
+    strip = sw.strip_x.index(x)
+    hits = []
+    for face in s.faces():
+        for cell in face.cells:
+            if cell.strip != strip:
+                continue
+            lo_ok = cell.below is None or y_below(sw.vertices[cell.below.sample].y, y)
+            hi_ok = cell.above is None or not y_below(sw.vertices[cell.above.sample].y, y)
+            if lo_ok and hi_ok:
+                hits.append(face)
+    assert len(hits) == 1, f"({x}, {y}) lies in {len(hits)} cells"
+    return hits[0]
+
+
+def check_faces(s, count=None) -> None:
+    """Invariants of every analysis: each bounded face's degree equals the exact count at
+    its sample (and the independent ``count`` if given), degrees are ≥ 0, the faces on
+    the two sides of every arc differ by exactly 2 (Lemma 5), and the boundary /
+    internal split is §7 step 3."""
+    faces = s.faces()
+    assert faces[-1].unbounded and not any(f.unbounded for f in faces[:-1])
+    assert [f.id for f in faces] == list(range(len(faces)))
+    for f in faces[:-1]:
+        assert f.degree is not None and f.degree >= 0
+        assert s.degree_at(f.sample) == f.degree
+        if count is not None:
+            assert count(f.sample) == f.degree, f"face {f.id} at {f.sample}"
+        for cell in f.cells:
+            assert cell.degree == f.degree
+    boundary = {a.id for a in s.boundary()}
+    internal = {a.id for a in s.internal_edges()}
+    assert boundary.isdisjoint(internal)
+    assert boundary | internal == {a.id for a in s.edges()}
+    for arc in s.edges():
+        below, above = s.degrees.arc_faces(arc)
+        assert below.id != above.id
+        assert abs(below.degree - above.degree) == 2, f"arc {arc.id}: {below} | {above}"
+        assert (arc.id in boundary) == ((below.degree == 0) != (above.degree == 0))
+
+
+# -- fixtures -----------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def star():
+    s = minkowski_sum(STAR_A, STAR_B, STAR_WINDOW)
+    s.faces()
+    return s
+
+
+@pytest.fixture(scope="module")
+def circles():
+    return minkowski_sum(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+
+
+# -- 1. Paper Example 1 / 3: the star -----------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("y", "degree"),
+    [("-2", 0), ("-1/2", 2), ("1/2", 2), ("0.95", 6), ("1.05", 4), ("1.2", 0)],
+)
+def test_star_degrees_on_the_axis(star, y, degree):
+    # Paper Example 1: 0 below y = −1, 2 up to y0 ≈ 0.9267, 6 up to 1, 4 up to
+    # y2 ≈ 1.1295, 0 above; points in and out of the window.
+    assert star_count((0, y)) == degree
+    assert star.degree_at((0, y)) == degree
+    assert degree_at(star, (0, q(y))) == degree
+
+
+def test_star_module_function_on_a_plain_envelope():
+    env = Envelope(
+        Curve.parse(STAR_A), Curve.parse(STAR_B), window=tuple(q(w) for w in STAR_WINDOW)
+    )
+    assert [degree_at(env, (0, q(y))) for y in ("-2", "-1/2", "0.95", "1.05")] == [0, 2, 6, 4]
+
+
+def test_star_axis_breakpoints_are_eq11_roots(star):
+    # Just below / above y0 and y2 (roots of eq. (11), 256y³ − 256y² − 288y + 283).
+    y0 = Fraction(92670, 100000)  # y0 = 0.926709...
+    y2 = Fraction(112950, 100000)  # y2 = 1.129545...
+    eps = Fraction(1, 10000)
+    expected = {y0 - eps: 2, y0 + eps: 6, y2 - eps: 4, y2 + eps: 0}
+    for y, d in expected.items():
+        assert star_count((0, y)) == d
+        assert star.degree_at((0, q(y))) == d
+
+
+def test_star_faces_have_even_degrees(star):
+    faces = star.faces()
+    bounded = faces[:-1]
+    assert all(f.degree % 2 == 0 for f in bounded)
+    # The window cuts Γ (two border points), so the outside degree is not known.
+    assert faces[-1].unbounded and faces[-1].degree is None
+    assert Counter(f.degree for f in bounded) == Counter({4: 5, 2: 1, 6: 1, 0: 1})
+
+
+def test_star_faces_against_the_independent_count(star):
+    check_faces(star, star_count)
+    for f in star.faces()[:-1]:
+        for cell in f.cells:
+            assert star_count(cell.sample) == f.degree, f"cell {cell.strip}.{cell.index}"
+
+
+# One point of each region, chosen on strip sample lines and checked by the independent
+# count: the five arms (degree 4), the centre (6), the cap between the border points (0)
+# and the rest of the window (2).
+STAR_REGIONS = {
+    "left arm": (("-1/6", "1"), 4),
+    "right arm": (("1/6", "1"), 4),
+    "top arm": (("-1/32", "101/100"), 4),
+    "lower left arm": (("-1/32", "23/25"), 4),
+    "lower right arm": (("1/32", "23/25"), 4),
+    "centre": (("-1/32", "19/20"), 6),
+    "cap": (("1/32", "1249/1000"), 0),
+    "rest": (("-1/6", "4/5"), 2),
+}
+
+
+def test_star_regions_are_distinct_faces(star):
+    found = {}
+    for name, ((x, y), d) in STAR_REGIONS.items():
+        assert star_count((x, y)) == d, name
+        assert star.degree_at((x, y)) == d, name
+        face = locate(star, q(x), q(y))
+        assert face.degree == d, name
+        found[name] = face.id
+    assert len(set(found.values())) == len(found), found
+    arms = {found[n] for n in found if "arm" in n}
+    assert arms == {f.id for f in star.faces() if f.degree == 4}
+
+
+def test_star_boundary_is_the_cap(star):
+    # In the window, only the cap (degree 0) borders a face of degree 0: two arcs from
+    # the border points (±0.0317, 5/4) to the top of the top arm (0, y2).
+    cap = locate(star, q("1/32"), q("1249/1000"))
+    boundary = star.boundary()
+    assert len(boundary) == 2
+    for arc in boundary:
+        faces = {f.id for f in star.degrees.arc_faces(arc)}
+        assert cap.id in faces
+        assert sorted(f.degree for f in star.degrees.arc_faces(arc)) == [0, 2]
+    assert len(star.internal_edges()) == len(star.edges()) - 2
+
+
+@pytest.mark.parametrize("point", [(0, 1), (0, -1), ("0", "1")])
+def test_star_on_gamma_raises(star, point):
+    # (0, 1): the horizontal turning point, u = π/2, v = 0 (inside the window).
+    # (0, −1): a point of the outer boundary arc of the sum (u = −π/2, v = 0), outside
+    # the window: degree_at is defined in the whole plane.
+    with pytest.raises(OnEnvelopeError):
+        star.degree_at(point)
+
+
+def test_star_boundary_neighbours_of_gamma(star):
+    # Across the boundary point (0, −1): 0 below, 2 above; across (0, 1): 6 below, 4 above.
+    eps = Fraction(1, 1000)
+    assert [star.degree_at((0, q(-1 + s * eps))) for s in (-1, 1)] == [0, 2]
+    assert [star.degree_at((0, q(1 + s * eps))) for s in (-1, 1)] == [6, 4]
+
+
+# -- 2. Two circles -----------------------------------------------------------------------
+
+
+def test_two_circles_degrees(circles):
+    half = fmpq(1, 2)
+    assert circles.degree_at((q("3/4"), 0)) == 2
+    assert circles.degree_at((0, q("-1.2"))) == 2
+    assert circles.degree_at((0, 0)) == 0
+    assert circles.degree_at((q("1/5"), q("1/5"))) == 0
+    assert circles.degree_at((2, 0)) == 0
+    assert circles.degree_at((q(-10), q(7))) == 0
+    # Preimages at the circles' points at infinity (θ = π): z = (−1, 0) + (3/10, 2/5) has
+    # u = ∞; z = (3/5, 4/5) + (−1/2, 0) has v = ∞; both in the annulus.
+    assert circles.degree_at((q("-7/10"), q("2/5"))) == 2
+    assert circles.degree_at((q("1/10"), q("4/5"))) == 2
+    env = Envelope(Curve.circle(1), Curve.circle(half))
+    assert degree_at(env, (q("-7/10"), q("2/5"))) == 2
+
+
+@pytest.mark.parametrize(
+    "point",
+    [
+        ("3/2", "0"),
+        ("-3/2", "0"),
+        ("-1/2", "0"),
+        ("1/2", "0"),
+        ("9/10", "6/5"),
+        ("3/10", "-2/5"),
+        ("0", "3/2"),
+        ("0", "-1/2"),
+    ],
+)
+def test_two_circles_on_gamma_raise(circles, point):
+    # |z| = 3/2 or 1/2 with rational z, including θ = π on both circles (−3/2, 0), (−1/2, 0).
+    with pytest.raises(OnEnvelopeError):
+        circles.degree_at(point)
+
+
+def test_two_circles_faces(circles):
+    faces = circles.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 0, 2]
+    outside = faces[-1]
+    assert outside.unbounded and outside.degree == 0
+    xmin, xmax, ymin, ymax = circles.window
+    ox, oy = outside.sample
+    assert not (xmin < ox < xmax and ymin < oy < ymax)
+    assert circles.degree_at(outside.sample) == 0
+    by_radius = {}
+    for f in faces[:-1]:
+        x, y = f.sample
+        assert xmin < x < xmax and ymin < y < ymax
+        r2 = x * x + y * y
+        kind = "hole" if r2 < fmpq(1, 4) else "annulus" if r2 < fmpq(9, 4) else "outer"
+        by_radius[kind] = f.degree
+    assert by_radius == {"hole": 0, "annulus": 2, "outer": 0}
+    check_faces(circles, lambda z: ellipse_count(1, 1, "1/2", z))
+    assert len(circles.edges()) == 12
+    assert {a.id for a in circles.boundary()} == {a.id for a in circles.edges()}
+    assert circles.internal_edges() == []
+
+
+def test_two_circles_faces_against_the_independent_count(circles):
+    # The unit circle as the "other" curve, in the rational form of ellipse_count.
+    for f in circles.faces():
+        assert ellipse_count(1, 1, "1/2", f.sample) == f.degree
+
+
+def test_two_circles_window_containing_the_envelope():
+    # A window other than the default that still contains Γ: the outside face is 0.
+    s = minkowski_sum(Curve.circle(1), Curve.circle(fmpq(1, 2)), ("-2", "2", "-7/4", "5/3"))
+    assert sorted(f.degree for f in s.faces()) == [0, 0, 0, 2]
+    assert s.faces()[-1].degree == 0
+    check_faces(s, lambda z: ellipse_count(1, 1, "1/2", z))
+
+
+def test_two_circles_window_cutting_the_envelope():
+    # The window crosses the outer circle: the outside of the window holds points of
+    # degree 2 and of degree 0, so its degree is unknown (None).
+    s = minkowski_sum(Curve.circle(1), Curve.circle(fmpq(1, 2)), ("-1", "5/4", "-1", "1"))
+    faces = s.faces()
+    assert faces[-1].unbounded and faces[-1].degree is None
+    check_faces(s, lambda z: ellipse_count(1, 1, "1/2", z))
+
+
+# Windows that contain no border point, yet not the whole envelope: the outer circle
+# (radius 3/2) runs outside the window entirely, or no part of Γ enters the window at
+# all. Outside the window there are points of degree 0, e.g. (2, 0), and of degree 2, e.g.
+# (0, 5/4) or (1, 0) — the outside face has no single degree and must be None.
+ENVELOPE_OUTSIDE_WINDOWS = {
+    "window in the hole": ("-1/5", "1/5", "-1/5", "1/5"),
+    "window in the annulus": ("9/10", "11/10", "-1/10", "1/10"),
+    "window holding the inner circle only": ("-1", "1", "-1", "1"),
+}
+
+
+# Regression: the outside face used to get a degree whenever no arc touched the window's
+# sides, even with a closed component of Γ lying wholly outside the window.
+@pytest.mark.parametrize("name", sorted(ENVELOPE_OUTSIDE_WINDOWS))
+def test_outside_degree_unknown_when_a_component_of_gamma_is_outside(name):
+    s = minkowski_sum(Curve.circle(1), Curve.circle(fmpq(1, 2)), ENVELOPE_OUTSIDE_WINDOWS[name])
+    xmin, xmax, ymin, ymax = s.window
+    outside = [
+        z
+        for z in [(q(2), q(0)), (q(0), q("5/4")), (q(-1), q("-11/10"))]
+        if not (xmin <= z[0] <= xmax and ymin <= z[1] <= ymax)
+    ]
+    assert {s.degree_at(z) for z in outside} == {0, 2}  # the outside is not of one degree
+    assert s.faces()[-1].degree is None
+
+
+# -- 3. Ellipse ⊕ circle: swallowtails ---------------------------------------------------
+
+
+@pytest.fixture(scope="module", params=["3/4", "5/4"])
+def ellipse_sum(request):
+    r = request.param
+    s = minkowski_sum(Curve.ellipse(2, 1), Curve.circle(q(r)))
+    s.faces()
+    return r, s
+
+
+def test_ellipse_faces_against_the_independent_count(ellipse_sum):
+    r, s = ellipse_sum
+    check_faces(s, lambda z: ellipse_count(2, 1, r, z))
+    faces = s.faces()
+    assert faces[-1].degree == 0 and ellipse_count(2, 1, r, faces[-1].sample) == 0
+    for f in faces[:-1]:
+        assert f.degree % 2 == 0
+        for cell in f.cells:
+            assert ellipse_count(2, 1, r, cell.sample) == f.degree
+
+
+def test_ellipse_face_degrees(ellipse_sum):
+    r, s = ellipse_sum
+    degrees = Counter(f.degree for f in s.faces())
+    if r == "3/4":
+        # r > b²/a = 1/2: a swallowtail (degree 4) at each end of the major axis, a hole of
+        # degree 0 in the middle, the annulus of degree 2, outside 0 (window's and frame's).
+        assert degrees == Counter({0: 3, 2: 1, 4: 2})
+        assert s.degree_at((0, 0)) == 0 and ellipse_count(2, 1, r, (0, 0)) == 0
+        assert ellipse_count(2, 1, r, ("-6/5", "0")) == 4
+        assert s.degree_at(("-6/5", "0")) == 4 and s.degree_at(("-13/10", "0")) == 2
+        assert s.degree_at(("6/5", "0")) == 4
+    else:
+        # r > b = 1: the two swallowtails have overlapped into one region of degree 4.
+        assert degrees == Counter({0: 2, 2: 1, 4: 1})
+        assert s.degree_at((0, 0)) == 4 and ellipse_count(2, 1, r, (0, 0)) == 4
+
+
+@pytest.mark.parametrize(
+    "point",
+    # Preimages at the ellipse's point at infinity (−2, 0): (−2, 0) + r(3/5, ±4/5) and
+    # + r(−3/5, 4/5); and at the circle's: α(u) + (−r, 0).
+    ["inf_a_1", "inf_a_2", "inf_a_3", "inf_b_1", "inf_b_2"],
+)
+def test_ellipse_points_with_a_parameter_at_infinity(ellipse_sum, point):
+    r, s = ellipse_sum
+    rr = q(r)
+    pts = {
+        "inf_a_1": (-2 + rr * q("3/5"), rr * q("4/5")),
+        "inf_a_2": (-2 + rr * q("3/5"), -rr * q("4/5")),
+        "inf_a_3": (-2 - rr * q("3/5"), rr * q("4/5")),
+        "inf_b_1": (0 - rr, q(1)),  # α(1) = (0, 1)
+        "inf_b_2": (q("6/5") - rr, q("4/5")),  # α(1/2) = (6/5, 4/5)
+    }
+    z = pts[point]
+    expected = ellipse_count(2, 1, r, z)
+    assert s.degree_at(z) == expected
+
+
+def test_ellipse_on_gamma_raises(ellipse_sum):
+    r, s = ellipse_sum
+    rr = q(r)
+    for z in [(2 + rr, 0), (-2 - rr, 0), (2 - rr, 0), (-2 + rr, 0), (0, 1 + rr), (0, 1 - rr)]:
+        with pytest.raises(OnEnvelopeError):
+            s.degree_at(z)
+
+
+# -- 4. Property-based --------------------------------------------------------------------
+
+WINDOWS = [("-1", "1", "-1", "2"), ("-3/2", "3/2", "-3/2", "5/2"), ("-7/8", "7/8", "-5/4", "9/4")]
+
+
+def test_random_polynomial_curve_plus_circle():
+    stats = Counter()
+
+    @settings(
+        max_examples=10,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+    )
+    @given(
+        a=st.integers(1, 3),
+        b=st.integers(-1, 1),
+        r=st.sampled_from(["1/3", "1/2", "1"]),
+        window=st.sampled_from(WINDOWS),
+        picks=st.lists(
+            st.tuples(st.integers(0, 10**6), st.fractions(0, 1, max_denominator=97)),
+            min_size=3,
+            max_size=3,
+        ),
+    )
+    def check(a, b, r, window, picks):
+        stats["total"] += 1
+        try:
+            s = minkowski_sum(Curve.parse(f"t, {a}*t**2 + {b}*t**3"), Curve.circle(q(r)), window)
+            s.faces()
+        except (NonGenericError, WindowError):
+            stats["refused"] += 1
+            assume(False)
+
+        def count(z):
+            return count_around_circle(U, a * U**2 + b * U**3, r, z)
+
+        check_faces(s, count)
+        # A proper embedding of ℝ whose ends leave every disk crosses a circle an even
+        # number of times: every degree is even.
+        assert all(f.degree % 2 == 0 for f in s.faces()[:-1])
+        # Random points on the strips' sample lines, located in the graph.
+        ymin, ymax = s.window[2], s.window[3]
+        for k, frac in picks:
+            x = s.sweep.strip_x[k % len(s.sweep.strip_x)]
+            y = ymin + (ymax - ymin) * q(frac)
+            if not (ymin < y < ymax):
+                continue
+            try:
+                d = s.degree_at((x, y))
+            except OnEnvelopeError:
+                continue
+            assert d == count((x, y))
+            assert locate(s, x, y).degree == d
+            stats["points"] += 1
+
+    check()
+    assert stats["total"] >= 5
+    assert stats["points"] >= 10, stats
+    assert stats["refused"] * 2 <= stats["total"], stats
+
+
+CLOSED = {
+    "ellipse 2, 1": lambda: Curve.ellipse(2, 1),
+    "ellipse 3/2, 1/2": lambda: Curve.ellipse(q("3/2"), q("1/2")),
+    "ellipse 1, 2, off centre": lambda: Curve.ellipse(1, 2, (q("1/3"), q("-1/5"))),
+}
+
+
+def test_random_closed_pairs():
+    stats = Counter()
+
+    @settings(
+        max_examples=8,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+    )
+    # Radii away from the semi-axes b and the extreme radii of curvature b²/a of these
+    # ellipses (where the envelope is degenerate and the library rightly refuses).
+    @given(other=st.sampled_from(sorted(CLOSED)), r=st.sampled_from(["1/3", "2/3", "3/4", "5/4"]))
+    def check(other, r):
+        stats["total"] += 1
+        try:
+            s = minkowski_sum(CLOSED[other](), Curve.circle(q(r)))
+            s.faces()
+        except (NonGenericError, WindowError):
+            stats["refused"] += 1
+            assume(False)
+        check_faces(s)
+        faces = s.faces()
+        assert faces[-1].degree == 0
+        assert s.degree_at(faces[-1].sample) == 0
+        assert all(f.degree % 2 == 0 for f in faces)
+
+    check()
+    assert stats["total"] >= 4
+    assert stats["refused"] * 2 <= stats["total"], stats
+
+
+# -- 5. Command line ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("x", "y", "degree"), [("0", "0.95", 6), ("0", "-1/2", 2), ("0", "1.05", 4), ("0", "-2", 0)]
+)
+def test_cli_degree_json(x, y, degree, capsys):
+    assert main(["degree", STAR_A, STAR_B, x, y, "--json"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out) == {"degree": degree}
+
+
+def test_cli_degree_with_window(capsys):
+    assert main(["degree", STAR_A, STAR_B, "0", "0.95", "--window", *STAR_WINDOW, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"degree": 6}
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "x", "y"),
+    [
+        (STAR_A, STAR_B, "0", "1"),
+        (STAR_A, STAR_B, "0", "-1"),
+        ("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)", "-3/2", "0"),
+    ],
+)
+def test_cli_degree_on_gamma_exits_3(a, b, x, y, capsys):
+    assert main(["degree", a, b, x, y, "--json"]) == 3
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith("error: ")
+    assert "envelope" in captured.err
+    assert "Traceback" not in captured.err
+
+
+@pytest.mark.parametrize("window", [None, ("-2", "2", "-2", "2")])
+def test_cli_graph_json_two_circles(window, capsys):
+    argv = ["graph", "cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)"]
+    if window is not None:
+        argv += ["--window", *window]
+    assert main([*argv, "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    faces = {f["id"]: f for f in doc["faces"]}
+    assert sorted(f["degree"] for f in doc["faces"]) == [0, 0, 0, 2]
+    assert [f["unbounded"] for f in doc["faces"]].count(True) == 1
+    assert all(f["degree"] == 0 for f in doc["faces"] if f["unbounded"])
+    assert len(doc["edges"]) == 12
+    for e in doc["edges"]:
+        below, above = faces[e["face_below"]], faces[e["face_above"]]
+        assert (e["degree_below"], e["degree_above"]) == (below["degree"], above["degree"])
+        assert abs(e["degree_below"] - e["degree_above"]) == 2
+        assert e["boundary"] == ((e["degree_below"] == 0) != (e["degree_above"] == 0))
+        assert e["boundary"] is True
+        assert sorted([e["degree_below"], e["degree_above"]]) == [0, 2]
+    for f in doc["faces"]:
+        x, y = (Fraction(c) for c in f["sample"])
+        assert ellipse_count(1, 1, "1/2", (x, y)) == f["degree"]
