@@ -53,6 +53,11 @@ class MinkowskiSumAnalysis(Envelope):
     """Envelope, graph, degrees and boundary of α ⊕ β in a window (see module docstring)."""
 
     @cached_property
+    def polylines(self) -> dict:
+        """Certified polylines computed so far, by (arc id, tolerance)."""
+        return {}
+
+    @cached_property
     def sweep(self) -> Sweep:
         """The curve description (paper §6)."""
         return Sweep(self)
@@ -89,6 +94,30 @@ class MinkowskiSumAnalysis(Envelope):
     def internal_edges(self) -> list[Arc]:
         """The arcs between two faces of positive degree (paper §7 step 3, G_i)."""
         return self.degrees.internal()
+
+    def boundary_polylines(self, tol: float = 1e-6):
+        """Certified polylines of the boundary arcs (see :mod:`minkowski_exact.export`)."""
+        from .export import boundary_polylines
+
+        return boundary_polylines(self, tol)
+
+    def region(self, tol: float = 1e-6):
+        """The sum (degree > 0) inside the window as a shapely (Multi)Polygon."""
+        from .export import region
+
+        return region(self, tol)
+
+    def faces_geojson(self, tol: float = 1e-6) -> dict:
+        """GeoJSON FeatureCollection of the faces with their degrees."""
+        from .export import faces_geojson
+
+        return faces_geojson(self, tol)
+
+    def plot(self, out, **options):
+        """Write a PNG/SVG picture (see :func:`minkowski_exact.export.plot`)."""
+        from .export import plot
+
+        return plot(self, out, **options)
 
     def graph_json(self, digits: int = 12) -> dict:
         """The ``graph --json`` document of DESIGN.md: vertices, edges, faces."""

@@ -94,13 +94,17 @@ def _cmd_curve(args: argparse.Namespace) -> int:
 
 
 def _progress_printer() -> Callable[[str], None]:
-    """Progress lines on stderr, shown once a computation has run for about a second."""
+    """Progress lines on stderr once a computation has run for about a second: a new
+    stage is always shown, repeats of one stage at most once a second."""
     start = time.monotonic()
+    last = {"at": 0.0, "stage": ""}
 
     def report(message: str) -> None:
-        elapsed = time.monotonic() - start
-        if elapsed >= 1.0:
-            print(f"[{elapsed:6.1f} s] {message} ...", file=sys.stderr, flush=True)
+        now = time.monotonic()
+        stage = message.split(":")[0]
+        if now - start >= 1.0 and (stage != last["stage"] or now - last["at"] >= 1.0):
+            print(f"[{now - start:6.1f} s] {message} ...", file=sys.stderr, flush=True)
+            last.update(at=now, stage=stage)
 
     return report
 
@@ -168,6 +172,17 @@ def _cmd_graph(args: argparse.Namespace) -> int:
         degree = "-" if f["degree"] is None else str(f["degree"])
         table.add_row(str(f["id"]), degree, label, str(arcs))
     Console().print(table)
+    return 0
+
+
+def _cmd_plot(args: argparse.Namespace) -> int:
+    """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
+    if not args.out.lower().endswith((".png", ".svg")):
+        raise CurveSpecError("--out must name a .png or .svg file")
+    analysis = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
+                         title=f"({args.a}) ⊕ ({args.b})")
+    print(f"wrote {path}")
     return 0
 
 
@@ -239,6 +254,20 @@ def build_parser() -> argparse.ArgumentParser:
         "arcs (paper §7).",
     )
     _add_output_options(graph, window=True)
+
+    plot = _add_pair_command(
+        sub, common, "plot", _cmd_plot,
+        help="picture of the faces (by degree), boundary, internal arcs and points",
+        description="Draw the Minkowski sum in the window: faces filled by covering degree, "
+        "the boundary solid, internal envelope arcs dashed (with --internal), and the "
+        "characteristic points marked as in the paper's Fig. 7.",
+    )
+    plot.add_argument("--out", required=True, help="output file, .png or .svg")
+    plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                      help="rectangle with rational corners")
+    plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
+    plot.add_argument("--tol", type=float, default=None,
+                      help="approximation tolerance (default: 1e-4 of the window diagonal)")
 
     degree = _add_pair_command(
         sub, common, "degree", _cmd_degree,

@@ -129,8 +129,6 @@ class Degrees:
     def __init__(self, sweep: Sweep):
         self.sweep = sweep
         self.envelope = sweep.envelope
-        #: face index (in ``faces``) on the left of each half-edge of ``sweep.framed``
-        self.half_edge_faces: dict[tuple, int] = {}
 
     @cached_property
     def cells(self) -> list[Cell]:
@@ -190,7 +188,7 @@ class Degrees:
         raise NonGenericError("k(u) + k(v) is orthogonal to the crossing direction on an arc")
 
     @cached_property
-    def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]]]:
+    def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]], dict[tuple, int]]:
         sw = self.sweep
         emb = sw.framed[1]
         face_of: dict[tuple, int] = {}
@@ -234,8 +232,8 @@ class Degrees:
             below = index[find(face_of[(arc.right, arc.sample)])]
             above = index[find(face_of[(arc.sample, arc.right)])]
             arc_faces[arc.id] = (below, above)
-        self.half_edge_faces = {he: index[find(k)] for he, k in face_of.items()}
-        return faces, arc_faces
+        half_edge_faces = {he: index[find(k)] for he, k in face_of.items()}
+        return faces, arc_faces, half_edge_faces
 
     def _lower_half_edge(self, cell: Cell) -> tuple:
         if cell.below is not None:
@@ -288,6 +286,11 @@ class Degrees:
     def faces(self) -> list[Face]:
         """The faces of G ∪ ∂R (the last one is outside the window)."""
         return self._faces[0]
+
+    @property
+    def half_edge_faces(self) -> dict[tuple, int]:
+        """Face index (in ``faces``) on the left of each half-edge of ``sweep.framed``."""
+        return self._faces[2]
 
     def arc_faces(self, arc: Arc) -> tuple[Face, Face]:
         """The faces below and above an arc."""

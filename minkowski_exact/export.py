@@ -1,0 +1,263 @@
+"""Geometry out: certified polylines, shapely polygons, GeoJSON and pictures.
+
+Faces are assembled combinatorially from the framed graph (its face cycles), never by
+point-in-polygon tests: each half-edge is replaced by the polyline of its arc (or a straight
+window side), so every polygon carries the certified degree of its face. The orientation
+of a cycle (outer boundary or hole) is read from the signed area of its polyline, accepted
+only when that area exceeds the perimeter times the tolerance (the most the approximation
+can move it); otherwise a finer tolerance is asked for.
+
+Shapely (extra ``geo``) and matplotlib (extra ``plot``) are imported only when used.
+
+>>> from minkowski_exact.analysis import minkowski_sum
+>>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+>>> round(region(s, 1e-4).area, 3), len(region(s, 1e-4).interiors)   # annulus: 2π
+(6.283, 1)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from .approximate import Polyline, approximate_arc
+from .errors import MinkowskiError, PrecisionCapError
+from .sweep import Arc, left_face_cycles, rotation
+
+if TYPE_CHECKING:
+    from .analysis import MinkowskiSumAnalysis
+
+__all__ = ["boundary_polylines", "faces_geojson", "plot", "region"]
+
+_MARKERS = {
+    "turning_horizontal": ("^", "turning point"),
+    "turning_vertical": (">", "turning point"),
+    "self_intersection": ("s", "self-intersection"),
+    "cusp": ("o", "cusp"),
+    "inflection": ("v", "inflection"),
+    "endpoint": ("P", "end point"),
+    "border": ("D", "border point"),
+}
+
+
+class MissingExtraError(MinkowskiError):
+    """An optional dependency (extra) is not installed."""
+
+    hint = "pip install 'minkowski_exact[geo,plot]'"
+
+
+def _shapely():
+    try:
+        import shapely.geometry
+        import shapely.ops
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise MissingExtraError("this needs shapely (the 'geo' extra)") from exc
+    return shapely
+
+
+def boundary_polylines(s: MinkowskiSumAnalysis, tol: float = 1e-6, *,
+                       internal: bool = False) -> list[Polyline]:
+    """Certified polylines of the boundary arcs (and of the internal ones if asked), each
+    within Hausdorff distance ``tol`` of its arc; ``Polyline.bound`` is the bound achieved.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> max(p.bound for p in boundary_polylines(s, 1e-5)) <= 1e-5
+    True
+    """
+    arcs = s.edges() if internal else s.boundary()
+    return [_polyline(s, arc, tol) for arc in arcs]
+
+
+def _polyline(s: MinkowskiSumAnalysis, arc: Arc, tol: float) -> Polyline:
+    """approximate_arc, remembered per (arc, tolerance) on the analysis object."""
+    key = (arc.id, tol)
+    if key not in s.polylines:
+        s.polylines[key] = approximate_arc(s.sweep, arc, tol)
+    return s.polylines[key]
+
+
+class _FaceGeometry:
+    """Face cycles of the framed graph (optionally without some arcs) as coordinate rings."""
+
+    def __init__(self, s: MinkowskiSumAnalysis, tol: float, arcs: Sequence[Arc]):
+        self.s, self.tol = s, tol
+        self.lines = {a.id: _polyline(s, a, tol) for a in arcs}
+        vertices, emb = s.sweep.framed
+        self.vertices = vertices
+        kept_samples = {a.sample for a in arcs}
+        ring = rotation(emb)
+        # Dropping an arc removes its sample vertex and the two half-edges through it.
+        self.ring = {
+            v: [w for w in ws if w[0] != "s" or w in kept_samples]
+            for v, ws in ring.items() if v[0] != "s" or v in kept_samples
+        }
+        self.by_sample = {a.sample: a for a in arcs}
+
+    def _half_edge_points(self, a: tuple, b: tuple) -> list[tuple[float, float]]:
+        for sample, forward in ((b, True), (a, False)):
+            arc = self.by_sample.get(sample)
+            if arc is None:
+                continue
+            line = self.lines[arc.id]
+            other = a if forward else b
+            piece = (line.points[: line.sample_index + 1] if other == arc.left
+                     else line.points[line.sample_index:])
+            towards_sample = forward
+            starts_left = other == arc.left
+            # piece runs left to right; orient it from a to b.
+            if starts_left != towards_sample:
+                piece = list(reversed(piece))
+            return piece
+        va, vb = self.vertices[a], self.vertices[b]
+        return [(float(va.x.mid()), float(va.y.mid())), (float(vb.x.mid()), float(vb.y.mid()))]
+
+    def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
+        """(half-edges, closed coordinate ring, orientation ±1) of each face cycle."""
+        out = []
+        for cycle in left_face_cycles(self.ring):
+            twins = set(cycle)
+            if all((b, a) in twins for a, b in cycle):
+                continue  # a tree-like cycle (both sides of dangling edges): no area
+            coords: list[tuple[float, float]] = []
+            for a, b in cycle:
+                pts = self._half_edge_points(a, b)
+                coords += pts if not coords else pts[1:]
+            out.append((cycle, coords, self._orientation(coords)))
+        return out
+
+    def _orientation(self, coords: list[tuple[float, float]]) -> int:
+        area = 0.0
+        perimeter = 0.0
+        for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True):
+            area += x0 * y1 - x1 * y0
+            perimeter += math.hypot(x1 - x0, y1 - y0)
+        area /= 2
+        # Moving every point by at most tol changes the area by at most about tol·perimeter.
+        if abs(area) <= 2 * self.tol * perimeter + 1e-12 * perimeter**2:
+            raise PrecisionCapError(
+                "a face is too thin for this tolerance to tell its outer boundary from a "
+                "hole: use a smaller tolerance"
+            )
+        return 1 if area > 0 else -1
+
+
+def _polygons(geometry: _FaceGeometry, group_of) -> dict[int, object]:
+    """Shapely polygons per face group: shell = the counter-clockwise cycle, holes = the
+    clockwise ones (the face lies on the left of every cycle)."""
+    shapely = _shapely()
+    faces = geometry.s.degrees.half_edge_faces
+    outside = len(geometry.s.faces()) - 1
+    shells: dict[int, list] = {}
+    holes: dict[int, list] = {}
+    for cycle, coords, orientation in geometry.cycles():
+        face = faces[cycle[0]]
+        if face == outside:
+            continue
+        key = group_of(face)
+        (shells if orientation > 0 else holes).setdefault(key, []).append(coords)
+    out = {}
+    for key, rings in shells.items():
+        if len(rings) != 1:
+            raise PrecisionCapError("a face inside the window has several outer boundaries")
+        out[key] = shapely.geometry.Polygon(rings[0], holes.get(key, []))
+    return out
+
+
+def region(s: MinkowskiSumAnalysis, tol: float = 1e-6):
+    """The Minkowski sum (faces of degree > 0) inside the window as a shapely (Multi)Polygon
+    with holes; only the boundary arcs are approximated (paper §7 step 4)."""
+    shapely = _shapely()
+    boundary = s.boundary()
+    # Faces joined across internal arcs (both sides of positive degree) form one region.
+    parent = list(range(len(s.faces())))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for arc in s.internal_edges():
+        below, above = s.degrees.arc_faces(arc)
+        parent[find(below.id)] = find(above.id)
+    polygons = _polygons(_FaceGeometry(s, tol, boundary), find)
+    inside = [p for key, p in polygons.items() if s.faces()[key].degree]
+    return shapely.ops.unary_union(inside) if inside else shapely.geometry.Polygon()
+
+
+def faces_geojson(s: MinkowskiSumAnalysis, tol: float = 1e-6) -> dict:
+    """A GeoJSON FeatureCollection: one Polygon per face inside the window, with its
+    covering degree (and sample point) as properties; the faces tile the window."""
+    polygons = _polygons(_FaceGeometry(s, tol, s.edges()), lambda face: face)
+    features = []
+    for key, poly in sorted(polygons.items()):
+        face = s.faces()[key]
+        rings = [list(poly.exterior.coords)] + [list(r.coords) for r in poly.interiors]
+        features.append({
+            "type": "Feature",
+            "geometry": {"type": "Polygon",
+                         "coordinates": [[list(p) for p in ring] for ring in rings]},
+            "properties": {"face": face.id, "degree": face.degree,
+                           "sample": [str(c) for c in face.sample]},
+        })
+    return {"type": "FeatureCollection", "features": features,
+            "properties": {"window": [str(w) for w in s.window], "tolerance": tol}}
+
+
+def plot(s: MinkowskiSumAnalysis, out: str | Path, *, tol: float | None = None,
+         internal: bool = True, title: str | None = None) -> Path:
+    """Draw faces filled by degree (with a legend), the boundary solid, internal envelope
+    arcs thin and dashed, and the characteristic points marked as in the paper's Fig. 7;
+    write a PNG or SVG by the file's extension."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.patches import Patch
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise MissingExtraError("plotting needs matplotlib (the 'plot' extra)") from exc
+    out = Path(out)
+    if out.suffix.lower() not in (".png", ".svg"):
+        raise ValueError("the picture must be a .png or .svg file")
+    xmin, xmax, ymin, ymax = (float(w) for w in s.window)
+    tol = tol or math.hypot(xmax - xmin, ymax - ymin) * 1e-4
+    polygons = _polygons(_FaceGeometry(s, tol, s.edges()), lambda face: face)
+    degrees = sorted({s.faces()[k].degree for k in polygons})
+    cmap = plt.get_cmap("Blues", max(len(degrees), 2) + 1)
+    colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(degrees)}
+    fig, ax = plt.subplots(figsize=(7, 7 * (ymax - ymin) / (xmax - xmin)))
+    for key, poly in polygons.items():
+        patch_x, patch_y = poly.exterior.xy
+        ax.fill(patch_x, patch_y, color=colour[s.faces()[key].degree], lw=0)
+        for hole in poly.interiors:
+            hx, hy = hole.xy
+            ax.fill(hx, hy, color="white", lw=0)
+    for arc in s.edges():
+        boundary = s.degrees.is_boundary(arc)
+        if not (boundary or internal):
+            continue
+        xs, ys = zip(*_polyline(s, arc, tol).points, strict=True)
+        ax.plot(xs, ys, ls="-" if boundary else "--", color="black" if boundary else "0.35",
+                lw=1.6 if boundary else 0.7)
+    seen = set()
+    for p in s.characteristic_points():
+        marker, label = _MARKERS[p.kind]
+        ax.plot(float(p.x.mid()), float(p.y.mid()), marker, color="crimson", ms=6,
+                mfc="none" if p.kind == "cusp" else "crimson",
+                label=None if label in seen else label, ls="none")
+        seen.add(label)
+    handles, _ = ax.get_legend_handles_labels()
+    handles += [Patch(facecolor=colour[d], edgecolor="0.5", label=f"degree {d}")
+                for d in degrees]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("equal")
+    ax.set_title(title or f"{s.a.as_sympy()} ⊕ {s.b.as_sympy()}", fontsize=9)
+    fig.savefig(out, bbox_inches="tight", dpi=150)
+    plt.close(fig)
+    return out
