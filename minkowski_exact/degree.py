@@ -142,9 +142,8 @@ class Degrees:
         for i, c in enumerate(sw.strip_x):
             env._progress(f"degrees: strip {i + 1} of {len(sw.strip_x)}")
             arcs = by_strip.get(i, [])
-            bounds = [ymin] + [b for arc in arcs for b in self._y_interval(arc)] + [ymax]
-            samples = [rational_between(bounds[2 * k], bounds[2 * k + 1])
-                       for k in range(len(arcs) + 1)]
+            gaps = self._gaps(arcs, ymin, ymax)
+            samples = [rational_between(lo, hi) for lo, hi in gaps]
             degree = degree_at(env, (c, samples[0]))
             for k, y in enumerate(samples):
                 below = arcs[k - 1] if k > 0 else None
@@ -160,15 +159,23 @@ class Degrees:
                 out.append(Cell(i, k, (c, y), below, above, degree))
         return out
 
-    def _y_interval(self, arc: Arc) -> tuple[fmpq, fmpq]:
-        """Rational bounds of the sample point's y, narrow enough to separate it from the
-        neighbouring samples (balls of distinct points eventually separate)."""
+    def _gaps(self, arcs: list[Arc], ymin: fmpq, ymax: fmpq) -> list[tuple[fmpq, fmpq]]:
+        """Rational open intervals of the sample line between consecutive arcs (and the
+        window's bottom and top): the samples' y-enclosures are refined until they are
+        pairwise disjoint and inside (ymin, ymax), which terminates as the points are
+        distinct and strictly inside the window."""
+        env = self.envelope
         bits = _START_BITS
-        lo, hi = arb_to_fmpq_interval(self.envelope.point_ball(arc.sample_pair, bits)[1])
-        while hi - lo > fmpq(1, 2**bits) and bits <= self.envelope.prec_cap:
+        while bits <= env.prec_cap:
+            ends = [ymin]
+            for arc in arcs:
+                ends += arb_to_fmpq_interval(env.point_ball(arc.sample_pair, bits)[1])
+            ends.append(ymax)
+            gaps = [(ends[2 * k], ends[2 * k + 1]) for k in range(len(arcs) + 1)]
+            if all(lo < hi for lo, hi in gaps):
+                return gaps
             bits *= 2
-            lo, hi = arb_to_fmpq_interval(self.envelope.point_ball(arc.sample_pair, bits)[1])
-        return lo, hi
+        raise NonGenericError("two arcs of the envelope cannot be separated on a sample line")
 
     def _crossing(self, arc: Arc) -> int:
         """Degree change crossing ``arc`` upwards, eq. (14), certified in arb."""
