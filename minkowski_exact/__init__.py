@@ -11,7 +11,7 @@ from __future__ import annotations
 
 __version__ = "0.1.0"  # set before the imports: the CLI reads it
 
-from .analysis import MinkowskiSumAnalysis, minkowski_sum
+from .analysis import MinkowskiSumAnalysis, OffsetAnalysis, minkowski_sum, offset
 from .curves import Curve, Domain
 from .envelope import CharacteristicPoint, Envelope
 from .errors import (
@@ -36,6 +36,7 @@ __all__ = [
     "MinkowskiError",
     "MinkowskiSumAnalysis",
     "NonGenericError",
+    "OffsetAnalysis",
     "OnEnvelopeError",
     "PrecisionCapError",
     "RegularityError",
@@ -43,4 +44,5 @@ __all__ = [
     "WindowError",
     "__version__",
     "minkowski_sum",
+    "offset",
 ]

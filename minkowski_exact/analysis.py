@@ -19,12 +19,14 @@ from functools import cached_property
 
 import networkx as nx
 
+from .algebra.polys import arb_prec, eval_poly_arb
 from .curves import Curve
 from .degree import Degrees, Face, degree_at
 from .envelope import Envelope, ball_strings, pairs_json, parse_window
+from .errors import NonGenericError
 from .sweep import Arc, Sweep, Vertex
 
-__all__ = ["MinkowskiSumAnalysis", "minkowski_sum"]
+__all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_sum", "offset"]
 
 
 def minkowski_sum(
@@ -162,3 +164,69 @@ def _vertex_json(name: str, v: Vertex, digits: int) -> dict:
     if v.also:
         out["also"] = list(v.also)
     return out
+
+
+def offset(
+    curve: Curve | str,
+    d: object,
+    window: Sequence[object] | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> OffsetAnalysis:
+    """The offsets at distance d of a curve: the Minkowski sum with a circle of radius d
+    (paper §2.2, Example 2). The untrimmed offset is the envelope (all arcs), the trimmed
+    offset its boundary; :meth:`OffsetAnalysis.side` tells the two sides apart.
+
+    >>> o = offset("t, t**2", 1, ("-2", "2", "-3/2", "3"))
+    >>> sorted(p.kind for p in o.characteristic_points()).count("cusp")
+    2
+    """
+    from .curves import to_fmpq
+
+    base = curve if isinstance(curve, Curve) else Curve.parse(curve)
+    radius = to_fmpq(d)
+    if not radius > 0:
+        from .errors import CurveSpecError
+
+        raise CurveSpecError(f"the offset distance must be positive, got {radius}")
+    return OffsetAnalysis(base, Curve.circle(radius), parse_window(window), progress=progress)
+
+
+class OffsetAnalysis(MinkowskiSumAnalysis):
+    """A curve ⊕ circle of radius d: the offsets r(t) ± d·n(t) of the curve."""
+
+    def side(self, arc: Arc) -> int:
+        """+1 if the arc is the offset on the left of the curve's direction (r + d·n with
+        n the tangent turned by +90°), -1 on the right; certified by an arb sign.
+
+        For a closed curve run counter-clockwise, the left side is the inner offset.
+        """
+        pair = arc.sample_pair
+        bits = 64
+        while bits <= self.prec_cap:
+            pair.u.refine_bits(bits)
+            pair.v.refine_bits(bits)
+            with arb_prec(bits + 64):
+                u, v = pair.u.to_arb(bits + 64), pair.v.to_arb(bits + 64)
+                dx, dy, _ = pair.chart_a.curve.derivative()
+                tx, ty = eval_poly_arb(dx, u), eval_poly_arb(dy, u)
+                cx, cy = pair.chart_b.curve.point_arb(v)
+                dot = cx * (-ty) + cy * tx
+            if dot > 0:
+                return 1
+            if dot < 0:
+                return -1
+            bits *= 2
+        raise NonGenericError("an offset arc lies on neither side (degenerate tangent)")
+
+    def untrimmed(self, tol: float = 1e-6):
+        """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""
+        from .export import boundary_polylines
+
+        return [(self.side(p.arc), p) for p in boundary_polylines(self, tol, internal=True)]
+
+    def trimmed(self, tol: float = 1e-6):
+        """Certified polylines of the true offset (the boundary arcs): [(side, Polyline)]."""
+        from .export import boundary_polylines
+
+        return [(self.side(p.arc), p) for p in boundary_polylines(self, tol)]

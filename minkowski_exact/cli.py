@@ -27,7 +27,7 @@ from rich.console import Console
 from rich.table import Table
 
 from minkowski_exact import __version__
-from minkowski_exact.analysis import minkowski_sum
+from minkowski_exact.analysis import minkowski_sum, offset
 from minkowski_exact.curves import Curve, to_fmpq
 from minkowski_exact.envelope import Envelope
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
@@ -186,6 +186,26 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_offset(args: argparse.Namespace) -> int:
+    """``offset CURVE D [--window ...] [--json]``: the offsets at distance D (curve ⊕ circle)."""
+    analysis = offset(args.curve, args.d, args.window, progress=_progress_printer())
+    arcs = [{"id": a.id, "side": "left" if analysis.side(a) > 0 else "right",
+             "trimmed": analysis.degrees.is_boundary(a)} for a in analysis.edges()]
+    if args.json:
+        doc = analysis.graph_json(args.digits)
+        for edge, info in zip(doc["edges"], arcs, strict=True):
+            edge["side"] = info["side"]
+        doc["points"] = [p.to_json(args.digits) for p in analysis.characteristic_points()]
+        print(json.dumps(doc, indent=2))
+        return 0
+    _print_points(analysis, args, title=f"offset at distance {args.d}: characteristic points")
+    for side in ("left", "right"):
+        kept = sum(1 for a in arcs if a["side"] == side and a["trimmed"])
+        total = sum(1 for a in arcs if a["side"] == side)
+        print(f"{side} offset: {total} monotone arcs untrimmed, {kept} kept by the trimming")
+    return 0
+
+
 def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
     a, b = Curve.parse(args.a), Curve.parse(args.b)
@@ -268,6 +288,17 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
     plot.add_argument("--tol", type=float, default=None,
                       help="approximation tolerance (default: 1e-4 of the window diagonal)")
+
+    off = sub.add_parser(
+        "offset", parents=[common],
+        help="offsets of a curve at distance D (curve ⊕ circle of radius D)",
+        description="The untrimmed offsets (envelope of curve ⊕ circle of radius D), their "
+        "sides, characteristic points, and the trimmed offset (the boundary).",
+    )
+    off.add_argument("curve", help='curve, e.g. "t, t^2"')
+    off.add_argument("d", help="offset distance (exact positive rational)")
+    _add_output_options(off, window=True)
+    off.set_defaults(handler=_cmd_offset)
 
     degree = _add_pair_command(
         sub, common, "degree", _cmd_degree,

@@ -1,0 +1,72 @@
+"""Offsets (paper §2.2): the parabola (t, t²) at distance 1 has one swallowtail."""
+
+from __future__ import annotations
+
+import pytest
+from flint import fmpq, fmpz_poly
+
+from minkowski_exact import CurveSpecError, offset
+from minkowski_exact.algebra.real_algebraic import real_roots
+from minkowski_exact.cli import main
+
+WINDOW = ("-2", "2", "-3/2", "3")
+
+
+@pytest.fixture(scope="module")
+def parabola():
+    return offset("t, t**2", 1, WINDOW)
+
+
+def test_swallowtail_cusps_are_the_closed_form(parabola):
+    """κ(t) = 2/(1+4t²)^{3/2} = 1 at t² = (2^{2/3} − 1)/4, i.e. (4t² + 1)³ = 4."""
+    closed_form = real_roots(fmpz_poly([-3, 0, 12, 0, 48, 0, 64]))  # (4t²+1)³ - 4
+    assert len(closed_form) == 2
+    cusps = [p for p in parabola.characteristic_points() if p.kind == "cusp"]
+    assert len(cusps) == 2
+    ts = sorted((p.preimages[0].u for p in cusps), key=float)
+    assert all(t == r for t, r in zip(ts, closed_form, strict=True))
+
+
+def test_self_intersection_on_the_axis(parabola):
+    """x = t − 2t/√(1+4t²) = 0 at t² = 3/4, where y = t² + 1/√(1+4t²) = 5/4."""
+    (si,) = [p for p in parabola.characteristic_points() if p.kind == "self_intersection"]
+    assert si.x.contains(0) and si.y.contains(fmpq(5, 4))
+    assert si.x_exact == 0
+    t2 = real_roots(fmpz_poly([-3, 0, 4]))  # 4t² = 3
+    assert sorted((q.u for q in si.preimages), key=float) == t2
+
+
+def test_trimming_drops_the_swallowtail(parabola):
+    sides = {a.id: parabola.side(a) for a in parabola.edges()}
+    inner = [a for a in parabola.edges() if sides[a.id] > 0]
+    internal = parabola.internal_edges()
+    # The swallowtail is on the concave (left) side and inside the sum; the right offset
+    # is all boundary.
+    assert internal and all(sides[a.id] > 0 for a in internal)
+    assert all(parabola.degrees.is_boundary(a) for a in parabola.edges() if sides[a.id] < 0)
+    cusp_vertices = {vid for vid, v in parabola.sweep.vertices.items() if v.kind == "cusp"}
+    for arc in parabola.boundary():
+        assert arc.left not in cusp_vertices and arc.right not in cusp_vertices
+    assert len(inner) > len([a for a in inner if parabola.degrees.is_boundary(a)])
+    trimmed = parabola.trimmed(1e-4)
+    assert len(trimmed) == len(parabola.boundary())
+    assert all(line.bound <= 1e-4 for _, line in trimmed)
+    assert len(parabola.untrimmed(1e-3)) == len(parabola.edges())
+
+
+def test_degrees_inside_the_swallowtail(parabola):
+    assert parabola.degree_at((0, "1.1")) == 4   # inside the swallowtail's triangle
+    assert parabola.degree_at((0, "0.5")) == 2   # in the tube, below it
+    assert parabola.degree_at((0, "2")) == 0     # above the trimmed offset
+
+
+def test_offset_distance_must_be_positive():
+    with pytest.raises(CurveSpecError):
+        offset("t, t**2", 0, WINDOW)
+
+
+def test_offset_cli(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["offset", "t, t^2", "1", "--window", *WINDOW]) == 0
+    out = capsys.readouterr().out
+    assert "2 cusp, 1 self_intersection" in out
+    assert "right offset: 6 monotone arcs untrimmed, 6 kept by the trimming" in out
