@@ -247,6 +247,7 @@ class Envelope:
                 )
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
+        self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
 
     # -- exact data per chart pair ------------------------------------------------------
 
@@ -258,10 +259,26 @@ class Envelope:
         return self.convolution.sum_map(ca, cb)
 
     def _jacobian(self, ca: Chart, cb: Chart) -> fmpz_mpoly:
-        jac = self.convolution.jacobian(ca, cb)
-        if jac.is_zero():
-            raise NonGenericError("the Jacobian condition vanishes identically")
-        return jac
+        """J(u, v) without its factors in one parameter alone, which have no real zero in
+        the domain (e.g. the 1 + s² of a trigonometric curve's half-angle form): they carry
+        no envelope point but would be shared with other conditions."""
+        key = (id(ca), id(cb))
+        if key not in self._jacobians:
+            jac = self.convolution.jacobian(ca, cb)
+            if jac.is_zero():
+                raise NonGenericError("the Jacobian condition vanishes identically")
+            for var, chart in (("u", ca), ("v", cb)):
+                factor = _content_in(jac, var)
+                if factor.is_constant():
+                    continue
+                if real_roots(to_fmpz_poly(factor), chart.lo, chart.hi):
+                    raise NonGenericError(
+                        f"the parallel-tangent condition holds on a whole line {var} = const: "
+                        "a straight piece or a stationary tangent makes the pair non-generic"
+                    )
+                jac = jac / factor
+            self._jacobians[key] = jac
+        return self._jacobians[key]
 
     def point_ball(self, pre: Preimage, bits: int = _START_BITS) -> tuple[arb, arb]:
         """Balls containing f(u, v) for a preimage, refined to about ``bits`` bits.
@@ -842,6 +859,22 @@ def _fmpz(p):
     from flint import fmpz_poly
 
     return fmpz_poly([int(c * p.denom()) for c in p.coeffs()])
+
+
+def _content_in(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
+    """The largest factor of p in ``var`` alone: the gcd of its coefficients as a
+    polynomial in the other parameter."""
+    k = RING_NAMES.index(var)
+    other = RING_NAMES.index("v" if var == "u" else "u")
+    groups: dict[int, dict] = {}
+    for monom, c in p.to_dict().items():
+        groups.setdefault(monom[other], {})[tuple(e if i == k else 0
+                                                  for i, e in enumerate(monom))] = c
+    content = None
+    for terms in groups.values():
+        q = _RING.from_dict(terms)
+        content = q if content is None else content.gcd(q)
+    return content if content is not None else _RING.from_dict({})
 
 
 def _leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
