@@ -29,7 +29,7 @@ from functools import cached_property
 from flint import arb, fmpq
 
 from .algebra.krawczyk import SquareSystem
-from .algebra.polys import MpolyEvaluator, arb_prec, eval_mpoly_arb
+from .algebra.polys import MpolyEvaluator, arb_prec
 from .algebra.real_algebraic import RealAlgebraic
 from .convolution import Chart
 from .envelope import _X, Preimage
@@ -94,6 +94,8 @@ class _ArcApproximator:
         self.bits = max(64, math.ceil(math.log2(100.0 / tol)) + 8)
         self._systems: dict[tuple[Chart, Chart], SquareSystem] = {}
         self._curvature: dict[tuple[Chart, Chart], tuple] = {}
+        self._denominators: dict[tuple[Chart, Chart], MpolyEvaluator] = {}
+        self._maps: dict[tuple[Chart, Chart], tuple] = {}
 
     @cached_property
     def index_in_strip(self) -> int:
@@ -113,6 +115,21 @@ class _ArcApproximator:
         uv = {"u": pair.u.to_arb(self.bits + 64), "v": pair.v.to_arb(self.bits + 64)}
         return _Knot(c, x, y, (pair.chart_a, pair.chart_b), uv)
 
+    def _denominator(self, charts: tuple[Chart, Chart]) -> MpolyEvaluator:
+        if charts not in self._denominators:
+            self._denominators[charts] = MpolyEvaluator(self.env._map(*charts)[2])
+        return self._denominators[charts]
+
+    def _normalized(self, knot: _Knot) -> _Knot:
+        """Move a knot whose parameter of a closed curve has |t| > 2 to that curve's chart at
+        infinity s = -1/t (|s| < 1/2), where the branch stays bounded and smooth."""
+        charts = list(knot.charts)
+        uv = dict(knot.uv)
+        for i, (var, own) in enumerate((("u", self.env.charts_a), ("v", self.env.charts_b))):
+            if len(own) == 2 and charts[i] is own[0] and abs(uv[var]) > 2:
+                charts[i], uv[var] = own[1], -1 / uv[var]
+        return _Knot(knot.x_value, knot.x, knot.y, (charts[0], charts[1]), uv)
+
     def _system(self, charts: tuple[Chart, Chart]) -> SquareSystem:
         if charts not in self._systems:
             nx, _, den = self.env._map(*charts)
@@ -129,15 +146,12 @@ class _ArcApproximator:
             return None
         system = self._system(start.charts)
         x_range = start.x.union(arb(c))
-        # Predictor (heuristic only: the proof below does not depend on it).
-        nx, _, den = self.env._map(*start.charts)
-        jac = self.env._jacobian(*start.charts)
+        # Predictor (heuristic only: the proof below does not depend on it): the tangent
+        # step of the branch, from G_u du + G_v dv = D dx and J_u du + J_v dv = 0.
         mid = {k: b.mid() for k, b in start.uv.items()}
-        g = nx - _X * den
         at = {**mid, "x": start.x.mid()}
-        a = [[float(eval_mpoly_arb(p.derivative(v), at).mid()) for v in ("u", "v")]
-             for p in (g, jac)]
-        rhs = float(eval_mpoly_arb(den, at).mid()) * float(arb(c) - start.x.mid())
+        a = [[float(e.mid()) for e in row] for row in system.jacobian_at(at)]
+        rhs = float(self._denominator(start.charts)(at).mid()) * float(arb(c) - start.x.mid())
         det = a[0][0] * a[1][1] - a[0][1] * a[1][0]
         step = (a[1][1] * rhs / det, -a[1][0] * rhs / det) if det != 0 else (0.0, 0.0)
         for widen in (0.5, 2.0, 8.0):
@@ -209,15 +223,17 @@ class _ArcApproximator:
         return float(value.upper()) * (1 + 1e-15) if value.is_finite() else None
 
     def _point(self, charts: tuple[Chart, Chart], uv: dict[str, arb]) -> tuple[arb, arb]:
-        nx, ny, den = self.env._map(*charts)
-        d = eval_mpoly_arb(den, uv)
-        return eval_mpoly_arb(nx, uv) / d, eval_mpoly_arb(ny, uv) / d
+        if charts not in self._maps:
+            self._maps[charts] = tuple(MpolyEvaluator(e) for e in self.env._map(*charts))
+        nx, ny, den = self._maps[charts]
+        d = den(uv)
+        return nx(uv) / d, ny(uv) / d
 
     def run(self) -> Polyline:
         lines = self.sweep.lines
         left = self.knot_at_vertex(self.arc.left, lines[self.arc.strip])
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
-        sample = self.knot_at(self.arc.sample_x, self.arc.sample_pair)
+        sample = self._normalized(self.knot_at(self.arc.sample_x, self.arc.sample_pair))
         knots = [left, sample, right]
         bound = 0.0
         k = 0
@@ -234,7 +250,7 @@ class _ArcApproximator:
                 raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
             c = _rational_midpoint(p.x_value, q.x_value)
             knot = self.continued(p, c) or self.continued(q, c) or self.knot_at(c)
-            knots.insert(k + 1, knot)
+            knots.insert(k + 1, self._normalized(knot))
         index = next(i for i, kn in enumerate(knots) if kn is sample)
         points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
         return Polyline(self.arc, points, index, bound)

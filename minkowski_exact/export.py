@@ -115,17 +115,23 @@ class _FaceGeometry:
         return [(float(va.x.mid()), float(va.y.mid())), (float(vb.x.mid()), float(vb.y.mid()))]
 
     def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
-        """(half-edges, closed coordinate ring, orientation ±1) of each face cycle."""
+        """(half-edges, closed coordinate ring, orientation ±1) of each simple face loop.
+
+        A face cycle that passes a vertex twice (a face pinched at a self-intersection) is
+        split there into simple loops, so every ring is simple: the face's outer boundary
+        and its holes may then touch at that point, as OGC polygons allow.
+        """
         out = []
         for cycle in left_face_cycles(self.ring):
-            twins = set(cycle)
-            if all((b, a) in twins for a, b in cycle):
-                continue  # a tree-like cycle (both sides of dangling edges): no area
-            coords: list[tuple[float, float]] = []
-            for a, b in cycle:
-                pts = self._half_edge_points(a, b)
-                coords += pts if not coords else pts[1:]
-            out.append((cycle, coords, self._orientation(coords)))
+            for loop in _simple_loops(cycle):
+                twins = set(loop)
+                if all((b, a) in twins for a, b in loop):
+                    continue  # both sides of dangling edges only: no area
+                coords: list[tuple[float, float]] = []
+                for a, b in loop:
+                    pts = self._half_edge_points(a, b)
+                    coords += pts if not coords else pts[1:]
+                out.append((loop, coords, self._orientation(coords)))
         return out
 
     def _orientation(self, coords: list[tuple[float, float]]) -> int:
@@ -160,10 +166,36 @@ def _polygons(geometry: _FaceGeometry, group_of) -> dict[int, object]:
         (shells if orientation > 0 else holes).setdefault(key, []).append(coords)
     out = {}
     for key, rings in shells.items():
-        if len(rings) != 1:
-            raise PrecisionCapError("a face inside the window has several outer boundaries")
-        out[key] = shapely.geometry.Polygon(rings[0], holes.get(key, []))
+        # A face may be pinched into several lobes (several outer loops); the holes are
+        # cut from their union, which keeps every hole with the lobe around it.
+        body = shapely.ops.unary_union([shapely.geometry.Polygon(r) for r in rings])
+        cut = [shapely.geometry.Polygon(r) for r in holes.get(key, [])]
+        out[key] = body.difference(shapely.ops.unary_union(cut)) if cut else body
     return out
+
+
+def _simple_loops(cycle: list[tuple]) -> list[list[tuple]]:
+    """Split a closed walk of half-edges into loops that visit each vertex once.
+
+    >>> _simple_loops([(0, 1), (1, 2), (2, 1), (1, 0)])
+    [[(1, 2), (2, 1)], [(0, 1), (1, 0)]]
+    """
+    loops = []
+    stack: list[tuple] = []
+    seen_at: dict = {}
+    for a, b in cycle:
+        seen_at.setdefault(a, len(stack))
+        stack.append((a, b))
+        if b in seen_at:
+            start = seen_at[b]
+            loop = stack[start:]
+            del stack[start:]
+            for v, _ in loop:
+                seen_at.pop(v, None)
+            loops.append(loop)
+    if stack:
+        loops.append(stack)
+    return loops
 
 
 def region(s: MinkowskiSumAnalysis, tol: float = 1e-6):
@@ -191,20 +223,27 @@ def region(s: MinkowskiSumAnalysis, tol: float = 1e-6):
 def faces_geojson(s: MinkowskiSumAnalysis, tol: float = 1e-6) -> dict:
     """A GeoJSON FeatureCollection: one Polygon per face inside the window, with its
     covering degree (and sample point) as properties; the faces tile the window."""
+    shapely = _shapely()
     polygons = _polygons(_FaceGeometry(s, tol, s.edges()), lambda face: face)
     features = []
     for key, poly in sorted(polygons.items()):
         face = s.faces()[key]
-        rings = [list(poly.exterior.coords)] + [list(r.coords) for r in poly.interiors]
+        geometry = shapely.geometry.mapping(poly)
         features.append({
             "type": "Feature",
-            "geometry": {"type": "Polygon",
-                         "coordinates": [[list(p) for p in ring] for ring in rings]},
+            "geometry": {"type": geometry["type"],
+                         "coordinates": _lists(geometry["coordinates"])},
             "properties": {"face": face.id, "degree": face.degree,
                            "sample": [str(c) for c in face.sample]},
         })
     return {"type": "FeatureCollection", "features": features,
             "properties": {"window": [str(w) for w in s.window], "tolerance": tol}}
+
+
+def _lists(coords):
+    """Shapely's nested coordinate tuples as JSON lists."""
+    return [_lists(c) for c in coords] if isinstance(coords[0], tuple | list) and \
+        not isinstance(coords[0][0], float | int) else [list(c) for c in coords]
 
 
 def plot(s: MinkowskiSumAnalysis, out: str | Path, *, tol: float | None = None,

@@ -113,6 +113,10 @@ class SquareSystem:
             out[name] = k_i
         return out
 
+    def jacobian_at(self, values: Mapping[str, arb]) -> list[list[arb]]:
+        """Balls of the Jacobian matrix at ``values`` (unknowns and parameters)."""
+        return [[d(values) for d in row] for row in self._jac]
+
     def unique_root(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
         """True when the Krawczyk test proves exactly one root in the box."""
         if any(box[name][0] >= box[name][1] for name in self.variables):

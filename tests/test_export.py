@@ -1,0 +1,348 @@
+"""Certified polylines, shapely regions, GeoJSON faces and plots (paper §7 step 4).
+
+The certified Hausdorff bounds are re-checked independently of the library: for the star
+(unit circle ⊕ (t, t⁴)) the envelope Γ is the pair of offset curves
+r(t) ± n(t), r = (t, t⁴), n = (−4t³, 1)/√(16t⁶ + 1), so the distance from a polyline vertex
+to Γ is found with numpy (dense samples) and mpmath (50 digits, a stationary point of the
+squared distance). Areas are checked against exact values (the annulus of two circles has
+area 2π) and against each other (region vs. the GeoJSON faces). The star takes several
+seconds to build: it is computed once per module, and so are the polylines per tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from itertools import combinations
+
+import mpmath
+import numpy as np
+import pytest
+import shapely.geometry
+import shapely.ops
+from shapely.validation import explain_validity
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.approximate import approximate_arc
+from minkowski_exact.cli import main
+
+STAR_A, STAR_B = "cos(t), sin(t)", "t, t**4"
+STAR_WINDOW = ("-1/4", "1/4", "3/4", "5/4")
+CIRCLE_A, CIRCLE_B = "cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)"
+# Total length of the annulus' boundary: circles of radii 3/2 and 1/2.
+CIRCLES_PERIMETER = 2 * math.pi * 1.5 + 2 * math.pi * 0.5
+
+
+# -- fixtures -----------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def star():
+    s = minkowski_sum(STAR_A, STAR_B, STAR_WINDOW)
+    s.faces()
+    return s
+
+
+@pytest.fixture(scope="module")
+def circles():
+    s = minkowski_sum(CIRCLE_A, CIRCLE_B)
+    s.faces()
+    return s
+
+
+@pytest.fixture(scope="module")
+def star_geojson(star):
+    return star.faces_geojson(1e-3), 1e-3
+
+
+@pytest.fixture(scope="module")
+def circles_geojson(circles):
+    return circles.faces_geojson(1e-3), 1e-3
+
+
+# -- helpers ------------------------------------------------------------------------------
+
+
+def window_box(s) -> shapely.geometry.Polygon:
+    xmin, xmax, ymin, ymax = (float(w) for w in s.window)
+    return shapely.geometry.box(xmin, ymin, xmax, ymax)
+
+
+def vertex_xy(s, vid) -> tuple[float, float]:
+    v = s.sweep.vertices[vid]
+    return float(v.x.mid()), float(v.y.mid())
+
+
+def polygon_of(feature) -> shapely.geometry.Polygon:
+    rings = feature["geometry"]["coordinates"]
+    return shapely.geometry.Polygon(rings[0], rings[1:])
+
+
+class StarEnvelope:
+    """Γ of unit circle ⊕ (t, t⁴): the offset curves (t, t⁴) + σ·(−4t³, 1)/√(16t⁶ + 1)."""
+
+    T_RANGE = 2.0  # |t| ≤ 2 covers every point of Γ anywhere near the window
+    SAMPLES = 40_001
+
+    def __init__(self):
+        t = np.linspace(-self.T_RANGE, self.T_RANGE, self.SAMPLES)
+        w = np.sqrt(16 * t**6 + 1)
+        self.t = t
+        self.branches = {
+            sigma: (t - sigma * 4 * t**3 / w, t**4 + sigma / w) for sigma in (1, -1)
+        }
+
+    @staticmethod
+    def point(t, sigma):
+        w = mpmath.sqrt(16 * t**6 + 1)
+        return t - sigma * 4 * t**3 / w, t**4 + sigma / w
+
+    @staticmethod
+    def tangent(t, sigma):
+        w = mpmath.sqrt(16 * t**6 + 1)
+        dw = 48 * t**5 / w
+        return (1 - sigma * (12 * t**2 * w - 4 * t**3 * dw) / w**2,
+                4 * t**3 - sigma * dw / w**2)
+
+    def distance(self, x0: float, y0: float, bound: float = 0.0) -> float:
+        """An upper bound (exact up to 1e-40) on the distance from (x0, y0) to Γ: the
+        distance to a point of Γ, the nearest sample refined by mpmath (50 digits) to a
+        stationary point of the squared distance (kept only if it is nearer). Stops early
+        once a point of Γ within ``bound`` is found."""
+        best = math.inf
+        with mpmath.workdps(50):
+            px, py = mpmath.mpf(x0), mpmath.mpf(y0)
+            for sigma, (xs, ys) in self.branches.items():
+                d2 = (xs - x0) ** 2 + (ys - y0) ** 2
+                i = int(np.argmin(d2))
+                t0 = mpmath.mpf(float(self.t[i]))
+                candidates = [t0]
+
+                def slope(t, sigma=sigma):
+                    (x, y), (dx, dy) = self.point(t, sigma), self.tangent(t, sigma)
+                    return (x - px) * dx + (y - py) * dy
+
+                try:
+                    step = mpmath.mpf(self.T_RANGE) / self.SAMPLES
+                    candidates.append(mpmath.findroot(
+                        slope, (t0 - step, t0 + step), solver="secant",
+                        tol=mpmath.mpf(10) ** -40, maxsteps=50))
+                except (ValueError, ZeroDivisionError):
+                    pass
+                for t in candidates:
+                    x, y = self.point(t, sigma)
+                    best = min(best, float(mpmath.hypot(x - px, y - py)))
+                if best <= bound:
+                    break
+        return best
+
+
+# -- 1. certified bounds of the star's boundary, checked independently --------------------
+
+
+@pytest.fixture(scope="module")
+def star_curve():
+    return StarEnvelope()
+
+
+@pytest.mark.parametrize("tol", [1e-3, 1e-6, 1e-9])
+def test_star_boundary_polylines_are_within_their_certified_bound(star, star_curve, tol):
+    lines = star.boundary_polylines(tol)
+    assert {line.arc.id for line in lines} == {a.id for a in star.boundary()}
+    for line in lines:
+        assert 0 < line.bound <= tol
+        assert len(line.points) >= 2
+        assert 0 <= line.sample_index < len(line.points)
+        xs = [p[0] for p in line.points]
+        assert xs == sorted(xs), "an arc is x-monotone, its polyline runs left to right"
+        for x0, y0 in line.points:
+            d = star_curve.distance(x0, y0, line.bound)
+            assert d <= line.bound + 1e-12, (
+                f"vertex ({x0!r}, {y0!r}) of arc {line.arc.id} is {d:.3e} from Γ, "
+                f"certified bound {line.bound:.3e}")
+
+
+def test_star_region_boundary_polylines_match_vertices(star):
+    """Consecutive boundary polylines share end vertices with the graph."""
+    for line in star.boundary_polylines(1e-3):
+        for end, vid in ((line.points[0], line.arc.left), (line.points[-1], line.arc.right)):
+            assert math.dist(end, vertex_xy(star, vid)) <= 1e-3
+
+
+# -- 2. every arc of the star window ------------------------------------------------------
+
+
+def test_star_all_arcs_approximated(star, star_curve):
+    tol = 1e-4
+    assert len(star.edges()) > len(star.boundary())  # internal arcs are included
+    for arc in star.edges():
+        line = approximate_arc(star.sweep, arc, tol)
+        assert line.arc.id == arc.id
+        assert 0 < line.bound <= tol
+        assert math.dist(line.points[0], vertex_xy(star, arc.left)) <= tol
+        assert math.dist(line.points[-1], vertex_xy(star, arc.right)) <= tol
+        xs = [p[0] for p in line.points]
+        assert xs == sorted(xs)
+        # The sample vertex lies where the arc's sample x says.
+        assert line.points[line.sample_index][0] == pytest.approx(float(arc.sample_x), abs=tol)
+        # Spot check against the independent envelope: first, sample and last vertex.
+        for x0, y0 in (line.points[0], line.points[line.sample_index], line.points[-1]):
+            assert star_curve.distance(x0, y0) <= line.bound + 1e-12
+
+
+def test_approximate_arc_rejects_a_non_positive_tolerance(circles):
+    with pytest.raises(ValueError):
+        approximate_arc(circles.sweep, circles.edges()[0], 0.0)
+
+
+# -- 3. two circles: the annulus ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("tol", [1e-3, pytest.param(1e-5, marks=pytest.mark.slow)])
+def test_circles_region_is_the_annulus(circles, tol):
+    r = circles.region(tol)
+    assert r.geom_type == "Polygon"
+    assert r.is_valid
+    assert len(r.interiors) == 1
+    assert abs(r.area - 2 * math.pi) <= tol * CIRCLES_PERIMETER + 1e-9
+    assert r.contains(shapely.geometry.Point(1, 0))
+    assert r.contains(shapely.geometry.Point(0, 1.4))
+    assert not r.contains(shapely.geometry.Point(0, 0))
+    assert not r.contains(shapely.geometry.Point(2, 0))
+    # Boundary vertices are within tol of the true circles.
+    for line in circles.boundary_polylines(tol):
+        for x, y in line.points:
+            rho = math.hypot(x, y)
+            assert min(abs(rho - 1.5), abs(rho - 0.5)) <= line.bound + 1e-12
+
+
+# -- 4. GeoJSON faces tile the window -----------------------------------------------------
+
+
+@pytest.mark.parametrize("which", ["star", "circles"])
+def test_faces_geojson_tiles_the_window(which, request):
+    s = request.getfixturevalue(which)
+    gj, tol = request.getfixturevalue(f"{which}_geojson")
+    assert gj["type"] == "FeatureCollection"
+    assert gj["features"]
+    degree_of = {f.id: f.degree for f in s.faces()}
+    polygons = []
+    perimeter = 0.0
+    for feature in gj["features"]:
+        assert feature["type"] == "Feature"
+        geom = feature["geometry"]
+        assert geom["type"] == "Polygon"
+        for ring in geom["coordinates"]:
+            assert len(ring) >= 4
+            assert ring[0] == ring[-1], "GeoJSON rings are closed"
+        props = feature["properties"]
+        assert isinstance(props["degree"], int) and not isinstance(props["degree"], bool)
+        assert props["degree"] >= 0
+        assert props["degree"] % 2 == 0, "closed curves (or lines) cover with even degree"
+        assert props["degree"] == degree_of[props["face"]]
+        # Validity is tested separately (below); the tiling checks need valid geometry.
+        poly = shapely.make_valid(polygon_of(feature))
+        assert poly.area > 0
+        sample = shapely.geometry.Point(*(float(Fraction(c)) for c in props["sample"]))
+        assert poly.contains(sample) or poly.distance(sample) <= tol
+        polygons.append(poly)
+        perimeter += poly.length
+    assert len({f["properties"]["face"] for f in gj["features"]}) == len(polygons)
+    window = window_box(s)
+    slack = 1e-9 * window.area + tol * perimeter
+    assert abs(sum(p.area for p in polygons) - window.area) <= slack
+    for p, q in combinations(polygons, 2):
+        assert p.intersection(q).area <= slack
+    union = shapely.ops.unary_union(polygons)
+    assert window.difference(union).area <= slack
+    assert union.difference(window).area <= slack
+
+
+@pytest.mark.parametrize("which", [
+    # Regression: the star's degree-2 face is pinched at (0, 1.1295); it used to be
+    # written as one self-touching ring instead of a shell and a hole touching it.
+    "star",
+    "circles",
+])
+def test_faces_geojson_polygons_are_valid(which, request):
+    gj, _ = request.getfixturevalue(f"{which}_geojson")
+    for feature in gj["features"]:
+        poly = polygon_of(feature)
+        assert poly.is_valid, (feature["properties"], explain_validity(poly))
+
+
+def test_circles_geojson_degrees(circles_geojson):
+    gj, _ = circles_geojson
+    by_degree = sorted((f["properties"]["degree"], polygon_of(f).area) for f in gj["features"])
+    # Faces inside the window: the annulus (degree 2), the inner disc and the rest (0).
+    assert [d for d, _ in by_degree] == [0, 0, 2]
+    annulus = by_degree[-1][1]
+    assert abs(annulus - 2 * math.pi) <= 1e-3 * CIRCLES_PERIMETER + 1e-9
+
+
+# -- 5. pictures through the command line -------------------------------------------------
+
+
+@pytest.mark.parametrize("ext", ["png", "svg"])
+def test_plot_cli_writes_picture(ext, tmp_path, capsys):
+    out = tmp_path / f"annulus.{ext}"
+    code = main(["plot", CIRCLE_A, CIRCLE_B, "--window", "-3", "3", "-3", "3",
+                 "--tol", "0.02", "--internal", "--out", str(out)])
+    assert code == 0
+    assert out.exists() and out.stat().st_size > 0
+    assert str(out) in capsys.readouterr().out
+    if ext == "png":
+        import matplotlib.image
+
+        pixels = matplotlib.image.imread(out)
+        height, width = pixels.shape[:2]
+        assert width > 300 and height > 300
+        assert pixels.std() > 0, "the picture is not blank"
+    else:
+        text = out.read_text()
+        assert "<svg" in text and "</svg>" in text
+
+
+def test_plot_cli_bad_extension_exits_2(tmp_path, capsys):
+    out = tmp_path / "annulus.jpg"
+    try:
+        code = main(["plot", CIRCLE_A, CIRCLE_B, "--out", str(out)])
+    except SystemExit as exc:  # argparse-style exit is acceptable too
+        code = exc.code
+    assert code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error:")
+    assert "Traceback" not in err
+    assert not out.exists()
+
+
+def test_plot_api_on_star(star, tmp_path):
+    out = star.plot(tmp_path / "star.svg", tol=1e-3, title="star")
+    assert out.exists() and out.stat().st_size > 0
+    with pytest.raises(ValueError):
+        star.plot(tmp_path / "star.jpg", tol=1e-3)
+
+
+# -- 6. the star's region against its faces -----------------------------------------------
+
+
+def test_star_region_against_faces(star, star_geojson):
+    tol = 1e-6
+    r = star.region(tol)
+    assert r.is_valid
+    window = window_box(star)
+    gj, gj_tol = star_geojson
+    zero = [f for f in gj["features"] if f["properties"]["degree"] == 0]
+    positive = [f for f in gj["features"] if f["properties"]["degree"] > 0]
+    assert len(zero) == 1, "the only degree-0 face in the window is the top cap"
+    cap = polygon_of(zero[0])
+    assert cap.centroid.y > 1.13  # above y2 ≈ 1.1295
+    perimeter = sum(polygon_of(f).length for f in gj["features"])
+    slack = gj_tol * perimeter + tol * r.length + 1e-9
+    assert abs(r.area - (window.area - cap.area)) <= slack
+    assert abs(r.area - sum(polygon_of(f).area for f in positive)) <= slack
+    assert r.symmetric_difference(window.difference(cap)).area <= slack
+    # Points of known degree (DESIGN.md): degree 2 at (0, 0.8), 6 at (0, 0.95), 0 at (0, 1.2).
+    assert r.contains(shapely.geometry.Point(0, 0.8))
+    assert r.contains(shapely.geometry.Point(0, 0.95))
+    assert not r.contains(shapely.geometry.Point(0, 1.2))
