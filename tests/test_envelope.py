@@ -469,3 +469,16 @@ def test_implicit_equation_is_the_same_squarefree_curve_in_both_orders(star):
     assert other.implicit_equation() == f
     assert f.gcd(f.derivative("y")).is_constant()
     assert f.degrees()[:2] == (14, 8)
+
+
+def test_trig_curve_whose_jacobian_carries_the_half_angle_denominator():
+    """Regression: for trig curves J(u, v) has the factor 1 + u² (no real zero), which the
+    zero-curvature condition shares; the pair was refused as 'not zero-dimensional'."""
+    s = minkowski_sum("cos(t) + 1/5*cos(2*t), sin(t) - 1/5*sin(2*t)", Curve.circle(fmpq(1, 4)))
+    kinds = Counter(p.kind for p in s.characteristic_points())
+    # Three-fold symmetric: the inner offset has three swallowtails (two cusps and one
+    # self-intersection each); two horizontal and two vertical turning points per side.
+    assert kinds == {"cusp": 6, "self_intersection": 3, "turning_horizontal": 4,
+                     "turning_vertical": 4}
+    degrees = sorted(f.degree for f in s.faces())
+    assert degrees == [0, 0, 0, 2, 4, 4, 4]
