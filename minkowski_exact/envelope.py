@@ -60,10 +60,17 @@ from .algebra.real_algebraic import (
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
 from .curves import Curve
-from .errors import NonGenericError, PrecisionCapError, UnsupportedError, WindowError
+from .errors import (
+    ComplexityLimitError,
+    NonGenericError,
+    PrecisionCapError,
+    UnsupportedError,
+    WindowError,
+)
 
 __all__ = [
     "KIND_ORDER",
+    "MAX_CURVE_DEGREE",
     "CharacteristicPoint",
     "Envelope",
     "Preimage",
@@ -90,6 +97,9 @@ _RING = mpoly_ring(RING_NAMES)
 _X, _Y, _U, _V = _RING.gens()
 _PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
 _WITNESS_TRIES = 12
+#: Largest degree of a curve's rational parameterization accepted by default (the degree of
+#: the implicit envelope grows like the product of the two degrees).
+MAX_CURVE_DEGREE = 12
 _START_BITS = 64
 
 
@@ -227,6 +237,7 @@ class Envelope:
         convolution: Convolution | None = None,
         *,
         prec_cap: int = DEFAULT_PREC_CAP,
+        max_degree: int = MAX_CURVE_DEGREE,
         progress: Callable[[str], None] | None = None,
     ) -> None:
         self.a, self.b = a, b
@@ -235,6 +246,12 @@ class Envelope:
         self.prec_cap = prec_cap
         self._progress = progress or (lambda message: None)
         for curve in (a, b):
+            if curve.degree > max_degree:
+                raise ComplexityLimitError(
+                    f"a curve of degree {curve.degree} exceeds the limit {max_degree} "
+                    "(the eliminations grow like the product of the degrees); pass "
+                    "max_degree=... to try anyway"
+                )
             if curve.domain is not None and curve.domain.kind == "arc":
                 raise UnsupportedError(
                     "bounded arcs need the augmented envelope of paper eq. (4) (end copies "
