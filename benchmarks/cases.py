@@ -89,9 +89,9 @@ def all_cases() -> list[Case]:
 
 # windows containing the inner structure; a side must not pass through a
 # characteristic point (WindowError otherwise)
-POWER_WINDOW = ("-1/2", "1/2", "1/3", "5/4")
+POWER_WINDOW = ("-7/11", "7/11", "2/7", "13/10")
 POWER_WINDOWS: dict[int, tuple[str, str, str, str]] = {}
-RANDOM_WINDOW = ("-1", "1", "-1", "1")
+RANDOM_WINDOW = ("-9/7", "9/7", "-13/11", "11/9")
 RANDOM_WINDOWS: dict[int, tuple[str, str, str, str]] = {}
 
 

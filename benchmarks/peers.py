@@ -48,7 +48,8 @@ def build(timeout: float = 300) -> tuple[Path | None, str]:
     """(directory with the peer binary, note). The directory is None if unavailable."""
     if not (PEER_DIR / "main.cpp").exists():
         return None, f"CGAL peer sources not found in {PEER_DIR}"
-    missing = [pkg for pkg, h in HEADERS.items() if not Path(h).exists()]
+    missing = [pkg for pkg, h in HEADERS.items()
+               if not Path(h).exists() and not any(Path("/usr/include").glob("*/" + Path(h).name))]
     if shutil.which(os.environ.get("CXX", "g++")) is None:
         missing.append("g++")
     if missing:
