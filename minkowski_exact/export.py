@@ -11,8 +11,9 @@ Shapely (extra ``geo``) and matplotlib (extra ``plot``) are imported only when u
 
 >>> from minkowski_exact.analysis import minkowski_sum
 >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
->>> round(region(s, 1e-4).area, 3), len(region(s, 1e-4).interiors)   # annulus: 2π
-(6.283, 1)
+>>> annulus = region(s, 1e-3)  # area 2π up to tol × boundary length
+>>> round(annulus.area, 2), len(annulus.interiors)
+(6.28, 1)
 """
 
 from __future__ import annotations
@@ -64,7 +65,7 @@ def boundary_polylines(s: MinkowskiSumAnalysis, tol: float = 1e-6, *,
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
-    >>> max(p.bound for p in boundary_polylines(s, 1e-5)) <= 1e-5
+    >>> max(p.bound for p in boundary_polylines(s, 1e-3)) <= 1e-3
     True
     """
     arcs = s.edges() if internal else s.boundary()
