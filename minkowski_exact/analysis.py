@@ -18,8 +18,9 @@ from collections.abc import Callable, Sequence
 from functools import cached_property
 
 import networkx as nx
+from flint import arb
 
-from .algebra.polys import arb_prec, eval_poly_arb
+from .algebra.polys import certified_sign, eval_poly_arb
 from .curves import Curve
 from .degree import Degrees, Face, degree_at
 from .envelope import Envelope, ball_strings, pairs_json, parse_window
@@ -202,22 +203,16 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         For a closed curve run counter-clockwise, the left side is the inner offset.
         """
         pair = arc.sample_pair
-        bits = 64
-        while bits <= self.prec_cap:
-            pair.u.refine_bits(bits)
-            pair.v.refine_bits(bits)
-            with arb_prec(bits + 64):
-                u, v = pair.u.to_arb(bits + 64), pair.v.to_arb(bits + 64)
-                dx, dy, _ = pair.chart_a.curve.derivative()
-                tx, ty = eval_poly_arb(dx, u), eval_poly_arb(dy, u)
-                cx, cy = pair.chart_b.curve.point_arb(v)
-                dot = cx * (-ty) + cy * tx
-            if dot > 0:
-                return 1
-            if dot < 0:
-                return -1
-            bits *= 2
-        raise NonGenericError("an offset arc lies on neither side (degenerate tangent)")
+        dx, dy, _ = pair.chart_a.curve.derivative()
+
+        def dot(bits: int) -> arb:
+            balls = pair.balls(bits)
+            tx, ty = eval_poly_arb(dx, balls["u"]), eval_poly_arb(dy, balls["u"])
+            cx, cy = pair.chart_b.curve.point_arb(balls["v"])
+            return cx * (-ty) + cy * tx
+
+        return certified_sign(dot, self.prec_cap, NonGenericError(
+            "an offset arc lies on neither side (degenerate tangent)"))
 
     def untrimmed(self, tol: float = 1e-6):
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""

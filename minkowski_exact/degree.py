@@ -27,9 +27,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
-from flint import fmpq
+from flint import arb, fmpq
 
-from .algebra.polys import arb_prec, arb_to_fmpq_interval, substitute, to_fmpz_poly
+from .algebra.polys import arb_to_fmpq_interval, certified_sign, substitute, to_fmpz_poly
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
 from .envelope import Envelope, curve_box
@@ -181,18 +181,14 @@ class Degrees:
         """Degree change crossing ``arc`` upwards, eq. (14), certified in arb."""
         env = self.envelope
         pair = arc.sample_pair
-        bits = _START_BITS
-        while bits <= env.prec_cap:
-            pair.u.refine_bits(bits)
-            pair.v.refine_bits(bits)
-            with arb_prec(bits + 64):
-                change = env.convolution.degree_change(
-                    pair.chart_a, pair.chart_b, pair.u.to_arb(bits + 64),
-                    pair.v.to_arb(bits + 64))
-            if change is not None:
-                return change
-            bits *= 2
-        raise NonGenericError("k(u) + k(v) is orthogonal to the crossing direction on an arc")
+
+        def term(bits: int) -> arb:
+            balls = pair.balls(bits)
+            return env.convolution.crossing_term(pair.chart_a, pair.chart_b, balls["u"],
+                                                 balls["v"])
+
+        return 2 * certified_sign(term, env.prec_cap, NonGenericError(
+            "k(u) + k(v) is orthogonal to the crossing direction on an arc"))
 
     @cached_property
     def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]], dict[tuple, int]]:

@@ -42,6 +42,7 @@ from .algebra.krawczyk import box_to_arb, krawczyk_unique
 from .algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
+    certified_sign,
     eval_mpoly_arb,
     irreducible_factors,
     mpoly_ring,
@@ -139,6 +140,12 @@ class Preimage:
     box: dict[str, tuple[fmpq, fmpq]]
     #: for a border point: the window side it solves exactly ("left", "right", ...)
     side: str | None = None
+
+    def balls(self, bits: int) -> dict[str, arb]:
+        """{"u": ball, "v": ball} after refining both to about ``bits`` bits."""
+        self.u.refine_bits(bits)
+        self.v.refine_bits(bits)
+        return {"u": self.u.to_arb(bits + 64), "v": self.v.to_arb(bits + 64)}
 
     def same_as(self, other: Preimage) -> bool:
         """Exact equality of the parameter pairs (same charts, equal algebraic numbers)."""
@@ -302,11 +309,9 @@ class Envelope:
 
         The parameters are refined first, then f is evaluated in arb.
         """
-        pre.u.refine_bits(bits)
-        pre.v.refine_bits(bits)
         nx, ny, den = self._map(pre.chart_a, pre.chart_b)
         with arb_prec(bits + 64):
-            vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64)}
+            vals = pre.balls(bits)
             d = eval_mpoly_arb(den, vals)
             return eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
 
@@ -315,12 +320,10 @@ class Envelope:
         V = (J_v, -J_u) of the parameter plane. Their ratio is the slope of Γ there; both
         vanish exactly at cusps and the first at vertical turning points.
         """
-        pre.u.refine_bits(bits)
-        pre.v.refine_bits(bits)
         nx, ny, den = self._map(pre.chart_a, pre.chart_b)
         jac = self._jacobian(pre.chart_a, pre.chart_b)
         with arb_prec(bits + 64):
-            vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64)}
+            vals = pre.balls(bits)
             ju, jv = (eval_mpoly_arb(jac.derivative(n), vals) for n in ("u", "v"))
             d = eval_mpoly_arb(den, vals)
             d_flow = jv * eval_mpoly_arb(den.derivative("u"), vals) - ju * eval_mpoly_arb(
@@ -344,24 +347,16 @@ class Envelope:
             return jv * p.derivative("u") - ju * p.derivative("v")
 
         h2 = flow(flow(h))
-        bits = _START_BITS
-        while bits <= self.prec_cap:
-            pre.u.refine_bits(bits)
-            pre.v.refine_bits(bits)
+
+        def value_at(bits: int) -> arb:
             line.refine_bits(bits)
-            with arb_prec(bits + 64):
-                vals = {"u": pre.u.to_arb(bits + 64), "v": pre.v.to_arb(bits + 64),
-                        "x": line.to_arb(bits + 64)}
-                value = eval_mpoly_arb(h2, vals) * eval_mpoly_arb(den, vals)
-            if value > 0:
-                return 1
-            if value < 0:
-                return -1
-            bits *= 2
-        raise NonGenericError(
+            vals = {**pre.balls(bits), "x": line.to_arb(bits + 64)}
+            return eval_mpoly_arb(h2, vals) * eval_mpoly_arb(den, vals)
+
+        return certified_sign(value_at, self.prec_cap, NonGenericError(
             "a cusp or vertical tangent of the envelope is degenerate (higher order contact "
             f"with the vertical line x ≈ {float(line):.6g})"
-        )
+        ))
 
     # -- solving ----------------------------------------------------------------------
 

@@ -30,6 +30,7 @@ __all__ = [
     "MpolyEvaluator",
     "arb_prec",
     "arb_to_fmpq_interval",
+    "certified_sign",
     "eval_mpoly_arb",
     "eval_poly_arb",
     "fmpq_poly_to_sympy",
@@ -60,6 +61,26 @@ def arb_prec(bits: int) -> Iterator[None]:
         yield
     finally:
         flint.ctx.prec = old
+
+
+def certified_sign(value_at, cap: int, error: Exception, start: int = 64) -> int:
+    """The sign (+1/-1) of a nonzero quantity from its balls ``value_at(bits)``, evaluated
+    at working precision bits + 64 with bits = start, 2·start, ... up to ``cap``; raises
+    ``error`` when no ball up to the cap excludes zero.
+
+    >>> certified_sign(lambda bits: arb(2).sqrt() - arb(1), 256, ValueError("zero?"))
+    1
+    """
+    bits = start
+    while bits <= cap:
+        with arb_prec(bits + 64):
+            value = value_at(bits)
+        if value > 0:
+            return 1
+        if value < 0:
+            return -1
+        bits *= 2
+    raise error
 
 
 def _dyadic_to_fmpq(x: arb) -> fmpq:
