@@ -140,20 +140,8 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
 
 def _positive_components(s) -> int:
     """Components of the union of faces of non-zero degree (joined across internal arcs)."""
-    faces = [f for f in s.faces() if f.degree]
-    parent = {f.id: f.id for f in faces}
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for arc in s.edges():
-        below, above = s.degrees.arc_faces(arc)
-        if below.id in parent and above.id in parent:
-            parent[find(below.id)] = find(above.id)
-    return len({find(i) for i in parent})
+    regions = s.degrees.regions()
+    return len({regions[f.id] for f in s.faces() if f.degree})
 
 
 def run_sympy(case: Case, repeat: int, budget: float, emit) -> dict:

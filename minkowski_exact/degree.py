@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from flint import arb, fmpq
+from networkx.utils import UnionFind
 
 from .algebra.polys import arb_to_fmpq_interval, certified_sign, substitute, to_fmpz_poly
 from .algebra.real_algebraic import rational_between, real_roots
@@ -199,25 +200,18 @@ class Degrees:
         for k, cycle in enumerate(cycles):
             for half_edge in cycle:
                 face_of[half_edge] = k
-        traversal = len(cycles)
-        parent = list(range(traversal))
-
-        def find(i: int) -> int:
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
+        # A face of the plane may be several traversal cycles (nested components): a
+        # cell's lower and upper boundary belong to the same face.
+        find = UnionFind(range(len(cycles)))
         cell_face: list[tuple[Cell, int]] = []
         for cell in self.cells:
             lower = face_of[self._lower_half_edge(cell)]
-            upper = face_of[self._upper_half_edge(cell)]
-            parent[find(upper)] = find(lower)
+            find.union(lower, face_of[self._upper_half_edge(cell)])
             cell_face.append((cell, lower))
-        outer = find(face_of[self._outside_half_edge()])
+        outer = find[face_of[self._outside_half_edge()]]
         groups: dict[int, list[Cell]] = {}
         for cell, f in cell_face:
-            groups.setdefault(find(f), []).append(cell)
+            groups.setdefault(find[f], []).append(cell)
         if outer in groups:
             raise InternalConsistencyError("a cell of the window joins the outside face")
         faces = []
@@ -232,10 +226,10 @@ class Degrees:
         faces.append(Face(len(faces), self._outside_degree(), self._outside_sample(), True))
         arc_faces = {}
         for arc in sw.arcs:
-            below = index[find(face_of[(arc.right, arc.sample)])]
-            above = index[find(face_of[(arc.sample, arc.right)])]
+            below = index[find[face_of[(arc.right, arc.sample)]]]
+            above = index[find[face_of[(arc.sample, arc.right)]]]
             arc_faces[arc.id] = (below, above)
-        half_edge_faces = {he: index[find(k)] for he, k in face_of.items()}
+        half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
         return faces, arc_faces, half_edge_faces
 
     def _lower_half_edge(self, cell: Cell) -> tuple:
@@ -304,6 +298,15 @@ class Degrees:
         """Paper §7 step 3: the arc separates a face of degree 0 from a non-zero one."""
         below, above = self.arc_faces(arc)
         return (below.degree == 0) != (above.degree == 0)
+
+    def regions(self) -> UnionFind:
+        """Faces (by id) joined across internal arcs: each set is one connected region of
+        positive degree, or a single face of degree 0 (paper §7 step 3)."""
+        regions = UnionFind(range(len(self.faces)))
+        for arc in self.internal():
+            below, above = self.arc_faces(arc)
+            regions.union(below.id, above.id)
+        return regions
 
     def boundary(self) -> list[Arc]:
         """The arcs of the boundary subgraph G_b."""

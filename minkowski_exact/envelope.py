@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly
+from networkx.utils import UnionFind
 
 from .algebra.krawczyk import box_to_arb, krawczyk_unique
 from .algebra.polys import (
@@ -692,21 +693,13 @@ class Envelope:
     def _coincident_groups(self, pres: list[Preimage], line: RealAlgebraic,
                            all_roots: list[RealAlgebraic]) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
-        parent = list(range(len(pres)))
-
-        def find(i: int) -> int:
-            while parent[i] != i:
-                i = parent[i]
-            return i
-
+        points = UnionFind(range(len(pres)))
         for i in range(len(pres)):
             for j in range(i + 1, len(pres)):
-                if find(i) != find(j) and self._same_point(pres[i], pres[j], line, all_roots):
-                    parent[find(j)] = find(i)
-        groups: dict[int, list[Preimage]] = {}
-        for i, p in enumerate(pres):
-            groups.setdefault(find(i), []).append(p)
-        return list(groups.values())
+                if points[i] != points[j] and self._same_point(pres[i], pres[j], line,
+                                                               all_roots):
+                    points.union(i, j)
+        return [[pres[i] for i in sorted(group)] for group in points.to_sets()]
 
     def _same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
                     all_roots: list[RealAlgebraic]) -> bool:

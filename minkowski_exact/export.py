@@ -203,20 +203,9 @@ def region(s: MinkowskiSumAnalysis, tol: float = 1e-6):
     """The Minkowski sum (faces of degree > 0) inside the window as a shapely (Multi)Polygon
     with holes; only the boundary arcs are approximated (paper §7 step 4)."""
     shapely = _shapely()
-    boundary = s.boundary()
     # Faces joined across internal arcs (both sides of positive degree) form one region.
-    parent = list(range(len(s.faces())))
-
-    def find(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for arc in s.internal_edges():
-        below, above = s.degrees.arc_faces(arc)
-        parent[find(below.id)] = find(above.id)
-    polygons = _polygons(_FaceGeometry(s, tol, boundary), find)
+    regions = s.degrees.regions()
+    polygons = _polygons(_FaceGeometry(s, tol, s.boundary()), regions.__getitem__)
     inside = [p for key, p in polygons.items() if s.faces()[key].degree]
     return shapely.ops.unary_union(inside) if inside else shapely.geometry.Polygon()
 
