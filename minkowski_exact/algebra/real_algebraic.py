@@ -296,7 +296,10 @@ class RealAlgebraic:
     def __repr__(self) -> str:
         if self._q is not None:
             return f"RealAlgebraic({self._q})"
-        return f"RealAlgebraic({float(self):.15g} root of {self._poly})"
+        # Long polynomials (degree 60 is common here) would drown the value: name the degree.
+        poly = str(self._poly) if self._poly.degree() <= 8 else \
+            f"a degree-{self._poly.degree()} polynomial (.poly)"
+        return f"RealAlgebraic({float(self):.15g} root of {poly})"
 
     # --------------------------------------------------------------- exact tests
     def minimal_polynomial(self) -> fmpz_poly:
