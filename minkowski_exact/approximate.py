@@ -33,7 +33,7 @@ from .algebra.polys import MpolyEvaluator, arb_prec
 from .algebra.real_algebraic import RealAlgebraic
 from .convolution import Chart
 from .envelope import _X, Preimage
-from .errors import PrecisionCapError
+from .errors import InternalConsistencyError, PrecisionCapError
 from .sweep import Arc, Sweep
 
 __all__ = ["Polyline", "approximate_arc", "hausdorff_bound"]
@@ -98,6 +98,10 @@ class _ArcApproximator:
         self._maps: dict[tuple[Chart, Chart], tuple] = {}
 
     @cached_property
+    def arcs_in_strip(self) -> int:
+        return sum(1 for a in self.sweep.arcs if a.strip == self.arc.strip)
+
+    @cached_property
     def index_in_strip(self) -> int:
         return [a.id for a in self.sweep.arcs if a.strip == self.arc.strip].index(self.arc.id)
 
@@ -110,6 +114,11 @@ class _ArcApproximator:
         """The arc's point on x = c from a certified solve of the whole line (slow path)."""
         if pair is None:
             pairs = self.sweep.points_across(c)
+            if len(pairs) != self.arcs_in_strip:
+                raise InternalConsistencyError(
+                    f"{len(pairs)} points of Γ on x = {c}, but {self.arcs_in_strip} arcs in its "
+                    "strip"
+                )
             pair = pairs[self.index_in_strip]
         x, y = self.env.point_ball(pair, self.bits)
         uv = {"u": pair.u.to_arb(self.bits + 64), "v": pair.v.to_arb(self.bits + 64)}

@@ -34,7 +34,12 @@ from .algebra.polys import arb_to_fmpq_interval, certified_sign, substitute, to_
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
 from .envelope import Envelope, curve_box
-from .errors import InternalConsistencyError, NonGenericError, OnEnvelopeError
+from .errors import (
+    InternalConsistencyError,
+    NonGenericError,
+    OnEnvelopeError,
+    PrecisionCapError,
+)
 from .sweep import Arc, Sweep, left_face_cycles, rotation
 
 __all__ = ["Cell", "Degrees", "Face", "degree_at"]
@@ -94,6 +99,8 @@ def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
                         return True
                     break
                 bits *= 2
+            else:
+                raise PrecisionCapError(f"cannot decide whether ({x0}, {y0}) lies on Γ")
     return False
 
 

@@ -409,9 +409,11 @@ class Envelope:
             for name, ball, lo, hi in (("x", xb, xmin, xmax), ("y", yb, ymin, ymax)):
                 if name == exact_side:
                     continue
-                if ball < arb(lo) or ball > arb(hi):
+                # Exact rational sides against the ball's exact rational endpoints.
+                b_lo, b_hi = arb_to_fmpq_interval(ball)
+                if b_hi < lo or b_lo > hi:
                     return False
-                decided.append(ball > arb(lo) and ball < arb(hi))
+                decided.append(lo < b_lo and b_hi < hi)
             if all(decided):
                 return True
             bits *= 2
@@ -464,9 +466,10 @@ class Envelope:
     def _witnessed_factors(
         self, factors: list[fmpz_mpoly], ca: Chart, cb: Chart, jac: fmpz_mpoly
     ) -> list[fmpz_mpoly]:
-        critical = squarefree_part(
-            resultant(jac, jac.derivative("v"), "v") * _leading_coefficient(jac, 3)
-        )
+        critical = resultant(jac, jac.derivative("v"), "v") * _leading_coefficient(jac, 3)
+        if critical.is_zero():
+            raise NonGenericError("J(u, v) has a repeated factor: the envelope is degenerate")
+        critical = squarefree_part(critical)
         if cb.lo is not None:
             for end in (cb.lo, cb.hi):
                 critical = critical * _substitute_v(jac, end)
@@ -650,11 +653,13 @@ class Envelope:
         # Cusps and vertical turning points are double solutions of the fiber system;
         # they are certified already, so they are passed as known solutions.
         known = [p for _, p in self._local_points[1]]
+        outside = [r for r in real_roots(to_fmpz_poly(m))
+                   if r < self.window[0] or r > self.window[1]]
         for ca, cb in self.chart_pairs:
             nx, _, den = self._map(ca, cb)
             g = _compose_x(m, nx, den)
             for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=known):
-                k = self._line_of(pre, roots, all_roots)
+                k = self._line_of(pre, roots, all_roots, outside)
                 if k is not None:
                     fiber.setdefault(k, []).append(pre)
         return {k: self._coincident_groups(pres, roots[k], all_roots)
@@ -672,19 +677,19 @@ class Envelope:
                     yield "border", [pre], None
 
     def _line_of(self, pre: Preimage, roots: list[RealAlgebraic],
-                 all_roots: list[RealAlgebraic]) -> int | None:
+                 all_roots: list[RealAlgebraic],
+                 outside: list[RealAlgebraic]) -> int | None:
         """Index of the root of m (in the window) that is the x of f(pre), or None when
-        that x lies outside the window's x-range.
+        that x is a root of m outside the window's x-range (``outside``).
 
         x(pre) is a root of m; once its ball meets the isolating interval of exactly one
-        root of D in the window, that root is x(pre).
+        candidate (roots of D in the window, roots of m outside it), that one is x(pre).
         """
         bits = _START_BITS
         while bits <= self.prec_cap:
             xb, _ = self.point_ball(pre, bits)
-            if xb < arb(self.window[0]) or xb > arb(self.window[1]):
-                return None
-            hit = _unique_hit(xb, all_roots, bits)
+            # Candidates: every root of D in the window and the roots of m outside it.
+            hit = _unique_hit(xb, [*all_roots, *outside], bits)
             if hit is not None:
                 return next((i for i, r in enumerate(roots) if r is hit), None)
             bits *= 2

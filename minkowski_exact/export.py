@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -136,12 +137,14 @@ class _FaceGeometry:
         return out
 
     def _orientation(self, coords: list[tuple[float, float]]) -> int:
-        area = 0.0
+        # The polyline's own signed area, exactly (floats are exact rationals): no rounding
+        # can flip the sign; only the approximation can move it, by about tol·perimeter.
+        twice = Fraction(0)
         perimeter = 0.0
         for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True):
-            area += x0 * y1 - x1 * y0
+            twice += Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
             perimeter += math.hypot(x1 - x0, y1 - y0)
-        area /= 2
+        area = float(twice / 2)
         # Moving every point by at most tol changes the area by at most about tol·perimeter.
         if abs(area) <= 2 * self.tol * perimeter + 1e-12 * perimeter**2:
             raise PrecisionCapError(

@@ -37,6 +37,7 @@ from functools import cached_property
 import networkx as nx
 from flint import arb, fmpq
 
+from .algebra.polys import certified_sign
 from .algebra.real_algebraic import RealAlgebraic, rational_between
 from .envelope import CharacteristicPoint, Envelope, Preimage
 from .errors import InternalConsistencyError, NonGenericError
@@ -210,9 +211,15 @@ class Sweep:
             for b in regular:
                 b.slope = self._slope(b.pair)
             # To the right, a smaller slope is lower; to the left, a larger one.
-            right += [b for b in regular if side == 0 or _sign(b.slope) == -side]
-            left += [b for b in reversed(regular) if side == 0 or _sign(b.slope) == side]
+            right += [b for b in regular if side == 0 or self._slope_sign(b.pair) == -side]
+            left += [b for b in reversed(regular) if side == 0 or self._slope_sign(b.pair) == side]
         return right, left
+
+    def _slope_sign(self, pair: Preimage) -> int:
+        """Certified sign of the slope of Γ at a regular pair (refined until decided)."""
+        return certified_sign(lambda bits: self._slope(pair, bits), self.envelope.prec_cap,
+                              NonGenericError("a horizontal tangent of the envelope is not a "
+                                              "turning point"))
 
     def _slope(self, pair: Preimage, bits: int = _START_BITS) -> arb:
         while bits <= self.envelope.prec_cap:
@@ -244,7 +251,7 @@ class Sweep:
             sid = ("s", i, k)
             x, y = env.point_ball(group[0])
             vertices[sid] = Vertex(sid, "sample", x, y, group)
-            direction = _sign(self._slope(group[0]))
+            direction = self._slope_sign(group[0])
             arcs.append(Arc(len(arcs), i, start.vertex, end.vertex, sid, c, start.pair,
                             end.pair, group[0], direction))
         return arcs
@@ -386,14 +393,6 @@ class Sweep:
         if len(self.faces) - (c - isolated) + 1 != f:
             raise InternalConsistencyError("Euler's formula fails on the sweep graph")
         return f
-
-
-def _sign(ball: arb) -> int:
-    if ball > 0:
-        return 1
-    if ball < 0:
-        return -1
-    raise NonGenericError("a horizontal tangent of the envelope is not a turning point")
 
 
 def sorted_by_balls(items: list, key: Callable[[object, int], arb]) -> list:
