@@ -517,17 +517,52 @@ class Envelope:
     def candidate_lines(self) -> list[tuple[fmpz_mpoly, list[RealAlgebraic]]]:
         """Irreducible factors m(x) of disc_y F · lc_y F with their real roots in the
         window's x-range: the vertical lines that can carry singular points."""
+        xmin, xmax, _, _ = self.window
+        out = []
+        for m, roots in self._disc_factors:
+            inside = [r for r in roots if xmin <= r <= xmax]
+            if inside:
+                out.append((m, inside))
+        return out
+
+    @cached_property
+    def _disc_factors(self) -> list[tuple[fmpz_mpoly, list[RealAlgebraic]]]:
+        """Irreducible factors of D = disc_y F · lc_y F with all their real roots."""
         f = self._implicit
         if f.degrees()[1] == 0:
             raise NonGenericError("the envelope contains a vertical line")
         self._progress("discriminant of the implicit envelope")
         disc = f.discriminant("y") * _leading_coefficient(f, 1)
-        xmin, xmax, _, _ = self.window
+        return [(m, real_roots(to_fmpz_poly(m))) for m, _ in irreducible_factors(disc)]
+
+    def _critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
+        """The cusp and vertical-turning pairs whose x is a root of the factor m of D.
+
+        Their x is a root of D (a singular point or a vertical tangent of F), so the first
+        ball of x that meets the isolating interval of one root of D only tells which; on
+        those lines they are (double) solutions of the fiber system {m(x) = 0, J = 0}.
+        """
+        candidates = [(k, r) for k, (_, roots) in enumerate(self._disc_factors) for r in roots]
+        target = next((k for k, (f, _) in enumerate(self._disc_factors) if f == m), None)
+        if target is None:
+            return []
         out = []
-        for m, _ in irreducible_factors(disc):
-            roots = real_roots(to_fmpz_poly(m), xmin, xmax)
-            if roots:
-                out.append((m, roots))
+        for kind, pair in self._local_points[1]:
+            if kind not in ("cusp", "turning_vertical"):
+                continue
+            bits = _START_BITS
+            while True:
+                if bits > self.prec_cap:
+                    raise NonGenericError("cannot tell which line of D a cusp lies on")
+                xb, _ = self.point_ball(pair, bits)
+                for _, r in candidates:
+                    r.refine_bits(bits)
+                hits = [k for k, r in candidates if xb.overlaps(r.to_arb(bits + 64))]
+                if len(hits) == 1:
+                    if hits[0] == target:
+                        out.append(pair)
+                    break
+                bits *= 2
         return out
 
     # -- characteristic points ---------------------------------------------------------
@@ -650,9 +685,9 @@ class Envelope:
     def _fiber_groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
                       all_roots: list[RealAlgebraic]) -> dict[int, list[list[Preimage]]]:
         fiber: dict[int, list[Preimage]] = {}
-        # Cusps and vertical turning points are double solutions of the fiber system;
-        # they are certified already, so they are passed as known solutions.
-        known = [p for _, p in self._local_points[1]]
+        # Cusps and vertical turning points on these lines are double solutions of the
+        # fiber system; they are certified already, so they are passed as known solutions.
+        known = self._critical_pairs_on(m)
         outside = [r for r in real_roots(to_fmpz_poly(m))
                    if r < self.window[0] or r > self.window[1]]
         for ca, cb in self.chart_pairs:

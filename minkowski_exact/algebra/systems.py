@@ -114,8 +114,9 @@ def solve_2d(
 ) -> list[Solution2D]:
     """All real solutions of {f = 0, g = 0} in the closed ``domain`` box, certified.
 
-    ``known`` lists solutions certified elsewhere (e.g. by another system): a candidate box
-    whose two roots equal (exactly) the coordinates of a known solution is accepted as it,
+    ``known`` lists pairs the caller has proven to solve THIS system (e.g. certified by
+    another system plus an argument that they satisfy f and g): a candidate box whose two
+    roots equal (exactly) the coordinates of a known pair is accepted as it,
     which is how multiple solutions whose nature is already proven pass (multiplicity 0
     in the result means "not determined").
     ``outside(u_ball, v_ball)`` may prove that a whole box is of no interest to the caller
