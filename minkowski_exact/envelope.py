@@ -472,7 +472,7 @@ class Envelope:
         critical = squarefree_part(critical)
         if cb.lo is not None:
             for end in (cb.lo, cb.hi):
-                critical = critical * _substitute_v(jac, end)
+                critical = critical * substitute(jac, "v", end)
         crit_poly = to_fmpz_poly(squarefree_part(critical)) if not critical.is_constant() \
             else None
         roots = real_roots(crit_poly, ca.lo, ca.hi) if crit_poly is not None else []
@@ -485,7 +485,7 @@ class Envelope:
             # each vertical line; a sample where two factors meet is replaced by another.
             for u0 in itertools.islice(_rationals_inside(a, b), _WITNESS_TRIES):
                 owners = []
-                for v0 in real_roots(to_fmpz_poly(_substitute_u(jac, u0)), cb.lo, cb.hi):
+                for v0 in real_roots(to_fmpz_poly(substitute(jac, "u", u0)), cb.lo, cb.hi):
                     pre = Preimage(ca, cb, RealAlgebraic.from_rational(u0), v0, {})
                     owners.append(self._owning_factor(pre, factors))
                 if all(o is not None for o in owners):
@@ -831,7 +831,7 @@ class Envelope:
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
         elif point.side in ("bottom", "top"):
             side = ymin if point.side == "bottom" else ymax
-            candidates = real_roots(to_fmpz_poly(_substitute_y(self._implicit, side)))
+            candidates = real_roots(to_fmpz_poly(substitute(self._implicit, "y", side)))
         else:
             candidates = real_roots(self._x_polynomial(pre))
         bits = _START_BITS
@@ -894,16 +894,10 @@ def curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
     for num, coord in ((dx, 0), (dy, 1)):
         values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
         with arb_prec(128):
-            values += [curve.point_arb(r.to_arb(128))[coord] for r in real_roots(_fmpz(num))]
+            values += [curve.point_arb(r.to_arb(128))[coord] for r in real_roots(to_fmpz_poly(num))]
         intervals = [arb_to_fmpq_interval(v) for v in values]
         out += [min(lo for lo, _ in intervals), max(hi for _, hi in intervals)]
     return out[0], out[1], out[2], out[3]
-
-
-def _fmpz(p):
-    from flint import fmpz_poly
-
-    return fmpz_poly([int(c * p.denom()) for c in p.coeffs()])
 
 
 def _content_in(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
@@ -926,18 +920,6 @@ def _leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
     d = p.degrees()[index]
     terms = {m: c for m, c in p.to_dict().items() if m[index] == d}
     return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
-
-
-def _substitute_u(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
-    return substitute(p, "u", value)
-
-
-def _substitute_v(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
-    return substitute(p, "v", value)
-
-
-def _substitute_y(p: fmpz_mpoly, value: fmpq) -> fmpz_mpoly:
-    return substitute(p, "y", value)
 
 
 def _sign_at(p: fmpz_mpoly, var: str, value: RealAlgebraic) -> int:

@@ -19,6 +19,7 @@ from flint import arb, fmpq
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from minkowski_exact.algebra import polys
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.analysis import minkowski_sum
 from minkowski_exact.curves import Curve
@@ -39,18 +40,9 @@ def q(text: str | int) -> fmpq:
     return fmpq(f.numerator, f.denominator)
 
 
-def certified_sign(ball_at, start: int = 64, cap: int = 4096) -> int:
-    """The sign of the exact value enclosed by ``ball_at(bits)``, raising precision until
-    the ball excludes zero."""
-    bits = start
-    while bits <= cap:
-        b = ball_at(bits)
-        if b > 0:
-            return 1
-        if b < 0:
-            return -1
-        bits *= 2
-    raise AssertionError("the sign could not be certified")
+def certified_sign(ball_at) -> int:
+    """The sign of the exact value enclosed by ``ball_at(bits)`` (the library's loop)."""
+    return polys.certified_sign(ball_at, 4096, AssertionError("the sign could not be certified"))
 
 
 def line_ball(line: RealAlgebraic, bits: int = 128) -> arb:
