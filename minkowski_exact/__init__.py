@@ -22,9 +22,11 @@ from .errors import (
     OnEnvelopeError,
     PrecisionCapError,
     RegularityError,
+    TimeLimitError,
     UnsupportedError,
     WindowError,
 )
+from .limits import time_limit
 
 __all__ = [
     "CharacteristicPoint",
@@ -40,9 +42,11 @@ __all__ = [
     "OnEnvelopeError",
     "PrecisionCapError",
     "RegularityError",
+    "TimeLimitError",
     "UnsupportedError",
     "WindowError",
     "__version__",
     "minkowski_sum",
     "offset",
+    "time_limit",
 ]

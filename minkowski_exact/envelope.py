@@ -69,6 +69,7 @@ from .errors import (
     UnsupportedError,
     WindowError,
 )
+from .limits import check_deadline
 
 __all__ = [
     "KIND_ORDER",
@@ -252,7 +253,7 @@ class Envelope:
         self.convolution = convolution or MinkowskiSum()
         self.charts_a, self.charts_b = charts(a), charts(b)
         self.prec_cap = prec_cap
-        self._progress = progress or (lambda message: None)
+        self._user_progress = progress or (lambda message: None)
         for curve in (a, b):
             if curve.degree > max_degree:
                 raise ComplexityLimitError(
@@ -273,6 +274,12 @@ class Envelope:
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+
+    def _progress(self, message: str) -> None:
+        """Report a step to the user's callback; every step is also a point where the
+        time limit of :func:`minkowski_exact.limits.time_limit` is checked."""
+        check_deadline()
+        self._user_progress(message)
 
     # -- exact data per chart pair ------------------------------------------------------
 
@@ -369,6 +376,7 @@ class Envelope:
     ) -> list[Preimage]:
         """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains (and
         with their image in the window, unless ``in_window_only`` is False)."""
+        check_deadline()
         domain = {"u": (ca.lo, ca.hi), "v": (cb.lo, cb.hi)}
         known_values = [{"u": p.u, "v": p.v} for p in known
                         if p.chart_a == ca and p.chart_b == cb]

@@ -74,3 +74,10 @@ class InternalConsistencyError(MinkowskiError, AssertionError):
     """Two independent certified routes disagree. This is a bug: please report it."""
 
     exit_code = 1
+
+
+class TimeLimitError(ComplexityLimitError):
+    """The computation ran past the time limit set with :func:`minkowski_exact.time_limit`
+    (or the CLI's ``--timeout``)."""
+
+    hint = "raise the time limit, shrink the window or use curves of lower degree"
