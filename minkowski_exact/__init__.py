@@ -11,7 +11,13 @@ from __future__ import annotations
 
 __version__ = "0.1.0"  # set before the imports: the CLI reads it
 
-from .analysis import MinkowskiSumAnalysis, OffsetAnalysis, minkowski_sum, offset
+from .analysis import (
+    MinkowskiSumAnalysis,
+    OffsetAnalysis,
+    minkowski_product,
+    minkowski_sum,
+    offset,
+)
 from .curves import Curve, Domain
 from .envelope import CharacteristicPoint, Envelope
 from .errors import (
@@ -46,6 +52,7 @@ __all__ = [
     "UnsupportedError",
     "WindowError",
     "__version__",
+    "minkowski_product",
     "minkowski_sum",
     "offset",
     "time_limit",

@@ -21,13 +21,14 @@ import networkx as nx
 from flint import arb
 
 from .algebra.polys import certified_sign, eval_poly_arb
+from .convolution import MinkowskiProduct
 from .curves import Curve
 from .degree import Degrees, Face, degree_at
 from .envelope import Envelope, ball_strings, pairs_json, parse_window
 from .errors import NonGenericError
 from .sweep import Arc, Sweep, Vertex
 
-__all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_sum", "offset"]
+__all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum", "offset"]
 
 
 def minkowski_sum(
@@ -52,8 +53,31 @@ def minkowski_sum(
     return MinkowskiSumAnalysis(ca, cb, parse_window(window), progress=progress)
 
 
+def minkowski_product(
+    a: Curve | str,
+    b: Curve | str,
+    window: Sequence[object] | None = None,
+    *,
+    progress: Callable[[str], None] | None = None,
+) -> MinkowskiSumAnalysis:
+    """The certified analysis of the Minkowski product α ⊗ β (complex multiplication,
+    paper §8): the same stages as :func:`minkowski_sum`, with the logarithmic Gauss map
+    in the Jacobian condition and logarithmic curvatures in the degree-change rule.
+    Curves through the origin are refused with :class:`NonGenericError`.
+
+    >>> p = minkowski_product("cos(t), sin(t)", "2 + cos(t)/2, sin(t)/2")
+    >>> [p.degree_at(z) for z in ((0, 0), (2, 0), (3, 0))]  # the annulus 3/2 < |z| < 5/2
+    [0, 2, 0]
+    """
+    ca = a if isinstance(a, Curve) else Curve.parse(a)
+    cb = b if isinstance(b, Curve) else Curve.parse(b)
+    return MinkowskiSumAnalysis(ca, cb, parse_window(window), MinkowskiProduct(),
+                                progress=progress)
+
+
 class MinkowskiSumAnalysis(Envelope):
-    """Envelope, graph, degrees and boundary of α ⊕ β in a window (see module docstring)."""
+    """Envelope, graph, degrees and boundary of α ⊕ β (or of another convolution, such
+    as the product α ⊗ β) in a window (see module docstring)."""
 
     @cached_property
     def polylines(self) -> dict:

@@ -29,12 +29,21 @@ from dataclasses import dataclass
 from functools import cached_property
 from math import lcm
 
-from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly
+from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly
 
-from .algebra.polys import eval_poly_arb, mpoly_ring, primitive_part
+from .algebra.polys import (
+    eval_mpoly_arb,
+    eval_poly_arb,
+    irreducible_factors,
+    mpoly_ring,
+    primitive_part,
+    to_fmpz_poly,
+)
+from .algebra.real_algebraic import real_roots
 from .curves import Curve
+from .errors import NonGenericError
 
-__all__ = ["RING_NAMES", "Chart", "Convolution", "MinkowskiSum", "charts"]
+__all__ = ["RING_NAMES", "Chart", "Convolution", "MinkowskiProduct", "MinkowskiSum", "charts"]
 
 RING_NAMES = ("x", "y", "u", "v")
 _RING = mpoly_ring(RING_NAMES)
@@ -106,6 +115,20 @@ class Convolution:
     """Interface of a geometrical convolution f(u, v) of two curves (see module docstring)."""
 
     name = "convolution"
+    #: how the result is written between the two curves (``α ⊕ β``)
+    symbol = "∘"
+    #: whether J(u, v) may vanish on a whole line u = const or v = const of the parameter
+    #: plane (a legitimate envelope component for products; impossible for the sum of two
+    #: regular curves without straight pieces)
+    allows_parameter_lines = False
+
+    def check_curves(self, a: Curve, b: Curve) -> None:
+        """Raise a :class:`~minkowski_exact.errors.MinkowskiError` if the pair is outside
+        what this convolution's envelope algorithm treats."""
+
+    def image_box(self, box_a: Box, box_b: Box) -> Box:
+        """Rational bounds of f(u, v) given bounds (xmin, xmax, ymin, ymax) of each curve."""
+        raise NotImplementedError
 
     def sum_map(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
         """Integer polynomials (Nx, Ny, D) in (u, v) with f(u, v) = (Nx/D, Ny/D)."""
@@ -140,6 +163,9 @@ class Convolution:
         return kx * normal[0] + ky * normal[1]
 
 
+Box = tuple[fmpq, fmpq, fmpq, fmpq]
+
+
 class MinkowskiSum(Convolution):
     """The Minkowski sum f(u, v) = alpha(u) + beta(v) (paper §3-§7).
 
@@ -151,6 +177,19 @@ class MinkowskiSum(Convolution):
     """
 
     name = "minkowski_sum"
+    symbol = "⊕"
+
+    def check_curves(self, a: Curve, b: Curve) -> None:
+        for curve in (a, b):
+            if curve.has_linear_component():
+                raise NonGenericError(
+                    f"the curve {curve.as_sympy()} has a straight-line piece or a constant "
+                    "coordinate: its envelope has whole arcs of parallel tangents"
+                )
+
+    def image_box(self, box_a: Box, box_b: Box) -> Box:
+        return (box_a[0] + box_b[0], box_a[1] + box_b[1],
+                box_a[2] + box_b[2], box_a[3] + box_b[3])
 
     def sum_map(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
         ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
@@ -187,6 +226,212 @@ class MinkowskiSum(Convolution):
             out.append(eval_poly_arb(ka[i], u) / eval_poly_arb(ka[2], u)
                        + eval_poly_arb(kb[i], v) / eval_poly_arb(kb[2], v))
         return out[0], out[1]
+
+
+class MinkowskiProduct(Convolution):
+    """The Minkowski product f(u, v) = alpha(u)·beta(v) of complex numbers (paper §8, (6)).
+
+    In log coordinates the product is the Minkowski sum of log alpha and log beta, so every
+    condition is the sum's condition for the logarithmic Gauss map gamma' = alpha'/alpha:
+
+    * J: alpha'/alpha ∥ beta'/beta, i.e. Im(E_a(u) E_b(v)) = 0 with
+      E_a = A conj(P) (u only), E_b = P conj(A) (v only), alpha = A/W, alpha' = P/W²;
+    * cusps: the logarithmic curvature vectors cancel. On J = 0, gamma_b' = λ gamma_a'
+      with λ real, and k_a + k_b = 0 iff c_a λ³ + c_b = 0, where
+      c = Im(gamma'' conj gamma') (the signed curvature times |gamma'|³); so the cusp pairs
+      are the common zeros of J and that scalar condition;
+    * the degree change (14) uses the logarithmic curvature vectors, with the crossing
+      direction n carried to log coordinates by d(log f) = df/f.
+
+    Curves through the origin are refused (log alpha is undefined there).
+
+    >>> from minkowski_exact.curves import Curve
+    >>> ca = charts(Curve.parse("cos(t), sin(t)"))[0]
+    >>> cb = charts(Curve.parse("2 + cos(t)/2, sin(t)/2"))[0]
+    >>> from minkowski_exact.algebra.polys import irreducible_factors
+    >>> # the unit circle is straight in log coordinates: J = 0 is the line v = 0 (θ = 0)
+    >>> irreducible_factors(MinkowskiProduct().jacobian(ca, cb))
+    [(v, 1), (v^2 + 1, 1), (u^2 + 1, 2)]
+    """
+
+    name = "minkowski_product"
+    symbol = "⊗"
+    allows_parameter_lines = True
+
+    def check_curves(self, a: Curve, b: Curve) -> None:
+        for curve in (a, b):
+            if _passes_through_origin(curve):
+                raise NonGenericError(
+                    f"the curve {curve.as_sympy()} passes through the origin, where the "
+                    "logarithmic Gauss map of the Minkowski product is undefined"
+                )
+
+    def image_box(self, box_a: Box, box_b: Box) -> Box:
+        ax, ay, bx, by = ((box_a[0], box_a[1]), (box_a[2], box_a[3]),
+                          (box_b[0], box_b[1]), (box_b[2], box_b[3]))
+        x = _interval_sub(_interval_mul(ax, bx), _interval_mul(ay, by))
+        y = _interval_add(_interval_mul(ax, by), _interval_mul(ay, bx))
+        return x[0], x[1], y[0], y[1]
+
+    def sum_map(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
+        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        nx = ca.x * cb.x - ca.y * cb.y
+        ny = ca.x * cb.y + ca.y * cb.x
+        return _common_integral(nx, ny, ca.w * cb.w)
+
+    def jacobian(self, a: Chart, b: Chart) -> fmpz_mpoly:
+        ea, eb = _LogGauss(a.curve).e_conj_p(), _LogGauss(b.curve).p_conj_e()
+        return _integral(_lift(ea[0], "u") * _lift(eb[1], "v")
+                         + _lift(ea[1], "u") * _lift(eb[0], "v"))
+
+    def curvature_sum(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+        ga, gb = _LogGauss(a.curve), _LogGauss(b.curve)
+        ea, eb = ga.e_conj_p(), gb.p_conj_e()
+        # λ = L/M on J = 0 (see the class docstring), c = g/H² for each curve.
+        lam_num = _lift(a.curve.W, "u") * (_lift(ea[0], "u") * _lift(eb[0], "v")
+                                            - _lift(ea[1], "u") * _lift(eb[1], "v"))
+        lam_den = _lift(b.curve.W * gb.abs_a2(), "v") * _lift(ga.abs_p2(), "u")
+        scalar = (_lift(ga.c_num(), "u") * lam_num**3 * _lift(gb.h() ** 2, "v")
+                  + _lift(gb.c_num(), "v") * lam_den**3 * _lift(ga.h() ** 2, "u"))
+        return _without_common_factor(self.jacobian(a, b), _integral(scalar))
+
+    def turning(self, a: Chart, b: Chart, normal: str) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+        # f_u ∝ P_a A_b and f_v ∝ A_a P_b (positive real factors dropped).
+        ga, gb = _LogGauss(a.curve), _LogGauss(b.curve)
+        part = {"x": 0, "y": 1}.get(normal)
+        if part is None:
+            raise ValueError(f"normal must be 'x' or 'y', not {normal!r}")
+        fu = _complex_lift_product(ga.p, "u", gb.a, "v")
+        fv = _complex_lift_product(ga.a, "u", gb.p, "v")
+        return _integral(fu[part]), _integral(fv[part])
+
+    def zero_curvature(self, chart: Chart, var: str) -> fmpz_mpoly:
+        return _integral(_lift(_LogGauss(chart.curve).c_num(), var))
+
+    def curvature_sum_ball(self, a: Chart, b: Chart, u: arb, v: arb) -> tuple[arb, arb]:
+        total = _LogGauss(a.curve).curvature_ball(u) + _LogGauss(b.curve).curvature_ball(v)
+        return total.real, total.imag
+
+    def crossing_term(self, a: Chart, b: Chart, u: arb, v: arb,
+                      normal: tuple[int, int] = (0, 1)) -> arb:
+        # A direction n at f corresponds to n/f in log coordinates; n·conj(f) has the same
+        # direction, and (k_a + k_b)·m = Re((k_a + k_b)·conj(m)).
+        kx, ky = self.curvature_sum_ball(a, b, u, v)
+        nx, ny, den = self.sum_map(a, b)
+        vals = {"u": u, "v": v}
+        d = eval_mpoly_arb(den, vals)
+        f = acb(eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d)
+        return (acb(kx, ky) * acb(normal[0], -normal[1]) * f).real
+
+
+@dataclass(frozen=True)
+class _LogGauss:
+    """The logarithmic Gauss map gamma' = alpha'/alpha of one curve, as complex
+    polynomials (pairs (re, im) of fmpq_poly) in its parameter: alpha = A/W, alpha' = P/W²,
+    gamma' = G/H with G = P conj(A), H = W |A|²."""
+
+    curve: Curve
+
+    @property
+    def a(self) -> tuple[fmpq_poly, fmpq_poly]:
+        return self.curve.X, self.curve.Y
+
+    @property
+    def p(self) -> tuple[fmpq_poly, fmpq_poly]:
+        dx, dy, _ = self.curve.derivative()
+        return dx, dy
+
+    def e_conj_p(self) -> tuple[fmpq_poly, fmpq_poly]:
+        """A·conj(P) = W |A|² conj(gamma')."""
+        return _cmul(self.a, _conj(self.p))
+
+    def p_conj_e(self) -> tuple[fmpq_poly, fmpq_poly]:
+        """P·conj(A) = G = W |A|² gamma'."""
+        return _cmul(self.p, _conj(self.a))
+
+    def abs_a2(self) -> fmpq_poly:
+        return self.curve.X**2 + self.curve.Y**2
+
+    def abs_p2(self) -> fmpq_poly:
+        px, py = self.p
+        return px**2 + py**2
+
+    def h(self) -> fmpq_poly:
+        return self.curve.W * self.abs_a2()
+
+    def c_num(self) -> fmpq_poly:
+        """Im(G' conj G): Im(gamma'' conj gamma') = c_num / H², zero exactly where the
+        logarithmic curvature vanishes."""
+        g = self.p_conj_e()
+        dg = (g[0].derivative(), g[1].derivative())
+        return _cmul(dg, _conj(g))[1]
+
+    def curvature_ball(self, t: arb) -> acb:
+        """Ball of the logarithmic curvature vector i gamma' c / |gamma'|⁴ (as a complex
+        number), c = Im(gamma'' conj gamma')."""
+        g = acb(*(eval_poly_arb(q, t) for q in self.p_conj_e()))
+        g_re, g_im = self.p_conj_e()
+        dg = acb(eval_poly_arb(g_re.derivative(), t), eval_poly_arb(g_im.derivative(), t))
+        h, dh = eval_poly_arb(self.h(), t), eval_poly_arb(self.h().derivative(), t)
+        gamma1 = g / h
+        gamma2 = (dg * h - g * dh) / (h * h)
+        c = (gamma2 * gamma1.conjugate()).imag
+        return acb(0, 1) * gamma1 * c / abs(gamma1) ** 4
+
+
+def _conj(z: tuple[fmpq_poly, fmpq_poly]) -> tuple[fmpq_poly, fmpq_poly]:
+    return z[0], -z[1]
+
+
+def _cmul(z: tuple[fmpq_poly, fmpq_poly],
+          w: tuple[fmpq_poly, fmpq_poly]) -> tuple[fmpq_poly, fmpq_poly]:
+    return z[0] * w[0] - z[1] * w[1], z[0] * w[1] + z[1] * w[0]
+
+
+def _complex_lift_product(z: tuple[fmpq_poly, fmpq_poly], zvar: str,
+                          w: tuple[fmpq_poly, fmpq_poly], wvar: str) -> tuple[fmpq_mpoly, ...]:
+    """(re, im) of z(zvar)·w(wvar) in the ring."""
+    zr, zi = _lift(z[0], zvar), _lift(z[1], zvar)
+    wr, wi = _lift(w[0], wvar), _lift(w[1], wvar)
+    return zr * wr - zi * wi, zr * wi + zi * wr
+
+
+def _interval_mul(p: tuple[fmpq, fmpq], q: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+    products = [x * y for x in p for y in q]
+    return min(products), max(products)
+
+
+def _interval_add(p: tuple[fmpq, fmpq], q: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+    return p[0] + q[0], p[1] + q[1]
+
+
+def _interval_sub(p: tuple[fmpq, fmpq], q: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+    return p[0] - q[1], p[1] - q[0]
+
+
+def _without_common_factor(f: fmpz_mpoly, g: fmpz_mpoly) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+    """``f``, ``g`` divided by their gcd, when the gcd has no real zero (a product of
+    one-parameter factors without real roots, such as 1 + u²); a common factor with real
+    zeros means a whole curve of solutions, which is refused."""
+    common = f.gcd(g)
+    if common.is_constant():
+        return f, g
+    for factor, _ in irreducible_factors(common):
+        used = [i for i, d in enumerate(factor.degrees()) if d > 0]
+        if len(used) > 1 or real_roots(to_fmpz_poly(factor)):
+            raise NonGenericError(
+                "the logarithmic curvatures cancel along a whole arc of the envelope"
+            )
+    return f / common, g / common
+
+
+def _passes_through_origin(curve: Curve) -> bool:
+    """Whether alpha(t) = 0 for a real t of the domain (or at t = oo of a closed curve)."""
+    common = curve.X.gcd(curve.Y)
+    lo, hi = curve.domain.bounds or (None, None)
+    if common.degree() > 0 and real_roots(common, lo, hi):
+        return True
+    return curve.has_point_at_infinity and curve.chart_at_infinity().point(0) == (0, 0)
 
 
 def _common_integral(*polys: fmpq_mpoly) -> tuple[fmpz_mpoly, ...]:

@@ -33,7 +33,7 @@ from networkx.utils import UnionFind
 from .algebra.polys import arb_to_fmpq_interval, certified_sign, substitute, to_fmpz_poly
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
-from .envelope import Envelope, curve_box
+from .envelope import Envelope
 from .errors import (
     InternalConsistencyError,
     NonGenericError,
@@ -49,7 +49,8 @@ _START_BITS = 64
 
 def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     """The covering degree at a rational point z: how many pairs (u, v) in the domains have
-    alpha(u) + beta(v) = z (parameters at infinity of closed curves included).
+    f(u, v) = z, e.g. alpha(u) + beta(v) = z (parameters at infinity of closed curves
+    included).
 
     Raises :class:`OnEnvelopeError` when z lies on Γ (where the degree is undefined).
 
@@ -265,15 +266,14 @@ class Degrees:
         return (q, p)  # leftwards along the bottom side: its left is outside the window
 
     def _window_contains_envelope(self) -> bool:
-        """Whether R strictly contains α ⊕ β ⊂ box(α) + box(β) (two closed curves): then
+        """Whether R strictly contains f(α, β) ⊂ image box (two closed curves): then
         the outside of R holds no point of Γ, is connected, and has degree 0 far away."""
         env = self.envelope
         if not (env.a.is_closed and env.b.is_closed):
             return False
-        a, b = curve_box(env.a), curve_box(env.b)
+        bxmin, bxmax, bymin, bymax = env.image_box()
         xmin, xmax, ymin, ymax = env.window
-        return (xmin < a[0] + b[0] and a[1] + b[1] < xmax
-                and ymin < a[2] + b[2] and a[3] + b[3] < ymax)
+        return xmin < bxmin and bxmax < xmax and ymin < bymin and bymax < ymax
 
     def _outside_sample(self) -> tuple[fmpq, fmpq]:
         xmin, _, ymin, _ = self.envelope.window

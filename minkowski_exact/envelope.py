@@ -266,11 +266,7 @@ class Envelope:
                     "bounded arcs need the augmented envelope of paper eq. (4) (end copies "
                     "of the other curve), which is not implemented yet"
                 )
-            if curve.has_linear_component():
-                raise NonGenericError(
-                    f"the curve {curve.as_sympy()} has a straight-line piece or a constant "
-                    "coordinate: its envelope has whole arcs of parallel tangents"
-                )
+        self.convolution.check_curves(a, b)
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
@@ -291,24 +287,29 @@ class Envelope:
         return self.convolution.sum_map(ca, cb)
 
     def _jacobian(self, ca: Chart, cb: Chart) -> fmpz_mpoly:
-        """J(u, v) without its factors in one parameter alone, which have no real zero in
+        """J(u, v) without its factors in one parameter alone that have no real zero in
         the domain (e.g. the 1 + s² of a trigonometric curve's half-angle form): they carry
-        no envelope point but would be shared with other conditions."""
+        no envelope point but would be shared with other conditions. A factor in one
+        parameter with a real zero is a line of J = 0: kept if the convolution allows
+        such lines (products), refused otherwise."""
         key = (id(ca), id(cb))
         if key not in self._jacobians:
             jac = self.convolution.jacobian(ca, cb)
             if jac.is_zero():
                 raise NonGenericError("the Jacobian condition vanishes identically")
             for var, chart in (("u", ca), ("v", cb)):
-                factor = _content_in(jac, var)
-                if factor.is_constant():
+                content = _content_in(jac, var)
+                if content.is_constant():
                     continue
-                if real_roots(to_fmpz_poly(factor), chart.lo, chart.hi):
-                    raise NonGenericError(
-                        f"the parallel-tangent condition holds on a whole line {var} = const: "
-                        "a straight piece or a stationary tangent makes the pair non-generic"
-                    )
-                jac = jac / factor
+                for factor, mult in irreducible_factors(content):
+                    if not real_roots(to_fmpz_poly(factor), chart.lo, chart.hi):
+                        jac = jac / factor**mult
+                    elif not self.convolution.allows_parameter_lines:
+                        raise NonGenericError(
+                            f"the parallel-tangent condition holds on a whole line {var} = "
+                            "const: a straight piece or a stationary tangent makes the pair "
+                            "non-generic"
+                        )
             self._jacobians[key] = jac
         return self._jacobians[key]
 
@@ -445,13 +446,33 @@ class Envelope:
         factors (pairs with different u for x and y, or complex parameters); a factor is
         kept only when a point f(u0, v0) of Γ with rational u0 lies on it and on no other
         factor. Sampling one u0 in every interval between the critical u-values of J = 0
-        meets every real branch, so no envelope component is missed.
+        meets every real branch, so no envelope component is missed; lines u = const of
+        J = 0 (products only) are sampled along their own length.
         """
         ca, cb = self.chart_pairs[0]
+        self._progress("eliminating the parameters (implicit envelope)")
+        factors: list[fmpz_mpoly] = []
+        # A line of J = 0 at a parameter's infinity has no point in the main charts, so
+        # its component needs the eliminant of the chart pair that holds it.
+        for pair in [self.chart_pairs[0], *self._pairs_with_lines_at_infinity()]:
+            for f in self._eliminant_factors(*pair):
+                if not any(f == g for g in factors):
+                    factors.append(f)
+        kept = self._witnessed_factors(factors, ca, cb, self._jacobian(ca, cb))
+        if not kept:
+            return _RING.from_dict({(0, 0, 0, 0): 1})
+        out = kept[0]
+        for f in kept[1:]:
+            out = out * f
+        return out
+
+    def _eliminant_factors(self, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
+        """Irreducible factors in (x, y) of the eliminant of (u, v) in one chart pair."""
         nx, ny, den = self._map(ca, cb)
         jac = self._jacobian(ca, cb)
-        first, second = ("u", "v") if jac.degrees()[2] <= jac.degrees()[3] else ("v", "u")
-        self._progress("eliminating the parameters (implicit envelope)")
+        # Eliminate first a parameter that J contains, the one of lower degree.
+        deg_u, deg_v = jac.degrees()[2], jac.degrees()[3]
+        first, second = ("u", "v") if 0 < deg_u <= deg_v or deg_v == 0 else ("v", "u")
         ex = resultant(nx - _X * den, jac, first)
         ey = resultant(ny - _Y * den, jac, first)
         # ex, ey have no y resp. no x, so a common factor depends on the remaining parameter
@@ -461,19 +482,72 @@ class Envelope:
         if not common.is_constant():
             ex, ey = ex / common, ey / common
         eliminant = resultant(ex, ey, second)
-        factors = [f for f, _ in irreducible_factors(eliminant)
-                   if f.degrees()[0] + f.degrees()[1] > 0]
-        kept = self._witnessed_factors(factors, ca, cb, jac)
-        if not kept:
-            return _RING.from_dict({(0, 0, 0, 0): 1})
-        out = kept[0]
-        for f in kept[1:]:
-            out = out * f
+        return [f for f, _ in irreducible_factors(eliminant)
+                if f.degrees()[0] + f.degrees()[1] > 0]
+
+    def _parameter_lines(self, var: str) -> list[tuple[Chart, RealAlgebraic]]:
+        """Lines ``var`` = const of J = 0 (charts and values; at-infinity charts only at
+        s = 0) against the main chart of the other curve."""
+        out = []
+        if var == "u":
+            pairs = [(ca, self.charts_b[0]) for ca in self.charts_a]
+        else:
+            pairs = [(self.charts_a[0], cb) for cb in self.charts_b]
+        for ca, cb in pairs:
+            chart = ca if var == "u" else cb
+            content = _content_in(self._jacobian(ca, cb), var)
+            if content.is_constant():
+                continue
+            roots = real_roots(to_fmpz_poly(content), chart.lo, chart.hi)
+            out += [(chart, r) for r in roots if not chart.at_infinity or r == 0]
         return out
+
+    def _pairs_with_lines_at_infinity(self) -> list[tuple[Chart, Chart]]:
+        pairs = []
+        for var in ("u", "v"):
+            for chart, _ in self._parameter_lines(var):
+                if chart.at_infinity:
+                    pairs.append((chart, self.charts_b[0]) if var == "u"
+                                 else (self.charts_a[0], chart))
+        return pairs
 
     def _witnessed_factors(
         self, factors: list[fmpz_mpoly], ca: Chart, cb: Chart, jac: fmpz_mpoly
     ) -> list[fmpz_mpoly]:
+        kept: list[fmpz_mpoly] = []
+
+        def owned(points: list[Preimage]) -> bool:
+            """Keep the owners of ``points`` if each lies on exactly one factor."""
+            owners = [self._owning_factor(p, factors) for p in points]
+            if any(o is None for o in owners):
+                return False
+            kept.extend(o for i, o in enumerate(owners)
+                        if not any(o == k for k in [*kept, *owners[:i]]))
+            return True
+
+        for a, b in self._witness_intervals(ca, cb, jac):
+            # Over an open interval between critical values every branch of J = 0 crosses
+            # each vertical line; a sample where two factors meet is replaced by another.
+            if not any(owned(self._points_over(u0, ca, cb, jac))
+                       for u0 in itertools.islice(_rationals_inside(a, b), _WITNESS_TRIES)):
+                raise NonGenericError(
+                    "two components of the implicit envelope meet on every sampled line: "
+                    "cannot tell which one carries the envelope"
+                )
+        for chart, u_line in self._parameter_lines("u"):
+            samples = itertools.islice(_rationals_inside(cb.lo, cb.hi), _WITNESS_TRIES)
+            if not any(owned([Preimage(chart, cb, u_line, RealAlgebraic.from_rational(v0), {})])
+                       for v0 in samples):
+                raise NonGenericError("two components of the implicit envelope meet along a "
+                                      "whole line of the parameter plane")
+        return kept
+
+    def _witness_intervals(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> list[tuple]:
+        """Open u-intervals between the critical values of J = 0 (where a branch turns,
+        goes to infinity or meets the v-domain's ends); none if J = 0 is only lines
+        u = const."""
+        if jac.degrees()[3] == 0:
+            return []
         critical = resultant(jac, jac.derivative("v"), "v") * _leading_coefficient(jac, 3)
         if critical.is_zero():
             raise NonGenericError("J(u, v) has a repeated factor: the envelope is degenerate")
@@ -485,28 +559,20 @@ class Envelope:
             else None
         roots = real_roots(crit_poly, ca.lo, ca.hi) if crit_poly is not None else []
         ends: list = [ca.lo, *roots, ca.hi]
-        kept: list[fmpz_mpoly] = []
-        for a, b in itertools.pairwise(ends):
-            if a is not None and b is not None and not a < b:
-                continue  # a root on the domain's end: no open interval there
-            # Over an open interval between critical values every branch of J = 0 crosses
-            # each vertical line; a sample where two factors meet is replaced by another.
-            for u0 in itertools.islice(_rationals_inside(a, b), _WITNESS_TRIES):
-                owners = []
-                for v0 in real_roots(to_fmpz_poly(substitute(jac, "u", u0)), cb.lo, cb.hi):
-                    pre = Preimage(ca, cb, RealAlgebraic.from_rational(u0), v0, {})
-                    owners.append(self._owning_factor(pre, factors))
-                if all(o is not None for o in owners):
-                    for o in owners:
-                        if not any(o == k for k in kept):
-                            kept.append(o)
-                    break
-            else:
-                raise NonGenericError(
-                    "two components of the implicit envelope meet on every sampled line: "
-                    "cannot tell which one carries the envelope"
-                )
-        return kept
+        # A root on the domain's end leaves no open interval there.
+        return [(a, b) for a, b in itertools.pairwise(ends)
+                if a is None or b is None or a < b]
+
+    def _points_over(self, u0: fmpq, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> list[Preimage]:
+        """The pairs (u0, v) of J = 0, including v = oo of a closed second curve."""
+        u = RealAlgebraic.from_rational(u0)
+        points = [Preimage(ca, cb, u, v0, {})
+                  for v0 in real_roots(to_fmpz_poly(substitute(jac, "u", u0)), cb.lo, cb.hi)]
+        for cb_inf in self.charts_b[1:]:
+            at_inf = substitute(substitute(self._jacobian(ca, cb_inf), "u", u0), "v", 0)
+            if at_inf.is_zero():
+                points.append(Preimage(ca, cb_inf, u, RealAlgebraic.from_rational(fmpq(0)), {}))
+        return points
 
     def _owning_factor(self, pre: Preimage, factors: list[fmpz_mpoly]) -> fmpz_mpoly | None:
         bits = _START_BITS
@@ -872,19 +938,23 @@ class Envelope:
     # -- default window -----------------------------------------------------------------
 
     def _default_window(self) -> Window:
-        """For two closed curves: a box strictly containing α ⊕ β (so no border points)."""
+        """For two closed curves: a box strictly containing f(α, β) (so no border points)."""
         if not (self.a.is_closed and self.b.is_closed):
             raise WindowError(
                 "the envelope of a curve that is not closed is unbounded: give a window "
                 "(--window XMIN XMAX YMIN YMAX)"
             )
-        bounds = [curve_box(c) for c in (self.a, self.b)]
-        return (
-            bounds[0][0] + bounds[1][0] - 1,
-            bounds[0][1] + bounds[1][1] + 1,
-            bounds[0][2] + bounds[1][2] - 1,
-            bounds[0][3] + bounds[1][3] + 1,
-        )
+        xmin, xmax, ymin, ymax = self.image_box()
+        return xmin - 1, xmax + 1, ymin - 1, ymax + 1
+
+    def image_box(self) -> Window:
+        """Rational bounds of the whole convolution of two closed curves (of every point
+        f(u, v), so of Γ and of the region it bounds).
+
+        >>> Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2))).image_box()[1] >= fmpq(3, 2)
+        True
+        """
+        return self.convolution.image_box(curve_box(self.a), curve_box(self.b))
 
 
 # -- small exact helpers -----------------------------------------------------------------

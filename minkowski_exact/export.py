@@ -289,7 +289,7 @@ def plot(s: MinkowskiSumAnalysis, out: str | Path, *, tol: float | None = None,
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)
     ax.set_aspect("equal")
-    ax.set_title(title or f"{s.a.as_sympy()} ⊕ {s.b.as_sympy()}", fontsize=9)
+    ax.set_title(title or f"{s.a.as_sympy()} {s.convolution.symbol} {s.b.as_sympy()}", fontsize=9)
     fig.savefig(out, bbox_inches="tight", dpi=150)
     plt.close(fig)
     return out
