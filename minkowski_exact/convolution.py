@@ -43,7 +43,15 @@ from .algebra.real_algebraic import real_roots
 from .curves import Curve
 from .errors import NonGenericError
 
-__all__ = ["RING_NAMES", "Chart", "Convolution", "MinkowskiProduct", "MinkowskiSum", "charts"]
+__all__ = [
+    "RING_NAMES",
+    "Chart",
+    "Convolution",
+    "MinkowskiProduct",
+    "MinkowskiSum",
+    "charts",
+    "end_charts",
+]
 
 RING_NAMES = ("x", "y", "u", "v")
 _RING = mpoly_ring(RING_NAMES)
@@ -72,6 +80,9 @@ class Chart:
     lo: fmpq | None
     hi: fmpq | None
     at_infinity: bool = False
+    #: an end chart pins the parameter to lo == hi, an end of a bounded arc: paired with a
+    #: chart of the other curve it carries the end copy of paper eq. (4)
+    end: bool = False
 
     @property
     def label(self) -> str:
@@ -92,6 +103,17 @@ def charts(curve: Curve) -> list[Chart]:
             Chart(curve.chart_at_infinity(), -INFINITY_CHART_RADIUS, INFINITY_CHART_RADIUS, True)
         )
     return out
+
+
+def end_charts(curve: Curve) -> list[Chart]:
+    """The two end charts of a bounded arc (none for other curves).
+
+    >>> [c.lo for c in end_charts(Curve.parse("t, t**2; t in [0, 1]"))]
+    [0, 1]
+    """
+    if curve.domain.kind != "arc":
+        return []
+    return [Chart(curve, end, end, end=True) for end in curve.domain.bounds]
 
 
 def _lift(p: fmpq_poly, var: str) -> fmpq_mpoly:

@@ -30,10 +30,16 @@ from functools import cached_property
 from flint import arb, fmpq
 from networkx.utils import UnionFind
 
-from .algebra.polys import arb_to_fmpq_interval, certified_sign, substitute, to_fmpz_poly
+from .algebra.polys import (
+    arb_prec,
+    arb_to_fmpq_interval,
+    certified_sign,
+    substitute,
+    to_fmpz_poly,
+)
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
-from .envelope import Envelope
+from .envelope import Envelope, Preimage, is_bounded
 from .errors import (
     InternalConsistencyError,
     NonGenericError,
@@ -68,13 +74,16 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
         fx = nx * x0.q - den * x0.p
         fy = ny * y0.q - den * y0.p
         try:
-            count += len(envelope._solve(fx, fy, ca, cb, in_window_only=False))
+            pairs = envelope._solve(fx, fy, ca, cb, in_window_only=False)
         except NonGenericError as exc:
             # Off Γ the map f is a local diffeomorphism at every preimage, so the system
             # has simple solutions only; a multiple one means z is a singular value.
             if on_implicit.is_zero():
                 raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from exc
             raise
+        if any(envelope.at_range_end(p) for p in pairs):
+            raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on an end copy of the envelope")
+        count += len(pairs)
     if on_implicit.is_zero() and _on_envelope(envelope, x0, y0):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope")
     return count
@@ -187,9 +196,12 @@ class Degrees:
         raise NonGenericError("two arcs of the envelope cannot be separated on a sample line")
 
     def _crossing(self, arc: Arc) -> int:
-        """Degree change crossing ``arc`` upwards, eq. (14), certified in arb."""
+        """Degree change crossing ``arc`` upwards, eq. (14), certified in arb; ±1 across
+        an end copy (:meth:`_end_copy_crossing`)."""
         env = self.envelope
         pair = arc.sample_pair
+        if pair.chart_a.end or pair.chart_b.end:
+            return self._end_copy_crossing(pair)
 
         def term(bits: int) -> arb:
             balls = pair.balls(bits)
@@ -198,6 +210,34 @@ class Degrees:
 
         return 2 * certified_sign(term, env.prec_cap, NonGenericError(
             "k(u) + k(v) is orthogonal to the crossing direction on an arc"))
+
+    def _end_copy_crossing(self, pair: Preimage) -> int:
+        """Degree change crossing an end copy upwards at a regular point f(a, v0).
+
+        Derivation: say the copy is u = a, the lower end of u's range [a, b] (v moves).
+        Off J = 0, f is a local diffeomorphism near (a, v0), so the preimages near it are
+        the pairs with u >= a, whose images fill the side of the copy into which f_u
+        points. Crossing the copy in direction n therefore adds one preimage iff n points
+        to that side: with the copy's normal N = (-f_v,y, f_v,x), the change is
+        sign(N·n)·sign(N·f_u) = sign(f_v × n)·sign(f_v × f_u), and its negative for the
+        upper end b (the preimages have u <= b). For n = (0, 1), f_v × n = f_v,x. The same
+        holds with u and v exchanged for the end copies of the second curve. Unlike the
+        ±2 of eq. (14), only one parameter pair appears or disappears.
+        """
+        env = self.envelope
+        end_is_u = pair.chart_a.end
+        chart = pair.chart_a if end_is_u else pair.chart_b
+        lower = 1 if chart.lo == _domain_start(env.a if end_is_u else env.b) else -1
+        fixed, moving = ("u", "v") if end_is_u else ("v", "u")
+
+        def term(bits: int) -> arb:
+            with arb_prec(bits + 64):
+                grads = env.map_gradients(pair, bits)
+                fm, ff = grads[moving], grads[fixed]
+                return fm[0] * (fm[0] * ff[1] - fm[1] * ff[0])
+
+        return lower * certified_sign(term, env.prec_cap, NonGenericError(
+            "an end copy of the envelope is vertical or tangent to Γ at a sample point"))
 
     @cached_property
     def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]], dict[tuple, int]]:
@@ -266,10 +306,10 @@ class Degrees:
         return (q, p)  # leftwards along the bottom side: its left is outside the window
 
     def _window_contains_envelope(self) -> bool:
-        """Whether R strictly contains f(α, β) ⊂ image box (two closed curves): then
+        """Whether R strictly contains f(α, β) ⊂ image box (two bounded curves): then
         the outside of R holds no point of Γ, is connected, and has degree 0 far away."""
         env = self.envelope
-        if not (env.a.is_closed and env.b.is_closed):
+        if not (is_bounded(env.a) and is_bounded(env.b)):
             return False
         bxmin, bxmax, bymin, bymax = env.image_box()
         xmin, xmax, ymin, ymax = env.window
@@ -328,3 +368,8 @@ def _line(vid: tuple, last: int) -> int:
     if vid[0] == "c":
         return 0 if vid[1].endswith("l") else last
     return vid[1]
+
+
+def _domain_start(curve) -> fmpq:
+    """The lower end of a bounded arc's parameter range."""
+    return curve.domain.bounds[0]

@@ -60,13 +60,12 @@ from .algebra.real_algebraic import (
     real_roots,
 )
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
-from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts
+from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts, end_charts
 from .curves import Curve
 from .errors import (
     ComplexityLimitError,
     NonGenericError,
     PrecisionCapError,
-    UnsupportedError,
     WindowError,
 )
 from .limits import check_deadline
@@ -80,8 +79,10 @@ __all__ = [
     "Window",
     "ball_strings",
     "curve_box",
+    "is_bounded",
     "pairs_json",
     "parse_window",
+    "same_parameters",
 ]
 
 KIND_ORDER = (
@@ -261,11 +262,6 @@ class Envelope:
                     "(the eliminations grow like the product of the degrees); pass "
                     "max_degree=... to try anyway"
                 )
-            if curve.domain is not None and curve.domain.kind == "arc":
-                raise UnsupportedError(
-                    "bounded arcs need the augmented envelope of paper eq. (4) (end copies "
-                    "of the other curve), which is not implemented yet"
-                )
         self.convolution.check_curves(a, b)
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
@@ -281,7 +277,17 @@ class Envelope:
 
     @cached_property
     def chart_pairs(self) -> list[tuple[Chart, Chart]]:
+        """The pairs of charts that cover the parameter domain (where J = 0 is Γ)."""
         return [(ca, cb) for ca in self.charts_a for cb in self.charts_b]
+
+    @cached_property
+    def pieces(self) -> list[tuple[Chart, Chart]]:
+        """The chart pairs of the augmented envelope, paper eq. (4): the domain's pairs
+        (curve J = 0) and, for a bounded arc, the end charts of its ends paired with the
+        other curve's charts (curve u = end or v = end: the end copies)."""
+        ends = [(ea, cb) for ea in end_charts(self.a) for cb in self.charts_b]
+        ends += [(ca, eb) for ca in self.charts_a for eb in end_charts(self.b)]
+        return [*self.chart_pairs, *ends]
 
     def _map(self, ca: Chart, cb: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
         return self.convolution.sum_map(ca, cb)
@@ -293,6 +299,10 @@ class Envelope:
         parameter with a real zero is a line of J = 0: kept if the convolution allows
         such lines (products), refused otherwise."""
         key = (id(ca), id(cb))
+        if key not in self._jacobians and (ca.end or cb.end):
+            # An end copy: the curve u = end (or v = end) of the parameter plane.
+            var, value = (_U, ca.lo) if ca.end else (_V, cb.lo)
+            self._jacobians[key] = var * int(value.q) - int(value.p)
         if key not in self._jacobians:
             jac = self.convolution.jacobian(ca, cb)
             if jac.is_zero():
@@ -344,6 +354,80 @@ class Envelope:
                 out.append((n_flow * d - eval_mpoly_arb(num, vals) * d_flow) / (d * d))
             return out[0], out[1]
 
+    def map_gradients(self, pre: Preimage, bits: int = _START_BITS) -> dict[str, tuple[arb, arb]]:
+        """Balls of the partial derivatives {"u": ∂f/∂u, "v": ∂f/∂v} of the map at a pair."""
+        nx, ny, den = self._map(pre.chart_a, pre.chart_b)
+        out = {}
+        with arb_prec(bits + 64):
+            vals = pre.balls(bits)
+            d = eval_mpoly_arb(den, vals)
+            for var in ("u", "v"):
+                dd = eval_mpoly_arb(den.derivative(var), vals)
+                out[var] = tuple((eval_mpoly_arb(num.derivative(var), vals) * d
+                                  - eval_mpoly_arb(num, vals) * dd) / (d * d)
+                                 for num in (nx, ny))
+        return out
+
+    def second_derivative(self, pre: Preimage, bits: int = _START_BITS) -> arb:
+        """Ball of d²y/dx² of the piece's image at a pair (x and y differentiated twice
+        along the flow V = (J_v, -J_u); used to order two tangent branches)."""
+        nx, ny, den = self._map(pre.chart_a, pre.chart_b)
+        jac = self._jacobian(pre.chart_a, pre.chart_b)
+        ju, jv = jac.derivative("u"), jac.derivative("v")
+
+        def flow(p: fmpz_mpoly) -> fmpz_mpoly:
+            return jv * p.derivative("u") - ju * p.derivative("v")
+
+        with arb_prec(bits + 64):
+            vals = pre.balls(bits)
+
+            def ev(p: fmpz_mpoly) -> arb:
+                return eval_mpoly_arb(p, vals)
+
+            d, ld, lld = ev(den), ev(flow(den)), ev(flow(flow(den)))
+
+            def derivatives(num: fmpz_mpoly) -> tuple[arb, arb]:
+                # (n/d)' = a/d² with a = n'd - nd', and (n/d)'' = (a'd - 2ad')/d³.
+                n0, ln, lln = ev(num), ev(flow(num)), ev(flow(flow(num)))
+                a = ln * d - n0 * ld
+                da = lln * d - n0 * lld
+                return a / (d * d), (da * d - 2 * a * ld) / (d * d * d)
+
+            x1, x2 = derivatives(nx)
+            y1, y2 = derivatives(ny)
+            return (x1 * y2 - y1 * x2) / (x1 * x1 * x1)
+
+    def at_range_end(self, pre: Preimage) -> bool:
+        """Whether a pair of the parameter domain has a parameter at an end of a bounded
+        arc (its image is then on an end copy)."""
+        return any(_range_end(chart, value) != 0
+                   for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v)))
+
+    def range_end_side(self, pre: Preimage) -> int | None:
+        """For a pair at the end of its piece's parameter range (an arc of J = 0 reaching
+        an arc's end, or an end copy reaching its own end): +1 if the piece goes on to
+        the right of the pair's vertical line, -1 to the left; None inside the range."""
+        ends = [(var, inward) for var, chart, value in (("u", pre.chart_a, pre.u),
+                                                        ("v", pre.chart_b, pre.v))
+                if not chart.end and (inward := _range_end(chart, value)) != 0]
+        if not ends:
+            return None
+        if len(ends) > 1:
+            raise NonGenericError("the envelope passes through a corner of the parameter "
+                                  "domain (both parameters at an end)")
+        var, inward = ends[0]
+        jac = self._jacobian(pre.chart_a, pre.chart_b)
+        # Along the flow V = (J_v, -J_u) the moving parameter has du/ds = J_v, dv/ds = -J_u.
+        speed = jac.derivative("v") if var == "u" else -jac.derivative("u")
+
+        def value_at(bits: int) -> arb:
+            dx, _ = self.flow_derivatives(pre, bits)
+            with arb_prec(bits + 64):
+                return dx * eval_mpoly_arb(speed, pre.balls(bits)) * inward
+
+        return certified_sign(value_at, self.prec_cap, NonGenericError(
+            "the envelope has a vertical tangent at the end of a parameter range"))
+
     def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
         """+1 if Γ near a critical pair (cusp or vertical turning point on x = ``line``)
         lies to the right of the line, -1 if to the left (sign of d²x/ds² along J = 0)."""
@@ -378,7 +462,9 @@ class Envelope:
         """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains (and
         with their image in the window, unless ``in_window_only`` is False)."""
         check_deadline()
-        domain = {"u": (ca.lo, ca.hi), "v": (cb.lo, cb.hi)}
+        # Bounded ranges are solved on a larger interval and filtered exactly, so that
+        # solutions on a range's end (the ends of arcs, end charts) are interior ones.
+        domain = {"u": _solving_range(ca), "v": _solving_range(cb)}
         known_values = [{"u": p.u, "v": p.v} for p in known
                         if p.chart_a == ca and p.chart_b == cb]
         nx, ny, den = self._map(ca, cb)
@@ -387,6 +473,8 @@ class Envelope:
         def outside(ub: arb, vb: arb) -> bool:
             # At-infinity charts count only at s = 0; boxes away from it repeat the main chart.
             if (ca.at_infinity and not ub.contains(0)) or (cb.at_infinity and not vb.contains(0)):
+                return True
+            if _outside_range(ub, ca) or _outside_range(vb, cb):
                 return True
             if not in_window_only:
                 return False
@@ -403,6 +491,8 @@ class Envelope:
             u, v = s.values["u"], s.values["v"]
             # At-infinity charts count only at s = 0; elsewhere they repeat the main chart.
             if (ca.at_infinity and u != 0) or (cb.at_infinity and v != 0):
+                continue
+            if not (_in_range(u, ca) and _in_range(v, cb)):
                 continue
             out.append(Preimage(ca, cb, u, v, dict(s.box)))
         return out
@@ -459,6 +549,10 @@ class Envelope:
                 if not any(f == g for g in factors):
                     factors.append(f)
         kept = self._witnessed_factors(factors, ca, cb, self._jacobian(ca, cb))
+        for piece in self.pieces[len(self.chart_pairs):]:
+            for f in self._copy_factors(*piece):
+                if not any(f == k for k in kept):
+                    kept.append(f)
         if not kept:
             return _RING.from_dict({(0, 0, 0, 0): 1})
         out = kept[0]
@@ -483,6 +577,19 @@ class Envelope:
             ex, ey = ex / common, ey / common
         eliminant = resultant(ex, ey, second)
         return [f for f, _ in irreducible_factors(eliminant)
+                if f.degrees()[0] + f.degrees()[1] > 0]
+
+    def _copy_factors(self, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
+        """The implicit equation of an end copy (its parameterization is proper, so the
+        resultant is a power of it, up to factors in the parameter's denominator)."""
+        nx, ny, den = self._map(ca, cb)
+        fixed, value, moving = ("u", ca.lo, "v") if ca.end else ("v", cb.lo, "u")
+        ex = substitute(nx - _X * den, fixed, value)
+        ey = substitute(ny - _Y * den, fixed, value)
+        common = ex.gcd(ey)
+        if not common.is_constant():
+            ex, ey = ex / common, ey / common
+        return [f for f, _ in irreducible_factors(resultant(ex, ey, moving))
                 if f.degrees()[0] + f.degrees()[1] > 0]
 
     def _parameter_lines(self, var: str) -> list[tuple[Chart, RealAlgebraic]]:
@@ -651,7 +758,7 @@ class Envelope:
         found = list(found)
         for k, line_groups in self._candidate_fibers.items():
             for group in line_groups:
-                if len(group) > 1 and self.in_window(group[0]):
+                if _distinct_pairs(group) > 1 and self.in_window(group[0]):
                     found.append(("self_intersection", group, self._line_roots[k]))
         return self._merge(found)
 
@@ -662,9 +769,15 @@ class Envelope:
         found: list[tuple[str, list[Preimage], RealAlgebraic | None]] = []
         special: list[tuple[str, Preimage]] = []
         conv = self.convolution
-        for ca, cb in self.chart_pairs:
+        for ca, cb in self.pieces:
             jac = self._jacobian(ca, cb)
+            found.extend(self._border_points(ca, cb, jac))
+            if ca.end or cb.end:
+                self._progress(f"end copy ({ca.label}, {cb.label})")
+                found.extend(self._copy_turning_points(ca, cb, jac, special))
+                continue
             self._progress(f"turning points and cusps ({ca.label}, {cb.label})")
+            found.extend(self._endpoints(ca, cb, jac))
             for kind, normal in (("turning_horizontal", "y"), ("turning_vertical", "x")):
                 # Univariate conditions: their squarefree parts have the same zeros, and
                 # simple ones (t**4 gives a triple root otherwise).
@@ -688,8 +801,48 @@ class Envelope:
                 for pre in self._solve(squarefree_part(curv), jac, ca, cb):
                     if self.in_window(pre):
                         found.append(("inflection", [pre], None))
-            found.extend(self._border_points(ca, cb, jac))
+        found.extend(self._corner_points())
         return found, special
+
+    def _copy_turning_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
+                             special: list[tuple[str, Preimage]]):
+        """Turning points of an end copy: the moving curve's tangent is horizontal or
+        vertical (the copy is a translated, or for products a scaled and rotated, copy of
+        a regular curve, so it has no cusps; its inflections are not characteristic)."""
+        for kind, normal in (("turning_horizontal", "y"), ("turning_vertical", "x")):
+            fu, fv = self.convolution.turning(ca, cb, normal)
+            for pre in self._solve(squarefree_part(fv if ca.end else fu), jac, ca, cb):
+                special.append((kind, pre))
+                if self.in_window(pre):
+                    yield kind, [pre], None
+
+    def _endpoints(self, ca: Chart, cb: Chart, jac: fmpz_mpoly):
+        """Where an arc of J = 0 reaches the end of a bounded parameter range: Γ ends
+        there, tangent to the end copy through the same parameter pair (kind
+        ``endpoint``; the record holds the pair on both pieces)."""
+        for chart, var in ((ca, _U), (cb, _V)):
+            if chart.lo is None or chart.at_infinity:
+                continue
+            for end in (chart.lo, chart.hi):
+                end_chart = Chart(chart.curve, end, end, end=True)
+                line = var * int(end.q) - int(end.p)
+                for pre in self._solve(line, jac, ca, cb):
+                    twin = (Preimage(end_chart, cb, pre.u, pre.v, dict(pre.box)) if var == _U
+                            else Preimage(ca, end_chart, pre.u, pre.v, dict(pre.box)))
+                    if self.in_window(pre):
+                        yield "endpoint", [pre, twin], None
+
+    def _corner_points(self):
+        """For two bounded arcs: the points alpha(end) + beta(end), where two end copies
+        meet at their own ends (kind ``endpoint``)."""
+        ca, cb = self.charts_a[0], self.charts_b[0]
+        for ea in end_charts(self.a):
+            for eb in end_charts(self.b):
+                u, v = (RealAlgebraic.from_rational(e.lo) for e in (ea, eb))
+                box = {"u": (ea.lo - 1, ea.lo + 1), "v": (eb.lo - 1, eb.lo + 1)}
+                pres = [Preimage(ea, cb, u, v, dict(box)), Preimage(ca, eb, u, v, dict(box))]
+                if self.in_window(pres[0]):
+                    yield "endpoint", pres, None
 
     def critical_preimages(self) -> list[Preimage]:
         """Pairs where x restricted to J = 0 is critical: cusps and vertical turning points.
@@ -749,7 +902,7 @@ class Envelope:
         generating pair; unsorted, not cached).
         """
         out = []
-        for ca, cb in self.chart_pairs:
+        for ca, cb in self.pieces:
             nx, _, den = self._map(ca, cb)
             line = nx * c.q - den * c.p
             out += [p for p in self._solve(line, self._jacobian(ca, cb), ca, cb)
@@ -764,7 +917,7 @@ class Envelope:
         known = self._critical_pairs_on(m)
         outside = [r for r in real_roots(to_fmpz_poly(m))
                    if r < self.window[0] or r > self.window[1]]
-        for ca, cb in self.chart_pairs:
+        for ca, cb in self.pieces:
             nx, _, den = self._map(ca, cb)
             g = _compose_x(m, nx, den)
             for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=known):
@@ -810,25 +963,30 @@ class Envelope:
         points = UnionFind(range(len(pres)))
         for i in range(len(pres)):
             for j in range(i + 1, len(pres)):
-                if points[i] != points[j] and self._same_point(pres[i], pres[j], line,
-                                                               all_roots):
+                if points[i] != points[j] and (
+                        same_parameters(pres[i], pres[j])
+                        or self._same_point(pres[i], pres[j], line, all_roots)):
                     points.union(i, j)
         return [[pres[i] for i in sorted(group)] for group in points.to_sets()]
 
     def _same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
                     all_roots: list[RealAlgebraic]) -> bool:
         bits = _START_BITS
-        system = self._pair_system(p, q)
+        system, fixed = self._pair_system(p, q)
+        unknowns = [name for name in ("u1", "v1", "u2", "v2") if name not in fixed]
         while bits <= self.prec_cap:
             _, yp = self.point_ball(p, bits)
             _, yq = self.point_ball(q, bits)
             if not yp.overlaps(yq):
                 return False
             self._separate_charts(p, q, bits)
-            box = {"u1": _interval(p.u, p.box["u"]), "v1": _interval(p.v, p.box["v"]),
-                   "u2": _interval(q.u, q.box["u"]), "v2": _interval(q.v, q.box["v"])}
+            box = {"u1": _interval(p.u, p.box["u"], bits),
+                   "v1": _interval(p.v, p.box["v"], bits),
+                   "u2": _interval(q.u, q.box["u"], bits),
+                   "v2": _interval(q.v, q.box["v"], bits)}
+            box.update({name: (value, value) for name, value in fixed.items()})
             if self._x_stays_on_line(p, box, line, all_roots, bits) and krawczyk_unique(
-                system, ("u1", "v1", "u2", "v2"), box, bits + 64
+                system, unknowns, {name: box[name] for name in unknowns}, bits + 64
             ):
                 return True
             bits *= 2
@@ -860,12 +1018,25 @@ class Envelope:
                 bound = max(abs(val_fin.lo), abs(val_fin.hi)) + 1
                 getattr(inf_, name).refine(fmpq(1) / (2 * bound))
 
-    def _pair_system(self, p: Preimage, q: Preimage) -> list[fmpz_mpoly]:
+    def _pair_system(self, p: Preimage, q: Preimage
+                     ) -> tuple[list[fmpz_mpoly], dict[str, fmpq]]:
+        """f(u1, v1) = f(u2, v2) with each pair on its piece's curve. A pair on an end
+        copy has its fixed parameter substituted exactly (and its equation u = end
+        dropped), so that the Krawczyk box keeps comparable widths; returns the system
+        and the fixed values by name."""
         nx1, ny1, d1 = (_rename(e, "u1", "v1") for e in self._map(p.chart_a, p.chart_b))
         nx2, ny2, d2 = (_rename(e, "u2", "v2") for e in self._map(q.chart_a, q.chart_b))
-        j1 = _rename(self._jacobian(p.chart_a, p.chart_b), "u1", "v1")
-        j2 = _rename(self._jacobian(q.chart_a, q.chart_b), "u2", "v2")
-        return [nx1 * d2 - nx2 * d1, ny1 * d2 - ny2 * d1, j1, j2]
+        system = [nx1 * d2 - nx2 * d1, ny1 * d2 - ny2 * d1]
+        fixed: dict[str, fmpq] = {}
+        for pre, u_name, v_name in ((p, "u1", "v1"), (q, "u2", "v2")):
+            if pre.chart_a.end or pre.chart_b.end:
+                name, chart = (u_name, pre.chart_a) if pre.chart_a.end else (v_name, pre.chart_b)
+                fixed[name] = chart.lo
+            else:
+                system.append(_rename(self._jacobian(pre.chart_a, pre.chart_b), u_name, v_name))
+        for name, value in fixed.items():
+            system = [substitute(e, name, value) for e in system]
+        return system, fixed
 
     def _merge(self, found) -> list[CharacteristicPoint]:
         """One record per point of the plane: records sharing a preimage are merged."""
@@ -899,7 +1070,7 @@ class Envelope:
             return point.x_exact
         pre = point.preimages[0]
         xmin, xmax, ymin, ymax = self.window
-        if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
+        if point.kinds & {"cusp", "turning_vertical", "self_intersection", "endpoint"}:
             candidates = self._line_roots
         elif point.side in ("left", "right"):
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
@@ -939,13 +1110,15 @@ class Envelope:
 
     def _default_window(self) -> Window:
         """For two closed curves: a box strictly containing f(α, β) (so no border points)."""
-        if not (self.a.is_closed and self.b.is_closed):
+        if not (is_bounded(self.a) and is_bounded(self.b)):
             raise WindowError(
-                "the envelope of a curve that is not closed is unbounded: give a window "
+                "the envelope of a curve on the whole line is unbounded: give a window "
                 "(--window XMIN XMAX YMIN YMAX)"
             )
         xmin, xmax, ymin, ymax = self.image_box()
-        return xmin - 1, xmax + 1, ymin - 1, ymax + 1
+        # Integers at distance >= 1 from the box: simple numbers for the user to read.
+        return (fmpq(xmin.floor() - 1), fmpq(xmax.ceil() + 1),
+                fmpq(ymin.floor() - 1), fmpq(ymax.ceil() + 1))
 
     def image_box(self) -> Window:
         """Rational bounds of the whole convolution of two closed curves (of every point
@@ -960,22 +1133,87 @@ class Envelope:
 # -- small exact helpers -----------------------------------------------------------------
 
 
+def is_bounded(curve: Curve) -> bool:
+    """Whether the curve is a closed curve or a bounded arc (not on the whole line).
+
+    >>> is_bounded(Curve.parse("t, t**2; t in [0, 1]")), is_bounded(Curve.parse("t, t**2"))
+    (True, False)
+    """
+    return curve.domain.kind != "line"
+
+
 def curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
-    """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve: the extreme values of
-    each coordinate are at its critical parameters or at the point at infinity.
+    """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve or a bounded arc: the
+    extreme values of each coordinate are at its critical parameters, at the point at
+    infinity or at the arc's ends.
 
     >>> curve_box(Curve.circle(1))[1] - 1 < fmpq(1, 10**30)
     True
+    >>> curve_box(Curve.parse("t, t**2; t in [-1, 2]"))
+    (-1, 2, 0, 4)
     """
     dx, dy, _ = curve.derivative()
+    lo, hi = curve.domain.bounds or (None, None)
     out = []
     for num, coord in ((dx, 0), (dy, 1)):
-        values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
+        if curve.domain.kind == "arc":
+            values = [arb(curve.point(end)[coord]) for end in (lo, hi)]
+        else:
+            values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
         with arb_prec(128):
-            values += [curve.point_arb(r.to_arb(128))[coord] for r in real_roots(to_fmpz_poly(num))]
+            values += [curve.point_arb(r.to_arb(128))[coord]
+                       for r in real_roots(to_fmpz_poly(num), lo, hi)]
         intervals = [arb_to_fmpq_interval(v) for v in values]
         out += [min(lo for lo, _ in intervals), max(hi for _, hi in intervals)]
     return out[0], out[1], out[2], out[3]
+
+
+def _range_end(chart: Chart, value: RealAlgebraic) -> int:
+    """+1 if ``value`` is the lower end of a bounded chart's range (the range lies above
+    it), -1 if it is the upper end, 0 otherwise (and for unbounded or end charts)."""
+    if chart.end or chart.lo is None or chart.at_infinity:
+        return 0
+    if value == chart.lo:
+        return 1
+    return -1 if value == chart.hi else 0
+
+
+def same_parameters(p: Preimage, q: Preimage) -> bool:
+    """Whether two preimages are the same parameter pair, possibly on two pieces (an arc
+    of J = 0 ending on the end copy through it)."""
+    return (p.chart_a.at_infinity == q.chart_a.at_infinity
+            and p.chart_b.at_infinity == q.chart_b.at_infinity
+            and p.u == q.u and p.v == q.v)
+
+
+def _distinct_pairs(group: list[Preimage]) -> int:
+    """How many distinct parameter pairs generate one point of the plane."""
+    distinct: list[Preimage] = []
+    for p in group:
+        if not any(same_parameters(p, q) for q in distinct):
+            distinct.append(p)
+    return len(distinct)
+
+
+def _solving_range(chart: Chart) -> tuple[fmpq | None, fmpq | None]:
+    """The interval a chart's parameter is solved on: its own, widened by 1 if bounded."""
+    if chart.lo is None or chart.at_infinity:
+        return chart.lo, chart.hi
+    return chart.lo - 1, chart.hi + 1
+
+
+def _outside_range(ball: arb, chart: Chart) -> bool:
+    """Whether a ball lies certainly outside a bounded chart's closed range."""
+    if chart.lo is None or chart.at_infinity:
+        return False
+    return bool(ball < arb(chart.lo) or ball > arb(chart.hi))
+
+
+def _in_range(value: RealAlgebraic, chart: Chart) -> bool:
+    """Exact test of lo <= value <= hi for a bounded chart (always true otherwise)."""
+    if chart.lo is None or chart.at_infinity:
+        return True
+    return chart.lo <= value <= chart.hi
 
 
 def _content_in(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
@@ -1062,13 +1300,16 @@ def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
     return _PAIR_RING.from_dict(out)
 
 
-def _interval(value: RealAlgebraic, isolating: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
-    """The current interval of ``value``, widened inside ``isolating`` if it is a point."""
+def _interval(value: RealAlgebraic, isolating: tuple[fmpq, fmpq],
+              bits: int) -> tuple[fmpq, fmpq]:
+    """The current interval of ``value``; a rational value (a point) is widened inside
+    ``isolating`` by a margin that shrinks with ``bits``, as the irrational ones do."""
     lo, hi = value.lo, value.hi
     if lo < hi:
         return lo, hi
     a, b = isolating
-    return (lo + a) / 2, (hi + b) / 2
+    margin = min((lo - a) / 2, (b - hi) / 2, fmpq(1, 2 ** (bits // 2)))
+    return lo - margin, hi + margin
 
 
 def _unique_hit(ball: arb, roots: list[RealAlgebraic], bits: int) -> RealAlgebraic | None:

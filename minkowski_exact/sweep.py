@@ -39,7 +39,7 @@ from flint import arb, fmpq
 
 from .algebra.polys import certified_sign
 from .algebra.real_algebraic import RealAlgebraic, rational_between
-from .envelope import CharacteristicPoint, Envelope, Preimage
+from .envelope import CharacteristicPoint, Envelope, Preimage, same_parameters
 from .errors import InternalConsistencyError, NonGenericError
 
 __all__ = ["Arc", "Sweep", "Vertex", "left_face_cycles", "rotation", "sorted_by_balls"]
@@ -192,7 +192,8 @@ class Sweep:
         env = self.envelope
         right: list[_Branch] = []
         left: list[_Branch] = []
-        regular: list[_Branch] = []
+        regular_right: list[_Branch] = []
+        regular_left: list[_Branch] = []
         for pair in group:
             if any(pair.same_as(c) for c in critical):
                 if len(group) > 1:
@@ -205,15 +206,47 @@ class Sweep:
                 to = right if env.fold_side(pair, line) > 0 else left
                 to += [_Branch(vid, pair), _Branch(vid, pair)]
             else:
-                regular.append(_Branch(vid, pair, self._slope(pair)))
-        if regular:
-            regular = sorted_by_balls(regular, lambda b, bits: self._slope(b.pair, bits))
-            for b in regular:
-                b.slope = self._slope(b.pair)
-            # To the right, a smaller slope is lower; to the left, a larger one.
-            right += [b for b in regular if side == 0 or self._slope_sign(b.pair) == -side]
-            left += [b for b in reversed(regular) if side == 0 or self._slope_sign(b.pair) == side]
+                # A pair at the end of its piece's range (paper eq. (4): Γ ends on an end
+                # copy, or an end copy ends) sends one arc, to the side the piece goes on.
+                end_side = env.range_end_side(pair)
+                branch = _Branch(vid, pair, self._slope(pair))
+                if end_side is None or end_side > 0:
+                    regular_right.append(branch)
+                if end_side is None or end_side < 0:
+                    regular_left.append(_Branch(vid, pair, branch.slope))
+        # Border points on the top (bottom) side send arcs downwards (upwards) only.
+        right += self._ordered([b for b in regular_right
+                                if side == 0 or self._slope_sign(b.pair) == -side], 1)
+        left += self._ordered([b for b in regular_left
+                               if side == 0 or self._slope_sign(b.pair) == side], -1)
         return right, left
+
+    def _ordered(self, branches: list[_Branch], direction: int) -> list[_Branch]:
+        """Branches leaving one point to the right (``direction`` 1) or left (-1), bottom
+        to top: to the right a smaller slope is lower, to the left a larger one. Two
+        branches with the same parameter pair (the end of an arc of J = 0 and the end copy
+        through it) are tangent; there the smaller d²y/dx² is lower on both sides."""
+        env = self.envelope
+
+        def cmp(a: _Branch, b: _Branch) -> int:
+            if same_parameters(a.pair, b.pair):
+                return certified_sign(
+                    lambda bits: env.second_derivative(a.pair, bits)
+                    - env.second_derivative(b.pair, bits),
+                    env.prec_cap,
+                    NonGenericError("an end copy osculates the envelope where it ends"))
+            bits = _START_BITS
+            while bits <= env.prec_cap:
+                sa, sb = self._slope(a.pair, bits), self._slope(b.pair, bits)
+                if sa < sb:
+                    return -direction
+                if sa > sb:
+                    return direction
+                bits *= 2
+            raise NonGenericError("two branches of the envelope leave a point with the same "
+                                  "tangent")
+
+        return sorted(branches, key=functools.cmp_to_key(cmp))
 
     def _slope_sign(self, pair: Preimage) -> int:
         """Certified sign of the slope of Γ at a regular pair (refined until decided)."""

@@ -115,3 +115,24 @@ def test_two_circles_about_the_origin_are_degenerate():
     """Both logarithmic Gauss maps are constant (i): J vanishes identically."""
     with pytest.raises(NonGenericError, match="identically"):
         minkowski_product(UNIT, "cos(t)/2, sin(t)/2").characteristic_points()
+
+
+def test_product_of_two_arcs_against_an_independent_count():
+    """Half circle α = 2 + e^{iθ}/2, θ ∈ [0, π], times the arc β = (1 + t, t²/2),
+    t ∈ [-1, 1]: the end copies are scaled-rotated copies. z = αβ iff w = z/β(t) is on
+    |w − 2| = 1/2 with Im w ≥ 0, i.e. |z − 2β|² = |β|²/4 and Im(z·conj β) ≥ 0."""
+    prod = minkowski_product("2 + cos(t)/2, sin(t)/2; t in [0, pi]",
+                             "1 + t, t**2/2; t in [-1, 1]")
+    assert sum(p.kind == "endpoint" for p in prod.characteristic_points()) >= 4
+    t = sp.symbols("t", real=True)
+    bx, by = 1 + t, t**2 / 2
+    faces = prod.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 1, 1, 2, 2]
+    for face in faces:
+        zx, zy = (sp.Rational(int(c.p), int(c.q)) for c in face.sample)
+        poly = sp.Poly((zx - 2 * bx) ** 2 + (zy - 2 * by) ** 2 - (bx**2 + by**2) / 4, t)
+        count = 0
+        for r in sp.real_roots(poly):
+            if -1 <= r <= 1 and (zy * bx - zx * by).subs(t, r) >= 0:
+                count += 1
+        assert face.degree == count
