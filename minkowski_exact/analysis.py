@@ -24,7 +24,7 @@ from .algebra.polys import certified_sign, eval_poly_arb
 from .convolution import MinkowskiProduct
 from .curves import Curve
 from .degree import Degrees, Face, degree_at
-from .envelope import Envelope, ball_strings, pairs_json, parse_window
+from .envelope import Envelope, ball_strings, distinct_pairs, pairs_json, parse_window
 from .errors import NonGenericError
 from .sweep import Arc, Sweep, Vertex
 
@@ -162,7 +162,7 @@ class MinkowskiSumAnalysis(Envelope):
                 "source": names[arc.left],
                 "target": names[arc.right],
                 "sample": {"x": str(arc.sample_x), "y": list(ball_strings(sample.y, digits)),
-                           "params": pairs_json(sample.preimages, digits)},
+                           "params": pairs_json(distinct_pairs(sample.preimages), digits)},
                 "y_direction": arc.y_direction,
                 "degree_below": below.degree,
                 "degree_above": above.degree,
@@ -185,7 +185,8 @@ def _vertex_name(vid: tuple) -> str:
 
 def _vertex_json(name: str, v: Vertex, digits: int) -> dict:
     out = {"id": name, "kind": v.kind, "x": list(ball_strings(v.x, digits)),
-           "y": list(ball_strings(v.y, digits)), "params": pairs_json(v.preimages, digits)}
+           "y": list(ball_strings(v.y, digits)),
+           "params": pairs_json(distinct_pairs(v.preimages), digits)}
     if v.also:
         out["also"] = list(v.also)
     return out

@@ -22,10 +22,20 @@ same line with overlapping y enclosures are proved equal by a Krawczyk test on t
 the product box maps to a singular point of F, whose x is a root of D inside the isolating
 interval of the line, so it is that line, and the two preimages are the fiber points.
 
+Bounded arcs (paper eq. (4)): the augmented envelope adds the end copies f(a, v) and
+f(u, c) of each end of a bounded parameter range. Each is a *piece* (:attr:`pieces`): a
+chart pair whose parameter-plane curve is u = a instead of J = 0 (an end chart). All the
+systems above run on every piece; ``endpoint`` points are where an arc of J = 0 reaches
+a range end (its pair then lies on two pieces, and the two images are tangent) and,
+for two arcs, the corners f(a, c). Pairs at a range end send one arc into the sweep.
+
 >>> from minkowski_exact.curves import Curve
 >>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
 >>> sorted({p.kind for p in env.characteristic_points()})
 ['turning_horizontal', 'turning_vertical']
+>>> arc = Envelope(Curve.parse("t, t**2; t in [-1, 1]"), Curve.circle(fmpq(1, 4)))
+>>> sum(p.kind == "endpoint" for p in arc.characteristic_points())
+4
 """
 
 from __future__ import annotations
@@ -79,6 +89,7 @@ __all__ = [
     "Window",
     "ball_strings",
     "curve_box",
+    "distinct_pairs",
     "is_bounded",
     "pairs_json",
     "parse_window",
@@ -196,6 +207,12 @@ class CharacteristicPoint:
     kinds: set[str] = field(default_factory=set, repr=False)
 
     @property
+    def pairs(self) -> list[Preimage]:
+        """The distinct generating parameter pairs (an endpoint's pair is listed once,
+        though ``preimages`` holds it on both pieces: the end of Γ and the end copy)."""
+        return distinct_pairs(self.preimages)
+
+    @property
     def side(self) -> str | None:
         """The window side a border point lies on (``left``/``right``/``bottom``/``top``)."""
         return next((p.side for p in self.preimages if p.side is not None), None)
@@ -206,7 +223,7 @@ class CharacteristicPoint:
             "kind": self.kind,
             "x": list(ball_strings(self.x, digits)),
             "y": list(ball_strings(self.y, digits)),
-            "params": pairs_json(self.preimages, digits),
+            "params": pairs_json(self.pairs, digits),
         }
         if self.also:
             out["also"] = list(self.also)
@@ -758,7 +775,7 @@ class Envelope:
         found = list(found)
         for k, line_groups in self._candidate_fibers.items():
             for group in line_groups:
-                if _distinct_pairs(group) > 1 and self.in_window(group[0]):
+                if len(distinct_pairs(group)) > 1 and self.in_window(group[0]):
                     found.append(("self_intersection", group, self._line_roots[k]))
         return self._merge(found)
 
@@ -1186,13 +1203,14 @@ def same_parameters(p: Preimage, q: Preimage) -> bool:
             and p.u == q.u and p.v == q.v)
 
 
-def _distinct_pairs(group: list[Preimage]) -> int:
-    """How many distinct parameter pairs generate one point of the plane."""
+def distinct_pairs(group: list[Preimage]) -> list[Preimage]:
+    """The preimages of one point with repeated parameter pairs dropped (a pair can lie
+    on two pieces of the augmented envelope)."""
     distinct: list[Preimage] = []
     for p in group:
         if not any(same_parameters(p, q) for q in distinct):
             distinct.append(p)
-    return len(distinct)
+    return distinct
 
 
 def _solving_range(chart: Chart) -> tuple[fmpq | None, fmpq | None]:
