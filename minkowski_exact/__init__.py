@@ -18,7 +18,7 @@ from .analysis import (
     minkowski_sum,
     offset,
 )
-from .curves import Curve, Domain
+from .curves import Curve, Domain, PiecewiseCurve
 from .envelope import CharacteristicPoint, Envelope
 from .errors import (
     ComplexityLimitError,
@@ -46,6 +46,7 @@ __all__ = [
     "NonGenericError",
     "OffsetAnalysis",
     "OnEnvelopeError",
+    "PiecewiseCurve",
     "PrecisionCapError",
     "RegularityError",
     "TimeLimitError",

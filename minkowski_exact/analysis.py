@@ -22,7 +22,7 @@ from flint import arb
 
 from .algebra.polys import certified_sign, eval_poly_arb
 from .convolution import MinkowskiProduct
-from .curves import Curve
+from .curves import Curve, PiecewiseCurve, parse_curve
 from .degree import Degrees, Face, degree_at
 from .envelope import Envelope, ball_strings, distinct_pairs, pairs_json, parse_window
 from .errors import NonGenericError
@@ -32,8 +32,8 @@ __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minko
 
 
 def minkowski_sum(
-    a: Curve | str,
-    b: Curve | str,
+    a: Curve | PiecewiseCurve | str,
+    b: Curve | PiecewiseCurve | str,
     window: Sequence[object] | None = None,
     *,
     progress: Callable[[str], None] | None = None,
@@ -48,14 +48,13 @@ def minkowski_sum(
     >>> sorted(p.kind for p in s.characteristic_points()).count("self_intersection")
     6
     """
-    ca = a if isinstance(a, Curve) else Curve.parse(a)
-    cb = b if isinstance(b, Curve) else Curve.parse(b)
+    ca, cb = _as_curve(a), _as_curve(b)
     return MinkowskiSumAnalysis(ca, cb, parse_window(window), progress=progress)
 
 
 def minkowski_product(
-    a: Curve | str,
-    b: Curve | str,
+    a: Curve | PiecewiseCurve | str,
+    b: Curve | PiecewiseCurve | str,
     window: Sequence[object] | None = None,
     *,
     progress: Callable[[str], None] | None = None,
@@ -69,8 +68,7 @@ def minkowski_product(
     >>> [p.degree_at(z) for z in ((0, 0), (2, 0), (3, 0))]  # the annulus 3/2 < |z| < 5/2
     [0, 2, 0]
     """
-    ca = a if isinstance(a, Curve) else Curve.parse(a)
-    cb = b if isinstance(b, Curve) else Curve.parse(b)
+    ca, cb = _as_curve(a), _as_curve(b)
     return MinkowskiSumAnalysis(ca, cb, parse_window(window), MinkowskiProduct(),
                                 progress=progress)
 
@@ -193,7 +191,7 @@ def _vertex_json(name: str, v: Vertex, digits: int) -> dict:
 
 
 def offset(
-    curve: Curve | str,
+    curve: Curve | PiecewiseCurve | str,
     d: object,
     window: Sequence[object] | None = None,
     *,
@@ -209,7 +207,7 @@ def offset(
     """
     from .curves import to_fmpq
 
-    base = curve if isinstance(curve, Curve) else Curve.parse(curve)
+    base = _as_curve(curve)
     radius = to_fmpq(d)
     if not radius > 0:
         from .errors import CurveSpecError
@@ -250,3 +248,8 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         from .export import boundary_polylines
 
         return [(self.side(p.arc), p) for p in boundary_polylines(self, tol)]
+
+
+def _as_curve(curve: Curve | PiecewiseCurve | str) -> Curve | PiecewiseCurve:
+    """A curve object, or one parsed from a spec (pieces separated by ``|``)."""
+    return curve if isinstance(curve, Curve | PiecewiseCurve) else parse_curve(curve)

@@ -40,7 +40,7 @@ from .algebra.polys import (
     to_fmpz_poly,
 )
 from .algebra.real_algebraic import real_roots
-from .curves import Curve
+from .curves import Curve, PiecewiseCurve, curve_pieces
 from .errors import NonGenericError
 
 __all__ = [
@@ -105,12 +105,19 @@ def charts(curve: Curve) -> list[Chart]:
     return out
 
 
-def end_charts(curve: Curve) -> list[Chart]:
-    """The two end charts of a bounded arc (none for other curves).
+def end_charts(curve: Curve | PiecewiseCurve) -> list[Chart]:
+    """The end charts of a bounded arc, or of the two free ends of an open piecewise
+    curve (none for other curves: joints of pieces have no end copy).
 
     >>> [c.lo for c in end_charts(Curve.parse("t, t**2; t in [0, 1]"))]
     [0, 1]
     """
+    if isinstance(curve, PiecewiseCurve):
+        if curve.is_closed:
+            return []
+        first, last = curve.pieces[0], curve.pieces[-1]
+        return [Chart(first, first.domain.bounds[0], first.domain.bounds[0], end=True),
+                Chart(last, last.domain.bounds[1], last.domain.bounds[1], end=True)]
     if curve.domain.kind != "arc":
         return []
     return [Chart(curve, end, end, end=True) for end in curve.domain.bounds]
@@ -144,7 +151,7 @@ class Convolution:
     #: regular curves without straight pieces)
     allows_parameter_lines = False
 
-    def check_curves(self, a: Curve, b: Curve) -> None:
+    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
         """Raise a :class:`~minkowski_exact.errors.MinkowskiError` if the pair is outside
         what this convolution's envelope algorithm treats."""
 
@@ -201,12 +208,20 @@ class MinkowskiSum(Convolution):
     name = "minkowski_sum"
     symbol = "⊕"
 
-    def check_curves(self, a: Curve, b: Curve) -> None:
-        for curve in (a, b):
-            if curve.has_linear_component():
+    # J = 0 has lines v = const exactly when the first curve has a straight piece (its
+    # tangent direction is constant); they are envelope components like the others.
+    allows_parameter_lines = True
+
+    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
+        for curve in (*curve_pieces(a), *curve_pieces(b)):
+            if curve.has_linear_component() and (
+                    any(d.is_zero() for d in curve.derivative()[:2])
+                    or curve.domain.kind != "arc"):
                 raise NonGenericError(
-                    f"the curve {curve.as_sympy()} has a straight-line piece or a constant "
-                    "coordinate: its envelope has whole arcs of parallel tangents"
+                    f"the curve {curve.as_sympy()} is a horizontal or vertical straight piece "
+                    "or a whole straight line: the vertical sweep needs straight pieces in "
+                    "general directions (rotate the input, e.g. by the rational rotation "
+                    "(3/5, 4/5))"
                 )
 
     def image_box(self, box_a: Box, box_b: Box) -> Box:
@@ -280,8 +295,8 @@ class MinkowskiProduct(Convolution):
     symbol = "⊗"
     allows_parameter_lines = True
 
-    def check_curves(self, a: Curve, b: Curve) -> None:
-        for curve in (a, b):
+    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
+        for curve in (*curve_pieces(a), *curve_pieces(b)):
             if _passes_through_origin(curve):
                 raise NonGenericError(
                     f"the curve {curve.as_sympy()} passes through the origin, where the "

@@ -24,6 +24,7 @@ reached through :meth:`Curve.chart_at_infinity`.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -36,9 +37,9 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
-from minkowski_exact.errors import CurveSpecError, RegularityError
+from minkowski_exact.errors import CurveSpecError, RegularityError, UnsupportedError
 
-__all__ = ["Curve", "Domain", "to_fmpq"]
+__all__ = ["Curve", "Domain", "PiecewiseCurve", "curve_pieces", "parse_curve", "to_fmpq"]
 
 ExactNumber = int | Fraction | str | fmpq | fmpz | sympy.Rational | float
 
@@ -690,6 +691,112 @@ class Curve:
                     f"{p}_inf = 0 in the chart {p}_inf = -1/{p}): the parameterization is not "
                     "regular there"
                 )
+
+
+@dataclass(frozen=True)
+class PiecewiseCurve:
+    """Bounded arcs joined end to end with a continuous unit tangent (G1), such as a
+    spline or a polygon with rounded corners; closed when the last piece ends where the
+    first begins. Straight pieces are allowed.
+
+    Joints are exact: each piece ends exactly where the next begins, with tangents in
+    the same direction (cross product 0, dot product > 0). A corner (the tangent turns)
+    would contribute the copy of the other curve's arc whose tangents lie in the turning
+    fan; that is not implemented, so corners are refused with ``UnsupportedError``.
+
+    >>> track = PiecewiseCurve.parse("t, -1; t in [-1, 1] | 1 + sin(t), -cos(t); "
+    ...                              "t in [0, pi] | -t, 1; t in [-1, 1] | "
+    ...                              "-1 - sin(t), cos(t); t in [0, pi]")
+    >>> len(track.pieces), track.is_closed, track.degree
+    (4, True, 2)
+    """
+
+    pieces: tuple[Curve, ...]
+
+    def __post_init__(self) -> None:
+        pieces = tuple(self.pieces)
+        object.__setattr__(self, "pieces", pieces)
+        if not pieces:
+            raise CurveSpecError("a piecewise curve needs at least one piece")
+        for k, piece in enumerate(pieces):
+            if piece.domain.kind != "arc":
+                raise CurveSpecError(
+                    f"piece {k + 1} is not a bounded arc: give each piece a range "
+                    '"X(t), Y(t); t in [a, b]"'
+                )
+        for k, (first, second) in enumerate(self.joints):
+            end, start = first.domain.bounds[1], second.domain.bounds[0]
+            if first.point(end) != second.point(start):
+                raise CurveSpecError(
+                    f"piece {k + 1} ends at {first.point(end)} but the next one starts at "
+                    f"{second.point(start)}: pieces must join exactly"
+                )
+            (ax, ay), (bx, by) = _tangent_at(first, end), _tangent_at(second, start)
+            if ax * by - ay * bx != 0 or ax * bx + ay * by <= 0:
+                raise UnsupportedError(
+                    f"the tangent turns at the joint {first.point(end)} (a corner): corners "
+                    "need the copy of the other curve over the turning fan, which is not "
+                    "implemented; round the corner with an arc"
+                )
+
+    @classmethod
+    def parse(cls, spec: str) -> PiecewiseCurve:
+        """Pieces in the curve syntax separated by ``|``, each with its range.
+
+        >>> PiecewiseCurve.parse("t, 0; t in [0, 1] | 1 + t, t**2; t in [0, 1]").is_closed
+        False
+        """
+        return cls(tuple(Curve.parse(piece) for piece in spec.split("|")))
+
+    @property
+    def is_closed(self) -> bool:
+        """Whether the last piece ends exactly where the first begins."""
+        last, first = self.pieces[-1], self.pieces[0]
+        return last.point(last.domain.bounds[1]) == first.point(first.domain.bounds[0])
+
+    @property
+    def joints(self) -> list[tuple[Curve, Curve]]:
+        """Consecutive pieces (the end of the first is the start of the second), with the
+        last and the first for a closed curve."""
+        pairs = list(itertools.pairwise(self.pieces))
+        if len(self.pieces) > 1 and self.is_closed:
+            pairs.append((self.pieces[-1], self.pieces[0]))
+        return pairs
+
+    @property
+    def degree(self) -> int:
+        """The largest degree of a piece."""
+        return max(piece.degree for piece in self.pieces)
+
+    def as_sympy(self) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
+        """Each piece's ``(x(t), y(t))``."""
+        return tuple(piece.as_sympy() for piece in self.pieces)
+
+
+def parse_curve(spec: str) -> Curve | PiecewiseCurve:
+    """A curve spec, or pieces separated by ``|`` (see :class:`PiecewiseCurve`).
+
+    >>> type(parse_curve("t, t**2")).__name__, type(parse_curve("t, 0; t in [0, 1]")).__name__
+    ('Curve', 'Curve')
+    """
+    if isinstance(spec, str) and "|" in spec:
+        return PiecewiseCurve.parse(spec)
+    return Curve.parse(spec)
+
+
+def curve_pieces(curve: Curve | PiecewiseCurve) -> tuple[Curve, ...]:
+    """The pieces of a piecewise curve, or the curve itself.
+
+    >>> len(curve_pieces(Curve.circle()))
+    1
+    """
+    return curve.pieces if isinstance(curve, PiecewiseCurve) else (curve,)
+
+
+def _tangent_at(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
+    """A positive multiple of alpha'(t) (the derivative numerators; W² > 0)."""
+    dx, dy, _ = curve.derivative()
+    return dx(t), dy(t)
 
 
 # --- parsing helpers ------------------------------------------------------------------

@@ -39,7 +39,7 @@ from .algebra.polys import (
 )
 from .algebra.real_algebraic import rational_between, real_roots
 from .curves import to_fmpq
-from .envelope import Envelope, Preimage, is_bounded
+from .envelope import Envelope, Preimage, distinct_pairs, is_bounded
 from .errors import (
     InternalConsistencyError,
     NonGenericError,
@@ -68,7 +68,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     """
     x0, y0 = (to_fmpq(c) for c in point)
     on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
-    count = 0
+    found: list[Preimage] = []
     for ca, cb in envelope.chart_pairs:
         nx, ny, den = envelope.convolution.sum_map(ca, cb)
         fx = nx * x0.q - den * x0.p
@@ -83,10 +83,12 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
             raise
         if any(envelope.at_range_end(p) for p in pairs):
             raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on an end copy of the envelope")
-        count += len(pairs)
+        found += pairs
     if on_implicit.is_zero() and _on_envelope(envelope, x0, y0):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope")
-    return count
+    # A joint of a piecewise curve is the end of one piece and the start of the next: one
+    # curve point, counted once.
+    return len(distinct_pairs(found, envelope.joints))
 
 
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
@@ -227,7 +229,7 @@ class Degrees:
         env = self.envelope
         end_is_u = pair.chart_a.end
         chart = pair.chart_a if end_is_u else pair.chart_b
-        lower = 1 if chart.lo == _domain_start(env.a if end_is_u else env.b) else -1
+        lower = 1 if chart.lo == chart.curve.domain.bounds[0] else -1
         fixed, moving = ("u", "v") if end_is_u else ("v", "u")
 
         def term(bits: int) -> arb:
@@ -369,7 +371,3 @@ def _line(vid: tuple, last: int) -> int:
         return 0 if vid[1].endswith("l") else last
     return vid[1]
 
-
-def _domain_start(curve) -> fmpq:
-    """The lower end of a bounded arc's parameter range."""
-    return curve.domain.bounds[0]

@@ -71,7 +71,7 @@ from .algebra.real_algebraic import (
 )
 from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts, end_charts
-from .curves import Curve
+from .curves import Curve, PiecewiseCurve, curve_pieces
 from .errors import (
     ComplexityLimitError,
     NonGenericError,
@@ -258,8 +258,8 @@ class Envelope:
 
     def __init__(
         self,
-        a: Curve,
-        b: Curve,
+        a: Curve | PiecewiseCurve,
+        b: Curve | PiecewiseCurve,
         window: Window | None = None,
         convolution: Convolution | None = None,
         *,
@@ -269,10 +269,15 @@ class Envelope:
     ) -> None:
         self.a, self.b = a, b
         self.convolution = convolution or MinkowskiSum()
-        self.charts_a, self.charts_b = charts(a), charts(b)
+        self.charts_a = [c for piece in curve_pieces(a) for c in charts(piece)]
+        self.charts_b = [c for piece in curve_pieces(b) for c in charts(piece)]
+        #: equal points of consecutive pieces: ((piece, end), (next piece, start))
+        self.joints = [((first, first.domain.bounds[1]), (second, second.domain.bounds[0]))
+                       for curve in (a, b) if isinstance(curve, PiecewiseCurve)
+                       for first, second in curve.joints]
         self.prec_cap = prec_cap
         self._user_progress = progress or (lambda message: None)
-        for curve in (a, b):
+        for curve in (*curve_pieces(a), *curve_pieces(b)):
             if curve.degree > max_degree:
                 raise ComplexityLimitError(
                     f"a curve of degree {curve.degree} exceeds the limit {max_degree} "
@@ -283,6 +288,12 @@ class Envelope:
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+
+    def same_pair(self, p: Preimage, q: Preimage) -> bool:
+        """Whether two preimages are the same pair of curve points (exactly): the same
+        parameters, possibly on two pieces of the augmented envelope (Γ ending on the end
+        copy through it), or the two sides of a joint of a piecewise curve."""
+        return same_parameters(p, q, self.joints)
 
     def _progress(self, message: str) -> None:
         """Report a step to the user's callback; every step is also a point where the
@@ -296,6 +307,11 @@ class Envelope:
     def chart_pairs(self) -> list[tuple[Chart, Chart]]:
         """The pairs of charts that cover the parameter domain (where J = 0 is Γ)."""
         return [(ca, cb) for ca in self.charts_a for cb in self.charts_b]
+
+    @cached_property
+    def _end_charts(self) -> list[Chart]:
+        """The end charts of both curves (free ends of arcs; joints have none)."""
+        return [*end_charts(self.a), *end_charts(self.b)]
 
     @cached_property
     def pieces(self) -> list[tuple[Chart, Chart]]:
@@ -415,10 +431,12 @@ class Envelope:
             return (x1 * y2 - y1 * x2) / (x1 * x1 * x1)
 
     def at_range_end(self, pre: Preimage) -> bool:
-        """Whether a pair of the parameter domain has a parameter at an end of a bounded
-        arc (its image is then on an end copy)."""
-        return any(_range_end(chart, value) != 0
-                   for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v)))
+        """Whether a pair of the parameter domain has a parameter at a free end of a
+        bounded arc (its image is then on an end copy; joints of pieces do not count)."""
+        return any(Chart(chart.curve, value.as_rational(), value.as_rational(), end=True)
+                   in self._end_charts
+                   for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v))
+                   if _range_end(chart, value) != 0)
 
     def range_end_side(self, pre: Preimage) -> int | None:
         """For a pair at the end of its piece's parameter range (an arc of J = 0 reaching
@@ -556,24 +574,28 @@ class Envelope:
         meets every real branch, so no envelope component is missed; lines u = const of
         J = 0 (products only) are sampled along their own length.
         """
-        ca, cb = self.chart_pairs[0]
+        # One main chart pair per piece of the first curve (the second's main chart).
+        mains = [(ca, self.charts_b[0]) for ca in self.charts_a if not ca.at_infinity]
         self._progress("eliminating the parameters (implicit envelope)")
         factors: list[fmpz_mpoly] = []
         # A line of J = 0 at a parameter's infinity has no point in the main charts, so
         # its component needs the eliminant of the chart pair that holds it.
-        for pair in [self.chart_pairs[0], *self._pairs_with_lines_at_infinity()]:
+        for pair in [*mains, *self._pairs_with_lines_at_infinity()]:
             for f in self._eliminant_factors(*pair):
                 if not any(f == g for g in factors):
                     factors.append(f)
-        kept = self._witnessed_factors(factors, ca, cb, self._jacobian(ca, cb))
+        kept: list[fmpz_mpoly] = []
+        for ca, cb in mains:
+            for f in self._witnessed_factors(factors, ca, cb, self._jacobian(ca, cb)):
+                if not any(f == k for k in kept):
+                    kept.append(f)
         for piece in self.pieces[len(self.chart_pairs):]:
             for f in self._copy_factors(*piece):
                 if not any(f == k for k in kept):
                     kept.append(f)
-        if not kept:
-            return _RING.from_dict({(0, 0, 0, 0): 1})
-        out = kept[0]
-        for f in kept[1:]:
+        self._implicit_factors = kept
+        out = _RING.from_dict({(0, 0, 0, 0): 1})
+        for f in kept:
             out = out * f
         return out
 
@@ -616,7 +638,8 @@ class Envelope:
         if var == "u":
             pairs = [(ca, self.charts_b[0]) for ca in self.charts_a]
         else:
-            pairs = [(self.charts_a[0], cb) for cb in self.charts_b]
+            pairs = [(ca, cb) for ca in self.charts_a if not ca.at_infinity
+                     for cb in self.charts_b]
         for ca, cb in pairs:
             chart = ca if var == "u" else cb
             content = _content_in(self._jacobian(ca, cb), var)
@@ -631,8 +654,8 @@ class Envelope:
         for var in ("u", "v"):
             for chart, _ in self._parameter_lines(var):
                 if chart.at_infinity:
-                    pairs.append((chart, self.charts_b[0]) if var == "u"
-                                 else (self.charts_a[0], chart))
+                    pairs += ([(chart, self.charts_b[0])] if var == "u"
+                              else [(ca, chart) for ca in self.charts_a if not ca.at_infinity])
         return pairs
 
     def _witnessed_factors(
@@ -725,13 +748,26 @@ class Envelope:
 
     @cached_property
     def _disc_factors(self) -> list[tuple[fmpz_mpoly, list[RealAlgebraic]]]:
-        """Irreducible factors of D = disc_y F · lc_y F with all their real roots."""
-        f = self._implicit
-        if f.degrees()[1] == 0:
+        """Irreducible factors of D = disc_y F · lc_y F with all their real roots.
+
+        For F = f_1 ⋯ f_k, disc_y F = ∏ disc_y f_i · ∏_{i<j} res_y(f_i, f_j)² up to a
+        constant, so D's factors come from each factor and each pair: far smaller
+        polynomials than the discriminant of the product (piecewise curves and end copies
+        make F a product of many factors)."""
+        if self._implicit.is_constant():
+            return []
+        factors = self._implicit_factors
+        if any(f.degrees()[1] == 0 for f in factors):
             raise NonGenericError("the envelope contains a vertical line")
-        self._progress("discriminant of the implicit envelope")
-        disc = f.discriminant("y") * _leading_coefficient(f, 1)
-        return [(m, real_roots(to_fmpz_poly(m))) for m, _ in irreducible_factors(disc)]
+        self._progress(f"discriminant of the implicit envelope ({len(factors)} factor(s))")
+        parts = [f.discriminant("y") * _leading_coefficient(f, 1) for f in factors]
+        parts += [resultant(f, g, "y") for f, g in itertools.combinations(factors, 2)]
+        out: list[fmpz_mpoly] = []
+        for part in parts:
+            for m, _ in irreducible_factors(part):
+                if not any(m == k for k in out):
+                    out.append(m)
+        return [(m, real_roots(to_fmpz_poly(m))) for m in out]
 
     def _critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
         """The cusp and vertical-turning pairs whose x is a root of the factor m of D.
@@ -775,7 +811,7 @@ class Envelope:
         found = list(found)
         for k, line_groups in self._candidate_fibers.items():
             for group in line_groups:
-                if len(distinct_pairs(group)) > 1 and self.in_window(group[0]):
+                if len(distinct_pairs(group, self.joints)) > 1 and self.in_window(group[0]):
                     found.append(("self_intersection", group, self._line_roots[k]))
         return self._merge(found)
 
@@ -803,16 +839,19 @@ class Envelope:
                     special.append((kind, pre))
                     if self.in_window(pre):
                         found.append((kind, [pre], None))
-            kx, ky = conv.curvature_sum(ca, cb)
-            za = conv.zero_curvature(ca, "u")
-            for pre in self._solve(kx, ky, ca, cb):
+            za, zb = conv.zero_curvature(ca, "u"), conv.zero_curvature(cb, "v")
+            # A straight piece (k = 0 throughout) leaves k(u) + k(v) = k(v): zero only with
+            # k(v) = 0, case (i) below, so such a pair has no cusps.
+            cusps = [] if za.is_zero() or zb.is_zero() else self._solve(
+                *conv.curvature_sum(ca, cb), ca, cb)
+            for pre in cusps:
                 # k(u) = k(v) = 0 also solves k(u) + k(v) = 0: that is case (i), below.
                 if _sign_at(za, "u", pre.u) == 0:
                     continue
                 special.append(("cusp", pre))
                 if self.in_window(pre):
                     found.append(("cusp", [pre], None))
-            for curv in (za, conv.zero_curvature(cb, "v")):
+            for curv in (za, zb):
                 if curv.is_constant():
                     continue
                 for pre in self._solve(squarefree_part(curv), jac, ca, cb):
@@ -844,17 +883,21 @@ class Envelope:
                 end_chart = Chart(chart.curve, end, end, end=True)
                 line = var * int(end.q) - int(end.p)
                 for pre in self._solve(line, jac, ca, cb):
+                    if not self.in_window(pre):
+                        continue
+                    if end_chart not in self._end_charts:
+                        yield "endpoint", [pre], None  # a joint: Γ goes on in the next piece
+                        continue
                     twin = (Preimage(end_chart, cb, pre.u, pre.v, dict(pre.box)) if var == _U
                             else Preimage(ca, end_chart, pre.u, pre.v, dict(pre.box)))
-                    if self.in_window(pre):
-                        yield "endpoint", [pre, twin], None
+                    yield "endpoint", [pre, twin], None
 
     def _corner_points(self):
         """For two bounded arcs: the points alpha(end) + beta(end), where two end copies
         meet at their own ends (kind ``endpoint``)."""
-        ca, cb = self.charts_a[0], self.charts_b[0]
         for ea in end_charts(self.a):
             for eb in end_charts(self.b):
+                ca, cb = charts(ea.curve)[0], charts(eb.curve)[0]  # the arcs they end
                 u, v = (RealAlgebraic.from_rational(e.lo) for e in (ea, eb))
                 box = {"u": (ea.lo - 1, ea.lo + 1), "v": (eb.lo - 1, eb.lo + 1)}
                 pres = [Preimage(ea, cb, u, v, dict(box)), Preimage(ca, eb, u, v, dict(box))]
@@ -981,7 +1024,7 @@ class Envelope:
         for i in range(len(pres)):
             for j in range(i + 1, len(pres)):
                 if points[i] != points[j] and (
-                        same_parameters(pres[i], pres[j])
+                        self.same_pair(pres[i], pres[j])
                         or self._same_point(pres[i], pres[j], line, all_roots)):
                     points.union(i, j)
         return [[pres[i] for i in sorted(group)] for group in points.to_sets()]
@@ -1059,7 +1102,7 @@ class Envelope:
         """One record per point of the plane: records sharing a preimage are merged."""
         records: list[tuple[set[str], list[Preimage], RealAlgebraic | None]] = []
         for kind, pres, x_exact in found:
-            hit = [r for r in records if any(p.same_as(q) for p in pres for q in r[1])]
+            hit = [r for r in records if any(self.same_pair(p, q) for p in pres for q in r[1])]
             kinds, merged, xe = {kind}, list(pres), x_exact
             for r in hit:
                 kinds |= r[0]
@@ -1150,16 +1193,16 @@ class Envelope:
 # -- small exact helpers -----------------------------------------------------------------
 
 
-def is_bounded(curve: Curve) -> bool:
+def is_bounded(curve: Curve | PiecewiseCurve) -> bool:
     """Whether the curve is a closed curve or a bounded arc (not on the whole line).
 
     >>> is_bounded(Curve.parse("t, t**2; t in [0, 1]")), is_bounded(Curve.parse("t, t**2"))
     (True, False)
     """
-    return curve.domain.kind != "line"
+    return isinstance(curve, PiecewiseCurve) or curve.domain.kind != "line"
 
 
-def curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
+def curve_box(curve: Curve | PiecewiseCurve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
     """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve or a bounded arc: the
     extreme values of each coordinate are at its critical parameters, at the point at
     infinity or at the arc's ends.
@@ -1169,6 +1212,10 @@ def curve_box(curve: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
     >>> curve_box(Curve.parse("t, t**2; t in [-1, 2]"))
     (-1, 2, 0, 4)
     """
+    if isinstance(curve, PiecewiseCurve):
+        boxes = [curve_box(piece) for piece in curve.pieces]
+        return (min(b[0] for b in boxes), max(b[1] for b in boxes),
+                min(b[2] for b in boxes), max(b[3] for b in boxes))
     dx, dy, _ = curve.derivative()
     lo, hi = curve.domain.bounds or (None, None)
     out = []
@@ -1195,20 +1242,35 @@ def _range_end(chart: Chart, value: RealAlgebraic) -> int:
     return -1 if value == chart.hi else 0
 
 
-def same_parameters(p: Preimage, q: Preimage) -> bool:
-    """Whether two preimages are the same parameter pair, possibly on two pieces (an arc
-    of J = 0 ending on the end copy through it)."""
-    return (p.chart_a.at_infinity == q.chart_a.at_infinity
-            and p.chart_b.at_infinity == q.chart_b.at_infinity
-            and p.u == q.u and p.v == q.v)
+Joint = tuple[tuple[Curve, fmpq], tuple[Curve, fmpq]]
 
 
-def distinct_pairs(group: list[Preimage]) -> list[Preimage]:
-    """The preimages of one point with repeated parameter pairs dropped (a pair can lie
-    on two pieces of the augmented envelope)."""
+def same_parameters(p: Preimage, q: Preimage, joints: Sequence[Joint] = ()) -> bool:
+    """Whether two preimages are the same pair of curve points: equal parameters of the
+    same curve piece (possibly on two pieces of the augmented envelope, an arc of J = 0
+    ending on the end copy through it), or the two sides of a joint in ``joints``."""
+    return (_same_curve_point(p.chart_a, p.u, q.chart_a, q.u, joints)
+            and _same_curve_point(p.chart_b, p.v, q.chart_b, q.v, joints))
+
+
+def _same_curve_point(c1: Chart, t1: RealAlgebraic, c2: Chart, t2: RealAlgebraic,
+                      joints: Sequence[Joint]) -> bool:
+    if c1.at_infinity == c2.at_infinity and c1.curve == c2.curve and t1 == t2:
+        return True
+    for (curve_end, end), (curve_start, start) in joints:
+        for (ca, ta), (cb, tb) in (((c1, t1), (c2, t2)), ((c2, t2), (c1, t1))):
+            if (ca.curve is curve_end and not ca.at_infinity and ta == end
+                    and cb.curve is curve_start and not cb.at_infinity and tb == start):
+                return True
+    return False
+
+
+def distinct_pairs(group: list[Preimage], joints: Sequence[Joint] = ()) -> list[Preimage]:
+    """The preimages of one point with repeated pairs dropped (a pair can lie on two
+    pieces of the augmented envelope, or on both sides of a joint)."""
     distinct: list[Preimage] = []
     for p in group:
-        if not any(same_parameters(p, q) for q in distinct):
+        if not any(same_parameters(p, q, joints) for q in distinct):
             distinct.append(p)
     return distinct
 

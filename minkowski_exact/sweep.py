@@ -39,7 +39,7 @@ from flint import arb, fmpq
 
 from .algebra.polys import certified_sign
 from .algebra.real_algebraic import RealAlgebraic, rational_between
-from .envelope import CharacteristicPoint, Envelope, Preimage, same_parameters
+from .envelope import CharacteristicPoint, Envelope, Preimage
 from .errors import InternalConsistencyError, NonGenericError
 
 __all__ = ["Arc", "Sweep", "Vertex", "left_face_cycles", "rotation", "sorted_by_balls"]
@@ -229,7 +229,7 @@ class Sweep:
         env = self.envelope
 
         def cmp(a: _Branch, b: _Branch) -> int:
-            if same_parameters(a.pair, b.pair):
+            if env.same_pair(a.pair, b.pair):
                 return certified_sign(
                     lambda bits: env.second_derivative(a.pair, bits)
                     - env.second_derivative(b.pair, bits),

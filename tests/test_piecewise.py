@@ -1,0 +1,190 @@
+"""Piecewise curves: arcs joined with a continuous tangent (G1), straight pieces included.
+
+The stadium (two segments of length 2 and two half circles of radius 1/2), turned by the
+rational rotation (3/5, 4/5) so that no segment is axis-parallel, plus a circle of radius
+1/4 is the tube of the points at distance at most 1/4 from the stadium curve: degree 2
+inside the tube, 0 elsewhere, and area 2·(1/4)·length = (4 + π)/2 (the tube radius is
+below the curvature radius 1/2, so the tube does not overlap itself).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+import sympy as sp
+
+from minkowski_exact import (
+    CurveSpecError,
+    NonGenericError,
+    OnEnvelopeError,
+    UnsupportedError,
+    minkowski_sum,
+)
+from minkowski_exact.curves import PiecewiseCurve, to_fmpq
+
+T = sp.symbols("t")
+C, S = sp.Rational(3, 5), sp.Rational(4, 5)
+HALF = ((1 - T**2) / (1 + T**2), 2 * T / (1 + T**2))  # angles -π/2..π/2 for t in [-1, 1]
+RHO = sp.Rational(1, 4)
+
+
+def _turn(x, y):
+    return sp.simplify(C * x - S * y), sp.simplify(S * x + C * y)
+
+
+def stadium_spec() -> str:
+    r = sp.Rational(1, 2)
+    pieces = [((T, -r), (-1, 1)),
+              ((1 + r * HALF[0], r * HALF[1]), (-1, 1)),
+              ((-T, r), (-1, 1)),
+              ((-1 - r * HALF[0], -r * HALF[1]), (-1, 1))]
+    return " | ".join(f"{x}, {y}; t in [{a}, {b}]"
+                      for (x0, y0), (a, b) in pieces for x, y in [_turn(x0, y0)])
+
+
+@pytest.fixture(scope="module")
+def tube():
+    return minkowski_sum(stadium_spec(), "cos(t)/4, sin(t)/4")
+
+
+def _distance2_to_stadium(zx: sp.Rational, zy: sp.Rational) -> sp.Expr:
+    """Exact squared distance from z to the stadium curve (in unturned coordinates)."""
+    x, y = C * zx + S * zy, -S * zx + C * zy  # turn back by -φ
+    if -1 <= x <= 1:
+        return (abs(y) - sp.Rational(1, 2)) ** 2
+    cx = 1 if x > 1 else -1
+    return (sp.sqrt((x - cx) ** 2 + y**2) - sp.Rational(1, 2)) ** 2
+
+
+def _closed_form_degree(z) -> int:
+    zx, zy = (sp.Rational(int(c.p), int(c.q)) for c in (to_fmpq(z[0]), to_fmpq(z[1])))
+    d2 = _distance2_to_stadium(zx, zy)
+    assert d2 != RHO**2
+    return 2 if d2 < RHO**2 else 0
+
+
+def test_the_stadium_is_a_closed_g1_curve():
+    stadium = PiecewiseCurve.parse(stadium_spec())
+    assert stadium.is_closed and len(stadium.joints) == 4
+    assert sum(piece.has_linear_component() for piece in stadium.pieces) == 2
+
+
+def test_tube_degrees_against_the_closed_form(tube):
+    """Every face: the crossing rule, the exact count and the distance closed form."""
+    faces = tube.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 0, 2]
+    for face in faces:
+        assert face.degree == _closed_form_degree(face.sample)
+    for z in [(0, 0), ("0.6", "0.7"), ("-0.3", "-0.45"), (2, 0), ("1.2", "1.9")]:
+        assert tube.degree_at(z) == _closed_form_degree(z)
+
+
+def test_joints_are_points_of_the_envelope_not_copies(tube):
+    """A closed G1 curve has no end copies: no pair on an end chart, and each joint of
+    the stadium carries two envelope points (inner and outer), where one piece's arc
+    of Γ ends and the next one's begins."""
+    points = tube.characteristic_points()
+    assert not any(q.chart_a.end or q.chart_b.end for p in points for q in p.preimages)
+    joints = [p for p in points if p.kind == "endpoint"]
+    assert len(joints) == 8
+    assert all(len(p.pairs) == 2 and len({q.chart_a.curve for q in p.pairs}) == 2
+               for p in joints)
+    assert Counter(p.kind for p in points)["self_intersection"] == 0
+
+
+def test_tube_area_is_the_closed_form(tube):
+    pytest.importorskip("shapely")
+    tol = 1e-3
+    region = tube.region(tol)
+    assert region.geom_type == "Polygon" and len(region.interiors) == 1
+    exact = float((4 + sp.pi) / 2)
+    assert abs(region.area - exact) < 2 * tol * region.length
+
+
+def test_degree_on_a_joint_copy_is_counted_once(tube):
+    """z = α(joint) + β(v) lies on no envelope arc when the tangent is continuous; its
+    pair is both the end of one piece and the start of the next, counted once."""
+    # The joint (unturned) (1, -1/2) turned: (3/5 + 2/5, 4/5 - 3/10) = (1, 1/2); plus
+    # β at angle 0, (1/4, 0): z = (5/4, 1/2), inside the tube.
+    assert tube.degree_at(("5/4", "1/2")) == _closed_form_degree(("5/4", "1/2")) == 2
+
+
+def test_corners_are_refused():
+    with pytest.raises(UnsupportedError, match="corner"):
+        PiecewiseCurve.parse("t, 2*t; t in [0, 1] | 1 + 2*t, 2 + t; t in [0, 1]")
+
+
+def test_pieces_must_join():
+    with pytest.raises(CurveSpecError, match="join"):
+        PiecewiseCurve.parse("t, 2*t; t in [0, 1] | 2 + t, 2 + 2*t; t in [0, 1]")
+
+
+def test_axis_parallel_straight_pieces_are_refused_with_a_hint():
+    with pytest.raises(NonGenericError, match="rotate"):
+        minkowski_sum("t, 1/2; t in [0, 1]", "cos(t)/4, sin(t)/4")
+
+
+def test_a_single_segment_is_a_stadium():
+    """Segment ⊕ circle: degree 2 between the two offset segments, 1 in the end caps."""
+    s = minkowski_sum("t, t/2; t in [0, 1]", "cos(t)/4, sin(t)/4")
+    assert sorted(f.degree for f in s.faces()) == [0, 0, 1, 1, 2]
+    with pytest.raises(OnEnvelopeError):
+        s.degree_at(("1/4", 0))  # on the end circle at t = 0
+
+
+def rounded_square_spec() -> str:
+    """The square [-3/2, 3/2]² with corners rounded by radius 1/2 (four segments, four
+    quarter circles), turned by (3/5, 4/5)."""
+    r = sp.Rational(1, 2)
+    q = ((1 - T**2) / (1 + T**2), 2 * T / (1 + T**2))  # angles 0..π/2 for t in [0, 1]
+    quarter = [lambda x, y: (y, -x), lambda x, y: (x, y), lambda x, y: (-y, x),
+               lambda x, y: (-x, -y)]
+    centres = [(1, -1), (1, 1), (-1, 1), (-1, -1)]
+    sides = [(T, -1 - r), (1 + r, T), (-T, 1 + r), (-1 - r, -T)]
+    pieces = []
+    for side, centre, turn in zip(sides, centres, quarter, strict=True):
+        pieces.append((side, (-1, 1)))
+        qx, qy = turn(*q)
+        pieces.append(((centre[0] + r * qx, centre[1] + r * qy), (0, 1)))
+    return " | ".join(f"{x}, {y}; t in [{a}, {b}]"
+                      for (x0, y0), (a, b) in pieces for x, y in [_turn(x0, y0)])
+
+
+@pytest.mark.slow
+def test_rounded_square_plus_ellipse():
+    """Rounded square ⊕ ellipse (about 6 minutes): faces by both routes (checked inside
+    Degrees), and the region's area against an independent value from shapely: the
+    convex hull of sampled sums minus the erosion of the square by the ellipse (the
+    degree-0 hole: translates z + E inside the square)."""
+    shapely = pytest.importorskip("shapely")
+    import math
+
+    s = minkowski_sum(rounded_square_spec(), "cos(t), sin(t)/2")
+    assert sorted(f.degree for f in s.faces()) == [0, 0, 0, 2, 4, 4, 4, 4]
+    kinds = Counter(p.kind for p in s.characteristic_points())
+    assert kinds["cusp"] == 4 and kinds["self_intersection"] == 4
+    square = PiecewiseCurve.parse(rounded_square_spec())
+    pts = []
+    for piece in square.pieces:
+        a, b = (float(e) for e in piece.domain.bounds)
+        pts += [tuple(float(c) for c in piece.point(fmpq_of(a + (b - a) * k / 200)))
+                for k in range(200)]
+    ellipse = [(math.cos(2 * math.pi * k / 400), math.sin(2 * math.pi * k / 400) / 2)
+               for k in range(400)]
+    hull = shapely.MultiPoint([(x + ex, y + ey) for x, y in pts for ex, ey in ellipse]
+                              ).convex_hull
+    body = shapely.Polygon(pts)
+    hole = body
+    for ex, ey in ellipse[::4]:
+        hole = hole.intersection(shapely.affinity.translate(body, -ex, -ey))
+    tol = 1e-3
+    region = s.region(tol)
+    assert abs(region.area - (hull.area - hole.area)) < 2 * tol * region.length + 0.01
+
+
+def fmpq_of(x: float):
+    """An exact rational near x (sampling for the independent polygon only)."""
+    from flint import fmpq
+
+    return fmpq(round(x * 10**6), 10**6)
