@@ -83,6 +83,9 @@ class Chart:
     #: an end chart pins the parameter to lo == hi, an end of a bounded arc: paired with a
     #: chart of the other curve it carries the end copy of paper eq. (4)
     end: bool = False
+    #: for the end chart of a corner of a piecewise curve: the next piece and its start
+    #: (the corner point is this piece's end and the next piece's start)
+    joint: tuple[Curve, fmpq] | None = None
 
     @property
     def label(self) -> str:
@@ -106,18 +109,25 @@ def charts(curve: Curve) -> list[Chart]:
 
 
 def end_charts(curve: Curve | PiecewiseCurve) -> list[Chart]:
-    """The end charts of a bounded arc, or of the two free ends of an open piecewise
-    curve (none for other curves: joints of pieces have no end copy).
+    """The end charts of a bounded arc, or of the free ends and the corners of a
+    piecewise curve (none for other curves; a joint with a continuous tangent has no end
+    copy).
 
     >>> [c.lo for c in end_charts(Curve.parse("t, t**2; t in [0, 1]"))]
     [0, 1]
     """
     if isinstance(curve, PiecewiseCurve):
-        if curve.is_closed:
-            return []
-        first, last = curve.pieces[0], curve.pieces[-1]
-        return [Chart(first, first.domain.bounds[0], first.domain.bounds[0], end=True),
-                Chart(last, last.domain.bounds[1], last.domain.bounds[1], end=True)]
+        out = []
+        if not curve.is_closed:
+            first, last = curve.pieces[0], curve.pieces[-1]
+            out = [Chart(first, first.domain.bounds[0], first.domain.bounds[0], end=True),
+                   Chart(last, last.domain.bounds[1], last.domain.bounds[1], end=True)]
+        for piece, following in curve.joints:
+            if PiecewiseCurve.is_corner(piece, following):
+                end = piece.domain.bounds[1]
+                out.append(Chart(piece, end, end, end=True,
+                                 joint=(following, following.domain.bounds[0])))
+        return out
     if curve.domain.kind != "arc":
         return []
     return [Chart(curve, end, end, end=True) for end in curve.domain.bounds]

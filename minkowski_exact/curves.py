@@ -37,7 +37,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
-from minkowski_exact.errors import CurveSpecError, RegularityError, UnsupportedError
+from minkowski_exact.errors import CurveSpecError, RegularityError
 
 __all__ = ["Curve", "Domain", "PiecewiseCurve", "curve_pieces", "parse_curve", "to_fmpq"]
 
@@ -699,10 +699,10 @@ class PiecewiseCurve:
     spline or a polygon with rounded corners; closed when the last piece ends where the
     first begins. Straight pieces are allowed.
 
-    Joints are exact: each piece ends exactly where the next begins, with tangents in
-    the same direction (cross product 0, dot product > 0). A corner (the tangent turns)
-    would contribute the copy of the other curve's arc whose tangents lie in the turning
-    fan; that is not implemented, so corners are refused with ``UnsupportedError``.
+    Joints are exact: each piece ends exactly where the next begins. Where the tangent
+    turns (a corner, :meth:`is_corner`), the corner point contributes the copy of the
+    other curve over the tangents of the turning fan; a tangent that reverses (a cusp)
+    is refused.
 
     >>> track = PiecewiseCurve.parse("t, -1; t in [-1, 1] | 1 + sin(t), -cos(t); "
     ...                              "t in [0, pi] | -t, 1; t in [-1, 1] | "
@@ -732,11 +732,10 @@ class PiecewiseCurve:
                     f"{second.point(start)}: pieces must join exactly"
                 )
             (ax, ay), (bx, by) = _tangent_at(first, end), _tangent_at(second, start)
-            if ax * by - ay * bx != 0 or ax * bx + ay * by <= 0:
-                raise UnsupportedError(
-                    f"the tangent turns at the joint {first.point(end)} (a corner): corners "
-                    "need the copy of the other curve over the turning fan, which is not "
-                    "implemented; round the corner with an arc"
+            if ax * by - ay * bx == 0 and ax * bx + ay * by < 0:
+                raise RegularityError(
+                    f"the curve turns back at the joint {first.point(end)} (the tangent "
+                    "reverses): a cusp is not a regular curve"
                 )
 
     @classmethod
@@ -762,6 +761,18 @@ class PiecewiseCurve:
         if len(self.pieces) > 1 and self.is_closed:
             pairs.append((self.pieces[-1], self.pieces[0]))
         return pairs
+
+    @staticmethod
+    def is_corner(first: Curve, second: Curve) -> bool:
+        """Whether the tangent turns where ``first`` ends and ``second`` begins.
+
+        >>> a, b = Curve.parse("t, 2*t; t in [0, 1]"), Curve.parse("1 + 2*t, 2 + t; t in [0, 1]")
+        >>> PiecewiseCurve.is_corner(a, b)
+        True
+        """
+        (ax, ay), (bx, by) = (_tangent_at(first, first.domain.bounds[1]),
+                              _tangent_at(second, second.domain.bounds[0]))
+        return ax * by - ay * bx != 0
 
     @property
     def degree(self) -> int:

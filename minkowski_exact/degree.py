@@ -37,7 +37,7 @@ from .algebra.polys import (
     substitute,
     to_fmpz_poly,
 )
-from .algebra.real_algebraic import rational_between, real_roots
+from .algebra.real_algebraic import RealAlgebraic, rational_between, real_roots
 from .curves import to_fmpq
 from .envelope import Envelope, Preimage, distinct_pairs, is_bounded
 from .errors import (
@@ -230,6 +230,23 @@ class Degrees:
         end_is_u = pair.chart_a.end
         chart = pair.chart_a if end_is_u else pair.chart_b
         lower = 1 if chart.lo == chart.curve.domain.bounds[0] else -1
+        change = lower * self._one_side_change(pair, end_is_u)
+        if chart.joint is not None:
+            # A corner: this piece's upper end and the next piece's lower end (the same
+            # point), Δ = sign(f_v × n)(sign(f_v × f_u') − sign(f_v × f_u)): ±2 over the
+            # turning fan, 0 elsewhere (there the copy is no envelope: a phantom arc).
+            following, start = chart.joint
+            main = next(c for c in env.charts_a + env.charts_b
+                        if c.curve is following and not c.at_infinity)
+            value = RealAlgebraic.from_rational(start)
+            other = (Preimage(main, pair.chart_b, value, pair.v, pair.box) if end_is_u
+                     else Preimage(pair.chart_a, main, pair.u, value, pair.box))
+            change += self._one_side_change(other, end_is_u)
+        return change
+
+    def _one_side_change(self, pair: Preimage, end_is_u: bool) -> int:
+        """sign(f_m × n)·sign(f_m × f_fixed) at a pair, for n = (0, 1) (see above)."""
+        env = self.envelope
         fixed, moving = ("u", "v") if end_is_u else ("v", "u")
 
         def term(bits: int) -> arb:
@@ -238,7 +255,7 @@ class Degrees:
                 fm, ff = grads[moving], grads[fixed]
                 return fm[0] * (fm[0] * ff[1] - fm[1] * ff[0])
 
-        return lower * certified_sign(term, env.prec_cap, NonGenericError(
+        return certified_sign(term, env.prec_cap, NonGenericError(
             "an end copy of the envelope is vertical or tangent to Γ at a sample point"))
 
     @cached_property
@@ -362,8 +379,16 @@ class Degrees:
         return [a for a in self.sweep.arcs if self.is_boundary(a)]
 
     def internal(self) -> list[Arc]:
-        """The arcs of the internal subgraph G_i (between two faces of positive degree)."""
-        return [a for a in self.sweep.arcs if not self.is_boundary(a)]
+        """The arcs of the internal subgraph G_i (between two faces of positive degree);
+        phantom arcs (parts of a corner's copy outside its turning fan, where the degree
+        does not change) are left out."""
+        return [a for a in self.sweep.arcs if not self.is_boundary(a) and not self.phantom(a)]
+
+    def phantom(self, arc: Arc) -> bool:
+        """Whether the degree is the same on both sides of an arc: a part of a corner's
+        end copy outside the turning fan (not an envelope arc, kept in the graph only)."""
+        below, above = self.arc_faces(arc)
+        return below.degree == above.degree
 
 
 def _line(vid: tuple, last: int) -> int:

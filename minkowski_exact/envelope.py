@@ -309,9 +309,17 @@ class Envelope:
         return [(ca, cb) for ca in self.charts_a for cb in self.charts_b]
 
     @cached_property
-    def _end_charts(self) -> list[Chart]:
-        """The end charts of both curves (free ends of arcs; joints have none)."""
-        return [*end_charts(self.a), *end_charts(self.b)]
+    def _copy_at(self) -> dict[tuple[int, fmpq], Chart]:
+        """The end chart whose copy passes through each (piece, range end) that has one:
+        free ends of arcs, and both sides of a corner (the end of one piece and the start
+        of the next); joints with a continuous tangent have none."""
+        out = {}
+        for chart in [*end_charts(self.a), *end_charts(self.b)]:
+            out[(id(chart.curve), chart.lo)] = chart
+            if chart.joint is not None:
+                following, start = chart.joint
+                out[(id(following), start)] = chart
+        return out
 
     @cached_property
     def pieces(self) -> list[tuple[Chart, Chart]]:
@@ -432,9 +440,10 @@ class Envelope:
 
     def at_range_end(self, pre: Preimage) -> bool:
         """Whether a pair of the parameter domain has a parameter at a free end of a
-        bounded arc (its image is then on an end copy; joints of pieces do not count)."""
-        return any(Chart(chart.curve, value.as_rational(), value.as_rational(), end=True)
-                   in self._end_charts
+        bounded arc or at a corner (its image is then on an end copy; smooth joints of
+        pieces do not count). At a corner this includes the part of the copy outside
+        the turning fan, where the degree does not change: refused all the same."""
+        return any((id(chart.curve), value.as_rational()) in self._copy_at
                    for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v))
                    if _range_end(chart, value) != 0)
 
@@ -857,7 +866,7 @@ class Envelope:
                 for pre in self._solve(squarefree_part(curv), jac, ca, cb):
                     if self.in_window(pre):
                         found.append(("inflection", [pre], None))
-        found.extend(self._corner_points())
+        found.extend(self._copy_ends())
         return found, special
 
     def _copy_turning_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
@@ -880,29 +889,40 @@ class Envelope:
             if chart.lo is None or chart.at_infinity:
                 continue
             for end in (chart.lo, chart.hi):
-                end_chart = Chart(chart.curve, end, end, end=True)
+                end_chart = self._copy_at.get((id(chart.curve), end))
                 line = var * int(end.q) - int(end.p)
                 for pre in self._solve(line, jac, ca, cb):
                     if not self.in_window(pre):
                         continue
-                    if end_chart not in self._end_charts:
+                    if end_chart is None:
                         yield "endpoint", [pre], None  # a joint: Γ goes on in the next piece
                         continue
-                    twin = (Preimage(end_chart, cb, pre.u, pre.v, dict(pre.box)) if var == _U
-                            else Preimage(ca, end_chart, pre.u, pre.v, dict(pre.box)))
+                    # On the copy the fixed parameter is the copy's own (at a corner: the
+                    # end of the previous piece, the same point as this start).
+                    fixed = RealAlgebraic.from_rational(end_chart.lo)
+                    twin = (Preimage(end_chart, cb, fixed, pre.v, dict(pre.box)) if var == _U
+                            else Preimage(ca, end_chart, pre.u, fixed, dict(pre.box)))
                     yield "endpoint", [pre, twin], None
 
-    def _corner_points(self):
-        """For two bounded arcs: the points alpha(end) + beta(end), where two end copies
-        meet at their own ends (kind ``endpoint``)."""
-        for ea in end_charts(self.a):
-            for eb in end_charts(self.b):
-                ca, cb = charts(ea.curve)[0], charts(eb.curve)[0]  # the arcs they end
-                u, v = (RealAlgebraic.from_rational(e.lo) for e in (ea, eb))
-                box = {"u": (ea.lo - 1, ea.lo + 1), "v": (eb.lo - 1, eb.lo + 1)}
-                pres = [Preimage(ea, cb, u, v, dict(box)), Preimage(ca, eb, u, v, dict(box))]
-                if self.in_window(pres[0]):
-                    yield "endpoint", pres, None
+    def _copy_ends(self):
+        """The ends of the end copies themselves (kind ``endpoint``): an end copy of one
+        curve over a bounded piece of the other stops at that piece's ends, where it
+        meets another end copy (two arcs) or goes on over the next piece (a joint)."""
+        for fixed_a in (True, False):
+            for ca, cb in self.pieces[len(self.chart_pairs):]:
+                if ca.end != fixed_a:
+                    continue
+                moving = cb if fixed_a else ca
+                if moving.end or moving.lo is None or moving.at_infinity:
+                    continue
+                fixed = RealAlgebraic.from_rational((ca if fixed_a else cb).lo)
+                for end in (moving.lo, moving.hi):
+                    value = RealAlgebraic.from_rational(end)
+                    u, v = (fixed, value) if fixed_a else (value, fixed)
+                    box = {"u": (u.lo - 1, u.lo + 1), "v": (v.lo - 1, v.lo + 1)}
+                    pre = Preimage(ca, cb, u, v, box)
+                    if self.in_window(pre):
+                        yield "endpoint", [pre], None
 
     def critical_preimages(self) -> list[Preimage]:
         """Pairs where x restricted to J = 0 is critical: cusps and vertical turning points.
@@ -993,7 +1013,16 @@ class Envelope:
         for side, num, value in (("left", nx, xmin), ("right", nx, xmax),
                                  ("bottom", ny, ymin), ("top", ny, ymax)):
             eq = num * value.q - den * value.p
-            for pre in self._solve(eq, jac, ca, cb):
+            try:
+                pres = self._solve(eq, jac, ca, cb)
+            except NonGenericError as exc:
+                # A multiple solution on a side line: the side touches Γ (or passes
+                # through a cusp or a turning point): the window is the problem.
+                raise WindowError(
+                    f"the {side} side of the window touches the envelope (tangent, or through "
+                    "a cusp or turning point); move the window slightly"
+                ) from exc
+            for pre in pres:
                 pre.side = side
                 if self.in_window(pre, exact_side="x" if side in ("left", "right") else "y"):
                     yield "border", [pre], None

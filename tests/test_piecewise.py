@@ -18,7 +18,7 @@ from minkowski_exact import (
     CurveSpecError,
     NonGenericError,
     OnEnvelopeError,
-    UnsupportedError,
+    RegularityError,
     minkowski_sum,
 )
 from minkowski_exact.curves import PiecewiseCurve, to_fmpq
@@ -110,9 +110,51 @@ def test_degree_on_a_joint_copy_is_counted_once(tube):
     assert tube.degree_at(("5/4", "1/2")) == _closed_form_degree(("5/4", "1/2")) == 2
 
 
-def test_corners_are_refused():
-    with pytest.raises(UnsupportedError, match="corner"):
-        PiecewiseCurve.parse("t, 2*t; t in [0, 1] | 1 + 2*t, 2 + t; t in [0, 1]")
+TRIANGLE = "2*t, t; t in [0, 1] | 2 - t, 1 + 2*t; t in [0, 1] | 1 - t, 3 - 3*t; t in [0, 1]"
+VERTICES = [(0, 0), (2, 1), (1, 3)]
+
+
+def _triangle_count(z) -> int:
+    """Points of the triangle's boundary at distance exactly 1/4 from z (SymPy roots of
+    one quadratic per edge, a shared vertex counted once)."""
+    zx, zy = (sp.Rational(int(c.p), int(c.q)) for c in (to_fmpq(z[0]), to_fmpq(z[1])))
+    points = set()
+    for (ax, ay), (bx, by) in zip(VERTICES, VERTICES[1:] + VERTICES[:1], strict=True):
+        x, y = ax + (bx - ax) * T, ay + (by - ay) * T
+        for r in sp.real_roots(sp.Poly((x - zx) ** 2 + (y - zy) ** 2 - RHO**2, T)):
+            if 0 <= r <= 1:
+                points.add((sp.nsimplify(x.subs(T, r)), sp.nsimplify(y.subs(T, r))))
+    return len(points)
+
+
+def test_triangle_corners_contribute_their_fans():
+    """A triangle (three straight pieces, three corners) ⊕ circle of radius 1/4: each
+    corner's copy counts over its turning fan only (elsewhere its arcs are phantom: the
+    same degree on both sides). Faces against an independent count; the region's area
+    against the closed form area(T) + ρ·P + πρ² − area(T)·(1 − ρ/r)² of the tube
+    (r the inradius)."""
+    s = minkowski_sum(TRIANGLE, "cos(t)/4, sin(t)/4")
+    faces = s.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 0, 2, 2, 2, 2, 2, 2, 4, 4, 4]
+    for face in faces:
+        assert face.degree == _triangle_count(face.sample)
+    phantom = [a for a in s.edges() if s.degrees.phantom(a)]
+    assert phantom and all(a.sample_pair.chart_a.joint is not None for a in phantom)
+    assert not set(map(id, phantom)) & set(map(id, s.internal_edges()))
+    assert Counter(p.kind for p in s.characteristic_points())["self_intersection"] == 3
+    pytest.importorskip("shapely")
+    tol = 1e-3
+    region = s.region(tol)
+    assert region.geom_type == "Polygon" and len(region.interiors) == 1
+    area, perimeter = sp.Rational(5, 2), 2 * sp.sqrt(5) + sp.sqrt(10)
+    inradius = 2 * area / perimeter
+    exact = float(area + RHO * perimeter + sp.pi * RHO**2 - area * (1 - RHO / inradius) ** 2)
+    assert abs(region.area - exact) < 2 * tol * region.length
+
+
+def test_cusps_of_a_piecewise_curve_are_refused():
+    with pytest.raises(RegularityError, match="turns back"):
+        PiecewiseCurve.parse("t, 2*t; t in [0, 1] | 1 - t, 2 - 2*t; t in [0, 1]")
 
 
 def test_pieces_must_join():
