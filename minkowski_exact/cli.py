@@ -5,6 +5,12 @@ handler runs inside :func:`_run`, which turns a :class:`MinkowskiError` into its
 and a one-line ``error: ...`` (plus ``hint: ...``) on stderr, with a traceback only under
 ``--debug``.
 
+Every command that computes an analysis takes the resource limits ``--timeout SECONDS``
+(:func:`~minkowski_exact.limits.time_limit` around the whole command; exit 2 with
+``TimeLimitError``'s message), ``--prec-cap BITS`` (highest arb precision, at least 64;
+exit 4 when a certificate needs more) and ``--max-degree N`` (largest curve degree
+accepted; exit 2 above it), before or after the subcommand name.
+
 >>> main(["curve", "t, t^2"])  # doctest: +ELLIPSIS
 x(t) = t
 ...
@@ -15,10 +21,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import sympy
@@ -27,11 +34,14 @@ from rich.console import Console
 from rich.table import Table
 
 from minkowski_exact import __version__
-from minkowski_exact.analysis import minkowski_sum, offset
-from minkowski_exact.curves import Curve, to_fmpq
-from minkowski_exact.envelope import Envelope
+from minkowski_exact.algebra.systems import DEFAULT_PREC_CAP
+from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis
+from minkowski_exact.convolution import MinkowskiProduct
+from minkowski_exact.curves import Curve, PiecewiseCurve, parse_curve, to_fmpq
+from minkowski_exact.envelope import MAX_CURVE_DEGREE, Envelope, parse_window
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
+from minkowski_exact.limits import time_limit
 
 __all__ = ["build_parser", "curve_summary", "main"]
 
@@ -109,6 +119,31 @@ def _progress_printer() -> Callable[[str], None]:
     return report
 
 
+#: The smallest --prec-cap: every certified loop starts at 64 bits, so a lower cap could
+#: never certify anything.
+MIN_PREC_CAP = 64
+
+
+def _analysis(a: Curve | PiecewiseCurve | str, b: Curve | PiecewiseCurve | str,
+              window: Sequence[object] | None,
+              args: argparse.Namespace, *, progress: bool = True,
+              cls: type[MinkowskiSumAnalysis] = MinkowskiSumAnalysis) -> MinkowskiSumAnalysis:
+    """The analysis of A ⊕ B (A ⊗ B with --product) with the limits of the command line
+    (--prec-cap, --max-degree)."""
+    ca = a if isinstance(a, Curve | PiecewiseCurve) else parse_curve(a)
+    cb = b if isinstance(b, Curve | PiecewiseCurve) else parse_curve(b)
+    convolution = MinkowskiProduct() if getattr(args, "product", False) else None
+    return cls(ca, cb, parse_window(window), convolution,
+               progress=_progress_printer() if progress else None,
+               prec_cap=_limit(args, "prec_cap", DEFAULT_PREC_CAP),
+               max_degree=_limit(args, "max_degree", MAX_CURVE_DEGREE))
+
+
+def _limit(args: argparse.Namespace, name: str, default: int) -> int:
+    value = getattr(args, name, None)
+    return default if value is None else value
+
+
 def _print_points(env: Envelope, args: argparse.Namespace, title: str | None = None) -> int:
     """Shared output of ``points`` and ``example``: a rich table or the JSON contract."""
     points = env.characteristic_points()
@@ -126,7 +161,7 @@ def _print_points(env: Envelope, args: argparse.Namespace, title: str | None = N
     digits = min(args.digits, 6)  # the table is for reading; --json has the enclosures
     for i, p in enumerate(points, 1):
         kind = p.kind + (f" (+{', '.join(p.also)})" if p.also else "")
-        params = [pre.parameter_text(digits) for pre in p.preimages]
+        params = [pre.parameter_text(digits) for pre in p.pairs]
         table.add_row(
             str(i),
             kind,
@@ -148,13 +183,13 @@ def _mid_text(ball: arb, digits: int) -> str:
 
 def _cmd_points(args: argparse.Namespace) -> int:
     """``points A B [--window ...] [--json] [--digits N]``: certified characteristic points."""
-    env = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    env = _analysis(args.a, args.b, args.window, args)
     return _print_points(env, args)
 
 
 def _cmd_graph(args: argparse.Namespace) -> int:
     """``graph A B [--window ...] [--json]``: the planar graph, its faces and degrees."""
-    analysis = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    analysis = _analysis(args.a, args.b, args.window, args)
     doc = analysis.graph_json(args.digits)
     if args.json:
         print(json.dumps(doc, indent=2))
@@ -179,16 +214,21 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
-    analysis = minkowski_sum(args.a, args.b, args.window, progress=_progress_printer())
+    analysis = _analysis(args.a, args.b, args.window, args)
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
-                         title=f"({args.a}) ⊕ ({args.b})")
+                         title=f"({args.a}) {analysis.convolution.symbol} ({args.b})")
     print(f"wrote {path}")
     return 0
 
 
 def _cmd_offset(args: argparse.Namespace) -> int:
     """``offset CURVE D [--window ...] [--json]``: the offsets at distance D (curve ⊕ circle)."""
-    analysis = offset(args.curve, args.d, args.window, progress=_progress_printer())
+    radius = to_fmpq(args.d)
+    if not radius > 0:  # as analysis.offset() does
+        raise CurveSpecError(f"the offset distance must be positive, got {radius}")
+    analysis = _analysis(args.curve, Curve.circle(radius), args.window, args,
+                         cls=OffsetAnalysis)
+    assert isinstance(analysis, OffsetAnalysis)
     arcs = [{"id": a.id, "side": "left" if analysis.side(a) > 0 else "right",
              "trimmed": analysis.degrees.is_boundary(a)} for a in analysis.edges()]
     if args.json:
@@ -208,11 +248,11 @@ def _cmd_offset(args: argparse.Namespace) -> int:
 
 def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
-    a, b = Curve.parse(args.a), Curve.parse(args.b)
+    a, b = parse_curve(args.a), parse_curve(args.b)
     x, y = (to_fmpq(v) for v in (args.x, args.y))
     # The count needs no window; one around the point keeps unbounded envelopes legal.
     window = args.window or (x - 1, x + 1, y - 1, y + 1)
-    degree = minkowski_sum(a, b, window).degree_at((x, y))
+    degree = _analysis(a, b, window, args, progress=False).degree_at((x, y))
     print(json.dumps({"degree": degree}) if args.json else f"degree at ({x}, {y}): {degree}")
     return 0
 
@@ -222,7 +262,7 @@ def _cmd_example(args: argparse.Namespace) -> int:
     ex = EXAMPLES.get(args.name)
     if ex is None:
         raise CurveSpecError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
-    env = minkowski_sum(ex.a, ex.b, ex.window, progress=_progress_printer())
+    env = _analysis(ex.a, ex.b, ex.window, args)
     if not args.json:
         print(f"{ex.title}\n  A = {ex.a}\n  B = {ex.b}")
     return _print_points(env, args)
@@ -240,11 +280,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"minkowski-exact {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks of errors")
-    # Subcommands accept --debug too; SUPPRESS keeps them from resetting the global flag.
+    _add_limit_options(parser, default=None)
+    # Subcommands accept --debug (and the limits) too; SUPPRESS keeps them from resetting
+    # the global values.
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument(
         "--debug", action="store_true", default=argparse.SUPPRESS, help="show tracebacks of errors"
     )
+    limits = argparse.ArgumentParser(add_help=False)
+    _add_limit_options(limits, default=argparse.SUPPRESS)
+    computing = [common, limits]
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     curve = sub.add_parser(
@@ -259,15 +304,15 @@ def build_parser() -> argparse.ArgumentParser:
     curve.set_defaults(handler=_cmd_curve)
 
     points = _add_pair_command(
-        sub, common, "points", _cmd_points,
-        help="certified characteristic points of the envelope of A ⊕ B",
+        sub, computing, "points", _cmd_points,
+        help="certified characteristic points of the envelope of A ⊕ B (or A ⊗ B)",
         description="Turning points, cusps, inflections, self-intersections and border "
         "points of the Minkowski sum envelope, each certified (paper §5).",
     )
     _add_output_options(points, window=True)
 
     graph = _add_pair_command(
-        sub, common, "graph", _cmd_graph,
+        sub, computing, "graph", _cmd_graph,
         help="planar graph isotopic to the envelope, face degrees and boundary",
         description="The curve description graph of the envelope in the window (paper §6), "
         "every face's covering degree (crossing rule and exact count) and the boundary "
@@ -276,7 +321,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output_options(graph, window=True)
 
     plot = _add_pair_command(
-        sub, common, "plot", _cmd_plot,
+        sub, computing, "plot", _cmd_plot,
         help="picture of the faces (by degree), boundary, internal arcs and points",
         description="Draw the Minkowski sum in the window: faces filled by covering degree, "
         "the boundary solid, internal envelope arcs dashed (with --internal), and the "
@@ -290,7 +335,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="approximation tolerance (default: 1e-4 of the window diagonal)")
 
     off = sub.add_parser(
-        "offset", parents=[common],
+        "offset", parents=computing,
         help="offsets of a curve at distance D (curve ⊕ circle of radius D)",
         description="The untrimmed offsets (envelope of curve ⊕ circle of radius D), their "
         "sides, characteristic points, and the trimmed offset (the boundary).",
@@ -301,7 +346,7 @@ def build_parser() -> argparse.ArgumentParser:
     off.set_defaults(handler=_cmd_offset)
 
     degree = _add_pair_command(
-        sub, common, "degree", _cmd_degree,
+        sub, computing, "degree", _cmd_degree,
         help="covering degree at a point (exit 3 on the envelope)",
         description="How many pairs (u, v) have alpha(u) + beta(v) = (X, Y): an exact count. "
         "Exit status 3 if the point lies on the envelope.",
@@ -314,7 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     example = sub.add_parser(
         "example",
-        parents=[common],
+        parents=computing,
         help="run one of the paper's examples (" + ", ".join(EXAMPLES) + ")",
         description="Run one of the paper's examples: " + "; ".join(
             f"{k}: {e.title}" for k, e in EXAMPLES.items()),
@@ -325,14 +370,64 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _add_pair_command(sub, common: argparse.ArgumentParser, name: str, handler: Handler,
+def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, handler: Handler,
                       **texts: str) -> argparse.ArgumentParser:
     """A subcommand taking two curve specs A and B."""
-    p = sub.add_parser(name, parents=[common], **texts)
-    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)"')
+    p = sub.add_parser(name, parents=parents, **texts)
+    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)" (pieces joined by "|")')
     p.add_argument("b", help='second curve, e.g. "t, t^4"')
+    p.add_argument("--product", action="store_true",
+                   help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
+                   "instead of the sum")
     p.set_defaults(handler=handler)
     return p
+
+
+def _positive_seconds(text: str) -> float:
+    """``--timeout``: a positive, finite number of seconds.
+
+    >>> _positive_seconds("0.5")
+    0.5
+    """
+    try:
+        seconds = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text.strip()!r}") from None
+    if not (math.isfinite(seconds) and seconds > 0):
+        raise argparse.ArgumentTypeError(
+            f"the time limit must be a positive number of seconds, not {text.strip()!r}")
+    return seconds
+
+
+def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text.strip()!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{what} must be at least {minimum}, not {value}")
+        return value
+
+    return parse
+
+
+def _add_limit_options(p: argparse.ArgumentParser, *, default: object) -> None:
+    """--timeout, --prec-cap and --max-degree (global, and again on each computing command)."""
+    p.add_argument("--timeout", type=_positive_seconds, default=default, metavar="SECONDS",
+                   help="stop with an error (exit 2) once the computation has run this long "
+                   "(checked between exact steps; default: no limit)")
+    p.add_argument("--prec-cap", type=_integer_at_least(MIN_PREC_CAP, "the precision cap"),
+                   default=default, metavar="BITS",
+                   help=f"highest arb precision tried before giving up with exit 4 "
+                   f"(default {DEFAULT_PREC_CAP}, at least {MIN_PREC_CAP})")
+    p.add_argument("--max-degree", type=_integer_at_least(1, "the degree limit"),
+                   default=default, metavar="N",
+                   help=f"refuse curves whose rational parameterization has degree above N "
+                   f"(default {MAX_CURVE_DEGREE}; eliminations grow like the product of the "
+                   "degrees)")
 
 
 def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
@@ -346,9 +441,11 @@ def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
 
 
 def _run(handler: Handler, args: argparse.Namespace) -> int:
-    """Run a handler; map typed errors to exit codes and one-line messages on stderr."""
+    """Run a handler under the --timeout limit; map typed errors to exit codes and
+    one-line messages on stderr."""
     try:
-        return handler(args)
+        with time_limit(getattr(args, "timeout", None)):
+            return handler(args)
     except MinkowskiError as exc:
         if args.debug:
             raise

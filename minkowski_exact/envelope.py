@@ -852,7 +852,7 @@ class Envelope:
             # A straight piece (k = 0 throughout) leaves k(u) + k(v) = k(v): zero only with
             # k(v) = 0, case (i) below, so such a pair has no cusps.
             cusps = [] if za.is_zero() or zb.is_zero() else self._solve(
-                *conv.curvature_sum(ca, cb), ca, cb)
+                *self._cusp_system(ca, cb), ca, cb)
             for pre in cusps:
                 # k(u) = k(v) = 0 also solves k(u) + k(v) = 0: that is case (i), below.
                 if _sign_at(za, "u", pre.u) == 0:
@@ -868,6 +868,21 @@ class Envelope:
                         found.append(("inflection", [pre], None))
         found.extend(self._copy_ends())
         return found, special
+
+    def _cusp_system(self, ca: Chart, cb: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+        """The curvature-sum system, refused with the reason when its two equations share
+        a curve (k(u) + k(v) = 0 on a whole arc: e.g. two equal circles, paper Example 2,
+        whose inner envelope collapses to a point)."""
+        kx, ky = self.convolution.curvature_sum(ca, cb)
+        common = kx.gcd(ky)
+        if any(sum(1 for d in f.degrees()[2:] if d > 0) == 2
+               for f, _ in ([] if common.is_constant() else irreducible_factors(common))):
+            raise NonGenericError(
+                "the curvatures cancel, k(u) + k(v) = 0, along a whole curve of pairs (e.g. "
+                "two equal circles, paper Example 2: the inner envelope collapses to a "
+                "point)"
+            )
+        return kx, ky
 
     def _copy_turning_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
                              special: list[tuple[str, Preimage]]):

@@ -32,9 +32,17 @@ class RegularityError(MinkowskiError, ValueError):
 
 
 class WindowError(MinkowskiError, ValueError):
-    """A window (xmin, xmax, ymin, ymax) is empty, unbounded where it must not be, or missing."""
+    """A window (xmin, xmax, ymin, ymax) is empty, unbounded where it must not be, or missing,
+    or a characteristic point of the envelope lies on one of its sides or corners.
 
-    hint = "give --window XMIN XMAX YMIN YMAX with XMIN < XMAX and YMIN < YMAX"
+    The window is never moved silently: a turning point, cusp, inflection or
+    self-intersection on the closed boundary of the window (or the envelope through a
+    corner) is refused, and the user moves that side. A side that only lies on the same
+    line as a characteristic point outside the side's extent is fine.
+    """
+
+    hint = ("give --window XMIN XMAX YMIN YMAX with XMIN < XMAX and YMIN < YMAX whose sides "
+            "miss the characteristic points (move a side slightly)")
 
 
 class NonGenericError(MinkowskiError):
@@ -55,13 +63,19 @@ class PrecisionCapError(MinkowskiError):
     """A certificate could not be obtained below the working-precision cap."""
 
     exit_code = 4
-    hint = "the input is (nearly) degenerate; raise the precision cap or perturb the input"
+    hint = ("the input is (nearly) degenerate; raise the precision cap (--prec-cap BITS, "
+            "prec_cap=... in the API) or perturb the input")
 
 
 class ComplexityLimitError(MinkowskiError):
-    """An elimination would exceed the documented degree limit; refused before starting."""
+    """An elimination would exceed the documented degree limit; refused before starting.
 
-    hint = "use curves of lower degree or raise the documented limit explicitly"
+    The limit is ``MAX_CURVE_DEGREE`` (12) on the degree of each curve's rational
+    parameterization; ``max_degree=...`` (API) or ``--max-degree N`` (CLI) raises it.
+    """
+
+    hint = ("use curves of lower degree or raise the limit explicitly (--max-degree N, "
+            "max_degree=... in the API)")
 
 
 class UnsupportedError(MinkowskiError):
@@ -80,4 +94,5 @@ class TimeLimitError(ComplexityLimitError):
     """The computation ran past the time limit set with :func:`minkowski_exact.time_limit`
     (or the CLI's ``--timeout``)."""
 
-    hint = "raise the time limit, shrink the window or use curves of lower degree"
+    hint = ("raise the time limit (--timeout SECONDS), shrink the window or use curves of "
+            "lower degree")

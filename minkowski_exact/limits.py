@@ -21,7 +21,10 @@ from .errors import TimeLimitError
 
 __all__ = ["check_deadline", "time_limit"]
 
-_DEADLINE: ContextVar[float | None] = ContextVar("minkowski_exact_deadline", default=None)
+#: The innermost effective limit: (deadline on the time.monotonic() clock, its length in s).
+_DEADLINE: ContextVar[tuple[float, float] | None] = ContextVar(
+    "minkowski_exact_deadline", default=None
+)
 
 
 @contextmanager
@@ -38,8 +41,8 @@ def time_limit(seconds: float | None) -> Iterator[None]:
     outer = _DEADLINE.get()
     deadline = outer
     if seconds is not None:
-        mine = time.monotonic() + seconds
-        deadline = mine if outer is None else min(outer, mine)
+        mine = (time.monotonic() + seconds, float(seconds))
+        deadline = mine if outer is None or mine[0] < outer[0] else outer
     token = _DEADLINE.set(deadline)
     try:
         yield
@@ -53,5 +56,7 @@ def check_deadline() -> None:
     >>> check_deadline()  # no limit set: returns
     """
     deadline = _DEADLINE.get()
-    if deadline is not None and time.monotonic() > deadline:
-        raise TimeLimitError("the time limit was reached before the computation finished")
+    if deadline is not None and time.monotonic() > deadline[0]:
+        raise TimeLimitError(
+            f"the time limit of {deadline[1]:g} s was reached before the computation finished"
+        )

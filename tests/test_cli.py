@@ -5,9 +5,12 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import time
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from _pytest.capture import CaptureResult
 
 from minkowski_exact import __version__
 from minkowski_exact.cli import main
@@ -80,3 +83,159 @@ def test_usage_error_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["curve"]) == 2
     assert main([]) == 2
     assert "Traceback" not in capsys.readouterr().err
+
+
+# -- resource limits: --timeout, --prec-cap, --max-degree ---------------------------------
+
+STAR = ["cos(t), sin(t)", "t, t**4", "--window", "-1/4", "1/4", "3/4", "5/4"]
+
+
+def _clean_error(captured: CaptureResult[str]) -> str:
+    """The stderr of a refused command, checked to be our one-line error plus hint."""
+    err = captured.err
+    assert captured.out == ""
+    assert err.startswith("error: ") and "\nhint: " in err
+    assert "Traceback" not in err and "internal error" not in err
+    assert len(err.strip().splitlines()) == 2
+    return err
+
+
+@pytest.mark.parametrize("where", ["after", "before"])
+def test_timeout_stops_the_star(where: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """--timeout 0.05 on the star (about 3 s of work) exits with TimeLimitError's code (2)
+    and its message naming the limit, within a bounded overshoot; before or after the
+    subcommand name."""
+    from minkowski_exact.errors import TimeLimitError
+
+    argv = ["points", *STAR, "--timeout", "0.05"] if where == "after" else \
+        ["--timeout", "0.05", "points", *STAR]
+    start = time.perf_counter()
+    assert main(argv) == TimeLimitError.exit_code == 2
+    assert time.perf_counter() - start < 0.05 + 2.0
+    err = _clean_error(capsys.readouterr())
+    assert err.startswith("error: the time limit of 0.05 s was reached")
+    assert "--timeout" in err.splitlines()[1]
+
+
+def test_timeout_with_debug_raises_time_limit_error() -> None:
+    """--debug re-raises the typed TimeLimitError instead of mapping it to an exit code."""
+    from minkowski_exact.errors import TimeLimitError
+
+    with pytest.raises(TimeLimitError, match=r"0\.05 s"):
+        main(["--debug", "example", "star", "--timeout", "0.05"])
+
+
+def test_generous_limits_keep_the_answer(capsys: pytest.CaptureFixture[str]) -> None:
+    """Paper Example 2 (circles of radii 1 and 1/2) under --timeout 60 --prec-cap 256
+    --max-degree 2 still has its 8 turning points: 4 horizontal at x = 0, y = ±1/2, ±3/2
+    and 4 vertical."""
+    argv = ["example", "circles", "--json", "--timeout", "60", "--prec-cap", "256",
+            "--max-degree", "2"]
+    assert main(argv) == 0
+    points = json.loads(capsys.readouterr().out)["points"]
+    kinds = sorted(p["kind"] for p in points)
+    assert kinds == ["turning_horizontal"] * 4 + ["turning_vertical"] * 4
+    ys = sorted(Fraction(p["y"][0]) for p in points if p["kind"] == "turning_horizontal")
+    for lo, exact in zip(ys, (Fraction(-3, 2), Fraction(-1, 2), Fraction(1, 2), Fraction(3, 2)),
+                         strict=True):
+        assert abs(lo - exact) <= Fraction(1, 10**12)
+
+
+def test_max_degree_refuses_the_quartic_fast(capsys: pytest.CaptureFixture[str]) -> None:
+    """--max-degree 3 refuses (t, t**4) before any elimination: exit 2 in well under 2 s,
+    with the degree and the limit in the message."""
+    start = time.perf_counter()
+    assert main(["points", *STAR, "--max-degree", "3"]) == 2
+    assert time.perf_counter() - start < 2.0
+    err = _clean_error(capsys.readouterr())
+    assert "degree 4 exceeds the limit 3" in err
+    assert "--max-degree" in err.splitlines()[1]
+
+
+def test_max_degree_raises_the_limit(capsys: pytest.CaptureFixture[str]) -> None:
+    """(t, t⁵) ⊕ unit circle at the origin: v² + v¹⁰ = 1 has exactly two real roots (even,
+    increasing for v > 0 from -1 to +1 on [0, 1]), so the degree is 2 with --max-degree 5;
+    --max-degree 4 refuses the quintic with exit 2."""
+    spec = ["t, t**5", "cos(t), sin(t)", "0", "0"]
+    assert main(["degree", *spec, "--max-degree", "5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"degree": 2}
+    assert main(["degree", *spec, "--max-degree", "4"]) == 2
+    assert "degree 5 exceeds the limit 4" in _clean_error(capsys.readouterr())
+
+
+def test_max_degree_applies_to_offset(capsys: pytest.CaptureFixture[str]) -> None:
+    """offset builds its analysis with the limits too: --max-degree 3 refuses (t, t⁴)."""
+    argv = ["offset", "t, t**4", "1", "--window", "-1", "1", "-1", "2", "--max-degree", "3"]
+    assert main(argv) == 2
+    assert "degree 4 exceeds the limit 3" in _clean_error(capsys.readouterr())
+
+
+def test_prec_cap_reaches_the_analysis(capsys: pytest.CaptureFixture[str]) -> None:
+    """--prec-cap 64 is too low to certify the star's cusps: exit 4 (PrecisionCapError)
+    with the cap in the message and the --prec-cap hint."""
+    from minkowski_exact.errors import PrecisionCapError
+
+    assert main(["points", *STAR, "--prec-cap", "64"]) == PrecisionCapError.exit_code == 4
+    err = _clean_error(capsys.readouterr())
+    assert "prec_cap=64" in err
+    assert "--prec-cap" in err.splitlines()[1]
+
+
+@pytest.mark.parametrize(
+    ("option", "value"),
+    [("--timeout", "0"), ("--timeout", "-1"), ("--timeout", "nan"), ("--timeout", "inf"),
+     ("--timeout", "soon"), ("--prec-cap", "63"), ("--prec-cap", "-64"), ("--prec-cap", "1.5"),
+     ("--prec-cap", "many"), ("--max-degree", "0"), ("--max-degree", "-3"),
+     ("--max-degree", "2.5")],
+)
+@pytest.mark.parametrize("where", ["after", "before"])
+def test_invalid_limits_exit_2(option: str, value: str, where: str,
+                               capsys: pytest.CaptureFixture[str]) -> None:
+    """An invalid limit is a usage error: exit 2 naming the option, no traceback, nothing
+    computed (nothing on stdout)."""
+    argv = ["points", *STAR, option, value] if where == "after" else \
+        [option, value, "points", *STAR]
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert f"error: argument {option}: " in captured.err
+    assert "Traceback" not in captured.err
+
+
+def test_equal_circles_exit_4(capsys: pytest.CaptureFixture[str]) -> None:
+    """Two equal circles (paper Example 2 with δ = d) are non-generic: exit 4, one line."""
+    assert main(["points", "cos(t), sin(t)", "cos(t), sin(t)"]) == 4
+    assert "perturb" in _clean_error(capsys.readouterr())
+
+
+def test_window_side_through_a_turning_point_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    """The star with the window's left side on x = 0, through the turning point (0, 1)
+    and two self-intersections: exit 2 telling the user to move the window."""
+    argv = ["points", "cos(t), sin(t)", "t, t**4", "--window", "0", "1/4", "3/4", "5/4"]
+    assert main(argv) == 2
+    assert "move the window" in _clean_error(capsys.readouterr())
+
+
+def test_product_option_gives_the_annulus(capsys: pytest.CaptureFixture[str]) -> None:
+    """--product: unit circle ⊗ circle of radius 1/2 about 2 is the annulus 3/2..5/2."""
+    args = ["cos(t), sin(t)", "2 + cos(t)/2, sin(t)/2", "--product"]
+    for point, expected in ((("2", "0"), 2), (("0", "0"), 0), (("0", "3"), 0)):
+        assert main(["degree", *args, *point, "--json"]) == 0
+        assert json.loads(capsys.readouterr().out) == {"degree": expected}
+    assert main(["points", *args, "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert sorted(p["kind"] for p in doc["points"]) == ["turning_horizontal"] * 4 + [
+        "turning_vertical"] * 4
+
+
+def test_piecewise_spec_on_the_command_line(capsys: pytest.CaptureFixture[str]) -> None:
+    """Pieces joined by "|": a triangle ⊕ circle of radius 1/4; (1, 1) is inside the
+    triangle farther than 1/4 from every side (degree 0), (1, 1/2) is near one side."""
+    triangle = "2*t, t; t in [0, 1] | 2 - t, 1 + 2*t; t in [0, 1] | 1 - t, 3 - 3*t; t in [0, 1]"
+    assert main(["degree", triangle, "cos(t)/4, sin(t)/4", "1", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"degree": 0}
+    assert main(["degree", triangle, "cos(t)/4, sin(t)/4", "1", "1/2", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"degree": 2}
+    assert main(["degree", "t, 0; t in [0, 1] | 1 + t, t; t in [0, 1]", "cos(t), sin(t)",
+                 "0", "0"]) == 4  # a horizontal straight piece: refused, non-generic
+    assert "rotate" in capsys.readouterr().err
