@@ -289,6 +289,27 @@ class Envelope:
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
 
+    def tangent_pair(self, p: Preimage, q: Preimage) -> bool:
+        """Whether two preimages are the same pair of curve points whose pieces are
+        tangent there by construction: an arc of J = 0 and an end copy (J = 0 makes the
+        copy's direction the envelope's), or the two sides of a joint with a continuous
+        tangent. Two end copies through a corner are not."""
+        def fixed(pre: Preimage) -> str | None:
+            """The parameter an end copy fixes (None on an arc of J = 0)."""
+            return "u" if pre.chart_a.end else "v" if pre.chart_b.end else None
+
+        if (fixed(p) is None) != (fixed(q) is None):
+            return self.same_pair(p, q)
+        # Both on J = 0, or copies of ends of the same curve: tangent across a smooth
+        # joint only. Copies of ends of both curves meet at an angle (a corner point).
+        return fixed(p) == fixed(q) and same_parameters(p, q, self.smooth_joints)
+
+    @cached_property
+    def smooth_joints(self) -> list[Joint]:
+        """The joints where the tangent is continuous (no corner)."""
+        return [j for j in self.joints
+                if not PiecewiseCurve.is_corner(j[0][0], j[1][0])]
+
     def same_pair(self, p: Preimage, q: Preimage) -> bool:
         """Whether two preimages are the same pair of curve points (exactly): the same
         parameters, possibly on two pieces of the augmented envelope (Γ ending on the end
@@ -584,7 +605,8 @@ class Envelope:
         J = 0 (products only) are sampled along their own length.
         """
         # One main chart pair per piece of the first curve (the second's main chart).
-        mains = [(ca, self.charts_b[0]) for ca in self.charts_a if not ca.at_infinity]
+        mains = [(ca, cb) for ca in self.charts_a if not ca.at_infinity
+                 for cb in self.charts_b if not cb.at_infinity]
         self._progress("eliminating the parameters (implicit envelope)")
         factors: list[fmpz_mpoly] = []
         # A line of J = 0 at a parameter's infinity has no point in the main charts, so
@@ -640,12 +662,14 @@ class Envelope:
         return [f for f, _ in irreducible_factors(resultant(ex, ey, moving))
                 if f.degrees()[0] + f.degrees()[1] > 0]
 
-    def _parameter_lines(self, var: str) -> list[tuple[Chart, RealAlgebraic]]:
-        """Lines ``var`` = const of J = 0 (charts and values; at-infinity charts only at
-        s = 0) against the main chart of the other curve."""
+    def _parameter_lines(self, var: str
+                         ) -> list[tuple[tuple[Chart, Chart], Chart, RealAlgebraic]]:
+        """Lines ``var`` = const of J = 0: (chart pair, the chart of ``var``, the value),
+        at-infinity charts only at s = 0, against the main charts of the other curve."""
         out = []
         if var == "u":
-            pairs = [(ca, self.charts_b[0]) for ca in self.charts_a]
+            pairs = [(ca, cb) for ca in self.charts_a
+                     for cb in self.charts_b if not cb.at_infinity]
         else:
             pairs = [(ca, cb) for ca in self.charts_a if not ca.at_infinity
                      for cb in self.charts_b]
@@ -655,17 +679,12 @@ class Envelope:
             if content.is_constant():
                 continue
             roots = real_roots(to_fmpz_poly(content), chart.lo, chart.hi)
-            out += [(chart, r) for r in roots if not chart.at_infinity or r == 0]
+            out += [((ca, cb), chart, r) for r in roots if not chart.at_infinity or r == 0]
         return out
 
     def _pairs_with_lines_at_infinity(self) -> list[tuple[Chart, Chart]]:
-        pairs = []
-        for var in ("u", "v"):
-            for chart, _ in self._parameter_lines(var):
-                if chart.at_infinity:
-                    pairs += ([(chart, self.charts_b[0])] if var == "u"
-                              else [(ca, chart) for ca in self.charts_a if not ca.at_infinity])
-        return pairs
+        return [pair for var in ("u", "v") for pair, chart, _ in self._parameter_lines(var)
+                if chart.at_infinity]
 
     def _witnessed_factors(
         self, factors: list[fmpz_mpoly], ca: Chart, cb: Chart, jac: fmpz_mpoly
@@ -690,7 +709,10 @@ class Envelope:
                     "two components of the implicit envelope meet on every sampled line: "
                     "cannot tell which one carries the envelope"
                 )
-        for chart, u_line in self._parameter_lines("u"):
+        # Lines u = const of this pair (or of the chart at infinity of the same curve).
+        for (chart, pair_b), _, u_line in self._parameter_lines("u"):
+            if pair_b is not cb or not (chart is ca or chart.at_infinity):
+                continue
             samples = itertools.islice(_rationals_inside(cb.lo, cb.hi), _WITNESS_TRIES)
             if not any(owned([Preimage(chart, cb, u_line, RealAlgebraic.from_rational(v0), {})])
                        for v0 in samples):
@@ -724,7 +746,8 @@ class Envelope:
         u = RealAlgebraic.from_rational(u0)
         points = [Preimage(ca, cb, u, v0, {})
                   for v0 in real_roots(to_fmpz_poly(substitute(jac, "u", u0)), cb.lo, cb.hi)]
-        for cb_inf in self.charts_b[1:]:
+        # The chart at infinity (only a closed curve has one, and it is a single piece).
+        for cb_inf in [c for c in self.charts_b if c.at_infinity]:
             at_inf = substitute(substitute(self._jacobian(ca, cb_inf), "u", u0), "v", 0)
             if at_inf.is_zero():
                 points.append(Preimage(ca, cb_inf, u, RealAlgebraic.from_rational(fmpq(0)), {}))

@@ -224,12 +224,13 @@ class Sweep:
     def _ordered(self, branches: list[_Branch], direction: int) -> list[_Branch]:
         """Branches leaving one point to the right (``direction`` 1) or left (-1), bottom
         to top: to the right a smaller slope is lower, to the left a larger one. Two
-        branches with the same parameter pair (the end of an arc of J = 0 and the end copy
-        through it) are tangent; there the smaller d²y/dx² is lower on both sides."""
+        branches with the same pair of curve points (the end of an arc of J = 0 and the
+        end copy through it, or the two sides of a smooth joint) are tangent; there the
+        smaller d²y/dx² is lower on both sides."""
         env = self.envelope
 
         def cmp(a: _Branch, b: _Branch) -> int:
-            if env.same_pair(a.pair, b.pair):
+            if env.tangent_pair(a.pair, b.pair):
                 return certified_sign(
                     lambda bits: env.second_derivative(a.pair, bits)
                     - env.second_derivative(b.pair, bits),

@@ -230,3 +230,32 @@ def fmpq_of(x: float):
     from flint import fmpq
 
     return fmpq(round(x * 10**6), 10**6)
+
+
+HOOK = "t/2, t**2/2; t in [-1/2, 1] | 1/2 + t/2, 1/2 + t; t in [0, 1]"
+
+
+def test_two_piecewise_curves_with_straight_pieces_and_corners():
+    """Hook (parabola arc, then its tangent segment) ⊕ triangle: end copies at the hook's
+    free ends, corner copies at the triangle's vertices, straight pieces on both sides.
+    Each face's degree equals an independent count: for each hook piece α and edge
+    P + s·d, the pairs solve cross(z − α(u) − P, d) = 0 (SymPy roots in u) with u and
+    s = (z − α(u) − P)·d/|d|² in range; shared joint points counted once."""
+    s = minkowski_sum(HOOK, TRIANGLE)
+    faces = s.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 0, 1, 1, 1, 2, 2, 2, 2]
+    hook = [((T / 2, T**2 / 2), (-sp.Rational(1, 2), 1)),
+            ((sp.Rational(1, 2) + T / 2, sp.Rational(1, 2) + T), (0, 1))]
+    for face in faces:
+        zx, zy = (sp.Rational(int(c.p), int(c.q)) for c in face.sample)
+        pairs = set()
+        for (ax, ay), (lo, hi) in hook:
+            for (px, py), (qx, qy) in zip(VERTICES, VERTICES[1:] + VERTICES[:1], strict=True):
+                dx, dy = qx - px, qy - py
+                wx, wy = zx - ax - px, zy - ay - py
+                for r in sp.real_roots(sp.Poly(wx * dy - wy * dx, T)):
+                    along = ((wx * dx + wy * dy) / (dx**2 + dy**2)).subs(T, r)
+                    if lo <= r <= hi and 0 <= along <= 1:
+                        pairs.add((sp.nsimplify(ax.subs(T, r)), sp.nsimplify(ay.subs(T, r)),
+                                   sp.nsimplify(px + along * dx), sp.nsimplify(py + along * dy)))
+        assert face.degree == len(pairs)
