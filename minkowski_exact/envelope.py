@@ -616,19 +616,40 @@ class Envelope:
                 if not any(f == g for g in factors):
                     factors.append(f)
         kept: list[fmpz_mpoly] = []
+        #: for each kept factor, the pieces (by :meth:`_piece_key`) whose image lies on it
+        owners: list[set[tuple]] = []
+
+        def keep(f: fmpz_mpoly, ca: Chart, cb: Chart) -> None:
+            k = next((i for i, g in enumerate(kept) if g == f), None)
+            if k is None:
+                kept.append(f)
+                owners.append(set())
+                k = len(kept) - 1
+            owners[k].add(self._piece_key(ca, cb))
+
         for ca, cb in mains:
             for f in self._witnessed_factors(factors, ca, cb, self._jacobian(ca, cb)):
-                if not any(f == k for k in kept):
-                    kept.append(f)
+                keep(f, ca, cb)
         for piece in self.pieces[len(self.chart_pairs):]:
             for f in self._copy_factors(*piece):
-                if not any(f == k for k in kept):
-                    kept.append(f)
-        self._implicit_factors = kept
+                keep(f, *piece)
+        self._implicit_factors, self._factor_owners = kept, owners
         out = _RING.from_dict({(0, 0, 0, 0): 1})
         for f in kept:
             out = out * f
         return out
+
+    def _piece_key(self, ca: Chart, cb: Chart) -> tuple:
+        """Which curve pieces (or end copy) a chart pair parameterizes: the main chart and
+        the chart at infinity of one closed curve give the same key."""
+        def side(chart: Chart, curve: Curve | PiecewiseCurve) -> tuple:
+            if chart.end:
+                return ("end", id(chart.curve), chart.lo)
+            if chart.at_infinity:  # only a closed curve has one; it is a single piece
+                return ("piece", id(curve_pieces(curve)[0]))
+            return ("piece", id(chart.curve))
+
+        return side(ca, self.a), side(cb, self.b)
 
     def _eliminant_factors(self, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
         """Irreducible factors in (x, y) of the eliminant of (u, v) in one chart pair."""
@@ -792,13 +813,22 @@ class Envelope:
         if any(f.degrees()[1] == 0 for f in factors):
             raise NonGenericError("the envelope contains a vertical line")
         self._progress(f"discriminant of the implicit envelope ({len(factors)} factor(s))")
-        parts = [f.discriminant("y") * _leading_coefficient(f, 1) for f in factors]
-        parts += [resultant(f, g, "y") for f, g in itertools.combinations(factors, 2)]
+        parts = [({i}, f.discriminant("y") * _leading_coefficient(f, 1))
+                 for i, f in enumerate(factors)]
+        parts += [({i, j}, resultant(factors[i], factors[j], "y"))
+                  for i, j in itertools.combinations(range(len(factors)), 2)]
         out: list[fmpz_mpoly] = []
-        for part in parts:
+        #: for each factor m of D, the factors of F whose discriminant or pairwise
+        #: resultant it divides: only their pieces can meet on a line x = root of m
+        self._disc_sources: list[set[int]] = []
+        for sources, part in parts:
             for m, _ in irreducible_factors(part):
-                if not any(m == k for k in out):
+                k = next((i for i, g in enumerate(out) if g == m), None)
+                if k is None:
                     out.append(m)
+                    self._disc_sources.append(set())
+                    k = len(out) - 1
+                self._disc_sources[k] |= sources
         return [(m, real_roots(to_fmpz_poly(m))) for m in out]
 
     def _critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
@@ -983,10 +1013,25 @@ class Envelope:
         offset = 0
         for m, roots in self.candidate_lines:
             self._progress(f"points of the envelope on {len(roots)} candidate line(s)")
-            groups = self._fiber_groups(m, roots, self._line_roots)
+            groups = self._fiber_groups(m, roots, self._line_roots, self._pieces_meeting_on(m))
             out.update({offset + k: g for k, g in groups.items()})
             offset += len(roots)
         return out
+
+    def _pieces_meeting_on(self, m: fmpz_mpoly) -> list[tuple[Chart, Chart]]:
+        """The pieces that can have a self-intersection or a vertical tangent on the
+        lines of the factor m of D: two points of Γ at one point of the plane lie on two
+        factors f, g of F (then m divides res_y(f, g)) or are a singular point of one
+        (m divides disc_y f), so only the pieces on those factors of F matter."""
+        k = next(i for i, (f, _) in enumerate(self._disc_factors) if f == m)
+        keys = set().union(*(self._factor_owners[i] for i in self._disc_sources[k]))
+        return [piece for piece in self.pieces if self._piece_key(*piece) in keys]
+
+    @cached_property
+    def _full_fibers(self) -> dict[int, dict[int, list[list[Preimage]]]]:
+        """Complete fibers (every piece) of the candidate lines the sweep asks for, by
+        factor index of ``candidate_lines`` (filled on demand)."""
+        return {}
 
     def fiber_at(self, line: RealAlgebraic) -> list[list[Preimage]]:
         """The points of Γ in the window on the vertical line x = ``line``, as groups of
@@ -997,9 +1042,12 @@ class Envelope:
         >>> len(env.fiber_at(RealAlgebraic.from_rational(0)))
         4
         """
-        for k, r in enumerate(self._line_roots):
-            if r == line:
-                return self._candidate_fibers.get(k, [])
+        for f, (m, roots) in enumerate(self.candidate_lines):
+            for k, r in enumerate(roots):
+                if r == line:
+                    if f not in self._full_fibers:
+                        self._full_fibers[f] = self._fiber_groups(m, roots, self._line_roots)
+                    return self._full_fibers[f].get(k, [])
         minimal = line.minimal_polynomial()
         key = str(minimal)
         if key not in self._other_fibers:
@@ -1028,14 +1076,16 @@ class Envelope:
         return out
 
     def _fiber_groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
-                      all_roots: list[RealAlgebraic]) -> dict[int, list[list[Preimage]]]:
+                      all_roots: list[RealAlgebraic],
+                      pieces: Sequence[tuple[Chart, Chart]] | None = None,
+                      ) -> dict[int, list[list[Preimage]]]:
         fiber: dict[int, list[Preimage]] = {}
         # Cusps and vertical turning points on these lines are double solutions of the
         # fiber system; they are certified already, so they are passed as known solutions.
         known = self._critical_pairs_on(m)
         outside = [r for r in real_roots(to_fmpz_poly(m))
                    if r < self.window[0] or r > self.window[1]]
-        for ca, cb in self.pieces:
+        for ca, cb in self.pieces if pieces is None else pieces:
             nx, _, den = self._map(ca, cb)
             g = _compose_x(m, nx, den)
             for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=known):
