@@ -223,9 +223,12 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         """+1 if the arc is the offset on the left of the curve's direction (r + d·n with
         n the tangent turned by +90°), -1 on the right; certified by an arb sign.
 
-        For a closed curve run counter-clockwise, the left side is the inner offset.
+        For a closed curve run counter-clockwise, the left side is the inner offset. The
+        end caps of a bounded arc and the copies at corners are on neither side: 0.
         """
         pair = arc.sample_pair
+        if pair.chart_a.end:
+            return 0
         dx, dy, _ = pair.chart_a.curve.derivative()
 
         def dot(bits: int) -> arb:

@@ -695,9 +695,9 @@ class Curve:
 
 @dataclass(frozen=True)
 class PiecewiseCurve:
-    """Bounded arcs joined end to end with a continuous unit tangent (G1), such as a
-    spline or a polygon with rounded corners; closed when the last piece ends where the
-    first begins. Straight pieces are allowed.
+    """Bounded arcs joined end to end, such as a spline, a polygon or a polygon with
+    rounded corners; closed when the last piece ends where the first begins. Straight
+    pieces are allowed.
 
     Joints are exact: each piece ends exactly where the next begins. Where the tangent
     turns (a corner, :meth:`is_corner`), the corner point contributes the copy of the
@@ -758,7 +758,7 @@ class PiecewiseCurve:
         """Consecutive pieces (the end of the first is the start of the second), with the
         last and the first for a closed curve."""
         pairs = list(itertools.pairwise(self.pieces))
-        if len(self.pieces) > 1 and self.is_closed:
+        if self.is_closed:  # one closed piece joins itself (e.g. a loop with a corner)
             pairs.append((self.pieces[-1], self.pieces[0]))
         return pairs
 

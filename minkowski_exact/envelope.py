@@ -267,6 +267,8 @@ class Envelope:
         max_degree: int = MAX_CURVE_DEGREE,
         progress: Callable[[str], None] | None = None,
     ) -> None:
+        # An arc that closes up (alpha(a) = alpha(b)) is a closed curve with one joint.
+        a, b = (_closed_arc_as_piecewise(c) for c in (a, b))
         self.a, self.b = a, b
         self.convolution = convolution or MinkowskiSum()
         self.charts_a = [c for piece in curve_pieces(a) for c in charts(piece)]
@@ -1247,7 +1249,7 @@ class Envelope:
             return point.x_exact
         pre = point.preimages[0]
         xmin, xmax, ymin, ymax = self.window
-        if point.kinds & {"cusp", "turning_vertical", "self_intersection", "endpoint"}:
+        if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
             candidates = self._line_roots
         elif point.side in ("left", "right"):
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
@@ -1286,7 +1288,7 @@ class Envelope:
     # -- default window -----------------------------------------------------------------
 
     def _default_window(self) -> Window:
-        """For two closed curves: a box strictly containing f(α, β) (so no border points)."""
+        """For two bounded curves: a box strictly containing f(α, β) (so no border points)."""
         if not (is_bounded(self.a) and is_bounded(self.b)):
             raise WindowError(
                 "the envelope of a curve on the whole line is unbounded: give a window "
@@ -1298,7 +1300,7 @@ class Envelope:
                 fmpq(ymin.floor() - 1), fmpq(ymax.ceil() + 1))
 
     def image_box(self) -> Window:
-        """Rational bounds of the whole convolution of two closed curves (of every point
+        """Rational bounds of the whole convolution of two bounded curves (of every point
         f(u, v), so of Γ and of the region it bounds).
 
         >>> Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2))).image_box()[1] >= fmpq(3, 2)
@@ -1341,9 +1343,9 @@ def curve_box(curve: Curve | PiecewiseCurve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
             values = [arb(curve.point(end)[coord]) for end in (lo, hi)]
         else:
             values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
-        with arb_prec(128):
-            values += [curve.point_arb(r.to_arb(128))[coord]
-                       for r in real_roots(to_fmpz_poly(num), lo, hi)]
+        critical = [] if num.is_zero() else real_roots(to_fmpz_poly(num), lo, hi)
+        with arb_prec(128):  # a constant coordinate (num = 0) has its value at the ends
+            values += [curve.point_arb(r.to_arb(128))[coord] for r in critical]
         intervals = [arb_to_fmpq_interval(v) for v in values]
         out += [min(lo for lo, _ in intervals), max(hi for _, hi in intervals)]
     return out[0], out[1], out[2], out[3]
@@ -1517,3 +1519,13 @@ def _unique_hit(ball: arb, roots: list[RealAlgebraic], bits: int) -> RealAlgebra
         if ball.overlaps(r.to_arb(bits + 64)):
             hits.append(r)
     return hits[0] if len(hits) == 1 else None
+
+
+def _closed_arc_as_piecewise(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve:
+    """A bounded arc with alpha(a) = alpha(b) as a closed one-piece piecewise curve (its
+    two end copies would coincide); other curves unchanged."""
+    if isinstance(curve, Curve) and curve.domain.kind == "arc":
+        a, b = curve.domain.bounds
+        if curve.point(a) == curve.point(b):
+            return PiecewiseCurve((curve,))
+    return curve

@@ -69,7 +69,9 @@ def boundary_polylines(s: MinkowskiSumAnalysis, tol: float = 1e-6, *,
     >>> max(p.bound for p in boundary_polylines(s, 1e-3)) <= 1e-3
     True
     """
-    arcs = s.edges() if internal else s.boundary()
+    # Phantom arcs (a corner's copy outside its turning fan) are no envelope arcs.
+    arcs = ([a for a in s.edges() if not s.degrees.phantom(a)] if internal
+            else s.boundary())
     return [_polyline(s, arc, tol) for arc in arcs]
 
 

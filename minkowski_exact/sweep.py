@@ -31,7 +31,7 @@ from __future__ import annotations
 import functools
 import itertools
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import networkx as nx
@@ -91,7 +91,6 @@ class _Branch:
 
     vertex: tuple
     pair: Preimage
-    slope: arb | None = field(default=None, repr=False)
 
 
 class Sweep:
@@ -209,11 +208,10 @@ class Sweep:
                 # A pair at the end of its piece's range (paper eq. (4): Γ ends on an end
                 # copy, or an end copy ends) sends one arc, to the side the piece goes on.
                 end_side = env.range_end_side(pair)
-                branch = _Branch(vid, pair, self._slope(pair))
                 if end_side is None or end_side > 0:
-                    regular_right.append(branch)
+                    regular_right.append(_Branch(vid, pair))
                 if end_side is None or end_side < 0:
-                    regular_left.append(_Branch(vid, pair, branch.slope))
+                    regular_left.append(_Branch(vid, pair))
         # Border points on the top (bottom) side send arcs downwards (upwards) only.
         right += self._ordered([b for b in regular_right
                                 if side == 0 or self._slope_sign(b.pair) == -side], 1)

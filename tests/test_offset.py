@@ -70,3 +70,13 @@ def test_offset_cli(capsys: pytest.CaptureFixture[str]) -> None:
     out = capsys.readouterr().out
     assert "2 cusp, 1 self_intersection" in out
     assert "right offset: 6 monotone arcs untrimmed, 6 kept by the trimming" in out
+
+
+def test_end_caps_of_an_arc_offset_are_on_neither_side():
+    """Offsets of a bounded arc: the end circles are caps, side 0; every other arc is a
+    left (+1) or right (-1) offset."""
+    o = offset("t, t**2; t in [-1, 1]", "1/4")
+    sides = {a.id: o.side(a) for a in o.edges()}
+    caps = [a for a in o.edges() if a.sample_pair.chart_a.end]
+    assert caps and all(sides[a.id] == 0 for a in caps)
+    assert all(sides[a.id] in (-1, 1) for a in o.edges() if not a.sample_pair.chart_a.end)

@@ -259,3 +259,30 @@ def test_two_piecewise_curves_with_straight_pieces_and_corners():
                         pairs.add((sp.nsimplify(ax.subs(T, r)), sp.nsimplify(ay.subs(T, r)),
                                    sp.nsimplify(px + along * dx), sp.nsimplify(py + along * dy)))
         assert face.degree == len(pairs)
+
+
+def test_a_closed_loop_with_one_corner():
+    """The nodal cubic loop (t², t³ − t), t ∈ [−1, 1], closes with a corner at (1, 0):
+    one piece joined to itself (its end copy is the corner's). Faces against the exact
+    count of t ∈ [−1, 1] with |z − α(t)| = 1/8, the corner point counted once."""
+    s = minkowski_sum("t**2, t**3 - t; t in [-1, 1]", "cos(t)/8, sin(t)/8")
+    faces = s.faces()
+    assert sorted(f.degree for f in faces) == [0, 0, 0, 2, 2, 4]
+    for face in faces:
+        zx, zy = (sp.Rational(int(c.p), int(c.q)) for c in face.sample)
+        roots = sp.real_roots(sp.Poly((zx - T**2) ** 2 + (zy - T**3 + T) ** 2
+                                      - sp.Rational(1, 64), T))
+        points = {(r**2, r**3 - r) for r in roots if -1 <= r <= 1}
+        assert face.degree == len({(sp.nsimplify(x), sp.nsimplify(y)) for x, y in points})
+
+
+@pytest.mark.parametrize("spec, expected", [
+    ("(1-t^2)/(1+t^2), 2*t/(1+t^2); t in [-1, 1] | "
+     "-(1-t^2)/(1+t^2), -2*t/(1+t^2); t in [-1, 1]", [0, 0, 0, 2]),   # circle in halves
+    ("t, t**2; t in [-1, 1/3] | t, t**2; t in [1/3, 1]", [0, 0, 1, 1, 2]),  # split arc
+])
+def test_smooth_joints_on_one_factor_change_nothing(spec, expected):
+    """A curve cut in two pieces at a smooth joint gives the same faces as uncut: the
+    joint is a regular point of one factor of F (not on a line of D), located exactly."""
+    s = minkowski_sum(spec, "cos(t)/4, sin(t)/4")
+    assert sorted(f.degree for f in s.faces()) == expected
