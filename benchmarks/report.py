@@ -19,7 +19,7 @@ def print_report(doc: dict, console: Console | None = None) -> None:
                   f"{m['python_flint']}  median of {doc['repeat']} runs, timeout {doc['timeout_s']:.0f} s")
     t = Table(title="our pipeline (s, median; peak RSS of the worker, MB)")
     for col in ("case", "status", "deg F", "pts", "arcs", "faces", "elim", "points", "sweep",
-                "degrees", "total", "approx", "peak MB", "CGAL ca", "CGAL arr", "ours/CGAL"):
+                "degrees", "total", "cpu", "approx", "peak MB", "CGAL ca", "CGAL arr", "ours/CGAL"):
         t.add_column(col, justify="right" if col not in ("case", "status") else "left")
     for c in doc["cases"]:
         o = c["ours"]
@@ -29,7 +29,7 @@ def print_report(doc: dict, console: Console | None = None) -> None:
         t.add_row(c["name"], status, str(o.get("F_total_degree", "—")), str(o.get("points", "—")),
                   str(o.get("arcs", "—")), str(o.get("faces", "—")),
                   *(_f(o.get(k)) for k in ("elimination_s", "points_s", "sweep_s", "degrees_s",
-                                            "total_s", "approx_s")),
+                                            "total_s", "total_cpu_s", "approx_s")),
                   _f(o.get("peak_rss_mb"), 0),
                   _f(ca.get("median_s"), 4) if "median_s" in ca else ca.get("error", "—"),
                   _f(arr.get("median_s"), 4) if "median_s" in arr else arr.get("error", "—"),

@@ -10,10 +10,14 @@ repeats of the case; a slow case is killed and reported, it cannot hang the run)
   ``[approximate_arc(s.sweep, a, 1e-6) for a in s.boundary()]``;
 * ``total_s`` = construction → face degrees of the same fresh object (each stage is timed
   after the earlier ones were computed — cached properties — so the stages up to degrees
-  add up to about the total; approximation is not in the total).
+  add up to about the total; approximation is not in the total); ``total_cpu_s`` the same
+  span in CPU time of the worker (``time.process_time``: far less noisy than wall time on
+  a shared machine), ``load_average`` the 1/5/15-minute load when the case finished.
 
 Each figure is the median over ``--repeat`` runs (default 5), each run on a fresh object in
-the same worker process (the first run also includes any warm-up; ``first_total_s``).
+the same worker process with the library's caches emptied first (root isolations and
+evaluators are cached process-wide; the first run also includes any warm-up,
+``first_total_s``).
 Peak memory is ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` of the worker process (peak
 resident set size, interpreter and imports included; ``rss_after_import_mb`` is the
 baseline). Library errors (NonGenericError, WindowError, PrecisionCapError, ...) are
@@ -74,7 +78,9 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
     info: dict = {}
     for k in range(repeat):
         r: dict = {}
+        _clear_caches()  # every run is cold: no root isolation or evaluator left from the last
         t_start = time.perf_counter()
+        cpu_start = time.process_time()
         try:
             s = minkowski_sum(case.a, case.b, case.window)
             t = time.perf_counter()
@@ -92,6 +98,8 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
             t_end = time.perf_counter()
             r["degrees_s"] = t_end - t
             r["total_s"] = t_end - t_start
+            # CPU time of the worker: on a shared machine far less noisy than wall time.
+            r["total_cpu_s"] = time.process_time() - cpu_start
             if emit:
                 emit({"run": k, **r})
             lines = []
@@ -129,13 +137,25 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
         if emit:
             emit({"run": k, **r})
     out = {"status": "ok", **info, "runs": len(runs), "first_total_s": runs[0]["total_s"]}
-    for key in (*STAGES, "total_s"):
+    for key in (*STAGES, "total_s", "total_cpu_s"):
         vals = [r[key] for r in runs if key in r]
         out[key] = statistics.median(vals) if vals else None
+    out["load_average"] = list(os.getloadavg())
     out["approx_tol"] = approx_tol if "approx_timeout_s" not in info else None
     out["peak_rss_mb"] = _rss_mb()
     out["rss_after_import_mb"] = base
     return out
+
+
+def _clear_caches() -> None:
+    """Empty the library's process-wide caches (root isolations, evaluators), so that
+    repeated runs of a case measure the work of a fresh process, not cache hits."""
+    from minkowski_exact.algebra import polys, real_algebraic
+
+    for module in (polys, real_algebraic):
+        clear = getattr(module, "clear_caches", None)
+        if clear is not None:
+            clear()
 
 
 def _positive_components(s) -> int:

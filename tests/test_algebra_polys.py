@@ -155,3 +155,42 @@ def test_pitfall_real_roots_not_implemented():
 def test_docstring_examples(module):
     result = doctest.testmod(module)
     assert result.failed == 0 and result.attempted > 0
+
+
+# ------------------------------------------------------------- caches (issue 9)
+def test_evaluator_cache_is_keyed_by_identity_and_checked():
+    x, y = mpoly_ring(("x", "y")).gens()
+    p = x**2 * y + 3 * y + 1
+    assert polys.evaluator(p) is polys.evaluator(p)
+    vals = {"x": arb(2), "y": arb(3)}
+    assert eval_mpoly_arb(p, vals).contains(22)
+    p.iadd(1)  # changed in place: the cached evaluator must not be used any more
+    assert eval_mpoly_arb(p, vals).contains(23) and not eval_mpoly_arb(p, vals).contains(22)
+    d = polys.derivative(p, "x")
+    assert d is polys.derivative(p, "x") and d == 2 * x * y
+    polys.clear_caches()
+    assert polys.evaluator(p)(vals).contains(23)
+
+
+def test_evaluator_horner_forms_agree():
+    u, v, w = mpoly_ring(("u", "v", "w")).gens()
+    cases = [u**3 * v + 2 * u - 7, v**5 - 3, (u + v + w) ** 4 - u * w, u**2 * w + 1]
+    vals = {"u": arb("0.3", "1e-10"), "v": arb("-1.7"), "w": arb("2.25")}
+    exact = {"u": fmpq(3, 10), "v": fmpq(-17, 10), "w": fmpq(9, 4)}
+    for p in cases:
+        value = sum((c * exact["u"] ** m[0] * exact["v"] ** m[1] * exact["w"] ** m[2]
+                     for m, c in p.terms()), fmpq(0))
+        assert polys.MpolyEvaluator(p)(vals).contains(arb(value))
+
+
+def test_substitute_matches_sympy():
+    x, y, z = mpoly_ring(("x", "y", "z")).gens()
+    p = 3 * x**4 * y - x**2 * z**3 + 5 * x * y * z - 11
+    sx, sy, sz = sympy.symbols("x y z")
+    for value in (fmpq(0), fmpq(2), fmpq(-3, 7), fmpq(5, 1024)):
+        got = substitute(p, "x", value)
+        expr = mpoly_to_sympy(p, [sx, sy, sz]).subs(sx, sympy.Rational(int(value.p),
+                                                                       int(value.q)))
+        want = sympy_to_mpoly(expr, [sy, sz], p.context()) if expr != 0 else expr
+        assert got == want
+

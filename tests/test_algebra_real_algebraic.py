@@ -178,3 +178,105 @@ def test_products_of_linear_factors(factors):
     assert len(roots) == len(expected)
     assert all(r == q for r, q in zip(roots, expected, strict=True))
     assert all(a < b for a, b in itertools.pairwise(roots))
+
+
+# ------------------------------------------------------- fast isolation paths (issue 9)
+from minkowski_exact.algebra import real_algebraic as _ra  # noqa: E402
+
+
+def _flint_real_roots(f: fmpz_poly) -> list[float]:
+    """FLINT's certified real roots (imaginary part exactly zero), the reference."""
+    return sorted(float(c.real) for c, _ in f.complex_roots() if c.imag.is_zero())
+
+
+def _check_isolation(f: fmpz_poly) -> None:
+    """The intervals of the fast paths: one per real root of the irreducible f, each with
+    a sign change at its ends (so a root inside) and containing FLINT's root."""
+    intervals = sorted(_ra._factor_root_intervals(f))
+    reference = _flint_real_roots(f)
+    assert len(intervals) == len(reference)
+    for (lo, hi), r in zip(intervals, reference, strict=True):
+        assert lo < hi and float(lo) <= r <= float(hi)
+        assert (f(lo) > 0) != (f(hi) > 0)
+        # narrowed to about 50 significant bits, like FLINT's balls
+        assert (hi - lo) <= max(abs(lo), abs(hi)) / 2**40
+
+
+def _irreducible_factors(p: fmpz_poly) -> list[fmpz_poly]:
+    return [f for f, _ in p.factor()[1] if f.degree() >= 2]
+
+
+@settings(max_examples=150, derandomize=True, deadline=None)
+@given(st.lists(st.integers(-60, 60), min_size=3, max_size=22), st.integers(1, 60))
+def test_descartes_isolation_matches_flint(coeffs, lead):
+    for f in _irreducible_factors(fmpz_poly([*coeffs, lead])):
+        _check_isolation(f)
+
+
+def test_descartes_isolation_close_roots():
+    # Roots 1/1000 apart and a cluster near 0: many bisections, still exact.
+    p = fmpz_poly([-1000, 1]) * fmpz_poly([-1001, 1]) * fmpz_poly([1, 0, -3000, 0, 1]) + 1
+    for f in _irreducible_factors(p):
+        _check_isolation(f)
+
+
+@settings(max_examples=80, derandomize=True, deadline=None)
+@given(st.lists(st.integers(-9, 9), min_size=2, max_size=13), st.integers(1, 9),
+       st.sampled_from([1, -1]))
+def test_symmetric_reduction_lifts_every_real_root(coeffs, lead, eps):
+    # f(x) = x^m g(x + eps/x): the palindromic (eps = 1) and x -> -1/x (eps = -1) cases.
+    g = fmpz_poly([*coeffs, lead])
+    m = g.degree()
+    f = sum((int(c) * (X * X + eps) ** k * X ** (m - k) for k, c in enumerate(g.coeffs())),
+            fmpz_poly([0]))
+    old = _ra._DESCARTES_MAX_DEGREE
+    _ra._DESCARTES_MAX_DEGREE = 1  # force the reduction + complex-roots path
+    try:
+        for h in _irreducible_factors(f):
+            if h.degree() >= 4:
+                assert _ra._symmetric_reduction(h) is not None
+            _check_isolation(h)
+    finally:
+        _ra._DESCARTES_MAX_DEGREE = old
+
+
+def test_reciprocal_isolation_from_cache():
+    # x^n p(-1/x) is isolated from the cached isolation of p (a closed curve's chart at
+    # infinity gives exactly that eliminant): same roots -1/r, with multiplicities.
+    p = fmpz_poly([-2, 0, 1]) * fmpz_poly([3, -7, 0, 2]) * fmpz_poly([-5, 2]) ** 2
+    coeffs = [int(c) for c in p.coeffs()]
+    n = len(coeffs) - 1
+    flipped = fmpz_poly([(-1) ** (n - j) * coeffs[n - j] for j in range(n + 1)])
+    _ra.clear_caches()
+    direct = real_roots_with_multiplicity(flipped)
+    _ra.clear_caches()
+    real_roots_with_multiplicity(p)  # now in the cache
+    derived = real_roots_with_multiplicity(flipped)
+    assert len(derived) == len(direct)
+    for (a, ea), (b, eb) in zip(derived, direct, strict=True):
+        assert a == b and ea == eb
+        assert a.poly.degree() == 1 or (a.poly(a.lo) > 0) != (a.poly(a.hi) > 0)
+
+
+def test_cache_hands_out_fresh_numbers():
+    _ra.clear_caches()
+    first = real_roots(SQRT2 * fmpz_poly([-3, 0, 1]))
+    for r in first:
+        r.refine_bits(200)
+    second = real_roots(SQRT2 * fmpz_poly([-3, 0, 1]))
+    assert all(a is not b and a == b for a, b in zip(first, second, strict=True))
+    assert all(b.hi - b.lo > fmpq(1, 2**100) for b in second)
+
+
+def test_zero_roots_and_multiplicities():
+    p = X**3 * fmpz_poly([-2, 0, 1]) ** 2 * fmpz_poly([1, 1])
+    roots = real_roots_with_multiplicity(p)
+    assert [e for _, e in roots] == [2, 1, 3, 2]
+    assert roots[2][0] == 0 and roots[1][0] == -1
+
+
+def test_enclosure_is_canonical():
+    # The decimal strings are the value rounded down and up, whatever isolated it.
+    a = RealAlgebraic(SQRT2, 1, 2)
+    b = real_roots(SQRT2)[1]
+    assert a.enclosure(12) == b.enclosure(12) == ("1.4142135623730", "1.4142135623731")

@@ -124,3 +124,114 @@ def test_random_systems_solutions_check_out():
                 assert eval_mpoly_arb(f, point).contains(0)
                 assert eval_mpoly_arb(g, point).contains(0)
                 assert all(arb(lo) <= point[k] <= arb(hi) for k, (lo, hi) in s.box.items())
+
+
+def test_decide_shares_one_evaluation_and_agrees_with_the_parts():
+    from minkowski_exact.algebra.krawczyk import SquareSystem, box_to_arb
+
+    system = SquareSystem([u**2 + v**2 - 2, u - v], UV)
+    inside = {"u": (fmpq(9, 10), fmpq(11, 10)), "v": (fmpq(9, 10), fmpq(11, 10))}
+    away = {"u": (fmpq(2), fmpq(3)), "v": (fmpq(2), fmpq(3))}
+    wide = {"u": (fmpq(-2), fmpq(2)), "v": (fmpq(-2), fmpq(2))}
+    with arb_prec(128):
+        assert system.decide(inside) is True and system.unique_root(inside)
+        assert system.decide(away) is False and system.excludes(away)
+        assert system.decide(wide) is None and not system.excludes(wide)
+        image = system.krawczyk_image(box_to_arb(inside))
+        assert image is not None and all(image[n].contains(1) for n in UV)
+        # a degenerate box is never accepted (Krawczyk needs interior)
+        flat = {"u": (fmpq(1), fmpq(1)), "v": (fmpq(9, 10), fmpq(11, 10))}
+        assert system.decide(flat) is not True
+
+
+def test_known_solutions_match_each_root_once():
+    # The doubled root (u, v) = (0, 0) of {v = u^2, v = -u^2} is passed as known.
+    from minkowski_exact.algebra.real_algebraic import RealAlgebraic
+
+    zero = RealAlgebraic.from_rational(0)
+    sols = solve_2d(v - u**2, v + u**2, UV, known=[{"u": zero, "v": zero}])
+    assert len(sols) == 1 and sols[0].multiplicity == 0
+
+
+# ------------------------------------------- the column method (large second eliminant)
+def _solve_both(f, g, **kw):
+    """solve_2d by the product-box method and by the column method (forced)."""
+    from minkowski_exact.algebra import systems
+
+    old = systems.COLUMN_MIN_DEGREE
+    try:
+        systems.COLUMN_MIN_DEGREE = 10**9
+        product = solve_2d(f, g, UV, **kw)
+        systems.COLUMN_MIN_DEGREE = 0
+        columns = solve_2d(f, g, UV, **kw)
+    finally:
+        systems.COLUMN_MIN_DEGREE = old
+    return product, columns
+
+
+def _same_solutions(product, columns):
+    assert len(product) == len(columns)
+    for a, b in zip(product, columns, strict=True):
+        assert a.values["u"] == b.values["u"] and a.values["v"] == b.values["v"]
+        assert a.multiplicity == b.multiplicity
+        # the column's v is the root of an irreducible factor, in an interval that holds
+        # exactly one solution with its box
+        r = b.values["v"]
+        assert r.is_rational() or (r.poly(r.lo) > 0) != (r.poly(r.hi) > 0)
+        lo, hi = b.box["v"]
+        assert lo < r.to_arb().mid() < hi or (lo <= r and r <= hi)
+
+
+def test_column_method_agrees_with_product_boxes_on_random_systems():
+    rng = random.Random(11)
+    for _ in range(8):
+
+        def rand_poly():
+            return sum(
+                (rng.randint(-5, 5) * u**i * v**j for i in range(4) for j in range(4 - i)),
+                RING.constant(0),
+            )
+
+        f, g = rand_poly() + u**3, rand_poly() + v**2  # bounded columns (lc in v constant)
+        _same_solutions(*_solve_both(f, g))
+
+
+def test_column_method_rational_solutions_on_cut_points():
+    # v = 0, 1/2, -1 are rational roots of the second eliminant; midpoints hit them.
+    f = (v * (2 * v - 1) * (v + 1)) + (u - 1) * (u + 2)
+    g = v * (2 * v - 1) * (v + 1) * 3 + (u - 1) * u
+    _same_solutions(*_solve_both(f, g))
+    f2, g2 = u**2 + v**2 - 1, v - u  # v = ±1/sqrt(2)
+    _same_solutions(*_solve_both(f2, g2))
+    _same_solutions(*_solve_both(u * v - 1, 2 * u + 2 * v - 5))  # (2, 1/2), (1/2, 2)
+
+
+def test_column_method_domain_known_and_outside():
+    from minkowski_exact.algebra.real_algebraic import RealAlgebraic
+
+    f, g = u**2 + v**2 - 4, u * v - 1
+    _same_solutions(*_solve_both(f, g, domain={"v": (0, None)}))
+    _same_solutions(*_solve_both(f, g, domain={"u": (fmpq(-1), fmpq(1))}))
+    # outside drops boxes left of u = 0 (with what they contain)
+    _same_solutions(*_solve_both(f, g, outside=lambda ub, vb: bool(ub < 0)))
+    # a tangential (double) solution passes as known: v = u^2 touches v = -u^2 + v^2
+    zero = RealAlgebraic.from_rational(0)
+    product, columns = _solve_both(v - u**2, v + u**2 + v**2,
+                                   known=[{"u": zero, "v": zero}])
+    _same_solutions(product, columns)
+    assert [s.multiplicity for s in columns].count(0) == 1
+
+
+def test_column_method_unbounded_column_falls_back():
+    # Both leading coefficients in v vanish at u = 0, a root of Res_v (a solution at
+    # v = infinity): that column has no finite bound, so the product boxes are used.
+    from minkowski_exact.algebra import systems
+    from minkowski_exact.algebra.krawczyk import SquareSystem
+    from minkowski_exact.algebra.polys import resultant, to_fmpz_poly
+
+    f, g = u * v**2 + u - 1, u * v + 2 * u - 3
+    slots = systems._slots(to_fmpz_poly(resultant(f, g, "v")), None, None)
+    assert any(s.root == 0 for s in slots)
+    assert systems._Columns.make(SquareSystem([f, g], UV), f, g, slots,
+                                 to_fmpz_poly(resultant(f, g, "u")), (None, None)) is None
+    _same_solutions(*_solve_both(f, g))

@@ -25,7 +25,7 @@ from collections.abc import Mapping, Sequence
 
 from flint import arb, arb_mat, fmpq, fmpz_mpoly
 
-from .polys import MpolyEvaluator, arb_prec, arb_to_fmpq_interval
+from .polys import arb_prec, arb_to_fmpq_interval, derivative, evaluator
 
 __all__ = ["SquareSystem", "box_to_arb", "krawczyk_unique"]
 
@@ -55,8 +55,12 @@ class SquareSystem:
         if len(polys) != len(variables):
             raise ValueError("the Krawczyk test needs a square system")
         self.variables = tuple(variables)
-        self._f = [MpolyEvaluator(p) for p in polys]
-        self._jac = [[MpolyEvaluator(p.derivative(v)) for v in self.variables] for p in polys]
+        # Cached per polynomial: systems are rebuilt often from the same polynomials.
+        self._f = [evaluator(p) for p in polys]
+        # The direct exclusion test tries the polynomial with fewest terms first.
+        order = sorted(range(len(polys)), key=lambda i: len(polys[i]))
+        self._cheap_first = [self._f[i] for i in order]
+        self._jac = [[evaluator(derivative(p, v)) for v in self.variables] for p in polys]
 
     def _at_mid(self, balls: dict[str, arb],
                 params: Mapping[str, arb]) -> tuple[dict[str, arb], list[arb]]:
@@ -67,20 +71,60 @@ class SquareSystem:
     def excludes(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
         """True when some equation provably has no zero on the box (at the current
         precision); ``params`` gives balls for variables that are not unknowns."""
-        params = params or {}
-        balls = box_to_arb(box)
-        at_box = {**params, **balls}
-        if any(not f(at_box).contains(0) for f in self._f):
-            return True
-        mid, f_mid = self._at_mid(balls, params)
+        return self._test(box, params or {}, krawczyk=False) is False
+
+    def _mean_value_excludes(self, balls: dict[str, arb], mid: dict[str, arb],
+                             f_mid: list[arb], jac_box: list[list[arb]]) -> bool:
         # Mean-value form f(m) + Df(X)(X - m): much tighter than the direct one on small boxes.
-        for value, row in zip(f_mid, self._jac, strict=True):
+        delta = [balls[name] - mid[name] for name in self.variables]
+        for value, row in zip(f_mid, jac_box, strict=True):
             mean = value
-            for d, name in zip(row, self.variables, strict=True):
-                mean += d(at_box) * (balls[name] - mid[name])
+            for d, dx in zip(row, delta, strict=True):
+                mean += d * dx
             if not mean.contains(0):
                 return True
         return False
+
+    def _image(self, balls: Mapping[str, arb], mid: Mapping[str, arb], f_mid: list[arb],
+               jac_box: list[list[arb]], y: list[list[arb]]) -> dict[str, arb] | None:
+        """K(X) = m - Y f(m) + (I - Y Df(X)) (X - m) for the exact real matrix Y."""
+        n = len(self.variables)
+        delta = [balls[name] - mid[name] for name in self.variables]
+        out = {}
+        for i, name in enumerate(self.variables):
+            row = y[i]
+            k_i = mid[name]
+            for j in range(n):
+                k_i -= row[j] * f_mid[j]
+            for j in range(n):
+                a_ij = arb(1) if i == j else arb(0)
+                for k in range(n):
+                    a_ij -= row[k] * jac_box[k][j]
+                k_i += a_ij * delta[j]
+            if not k_i.is_finite():
+                return None
+            out[name] = k_i
+        return out
+
+    @staticmethod
+    def _preconditioner(matrix: list[list[arb]]) -> list[list[arb]] | None:
+        """An exact (dyadic) approximate inverse of the midpoint of ``matrix``, or None if
+        it is not invertible. Any real Y is valid in the Krawczyk operator; Y ≈ J^-1 makes
+        I - Y J small."""
+        if len(matrix) == 2:
+            (a, b), (c, d) = matrix
+            a, b, c, d = a.mid(), b.mid(), c.mid(), d.mid()
+            det = a * d - b * c
+            if det.contains(0):
+                return None
+            inv = 1 / det
+            y = [[(d * inv).mid(), -(b * inv).mid()], [-(c * inv).mid(), (a * inv).mid()]]
+        else:
+            try:
+                y = arb_mat([[e.mid() for e in row] for row in matrix]).inv().mid().tolist()
+            except ZeroDivisionError:
+                return None
+        return y if all(e.is_finite() for row in y for e in row) else None
 
     def krawczyk_image(self, balls: Mapping[str, arb],
                        params: Mapping[str, arb] | None = None) -> dict[str, arb] | None:
@@ -88,40 +132,59 @@ class SquareSystem:
         Jacobian is not invertible). K(X) inside X proves one root in X for every value of
         the ``params`` balls; the root then lies in K(X)."""
         params = params or {}
-        n = len(self.variables)
         mid, f_mid = self._at_mid(dict(balls), params)
         at_box = {**params, **balls}
         at_mid = {**params, **mid}
         jac_box = [[d(at_box) for d in row] for row in self._jac]
-        jac_mid = arb_mat([[d(at_mid).mid() for d in row] for row in self._jac])
-        try:
-            y_mat = jac_mid.inv().mid()  # any Y is valid; J(m)^-1 makes I - Y J small
-        except ZeroDivisionError:
+        y = self._preconditioner([[d(at_mid) for d in row] for row in self._jac])
+        if y is None:
             return None
-        y = y_mat.tolist()
-        if not all(e.is_finite() for row in y for e in row):
-            return None
-        out = {}
-        for i, name in enumerate(self.variables):
-            k_i = mid[name] - sum((y[i][j] * f_mid[j] for j in range(n)), arb(0))
-            for j, name_j in enumerate(self.variables):
-                a_ij = (1 if i == j else 0) - sum((y[i][k] * jac_box[k][j] for k in range(n)),
-                                                  arb(0))
-                k_i += a_ij * (balls[name_j] - mid[name_j])
-            if not k_i.is_finite():
-                return None
-            out[name] = k_i
-        return out
+        return self._image(balls, mid, f_mid, jac_box, y)
 
     def jacobian_at(self, values: Mapping[str, arb]) -> list[list[arb]]:
         """Balls of the Jacobian matrix at ``values`` (unknowns and parameters)."""
         return [[d(values) for d in row] for row in self._jac]
 
+    def _test(self, box: Box, params: Mapping[str, arb], *,
+              krawczyk: bool = True) -> bool | None:
+        """False: some equation excludes zero on the box (direct or mean-value enclosure);
+        True: the Krawczyk operator maps the box into its interior (exactly one root);
+        None: undecided. Every enclosure is computed once and shared by the tests."""
+        ends = {name: (arb(lo), arb(hi)) for name, (lo, hi) in box.items()}
+        balls = {name: lo.union(hi) for name, (lo, hi) in ends.items()}
+        at_box = {**params, **balls} if params else balls
+        if any(not f(at_box).contains(0) for f in self._cheap_first):
+            return False
+        mid = {name: b.mid() for name, b in balls.items()}
+        at_mid = {**params, **mid} if params else mid
+        f_mid = [f(at_mid) for f in self._f]
+        jac_box = [[d(at_box) for d in row] for row in self._jac]
+        if self._mean_value_excludes(balls, mid, f_mid, jac_box):
+            return False
+        if not krawczyk or any(box[name][0] >= box[name][1] for name in self.variables):
+            return None
+        # Y from the midpoint of Df(X) (no extra evaluation; any Y is valid).
+        y = self._preconditioner(jac_box)
+        image = None if y is None else self._image(balls, mid, f_mid, jac_box, y)
+        if image is None:
+            return None
+        for name, k_i in image.items():
+            lo_ball, hi_ball = ends[name]
+            if k_i > lo_ball and k_i < hi_ball:  # certified strict inequalities in arb
+                continue
+            # The balls of rational ends may be wider than needed: decide exactly.
+            lo, hi = arb_to_fmpq_interval(k_i)
+            if not (box[name][0] < lo and hi < box[name][1]):
+                return None
+        return True
+
     def unique_root(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
         """True when the Krawczyk test proves exactly one root in the box."""
         if any(box[name][0] >= box[name][1] for name in self.variables):
             return False
-        image = self.krawczyk_image(box_to_arb(box), params)
+        params = params or {}
+        balls = box_to_arb(box)
+        image = self.krawczyk_image(balls, params)
         if image is None:
             return False
         # Compare with the exact box: K(X) inside it means the root is in the box itself.
@@ -131,11 +194,9 @@ class SquareSystem:
                 return False
         return True
 
-    def decide(self, box: Box) -> bool | None:
+    def decide(self, box: Box, params: Mapping[str, arb] | None = None) -> bool | None:
         """False: no root in the box; True: exactly one (Krawczyk); None: undecided."""
-        if self.excludes(box):
-            return False
-        return True if self.unique_root(box) else None
+        return self._test(box, params or {})
 
     def looks_singular(self, box: Box) -> bool:
         """Whether the enclosure of the Jacobian determinant over the box contains 0 (the

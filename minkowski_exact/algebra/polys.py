@@ -19,20 +19,27 @@ x^4 + x^2 - 1
 from __future__ import annotations
 
 import contextlib
+from collections import OrderedDict
 from collections.abc import Iterator, Sequence
 from functools import cache
+from typing import TYPE_CHECKING
 
 import flint
-import sympy
 from flint import arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_mpoly, fmpz_poly
+
+if TYPE_CHECKING:  # SymPy is imported lazily: only the conversions below need it (~0.4 s).
+    import sympy
 
 __all__ = [
     "MpolyEvaluator",
     "arb_prec",
     "arb_to_fmpq_interval",
     "certified_sign",
+    "clear_caches",
+    "derivative",
     "eval_mpoly_arb",
     "eval_poly_arb",
+    "evaluator",
     "fmpq_poly_to_sympy",
     "irreducible_factors",
     "mpoly_ring",
@@ -118,6 +125,8 @@ def _fmpq_ring(names: tuple[str, ...]) -> flint.fmpq_mpoly_ctx:
 
 
 def _to_fmpq(c: sympy.Expr) -> fmpq:
+    import sympy
+
     c = sympy.nsimplify(c) if isinstance(c, sympy.Float) else c
     if not isinstance(c, sympy.Rational):
         raise ValueError(f"coefficient {c} is not rational")
@@ -136,10 +145,13 @@ def sympy_to_mpoly(expr: sympy.Expr, gens: Sequence[sympy.Symbol], ring) -> fmpz
 
     A rational function is replaced by its numerator; rational coefficients are cleared.
 
+    >>> import sympy
     >>> u, v = sympy.symbols("u v")
     >>> sympy_to_mpoly(u**2 / 2 - v / 3, [u, v], mpoly_ring(("u", "v")))
     3*u^2 - 2*v
     """
+    import sympy
+
     numer, _ = sympy.fraction(sympy.together(sympy.sympify(expr)))
     names = ring.names()
     try:
@@ -163,10 +175,13 @@ def sympy_to_mpoly(expr: sympy.Expr, gens: Sequence[sympy.Symbol], ring) -> fmpz
 def mpoly_to_sympy(p: fmpz_mpoly | fmpq_mpoly, gens: Sequence[sympy.Symbol]) -> sympy.Expr:
     """The SymPy expression of ``p``; ``gens`` are the ring's variables in ring order.
 
+    >>> import sympy
     >>> u, v = sympy.symbols("u v")
     >>> mpoly_to_sympy(mpoly_ring(("u", "v")).gens()[0] * 2, [u, v])
     2*u
     """
+    import sympy
+
     out = sympy.Integer(0)
     for monom, c in p.to_dict().items():
         c = fmpq(c)
@@ -180,10 +195,13 @@ def mpoly_to_sympy(p: fmpz_mpoly | fmpq_mpoly, gens: Sequence[sympy.Symbol]) -> 
 def sympy_to_fmpq_poly(expr: sympy.Expr, t: sympy.Symbol) -> fmpq_poly:
     """Univariate rational polynomial of ``expr`` in ``t`` (exact, not normalised).
 
+    >>> import sympy
     >>> t = sympy.Symbol("t")
     >>> sympy_to_fmpq_poly(t**2 / 2 - 1, t)
     1/2*x^2 + (-1)
     """
+    import sympy
+
     try:
         poly = sympy.Poly(sympy.expand(sympy.sympify(expr)), t, domain="QQ")
     except (sympy.PolynomialError, sympy.CoercionFailed) as err:
@@ -194,9 +212,12 @@ def sympy_to_fmpq_poly(expr: sympy.Expr, t: sympy.Symbol) -> fmpq_poly:
 def fmpq_poly_to_sympy(p: fmpq_poly | fmpz_poly, t: sympy.Symbol) -> sympy.Expr:
     """SymPy expression of a univariate FLINT polynomial in ``t``.
 
+    >>> import sympy
     >>> fmpq_poly_to_sympy(fmpq_poly([1, 0, 3]), sympy.Symbol("t"))
     3*t**2 + 1
     """
+    import sympy
+
     out = sympy.Integer(0)
     for i, c in enumerate(p.coeffs()):
         c = fmpq(c)
@@ -236,19 +257,19 @@ def to_fmpz_poly(p: fmpz_mpoly | fmpq_poly | fmpz_poly) -> fmpz_poly:
             raise ValueError(f"{p} is not univariate")
         k = used[0] if used else 0
         coeffs = [0] * (p.degrees()[k] + 1) if p.degrees() else [0]
-        for monom, c in p.to_dict().items():
+        for monom, c in p.terms():  # terms() is several times faster than to_dict()
             coeffs[monom[k] if monom else 0] = c
         return primitive_part(fmpz_poly(coeffs))
     raise TypeError(f"cannot convert {type(p).__name__} to fmpz_poly")
 
 
 def _to_fmpq_mpoly(p: fmpz_mpoly) -> fmpq_mpoly:
-    return _fmpq_ring(p.context().names()).from_dict(p.to_dict())
+    return _fmpq_ring(p.context().names()).from_dict(dict(p.terms()))
 
 
 def _from_fmpq_mpoly(p: fmpq_mpoly, ring) -> fmpz_mpoly:
     return primitive_part(
-        ring.from_dict(_clear_denominators({k: fmpq(c) for k, c in p.to_dict().items()}))
+        ring.from_dict(_clear_denominators({k: fmpq(c) for k, c in p.terms()}))
     )
 
 
@@ -319,15 +340,22 @@ def substitute(p: fmpz_mpoly, var: str, value: fmpq | int) -> fmpz_mpoly:
     4*y + 1
     """
     value = fmpq(value)
-    k = p.context().variable_to_index(var)
+    ctx = p.context()
+    k = ctx.variable_to_index(var)
     d = p.degrees()[k]
     a, b = value.p, value.q
+    pa, pb = [fmpz(1)], [fmpz(1)]
+    for _ in range(d):
+        pa.append(pa[-1] * a)
+        pb.append(pb[-1] * b)
     out: dict[tuple[int, ...], fmpz] = {}
-    for monom, c in p.to_dict().items():
+    for monom, c in p.terms():  # terms() is several times faster than to_dict()
         e = monom[k]
         key = (*monom[:k], 0, *monom[k + 1 :])
-        out[key] = out.get(key, fmpz(0)) + c * a**e * b ** (d - e)
-    return primitive_part(p.context().from_dict({m: c for m, c in out.items() if c != 0}))
+        term = c * pa[e] * pb[d - e]
+        prev = out.get(key)
+        out[key] = term if prev is None else prev + term
+    return primitive_part(ctx.from_dict({m: c for m, c in out.items() if c != 0}))
 
 
 class MpolyEvaluator:
@@ -342,18 +370,21 @@ class MpolyEvaluator:
     22.0000000000000
     """
 
-    __slots__ = ("_constant", "_groups", "_names")
+    __slots__ = ("_constant", "_dense", "_groups", "_last", "_names", "_outer")
 
     def __init__(self, p: fmpz_mpoly):
         names = p.context().names()
         occurring = [i for i, d in enumerate(p.degrees()) if d > 0]
         self._names = [names[i] for i in occurring]
         self._constant = None
+        self._dense = None
         if not occurring:
             self._constant = arb(p.leading_coefficient()) if not p.is_zero() else arb(0)
             self._groups = {}
             return
         *outer, last = occurring
+        self._outer = tuple(names[i] for i in outer)
+        self._last = names[last]
         coeffs: dict[tuple[int, ...], dict[int, fmpz]] = {}
         for monom, c in p.terms():
             coeffs.setdefault(tuple(monom[i] for i in outer), {})[monom[last]] = c
@@ -361,28 +392,30 @@ class MpolyEvaluator:
             key: fmpz_poly([terms.get(k, 0) for k in range(max(terms) + 1)])
             for key, terms in coeffs.items()
         }
+        if len(outer) == 1:
+            # Horner in the single outer variable over the dense exponent range,
+            # highest exponent first.
+            top = max(k[0] for k in self._groups)
+            self._dense = [self._groups.get((k,)) for k in range(top, -1, -1)]
 
     def __call__(self, values: dict[str, arb]) -> arb:
         if self._constant is not None:
             return self._constant
-        *outer, last = self._names
         try:
-            xs = [values[n] for n in outer]
-            t = values[last]
+            t = values[self._last]
+            xs = [values[n] for n in self._outer]
         except KeyError as exc:
             raise KeyError(f"no value for variable {exc}") from None
-        if not outer:
+        if not xs:
             return self._groups[()](t)
-        if len(outer) == 1:
-            # Horner in the single outer variable over the dense exponent range.
+        if self._dense is not None:
             x = xs[0]
-            top = max(k[0] for k in self._groups)
-            acc = arb(0)
-            for k in range(top, -1, -1):
-                acc *= x
-                g = self._groups.get((k,))
+            acc = None
+            for g in self._dense:
+                if acc is not None:
+                    acc *= x
                 if g is not None:
-                    acc += g(t)
+                    acc = g(t) if acc is None else acc + g(t)
             return acc
         total = arb(0)
         for key, g in self._groups.items():
@@ -409,7 +442,71 @@ def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb
         if len(seq) != len(names):
             raise ValueError(f"expected {len(names)} values, got {len(seq)}")
         values = dict(zip(names, seq, strict=True))
-    return MpolyEvaluator(p)(values)
+    return evaluator(p)(values)
+
+
+#: Data derived from recently used polynomials (evaluators, derivatives), by id:
+#: (the polynomial, a copy, the data).
+_EVALUATORS: OrderedDict[int, tuple[fmpz_mpoly, fmpz_mpoly, dict]] = OrderedDict()
+_EVALUATORS_SIZE = 512
+
+
+def _derived(p: fmpz_mpoly) -> dict:
+    """The cache entry (a dict of data derived from ``p``) of the polynomial ``p``.
+
+    The cache is keyed by identity; it keeps ``p`` alive (so its id is not reused) and a
+    copy that must equal ``p`` exactly on a hit, so a polynomial changed in place
+    (``iadd``) starts a new entry.
+    """
+    key = id(p)
+    hit = _EVALUATORS.get(key)
+    if hit is not None and hit[0] is p and hit[1] == p:
+        _EVALUATORS.move_to_end(key)
+        return hit[2]
+    entry: dict = {}
+    _EVALUATORS[key] = (p, p * 1, entry)
+    _EVALUATORS.move_to_end(key)
+    if len(_EVALUATORS) > _EVALUATORS_SIZE:
+        _EVALUATORS.popitem(last=False)
+    return entry
+
+
+def evaluator(p: fmpz_mpoly) -> MpolyEvaluator:
+    """The :class:`MpolyEvaluator` of ``p``, cached (by identity, see :func:`_derived`).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> p = x * y + 1
+    >>> evaluator(p) is evaluator(p)
+    True
+    """
+    entry = _derived(p)
+    ev = entry.get("evaluator")
+    if ev is None:
+        ev = entry["evaluator"] = MpolyEvaluator(p)
+    return ev
+
+
+def derivative(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
+    """The partial derivative of ``p`` in ``var``, cached (the same object on every call,
+    so its evaluator is cached too).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> derivative(x**2 * y, "x")
+    2*x*y
+    """
+    entry = _derived(p)
+    d = entry.get(("d", var))
+    if d is None:
+        d = entry[("d", var)] = p.derivative(var)
+    return d
+
+
+def clear_caches() -> None:
+    """Forget the cached evaluators.
+
+    >>> clear_caches()
+    """
+    _EVALUATORS.clear()
 
 
 def eval_poly_arb(p: fmpz_poly | fmpq_poly, x: arb) -> arb:

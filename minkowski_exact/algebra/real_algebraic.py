@@ -2,10 +2,14 @@
 
 A :class:`RealAlgebraic` is a squarefree primitive integer polynomial together with a
 closed rational interval containing exactly one of its real roots. Every decision is exact:
-signs of integer polynomials at rational points are computed in ``fmpq``; equality goes
-through ``gcd``; arb balls are only used when they exclude zero. Real roots are isolated by
-FLINT (``fmpz_poly.complex_roots``, whose real roots have imaginary part exactly zero), never
-by a hand-written Sturm sequence.
+signs of integer polynomials at rational points are computed in ``fmpq`` (or read off an
+arb ball that excludes zero); equality goes through ``gcd``; arb balls are only used when
+they exclude zero. Real roots are isolated one irreducible factor at a time: by FLINT
+(``fmpz_poly.complex_roots``, whose real roots have imaginary part exactly zero) for large
+degree, by Descartes' rule of signs in exact integers (Collins-Akritas bisection) up to
+degree ``_DESCARTES_MAX_DEGREE`` where FLINT's constant cost dominates, and through
+``x + eps/x`` for factors with that symmetry (half the degree for FLINT). Isolations are
+cached by polynomial (:func:`clear_caches`), each call getting fresh numbers.
 
 >>> r = real_roots(fmpz_poly([-2, 0, 1]))
 >>> [float(x) for x in r]
@@ -16,6 +20,9 @@ True
 
 from __future__ import annotations
 
+import math
+from collections import OrderedDict
+from collections.abc import Sequence
 from fractions import Fraction
 from functools import cmp_to_key
 
@@ -33,6 +40,7 @@ from minkowski_exact.algebra.polys import (
 
 __all__ = [
     "RealAlgebraic",
+    "clear_caches",
     "rational_above",
     "rational_below",
     "rational_between",
@@ -43,6 +51,31 @@ __all__ = [
 
 def _sign(q: fmpq | fmpz | int) -> int:
     return (q > 0) - (q < 0)
+
+
+#: From this degree on, signs of polynomials at rationals are tried in arb first.
+_ARB_SIGN_MIN_DEGREE = 12
+
+
+def _psign(p: fmpz_poly, q: fmpq) -> int:
+    """The exact sign of p(q) for an integer polynomial p and a rational q.
+
+    High degree: an arb enclosure that excludes zero decides (it contains the exact
+    value); otherwise, and for small degree, exact rational evaluation. Exact Horner at a
+    rational with a 140-bit denominator costs ~300 µs at degree 180, the ball ~20 µs.
+    """
+    if p.degree() >= _ARB_SIGN_MIN_DEGREE:
+        old = flint.ctx.prec
+        flint.ctx.prec = p.height_bits() + 128
+        try:
+            value = p(arb(q))
+        finally:
+            flint.ctx.prec = old
+        if value > 0:
+            return 1
+        if value < 0:
+            return -1
+    return _sign(p(q))
 
 
 def _as_fmpq(x: object) -> fmpq | None:
@@ -64,7 +97,7 @@ def _bits_of_width(w: fmpq) -> int:
 def _has_root_closed(g: fmpz_poly, lo: fmpq, hi: fmpq) -> bool:
     """Whether the squarefree ``g`` vanishes in [lo, hi], given it has at most one root there
     (a simple root changes sign, so exact signs at the endpoints decide)."""
-    return _sign(g(lo)) * _sign(g(hi)) <= 0
+    return _psign(g, lo) * _psign(g, hi) <= 0
 
 
 class RealAlgebraic:
@@ -74,7 +107,7 @@ class RealAlgebraic:
     constructor checks (exactly) that the interval isolates one real root.
 
     >>> RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2).enclosure(5)
-    ('1.414213', '1.414215')
+    ('1.414213', '1.414214')
     """
 
     __slots__ = ("_hi", "_lo", "_minimal", "_poly", "_q", "_sign_lo")
@@ -116,7 +149,11 @@ class RealAlgebraic:
         if poly.degree() == 1:
             self._make_rational(fmpq(-poly[0], poly[1]))
             return
-        s_lo, s_hi = _sign(poly(lo)), _sign(poly(hi))
+        if minimal:
+            # Irreducible of degree >= 2: no rational root, so the ends are not roots.
+            self._sign_lo = _psign(poly, lo)
+            return
+        s_lo, s_hi = _psign(poly, lo), _psign(poly, hi)
         if s_lo == 0:
             self._make_rational(lo)
         elif s_hi == 0:
@@ -181,7 +218,7 @@ class RealAlgebraic:
     # ---------------------------------------------------------------- refinement
     def _bisect(self) -> None:
         mid = (self._lo + self._hi) / 2
-        s = _sign(self._poly(mid))
+        s = _psign(self._poly, mid)
         if s == 0:
             self._make_rational(mid)
         elif s == self._sign_lo:
@@ -208,7 +245,7 @@ class RealAlgebraic:
         a, b = c - half, c + half
         if a < self._lo or b > self._hi:
             return False
-        sa, sb = _sign(p(a)), _sign(p(b))
+        sa, sb = _psign(p, a), _psign(p, b)
         if sa == 0 or sb == 0:
             self._make_rational(a if sa == 0 else b)
             return True
@@ -267,10 +304,13 @@ class RealAlgebraic:
     def enclosure(self, digits: int = 12) -> tuple[str, str]:
         """Decimal strings lo <= value <= hi (rounded outward), hi - lo <= 10**-digits.
 
+        The interval is refined well below the last digit first, so the strings are
+        (almost always) the value rounded down and up, whatever interval isolated it.
+
         >>> RealAlgebraic(fmpz_poly([-2, 0, 1]), -2, -1).enclosure(3)
-        ('-1.4143', '-1.4141')
+        ('-1.4143', '-1.4142')
         """
-        self.refine(fmpq(1, fmpz(10) ** (digits + 1)))
+        self.refine(fmpq(1, fmpz(10) ** (digits + 3)))
         scale = fmpz(10) ** (digits + 1)
         return (
             _decimal(fmpz((self._lo * scale).floor()), digits + 1),
@@ -290,7 +330,12 @@ class RealAlgebraic:
         return RealAlgebraic._trusted(mirrored, -self._hi, -self._lo, minimal=self._minimal)
 
     def __float__(self) -> float:
-        """A float near the value, for display only (never decides anything)."""
+        """A float near the value, for display only (never decides anything); the interval
+        is refined to about 60 significant bits first."""
+        if self._q is None:
+            scale = max(abs(self._lo), abs(self._hi))
+            if scale:
+                self.refine(scale / fmpz(2) ** 60)
         return float(self._q) if self._q is not None else float(self.to_arb().mid())
 
     def __repr__(self) -> str:
@@ -323,7 +368,7 @@ class RealAlgebraic:
             return 1
         if q > self._hi:
             return -1
-        s = _sign(self._poly(q))
+        s = _psign(self._poly, q)
         if s == 0:
             self._make_rational(q)
             return 0
@@ -408,7 +453,7 @@ class RealAlgebraic:
             return _sign(q)
         pz = p.numer() if isinstance(p, fmpq_poly) else p  # FLINT denominators are > 0
         if self._q is not None:
-            return _sign(pz(self._q))
+            return _psign(pz, self._q)
         g = pz.gcd(self._poly)
         if g.degree() >= 1 and _has_root_closed(g, self._lo, self._hi):
             return 0
@@ -425,7 +470,7 @@ class RealAlgebraic:
             bits *= 2
             self.refine_bits(bits)
             if self._q is not None:
-                return _sign(pz(self._q))
+                return _psign(pz, self._q)
 
 
 def _dyadic_exact(x: arb) -> fmpq:
@@ -439,19 +484,410 @@ def _decimal(n: fmpz, decimals: int) -> str:
     return f"{sign}{whole}.{frac:0{decimals}d}"
 
 
-def _isolate(p: fmpz_poly) -> list[tuple[RealAlgebraic, int]]:
-    """All real roots of p with multiplicity, unsorted, one irreducible factor at a time."""
+#: Root records of recently isolated polynomials (see :func:`_isolate`), most recent last.
+_ROOT_CACHE: OrderedDict[tuple[int, ...], tuple[_RootRecord, ...]] = OrderedDict()
+_ROOT_CACHE_SIZE = 512
+
+# (coefficients of the irreducible factor, lo, hi, sign of the factor at lo, multiplicity);
+# sign 0 marks a rational root lo == hi (a linear factor).
+_RootRecord = tuple[tuple[int, ...], fmpq, fmpq, int, int]
+
+
+#: Irreducible factorizations of recently factored polynomials (coefficient tuples).
+_FACTOR_CACHE: OrderedDict[tuple[int, ...], tuple[tuple[tuple[int, ...], int], ...]] = \
+    OrderedDict()
+
+
+def clear_caches() -> None:
+    """Forget the cached root isolations and factorizations (used by the benchmarks to
+    time cold runs).
+
+    >>> clear_caches()
+    """
+    _ROOT_CACHE.clear()
+    _FACTOR_CACHE.clear()
+
+
+def factors_cached(p: fmpz_poly) -> list[tuple[fmpz_poly, int]]:
+    """:func:`irreducible_factors` of the univariate p, cached by coefficients (fresh
+    polynomials on every call).
+
+    >>> factors_cached(fmpz_poly([-2, 0, 1]) * fmpz_poly([1, 1]))
+    [(x + 1, 1), (x^2 + (-2), 1)]
+    """
+    key = tuple(int(c) for c in p.coeffs())
+    hit = _FACTOR_CACHE.get(key)
+    if hit is None:
+        hit = tuple((tuple(int(c) for c in f.coeffs()), e) for f, e in irreducible_factors(p))
+        _FACTOR_CACHE[key] = hit
+        if len(_FACTOR_CACHE) > _ROOT_CACHE_SIZE:
+            _FACTOR_CACHE.popitem(last=False)
+    else:
+        _FACTOR_CACHE.move_to_end(key)
+    return [(fmpz_poly(list(c)), e) for c, e in hit]
+
+
+def _record(r: RealAlgebraic, e: int) -> _RootRecord:
+    if r._q is not None:
+        return ((int(-r._q.p), int(r._q.q)), r._q, r._q, 0, e)
+    return (tuple(int(c) for c in r._poly.coeffs()), r._lo, r._hi, r._sign_lo, e)
+
+
+def _from_record(rec: _RootRecord, polys: dict | None = None) -> tuple[RealAlgebraic, int]:
+    """A fresh number from a record; ``polys`` shares one fresh fmpz_poly per factor among
+    the numbers of one call (the cache's data is never handed out)."""
+    coeffs, lo, hi, sign_lo, e = rec
+    if sign_lo == 0:
+        return RealAlgebraic.from_rational(lo), e
+    poly = None if polys is None else polys.get(coeffs)
+    if poly is None:
+        poly = fmpz_poly(list(coeffs))
+        if polys is not None:
+            polys[coeffs] = poly
+    self = object.__new__(RealAlgebraic)
+    self._poly, self._lo, self._hi, self._minimal = poly, lo, hi, True
+    self._q, self._sign_lo = None, sign_lo
+    return self, e
+
+
+def _reciprocal_coeffs(coeffs: Sequence[int]) -> tuple[int, ...]:
+    """Coefficients of x^d f(-1/x), sign-normalised (lc > 0), for f(0) != 0: its roots are
+    the -1/r, r the roots of f (irreducible and primitive when f is)."""
+    d = len(coeffs) - 1
+    out = [-c if (d - j) % 2 else c for j, c in enumerate(reversed(coeffs))]
+    return tuple(out) if out[-1] > 0 else tuple(-c for c in out)
+
+
+def _reciprocal_records(records: Sequence[_RootRecord]) -> tuple[_RootRecord, ...]:
+    """Root records of x^n p(-1/x) from those of p (p(0) != 0), sorted: t -> -1/t is an
+    increasing bijection of each half-line, so an interval [lo, hi] not containing 0
+    isolates r exactly when [-1/lo, -1/hi] isolates -1/r among the roots of the
+    transformed (still irreducible) factor."""
+    negative, positive = [], []
+    for rec in records:
+        coeffs, lo, _, sign_lo, e = rec
+        if sign_lo == 0:
+            image = -1 / lo
+            out = ((int(-image.p), int(image.q)), image, image, 0, e)
+        else:
+            r, _ = _from_record(rec)
+            while r._q is None and r._lo <= 0 <= r._hi:  # the root is not 0: separate
+                r._bisect()
+            if r._q is not None:  # impossible for an irreducible factor of degree >= 2
+                raise AssertionError("a root of an irreducible polynomial is rational")
+            new_lo, new_hi = -1 / r._lo, -1 / r._hi
+            # f*(x) = sgn(f(0)) x^d f(-1/x), so f*(new_lo) = sgn(f(0)) new_lo^d f(lo).
+            d = len(coeffs) - 1
+            sign = _sign(coeffs[0]) * r._sign_lo * (-1 if new_lo < 0 and d % 2 else 1)
+            out = (_reciprocal_coeffs(coeffs), new_lo, new_hi, sign, e)
+        (negative if out[2] < 0 else positive).append(out)
+    # Roots r > 0 map to negative images (in the same order), r < 0 to positive ones.
+    return (*negative, *positive)
+
+
+#: Irreducible factors up to this degree are isolated by Descartes' rule of signs in exact
+#: integer arithmetic (:func:`_descartes_intervals`): there it is 2-3x faster than FLINT's
+#: complex root isolation, which has a large constant cost (about 1 ms at degree 8).
+_DESCARTES_MAX_DEGREE = 20
+
+
+def _sign_variations(coeffs: Sequence[int]) -> int:
+    n, last = 0, 0
+    for c in coeffs:
+        if c > 0:
+            n += last < 0
+            last = 1
+        elif c < 0:
+            n += last > 0
+            last = -1
+    return n
+
+
+def _taylor_shift_1(coeffs: Sequence[int]) -> list[int]:
+    """Coefficients (low to high) of a(x + 1)."""
+    a = list(coeffs)
+    n = len(a) - 1
+    for i in range(n):
+        for j in range(n - 1, i - 1, -1):
+            a[j] += a[j + 1]
+    return a
+
+
+def _roots_in_unit_interval(a: list[int]) -> list[tuple[int, int]]:
+    """(k, c) for open intervals (c/2^k, (c+1)/2^k) that each contain exactly one root of
+    the squarefree a (no rational roots), covering all its roots in (0, 1).
+
+    Descartes' rule of signs on (x+1)^n a(1/(x+1)), whose positive roots are the roots of
+    a in (0, 1): 0 sign variations prove no root, 1 proves exactly one; otherwise bisect
+    (Collins-Akritas). Exact integers throughout.
+    """
+    out = []
+    stack = [(0, 0, a)]
+    while stack:
+        k, c, a = stack.pop()
+        v = _sign_variations(_taylor_shift_1(a[::-1]))
+        if v == 0:
+            continue
+        if v == 1:
+            out.append((k, c))
+            continue
+        n = len(a) - 1
+        left = [x << (n - i) for i, x in enumerate(a)]  # 2^n a(x/2): the half (0, 1/2)
+        stack.append((k + 1, 2 * c + 1, _taylor_shift_1(left)))  # (1/2, 1)
+        stack.append((k + 1, 2 * c, left))
+    return out
+
+
+def _positive_root_bound_exp(a: Sequence[int]) -> int:
+    """k with all positive roots of a (lc > 0, some negative coefficient) below 2^k: for
+    x >= 2^k each negative term has n |a_i| x^i < lc x^n, so a(x) > 0."""
+    n = len(a) - 1
+    lc_bits = a[-1].bit_length()
+    k = None
+    for i, c in enumerate(a[:-1]):
+        if c < 0:
+            num = (n * -c).bit_length() - lc_bits + 1  # 2^num >= n|a_i| / lc
+            k_i = -(-num // (n - i))
+            k = k_i if k is None else max(k, k_i)
+    return k
+
+
+def _descartes_intervals(coeffs: Sequence[int]) -> list[tuple[fmpq, fmpq]]:
+    """Isolating closed rational intervals of all real roots of an irreducible integer
+    polynomial of degree >= 2 (coefficients low to high); it has no rational root, so no
+    end of an interval is a root."""
+    n = len(coeffs) - 1
+    out = []
+    for side in (-1, 1):
+        a = list(coeffs) if side > 0 else [c if i % 2 == 0 else -c for i, c in enumerate(coeffs)]
+        if a[-1] < 0:
+            a = [-c for c in a]
+        v = _sign_variations(a)  # Descartes on (0, oo): a bound on the positive roots
+        if v == 0:
+            continue
+        kb = _positive_root_bound_exp(a)
+        if v == 1:
+            found = [(0, 0)]  # exactly one positive root, in (0, 2^kb)
+        else:
+            # a(2^kb y) up to a positive power of two: its roots in (0, 1).
+            b = ([c << (kb * i) for i, c in enumerate(a)] if kb >= 0
+                 else [c << (-kb * (n - i)) for i, c in enumerate(a)])
+            found = _roots_in_unit_interval(b)
+        for k, c in found:
+            e = kb - k
+            lo = fmpq(fmpz(c) << e) if e >= 0 else fmpq(c, fmpz(1) << -e)
+            hi = fmpq(fmpz(c + 1) << e) if e >= 0 else fmpq(c + 1, fmpz(1) << -e)
+            out.append((-hi, -lo) if side < 0 else (lo, hi))
+    return out
+
+
+def _symmetric_reduction(f: fmpz_poly) -> tuple[int, fmpz_poly] | None:
+    """(eps, g) with f(x) = x^m g(x + eps/x), eps = ±1, deg f = 2m, when f has that
+    symmetry (c_{m-k} = eps^k c_{m+k}: f(eps/x) x^n = f(x)); None otherwise.
+
+    Eliminants of symmetric pairs have it (the star: x -> 1/x on the circle's half-angle
+    parameter); g has half the degree and is irreducible when f is.
+    """
+    c = [int(x) for x in f.coeffs()]
+    n = len(c) - 1
+    if n < 4 or n % 2:
+        return None
+    m = n // 2
+    for eps in (1, -1):
+        if all(c[m - k] == (eps**k) * c[m + k] for k in range(1, m + 1)):
+            break
+    else:
+        return None
+    # e_k = x^k + (eps/x)^k is a polynomial in w = x + eps/x: e_k = w e_{k-1} - eps e_{k-2}.
+    w = fmpz_poly([0, 1])
+    e_prev, e_cur = fmpz_poly([2]), w
+    g = fmpz_poly([c[m]]) + c[m + 1] * w
+    for k in range(2, m + 1):
+        e_prev, e_cur = e_cur, w * e_cur - eps * e_prev
+        g += c[m + k] * e_cur
+    return eps, g
+
+
+def _lift_interval(g: fmpz_poly, w: RealAlgebraic, eps: int, side: int) -> tuple[fmpq, fmpq]:
+    """An isolating interval [a, b] of the root x of f (f(x) = x^m g(x + eps/x)) with
+    x + eps/x = w on the branch where x·side > 0 and |x| > 1 (eps = 1), resp. x·side > 0
+    (eps = -1).
+
+    x = side·phi(side·w), phi(t) = (t + sqrt(t^2 - 4 eps)) / 2 increasing; psi(x) = x +
+    eps/x is increasing on that branch and maps roots of f to roots of g. Candidate ends
+    come from arb enclosures of phi at w's interval ends (so psi(a), psi(b) lie in it);
+    exact signs of g at psi(a) and psi(b) then prove psi(a) < w < psi(b): [a, b] holds
+    exactly one root of f.
+    """
+    bits = 64
+    while True:
+        with arb_prec(bits):
+            ends = []
+            for t in (w.lo, w.hi) if side > 0 else (-w.hi, -w.lo):
+                t = arb(t)
+                ends.append((t + (t * t - 4 * eps).sqrt()) / 2)
+        lo, hi = arb_to_fmpq_interval(ends[0])[1], arb_to_fmpq_interval(ends[1])[0]
+        if lo < hi and (eps < 0 or lo > 1):
+            a, b = (lo, hi) if side > 0 else (-hi, -lo)
+            psi_a, psi_b = a + eps / a, b + eps / b
+            if (w.lo <= psi_a < psi_b <= w.hi and _psign(g, psi_a) == w._sign_lo
+                    and _psign(g, psi_b) == -w._sign_lo):
+                return a, b
+        bits *= 2
+        if bits > 1 << 16:
+            raise AssertionError("cannot lift a root of the symmetric reduction")
+
+
+#: Fresh isolating intervals are narrowed to about this many significant bits, the width
+#: of FLINT's complex root balls at 53 bits (callers may take such numbers as points).
+_FRESH_BITS = 50
+
+
+def _horner_float(coeffs: Sequence[float], x: float) -> tuple[float, float]:
+    p, dp = 0.0, 0.0
+    for c in reversed(coeffs):
+        dp = dp * x + p
+        p = p * x + c
+    return p, dp
+
+
+def _float_root(coeffs: Sequence[float], a: float, b: float, sign_a: int) -> float:
+    """A float near the root in [a, b] (safeguarded Newton; it only proposes)."""
+    x = (a + b) / 2
+    for _ in range(200):
+        p, dp = _horner_float(coeffs, x)
+        if p == 0:
+            return x
+        if (p > 0) == (sign_a > 0):
+            a = x
+        else:
+            b = x
+        step = p / dp if dp else math.inf
+        x_new = x - step
+        if not a < x_new < b:
+            x_new = (a + b) / 2
+        if x_new == x or b - a <= abs(x) * 2.0**-60:
+            return x_new
+        x = x_new
+    return x
+
+
+def _narrowed(f: fmpz_poly, lo: fmpq, hi: fmpq) -> tuple[fmpq, fmpq]:
+    """[lo, hi] (ends not roots) isolates a root of f: an isolating sub-interval of about
+    _FRESH_BITS significant bits. A float Newton iterate proposes the ends; exact signs of
+    f at them certify the result (else exact refinement)."""
+    scale = max(abs(lo), abs(hi))
+    target = scale / fmpz(2) ** _FRESH_BITS
+    if hi - lo <= target:
+        return lo, hi
+    s_lo = _psign(f, lo)
+    try:
+        coeffs = [float(c) for c in f.coeffs()]
+        x = _float_root(coeffs, float(lo), float(hi), s_lo)
+        ok = math.isfinite(x) and all(math.isfinite(c) for c in coeffs)
+    except OverflowError:
+        ok = False
+    if ok:
+        delta = abs(x) * 2.0 ** -(_FRESH_BITS + 1) or 2.0**-1000
+        for _ in range(3):
+            a = max(lo, fmpq(*(x - delta).as_integer_ratio()))
+            b = min(hi, fmpq(*(x + delta).as_integer_ratio()))
+            if a < b and _psign(f, a) == s_lo and _psign(f, b) == -s_lo:
+                lo, hi = a, b  # certified: a sub-interval with a sign change
+                break
+            delta *= 64
+        if hi - lo <= target:
+            return lo, hi
+    # The floats could not resolve the root (cancellation): exact refinement from there.
+    r = RealAlgebraic._trusted(f, lo, hi, minimal=True)
+    r.refine(target)
+    return r.lo, r.hi
+
+
+def _factor_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
+    """Isolating intervals of the real roots of the irreducible f (degree >= 2), each
+    narrowed to about _FRESH_BITS significant bits."""
+    return [_narrowed(f, lo, hi) for lo, hi in _coarse_root_intervals(f)]
+
+
+def _coarse_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
+    if f.degree() <= _DESCARTES_MAX_DEGREE:
+        return _descartes_intervals([int(c) for c in f.coeffs()])
+    reduced = _symmetric_reduction(f)
+    if reduced is not None:
+        eps, g = reduced
+        out = []
+        for lo, hi in _factor_root_intervals(g):
+            w = RealAlgebraic._trusted(g, lo, hi, minimal=True)
+            if eps > 0:
+                # Real x needs |w| >= 2 (|w| = 2 would be x = ±1, rational).
+                if -2 < w < 2:
+                    continue
+                side = 1 if w > 0 else -1
+                while (side > 0 and w.lo <= 2) or (side < 0 and w.hi >= -2):
+                    w._bisect()
+            else:
+                side = 1
+            a, b = _lift_interval(g, w, eps, side)
+            out.append((a, b))
+            # The partner root eps/x: x -> eps/x maps roots of f to roots of f.
+            out.append((eps / a, eps / b) if eps / a < eps / b else (eps / b, eps / a))
+        return out
+    out = []
+    for c, _ in f.complex_roots():
+        # FLINT certifies real roots by setting the imaginary part exactly to zero, and
+        # the balls are disjoint: the real part's interval isolates the root.
+        if c.imag.is_zero():
+            out.append(arb_to_fmpq_interval(c.real))
+    return out
+
+
+def _isolate_fresh(p: fmpz_poly) -> tuple[_RootRecord, ...]:
+    """Root records of all real roots of p (p(0) != 0), sorted, one irreducible factor at a
+    time."""
     out: list[tuple[RealAlgebraic, int]] = []
-    for f, e in irreducible_factors(p):
+    for f, e in factors_cached(p):
         if f.degree() == 1:
             out.append((RealAlgebraic.from_rational(fmpq(-f[0], f[1])), e))
             continue
-        for c, _ in f.complex_roots():
-            # FLINT certifies real roots by setting the imaginary part exactly to zero, and
-            # the balls are disjoint: the real part's interval isolates the root.
-            if c.imag.is_zero():
-                lo, hi = arb_to_fmpq_interval(c.real)
-                out.append((RealAlgebraic._trusted(f, lo, hi, minimal=True), e))
+        for lo, hi in _factor_root_intervals(f):
+            out.append((RealAlgebraic._trusted(f, lo, hi, minimal=True), e))
+    out.sort(key=cmp_to_key(lambda a, b: a[0].compare(b[0])))
+    return tuple(_record(r, e) for r, e in out)
+
+
+def _isolate(p: fmpz_poly) -> list[tuple[RealAlgebraic, int]]:
+    """All real roots of the primitive p (lc > 0) with multiplicity, increasing.
+
+    Isolations are cached by polynomial, and found for x^n p(-1/x) from those of p: a
+    closed curve's chart at infinity (s -> -1/s) gives exactly that eliminant. The cache
+    holds exact data only (factor coefficients, rational isolating intervals, signs);
+    every call gets fresh numbers.
+    """
+    coeffs = [int(c) for c in p.coeffs()]
+    zeros = next(k for k, c in enumerate(coeffs) if c != 0)
+    coeffs = coeffs[zeros:]
+    out: list[tuple[RealAlgebraic, int]] = []
+    if len(coeffs) > 1:
+        key = tuple(coeffs)
+        records = _ROOT_CACHE.get(key)
+        if records is None:
+            flipped = _ROOT_CACHE.get(_reciprocal_coeffs(coeffs))
+            if flipped is not None:
+                records = _reciprocal_records(flipped)
+            else:
+                records = _isolate_fresh(fmpz_poly(coeffs) if zeros else p)
+            _ROOT_CACHE[key] = records
+            if len(_ROOT_CACHE) > _ROOT_CACHE_SIZE:
+                _ROOT_CACHE.popitem(last=False)
+        else:
+            _ROOT_CACHE.move_to_end(key)
+        polys: dict = {}
+        out = [_from_record(rec, polys) for rec in records]
+    if zeros:
+        zero = (RealAlgebraic.from_rational(0), zeros)
+        k = next((i for i, (r, _) in enumerate(out) if r.compare(0) > 0), len(out))
+        out.insert(k, zero)
     return out
 
 
@@ -484,8 +920,7 @@ def real_roots_with_multiplicity(
     pz = to_fmpz_poly(p)
     if pz.is_zero():
         raise ValueError("the zero polynomial has infinitely many roots")
-    found = [(r, e) for r, e in _isolate(pz) if _in_range(r, lo, hi, lo_open, hi_open)]
-    return sorted(found, key=cmp_to_key(lambda a, b: a[0].compare(b[0])))
+    return [(r, e) for r, e in _isolate(pz) if _in_range(r, lo, hi, lo_open, hi_open)]
 
 
 def real_roots(

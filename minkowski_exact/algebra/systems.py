@@ -22,23 +22,40 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cmp_to_key
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
 from minkowski_exact.algebra.krawczyk import SquareSystem
 from minkowski_exact.algebra.polys import (
     arb_prec,
+    arb_to_fmpq_interval,
+    evaluator,
     resultant,
     to_fmpz_poly,
 )
-from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots_with_multiplicity
+from minkowski_exact.algebra.real_algebraic import (
+    RealAlgebraic,
+    _psign,
+    factors_cached,
+    real_roots_with_multiplicity,
+)
 from minkowski_exact.errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
-__all__ = ["DEFAULT_PREC_CAP", "Solution2D", "solve_2d"]
+__all__ = ["COLUMN_MIN_DEGREE", "DEFAULT_PREC_CAP", "Solution2D", "solve_2d"]
 
 #: Highest arb working precision (bits) tried before giving up on deciding a box; at that
 #: precision the isolating intervals have width about 2**-(DEFAULT_PREC_CAP / 2).
 DEFAULT_PREC_CAP = 2048
+
+#: From this degree of the second eliminant Res_u(f, g) on, its real roots are not isolated
+#: up front (FLINT's complex root isolation is the dominant cost there: seconds at degree
+#: 500): the solutions above each root of the first eliminant are found in a bounded column
+#: (see :class:`_Columns`), and each second coordinate is pinned to one irreducible factor
+#: of Res_u(f, g) exactly.
+COLUMN_MIN_DEGREE = 48
+#: Pieces the column method may test in one solve before it gives way to product boxes.
+_COLUMN_PIECE_BUDGET = 20_000
 
 
 @dataclass
@@ -149,16 +166,25 @@ def solve_2d(
         for name in variables
     }
     u_slots = _slots(to_fmpz_poly(resultant(f, g, v)), *bounds[u])
-    v_slots = _slots(to_fmpz_poly(resultant(f, g, u)), *bounds[v])
     system = SquareSystem([f, g], (u, v))
+    v_eliminant = to_fmpz_poly(resultant(f, g, u))
+    if v_eliminant.degree() >= COLUMN_MIN_DEGREE:
+        columns = _Columns.make(system, f, g, u_slots, v_eliminant, bounds[v])
+        solutions = None if columns is None else columns.solve(prec_cap, known, outside)
+        if solutions is not None:
+            return solutions
+    v_slots = _slots(v_eliminant, *bounds[v])
     pending = [(i, j) for i in range(len(u_slots)) for j in range(len(v_slots))]
     accepted: list[tuple[int, int]] = []
-    given = [
-        (i, j)
-        for i, j in pending
-        if any(k[u] == u_slots[i].root and k[v] == v_slots[j].root for k in known)
-    ]
-    pending = [pair for pair in pending if pair not in given]
+    # Pairs whose two roots are exactly those of a known solution (each root compared
+    # once per known pair, not once per box).
+    given_set: set[tuple[int, int]] = set()
+    for k in known:
+        iu = [i for i, slot in enumerate(u_slots) if k[u] == slot.root]
+        iv = [j for j, slot in enumerate(v_slots) if k[v] == slot.root] if iu else []
+        given_set.update((i, j) for i in iu for j in iv)
+    given = sorted(given_set)
+    pending = [pair for pair in pending if pair not in given_set]
     bits = 8
     while pending:
         prec = min(2 * bits + 64, prec_cap)
@@ -169,8 +195,11 @@ def solve_2d(
             v_slots[j].shrink(width)
         undecided = []
         with arb_prec(prec):
+            if outside is not None:
+                u_balls = {i: u_slots[i].ball() for i in {i for i, _ in pending}}
+                v_balls = {j: v_slots[j].ball() for j in {j for _, j in pending}}
             for i, j in pending:
-                if outside is not None and outside(u_slots[i].ball(), v_slots[j].ball()):
+                if outside is not None and outside(u_balls[i], v_balls[j]):
                     continue
                 verdict = system.decide(_box(u, u_slots[i], v, v_slots[j]))
                 if verdict is None:
@@ -183,8 +212,6 @@ def solve_2d(
                 _raise_undecided(system, u_slots[pending[0][0]], v_slots[pending[0][1]],
                                  prec_cap)
         bits *= 2
-    accepted.sort()
-    given_set = set(given)
     accepted = sorted(accepted + given)
     for index, slots in ((0, u_slots), (1, v_slots)):
         # Each solution above a root adds at least one to its multiplicity in the resultant.
@@ -214,3 +241,298 @@ def _raise_undecided(system: SquareSystem, su: _Slot, sv: _Slot, prec_cap: int) 
         f"box {u} in [{su.lo}, {su.hi}], {v} in [{sv.lo}, {sv.hi}] near {where} "
         f"undecided at prec_cap={prec_cap} bits"
     )
+
+
+class _Columns:
+    """Solutions of {f = 0, g = 0} column by column: above each root u_i of Res_v(f, g).
+
+    Completeness: a solution (u_i, v) has |v| < B_i, a Cauchy bound of the roots of f(u, .)
+    or g(u, .) for all u in the slot of u_i (its leading coefficient in v excludes 0 there).
+    The column slot × [-B_i, B_i] is cut into pieces at rationals that are not roots of
+    R = Res_u(f, g) (so no solution lies on a cut); each piece is excluded (an enclosure of
+    f or g excludes 0), dropped (``outside``), accepted (Krawczyk: exactly one solution in
+    slot × piece) or bisected, and undecided pieces are retried with narrower slots and
+    more precision, as in the product-box method. The v of an accepted solution is a root
+    of R; a tight enclosure of it (the Krawczyk image) on which every other irreducible
+    factor of R excludes 0, and on which the remaining factor h is monotone with a sign
+    change, makes it the root of h there, exactly.
+    """
+
+    def __init__(self, system: SquareSystem, u_slots: list[_Slot], factors, vbounds):
+        self.system, self.u_slots, self.factors = system, u_slots, factors
+        self.eliminant_factors = [h for h, _ in factors]
+        self.height = max((h.height_bits() for h in self.eliminant_factors), default=0)
+        # Its only rational roots are those of its linear factors (irreducible factors of
+        # higher degree have none): cut points just avoid these.
+        self.rational_roots = [fmpq(-h[0], h[1]) for h in self.eliminant_factors
+                               if h.degree() == 1]
+        self.vbounds = vbounds
+
+    @classmethod
+    def make(cls, system: SquareSystem, f: fmpz_mpoly, g: fmpz_mpoly, u_slots: list[_Slot],
+             eliminant: fmpz_poly, vbounds) -> _Columns | None:
+        """The column solver, or None when some column has no finite bound."""
+        u, v = system.variables
+        coefficients = [_coefficients_in(p, u, v) for p in (f, g)]
+        # The polynomial that cuts the columns: the one with fewer terms among those that
+        # involve v (one free of v could never exclude a piece of a column).
+        in_v = [p for p in (f, g) if p.degrees()[p.context().names().index(v)] > 0]
+        if not in_v:
+            return None
+        self = cls(system, u_slots, factors_cached(eliminant), vbounds)
+        self.cutter = evaluator(min(in_v, key=len))
+        self.ranges = []
+        with arb_prec(128):
+            for slot in u_slots:
+                bound = _root_bound(coefficients, slot.ball())
+                if bound is None:  # a wide slot may reach a zero of the leading coefficient
+                    slot.shrink(fmpq(1, 2**32))
+                    bound = _root_bound(coefficients, slot.ball())
+                if bound is None:
+                    return None
+                self.ranges.append(bound)
+        return self
+
+    def _cut(self, lo: fmpq, hi: fmpq) -> fmpq:
+        """A rational in (lo, hi), near the middle, that is not a root of the eliminant."""
+        width = hi - lo
+        for k in range(64):
+            # the middle first, then 3/4, 5/8, 9/16, ... of the way
+            c = lo + width * (fmpq(1, 2) if k == 0 else fmpq(2**k + 1, 2 ** (k + 1)))
+            if c not in self.rational_roots:
+                return c
+        raise InternalConsistencyError("no cut point avoids the eliminant's roots")
+
+    def _clear_end(self, c: fmpq, step: fmpq, direction: int) -> fmpq:
+        while c in self.rational_roots:
+            c += direction * step
+        return c
+
+    def solve(self, prec_cap: int, known, outside) -> list[Solution2D] | None:
+        """The solutions, or None if the columns take too many pieces (then the caller
+        uses the product boxes; the slots stay valid, only narrower)."""
+        system, slots = self.system, self.u_slots
+        u, v = system.variables
+        found: list[tuple[int, RealAlgebraic, tuple[fmpq, fmpq], tuple[fmpq, fmpq], int]] = []
+        carved: dict[int, list[tuple[fmpq, fmpq]]] = {}
+        for k in known:
+            for i, slot in enumerate(slots):
+                if k[u] == slot.root:
+                    if any(rec[0] == i and rec[1] == k[v] for rec in found):
+                        continue  # the same known pair twice
+                    h, lo, hi = self._pin_known(k[v], prec_cap)
+                    value = RealAlgebraic._trusted(h, lo, hi, minimal=True)
+                    found.append((i, value, (slot.lo, slot.hi), (lo, hi), 0))
+                    carved.setdefault(i, []).append((lo, hi))
+        pending: list[tuple[int, fmpq, fmpq]] = []
+        for i, bound in enumerate(self.ranges):
+            ends = [self._clear_end(-bound, fmpq(1, 8), -1)]
+            for lo, hi in sorted(carved.get(i, [])):
+                ends += [lo, hi]
+            ends.append(self._clear_end(bound, fmpq(1, 8), 1))
+            # Pieces between the column's ends and the carved known pairs (sorted, disjoint:
+            # each carved interval isolates its root among all roots of the eliminant).
+            pending += [(i, a, b) for a, b in zip(ends[::2], ends[1::2], strict=True) if a < b]
+        cheapest = self.cutter
+        budget = _COLUMN_PIECE_BUDGET
+        bits = 8
+        while pending:
+            prec = min(2 * bits + 64, prec_cap)
+            width = fmpq(1, 2**bits)
+            for i in {i for i, _, _ in pending}:
+                slots[i].shrink(width)
+            undecided = []
+            with arb_prec(prec):
+                u_balls = {i: slots[i].ball() for i in {i for i, _, _ in pending}}
+                stack = pending
+                while stack:
+                    budget -= 1
+                    if budget < 0:
+                        # The cutting polynomial does not thin the columns out (e.g. it
+                        # vanishes on a whole column): the product boxes will do.
+                        return None
+                    i, a, b = stack.pop()
+                    v_ball = arb(a).union(arb(b))
+                    # The cheapest polynomial alone first (g = J here: a few terms), down
+                    # to pieces as narrow as the slot; then the window and the full test.
+                    if not cheapest({u: u_balls[i], v: v_ball}).contains(0):
+                        continue
+                    if b - a > width:
+                        c = self._cut(a, b)
+                        stack += [(i, a, c), (i, c, b)]
+                        continue
+                    if outside is not None and outside(u_balls[i], v_ball):
+                        continue
+                    box = {u: (slots[i].lo, slots[i].hi), v: (a, b)}
+                    verdict = system.decide(box)
+                    if verdict is False:
+                        continue
+                    if verdict:
+                        value = self._pin(box, prec_cap)
+                        found.append((i, value, box[u], (a, b), 1))
+                    else:
+                        undecided.append((i, a, b))
+            pending = undecided
+            if pending and prec >= prec_cap:
+                i, a, b = pending[0]
+                self._raise_undecided(slots[i], a, b, prec_cap)
+            bits *= 2
+        return self._finish(found)
+
+    def _pin(self, box: dict[str, tuple[fmpq, fmpq]], prec_cap: int) -> RealAlgebraic:
+        """The v of the unique solution in ``box`` (Krawczyk-accepted), as the root of one
+        irreducible factor of the eliminant: contract the box by Krawczyk steps (the
+        solution stays in K(X) ∩ X) until one factor owns the v-interval."""
+        system = self.system
+        v = system.variables[1]
+        balls = {name: arb(lo).union(arb(hi)) for name, (lo, hi) in box.items()}
+        lo, hi = box[v]
+        prec = 128
+        while prec <= 2 * prec_cap:
+            with arb_prec(self.height + 64 + _bits_of(hi - lo)):
+                owner = self._owner(lo, hi)
+            if owner is not None:
+                return RealAlgebraic._trusted(owner, lo, hi, minimal=True)
+            with arb_prec(prec):
+                image = system.krawczyk_image(balls)
+            if image is None:
+                prec *= 2
+                continue
+            # The solution lies in K(X) ∩ X.
+            balls = {n: _intersect(balls[n], image[n]) for n in balls}
+            if any(b is None for b in balls.values()):
+                raise InternalConsistencyError("the Krawczyk image left an accepted box")
+            new_lo, new_hi = arb_to_fmpq_interval(balls[v])
+            new_lo, new_hi = max(new_lo, lo), min(new_hi, hi)
+            if (new_hi - new_lo) * 4 > hi - lo:
+                prec *= 2  # stalled: the precision limits the contraction
+            lo, hi = new_lo, new_hi
+        raise NonGenericError(
+            f"cannot tell which factor of the eliminant vanishes at {v} ≈ {float(lo):.12g}")
+
+    def _owner(self, lo: fmpq, hi: fmpq) -> fmpz_poly | None:
+        """The irreducible factor h of the eliminant with exactly one root in [lo, hi] while
+        all other factors have none there (decided in arb and by exact end signs), or
+        None. The interval contains a root of the eliminant (the v of a solution)."""
+        ball = arb(lo).union(arb(hi))
+        candidates = [h for h in self.eliminant_factors if h(ball).contains(0)]
+        if len(candidates) != 1:
+            return None
+        h = candidates[0]
+        if h.degree() == 1:
+            root = fmpq(-h[0], h[1])
+            return h if lo <= root <= hi else None
+        s_lo, s_hi = _psign(h, lo), _psign(h, hi)
+        if s_lo * s_hi < 0 and not h.derivative()(ball).contains(0):
+            return h  # monotone with a sign change: exactly one root inside
+        return None
+
+    def _pin_known(self, value: RealAlgebraic, prec_cap: int) -> tuple[fmpz_poly, fmpq, fmpq]:
+        """An interval around the known ``value`` (a root of the eliminant) holding no other
+        root of the eliminant, and its factor; the ends are not roots."""
+        bits = 16
+        while bits <= prec_cap:
+            value.refine_bits(bits)
+            q = value.as_rational()
+            lo, hi = (q - fmpq(1, 2**bits), q + fmpq(1, 2**bits)) if q is not None \
+                else (value.lo, value.hi)
+            with arb_prec(2 * bits + 64 + self.height):
+                owner = self._owner(lo, hi)
+            if owner is not None:
+                return owner, lo, hi
+            bits *= 2
+        raise NonGenericError("a known solution cannot be separated from the others")
+
+    def _raise_undecided(self, slot: _Slot, a: fmpq, b: fmpq, prec_cap: int) -> None:
+        system = self.system
+        u, v = system.variables
+        box = {u: (slot.lo, slot.hi), v: (a, b)}
+        where = f"({u}, {v}) ≈ ({float(slot.root):.12g}, {float((a + b) / 2):.12g})"
+        with arb_prec(prec_cap):
+            if system.looks_singular(box):
+                raise NonGenericError(f"tangential/multiple solution of the system near {where}")
+        raise PrecisionCapError(
+            f"box {u} in [{slot.lo}, {slot.hi}], {v} in [{a}, {b}] near {where} "
+            f"undecided at prec_cap={prec_cap} bits"
+        )
+
+    def _finish(self, found) -> list[Solution2D]:
+        system, slots = self.system, self.u_slots
+        u, v = system.variables
+        vlo, vhi = self.vbounds
+        kept = [rec for rec in found
+                if (vlo is None or rec[1].compare(vlo) >= 0)
+                and (vhi is None or rec[1].compare(vhi) <= 0)]
+        kept.sort(key=cmp_to_key(lambda a, b: (a[0] > b[0]) - (a[0] < b[0])
+                                 or a[1].compare(b[1])))
+        # Each solution above a root adds at least one to its multiplicity in the resultant.
+        for k, slot in enumerate(slots):
+            if sum(1 for rec in kept if rec[0] == k) > slot.mult:
+                raise InternalConsistencyError(f"too many solutions above {slot.root}")
+        mult = {tuple(int(c) for c in h.coeffs()): e for h, e in self.factors}
+        groups: list[list] = []
+        for rec in kept:
+            group = next((g for g in groups if g[0][1] == rec[1]), None)
+            if group is None:
+                groups.append([rec])
+            else:
+                group.append(rec)
+        for group in groups:
+            value = group[0][1]
+            if len(group) > mult[tuple(int(c) for c in value.poly.coeffs())]:
+                raise InternalConsistencyError(f"too many solutions with {v} = {value}")
+        return [
+            Solution2D(values={u: slots[i].root, v: value}, box={u: ubox, v: vbox},
+                       multiplicity=m)
+            for i, value, ubox, vbox, m in kept
+        ]
+
+
+def _bits_of(width: fmpq) -> int:
+    """About -log2(width) for a positive rational (a precision, not a decision)."""
+    return max(0, int(width.q).bit_length() - int(width.p).bit_length())
+
+
+def _intersect(a: arb, b: arb) -> arb | None:
+    """A ball containing the intersection of two balls (None when disjoint)."""
+    if not a.overlaps(b):
+        return None
+    alo, ahi = arb_to_fmpq_interval(a)
+    blo, bhi = arb_to_fmpq_interval(b)
+    lo, hi = max(alo, blo), min(ahi, bhi)
+    return arb(lo).union(arb(hi))
+
+
+def _coefficients_in(p: fmpz_mpoly, u: str, v: str) -> list[fmpz_poly]:
+    """p as a polynomial in v: its coefficients, fmpz_poly in u (low to high degree)."""
+    names = p.context().names()
+    iu, iv = names.index(u), names.index(v)
+    groups: dict[int, dict[int, int]] = {}
+    for monom, c in p.terms():
+        groups.setdefault(monom[iv], {})[monom[iu]] = c
+    out = []
+    for k in range(max(groups) + 1):
+        terms = groups.get(k, {})
+        out.append(fmpz_poly([terms.get(e, 0) for e in range(max(terms, default=0) + 1)]))
+    return out
+
+
+def _root_bound(coefficient_lists: list[list[fmpz_poly]], u_ball: arb) -> fmpq | None:
+    """A rational B > |v| for every root v of f(u, .) (or of g(u, .)) and every u in
+    ``u_ball`` (Cauchy: |v| < 1 + max |a_k| / |a_d| when the leading coefficient a_d
+    excludes 0); the smallest of the two, None if neither applies."""
+    best = None
+    for coeffs in coefficient_lists:
+        if len(coeffs) < 2:
+            continue
+        values = [c(u_ball) for c in coeffs]
+        lead = values[-1]
+        if lead.contains(0):
+            continue
+        ratio = max((abs(a) for a in values[:-1]), key=lambda b: b.upper()) / abs(lead)
+        if not ratio.is_finite():
+            continue
+        bound = arb_to_fmpq_interval(1 + ratio)[1]
+        bound = fmpq(int(bound.floor()) + 1)
+        best = bound if best is None else min(best, bound)
+    return best
