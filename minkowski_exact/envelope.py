@@ -209,7 +209,8 @@ class CharacteristicPoint:
     @property
     def pairs(self) -> list[Preimage]:
         """The distinct generating parameter pairs (an endpoint's pair is listed once,
-        though ``preimages`` holds it on both pieces: the end of Γ and the end copy)."""
+        though ``preimages`` holds it on both pieces: the end of Γ and the end copy; at a
+        joint of a piecewise curve both sides are listed, one per piece)."""
         return distinct_pairs(self.preimages)
 
     @property
@@ -436,12 +437,7 @@ class Envelope:
         """Ball of d²y/dx² of the piece's image at a pair (x and y differentiated twice
         along the flow V = (J_v, -J_u); used to order two tangent branches)."""
         nx, ny, den = self._map(pre.chart_a, pre.chart_b)
-        jac = self._jacobian(pre.chart_a, pre.chart_b)
-        ju, jv = jac.derivative("u"), jac.derivative("v")
-
-        def flow(p: fmpz_mpoly) -> fmpz_mpoly:
-            return jv * p.derivative("u") - ju * p.derivative("v")
-
+        flow = self._flow(pre)
         with arb_prec(bits + 64):
             vals = pre.balls(bits)
 
@@ -495,17 +491,19 @@ class Envelope:
         return certified_sign(value_at, self.prec_cap, NonGenericError(
             "the envelope has a vertical tangent at the end of a parameter range"))
 
+    def _flow(self, pre: Preimage) -> Callable[[fmpz_mpoly], fmpz_mpoly]:
+        """The derivative along the flow V = (J_v, -J_u) of the piece's curve J = 0:
+        p -> J_v p_u - J_u p_v (exact polynomials)."""
+        jac = self._jacobian(pre.chart_a, pre.chart_b)
+        ju, jv = jac.derivative("u"), jac.derivative("v")
+        return lambda p: jv * p.derivative("u") - ju * p.derivative("v")
+
     def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
         """+1 if Γ near a critical pair (cusp or vertical turning point on x = ``line``)
         lies to the right of the line, -1 if to the left (sign of d²x/ds² along J = 0)."""
         nx, _, den = self._map(pre.chart_a, pre.chart_b)
-        jac = self._jacobian(pre.chart_a, pre.chart_b)
-        ju, jv = jac.derivative("u"), jac.derivative("v")
+        flow = self._flow(pre)
         h = nx - _X * den  # D·(x(u, v) - x): vanishes with its first flow derivative here
-
-        def flow(p: fmpz_mpoly) -> fmpz_mpoly:
-            return jv * p.derivative("u") - ju * p.derivative("v")
-
         h2 = flow(flow(h))
 
         def value_at(bits: int) -> arb:
