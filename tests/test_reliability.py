@@ -508,6 +508,16 @@ def report(name: str, stats: Counter[str], started: float) -> None:
     print(f"\n[reliability] {name}: {dict(stats)} in {time.perf_counter() - started:.1f} s")
 
 
+def check_counts(name: str, stats: Counter[str], started: float, examples: int,
+                 runs_per_case: int = 1) -> None:
+    """Report a randomized test, then check that hypothesis ran its examples and that
+    at most half of the cases were refused (``runs_per_case`` analyses per case)."""
+    report(name, stats, started)
+    refused = sum(v for k, v in stats.items() if k.startswith("refused")) // runs_per_case
+    assert stats["cases"] >= random_settings(examples).max_examples
+    assert 2 * refused <= stats["cases"], stats
+
+
 def face_degrees(s: MinkowskiSumAnalysis) -> Counter[int | None]:
     """The multiset of face degrees (None: the outside of a window that cuts Γ)."""
     return Counter(f.degree for f in s.faces())
@@ -583,10 +593,7 @@ def test_random_ellipse_plus_circle() -> None:
         tally(stats, s)
 
     check()
-    report("ellipse ⊕ circle", stats, started)
-    refused = sum(v for k, v in stats.items() if k.startswith("refused"))
-    assert stats["cases"] >= random_settings(20).max_examples
-    assert 2 * refused <= stats["cases"], stats
+    check_counts("ellipse ⊕ circle", stats, started, 20)
 
 
 def test_random_polynomial_plus_circle_in_a_random_window() -> None:
@@ -613,10 +620,7 @@ def test_random_polynomial_plus_circle_in_a_random_window() -> None:
         tally(stats, s)
 
     check()
-    report("polynomial ⊕ circle", stats, started)
-    refused = sum(v for k, v in stats.items() if k.startswith("refused"))
-    assert stats["cases"] >= random_settings(25).max_examples
-    assert 2 * refused <= stats["cases"], stats
+    check_counts("polynomial ⊕ circle", stats, started, 25)
 
 
 def test_random_closed_pairs_in_a_random_window() -> None:
@@ -647,10 +651,7 @@ def test_random_closed_pairs_in_a_random_window() -> None:
         tally(stats, s)
 
     check()
-    report("ellipse ⊕ ellipse, random window", stats, started)
-    refused = sum(v for k, v in stats.items() if k.startswith("refused"))
-    assert stats["cases"] >= random_settings(15).max_examples
-    assert 2 * refused <= stats["cases"], stats
+    check_counts("ellipse ⊕ ellipse, random window", stats, started, 15)
 
 
 def _random_pair(kind: str, a: Fraction, b: Fraction) -> Curve:
@@ -693,10 +694,7 @@ def test_random_translation_keeps_the_characteristic_points() -> None:
         tally(stats, base)
 
     check()
-    report("translation (Lemma 1)", stats, started)
-    refused = sum(v for k, v in stats.items() if k.startswith("refused")) // 2
-    assert stats["cases"] >= random_settings(15).max_examples
-    assert 2 * refused <= stats["cases"], stats
+    check_counts("translation (Lemma 1)", stats, started, 15, runs_per_case=2)
 
 
 def test_random_swap_keeps_the_characteristic_points() -> None:
@@ -727,10 +725,7 @@ def test_random_swap_keeps_the_characteristic_points() -> None:
         tally(stats, one)
 
     check()
-    report("swap", stats, started)
-    refused = sum(v for k, v in stats.items() if k.startswith("refused")) // 2
-    assert stats["cases"] >= random_settings(15).max_examples
-    assert 2 * refused <= stats["cases"], stats
+    check_counts("swap", stats, started, 15, runs_per_case=2)
 
 
 @pytest.mark.slow
