@@ -150,33 +150,52 @@ class SquareSystem:
         """False: some equation excludes zero on the box (direct or mean-value enclosure);
         True: the Krawczyk operator maps the box into its interior (exactly one root);
         None: undecided. Every enclosure is computed once and shared by the tests."""
+        return self._test_contract(box, params, krawczyk=krawczyk)[0]
+
+    def decide_contract(self, box: Box) -> tuple[bool | None, Box]:
+        """Like :meth:`decide`, and when undecided also a sub-box K(X) ∩ X that holds
+        every root of the box (Krawczyk: all zeros in X lie in K(X)); False when that
+        intersection is empty."""
+        return self._test_contract(box, {}, krawczyk=True)
+
+    def _test_contract(self, box: Box, params: Mapping[str, arb], *,
+                       krawczyk: bool = True) -> tuple[bool | None, Box]:
         ends = {name: (arb(lo), arb(hi)) for name, (lo, hi) in box.items()}
         balls = {name: lo.union(hi) for name, (lo, hi) in ends.items()}
         at_box = {**params, **balls} if params else balls
         if any(not f(at_box).contains(0) for f in self._cheap_first):
-            return False
+            return False, box
         mid = {name: b.mid() for name, b in balls.items()}
         at_mid = {**params, **mid} if params else mid
         f_mid = [f(at_mid) for f in self._f]
         jac_box = [[d(at_box) for d in row] for row in self._jac]
         if self._mean_value_excludes(balls, mid, f_mid, jac_box):
-            return False
+            return False, box
         if not krawczyk or any(box[name][0] >= box[name][1] for name in self.variables):
-            return None
+            return None, box
         # Y from the midpoint of Df(X) (no extra evaluation; any Y is valid).
         y = self._preconditioner(jac_box)
         image = None if y is None else self._image(balls, mid, f_mid, jac_box, y)
         if image is None:
-            return None
+            return None, box
+        inside = True
+        contracted = {}
         for name, k_i in image.items():
             lo_ball, hi_ball = ends[name]
+            lo, hi = box[name]
             if k_i > lo_ball and k_i < hi_ball:  # certified strict inequalities in arb
+                contracted[name] = (lo, hi)
                 continue
             # The balls of rational ends may be wider than needed: decide exactly.
-            lo, hi = arb_to_fmpq_interval(k_i)
-            if not (box[name][0] < lo and hi < box[name][1]):
-                return None
-        return True
+            k_lo, k_hi = arb_to_fmpq_interval(k_i)
+            if not (lo < k_lo and k_hi < hi):
+                inside = False
+            contracted[name] = (max(lo, k_lo), min(hi, k_hi))
+        if inside:
+            return True, box
+        if any(lo > hi for lo, hi in contracted.values()):
+            return False, box  # K(X) ∩ X is empty: no root in X
+        return None, contracted
 
     def unique_root(self, box: Box, params: Mapping[str, arb] | None = None) -> bool:
         """True when the Krawczyk test proves exactly one root in the box."""

@@ -54,6 +54,11 @@ DEFAULT_PREC_CAP = 2048
 #: (see :class:`_Columns`), and each second coordinate is pinned to one irreducible factor
 #: of Res_u(f, g) exactly.
 COLUMN_MIN_DEGREE = 48
+#: Columns still undecided at this many bits give way to product boxes (a solution that
+#: stays next to a cut needs the isolating slots of the product-box method).
+_COLUMN_MAX_BITS = 512
+_CUT_FRACTIONS = tuple(fmpq(n, 16) for n in (8, 9, 7, 10, 6, 11, 5, 12, 4))
+_CONTRACTIONS = 6
 #: Pieces the column method may test in one solve before it gives way to product boxes.
 _COLUMN_PIECE_BUDGET = 20_000
 
@@ -281,6 +286,9 @@ class _Columns:
             return None
         self = cls(system, u_slots, factors_cached(eliminant), vbounds)
         self.cutter = evaluator(min(in_v, key=len))
+        # Working precision floor: the coefficients' size (a 200-bit coefficient evaluated
+        # at 80 bits decides nothing).
+        self.poly_height = max(int(abs(c)).bit_length() for p in (f, g) for _, c in p.terms())
         self.ranges = []
         with arb_prec(128):
             for slot in u_slots:
@@ -294,12 +302,18 @@ class _Columns:
         return self
 
     def _cut(self, lo: fmpq, hi: fmpq) -> fmpq:
-        """A rational in (lo, hi), near the middle, that is not a root of the eliminant."""
+        """A rational in (lo, hi), near the middle, that is not a root of the eliminant and
+        keeps its rational roots away from the ends of the pieces (a solution near an end
+        leaves a thin piece beside it that neither test decides)."""
         width = hi - lo
-        for k in range(64):
-            # the middle first, then 3/4, 5/8, 9/16, ... of the way
-            c = lo + width * (fmpq(1, 2) if k == 0 else fmpq(2**k + 1, 2 ** (k + 1)))
-            if c not in self.rational_roots:
+        near = [q for q in self.rational_roots if lo < q < hi]
+        for frac in _CUT_FRACTIONS:
+            c = lo + width * frac
+            if all(abs(c - q) * 8 > width for q in near):
+                return c
+        for k in range(2, 64):  # the roots are finitely many: one of these avoids them
+            c = lo + width * fmpq(2**k + 1, 2 ** (k + 1))
+            if c not in near:
                 return c
         raise InternalConsistencyError("no cut point avoids the eliminant's roots")
 
@@ -309,8 +323,9 @@ class _Columns:
         return c
 
     def solve(self, prec_cap: int, known, outside) -> list[Solution2D] | None:
-        """The solutions, or None if the columns take too many pieces (then the caller
-        uses the product boxes; the slots stay valid, only narrower)."""
+        """The solutions, or None if the columns take too many pieces or stay undecided
+        at _COLUMN_MAX_BITS (then the caller uses the product boxes; the slots stay valid,
+        only narrower)."""
         system, slots = self.system, self.u_slots
         u, v = system.variables
         found: list[tuple[int, RealAlgebraic, tuple[fmpq, fmpq], tuple[fmpq, fmpq], int]] = []
@@ -320,7 +335,10 @@ class _Columns:
                 if k[u] == slot.root:
                     if any(rec[0] == i and rec[1] == k[v] for rec in found):
                         continue  # the same known pair twice
-                    h, lo, hi = self._pin_known(k[v], prec_cap)
+                    pinned = self._pin_known(k[v], prec_cap)
+                    if pinned is None:
+                        return None
+                    h, lo, hi = pinned
                     value = RealAlgebraic._trusted(h, lo, hi, minimal=True)
                     found.append((i, value, (slot.lo, slot.hi), (lo, hi), 0))
                     carved.setdefault(i, []).append((lo, hi))
@@ -335,9 +353,10 @@ class _Columns:
             pending += [(i, a, b) for a, b in zip(ends[::2], ends[1::2], strict=True) if a < b]
         cheapest = self.cutter
         budget = _COLUMN_PIECE_BUDGET
+        count = [sum(1 for rec in found if rec[0] == i) for i in range(len(slots))]
         bits = 8
         while pending:
-            prec = min(2 * bits + 64, prec_cap)
+            prec = min(2 * bits + 64 + self.poly_height, prec_cap)
             width = fmpq(1, 2**bits)
             for i in {i for i, _, _ in pending}:
                 slots[i].shrink(width)
@@ -352,6 +371,10 @@ class _Columns:
                         # vanishes on a whole column): the product boxes will do.
                         return None
                     i, a, b = stack.pop()
+                    if count[i] >= slots[i].mult:
+                        # Every solution above u_i adds at least one to its multiplicity
+                        # as a root of Res_v(f, g): the column holds no further solution.
+                        continue
                     v_ball = arb(a).union(arb(b))
                     # The cheapest polynomial alone first (g = J here: a few terms), down
                     # to pieces as narrow as the slot; then the window and the full test.
@@ -364,22 +387,34 @@ class _Columns:
                     if outside is not None and outside(u_balls[i], v_ball):
                         continue
                     box = {u: (slots[i].lo, slots[i].hi), v: (a, b)}
-                    verdict = system.decide(box)
+                    # Krawczyk contraction: every solution in X lies in K(X) ∩ X, so the
+                    # rest of the piece is discarded; near a solution this converges fast.
+                    for _ in range(_CONTRACTIONS):
+                        verdict, smaller = system.decide_contract(box)
+                        if verdict is not None:
+                            break
+                        (a2, b2) = smaller[v]
+                        progress = (b2 - a2) * 2 <= box[v][1] - box[v][0]
+                        box = smaller
+                        if not progress:
+                            break
                     if verdict is False:
                         continue
                     if verdict:
                         value = self._pin(box, prec_cap)
-                        found.append((i, value, box[u], (a, b), 1))
+                        if value is None:
+                            return None
+                        found.append((i, value, box[u], box[v], 1))
+                        count[i] += 1
                     else:
-                        undecided.append((i, a, b))
-            pending = undecided
-            if pending and prec >= prec_cap:
-                i, a, b = pending[0]
-                self._raise_undecided(slots[i], a, b, prec_cap)
+                        undecided.append((i, *box[v]))
+            pending = [p for p in undecided if count[p[0]] < slots[p[0]].mult]
+            if pending and (bits >= _COLUMN_MAX_BITS or prec >= prec_cap):
+                return None  # the product boxes decide (or raise the right error)
             bits *= 2
         return self._finish(found)
 
-    def _pin(self, box: dict[str, tuple[fmpq, fmpq]], prec_cap: int) -> RealAlgebraic:
+    def _pin(self, box: dict[str, tuple[fmpq, fmpq]], prec_cap: int) -> RealAlgebraic | None:
         """The v of the unique solution in ``box`` (Krawczyk-accepted), as the root of one
         irreducible factor of the eliminant: contract the box by Krawczyk steps (the
         solution stays in K(X) ∩ X) until one factor owns the v-interval."""
@@ -407,8 +442,7 @@ class _Columns:
             if (new_hi - new_lo) * 4 > hi - lo:
                 prec *= 2  # stalled: the precision limits the contraction
             lo, hi = new_lo, new_hi
-        raise NonGenericError(
-            f"cannot tell which factor of the eliminant vanishes at {v} ≈ {float(lo):.12g}")
+        return None  # cannot tell the factor (not expected): the product boxes decide
 
     def _owner(self, lo: fmpq, hi: fmpq) -> fmpz_poly | None:
         """The irreducible factor h of the eliminant with exactly one root in [lo, hi] while
@@ -427,7 +461,8 @@ class _Columns:
             return h  # monotone with a sign change: exactly one root inside
         return None
 
-    def _pin_known(self, value: RealAlgebraic, prec_cap: int) -> tuple[fmpz_poly, fmpq, fmpq]:
+    def _pin_known(self, value: RealAlgebraic,
+                   prec_cap: int) -> tuple[fmpz_poly, fmpq, fmpq] | None:
         """An interval around the known ``value`` (a root of the eliminant) holding no other
         root of the eliminant, and its factor; the ends are not roots."""
         bits = 16
@@ -441,20 +476,7 @@ class _Columns:
             if owner is not None:
                 return owner, lo, hi
             bits *= 2
-        raise NonGenericError("a known solution cannot be separated from the others")
-
-    def _raise_undecided(self, slot: _Slot, a: fmpq, b: fmpq, prec_cap: int) -> None:
-        system = self.system
-        u, v = system.variables
-        box = {u: (slot.lo, slot.hi), v: (a, b)}
-        where = f"({u}, {v}) ≈ ({float(slot.root):.12g}, {float((a + b) / 2):.12g})"
-        with arb_prec(prec_cap):
-            if system.looks_singular(box):
-                raise NonGenericError(f"tangential/multiple solution of the system near {where}")
-        raise PrecisionCapError(
-            f"box {u} in [{slot.lo}, {slot.hi}], {v} in [{a}, {b}] near {where} "
-            f"undecided at prec_cap={prec_cap} bits"
-        )
+        return None  # the product boxes decide
 
     def _finish(self, found) -> list[Solution2D]:
         system, slots = self.system, self.u_slots
