@@ -220,6 +220,21 @@ def test_descartes_isolation_close_roots():
         _check_isolation(f)
 
 
+@settings(max_examples=15, derandomize=True, deadline=None)
+@given(st.lists(st.integers(-10**6, 10**6), min_size=40, max_size=90), st.integers(1, 10**6))
+def test_descartes_isolation_matches_flint_high_degree(coeffs, lead):
+    for f in _irreducible_factors(fmpz_poly([*coeffs, lead])):
+        _check_isolation(f)
+
+
+@pytest.mark.parametrize("f", [
+    fmpz_poly.chebyshev_t(64),  # 64 real roots, all in (-1, 1)
+    fmpz_poly([0] * 40 + [1]) - 2 * fmpz_poly([-1, 100]) ** 2,  # Mignotte: 2 roots ~1e-40 apart
+], ids=["chebyshev64", "mignotte40"])
+def test_descartes_isolation_hard_cases(f):
+    _check_isolation(f)
+
+
 @settings(max_examples=80, derandomize=True, deadline=None)
 @given(st.lists(st.integers(-9, 9), min_size=2, max_size=13), st.integers(1, 9),
        st.sampled_from([1, -1]))
@@ -229,15 +244,15 @@ def test_symmetric_reduction_lifts_every_real_root(coeffs, lead, eps):
     m = g.degree()
     f = sum((int(c) * (X * X + eps) ** k * X ** (m - k) for k, c in enumerate(g.coeffs())),
             fmpz_poly([0]))
-    old = _ra._DESCARTES_MAX_DEGREE
-    _ra._DESCARTES_MAX_DEGREE = 1  # force the reduction + complex-roots path
+    old = _ra._SYMMETRIC_MIN_DEGREE
+    _ra._SYMMETRIC_MIN_DEGREE = 4  # force the reduction at every degree
     try:
         for h in _irreducible_factors(f):
             if h.degree() >= 4:
                 assert _ra._symmetric_reduction(h) is not None
             _check_isolation(h)
     finally:
-        _ra._DESCARTES_MAX_DEGREE = old
+        _ra._SYMMETRIC_MIN_DEGREE = old
 
 
 def test_reciprocal_isolation_from_cache():

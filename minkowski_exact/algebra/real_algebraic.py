@@ -4,11 +4,11 @@ A :class:`RealAlgebraic` is a squarefree primitive integer polynomial together w
 closed rational interval containing exactly one of its real roots. Every decision is exact:
 signs of integer polynomials at rational points are computed in ``fmpq`` (or read off an
 arb ball that excludes zero); equality goes through ``gcd``; arb balls are only used when
-they exclude zero. Real roots are isolated one irreducible factor at a time: by FLINT
-(``fmpz_poly.complex_roots``, whose real roots have imaginary part exactly zero) for large
-degree, by Descartes' rule of signs in exact integers (Collins-Akritas bisection) up to
-degree ``_DESCARTES_MAX_DEGREE`` where FLINT's constant cost dominates, and through
-``x + eps/x`` for factors with that symmetry (half the degree for FLINT). Isolations are
+they exclude zero. Real roots are isolated one irreducible factor at a time by Descartes'
+rule of signs in exact integers (Collins-Akritas bisection; FLINT does the Taylor shifts).
+python-flint has no real-root isolator, and ``fmpz_poly.complex_roots`` isolates every
+complex root: 2-10x slower on eliminants with few real roots. Factors with the symmetry
+x -> eps/x go through ``x + eps/x`` (half the degree). Isolations are
 cached by polynomial (:func:`clear_caches`), each call getting fresh numbers.
 
 >>> r = real_roots(fmpz_poly([-2, 0, 1]))
@@ -585,10 +585,9 @@ def _reciprocal_records(records: Sequence[_RootRecord]) -> tuple[_RootRecord, ..
     return (*negative, *positive)
 
 
-#: Irreducible factors up to this degree are isolated by Descartes' rule of signs in exact
-#: integer arithmetic (:func:`_descartes_intervals`): there it is 2-3x faster than FLINT's
-#: complex root isolation, which has a large constant cost (about 1 ms at degree 8).
-_DESCARTES_MAX_DEGREE = 20
+#: Factors of at least this degree with the x -> eps/x symmetry are isolated through
+#: g(x + eps/x), of half the degree (below it the lift costs more than it saves).
+_SYMMETRIC_MIN_DEGREE = 22
 
 
 def _sign_variations(coeffs: Sequence[int]) -> int:
@@ -603,37 +602,34 @@ def _sign_variations(coeffs: Sequence[int]) -> int:
     return n
 
 
-def _taylor_shift_1(coeffs: Sequence[int]) -> list[int]:
-    """Coefficients (low to high) of a(x + 1)."""
-    a = list(coeffs)
-    n = len(a) - 1
-    for i in range(n):
-        for j in range(n - 1, i - 1, -1):
-            a[j] += a[j + 1]
-    return a
+#: Composing with x + 1 is a Taylor shift, done by FLINT (the hot loop of Descartes).
+_X_PLUS_1 = fmpz_poly([1, 1])
 
 
-def _roots_in_unit_interval(a: list[int]) -> list[tuple[int, int]]:
+def _roots_in_unit_interval(a: Sequence[int]) -> list[tuple[int, int]]:
     """(k, c) for open intervals (c/2^k, (c+1)/2^k) that each contain exactly one root of
     the squarefree a (no rational roots), covering all its roots in (0, 1).
 
     Descartes' rule of signs on (x+1)^n a(1/(x+1)), whose positive roots are the roots of
     a in (0, 1): 0 sign variations prove no root, 1 proves exactly one; otherwise bisect
-    (Collins-Akritas). Exact integers throughout.
+    (Collins-Akritas). Exact integers throughout; the shifts are FLINT polynomial
+    compositions.
     """
+    n = len(a) - 1
     out = []
-    stack = [(0, 0, a)]
+    stack = [(0, 0, fmpz_poly(a))]
     while stack:
-        k, c, a = stack.pop()
-        v = _sign_variations(_taylor_shift_1(a[::-1]))
+        k, c, p = stack.pop()
+        coeffs = p.coeffs()  # length n + 1: no node polynomial vanishes at 0 (a root is
+        # never rational), so no coefficient list is shortened
+        v = _sign_variations(fmpz_poly(coeffs[::-1])(_X_PLUS_1).coeffs())
         if v == 0:
             continue
         if v == 1:
             out.append((k, c))
             continue
-        n = len(a) - 1
-        left = [x << (n - i) for i, x in enumerate(a)]  # 2^n a(x/2): the half (0, 1/2)
-        stack.append((k + 1, 2 * c + 1, _taylor_shift_1(left)))  # (1/2, 1)
+        left = fmpz_poly([x << (n - i) for i, x in enumerate(coeffs)])  # 2^n p(x/2): (0, 1/2)
+        stack.append((k + 1, 2 * c + 1, left(_X_PLUS_1)))  # (1/2, 1)
         stack.append((k + 1, 2 * c, left))
     return out
 
@@ -811,9 +807,7 @@ def _factor_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
 
 
 def _coarse_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
-    if f.degree() <= _DESCARTES_MAX_DEGREE:
-        return _descartes_intervals([int(c) for c in f.coeffs()])
-    reduced = _symmetric_reduction(f)
+    reduced = _symmetric_reduction(f) if f.degree() >= _SYMMETRIC_MIN_DEGREE else None
     if reduced is not None:
         eps, g = reduced
         out = []
@@ -833,13 +827,7 @@ def _coarse_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
             # The partner root eps/x: x -> eps/x maps roots of f to roots of f.
             out.append((eps / a, eps / b) if eps / a < eps / b else (eps / b, eps / a))
         return out
-    out = []
-    for c, _ in f.complex_roots():
-        # FLINT certifies real roots by setting the imaginary part exactly to zero, and
-        # the balls are disjoint: the real part's interval isolates the root.
-        if c.imag.is_zero():
-            out.append(arb_to_fmpq_interval(c.real))
-    return out
+    return _descartes_intervals([int(c) for c in f.coeffs()])
 
 
 def _isolate_fresh(p: fmpz_poly) -> tuple[_RootRecord, ...]:
