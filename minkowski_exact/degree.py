@@ -70,7 +70,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
     found: list[Preimage] = []
     for ca, cb in envelope.chart_pairs:
-        nx, ny, den = envelope.convolution.sum_map(ca, cb)
+        nx, ny, den = envelope._map(ca, cb)
         fx = nx * x0.q - den * x0.p
         fy = ny * y0.q - den * y0.p
         try:
@@ -94,7 +94,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
     """Whether a rational point of F = 0 has a real generating pair on J = 0."""
     for ca, cb in envelope.chart_pairs:
-        nx, _, den = envelope.convolution.sum_map(ca, cb)
+        nx, _, den = envelope._map(ca, cb)
         fx = nx * x0.q - den * x0.p
         jac = envelope.convolution.jacobian(ca, cb)
         for pre in envelope._solve(fx, jac, ca, cb, in_window_only=False):

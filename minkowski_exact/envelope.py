@@ -290,7 +290,10 @@ class Envelope:
         self.convolution.check_curves(a, b)
         self.window = window if window is not None else self._default_window()
         self._other_fibers: dict[str, tuple[list[RealAlgebraic], dict]] = {}
+        # Fiber-system solutions (line index, preimage) by (line factor, chart pair ids).
+        self._fiber_solutions: dict[tuple[str, int, int], list[tuple[int, Preimage]]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+        self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
 
     def tangent_pair(self, p: Preimage, q: Preimage) -> bool:
         """Whether two preimages are the same pair of curve points whose pieces are
@@ -355,7 +358,12 @@ class Envelope:
         return [*self.chart_pairs, *ends]
 
     def _map(self, ca: Chart, cb: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
-        return self.convolution.sum_map(ca, cb)
+        """(nx, ny, den) of the convolution map on a chart pair, computed once (the same
+        polynomial objects each time, so their evaluators are cached too)."""
+        key = (id(ca), id(cb))
+        if key not in self._maps:
+            self._maps[key] = self.convolution.sum_map(ca, cb)
+        return self._maps[key]
 
     def _jacobian(self, ca: Chart, cb: Chart) -> fmpz_mpoly:
         """J(u, v) without its factors in one parameter alone that have no real zero in
@@ -1086,12 +1094,17 @@ class Envelope:
         outside = [r for r in real_roots(to_fmpz_poly(m))
                    if r < self.window[0] or r > self.window[1]]
         for ca, cb in self.pieces if pieces is None else pieces:
-            nx, _, den = self._map(ca, cb)
-            g = _compose_x(m, nx, den)
-            for pre in self._solve(g, self._jacobian(ca, cb), ca, cb, known=known):
-                k = self._line_of(pre, roots, all_roots, outside)
-                if k is not None:
-                    fiber.setdefault(k, []).append(pre)
+            # A sweep line's full fiber reuses the pieces its candidate-line search solved.
+            key = (str(m), id(ca), id(cb))
+            if key not in self._fiber_solutions:
+                nx, _, den = self._map(ca, cb)
+                g = _compose_x(m, nx, den)
+                pres = self._solve(g, self._jacobian(ca, cb), ca, cb, known=known)
+                self._fiber_solutions[key] = [
+                    (k, pre) for pre in pres
+                    if (k := self._line_of(pre, roots, all_roots, outside)) is not None]
+            for k, pre in self._fiber_solutions[key]:
+                fiber.setdefault(k, []).append(pre)
         return {k: self._coincident_groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
 
