@@ -16,8 +16,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from functools import cached_property
+from typing import TYPE_CHECKING
 
-import networkx as nx
 from flint import arb
 
 from .algebra.polys import certified_sign, eval_poly_arb
@@ -27,6 +27,9 @@ from .degree import Degrees, Face, degree_at
 from .envelope import Envelope, ball_strings, distinct_pairs, pairs_json, parse_window
 from .errors import NonGenericError
 from .sweep import Arc, Sweep, Vertex
+
+if TYPE_CHECKING:  # networkx is imported by the sweep, when a graph is built
+    import networkx as nx
 
 __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum", "offset"]
 

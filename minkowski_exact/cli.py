@@ -28,10 +28,7 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from typing import Any
 
-import sympy
 from flint import arb
-from rich.console import Console
-from rich.table import Table
 
 from minkowski_exact import __version__
 from minkowski_exact.algebra.systems import DEFAULT_PREC_CAP
@@ -42,6 +39,10 @@ from minkowski_exact.envelope import MAX_CURVE_DEGREE, Envelope, parse_window
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.limits import time_limit
+
+# SymPy (about half a second to import) and rich are imported by the commands that use
+# them, so that start-up stays short: `example star` needs rich but not SymPy, `--help`
+# neither.
 
 __all__ = ["build_parser", "curve_summary", "main"]
 
@@ -54,6 +55,8 @@ def curve_summary(curve: Curve) -> dict[str, Any]:
     >>> curve_summary(Curve.circle())["point_at_infinity"]
     ['-1', '0']
     """
+    import sympy
+
     x, y = curve.as_sympy()
     assert curve.domain is not None  # always set once a Curve is constructed
     bounds = curve.domain.bounds
@@ -154,6 +157,9 @@ def _print_points(env: Envelope, args: argparse.Namespace, title: str | None = N
         }
         print(json.dumps(payload, indent=2))
         return 0
+    from rich.console import Console
+    from rich.table import Table
+
     window = ", ".join(str(w) for w in env.window)
     table = Table(title=title or f"characteristic points in [{window}]")
     for column in ("#", "kind", "x", "y", "u", "v"):
@@ -194,6 +200,9 @@ def _cmd_graph(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(doc, indent=2))
         return 0
+    from rich.console import Console
+    from rich.table import Table
+
     boundary = sum(1 for e in doc["edges"] if e["boundary"])
     print(f"window [{', '.join(doc['window'])}]: {len(doc['vertices'])} vertices on "
           f"{len(analysis.sweep.lines)} critical lines, {len(doc['edges'])} monotone arcs "
@@ -262,7 +271,7 @@ def _cmd_example(args: argparse.Namespace) -> int:
     ex = EXAMPLES.get(args.name)
     if ex is None:
         raise CurveSpecError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
-    env = _analysis(ex.a, ex.b, ex.window, args)
+    env = _analysis(*ex.curves(), ex.window, args)  # ex.a, ex.b without parsing
     if not args.json:
         print(f"{ex.title}\n  A = {ex.a}\n  B = {ex.b}")
     return _print_points(env, args)

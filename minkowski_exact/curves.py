@@ -24,24 +24,50 @@ reached through :meth:`Curve.chart_at_infinity`.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
+import sys
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
-import sympy
 from flint import arb, fmpq, fmpq_poly, fmpz
-from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
 
+# SymPy is imported lazily, by the functions that parse or print expressions: importing
+# it takes about half a second, and curves built from exact coefficients (Curve.circle,
+# Curve.polynomial, ...) and everything computed from them never need it.
+if TYPE_CHECKING:
+    import sympy
+
 __all__ = ["Curve", "Domain", "PiecewiseCurve", "curve_pieces", "parse_curve", "to_fmpq"]
 
-ExactNumber = int | Fraction | str | fmpq | fmpz | sympy.Rational | float
+ExactNumber: TypeAlias = "int | Fraction | str | fmpq | fmpz | sympy.Rational | float"
+
+
+def _is_sympy(value: object) -> bool:
+    """Whether ``value`` is a SymPy object, without importing SymPy (no SymPy object can
+    exist before SymPy is imported)."""
+    module = sys.modules.get("sympy")
+    return module is not None and isinstance(value, module.Basic)
+
+
+def _rational_from_text(text: str) -> Fraction:
+    """The rational ``sympy.Rational(text)`` reads, without SymPy: spaces dropped, at most
+    one ``/``, each side an integer or decimal (``fractions.Fraction`` syntax).
+
+    >>> _rational_from_text("-1/4"), _rational_from_text("1.5e-1 / 3")
+    (Fraction(-1, 4), Fraction(1, 20))
+    """
+    if text.count("/") > 1:
+        raise TypeError(f"invalid input: {text}")
+    num, slash, den = text.replace(" ", "").partition("/")
+    return Fraction(num) / Fraction(den) if slash else Fraction(num)
 
 
 def to_fmpq(value: Any) -> fmpq:
@@ -65,10 +91,11 @@ def to_fmpq(value: Any) -> fmpq:
         return to_fmpq(repr(value))
     if isinstance(value, str):
         try:
-            value = sympy.Rational(value.strip())
+            value = _rational_from_text(value.strip())
         except (TypeError, ValueError) as exc:
             raise CurveSpecError(f"{value!r} is not an exact rational number") from exc
-    if isinstance(value, sympy.Basic) and value.is_Rational:
+        return fmpq(value.numerator, value.denominator)
+    if _is_sympy(value) and value.is_Rational:
         return fmpq(int(value.p), int(value.q))
     raise CurveSpecError(f"{value!r} is not an exact rational number (give e.g. 3/10 or '0.3')")
 
@@ -151,6 +178,8 @@ def _describe_root(root: RealAlgebraic, param: str) -> str:
     q = root.as_rational()
     if q is not None:
         return f"{param} = {q}"
+    import sympy
+
     poly = _poly_to_sympy(fmpq_poly(root.minimal_polynomial()), sympy.Symbol(param))
     return f"{param} ≈ {float(root):.10g} (a root of {poly})"
 
@@ -159,11 +188,15 @@ def _describe_root(root: RealAlgebraic, param: str) -> str:
 
 
 def _poly_to_sympy(p: fmpq_poly, t: sympy.Symbol) -> sympy.Expr:
+    import sympy
+
     coeffs = [sympy.Rational(int(c.p), int(c.q)) for c in p.coeffs()]
     return sympy.Add(*(c * t**i for i, c in enumerate(coeffs)))
 
 
 def _sympy_to_poly(expr: sympy.Expr, t: sympy.Symbol) -> fmpq_poly:
+    import sympy
+
     poly = sympy.Poly(expr, t)
     coeffs = poly.all_coeffs()[::-1]
     for c in coeffs:
@@ -219,7 +252,10 @@ class Curve:
     param: str = "t"
     domain: Domain | None = None
     trig: bool = False
-    theta_offset: sympy.Expr = field(default=sympy.Integer(0))
+    # The angle origin m of a trigonometric curve: a SymPy expression (e.g. pi/2) when
+    # parsed, the plain integer 0 by default (equal to sympy.Integer(0), same str and
+    # hash), so that building a curve from coefficients needs no SymPy.
+    theta_offset: sympy.Expr | int = 0
 
     def __post_init__(self) -> None:
         X, Y, W = (fmpq_poly(p) for p in (self.X, self.Y, self.W))
@@ -265,6 +301,8 @@ class Curve:
         >>> Curve.parse("0.3*t, t^2; t in [0, 1]").as_sympy()
         (3*t/10, t**2)
         """
+        import sympy
+
         if not isinstance(spec, str) or not spec.strip():
             raise CurveSpecError('empty curve specification: expected "X(t), Y(t)"')
         if not _ALLOWED.fullmatch(spec) or "__" in spec:
@@ -308,10 +346,13 @@ class Curve:
         ``domain`` is a :class:`Domain`, a pair ``(a, b)`` (SymPy numbers; multiples of pi
         allowed for trigonometric curves) or ``None`` (closed or the whole line).
 
+        >>> import sympy
         >>> t = sympy.Symbol("t")
         >>> Curve.from_sympy(1 / (1 + t**2), t / (1 + t**2), t).domain.kind
         'closed'
         """
+        import sympy
+
         t = sympy.Symbol(t) if isinstance(t, str) else t
         x_expr, y_expr = (sympy.sympify(e) for e in (x_expr, y_expr))
         extra = (x_expr.free_symbols | y_expr.free_symbols) - {t}
@@ -335,6 +376,8 @@ class Curve:
         kind: str | None = None,
     ) -> Curve:
         """Curve from expressions; ``bounds`` is a range, ``kind`` a forced unbounded domain."""
+        import sympy
+
         for e in (x_expr, y_expr):
             if e.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan):
                 raise CurveSpecError("a coordinate is undefined (division by zero)")
@@ -406,7 +449,7 @@ class Curve:
         >>> Curve.polynomial("u", "u**2 - 1").param
         'u'
         """
-        if isinstance(x, str | sympy.Basic) and isinstance(y, str | sympy.Basic):
+        if (isinstance(x, str) or _is_sympy(x)) and (isinstance(y, str) or _is_sympy(y)):
             x_expr, y_expr = (_parse_expr(e) if isinstance(e, str) else e for e in (x, y))
             symbols = x_expr.free_symbols | y_expr.free_symbols
             if len(symbols) != 1:
@@ -473,6 +516,8 @@ class Curve:
     @property
     def symbol(self) -> sympy.Symbol:
         """The parameter as a SymPy symbol. ``Curve.circle().symbol == sympy.Symbol('s')``."""
+        import sympy
+
         return sympy.Symbol(self.param)
 
     @property
@@ -644,6 +689,8 @@ class Curve:
         """For a trigonometric curve, the original angle of ``s`` (``None`` is ``s = oo``)."""
         if not self.trig:
             return ""
+        import sympy
+
         if s is None:
             angle = self.theta_offset + sympy.pi
         else:
@@ -817,14 +864,20 @@ _DECIMAL = re.compile(
     r"(?<![\w.])(\d+\.\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)(?![\w.])"
 )
 _RANGE = re.compile(r"\s*([A-Za-z_]\w*)\s+in\s*\[(.*)\]\s*")
-# Only these names mean something; every other name becomes a symbol or an unknown
-# function, and evaluation gets no builtins.
-_GLOBALS: dict[str, Any] = {
-    "__builtins__": {},
-    **{n: getattr(sympy, n) for n in ("Symbol", "Integer", "Rational", "Float", "Function")},
-    **{n: getattr(sympy, n) for n in ("sin", "cos", "tan", "sqrt", "exp", "log", "pi", "E", "I")},
-}
-_TRANSFORMS = (*standard_transformations, convert_xor)
+
+
+@functools.cache
+def _parser_globals() -> dict[str, Any]:
+    """The names a curve spec may use (built on first parse: it needs SymPy).
+
+    Only these names mean something; every other name becomes a symbol or an unknown
+    function, and evaluation gets no builtins.
+    """
+    import sympy
+
+    names = ("Symbol", "Integer", "Rational", "Float", "Function",
+             "sin", "cos", "tan", "sqrt", "exp", "log", "pi", "E", "I")
+    return {"__builtins__": {}, **{n: getattr(sympy, n) for n in names}}
 
 
 def _split_top_level(text: str) -> list[str]:
@@ -844,12 +897,18 @@ def _split_top_level(text: str) -> list[str]:
 
 def _parse_expr(text: str) -> sympy.Expr:
     """Parse one coordinate; decimal literals become the exact rational they spell."""
+    import sympy
+    from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
+
     if not text.strip():
         raise CurveSpecError('empty coordinate: expected "X(t), Y(t)"')
     exact = _DECIMAL.sub(lambda m: f"Rational('{m.group(1)}')", text)
     try:
         expr = parse_expr(
-            exact, global_dict=dict(_GLOBALS), local_dict={}, transformations=_TRANSFORMS
+            exact,
+            global_dict=dict(_parser_globals()),
+            local_dict={},
+            transformations=(*standard_transformations, convert_xor),
         )
     except Exception as exc:  # SymPy raises many kinds (SyntaxError, TypeError, TokenError)
         raise CurveSpecError(f"cannot parse {text.strip()!r} as a SymPy expression") from exc
@@ -872,6 +931,8 @@ def _parse_range(text: str) -> tuple[str, tuple[sympy.Expr, sympy.Expr]]:
 
 def _rational_parts(expr: sympy.Expr, t: sympy.Symbol) -> tuple[fmpq_poly, fmpq_poly]:
     """Numerator and denominator of a rational function of ``t`` with rational coefficients."""
+    import sympy
+
     num, den = sympy.fraction(sympy.cancel(sympy.together(expr)))
     if not (num.is_polynomial(t) and den.is_polynomial(t)):
         powers = [p for p in expr.atoms(sympy.Pow) if not p.exp.is_Integer]
@@ -890,6 +951,8 @@ def _rational_polys(
 
 
 def _multiple_of(arg: sympy.Expr, t: sympy.Symbol) -> int:
+    import sympy
+
     k = sympy.expand(arg) / t
     if not (k.is_Integer and k != 0):
         raise CurveSpecError(
@@ -906,6 +969,8 @@ def _build_trig(
     bounds: tuple[sympy.Expr, sympy.Expr] | None,
 ) -> Curve:
     """Exact rational form of a trigonometric curve by ``s = tan((t - m)/2)``."""
+    import sympy
+
     s = sympy.Symbol("s")
     pi = sympy.pi
     closed = bounds is None or sympy.simplify(bounds[1] - bounds[0] - 2 * pi) == 0

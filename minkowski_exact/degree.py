@@ -26,9 +26,9 @@ import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 from flint import arb, fmpq
-from networkx.utils import UnionFind
 
 from .algebra.polys import (
     arb_prec,
@@ -47,6 +47,9 @@ from .errors import (
     PrecisionCapError,
 )
 from .sweep import Arc, Sweep, left_face_cycles, rotation
+
+if TYPE_CHECKING:  # imported where faces are merged: networkx takes about 0.2 s to load
+    from networkx.utils import UnionFind
 
 __all__ = ["Cell", "Degrees", "Face", "degree_at"]
 
@@ -269,6 +272,8 @@ class Degrees:
                 face_of[half_edge] = k
         # A face of the plane may be several traversal cycles (nested components): a
         # cell's lower and upper boundary belong to the same face.
+        from networkx.utils import UnionFind
+
         find = UnionFind(range(len(cycles)))
         cell_face: list[tuple[Cell, int]] = []
         for cell in self.cells:
@@ -368,6 +373,8 @@ class Degrees:
     def regions(self) -> UnionFind:
         """Faces (by id) joined across internal arcs: each set is one connected region of
         positive degree, or a single face of degree 0 (paper §7 step 3)."""
+        from networkx.utils import UnionFind
+
         regions = UnionFind(range(len(self.faces)))
         for arc in self.internal():
             below, above = self.arc_faces(arc)

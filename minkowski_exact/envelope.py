@@ -47,7 +47,6 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly
-from networkx.utils import UnionFind
 
 from .algebra.krawczyk import box_to_arb, krawczyk_unique
 from .algebra.polys import (
@@ -1150,14 +1149,17 @@ class Envelope:
     def _coincident_groups(self, pres: list[Preimage], line: RealAlgebraic,
                            all_roots: list[RealAlgebraic]) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
-        points = UnionFind(range(len(pres)))
-        for i in range(len(pres)):
-            for j in range(i + 1, len(pres)):
-                if points[i] != points[j] and (
-                        self.same_pair(pres[i], pres[j])
-                        or self._same_point(pres[i], pres[j], line, all_roots)):
-                    points.union(i, j)
-        return [[pres[i] for i in sorted(group)] for group in points.to_sets()]
+        groups: list[list[Preimage]] = []
+        for p in pres:
+            # Being the same point of the plane is an equivalence, decided exactly: one
+            # member of a group stands for all of it.
+            home = next((g for g in groups if self.same_pair(g[0], p)
+                         or self._same_point(g[0], p, line, all_roots)), None)
+            if home is None:
+                groups.append([p])
+            else:
+                home.append(p)
+        return groups
 
     def _same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
                     all_roots: list[RealAlgebraic]) -> bool:

@@ -33,14 +33,19 @@ import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
-import networkx as nx
 from flint import arb, fmpq
 
 from .algebra.polys import certified_sign
 from .algebra.real_algebraic import RealAlgebraic, rational_between
 from .envelope import CharacteristicPoint, Envelope, Preimage
 from .errors import InternalConsistencyError, NonGenericError
+
+# networkx (about 0.2 s to import) is imported where a graph is built, so that the
+# characteristic points alone never load it.
+if TYPE_CHECKING:
+    import networkx as nx
 
 __all__ = ["Arc", "Sweep", "Vertex", "left_face_cycles", "rotation", "sorted_by_balls"]
 
@@ -297,6 +302,8 @@ class Sweep:
         (down -90°, right 0°, up 90°, left 180°). Arcs leave a top-side point downwards
         (angles in (-90°, 0°) and (180°, 270°)) and a bottom-side point upwards.
         """
+        import networkx as nx
+
         angles: dict[tuple, list[tuple[float, tuple]]] = {vid: [] for vid in vertices}
         starts: dict[tuple, list[tuple]] = {}
         ends: dict[tuple, list[tuple]] = {}
@@ -413,6 +420,8 @@ class Sweep:
     def face_count(self) -> int:
         """Faces of G in the plane: V - E + F = 1 + C (C components, isolated points
         included)."""
+        import networkx as nx
+
         emb = self.graph()
         v, e = emb.number_of_nodes(), emb.number_of_edges() // 2
         plain = nx.Graph()  # to_undirected() would deep-copy the arb attributes

@@ -12,8 +12,9 @@ from pathlib import Path
 import pytest
 from _pytest.capture import CaptureResult
 
-from minkowski_exact import __version__
+from minkowski_exact import Curve, __version__
 from minkowski_exact.cli import main
+from minkowski_exact.examples import EXAMPLES
 
 
 def test_version(capsys: pytest.CaptureFixture[str]) -> None:
@@ -27,6 +28,29 @@ def test_installed_script_version() -> None:
     done = subprocess.run([script, "--version"], capture_output=True, text=True, check=False)
     assert done.returncode == 0
     assert done.stdout.strip() == "minkowski-exact 0.1.0"
+
+
+def test_example_star_needs_neither_sympy_nor_networkx() -> None:
+    # Start-up time of the main job (issue 9): the example builds its curves from exact
+    # coefficients and its points need no graph, so the slow imports stay out.
+    code = (
+        "import contextlib, io, sys\n"
+        "from minkowski_exact.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert main(['example', 'star']) == 0\n"
+        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib')"
+        " if m in sys.modules))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
+
+
+@pytest.mark.parametrize("name", sorted(EXAMPLES))
+def test_example_curves_are_the_parsed_specs(name: str) -> None:
+    built, example = EXAMPLES[name].curves(), EXAMPLES[name]
+    assert built == (Curve.parse(example.a), Curve.parse(example.b))
 
 
 def test_help_lists_curve(capsys: pytest.CaptureFixture[str]) -> None:

@@ -119,6 +119,20 @@ def test_decimals_are_exact() -> None:
     assert to_fmpq(sympy.Rational(3, 10)) == to_fmpq("3/10") == to_fmpq("0.3")
 
 
+@pytest.mark.parametrize("text", ["-1/4", " 3 / 4 ", "0.75", "-.5", "+7", "1e-3", "2/0.5",
+                                  "1/-2", "1_000", "1/2/3", "", "1/", "pi", "0x10", "--1"])
+def test_rational_strings_read_as_sympy_reads_them(text: str) -> None:
+    # to_fmpq reads strings without SymPy (start-up time); it must accept exactly what
+    # sympy.Rational accepts, with the same value.
+    try:
+        expected = sympy.Rational(text.strip())
+    except (TypeError, ValueError):
+        with pytest.raises(CurveSpecError, match="not an exact rational"):
+            to_fmpq(text)
+    else:
+        assert to_fmpq(text) == fmpq(int(expected.p), int(expected.q))
+
+
 def test_domains_of_rational_curves() -> None:
     assert Curve.parse("t, t^4").domain.kind == "line"
     closed = Curve.parse("1/(1+t^2), t/(1+t^2)")
