@@ -51,6 +51,10 @@ def _random_poly_curve(rng: random.Random, degree: int) -> str:
     curves every run.
     """
     coeffs = [rng.randint(-4, 4) for _ in range(degree)] + [rng.choice([-4, -3, -2, 2, 3, 4])]
+    if degree == 2 and abs(coeffs[2]) == 2:
+        # A parabola c t^2 + ... has radius of curvature 1/(2|c|) at its vertex: c = ±2/4
+        # equals the unit circle's, a cusp on a turning point (non-generic, refused).
+        coeffs[2] = 3 if coeffs[2] > 0 else -3
     terms = [f"{c}/4*t**{k}" for k, c in enumerate(coeffs) if c]
     return "t, " + " + ".join(terms)
 
@@ -80,7 +84,7 @@ def all_cases() -> list[Case]:
              note="ellipse(2,1) ⊕ non-convex trig curve of degree 3"),
     ]
     rng = random.Random(20240609)
-    for d in (2, 3, 4, 5):
+    for d in (2, 3, 4, 5, 6, 7, 8):
         spec = _random_poly_curve(rng, d)
         cases.append(Case(f"random_poly_{d}", CIRCLE, spec, RANDOM_WINDOWS.get(d, RANDOM_WINDOW),
                           note=f"unit circle ⊕ random ({spec}), seed 20240609"))

@@ -86,6 +86,9 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
             t = time.perf_counter()
             F = s.implicit_equation()
             r["elimination_s"] = time.perf_counter() - t
+            if k == 0 and poly_out:
+                # Written before the rest of the pipeline: CGAL runs on it even if we time out.
+                peers.write_poly(F, Path(poly_out), f"{case.name}: implicit envelope of {case.note}")
             t = time.perf_counter()
             pts = s.characteristic_points()
             r["points_s"] = time.perf_counter() - t
@@ -132,8 +135,6 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
                                   f.degree] for f in inside],
                 "positive_components": _positive_components(s),
             })
-            if poly_out:
-                peers.write_poly(F, Path(poly_out), f"{case.name}: implicit envelope of {case.note}")
         if emit:
             emit({"run": k, **r})
     out = {"status": "ok", **info, "runs": len(runs), "first_total_s": runs[0]["total_s"]}
