@@ -56,6 +56,7 @@ from .algebra.polys import (
     eval_mpoly_arb,
     irreducible_factors,
     mpoly_ring,
+    register_composition,
     resultant,
     squarefree_part,
     substitute,
@@ -68,7 +69,7 @@ from .algebra.real_algebraic import (
     rational_between,
     real_roots,
 )
-from .algebra.systems import DEFAULT_PREC_CAP, solve_2d
+from .algebra.systems import DEFAULT_PREC_CAP, solve_2d, solve_2d_at
 from .convolution import RING_NAMES, Chart, Convolution, MinkowskiSum, charts, end_charts
 from .curves import Curve, PiecewiseCurve, curve_pieces
 from .errors import (
@@ -556,8 +557,14 @@ class Envelope:
             xb, yb = eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
             return bool(xb < xmin or xb > xmax or yb < ymin or yb > ymax)
 
-        sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap, known=known_values,
-                        outside=outside)
+        # At-infinity charts count only at s = 0: solved on that line, not in the plane.
+        fixed = {name: 0 for name, chart in (("u", ca), ("v", cb)) if chart.at_infinity}
+        if fixed:
+            sols = solve_2d_at(f, g, ("u", "v"), fixed, domain, prec_cap=self.prec_cap,
+                               known=known_values, outside=outside)
+        else:
+            sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap,
+                            known=known_values, outside=outside)
         out = []
         for s in sols:
             u, v = s.values["u"], s.values["v"]
@@ -1491,12 +1498,17 @@ def _rationals_inside(a, b):
 
 
 def _compose_x(m: fmpz_mpoly, nx: fmpz_mpoly, den: fmpz_mpoly) -> fmpz_mpoly:
-    """Numerator of m(Nx/D): sum of c_k Nx^k D^(d-k)."""
-    d = m.degrees()[0]
-    total = _RING.from_dict({})
+    """Numerator of m(Nx/D): sum of c_k Nx^k D^(d-k). It is evaluated on boxes in that
+    form (``register_composition``): expanded it has deg(m) times more terms."""
+    coeffs = [0] * (m.degrees()[0] + 1)
     for monom, c in m.to_dict().items():
-        k = monom[0]
-        total += int(c) * nx**k * den ** (d - k)
+        coeffs[monom[0]] = int(c)
+    d = len(coeffs) - 1
+    total = _RING.from_dict({})
+    for k, c in enumerate(coeffs):
+        if c:
+            total += c * nx**k * den ** (d - k)
+    register_composition(total, coeffs, nx, den, ("u", "v"))
     return total
 
 

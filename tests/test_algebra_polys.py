@@ -194,3 +194,44 @@ def test_substitute_matches_sympy():
         want = sympy_to_mpoly(expr, [sy, sz], p.context()) if expr != 0 else expr
         assert got == want
 
+
+
+# ------------------------------------------------- composed form m(A/B) B^d (issue 9)
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from minkowski_exact.algebra.polys import (  # noqa: E402
+    MpolyEvaluator,
+    derivative,
+    evaluator,
+    register_composition,
+)
+
+
+@settings(max_examples=40, derandomize=True, deadline=None)
+@given(st.lists(st.integers(-50, 50), min_size=2, max_size=9),
+       st.integers(-3, 3), st.integers(-3, 3), st.integers(1, 5), st.integers(1, 5))
+def test_composed_evaluation_encloses_the_expanded_polynomial(m, p, q, r, s):
+    # p = sum m_k A^k B^(d-k): the registered composed evaluators of p and of its partial
+    # derivatives contain the exact values at rational points and meet the expanded ones.
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    a, b = u**2 * v + p * u + q, v**2 + r * u**2 + s  # b > 0: a curve's denominator
+    d = len(m) - 1
+    total = sum((c * a**k * b ** (d - k) for k, c in enumerate(m)), ring.constant(0))
+    expanded = {name: MpolyEvaluator(derivative(total, name)) for name in ("u", "v")}
+    expanded[None] = MpolyEvaluator(total)
+    register_composition(total, m, a, b, ("u", "v"))
+    composed = {name: evaluator(derivative(total, name)) for name in ("u", "v")}
+    composed[None] = evaluator(total)
+    assert not isinstance(composed[None], MpolyEvaluator)
+    for x, y in ((fmpq(1, 3), fmpq(-2, 7)), (fmpq(5, 2), fmpq(3))):
+        at = {"u": arb(x), "v": arb(y)}
+        box = {"u": arb(x) + arb("1e-6").union(-arb("1e-6")), "v": arb(y)}
+        for name in (None, "u", "v"):
+            poly = total if name is None else derivative(total, name)
+            exact = sum((c * x**i * y**j for (i, j), c in poly.terms()), fmpq(0))
+            with arb_prec(2000):
+                tight = arb(exact)  # radius about 2^-2000: "contains" tests the rational
+            assert composed[name](at).contains(tight)
+            assert composed[name](box).overlaps(expanded[name](box))

@@ -235,3 +235,51 @@ def test_column_method_unbounded_column_falls_back():
     assert systems._Columns.make(SquareSystem([f, g], UV), f, g, slots,
                                  to_fmpz_poly(resultant(f, g, "u")), (None, None)) is None
     _same_solutions(*_solve_both(f, g))
+
+
+# ------------------------------------------------------------- solutions on a line
+from minkowski_exact.algebra.systems import solve_2d_at  # noqa: E402
+
+
+def test_solve_on_a_line_agrees_with_the_plane_solver():
+    # Random systems through (0, v) for chosen v: the line u = 0 solver finds exactly the
+    # plane solver's solutions with u = 0 (same exact values), each with a proven box.
+    rng = random.Random(5)
+    for _ in range(12):
+        def rand_poly():
+            return sum((rng.randint(-5, 5) * u**i * v**j for i in range(4) for j in range(4 - i)),
+                       RING.constant(0))
+        r = fmpq(rng.randint(-3, 3), rng.randint(1, 3))
+        f = rand_poly() * u + (v * r.q - r.p) * (v + 2)  # through (0, r) and (0, -2)
+        g = rand_poly() * u + (v * r.q - r.p) * (v**2 - 2)
+        try:
+            plane = [s for s in solve_2d(f, g, UV) if s.values["u"] == 0]
+        except NonGenericError:
+            with pytest.raises(NonGenericError):
+                solve_2d_at(f, g, UV, {"u": 0})
+            continue
+        line = solve_2d_at(f, g, UV, {"u": 0})
+        assert [s.values["v"] for s in line] == [s.values["v"] for s in plane]
+        assert any(s.values["v"] == r for s in line)
+        for s in line:
+            assert s.multiplicity == 1 and s.box["u"][0] < 0 < s.box["u"][1]
+            assert s.box["v"][0] <= s.values["v"] <= s.box["v"][1]
+
+
+def test_solve_on_a_line_multiple_known_outside_and_point():
+    f, g = v - u**2, v + u**2  # tangent at the origin: a double solution on u = 0
+    with pytest.raises(NonGenericError, match="tangential"):
+        solve_2d_at(f, g, UV, {"u": 0})
+    zero = solve_2d(u, v, UV)[0].values
+    (known,) = solve_2d_at(f, g, UV, {"u": 0}, known=[zero])
+    assert known.multiplicity == 0 and known.values["v"] == 0
+    # a box certainly outside the region of interest drops the double solution silently
+    assert solve_2d_at(f, g, UV, {"u": 0}, outside=lambda ub, vb: True) == []
+    # both coordinates fixed: a point, on the curves or not
+    assert len(solve_2d_at(u - v, u + v - 2, UV, {"u": 1, "v": 1})) == 1
+    assert solve_2d_at(u - v, u + v - 2, UV, {"u": 1, "v": 0}) == []
+    with pytest.raises(NonGenericError, match="whole line"):
+        solve_2d_at(u * (v - 1), u * (v + 1), UV, {"u": 0})
+    # the domain bounds the free coordinate (closed)
+    f2, g2 = u + v**2 - 1, u - v**2 + 1  # on u = 0: v = ±1
+    assert [s.values["v"] for s in solve_2d_at(f2, g2, UV, {"u": 0}, {"v": (0, 1)})] == [1]

@@ -195,11 +195,17 @@ def test_max_degree_applies_to_offset(capsys: pytest.CaptureFixture[str]) -> Non
 
 
 def test_prec_cap_reaches_the_analysis(capsys: pytest.CaptureFixture[str]) -> None:
-    """--prec-cap 64 is too low to certify the star's cusps: exit 4 (PrecisionCapError)
-    with the cap in the message and the --prec-cap hint."""
+    """--prec-cap 64 is too low for the star perturbed by 10^-12 t (a solution near the
+    quartic's flat point v = 0 is left undecided at 64 bits): exit 4 (PrecisionCapError)
+    with the cap in the message and the --prec-cap hint; the default cap answers (14
+    points). The plain star is certified at 64 bits since fibers are evaluated in composed
+    form."""
     from minkowski_exact.errors import PrecisionCapError
 
-    assert main(["points", *STAR, "--prec-cap", "64"]) == PrecisionCapError.exit_code == 4
+    perturbed = ["cos(t), sin(t)", "t, t**4 + 1/10**12*t", *STAR[2:]]
+    assert main(["points", *perturbed, "--json"]) == 0
+    assert len(json.loads(capsys.readouterr().out)["points"]) == 14
+    assert main(["points", *perturbed, "--prec-cap", "64"]) == PrecisionCapError.exit_code == 4
     err = _clean_error(capsys.readouterr())
     assert "prec_cap=64" in err
     assert "--prec-cap" in err.splitlines()[1]

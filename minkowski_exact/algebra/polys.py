@@ -31,6 +31,7 @@ if TYPE_CHECKING:  # SymPy is imported lazily: only the conversions below need i
     import sympy
 
 __all__ = [
+    "HomogeneousComposition",
     "MpolyEvaluator",
     "arb_prec",
     "arb_to_fmpq_interval",
@@ -45,6 +46,7 @@ __all__ = [
     "mpoly_ring",
     "mpoly_to_sympy",
     "primitive_part",
+    "register_composition",
     "resultant",
     "squarefree_part",
     "substitute",
@@ -425,6 +427,75 @@ class MpolyEvaluator:
                     term *= x**e
             total += term
         return total
+
+
+class HomogeneousComposition:
+    """Evaluator of ``sum_k c_k A^k B^(d-k)`` in that form (Horner in A with the powers of
+    B), not expanded: the numerator of m(A/B) for a univariate m of degree d. Expanded,
+    that polynomial has (deg A)·d times more terms; here an evaluation costs O(d) ball
+    operations and two small evaluations, and encloses the same polynomial.
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> h = HomogeneousComposition([1, 0, -2], x + y, y)   # y^2 - 2 (x + y)^2
+    >>> h({"x": arb(1), "y": arb(2)})
+    -14.0000000000000
+    """
+
+    __slots__ = ("_a", "_b", "_coeffs")
+
+    def __init__(self, coeffs: Sequence[int], a: fmpz_mpoly, b: fmpz_mpoly):
+        self._coeffs = [fmpz(c) for c in coeffs]
+        self._a, self._b = evaluator(a), evaluator(b)
+
+    def __call__(self, values: dict[str, arb]) -> arb:
+        return _homogeneous_horner(self._coeffs, self._a(values), self._b(values))
+
+    def partial(self, a_var: fmpz_mpoly, b_var: fmpz_mpoly) -> _PartialOfComposition:
+        """The evaluator of the derivative, given the derivatives of A and B in the same
+        variable: H_A(A, B) A' + H_B(A, B) B' (chain rule on the homogeneous form)."""
+        return _PartialOfComposition(self, a_var, b_var)
+
+
+class _PartialOfComposition:
+    __slots__ = ("_da", "_db", "_ha", "_hb", "_parent")
+
+    def __init__(self, parent: HomogeneousComposition, a_var: fmpz_mpoly, b_var: fmpz_mpoly):
+        c, d = parent._coeffs, len(parent._coeffs) - 1
+        self._parent = parent
+        self._ha = [k * c[k] for k in range(1, d + 1)]  # d/dA: degree d-1, A^(k-1) B^(d-k)
+        self._hb = [(d - k) * c[k] for k in range(d)]   # d/dB: A^k B^(d-1-k)
+        self._da, self._db = evaluator(a_var), evaluator(b_var)
+
+    def __call__(self, values: dict[str, arb]) -> arb:
+        a, b = self._parent._a(values), self._parent._b(values)
+        return (_homogeneous_horner(self._ha, a, b) * self._da(values)
+                + _homogeneous_horner(self._hb, a, b) * self._db(values))
+
+
+def _homogeneous_horner(coeffs: Sequence[fmpz], a: arb, b: arb) -> arb:
+    """sum_k coeffs[k] a^k b^(n-k), n = len(coeffs) - 1, by Horner in a."""
+    n = len(coeffs) - 1
+    if n < 0:
+        return arb(0)
+    acc = arb(coeffs[n])
+    b_power = arb(1)
+    for k in range(n - 1, -1, -1):
+        b_power *= b
+        acc = acc * a + coeffs[k] * b_power
+    return acc
+
+
+def register_composition(p: fmpz_mpoly, coeffs: Sequence[int], a: fmpz_mpoly,
+                         b: fmpz_mpoly, variables: Sequence[str]) -> None:
+    """Declare that ``p`` equals sum_k coeffs[k] a^k b^(d-k) (as polynomials): from now on
+    :func:`evaluator` of ``p`` and of its cached :func:`derivative` in ``variables`` use
+    that form. Only the speed changes: both forms enclose the same polynomial (an evicted
+    cache entry falls back to the expanded form)."""
+    composed = HomogeneousComposition(coeffs, a, b)
+    _derived(p)["evaluator"] = composed
+    for var in variables:
+        _derived(derivative(p, var))["evaluator"] = composed.partial(
+            derivative(a, var), derivative(b, var))
 
 
 def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb:

@@ -26,23 +26,26 @@ from functools import cmp_to_key
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
-from minkowski_exact.algebra.krawczyk import SquareSystem
+from minkowski_exact.algebra.krawczyk import SquareSystem, box_to_arb
 from minkowski_exact.algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
+    derivative,
     evaluator,
     resultant,
+    substitute,
     to_fmpz_poly,
 )
 from minkowski_exact.algebra.real_algebraic import (
     RealAlgebraic,
     _psign,
     factors_cached,
+    real_roots,
     real_roots_with_multiplicity,
 )
 from minkowski_exact.errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
-__all__ = ["COLUMN_MIN_DEGREE", "DEFAULT_PREC_CAP", "Solution2D", "solve_2d"]
+__all__ = ["COLUMN_MIN_DEGREE", "DEFAULT_PREC_CAP", "Solution2D", "solve_2d", "solve_2d_at"]
 
 #: Highest arb working precision (bits) tried before giving up on deciding a box; at that
 #: precision the isolating intervals have width about 2**-(DEFAULT_PREC_CAP / 2).
@@ -235,6 +238,86 @@ def solve_2d(
 
 def _box(u: str, su: _Slot, v: str, sv: _Slot) -> dict[str, tuple[fmpq, fmpq]]:
     return {u: (su.lo, su.hi), v: (sv.lo, sv.hi)}
+
+
+def solve_2d_at(
+    f: fmpz_mpoly,
+    g: fmpz_mpoly,
+    variables: tuple[str, str],
+    fixed: dict[str, fmpq | int],
+    domain: dict[str, tuple[fmpq | int | None, fmpq | int | None]] | None = None,
+    *,
+    prec_cap: int = DEFAULT_PREC_CAP,
+    known: Sequence[dict[str, RealAlgebraic]] = (),
+    outside: Callable[[arb, arb], bool] | None = None,
+) -> list[Solution2D]:
+    """The solutions of :func:`solve_2d` whose ``fixed`` coordinates take the given
+    rational values (a line of the plane, or a point if both are fixed), certified the
+    same way but found on the line: the roots of gcd(f, g) restricted to it.
+
+    Each solution is simple (the Jacobian determinant is exactly non-zero there; its box
+    is Krawczyk-certified) or one of ``known`` (multiplicity 0); any other multiple
+    solution raises NonGenericError, as do f and g both vanishing on the whole line.
+
+    >>> from minkowski_exact.algebra.polys import mpoly_ring
+    >>> u, v = mpoly_ring(("u", "v")).gens()
+    >>> [s.values["v"] for s in solve_2d_at(u**2 + v**2 - 1, u - v + 1, ("u", "v"), {"u": 0})]
+    [RealAlgebraic(1)]
+    """
+    u, v = variables
+    for p in (f, g):
+        _check_variables(p, variables)
+    det = derivative(f, u) * derivative(g, v) - derivative(f, v) * derivative(g, u)
+    f0, g0, det0 = f, g, det
+    for name, value in fixed.items():
+        f0, g0, det0 = (substitute(p, name, fmpq(value)) for p in (f0, g0, det0))
+    free = [name for name in variables if name not in fixed]
+    if f0.is_zero() and g0.is_zero():
+        if free:
+            raise NonGenericError(f"the system vanishes on the whole line {fixed}")
+        candidates: list[dict[str, RealAlgebraic]] = [{}]
+    elif not free:
+        candidates = []  # a nonzero constant
+    else:
+        lo, hi = (domain or {}).get(free[0], (None, None))
+        common = to_fmpz_poly(f0.gcd(g0))
+        candidates = ([] if common.degree() < 1 else
+                      [{free[0]: r} for r in real_roots(common, lo, hi)])
+    system = SquareSystem([f, g], variables)
+    out = []
+    for candidate in candidates:
+        values = {**{n: RealAlgebraic.from_rational(fmpq(q)) for n, q in fixed.items()},
+                  **candidate}
+        is_known = any(k[u] == values[u] and k[v] == values[v] for k in known)
+        singular = (det0.is_zero() if not free
+                    else values[free[0]].sign_at(to_fmpz_poly(det0)) == 0)
+        bits, box = 16, None
+        while box is None:
+            width = fmpq(1, 2**bits)
+            trial = {}
+            for name in variables:
+                values[name].refine(width)
+                q = values[name].as_rational()
+                trial[name] = ((q - width, q + width) if q is not None
+                               else (values[name].lo, values[name].hi))
+            prec = min(2 * bits + 64, prec_cap)
+            with arb_prec(prec):
+                if outside is not None and outside(*box_to_arb(trial).values()):
+                    break  # of no interest to the caller, like solve_2d's dropped boxes
+                if is_known or (not singular and system.decide(trial)):
+                    box = trial  # a known solution needs no proof; a simple one has it now
+            if box is None and prec >= prec_cap:
+                where = f"({u}, {v}) ≈ ({float(values[u]):.12g}, {float(values[v]):.12g})"
+                if singular:
+                    raise NonGenericError(
+                        f"tangential/multiple solution of the system near {where}")
+                raise PrecisionCapError(f"the simple solution near {where} is not certified "
+                                        f"at prec_cap={prec_cap} bits")
+            bits *= 2
+        if box is None:
+            continue
+        out.append(Solution2D(values=values, box=box, multiplicity=0 if is_known else 1))
+    return out
 
 
 def _raise_undecided(system: SquareSystem, su: _Slot, sv: _Slot, prec_cap: int) -> None:
