@@ -92,7 +92,7 @@ def to_fmpq(value: Any) -> fmpq:
     if isinstance(value, str):
         try:
             value = _rational_from_text(value.strip())
-        except (TypeError, ValueError) as exc:
+        except (TypeError, ValueError, ZeroDivisionError) as exc:
             raise CurveSpecError(f"{value!r} is not an exact rational number") from exc
         return fmpq(value.numerator, value.denominator)
     if _is_sympy(value) and value.is_Rational:

@@ -293,3 +293,9 @@ def test_curve_is_hashable_and_canonical() -> None:
     a = Curve(fmpq_poly([0, 2]), fmpq_poly([2]), fmpq_poly([2]))
     b = Curve.parse("t, 1")
     assert a == b and hash(a) == hash(b) and fmpq_poly([1]) == a.W
+
+
+@pytest.mark.parametrize("text", ["1/0", "0/0", "3/0.0"])
+def test_rational_strings_with_a_zero_denominator_are_spec_errors(text: str) -> None:
+    with pytest.raises(CurveSpecError, match="not an exact rational"):
+        to_fmpq(text)
