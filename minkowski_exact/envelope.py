@@ -544,9 +544,6 @@ class Envelope:
         xmin, xmax, ymin, ymax = (arb(w) for w in self.window)
 
         def outside(ub: arb, vb: arb) -> bool:
-            # At-infinity charts count only at s = 0; boxes away from it repeat the main chart.
-            if (ca.at_infinity and not ub.contains(0)) or (cb.at_infinity and not vb.contains(0)):
-                return True
             if _outside_range(ub, ca) or _outside_range(vb, cb):
                 return True
             if not in_window_only:
@@ -557,7 +554,8 @@ class Envelope:
             xb, yb = eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
             return bool(xb < xmin or xb > xmax or yb < ymin or yb > ymax)
 
-        # At-infinity charts count only at s = 0: solved on that line, not in the plane.
+        # At-infinity charts count only at s = 0 (elsewhere they repeat the main chart):
+        # solved on that line, not in the plane.
         fixed = {name: 0 for name, chart in (("u", ca), ("v", cb)) if chart.at_infinity}
         if fixed:
             sols = solve_2d_at(f, g, ("u", "v"), fixed, domain, prec_cap=self.prec_cap,
@@ -568,9 +566,6 @@ class Envelope:
         out = []
         for s in sols:
             u, v = s.values["u"], s.values["v"]
-            # At-infinity charts count only at s = 0; elsewhere they repeat the main chart.
-            if (ca.at_infinity and u != 0) or (cb.at_infinity and v != 0):
-                continue
             if not (_in_range(u, ca) and _in_range(v, cb)):
                 continue
             out.append(Preimage(ca, cb, u, v, dict(s.box)))

@@ -490,7 +490,15 @@ def register_composition(p: fmpz_mpoly, coeffs: Sequence[int], a: fmpz_mpoly,
     """Declare that ``p`` equals sum_k coeffs[k] a^k b^(d-k) (as polynomials): from now on
     :func:`evaluator` of ``p`` and of its cached :func:`derivative` in ``variables`` use
     that form. Only the speed changes: both forms enclose the same polynomial (an evicted
-    cache entry falls back to the expanded form)."""
+    cache entry falls back to the expanded form).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> p = (x + y) ** 2 - 2 * y**2                # coefficients [-2, 0, 1] in A = x + y, B = y
+    >>> register_composition(p, [-2, 0, 1], x + y, y, ("x", "y"))
+    >>> at = {"x": arb(1), "y": arb(2)}
+    >>> evaluator(p)(at), evaluator(derivative(p, "x"))(at)
+    (1.00000000000000, 6.00000000000000)
+    """
     composed = HomogeneousComposition(coeffs, a, b)
     _derived(p)["evaluator"] = composed
     for var in variables:
