@@ -324,7 +324,10 @@ def _raise_undecided(system: SquareSystem, su: _Slot, sv: _Slot, prec_cap: int) 
     u, v = system.variables
     where = f"({u}, {v}) ≈ ({float(su.root):.12g}, {float(sv.root):.12g})"
     if system.looks_singular(_box(u, su, v, sv)):
-        raise NonGenericError(f"tangential/multiple solution of the system near {where}")
+        # The Jacobian's enclosure holds 0: a multiple solution, or simple ones closer than
+        # this precision separates (a higher cap tells them apart).
+        raise NonGenericError(f"tangential/multiple solution of the system near {where} (or "
+                              f"solutions closer than prec_cap={prec_cap} bits can separate)")
     raise PrecisionCapError(
         f"box {u} in [{su.lo}, {su.hi}], {v} in [{sv.lo}, {sv.hi}] near {where} "
         f"undecided at prec_cap={prec_cap} bits"
