@@ -620,6 +620,9 @@ def _roots_in_unit_interval(a: Sequence[int]) -> list[tuple[int, int]]:
     stack = [(0, 0, fmpz_poly(a))]
     while stack:
         k, c, p = stack.pop()
+        content = p.content()  # the scalings leave large common factors (thousands of
+        if content > 1:        # bits deep in the tree); dividing them out keeps the roots
+            p = p // content
         coeffs = p.coeffs()  # length n + 1: no node polynomial vanishes at 0 (a root is
         # never rational), so no coefficient list is shortened
         v = _sign_variations(fmpz_poly(coeffs[::-1])(_X_PLUS_1).coeffs())
