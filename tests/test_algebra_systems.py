@@ -22,6 +22,12 @@ def _mp(q: fmpq) -> mpmath.mpf:
     return mpmath.mpf(int(q.p)) / int(q.q)
 
 
+def _random_poly(rng: random.Random, size: int):
+    """Integer coefficients in [-5, 5] on the monomials u^i v^j with i + j < size."""
+    return sum((rng.randint(-5, 5) * u**i * v**j for i in range(size) for j in range(size - i)),
+               RING.constant(0))
+
+
 def _check_inside(sol: Solution2D, name: str, closed: mpmath.mpf) -> None:
     r = sol.values[name].refine(fmpq(1, 10**20))
     assert _mp(r.lo) <= closed <= _mp(r.hi)
@@ -105,14 +111,7 @@ def test_close_solutions_need_precision():
 def test_random_systems_solutions_check_out():
     rng = random.Random(7)
     for _ in range(5):
-
-        def rand_poly():
-            return sum(
-                (rng.randint(-5, 5) * u**i * v**j for i in range(5) for j in range(5 - i)),
-                RING.constant(0),
-            )
-
-        f, g = rand_poly(), rand_poly()
+        f, g = _random_poly(rng, 5), _random_poly(rng, 5)
         sols = solve_2d(f, g, UV)
         pairs = [(s.values["u"], s.values["v"]) for s in sols]
         for (ua, va), (ub, vb) in itertools.pairwise(pairs):
@@ -185,14 +184,8 @@ def _same_solutions(product, columns):
 def test_column_method_agrees_with_product_boxes_on_random_systems():
     rng = random.Random(11)
     for _ in range(8):
-
-        def rand_poly():
-            return sum(
-                (rng.randint(-5, 5) * u**i * v**j for i in range(4) for j in range(4 - i)),
-                RING.constant(0),
-            )
-
-        f, g = rand_poly() + u**3, rand_poly() + v**2  # bounded columns (lc in v constant)
+        # bounded columns (lc in v constant)
+        f, g = _random_poly(rng, 4) + u**3, _random_poly(rng, 4) + v**2
         _same_solutions(*_solve_both(f, g))
 
 
@@ -246,12 +239,10 @@ def test_solve_on_a_line_agrees_with_the_plane_solver():
     # plane solver's solutions with u = 0 (same exact values), each with a proven box.
     rng = random.Random(5)
     for _ in range(12):
-        def rand_poly():
-            return sum((rng.randint(-5, 5) * u**i * v**j for i in range(4) for j in range(4 - i)),
-                       RING.constant(0))
         r = fmpq(rng.randint(-3, 3), rng.randint(1, 3))
-        f = rand_poly() * u + (v * r.q - r.p) * (v + 2)  # through (0, r) and (0, -2)
-        g = rand_poly() * u + (v * r.q - r.p) * (v**2 - 2)
+        # both through (0, r); on u = 0, f also vanishes at v = -2 and g at v = ±√2
+        f = _random_poly(rng, 4) * u + (v * r.q - r.p) * (v + 2)
+        g = _random_poly(rng, 4) * u + (v * r.q - r.p) * (v**2 - 2)
         try:
             plane = [s for s in solve_2d(f, g, UV) if s.values["u"] == 0]
         except NonGenericError:
