@@ -267,10 +267,9 @@ def solve_2d_at(
     u, v = variables
     for p in (f, g):
         _check_variables(p, variables)
-    det = derivative(f, u) * derivative(g, v) - derivative(f, v) * derivative(g, u)
-    f0, g0, det0 = f, g, det
+    f0, g0 = f, g
     for name, value in fixed.items():
-        f0, g0, det0 = (substitute(p, name, fmpq(value)) for p in (f0, g0, det0))
+        f0, g0 = (substitute(p, name, fmpq(value)) for p in (f0, g0))
     free = [name for name in variables if name not in fixed]
     if f0.is_zero() and g0.is_zero():
         if free:
@@ -283,6 +282,13 @@ def solve_2d_at(
         common = to_fmpz_poly(f0.gcd(g0))
         candidates = ([] if common.degree() < 1 else
                       [{free[0]: r} for r in real_roots(common, lo, hi)])
+    if not candidates:
+        return []
+    # The Jacobian determinant on the line (built only when there is a candidate: the
+    # product of a fiber system's large derivatives is costly).
+    det0 = derivative(f, u) * derivative(g, v) - derivative(f, v) * derivative(g, u)
+    for name, value in fixed.items():
+        det0 = substitute(det0, name, fmpq(value))
     system = SquareSystem([f, g], variables)
     out = []
     for candidate in candidates:
