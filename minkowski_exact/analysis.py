@@ -28,15 +28,16 @@ from flint import arb, fmpz_mpoly
 from .algebra.polys import certified_sign, eval_poly_arb
 from .algebra.precision import DEFAULT_PREC_CAP
 from .approximate import Polyline
-from .convolution import Convolution, MinkowskiProduct
+from .convolution import Convolution, MinkowskiProduct, MinkowskiSum
 from .curves import Curve, PiecewiseCurve, parse_curve, to_fmpq
 from .degree import Degrees, Face, degree_at
-from .envelope import CharacteristicPoint, Envelope, Window, parse_window
-from .errors import CurveSpecError, NonGenericError
+from .envelope import CharacteristicPoint, Envelope, Window, is_bounded, parse_window
+from .errors import TURN_HINT, CurveSpecError, NonGenericError, OnEnvelopeError
 from .export import PolylineCache, boundary_polylines, faces_geojson, plot, region
+from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
 from .options import MAX_CURVE_DEGREE, Options
-from .serialize import graph_document, offset_document
+from .serialize import faces_document, graph_document, offset_document
 from .sweep import Arc, Sweep
 
 if TYPE_CHECKING:  # networkx is imported by the sweep, when a graph is built
@@ -139,49 +140,106 @@ def offset_circle(d: object) -> Curve:
 
 
 def _limited(method: Callable[_P, _R]) -> Callable[_P, _R]:
-    """Run a public method under the analysis' time limit (``Options.timeout``)."""
+    """Run a public method under the analysis' time limit (``Options.timeout``), in a
+    frame where the configuration is generic (:meth:`MinkowskiSumAnalysis.generic`)."""
     @functools.wraps(method)
     def run(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         analysis = args[0]
         assert isinstance(analysis, MinkowskiSumAnalysis)
         with time_limit(analysis.options.timeout):
-            return method(*args, **kwargs)
+            return analysis.generic(lambda: method(*args, **kwargs))
 
     return run
 
 
 class MinkowskiSumAnalysis:
     """Envelope, graph, degrees and boundary of α ⊕ β (or of another convolution, such
-    as the product α ⊗ β) in a window (see module docstring)."""
+    as the product α ⊗ β) in a window (see module docstring).
+
+    The sweep runs in the user's axes when it can. For two bounded curves without a
+    window (a whole shape), a configuration that is special for the axes (axis-parallel
+    straight pieces, vertical tangents at joints, several events on one vertical line) is
+    analysed in a frame turned by an exact rational rotation (:attr:`frame`, see
+    :mod:`minkowski_exact.frame`), and every result is mapped back to the user's frame.
+
+    >>> square = ("t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | "
+    ...           "0, 1 - t; t in [0, 1]")
+    >>> s = minkowski_sum(square, "cos(t)/4, sin(t)/4")
+    >>> [s.degree_at(z) for z in (("1/2", "1/2"), ("1/2", "-1/8"), ("1/2", "-1/2"))]
+    [0, 2, 0]
+    >>> s.frame.is_identity
+    False
+    """
 
     def __init__(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
                  window: Window | None = None, convolution: Convolution | None = None,
                  *, options: Options | None = None) -> None:
         self.options = options or Options()
+        self._a, self._b, self._window = a, b, window
+        self._convolution = convolution or MinkowskiSum()
+        #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
+        self.frame = IDENTITY
+        self._stale = True  # the envelope is to be made in self.frame
         with time_limit(self.options.timeout):
-            self.envelope = Envelope(a, b, window, convolution, self.options)
+            self.generic(lambda: None)
+
+    def generic(self, step: Callable[[], _R]) -> _R:
+        """Run a step of the analysis; when the configuration is not generic in the
+        current frame and the analysis may turn (two bounded curves, no window), start
+        the analysis again in the next frame of :data:`~minkowski_exact.frame.ROTATIONS`.
+        A configuration special in every frame raises the error of the user's frame."""
+        first: NonGenericError | None = None
+        while True:
+            try:
+                if self._stale:
+                    a, b = self._convolution.turned(self._a, self._b, self.frame)
+                    self.envelope = Envelope(a, b, self._window, self._convolution,
+                                             self.options)
+                    self._stale = False
+                return step()
+            except NonGenericError as exc:
+                first = first or exc
+                following = ROTATIONS.index(self.frame) + 1
+                if not self._may_turn():
+                    raise
+                if following == len(ROTATIONS):
+                    if first.hint == TURN_HINT:
+                        first.hint = (f"the sweep also tried {following - 1} rotations: "
+                                      "perturb the input slightly")
+                    raise first from exc
+                self._turn(ROTATIONS[following])
+
+    def _may_turn(self) -> bool:
+        return self._window is None and is_bounded(self._a) and is_bounded(self._b)
+
+    def _turn(self, frame: Rotation) -> None:
+        self.options.report(f"special for the axes: the sweep turns by ({frame.c}, {frame.s})")
+        self.frame, self._stale = frame, True
+        for stage in ("sweep", "degrees", "polylines"):
+            self.__dict__.pop(stage, None)
 
     # -- what the analysis is of -----------------------------------------------------------
 
     @property
     def a(self) -> Curve | PiecewiseCurve:
-        """The first curve (a closed arc as a one-piece closed curve)."""
-        return self.envelope.a
+        """The first curve, as given."""
+        return self._a
 
     @property
     def b(self) -> Curve | PiecewiseCurve:
-        """The second curve."""
-        return self.envelope.b
+        """The second curve, as given."""
+        return self._b
 
     @property
     def window(self) -> Window:
-        """The window (xmin, xmax, ymin, ymax) of exact rationals."""
-        return self.envelope.window
+        """The window (xmin, xmax, ymin, ymax) of exact rationals: the one given, or a box
+        containing the whole envelope of two bounded curves."""
+        return self.frame.back_box(self.envelope.window)
 
     @property
     def convolution(self) -> Convolution:
         """The convolution (:class:`MinkowskiSum` or :class:`MinkowskiProduct`)."""
-        return self.envelope.convolution
+        return self._convolution
 
     # -- the stages --------------------------------------------------------------------------
 
@@ -197,38 +255,49 @@ class MinkowskiSumAnalysis:
 
     @cached_property
     def polylines(self) -> PolylineCache:
-        """Certified polylines computed so far, per arc and tolerance."""
-        return PolylineCache(self.sweep)
+        """Certified polylines computed so far, per arc and tolerance (user's frame)."""
+        return PolylineCache(self.sweep, self.frame)
 
     # -- the envelope ----------------------------------------------------------------------
 
     @_limited
     def characteristic_points(self) -> list[CharacteristicPoint]:
-        """All characteristic points of Γ in the window, certified and merged by point."""
-        return self.envelope.characteristic_points()
+        """All characteristic points of Γ in the window, certified and merged by point;
+        turning points are relative to the user's axes."""
+        return self.envelope.points_for_axes(self.frame)
 
     @_limited
     def implicit_equation(self) -> fmpz_mpoly:
-        """F(x, y): the implicit envelope, extraneous factors removed."""
-        return self.envelope.implicit_equation()
+        """F(x, y): the implicit envelope, extraneous factors removed (up to a constant
+        factor when the sweep ran turned)."""
+        return self.frame.back_polynomial(self.envelope.implicit_equation())
 
     # -- graph and degrees -------------------------------------------------------------------
 
     @_limited
     def graph(self) -> nx.PlanarEmbedding:
-        """The planar graph G isotopic to Γ in the window (node attribute ``vertex``)."""
-        return self.sweep.graph()
+        """The planar graph G isotopic to Γ in the window (node attribute ``vertex``, in
+        the user's frame: see :meth:`Vertex.mapped_back <minkowski_exact.sweep.Vertex.
+        mapped_back>`)."""
+        graph = self.sweep.graph()
+        if self.frame.is_identity:
+            return graph
+        user = graph.copy()
+        for _, data in user.nodes(data=True):
+            data["vertex"] = data["vertex"].mapped_back(self.frame)
+        return user
 
     @_limited
     def edges(self) -> list[Arc]:
-        """The monotone arcs of Γ in the window (each is two edges of :meth:`graph`)."""
+        """The monotone arcs of Γ in the window (each is two edges of :meth:`graph`); an
+        arc's own coordinates are the sweep's (:attr:`frame`)."""
         return self.sweep.arcs
 
     @_limited
     def faces(self) -> list[Face]:
         """Faces of G plus the window's frame with their covering degrees; the last one is
         the outside of the window."""
-        return self.degrees.faces
+        return [f.mapped_back(self.frame) for f in self.degrees.faces]
 
     @_limited
     def degree_at(self, point: Sequence[object]) -> int:
@@ -236,7 +305,11 @@ class MinkowskiSumAnalysis:
 
         Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ.
         """
-        return degree_at(self.envelope, point)
+        x, y = (to_fmpq(c) for c in point)
+        try:
+            return degree_at(self.envelope, self.frame.turn_point((x, y)))
+        except OnEnvelopeError as exc:
+            raise OnEnvelopeError(f"the point ({x}, {y}) lies on the envelope") from exc
 
     @_limited
     def boundary(self) -> list[Arc]:
@@ -269,12 +342,20 @@ class MinkowskiSumAnalysis:
     @_limited
     def plot(self, out: Any, **options: Any) -> Any:
         """Write a PNG/SVG picture (see :func:`minkowski_exact.export.plot`)."""
-        return plot(self.degrees, out, cache=self.polylines, **options)
+        options.setdefault("title", f"{self.a.as_sympy()} {self.convolution.symbol} "
+                                    f"{self.b.as_sympy()}")
+        return plot(self.degrees, out, cache=self.polylines,
+                    points=self.characteristic_points(), **options)
 
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
         """The ``graph --json`` document (:func:`~minkowski_exact.serialize.graph_document`)."""
-        return graph_document(self.degrees, digits)
+        return graph_document(self.degrees, digits, self.frame)
+
+    @_limited
+    def faces_json(self) -> list[dict]:
+        """The faces of the ``graph --json`` document, alone."""
+        return faces_document(self.faces())
 
 
 class OffsetAnalysis(MinkowskiSumAnalysis):
@@ -305,7 +386,7 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
     def offset_json(self, digits: int = 12) -> dict:
         """The ``offset --json`` document (:func:`~minkowski_exact.serialize.offset_document`)."""
         return offset_document(self.degrees, [self.side(a) for a in self.edges()],
-                               self.characteristic_points(), digits)
+                               self.characteristic_points(), digits, self.frame)
 
     def untrimmed(self, tol: float = 1e-6) -> list[tuple[int, Polyline]]:
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""

@@ -42,6 +42,7 @@ from .algebra.polys import (
 from .algebra.real_algebraic import real_roots
 from .curves import Curve, PiecewiseCurve, arc_ends, curve_pieces
 from .errors import TURN_HINT, NonGenericError
+from .frame import Rotation
 
 __all__ = [
     "RING_NAMES",
@@ -49,11 +50,15 @@ __all__ = [
     "Convolution",
     "MinkowskiProduct",
     "MinkowskiSum",
+    "Normal",
     "charts",
     "end_charts",
 ]
 
 RING_NAMES = ("x", "y", "u", "v")
+
+#: A normal of the turning conditions: an axis, or a rational direction (p, q).
+Normal = str | tuple[fmpq, fmpq]
 _RING = mpoly_ring(RING_NAMES)
 _QRING = fmpq_mpoly_ctx.get(RING_NAMES, "lex")
 _INDEX = {name: i for i, name in enumerate(RING_NAMES)}
@@ -183,8 +188,15 @@ class Convolution:
         """Two polynomials whose common zeros are the pairs with k(u) + k(v) = 0."""
         raise NotImplementedError
 
-    def turning(self, a: Chart, b: Chart, normal: str) -> tuple[fmpz_mpoly, fmpz_mpoly]:
-        """(n·alpha'(u), n·beta'(v)) numerators for n = (1, 0) (``"x"``) or (0, 1) (``"y"``)."""
+    def turning(self, a: Chart, b: Chart, normal: Normal) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+        """(n·alpha'(u), n·beta'(v)) numerators for n = (1, 0) (``"x"``), (0, 1) (``"y"``)
+        or a rational direction (p, q) (the user's axes seen from a turned frame)."""
+        raise NotImplementedError
+
+    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
+               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+        """Two curves whose convolution is the rotation of this one's (see
+        :mod:`minkowski_exact.frame`)."""
         raise NotImplementedError
 
     def zero_curvature(self, chart: Chart, var: str) -> fmpz_mpoly:
@@ -258,13 +270,15 @@ class MinkowskiSum(Convolution):
         ky = ca.ky * cb.kden + cb.ky * ca.kden
         return _integral(kx), _integral(ky)
 
-    def turning(self, a: Chart, b: Chart, normal: str) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+    def turning(self, a: Chart, b: Chart, normal: Normal) -> tuple[fmpz_mpoly, fmpz_mpoly]:
         ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
-        if normal == "x":
-            return _integral(ca.dx), _integral(cb.dx)
-        if normal == "y":
-            return _integral(ca.dy), _integral(cb.dy)
-        raise ValueError(f"normal must be 'x' or 'y', not {normal!r}")
+        return (_integral(_along(normal, ca.dx, ca.dy)),
+                _integral(_along(normal, cb.dx, cb.dy)))
+
+    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
+               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+        # R(a) + R(b) = R(a + b)
+        return rotation.turn_curve(a), rotation.turn_curve(b)
 
     def zero_curvature(self, chart: Chart, var: str) -> fmpz_mpoly:
         return _integral(_lift(chart.curve.curvature_numerator(), var))
@@ -346,15 +360,17 @@ class MinkowskiProduct(Convolution):
                   + _lift(gb.c_num(), "v") * lam_den**3 * _lift(ga.h() ** 2, "u"))
         return _without_common_factor(self.jacobian(a, b), _integral(scalar))
 
-    def turning(self, a: Chart, b: Chart, normal: str) -> tuple[fmpz_mpoly, fmpz_mpoly]:
+    def turning(self, a: Chart, b: Chart, normal: Normal) -> tuple[fmpz_mpoly, fmpz_mpoly]:
         # f_u ∝ P_a A_b and f_v ∝ A_a P_b (positive real factors dropped).
         ga, gb = _LogGauss(a.curve), _LogGauss(b.curve)
-        part = {"x": 0, "y": 1}.get(normal)
-        if part is None:
-            raise ValueError(f"normal must be 'x' or 'y', not {normal!r}")
         fu = _complex_lift_product(ga.p, "u", gb.a, "v")
         fv = _complex_lift_product(ga.a, "u", gb.p, "v")
-        return _integral(fu[part]), _integral(fv[part])
+        return _integral(_along(normal, *fu)), _integral(_along(normal, *fv))
+
+    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
+               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+        # (R a)·b = R(a·b): multiplying by the unit complex number c + i·s turns the product
+        return rotation.turn_curve(a), b
 
     def zero_curvature(self, chart: Chart, var: str) -> fmpz_mpoly:
         return _integral(_lift(_LogGauss(chart.curve).c_num(), var))
@@ -428,6 +444,18 @@ class _LogGauss:
         gamma2 = (dg * h - g * dh) / (h * h)
         c = (gamma2 * gamma1.conjugate()).imag
         return acb(0, 1) * gamma1 * c / abs(gamma1) ** 4
+
+
+def _along(normal: Normal, x: fmpq_mpoly, y: fmpq_mpoly) -> fmpq_mpoly:
+    """n·(x, y) for the normal ``"x"``, ``"y"`` or a rational direction (p, q)."""
+    if normal == "x":
+        return x
+    if normal == "y":
+        return y
+    if isinstance(normal, str):
+        raise ValueError(f"normal must be 'x', 'y' or a direction (p, q), not {normal!r}")
+    p, q = normal
+    return x * p + y * q
 
 
 def _conj(z: tuple[fmpq_poly, fmpq_poly]) -> tuple[fmpq_poly, fmpq_poly]:

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -52,6 +52,7 @@ from .errors import (
     OnEnvelopeError,
     PrecisionCapError,
 )
+from .frame import Rotation
 from .sweep import Arc, Sweep, left_face_cycles, rotation
 
 if TYPE_CHECKING:  # imported where faces are merged: networkx takes about 0.2 s to load
@@ -161,6 +162,13 @@ class Face:
         """The sample point of a face inside the window."""
         assert not self.unbounded and self.sample is not None, "a face inside the window"
         return self.sample
+
+    def mapped_back(self, frame: Rotation) -> Face:
+        """The face seen from the user's frame when the sweep ran turned by ``frame``: the
+        same degree, the sample point mapped back exactly."""
+        if frame.is_identity or self.sample is None:
+            return self
+        return replace(self, sample=frame.back_point(self.sample))
 
 
 class Degrees:

@@ -30,7 +30,9 @@ from typing import Any
 
 from .approximate import Polyline, approximate_arc
 from .degree import Degrees
+from .envelope import CharacteristicPoint
 from .errors import MinkowskiError, PrecisionCapError
+from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep, left_face_cycles, rotation
 
 __all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region"]
@@ -71,15 +73,22 @@ class PolylineCache:
     True
     """
 
-    def __init__(self, sweep: Sweep) -> None:
+    def __init__(self, sweep: Sweep, frame: Rotation = IDENTITY) -> None:
         self.sweep = sweep
+        #: the user's frame: the polylines are mapped back from the sweep's
+        self.frame = frame
         self._lines: dict[tuple[int, float], Polyline] = {}
 
     def get(self, arc: Arc, tol: float) -> Polyline:
-        """:func:`~minkowski_exact.approximate.approximate_arc` of ``arc`` at ``tol``."""
+        """:func:`~minkowski_exact.approximate.approximate_arc` of ``arc`` at ``tol``, in
+        the user's frame (the rounding of the map back added to the bound)."""
         key = (arc.id, tol)
         if key not in self._lines:
-            self._lines[key] = approximate_arc(self.sweep, arc, tol)
+            line = approximate_arc(self.sweep, arc, tol)
+            if not self.frame.is_identity:
+                points, moved = self.frame.back_floats(line.points)
+                line = Polyline(arc, points, line.sample_index, line.bound + moved)
+            self._lines[key] = line
         return self._lines[key]
 
 
@@ -109,7 +118,7 @@ class _FaceGeometry:
 
     def __init__(self, degrees: Degrees, cache: PolylineCache, tol: float,
                  arcs: Sequence[Arc]):
-        self.degrees, self.tol = degrees, tol
+        self.degrees, self.tol, self.frame = degrees, tol, cache.frame
         self.lines = {a.id: cache.get(a, tol) for a in arcs}
         vertices, emb = degrees.sweep.framed
         self.vertices = vertices
@@ -138,7 +147,8 @@ class _FaceGeometry:
                 piece = list(reversed(piece))
             return piece
         va, vb = self.vertices[a], self.vertices[b]
-        return [(float(va.x.mid()), float(va.y.mid())), (float(vb.x.mid()), float(vb.y.mid()))]
+        ends = [(float(va.x.mid()), float(va.y.mid())), (float(vb.x.mid()), float(vb.y.mid()))]
+        return self.frame.back_floats(ends)[0]  # a straight window side
 
     def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
         """(half-edges, closed coordinate ring, orientation ±1) of each simple face loop.
@@ -243,11 +253,12 @@ def faces_geojson(degrees: Degrees, tol: float = 1e-6,
     """A GeoJSON FeatureCollection: one Polygon per face inside the window, with its
     covering degree (and sample point) as properties; the faces tile the window."""
     shapely = _shapely()
-    geometry = _FaceGeometry(degrees, _cache(degrees, cache), tol, degrees.sweep.arcs)
+    cache = _cache(degrees, cache)
+    geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
     polygons = _polygons(geometry, lambda face: face)
     features = []
     for key, poly in sorted(polygons.items()):
-        face = degrees.faces[key]
+        face = degrees.faces[key].mapped_back(cache.frame)
         geometry = shapely.geometry.mapping(poly)
         features.append({
             "type": "Feature",
@@ -256,7 +267,7 @@ def faces_geojson(degrees: Degrees, tol: float = 1e-6,
             "properties": {"face": face.id, "degree": face.degree,
                            "sample": [str(c) for c in face.inside_sample]},
         })
-    window = degrees.envelope.window
+    window = cache.frame.back_box(degrees.envelope.window)
     return {"type": "FeatureCollection", "features": features,
             "properties": {"window": [str(w) for w in window], "tolerance": tol}}
 
@@ -269,10 +280,12 @@ def _lists(coords):
 
 def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
          internal: bool = True, title: str | None = None,
-         cache: PolylineCache | None = None) -> Path:
+         cache: PolylineCache | None = None,
+         points: Sequence[CharacteristicPoint] | None = None) -> Path:
     """Draw faces filled by degree (with a legend), the boundary solid, internal envelope
-    arcs thin and dashed, and the characteristic points marked as in the paper's Fig. 7;
-    write a PNG or SVG by the file's extension."""
+    arcs thin and dashed, and the characteristic ``points`` (default: the envelope's)
+    marked as in the paper's Fig. 7; write a PNG or SVG by the file's extension. The
+    picture is in the cache's frame (:attr:`PolylineCache.frame`)."""
     try:
         import matplotlib
 
@@ -285,7 +298,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     if out.suffix.lower() not in (".png", ".svg"):
         raise ValueError("the picture must be a .png or .svg file")
     env, faces, cache = degrees.envelope, degrees.faces, _cache(degrees, cache)
-    xmin, xmax, ymin, ymax = (float(w) for w in env.window)
+    xmin, xmax, ymin, ymax = (float(w) for w in cache.frame.back_box(env.window))
     tol = tol or math.hypot(xmax - xmin, ymax - ymin) * 1e-4
     polygons = _polygons(_FaceGeometry(degrees, cache, tol, degrees.sweep.arcs),
                          lambda face: face)
@@ -307,7 +320,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
         ax.plot(xs, ys, ls="-" if boundary else "--", color="black" if boundary else "0.35",
                 lw=1.6 if boundary else 0.7)
     seen = set()
-    for p in env.characteristic_points():
+    for p in env.characteristic_points() if points is None else points:
         marker, label = _MARKERS[p.kind]
         ax.plot(float(p.x.mid()), float(p.y.mid()), marker, color="crimson", ms=6,
                 mfc="none" if p.kind == "cusp" else "crimson",

@@ -45,7 +45,7 @@ from .analysis import MinkowskiSumAnalysis, OffsetAnalysis, minkowski_product, m
 from .envelope import parse_window
 from .errors import CurveSpecError, MinkowskiError
 from .limits import time_limit
-from .serialize import faces_document, graph_document, points_document
+from .serialize import points_document
 
 __all__ = ["COMPUTE", "OPS", "Job", "JobError", "read_jobs", "run_job"]
 
@@ -208,9 +208,9 @@ def _compute(job: Job, analysis: MinkowskiSumAnalysis, stage: str) -> Any:
     if stage == "graph":
         if isinstance(analysis, OffsetAnalysis):
             return analysis.offset_json(job.digits)  # what `offset --json` prints
-        return graph_document(analysis.degrees, job.digits)
+        return analysis.graph_json(job.digits)
     if stage == "degrees":
-        return faces_document(analysis.degrees)
+        return analysis.faces_json()
     return _region_json(analysis, job.tol)
 
 

@@ -26,8 +26,9 @@ from flint import arb
 
 from .algebra.polys import arb_to_fmpq_interval
 from .algebra.real_algebraic import RealAlgebraic
-from .degree import Degrees
+from .degree import Degrees, Face
 from .envelope import CharacteristicPoint, Preimage, Window, distinct_pairs
+from .frame import IDENTITY, Rotation
 from .sweep import Vertex
 
 __all__ = ["ball_strings", "faces_document", "graph_document", "offset_document",
@@ -70,21 +71,29 @@ def points_document(window: Window, points: Sequence[CharacteristicPoint],
             "points": [point_json(p, digits) for p in points]}
 
 
-def graph_document(degrees: Degrees, digits: int = 12) -> dict[str, Any]:
-    """The ``graph --json`` document: vertices, edges (monotone arcs), faces."""
+def graph_document(degrees: Degrees, digits: int = 12,
+                   frame: Rotation = IDENTITY) -> dict[str, Any]:
+    """The ``graph --json`` document: vertices, edges (monotone arcs), faces.
+
+    When the sweep ran turned (``frame``, :mod:`minkowski_exact.frame`), coordinates are
+    mapped back to the user's, an edge's sample x is a ball like its y, and the document
+    says ``"frame": [c, s]``; "below"/"above" then refer to the sweep's axes.
+    """
     sweep = degrees.sweep
     names = {vid: _vertex_name(vid) for vid in sweep.vertices}
-    vertices = [_vertex_json(names[vid], v, digits)
+    vertices = [_vertex_json(names[vid], v.mapped_back(frame), digits)
                 for vid, v in sweep.vertices.items() if vid[0] == "p"]
     edges = []
     for arc in sweep.arcs:
         below, above = degrees.arc_faces(arc)
         sample = sweep.vertices[arc.sample]
+        seen = sample.mapped_back(frame)
+        x: Any = str(arc.sample_x) if frame.is_identity else list(ball_strings(seen.x, digits))
         edges.append({
             "id": arc.id,
             "source": names[arc.left],
             "target": names[arc.right],
-            "sample": {"x": str(arc.sample_x), "y": list(ball_strings(sample.y, digits)),
+            "sample": {"x": x, "y": list(ball_strings(seen.y, digits)),
                        "params": pairs_json(distinct_pairs(sample.preimages), digits)},
             "y_direction": arc.y_direction,
             "degree_below": below.degree,
@@ -93,23 +102,28 @@ def graph_document(degrees: Degrees, digits: int = 12) -> dict[str, Any]:
             "face_above": above.id,
             "boundary": degrees.is_boundary(arc),
         })
-    return {"window": [str(w) for w in sweep.envelope.window], "vertices": vertices,
-            "edges": edges, "faces": faces_document(degrees)}
+    doc = {"window": [str(w) for w in frame.back_box(sweep.envelope.window)],
+           "vertices": vertices, "edges": edges,
+           "faces": faces_document([f.mapped_back(frame) for f in degrees.faces])}
+    if not frame.is_identity:
+        doc["frame"] = [str(frame.c), str(frame.s)]
+    return doc
 
 
-def faces_document(degrees: Degrees) -> list[dict[str, Any]]:
+def faces_document(faces: Sequence[Face]) -> list[dict[str, Any]]:
     """The ``faces`` of ``graph --json``: id, degree, unbounded, rational sample."""
     return [{"id": f.id, "degree": f.degree, "unbounded": f.unbounded,
              "sample": None if f.sample is None else [str(c) for c in f.sample]}
-            for f in degrees.faces]
+            for f in faces]
 
 
 def offset_document(degrees: Degrees, sides: Sequence[int],
-                    points: Sequence[CharacteristicPoint], digits: int = 12) -> dict[str, Any]:
+                    points: Sequence[CharacteristicPoint], digits: int = 12,
+                    frame: Rotation = IDENTITY) -> dict[str, Any]:
     """The ``offset --json`` document: the graph document, each edge with the ``side`` of
     the curve it offsets (``sides[k]`` of edge k: +1 left, otherwise right), and the
     characteristic points."""
-    doc = graph_document(degrees, digits)
+    doc = graph_document(degrees, digits, frame)
     for edge, side in zip(doc["edges"], sides, strict=True):
         edge["side"] = "left" if side > 0 else "right"
     doc["points"] = [point_json(p, digits) for p in points]

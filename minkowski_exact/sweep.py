@@ -31,7 +31,7 @@ from __future__ import annotations
 import functools
 import itertools
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import TYPE_CHECKING, TypeVar
 
@@ -42,6 +42,7 @@ from .algebra.precision import DEFAULT_PREC_CAP, START_BITS, precision_ladder
 from .algebra.real_algebraic import RealAlgebraic, rational_between
 from .envelope import CharacteristicPoint, Envelope, Preimage
 from .errors import TURN_HINT, InternalConsistencyError, NonGenericError, WindowError
+from .frame import Rotation
 
 # networkx (about 0.2 s to import) is imported where a graph is built, so that the
 # characteristic points alone never load it.
@@ -68,6 +69,17 @@ class Vertex:
     preimages: list[Preimage]
     point: CharacteristicPoint | None = None
     also: tuple[str, ...] = ()
+
+    def mapped_back(self, frame: Rotation) -> Vertex:
+        """The vertex seen from the user's frame when the sweep ran turned by ``frame``
+        (:mod:`minkowski_exact.frame`): balls mapped back, and the turning kinds, which
+        are the sweep's axes', dropped ("regular"); the user's are in the points table."""
+        if frame.is_identity:
+            return self
+        x, y = frame.back_ball(self.x, self.y)
+        kinds = [k for k in (self.kind, *self.also) if not k.startswith("turning_")]
+        return replace(self, x=x, y=y, kind=kinds[0] if kinds else "regular",
+                       also=tuple(kinds[1:]))
 
 
 @dataclass

@@ -240,17 +240,31 @@ def test_equal_circles_exit_4(capsys: pytest.CaptureFixture[str]) -> None:
 UNIT_SQUARE = "t, 0; t in [0,1] | 1, t; t in [0,1] | 1-t, 1; t in [0,1] | 0, 1-t; t in [0,1]"
 
 
-@pytest.mark.parametrize("argv", [["offset", UNIT_SQUARE, "1/4"],
-                                  ["points", UNIT_SQUARE, CIRCLE]])
-def test_axis_parallel_edges_hint_at_a_rotation_not_at_a_radius(
+@pytest.mark.parametrize("argv", [["offset", UNIT_SQUARE, "1/4", "--window", "-1", "2", "-1", "2"],
+                                  ["points", UNIT_SQUARE, CIRCLE, "--window", "-3", "3", "-3",
+                                   "3"]])
+def test_axis_parallel_edges_in_a_window_hint_at_a_rotation_not_at_a_radius(
         argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     """Regression (issue 18): the unit square's horizontal and vertical edges are special
-    only relative to the axes; the hint says so instead of "change a radius"."""
+    only relative to the axes; in a window the hint says so instead of "change a radius"."""
     assert main(argv) == 4
     err = capsys.readouterr().err
     assert "horizontal or vertical straight piece" in err
     hint = next(line for line in err.splitlines() if line.startswith("hint: "))
     assert "rotation" in hint and "(3x - 4y)/5" in hint and "radius" not in hint
+
+
+def test_unit_square_offset_is_answered_without_a_window(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 18: the whole shape is swept in a turned frame; the trimmed offset of the unit
+    square at 1/4 is its rounded outer square and the inner square (two boundary loops)."""
+    assert main(["offset", UNIT_SQUARE, "1/4", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["frame"] == ["3/5", "4/5"]
+    assert sorted(f["degree"] for f in doc["faces"]) == [0, 0, 0, 2, 4, 4, 4, 4]
+    turning = [p for p in doc["points"] if p["kind"].startswith("turning")]
+    # the quarter circles' axis points, on the copies at the corners (user axes)
+    assert len(turning) == 16
 
 
 def test_window_side_through_a_turning_point_exits_2(capsys: pytest.CaptureFixture[str]) -> None:

@@ -166,9 +166,22 @@ def test_pieces_must_join():
         PiecewiseCurve.parse("t, 2*t; t in [0, 1] | 2 + t, 2 + 2*t; t in [0, 1]")
 
 
-def test_axis_parallel_straight_pieces_are_refused_with_a_hint():
-    with pytest.raises(NonGenericError, match="rotate"):
-        minkowski_sum("t, 1/2; t in [0, 1]", "cos(t)/4, sin(t)/4")
+def test_a_horizontal_segment_is_a_stadium_in_a_turned_frame():
+    """Issue 18: an axis-parallel straight piece is special only for the axes; the whole
+    shape is swept turned and mapped back (the same faces as the slanted segment below)."""
+    s = minkowski_sum("t, 1/2; t in [0, 1]", "cos(t)/4, sin(t)/4")
+    assert not s.frame.is_identity
+    assert sorted(f.degree for f in s.faces()) == [0, 0, 1, 1, 2]
+    assert [s.degree_at(z) for z in (("1/2", "1/2"), ("1/2", "5/8"), ("-1/8", "1/2"))] == [
+        2, 2, 1]
+    with pytest.raises(OnEnvelopeError, match=r"\(1/2, 3/4\)"):  # in the user's frame
+        s.degree_at(("1/2", "3/4"))
+
+
+def test_axis_parallel_straight_pieces_in_a_window_are_refused_with_a_hint():
+    with pytest.raises(NonGenericError, match="straight piece") as refused:
+        minkowski_sum("t, 1/2; t in [0, 1]", "cos(t)/4, sin(t)/4", (-1, 2, -1, 2))
+    assert "turn both curves and the window" in refused.value.hint
 
 
 def test_a_single_segment_is_a_stadium():

@@ -443,9 +443,26 @@ class MpolyEvaluator:
             term = g(t)
             for x, e in zip(xs, key, strict=True):
                 if e:
-                    term *= x**e
+                    term *= _ball_power(x, e)
             total += term
         return total
+
+
+def _ball_power(x: arb, e: int) -> arb:
+    """x^e by squaring: python-flint's ``arb ** int`` is a real power, NaN for a ball
+    that contains 0 (a parameter 0 of a chart at infinity, a symmetric box).
+
+    >>> _ball_power(arb(0, 1e-3), 3).contains(0), _ball_power(arb(2), 10)
+    (True, 1024.00000000000)
+    """
+    out, base = arb(1), x
+    while e:
+        if e & 1:
+            out *= base
+        e >>= 1
+        if e:
+            base *= base
+    return out
 
 
 class HomogeneousComposition:

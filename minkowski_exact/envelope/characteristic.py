@@ -29,8 +29,9 @@ from flint import fmpz_mpoly
 
 from ..algebra.polys import irreducible_factors, mpoly_ring, squarefree_part, to_fmpz_poly
 from ..algebra.real_algebraic import RealAlgebraic
-from ..convolution import RING_NAMES, Chart
+from ..convolution import RING_NAMES, Chart, Normal
 from ..errors import NonGenericError, WindowError
+from ..frame import Rotation
 from .geometry import LocalGeometry
 from .pieces import Pieces, end_value, has_bounded_range, is_end_copy
 from .records import FoundPoint, Preimage
@@ -85,17 +86,17 @@ class LocalSearch:
         for ca, cb in self.pieces.pieces:
             jac = self.pieces.jacobian(ca, cb)
             found.extend(self._border_points(ca, cb, jac))
-            if is_end_copy(ca, cb):
-                self.progress(f"end copy ({ca.label}, {cb.label})")
-                found.extend(self._copy_turning_points(ca, cb, jac, critical))
-                continue
-            self.progress(f"turning points and cusps ({ca.label}, {cb.label})")
-            found.extend(self._endpoints(ca, cb, jac))
+            copy = is_end_copy(ca, cb)
+            self.progress(f"end copy ({ca.label}, {cb.label})" if copy
+                          else f"turning points and cusps ({ca.label}, {cb.label})")
             for kind, normal in (("turning_horizontal", "y"), ("turning_vertical", "x")):
-                for pre in self.turning_pairs(ca, cb, normal):
+                for pre in self._turning_pairs_of(ca, cb, jac, normal):
                     critical.append(CriticalPair(kind, pre))
                     if solver.in_window(pre):
                         found.append(FoundPoint(kind, [pre]))
+            if copy:
+                continue
+            found.extend(self._endpoints(ca, cb, jac))
             for pre in self.cusp_pairs(ca, cb):
                 critical.append(CriticalPair("cusp", pre))
                 if solver.in_window(pre):
@@ -110,12 +111,52 @@ class LocalSearch:
         found.extend(self._copy_ends())
         return LocalPoints(found, critical)
 
-    def turning_pairs(self, ca: Chart, cb: Chart, normal: str,
+    def turning_points(self, axes: Rotation) -> list[FoundPoint]:
+        """The turning points in the window relative to the user's axes, seen from a sweep
+        frame turned by ``axes`` (:mod:`minkowski_exact.frame`): Γ's tangent is normal to
+        the user's y-axis (``turning_horizontal``) or x-axis. A straight piece parallel to
+        that axis gives a whole segment of such points, none of them isolated: none.
+
+        >>> from flint import fmpq
+        >>> from minkowski_exact.convolution import MinkowskiSum
+        >>> from minkowski_exact.curves import Curve
+        >>> from minkowski_exact.frame import IDENTITY, ROTATIONS
+        >>> ellipse = ROTATIONS[1].turn_curve(Curve.ellipse(2, 1))  # x = 2(1 - t²)/(1 + t²)
+        >>> tube = Pieces(ellipse, Curve.circle(fmpq(1, 4)), MinkowskiSum())
+        >>> window = (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))
+        >>> search = LocalSearch(PieceSolver(LocalGeometry(tube), window))
+        >>> def vertical_at(axes):  # the ellipse's parameters of the vertical tangents
+        ...     return {str(p.preimages[0].u.as_rational()) for p in
+        ...             search.turning_points(axes) if p.kind == "turning_vertical"}
+        >>> vertical_at(IDENTITY), vertical_at(ROTATIONS[1])  # the sweep's axes, the user's
+        ({'None'}, {'0'})
+        """
+        found: list[FoundPoint] = []
+        for ca, cb in self.pieces.pieces:
+            jac = self.pieces.jacobian(ca, cb)
+            for kind, axis in (("turning_horizontal", "y"), ("turning_vertical", "x")):
+                found += [FoundPoint(kind, [pre])
+                          for pre in self._turning_pairs_of(ca, cb, jac, axes.normal(axis))
+                          if self.solver.in_window(pre)]
+        return found
+
+    def _turning_pairs_of(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
+                          normal: Normal) -> list[Preimage]:
+        """The turning pairs of a main piece or of an end copy."""
+        if is_end_copy(ca, cb):
+            return self._copy_turning_pairs(ca, cb, jac, normal)
+        return self.turning_pairs(ca, cb, normal)
+
+    def turning_pairs(self, ca: Chart, cb: Chart, normal: Normal,
                       in_window_only: bool = True) -> list[Preimage]:
         """The pairs of a piece where Γ's tangent is horizontal (``normal`` "y") or
-        vertical ("x"): both curves' tangents are, univariate conditions whose squarefree
-        parts have the same zeros, and simple ones (t**4 gives a triple root otherwise)."""
+        vertical ("x") or normal to a direction (p, q): both curves' tangents are,
+        univariate conditions whose squarefree parts have the same zeros, and simple ones
+        (t**4 gives a triple root otherwise). A straight piece along the normal's
+        perpendicular (a condition that vanishes identically) has none isolated."""
         fa, fb = (squarefree_part(p) for p in self.pieces.convolution.turning(ca, cb, normal))
+        if fa.is_zero() or fb.is_zero():
+            return []
         return self.solver.solve(fa, fb, ca, cb, in_window_only=in_window_only)
 
     def cusp_pairs(self, ca: Chart, cb: Chart, in_window_only: bool = True) -> list[Preimage]:
@@ -145,17 +186,16 @@ class LocalSearch:
             )
         return kx, ky
 
-    def _copy_turning_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
-                             critical: list[CriticalPair]) -> Iterator[FoundPoint]:
-        """Turning points of an end copy: the moving curve's tangent is horizontal or
-        vertical (the copy is a translated, or for products a scaled and rotated, copy of
-        a regular curve, so it has no cusps; its inflections are not characteristic)."""
-        for kind, normal in (("turning_horizontal", "y"), ("turning_vertical", "x")):
-            fu, fv = self.pieces.convolution.turning(ca, cb, normal)
-            for pre in self.solver.solve(squarefree_part(fv if ca.end else fu), jac, ca, cb):
-                critical.append(CriticalPair(kind, pre))
-                if self.solver.in_window(pre):
-                    yield FoundPoint(kind, [pre])
+    def _copy_turning_pairs(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
+                            normal: Normal) -> list[Preimage]:
+        """Turning pairs of an end copy: the moving curve's tangent is normal to ``normal``
+        (the copy is a translated, or for products a scaled and rotated, copy of a regular
+        curve, so it has no cusps; its inflections are not characteristic)."""
+        fu, fv = self.pieces.convolution.turning(ca, cb, normal)
+        moving = squarefree_part(fv if ca.end else fu)
+        if moving.is_zero():
+            return []
+        return self.solver.solve(moving, jac, ca, cb)
 
     def _endpoints(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
         """Where an arc of J = 0 reaches the end of a bounded parameter range: Γ ends

@@ -16,7 +16,7 @@ are the fiber points. Points told apart by their y balls need no system.
 
 from __future__ import annotations
 
-from flint import arb, fmpq, fmpz_mpoly
+from flint import arb, fmpq, fmpq_mat, fmpz_mpoly
 
 from ..algebra.krawczyk import box_to_arb, krawczyk_unique
 from ..algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, substitute
@@ -63,6 +63,8 @@ class Coincidence:
                    all_roots: list[RealAlgebraic]) -> bool:
         """Whether two fiber points of the line x = ``line`` are one point of the plane."""
         check_deadline()
+        if all(value.is_rational() for value in (p.u, p.v, q.u, q.v)):
+            return self._same_rational_point(p, q, line)
         system = None
         for bits in precision_ladder(self.prec_cap):
             _, yp = self.geometry.point_ball(p, bits)
@@ -86,6 +88,35 @@ class Coincidence:
             "two branches of the envelope touch without crossing (tangential self-contact) "
             f"near x ≈ {float(line):.6g}"
         )
+
+    def _same_rational_point(self, p: Preimage, q: Preimage, line: RealAlgebraic) -> bool:
+        """Two fiber points whose parameters are all rational (straight pieces with
+        rational directions give them): their points compared exactly, and a common
+        point accepted only if the pair system is regular there, exactly (the branches
+        cross), as the Krawczyk test would demand. Exact points need no box, which a
+        rational root's isolating interval (a single point) could not give."""
+        if self._rational_point(p) != self._rational_point(q):
+            return False
+        system, fixed = self._pair_system(p, q)
+        values = {"u1": p.u, "v1": p.v, "u2": q.u, "v2": q.v}
+        at = {name: value.as_rational() for name, value in values.items()}
+        unknowns = [name for name in values if name not in fixed]
+        jacobian = fmpq_mat([[_rational_value(e.derivative(name), at) for name in unknowns]
+                             for e in system])
+        if jacobian.det() != 0:
+            return True
+        raise NonGenericError(
+            "two branches of the envelope touch without crossing (tangential self-contact) "
+            f"near x ≈ {float(line):.6g}"
+        )
+
+    def _rational_point(self, pre: Preimage) -> tuple[fmpq, fmpq]:
+        """f(u, v) exactly, for rational u and v."""
+        at = {"u1": pre.u.as_rational(), "v1": pre.v.as_rational()}
+        nx, ny, den = (_rename(e, "u1", "v1") for e in self.pieces.map(pre.chart_a,
+                                                                         pre.chart_b))
+        d = _rational_value(den, at)
+        return _rational_value(nx, at) / d, _rational_value(ny, at) / d
 
     def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
                          line: RealAlgebraic, all_roots: list[RealAlgebraic], bits: int) -> bool:
@@ -145,13 +176,33 @@ def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
     return _PAIR_RING.from_dict(out)
 
 
+def _rational_value(p: fmpz_mpoly, at: dict[str, fmpq | None]) -> fmpq:
+    """The exact value of a polynomial of the pair ring (or of (u, v) renamed into it)
+    at rational values of its variables."""
+    names = p.context().names()
+    total = fmpq(0)
+    for monom, c in p.terms():
+        term = fmpq(c)
+        for name, e in zip(names, monom, strict=True):
+            if e:
+                value = at[name]
+                assert value is not None, "rational parameters only"
+                term *= value**e
+        total += term
+    return total
+
+
 def _interval(value: RealAlgebraic, isolating: tuple[fmpq, fmpq],
               bits: int) -> tuple[fmpq, fmpq]:
-    """The current interval of ``value``; a rational value (a point) is widened inside
-    ``isolating`` by a margin that shrinks with ``bits``, as the irrational ones do."""
+    """The current interval of ``value``, widened inside ``isolating`` to a width of about
+    2^-bits when it is narrower: a rational value is a point, and an irrational one may
+    carry a far finer refinement from earlier steps; a box much narrower than the working
+    precision (or much narrower in one unknown than in the others) defeats the Krawczyk
+    test. Inside the isolating box the pair stays the only solution of its own system."""
     lo, hi = value.lo, value.hi
-    if lo < hi:
+    target = fmpq(1, 2**bits)
+    if hi - lo >= target:
         return lo, hi
     a, b = isolating
-    margin = min((lo - a) / 2, (b - hi) / 2, fmpq(1, 2 ** (bits // 2)))
+    margin = min((lo - a) / 2, (b - hi) / 2, (target - (hi - lo)) / 2)
     return lo - margin, hi + margin

@@ -42,6 +42,7 @@ from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, MinkowskiSum
 from ..curves import Curve, PiecewiseCurve
 from ..errors import PrecisionCapError
+from ..frame import Rotation
 from ..limits import check_deadline
 from ..options import Options
 from .characteristic import LocalSearch
@@ -76,7 +77,8 @@ class Envelope:
       :attr:`prec_cap`, :attr:`charts_a`, :attr:`charts_b`, :attr:`chart_pairs`,
       :attr:`joints`, :meth:`map`, :meth:`jacobian`, :meth:`implicit_equation`,
       :meth:`image_box`;
-    * points and lines: :meth:`characteristic_points`, :meth:`critical_preimages`,
+    * points and lines: :meth:`characteristic_points` (:meth:`points_for_axes` for a
+      user in another frame), :meth:`critical_preimages`,
       :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`, :meth:`solve`,
       :meth:`in_window`;
     * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
@@ -185,13 +187,36 @@ class Envelope:
 
     @cached_property
     def _points(self) -> list[CharacteristicPoint]:
-        found = list(self.search.points.found)
+        return self._merge([*self.search.points.found, *self._self_intersections])
+
+    @cached_property
+    def _self_intersections(self) -> list[FoundPoint]:
+        found = []
         for k, line_groups in self.fibers.candidate_fibers.items():
             for group in line_groups:
                 if len(distinct_pairs(group, self.joints)) > 1 and self.in_window(group[0]):
                     found.append(FoundPoint("self_intersection", group,
                                             self.lines.line_roots[k]))
-        return self._merge(found)
+        return found
+
+    def points_for_axes(self, axes: Rotation) -> list[CharacteristicPoint]:
+        """The characteristic points for a user whose axes this frame turned by ``axes``
+        (:mod:`minkowski_exact.frame`): the turning points relative to the user's axes,
+        coordinates in the user's frame, and no exact x (which is the sweep's).
+
+        The other kinds do not depend on the axes, and the generating pairs (u, v) do not
+        change under a rotation, so they are the sweep's own records.
+        """
+        if axes.is_identity:
+            return self.characteristic_points()
+        found = [f for f in (*self.search.points.found, *self._self_intersections)
+                 if not f.kind.startswith("turning_")]
+        points = self._merge([*found, *self.search.turning_points(axes)])
+        for p in points:
+            p.x, p.y = axes.back_ball(p.x, p.y)
+            p.x_exact = None
+        points.sort(key=lambda c: (float(c.x.mid()), float(c.y.mid())))  # display order only
+        return points
 
     def _merge(self, found: list[FoundPoint]) -> list[CharacteristicPoint]:
         """One record per point of the plane: records sharing a preimage are merged."""
