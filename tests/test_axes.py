@@ -1,0 +1,241 @@
+"""Input in any position (issue 18): shapes drawn on the axes, swept in a turned frame.
+
+Rectilinear shapes ⊕ a circle or an ellipse have closed forms: for a simple polygon with
+right-angle corners (c convex, k reflex) and a pen radius r below half its narrowest part,
+the tube {z : dist(z, ∂P) ≤ r} has area 2rL + (c + k)(π/4 − 1)r² (L the perimeter; for a
+w × h rectangle this is 4r(w + h) + (π − 4)r²), and with the ellipse pen of semi-axes
+(a, b) a rectangle's {z : z + E meets ∂R} has area 4bw + 4ah + (π − 4)ab. Every face's
+degree is checked against an independent count of the pairs: the intersections of the
+translated pen z − β with the polygon's edges (SymPy's exact real roots).
+
+Glyph outlines are those of DejaVu Sans as the font gives them (``tests/data``, read once
+with fontTools by ``tests/data/make_glyphs.py``; licence ``tests/data/DejaVu-LICENSE.txt``):
+extrema on joints, axis-parallel stems. Their tube is compared with pyclipper's integer
+round offset of a dense sampling, and their degrees with an independent count of the t
+with |z − α(t)| = r.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+from fractions import Fraction
+from pathlib import Path
+
+import pyclipper
+import pytest
+import sympy as sp
+from flint import fmpq
+
+from minkowski_exact import NonGenericError, OnEnvelopeError, minkowski_sum
+from minkowski_exact.curves import Curve, PiecewiseCurve
+from minkowski_exact.frame import ROTATIONS
+
+T = sp.symbols("t")
+GLYPHS = json.loads((Path(__file__).parent / "data" / "dejavu_sans_glyphs.json").read_text())
+TURN = ROTATIONS[1]  # the first rotation the analysis tries: (3/5, 4/5)
+R = Fraction(1, 4)
+PEN_RADIUS = Fraction(1, 50)  # em
+
+
+def polygon(points: list[tuple[int, int]]) -> str:
+    """A closed polygon as a piecewise spec, one straight piece per edge."""
+    edges = []
+    for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True):
+        edges.append(f"{x0} + ({x1 - x0})*t, {y0} + ({y1 - y0})*t; t in [0, 1]")
+    return " | ".join(edges)
+
+
+SQUARE = [(0, 0), (1, 0), (1, 1), (0, 1)]
+RECTANGLE = [(0, 0), (2, 0), (2, 1), (0, 1)]
+L_SHAPE = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+
+
+def edge_pen_count(points: list[tuple[int, int]], a: Fraction, b: Fraction,
+                   z: tuple[Fraction, Fraction]) -> int:
+    """How many (u, v) give α(u) + β(v) = z for the polygon α and the ellipse β with
+    semi-axes (a, b) centred at 0: the points of the edges on the ellipse z − β (each
+    edge t in [0, 1), so that a vertex counts once), exact real roots from SymPy."""
+    zx, zy = (sp.Rational(c.numerator, c.denominator) for c in z)
+    a_, b_ = sp.Rational(a.numerator, a.denominator), sp.Rational(b.numerator, b.denominator)
+    count = 0
+    for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True):
+        x, y = x0 + (x1 - x0) * T, y0 + (y1 - y0) * T
+        conic = sp.Poly(sp.expand(((x - zx) / a_) ** 2 + ((y - zy) / b_) ** 2 - 1), T)
+        count += sum(1 for root in sp.real_roots(conic) if 0 <= root < 1)
+    return count
+
+
+def _as_fraction(c: fmpq) -> Fraction:
+    return Fraction(int(c.p), int(c.q))
+
+
+@pytest.mark.parametrize(("points", "pen", "area"), [
+    (SQUARE, (R, R), 4 * R * 2 + (math.pi - 4) * R * R),
+    (RECTANGLE, (R, R), 4 * R * 3 + (math.pi - 4) * R * R),
+    (RECTANGLE, (R, R / 2), 4 * (R / 2) * 2 + 4 * R * 1 + (math.pi - 4) * R * (R / 2)),
+    (L_SHAPE, (R, R), 2 * R * 8 + 6 * (math.pi / 4 - 1) * R * R),
+], ids=["square+circle", "rectangle+circle", "rectangle+ellipse", "L+circle"])
+def test_rectilinear_shape_plus_pen(points, pen, area):
+    """Axis-parallel edges, extrema on every joint: answered without a window, every face
+    degree equal to the independent count at its sample, the tube's area the closed form
+    and its shape an annulus (one component with one hole)."""
+    a, b = pen
+    s = minkowski_sum(polygon(points), f"{a}*cos(t), {b}*sin(t)")
+    assert s.frame == TURN  # the user's axes are special; the first rotation is not
+    faces = s.faces()
+    inside = [f for f in faces if not f.unbounded]
+    for face in inside:
+        z = tuple(_as_fraction(c) for c in face.inside_sample)
+        assert face.degree == edge_pen_count(points, a, b, z), face
+    corners = len(points)
+    assert sorted(f.degree for f in inside) == [0, 0, 2] + [4] * corners
+    tol = 1e-5
+    region = s.region(tol)
+    assert region.geom_type == "Polygon" and len(region.interiors) == 1
+    assert abs(region.area - area) <= 4 * tol * region.length
+
+
+def test_turned_square_gives_the_turned_results():
+    """The square turned by the user by (3/5, 4/5) is generic in its own axes; the square
+    as drawn is swept in exactly that frame: equal generating pairs (exact algebraic
+    numbers) of every point whose kind does not depend on the axes, equal face degrees,
+    face samples equal after mapping back, equal degrees at turned points."""
+    pen = "cos(t)/4, sin(t)/4"
+    square = PiecewiseCurve.parse(polygon(SQUARE))
+    drawn = minkowski_sum(square, pen)
+    turned = minkowski_sum(TURN.turn_curve(square), TURN.turn_curve(Curve.parse(pen)))
+    assert turned.frame.is_identity and drawn.frame == TURN
+
+    def invariant(analysis):
+        records = []
+        for p in analysis.characteristic_points():
+            kinds = sorted(k for k in p.kinds if not k.startswith("turning"))
+            if kinds:
+                records.append((kinds, sorted((str(q.u), str(q.v)) for q in p.pairs)))
+        return sorted(records)
+
+    assert invariant(drawn) == invariant(turned) != []
+    assert [(f.degree, f.sample) for f in drawn.faces()] == [
+        (f.degree, None if f.sample is None else TURN.back_point(f.sample))
+        for f in turned.faces()]
+    rng = random.Random(18)
+    for _ in range(10):
+        z = (fmpq(rng.randint(-60, 160), 100), fmpq(rng.randint(-60, 160), 100))
+        try:
+            expected = turned.degree_at(TURN.turn_point(z))
+        except OnEnvelopeError:
+            continue
+        assert drawn.degree_at(z) == expected
+
+
+STADIUM = ("t, -1/2; t in [-1, 1] | 1 + sin(t)/2, -cos(t)/2; t in [0, pi] | "
+           "-t, 1/2; t in [-1, 1] | -1 - sin(t)/2, cos(t)/2; t in [0, pi]")
+
+
+def test_turning_points_are_relative_to_the_users_axes():
+    """A stadium on the axes ⊕ circle of radius 1/4, swept turned: the vertical tangents
+    in the user's frame are the four points (±(3/2 ± 1/4), 0) of the offsets' round ends;
+    the horizontal straight parts have no isolated turning point."""
+    s = minkowski_sum(STADIUM, "cos(t)/4, sin(t)/4")
+    assert s.frame == TURN
+    vertical = [p for p in s.characteristic_points() if p.kind == "turning_vertical"]
+    expected = [fmpq(-7, 4), fmpq(-5, 4), fmpq(5, 4), fmpq(7, 4)]
+    assert len(vertical) == 4
+    for p, x in zip(sorted(vertical, key=lambda p: float(p.x.mid())), expected, strict=True):
+        assert p.x.contains(x) and p.y.contains(0) and p.x.rad() < 1e-15
+
+def test_windowed_axis_parallel_shape_is_refused_with_the_windowed_hint():
+    """A user window keeps the user's axes (turning the window's sides into the sweep is
+    not built): the rectangle ⊕ circle cut through its straight parts is refused, with
+    the hint to turn curves and window, never "change a radius"."""
+    with pytest.raises(NonGenericError) as refused:
+        minkowski_sum(polygon(RECTANGLE), "cos(t)/4, sin(t)/4", (-1, 1, "-1/2", "3/2"))
+    assert "window" in refused.value.hint and "radius" not in refused.value.hint
+
+
+# -- glyphs -----------------------------------------------------------------------------------
+
+
+def glyph_pieces(char: str, contour: int) -> list[list[tuple[Fraction, Fraction]]]:
+    return [[(Fraction(x), Fraction(y)) for x, y in piece]
+            for piece in GLYPHS["glyphs"][char][contour]]
+
+
+def glyph_curve(char: str, contour: int) -> PiecewiseCurve:
+    return PiecewiseCurve(tuple(
+        Curve.bezier([(fmpq(x.numerator, x.denominator), fmpq(y.numerator, y.denominator))
+                      for x, y in piece]) for piece in glyph_pieces(char, contour)))
+
+
+def bezier_point(piece: list[tuple[Fraction, Fraction]], t: float) -> tuple[float, float]:
+    if len(piece) == 2:
+        (x0, y0), (x1, y1) = piece
+        return float(x0 + (x1 - x0) * Fraction(t)), float(y0 + (y1 - y0) * Fraction(t))
+    (x0, y0), (x1, y1), (x2, y2) = piece
+    s = 1 - t
+    return (float(s * s * x0 + 2 * s * t * x1 + t * t * x2),
+            float(s * s * y0 + 2 * s * t * y1 + t * t * y2))
+
+
+def clipper_tube(pieces, radius: float, samples: int = 400) -> tuple[float, int, int]:
+    """Area, outer rings and holes of pyclipper's round offset of the closed polyline
+    (both sides: the tube of the contour) of a dense sampling, in integer units."""
+    scale = 2**30
+    path = [(round(x * scale), round(y * scale))
+            for piece in pieces for k in range(samples)
+            for x, y in [bezier_point(piece, k / samples)]]
+    offset = pyclipper.PyclipperOffset(arc_tolerance=radius * scale * 1e-5)
+    offset.AddPath(path, pyclipper.JT_ROUND, pyclipper.ET_CLOSEDLINE)
+    rings = offset.Execute(radius * scale)
+    areas = [pyclipper.Area(ring) / scale**2 for ring in rings]
+    return sum(areas), sum(a > 0 for a in areas), sum(a < 0 for a in areas)
+
+
+def tube_count(pieces, radius: Fraction, z: tuple[Fraction, Fraction]) -> int:
+    """How many t (each piece on [0, 1)) have |z − α(t)| = radius, exactly (SymPy)."""
+    count = 0
+    zx, zy = (sp.Rational(c.numerator, c.denominator) for c in z)
+    r = sp.Rational(radius.numerator, radius.denominator)
+    for piece in pieces:
+        ctrl = [(sp.Rational(x.numerator, x.denominator), sp.Rational(y.numerator,
+                                                                       y.denominator))
+                for x, y in piece]
+        n = len(ctrl) - 1
+        x = sum(sp.binomial(n, i) * (1 - T) ** (n - i) * T**i * c[0]
+                for i, c in enumerate(ctrl))
+        y = sum(sp.binomial(n, i) * (1 - T) ** (n - i) * T**i * c[1]
+                for i, c in enumerate(ctrl))
+        poly = sp.Poly(sp.expand((x - zx) ** 2 + (y - zy) ** 2 - r**2), T)
+        count += sum(1 for root in sp.real_roots(poly) if 0 <= root < 1)
+    return count
+
+
+@pytest.mark.parametrize(("char", "contour"), [("O", 0), ("o", 1), ("e", 0), ("l", 0),
+                                               ("H", 0)])
+def test_glyph_contour_as_the_font_gives_it(char, contour):
+    """A DejaVu Sans contour ⊕ circle of radius 1/50 em, not turned by the test: the
+    region's area within 1e-3 of pyclipper's, the same rings and holes, and the degree
+    at points near the contour equal to the independent count."""
+    pieces = glyph_pieces(char, contour)
+    s = minkowski_sum(glyph_curve(char, contour), Curve.circle(fmpq(1, 50)))
+    region = s.region(1e-5)
+    area, outer, holes = clipper_tube(pieces, float(PEN_RADIUS))
+    assert region.area == pytest.approx(area, rel=1e-3)
+    polygons = list(getattr(region, "geoms", [region]))
+    assert (len(polygons), sum(len(p.interiors) for p in polygons)) == (outer, holes)
+    rng = random.Random(ord(char))
+    checked = 0
+    for _ in range(12):
+        piece = rng.choice(pieces)
+        t = Fraction(rng.randint(0, 64), 64)
+        x, y = (Fraction(c).limit_denominator(10**6) for c in bezier_point(piece, float(t)))
+        z = (x + Fraction(rng.randint(-40, 40), 1000), y + Fraction(rng.randint(-40, 40), 1000))
+        try:
+            degree = s.degree_at(z)
+        except OnEnvelopeError:
+            continue
+        assert degree == tube_count(pieces, PEN_RADIUS, z), z
+        checked += 1
+    assert checked >= 10
