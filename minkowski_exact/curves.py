@@ -29,6 +29,7 @@ import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import cached_property
 from math import comb
 from typing import TYPE_CHECKING, Any, TypeAlias
 
@@ -289,6 +290,11 @@ class Curve:
         self.check_regular()
 
     def __hash__(self) -> int:
+        return self._hash
+
+    @cached_property
+    def _hash(self) -> int:
+        # Computed once: charts keyed by their curve are hashed in every inner loop.
         return hash(
             (
                 str(self.X),

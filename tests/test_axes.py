@@ -23,10 +23,13 @@ import random
 from fractions import Fraction
 from pathlib import Path
 
+import networkx as nx
 import pyclipper
 import pytest
 import sympy as sp
 from flint import fmpq
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from minkowski_exact import NonGenericError, OnEnvelopeError, minkowski_sum
 from minkowski_exact.curves import Curve, PiecewiseCurve
@@ -239,3 +242,56 @@ def test_glyph_contour_as_the_font_gives_it(char, contour):
         assert degree == tube_count(pieces, PEN_RADIUS, z), z
         checked += 1
     assert checked >= 10
+
+
+# -- randomized ------------------------------------------------------------------------------
+
+
+def histogram_polygon(heights: list[int]) -> list[tuple[int, int]]:
+    """The rectilinear polygon under a staircase: unit columns of the given heights on
+    y = 0 (equal neighbours merged, so no two consecutive edges are collinear)."""
+    top: list[tuple[int, int]] = []
+    for k in range(len(heights) - 1, -1, -1):
+        h = heights[k]
+        if top and top[-1][1] == h:
+            top[-1] = (k, h)
+        else:
+            top += [(k + 1, h), (k, h)]
+    return [(0, 0), (len(heights), 0), *top]
+
+
+@settings(max_examples=max(1, settings.default.max_examples // 10), deadline=None)
+@given(heights=st.lists(st.integers(1, 3), min_size=1, max_size=4),
+       pen=st.sampled_from([(R, R), (R, R / 2), (Fraction(1, 5), Fraction(1, 3))]))
+def test_random_rectilinear_polygons(heights, pen):
+    """Random staircase polygons (axis-parallel edges only, extrema on every joint) ⊕ a
+    circle or an ellipse: answered in a turned frame, every face degree even and equal to
+    the independent count at its sample, the embedding's faces satisfying Euler's formula,
+    and the same faces as for the polygon turned by the user (samples mapped back)."""
+    a, b = pen
+    points = histogram_polygon(heights)
+    spec = polygon(points)
+    s = minkowski_sum(spec, f"{a}*cos(t), {b}*sin(t)")
+    assert not s.frame.is_identity
+    for face in s.faces():
+        if face.unbounded:
+            continue
+        z = tuple(_as_fraction(c) for c in face.inside_sample)
+        assert face.degree % 2 == 0
+        assert face.degree == edge_pen_count(points, a, b, z)
+    graph = s.graph()
+    seen: set = set()
+    cycles = 0
+    for v, w in graph.edges():
+        if (v, w) not in seen:
+            graph.traverse_face(v, w, mark_half_edges=seen)
+            cycles += 1
+    skeleton = nx.Graph(list(graph.edges()))
+    skeleton.add_nodes_from(graph.nodes())  # the attributes (balls) are not copied
+    components = nx.number_connected_components(skeleton)
+    assert graph.number_of_nodes() - graph.number_of_edges() // 2 + cycles == 2 * components
+    turned = minkowski_sum(s.frame.turn_curve(PiecewiseCurve.parse(spec)),
+                           s.frame.turn_curve(Curve.parse(f"{a}*cos(t), {b}*sin(t)")))
+    assert [(f.degree, f.sample) for f in s.faces()] == [
+        (f.degree, None if f.sample is None else s.frame.back_point(f.sample))
+        for f in turned.faces()]

@@ -449,12 +449,14 @@ class MpolyEvaluator:
 
 
 def _ball_power(x: arb, e: int) -> arb:
-    """x^e by squaring: python-flint's ``arb ** int`` is a real power, NaN for a ball
-    that contains 0 (a parameter 0 of a chart at infinity, a symmetric box).
+    """x^e: python-flint's ``arb ** int`` is a real power, NaN for a ball that contains 0
+    (a parameter 0 of a chart at infinity, a symmetric box); that case is squared out.
 
     >>> _ball_power(arb(0, 1e-3), 3).contains(0), _ball_power(arb(2), 10)
     (True, 1024.00000000000)
     """
+    if not x.contains(0):
+        return x**e
     out, base = arb(1), x
     while e:
         if e & 1:
