@@ -9,7 +9,7 @@ degree is checked against an independent count of the pairs: the intersections o
 translated pen z − β with the polygon's edges (SymPy's exact real roots).
 
 Glyph outlines are those of DejaVu Sans as the font gives them (``tests/data``, read once
-with fontTools by ``tests/data/make_glyphs.py``; licence ``tests/data/DejaVu-LICENSE.txt``):
+with fontTools by ``python -m tests.data.make_glyphs``; licence ``tests/data/DejaVu-LICENSE.txt``):
 extrema on joints, axis-parallel stems. Their tube is compared with pyclipper's integer
 round offset of a dense sampling, and their degrees with an independent count of the t
 with |z − α(t)| = r.
