@@ -305,10 +305,12 @@ class MinkowskiSumAnalysis:
 
         Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ.
         """
+        if self.frame.is_identity:
+            return degree_at(self.envelope, point)
         x, y = (to_fmpq(c) for c in point)
         try:
             return degree_at(self.envelope, self.frame.turn_point((x, y)))
-        except OnEnvelopeError as exc:
+        except OnEnvelopeError as exc:  # its message has the sweep's coordinates
             raise OnEnvelopeError(f"the point ({x}, {y}) lies on the envelope") from exc
 
     @_limited

@@ -105,6 +105,7 @@ class Envelope:
         self.geometry = LocalGeometry(self.pieces, self.options.prec_cap)
         self.solver = PieceSolver(self.geometry, self.window)
         self.search = LocalSearch(self.solver, self.progress)
+        self._points_by_axes: dict[Rotation, list[CharacteristicPoint]] = {}
 
     def progress(self, message: str) -> None:
         """Report a step to the user's callback; every step is also a point where the
@@ -209,6 +210,11 @@ class Envelope:
         """
         if axes.is_identity:
             return self.characteristic_points()
+        if axes not in self._points_by_axes:
+            self._points_by_axes[axes] = self._points_seen_from(axes)
+        return list(self._points_by_axes[axes])
+
+    def _points_seen_from(self, axes: Rotation) -> list[CharacteristicPoint]:
         found = [f for f in (*self.search.points.found, *self._self_intersections)
                  if not f.kind.startswith("turning_")]
         points = self._merge([*found, *self.search.turning_points(axes)])
