@@ -87,6 +87,27 @@ def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
     return float((h + slack + scale * _FLOAT_ROUNDING).upper()) * (1 + 1e-15)
 
 
+def _is_straight(pair: Preimage) -> bool:
+    """Whether the arc of Γ through a pair is a straight segment, exactly: on an end copy
+    the moving curve is straight (the copy is a translate, or for products a similar copy);
+    on a main piece one curve is, so J(u, v) = 0 pins the other curve's parameter
+    (J depends on it alone: the tangents must be parallel) and the arc is a translate (or a
+    similar copy) of the straight piece. A straight piece ⊕ a pen makes such arcs."""
+    a, b = pair.chart_a, pair.chart_b
+    if a.end or b.end:
+        return (b if a.end else a).curve.has_linear_component()
+    return a.curve.has_linear_component() or b.curve.has_linear_component()
+
+
+def _vertex_bound(knots: list[_Knot]) -> float:
+    """Hausdorff bound between a straight arc through exact points P_k (in that order) and
+    the polyline of their float midpoints: each vertex moves by at most its enclosure's
+    radii and its rounding, and so does every point of the piecewise-linear path."""
+    slack = max(((kn.x.rad() + kn.y.rad()) * 2 for kn in knots), key=float)
+    scale = max(abs(c).upper() for kn in knots for c in (kn.x, kn.y))
+    return float((slack + scale * _FLOAT_ROUNDING).upper()) * (1 + 1e-15)
+
+
 class _ArcApproximator:
     def __init__(self, sweep: Sweep, arc: Arc, tol: float):
         self.sweep, self.arc, self.tol = sweep, arc, tol
@@ -246,6 +267,11 @@ class _ArcApproximator:
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
         sample = self._normalized(self.knot_at(self.arc.sample_x, self.arc.sample_pair))
         knots = [left, sample, right]
+        if _is_straight(self.arc.sample_pair):
+            bound = _vertex_bound(knots)
+            if bound <= self.tol:
+                points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
+                return Polyline(self.arc, points, 1, bound)
         bound = 0.0
         k = 0
         while k < len(knots) - 1:

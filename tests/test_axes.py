@@ -295,3 +295,18 @@ def test_random_rectilinear_polygons(heights, pen):
     assert [(f.degree, f.sample) for f in s.faces()] == [
         (f.degree, None if f.sample is None else s.frame.back_point(f.sample))
         for f in turned.faces()]
+
+
+def test_straight_arcs_are_one_segment_on_the_exact_offset_line():
+    """A straight piece ⊕ a pen gives straight arcs of Γ (J = 0 pins the pen's parameter):
+    their polyline is their two ends and the sample, all three on one of the square's
+    offset lines x, y ∈ {−1/4, 1/4, 3/4, 5/4} within the certified bound."""
+    s = minkowski_sum(polygon(SQUARE), "cos(t)/4, sin(t)/4")
+    lines = [-0.25, 0.25, 0.75, 1.25]
+    straight = [p for p in s.boundary_polylines(1e-6, internal=True) if len(p.points) == 3]
+    assert len(straight) >= 8  # at least the four outer and four inner sides
+    for line in straight:
+        assert line.bound <= 1e-6
+        on_x = [c for c in lines if all(abs(x - c) <= line.bound for x, _ in line.points)]
+        on_y = [c for c in lines if all(abs(y - c) <= line.bound for _, y in line.points)]
+        assert len(on_x) + len(on_y) == 1, line.points
