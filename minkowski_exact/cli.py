@@ -40,7 +40,7 @@ from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
-from minkowski_exact.serialize import points_document
+from minkowski_exact.serialize import points_document, side_name
 
 # SymPy (about half a second to import) and rich are imported by the commands that use
 # them, so that start-up stays short: `example star` needs rich but not SymPy, `--help`
@@ -237,13 +237,15 @@ def _cmd_offset(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(analysis.offset_json(args.digits), indent=2))
         return 0
-    arcs = [{"id": a.id, "side": "left" if analysis.side(a) > 0 else "right",
+    arcs = [{"id": a.id, "side": side_name(analysis.side(a)),
              "trimmed": analysis.degrees.is_boundary(a)} for a in analysis.edges()]
     _print_points(analysis, args, title=f"offset at distance {args.d}: characteristic points")
-    for side in ("left", "right"):
+    for side, label in (("left", "left offset"), ("right", "right offset"),
+                        ("neither", "end caps and corner copies")):
         kept = sum(1 for a in arcs if a["side"] == side and a["trimmed"])
         total = sum(1 for a in arcs if a["side"] == side)
-        print(f"{side} offset: {total} monotone arcs untrimmed, {kept} kept by the trimming")
+        if total or side != "neither":
+            print(f"{label}: {total} monotone arcs untrimmed, {kept} kept by the trimming")
     return 0
 
 

@@ -32,7 +32,7 @@ from .frame import IDENTITY, Rotation
 from .sweep import Vertex
 
 __all__ = ["ball_strings", "faces_document", "graph_document", "offset_document",
-           "pairs_json", "point_json", "points_document"]
+           "pairs_json", "point_json", "points_document", "side_name"]
 
 
 def ball_strings(b: arb, digits: int) -> tuple[str, str]:
@@ -121,13 +121,23 @@ def offset_document(degrees: Degrees, sides: Sequence[int],
                     points: Sequence[CharacteristicPoint], digits: int = 12,
                     frame: Rotation = IDENTITY) -> dict[str, Any]:
     """The ``offset --json`` document: the graph document, each edge with the ``side`` of
-    the curve it offsets (``sides[k]`` of edge k: +1 left, otherwise right), and the
+    the curve it offsets (``sides[k]`` of edge k: :func:`side_name`), and the
     characteristic points."""
     doc = graph_document(degrees, digits, frame)
     for edge, side in zip(doc["edges"], sides, strict=True):
-        edge["side"] = "left" if side > 0 else "right"
+        edge["side"] = side_name(side)
     doc["points"] = [point_json(p, digits) for p in points]
     return doc
+
+
+def side_name(side: int) -> str:
+    """The JSON name of an offset arc's side (:meth:`OffsetAnalysis.side`): ``left``,
+    ``right``, or ``neither`` for an end cap or a corner's copy.
+
+    >>> [side_name(s) for s in (1, -1, 0)]
+    ['left', 'right', 'neither']
+    """
+    return "left" if side > 0 else "right" if side < 0 else "neither"
 
 
 def _vertex_name(vid: tuple) -> str:

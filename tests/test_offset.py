@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import collections
+import json
+import math
+from fractions import Fraction
+
 import pytest
 from flint import fmpq, fmpz_poly
 
@@ -80,3 +85,20 @@ def test_end_caps_of_an_arc_offset_are_on_neither_side():
     caps = [a for a in o.edges() if a.sample_pair.chart_a.end]
     assert caps and all(sides[a.id] == 0 for a in caps)
     assert all(sides[a.id] in (-1, 1) for a in o.edges() if not a.sample_pair.chart_a.end)
+
+
+def test_offset_json_names_end_caps_neither_side(capsys):
+    """Regression: the end caps of a bounded arc (side 0) were printed as "right". The
+    segment from (0, 0) to (1, 1/2) offset by 1/4: an edge is "neither" exactly when its
+    sample lies on the circle around an end, "left"/"right" on the two parallel sides."""
+    assert main(["offset", "t, t/2; t in [0, 1]", "1/4", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    sides = collections.Counter(e["side"] for e in doc["edges"])
+    assert set(sides) == {"left", "right", "neither"}
+    for edge in doc["edges"]:
+        x = float(Fraction(edge["sample"]["x"]))
+        y = sum(float(c) for c in edge["sample"]["y"]) / 2
+        # a whole circle around each end is copied (its inner half a phantom arc)
+        on_cap = any(abs(math.hypot(x - ex, y - ey) - 0.25) < 1e-9
+                     for ex, ey in ((0, 0), (1, 0.5)))
+        assert (edge["side"] == "neither") == on_cap, edge
