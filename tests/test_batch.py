@@ -192,14 +192,15 @@ def _wait_for(predicate, seconds: float, what: str) -> None:
 
 
 def test_resume_after_the_batch_process_is_killed(tmp_path):
-    # The third job runs into its time limit of 8 s (it needs ~20 s) on one worker while the
-    # other does the first two: the batch process (and its local cluster) is killed once
-    # their results are written; the resumed batch computes only the third.
-    jobs = _write(tmp_path / "jobs.jsonl", [
-        {"id": "first", "a": CIRCLE, "b": HALF_CIRCLE},
-        {"id": "second", "a": CIRCLE, "b": "1/3*cos(t), 1/2*sin(t)"},
-        {"id": "third", "a": SLOW_A, "b": SLOWER_B, "timeout": 8},
-    ])
+    # The third job (~20 s) runs on one worker while the other does the first two: the batch
+    # process (and its local cluster) is killed once their results are written; the resumed
+    # batch computes only the third. Regression: the third had a time limit of 8 s in the
+    # killed run, and on a slow machine it ran out before the first two were written (three
+    # records at the kill); now it has no limit there, and one of 2 s in the resumed run.
+    first_two = [{"id": "first", "a": CIRCLE, "b": HALF_CIRCLE},
+                 {"id": "second", "a": CIRCLE, "b": "1/3*cos(t), 1/2*sin(t)"}]
+    third = {"id": "third", "a": SLOW_A, "b": SLOWER_B}
+    jobs = _write(tmp_path / "jobs.jsonl", [*first_two, third])
     out = tmp_path / "results.jsonl"
     argv = [sys.executable, "-m", "minkowski_exact.cli", "batch", str(jobs), "--out", str(out),
             "--workers", "2"]
@@ -213,6 +214,7 @@ def test_resume_after_the_batch_process_is_killed(tmp_path):
         proc.wait()
     written = out.read_text().splitlines()
     assert sorted(json.loads(line)["id"] for line in written) == ["first", "second"]
+    _write(jobs, [*first_two, {**third, "timeout": 2}])
     summary = run_batch(jobs, out, workers=1, resume=True)
     assert summary.skipped == 2
     final = out.read_text().splitlines()
