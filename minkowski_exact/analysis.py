@@ -31,8 +31,16 @@ from .approximate import Polyline
 from .convolution import Convolution, MinkowskiProduct, MinkowskiSum
 from .curves import Curve, PiecewiseCurve, parse_curve, to_fmpq
 from .degree import Degrees, Face, degree_at
-from .envelope import CharacteristicPoint, Envelope, Window, is_bounded, parse_window
-from .errors import TURN_HINT, CurveSpecError, NonGenericError, OnEnvelopeError
+from .envelope import CharacteristicPoint, Envelope, SweepWindow, Window, parse_window
+from .errors import (
+    TURN_HINT,
+    CurveSpecError,
+    MinkowskiError,
+    NonGenericError,
+    OnEnvelopeError,
+    PrecisionCapError,
+    WindowError,
+)
 from .export import PolylineCache, boundary_polylines, faces_geojson, plot, region
 from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
@@ -156,11 +164,13 @@ class MinkowskiSumAnalysis:
     """Envelope, graph, degrees and boundary of α ⊕ β (or of another convolution, such
     as the product α ⊗ β) in a window (see module docstring).
 
-    The sweep runs in the user's axes when it can. For two bounded curves without a
-    window (a whole shape), a configuration that is special for the axes (axis-parallel
-    straight pieces, vertical tangents at joints, several events on one vertical line) is
-    analysed in a frame turned by an exact rational rotation (:attr:`frame`, see
-    :mod:`minkowski_exact.frame`), and every result is mapped back to the user's frame.
+    The sweep runs in the user's axes when it can. A configuration that is special for
+    the axes (axis-parallel straight pieces, vertical tangents at joints, several events
+    on one vertical line, a vertical tangent of Γ on a window side's line) is analysed in
+    a frame turned by an exact rational rotation (:attr:`frame`, see
+    :mod:`minkowski_exact.frame`), the curves and the window together (the window is then
+    a turned rectangle, :class:`~minkowski_exact.envelope.SweepWindow`), and every result
+    is mapped back to the user's frame.
 
     >>> square = ("t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | "
     ...           "0, 1 - t; t in [0, 1]")
@@ -185,32 +195,39 @@ class MinkowskiSumAnalysis:
 
     def generic(self, step: Callable[[], _R]) -> _R:
         """Run a step of the analysis; when the configuration is not generic in the
-        current frame and the analysis may turn (two bounded curves, no window), start
-        the analysis again in the next frame of :data:`~minkowski_exact.frame.ROTATIONS`.
-        A configuration special in every frame raises the error of the user's frame."""
-        first: NonGenericError | None = None
+        current frame, start the analysis again in the next frame of
+        :data:`~minkowski_exact.frame.ROTATIONS` (curves and window turned). A
+        configuration special in every frame raises the error of the user's frame, unless
+        that one was special for the axes only and a turned frame found another problem
+        (a window side touching Γ, say): then that one."""
+        first: MinkowskiError | None = None
+        other: MinkowskiError | None = None  # the first failure of another kind, turned
         while True:
             try:
                 if self._stale:
                     a, b = self._convolution.turned(self._a, self._b, self.frame)
-                    self.envelope = Envelope(a, b, self._window, self._convolution,
-                                             self.options)
+                    window = (None if self._window is None
+                              else SweepWindow(self._window, self.frame))
+                    self.envelope = Envelope(a, b, window, self._convolution, self.options)
                     self._stale = False
                 return step()
-            except NonGenericError as exc:
+            except (NonGenericError, WindowError, PrecisionCapError) as exc:
+                # A degenerate input may fail otherwise once turned: the window test or
+                # the precision cap give up where the user's frame saw the degeneracy.
+                if not isinstance(exc, NonGenericError):
+                    if first is None:
+                        raise  # in the first frame tried, this is the answer
+                    other = other or exc
                 first = first or exc
                 following = ROTATIONS.index(self.frame) + 1
-                if not self._may_turn():
-                    raise
                 if following == len(ROTATIONS):
+                    if first.hint == TURN_HINT and other is not None:
+                        raise other from exc
                     if first.hint == TURN_HINT:
                         first.hint = (f"the sweep also tried {following - 1} rotations: "
                                       "perturb the input slightly")
                     raise first from exc
                 self._turn(ROTATIONS[following])
-
-    def _may_turn(self) -> bool:
-        return self._window is None and is_bounded(self._a) and is_bounded(self._b)
 
     def _turn(self, frame: Rotation) -> None:
         self.options.report(f"special for the axes: the sweep turns by ({frame.c}, {frame.s})")
@@ -233,8 +250,9 @@ class MinkowskiSumAnalysis:
     @property
     def window(self) -> Window:
         """The window (xmin, xmax, ymin, ymax) of exact rationals: the one given, or a box
-        containing the whole envelope of two bounded curves."""
-        return self.frame.back_box(self.envelope.window)
+        containing the whole envelope of two bounded curves (the user-frame bounding box
+        of the sweep's default window when the sweep ran turned)."""
+        return self.envelope.window.user_box(self.frame)
 
     @property
     def convolution(self) -> Convolution:

@@ -41,7 +41,7 @@ from .algebra.polys import (
 )
 from .algebra.real_algebraic import real_roots
 from .curves import Curve, PiecewiseCurve, arc_ends, curve_pieces
-from .errors import TURN_HINT, NonGenericError
+from .errors import TURN_HINT, NonGenericError, UnsupportedError
 from .frame import Rotation
 
 __all__ = [
@@ -239,14 +239,19 @@ class MinkowskiSum(Convolution):
     def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
         for curve in (*curve_pieces(a), *curve_pieces(b)):
             assert curve.domain is not None  # set by Curve.__post_init__
-            if curve.has_linear_component() and (
-                    any(d.is_zero() for d in curve.derivative()[:2])
-                    or curve.domain.kind != "arc"):
+            if not curve.has_linear_component():
+                continue
+            if curve.domain.kind != "arc":
+                # Not special for the axes: no frame helps, so no NonGenericError.
+                raise UnsupportedError(
+                    f"the curve {curve.as_sympy()} is a whole straight line, which is not "
+                    "supported", hint="give a segment of it that covers the window "
+                    "(\"...; t in [a, b]\")")
+            if any(d.is_zero() for d in curve.derivative()[:2]):
                 raise NonGenericError(
-                    f"the curve {curve.as_sympy()} is a horizontal or vertical straight piece "
-                    "or a whole straight line: the vertical sweep needs straight pieces in "
-                    "general directions (rotate the input, e.g. by the rational rotation "
-                    "(3/5, 4/5))", hint=TURN_HINT)
+                    f"the curve {curve.as_sympy()} is a horizontal or vertical straight piece: "
+                    "the vertical sweep needs straight pieces in general directions",
+                    hint=TURN_HINT)
 
     def image_box(self, box_a: Box, box_b: Box) -> Box:
         return (box_a[0] + box_b[0], box_a[1] + box_b[1],

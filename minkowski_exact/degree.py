@@ -189,8 +189,7 @@ class Degrees:
         """Every cell (strip by strip, bottom to top) with its rise: the sum of the crossing
         rule's degree changes over the arcs below it in its strip, i.e. its degree minus
         that of the strip's lowest cell. The cells' degrees are set in :attr:`_faces`."""
-        env, sw = self.envelope, self.sweep
-        ymin, ymax = env.window[2], env.window[3]
+        sw = self.sweep
         by_strip: dict[int, list[Arc]] = {}
         for arc in sw.arcs:
             by_strip.setdefault(arc.strip, []).append(arc)
@@ -198,7 +197,7 @@ class Degrees:
         for i, c in enumerate(sw.strip_x):
             arcs = by_strip.get(i, [])
             rise = 0
-            for k, (lo, hi) in enumerate(self._gaps(arcs, ymin, ymax)):
+            for k, (lo, hi) in enumerate(self._gaps(arcs, *self.envelope.window.section(c))):
                 below = arcs[k - 1] if k > 0 else None
                 above = arcs[k] if k < len(arcs) else None
                 if below is not None:
@@ -348,27 +347,30 @@ class Degrees:
     def _lower_half_edge(self, cell: Cell) -> tuple:
         if cell.below is not None:
             return (cell.below.sample, cell.below.right)  # its left side is above it
-        p, q = self._frame_segment(cell.strip, "b")
+        p, q = self._frame_segment(cell.strip, "lower")
         return (p, q)
 
     def _upper_half_edge(self, cell: Cell) -> tuple:
         if cell.above is not None:
             return (cell.above.right, cell.above.sample)  # its left side is below it
-        p, q = self._frame_segment(cell.strip, "t")
+        p, q = self._frame_segment(cell.strip, "upper")
         return (q, p)
 
     def _frame_segment(self, strip: int, side: str) -> tuple[tuple, tuple]:
-        """The frame edge of the bottom ("b") or top ("t") side spanning a strip."""
-        chain = self.sweep.frame_chains[side]
-        last = len(self.sweep.lines) - 1
-        for p, q in itertools.pairwise(chain):
-            if _line(p, last) <= strip and _line(q, last) >= strip + 1:
+        """The frame edge of the window's "lower" or "upper" chain spanning a strip."""
+        sweep = self.sweep
+
+        def line(vid: tuple) -> int:
+            return sweep.corner_lines[vid[1]] if vid[0] == "c" else vid[1]
+
+        for p, q in itertools.pairwise(sweep.frame_chains[side]):
+            if line(p) <= strip and line(q) >= strip + 1:
                 return p, q
         raise InternalConsistencyError("no frame edge below/above a strip")
 
     def _outside_half_edge(self) -> tuple:
-        p, q = self._frame_segment(0, "b")
-        return (q, p)  # leftwards along the bottom side: its left is outside the window
+        p, q = self._frame_segment(0, "lower")
+        return (q, p)  # leftwards along the lower chain: its left is outside the window
 
     def _window_contains_envelope(self) -> bool:
         """Whether R strictly contains f(α, β) ⊂ image box (two bounded curves): then
@@ -376,13 +378,11 @@ class Degrees:
         env = self.envelope
         if not (is_bounded(env.a) and is_bounded(env.b)):
             return False
-        bxmin, bxmax, bymin, bymax = env.image_box()
-        xmin, xmax, ymin, ymax = env.window
-        return xmin < bxmin and bxmax < xmax and ymin < bymin and bymax < ymax
+        return env.window.contains_box(env.image_box())
 
     def _outside_sample(self) -> tuple[fmpq, fmpq]:
-        xmin, _, ymin, _ = self.envelope.window
-        return (xmin - 1, ymin - 1)
+        window = self.envelope.window
+        return (window.x_range[0] - 1, min(y for _, y in window.corners.values()) - 1)
 
     def _outside_degree(self) -> int | None:
         if not self._window_contains_envelope():
@@ -438,12 +438,6 @@ class Degrees:
         end copy outside the turning fan (not an envelope arc, kept in the graph only)."""
         below, above = self.arc_faces(arc)
         return below.degree == above.degree
-
-
-def _line(vid: tuple, last: int) -> int:
-    if vid[0] == "c":
-        return 0 if vid[1].endswith("l") else last
-    return vid[1]
 
 
 def _crossing_degrees(cells: list[tuple[int, int, int]], face: int,

@@ -37,9 +37,9 @@ class MinkowskiError(Exception):
 #: The advice for a configuration that is special only relative to the axes (an axis-parallel
 #: straight piece, several events on one vertical line) where the analysis cannot turn it
 #: itself (a window is given, or a curve is unbounded): the same shape in general position.
-TURN_HINT = ("the whole shape of two bounded curves (no window) is turned internally; with a "
-             "window, turn both curves and the window by an exact rational rotation, e.g. "
-             "(x, y) -> ((3x - 4y)/5, (4x + 3y)/5)")
+TURN_HINT = ("the analysis (minkowski_sum, offset, the CLI) turns curves and window "
+             "internally; an Envelope made directly needs them turned by an exact rational "
+             "rotation, e.g. (x, y) -> ((3x - 4y)/5, (4x + 3y)/5)")
 
 
 class CurveSpecError(MinkowskiError, ValueError):

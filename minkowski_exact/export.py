@@ -267,7 +267,7 @@ def faces_geojson(degrees: Degrees, tol: float = 1e-6,
             "properties": {"face": face.id, "degree": face.degree,
                            "sample": [str(c) for c in face.inside_sample]},
         })
-    window = cache.frame.back_box(degrees.envelope.window)
+    window = degrees.envelope.window.user_box(cache.frame)
     return {"type": "FeatureCollection", "features": features,
             "properties": {"window": [str(w) for w in window], "tolerance": tol}}
 
@@ -298,7 +298,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     if out.suffix.lower() not in (".png", ".svg"):
         raise ValueError("the picture must be a .png or .svg file")
     env, faces, cache = degrees.envelope, degrees.faces, _cache(degrees, cache)
-    xmin, xmax, ymin, ymax = (float(w) for w in cache.frame.back_box(env.window))
+    xmin, xmax, ymin, ymax = (float(w) for w in env.window.user_box(cache.frame))
     tol = tol or math.hypot(xmax - xmin, ymax - ymin) * 1e-4
     polygons = _polygons(_FaceGeometry(degrees, cache, tol, degrees.sweep.arcs),
                          lambda face: face)

@@ -102,7 +102,7 @@ def graph_document(degrees: Degrees, digits: int = 12,
             "face_above": above.id,
             "boundary": degrees.is_boundary(arc),
         })
-    doc = {"window": [str(w) for w in frame.back_box(sweep.envelope.window)],
+    doc = {"window": [str(w) for w in sweep.envelope.window.user_box(frame)],
            "vertices": vertices, "edges": edges,
            "faces": faces_document([f.mapped_back(frame) for f in degrees.faces])}
     if not frame.is_identity:

@@ -1,7 +1,9 @@
 """Curve description sweep (paper §6, Theorem 1): a planar graph isotopic to Γ in R.
 
 1. Critical lines: the distinct x-coordinates (exact real algebraic numbers) of all
-   characteristic points, plus the window's left and right sides.
+   characteristic points, plus the window's corners (its left and right sides when they
+   are vertical; a window turned with the curves, :class:`~minkowski_exact.envelope.
+   SweepWindow`, has four corners on four lines and sides in general directions).
 2. On each critical line, every point of Γ in R (``Envelope.fiber_at``): the
    characteristic points and the regular crossings, each with its generating pairs.
 3. Between two consecutive lines, Γ ∩ R is a union of disjoint x- and y-monotone arcs
@@ -40,7 +42,7 @@ from flint import arb, fmpq
 from .algebra.polys import arb_prec, certified_sign
 from .algebra.precision import DEFAULT_PREC_CAP, START_BITS, precision_ladder
 from .algebra.real_algebraic import RealAlgebraic, rational_between
-from .envelope import CharacteristicPoint, Envelope, Preimage
+from .envelope import SIDES, CharacteristicPoint, Envelope, Preimage
 from .errors import TURN_HINT, InternalConsistencyError, NonGenericError, WindowError
 from .frame import Rotation
 
@@ -117,6 +119,8 @@ class Sweep:
     def __init__(self, envelope: Envelope, progress: Callable[[str], None] | None = None):
         self.envelope = envelope
         self._progress = progress or envelope.progress
+        #: the window's boundary in the framed graph: its "lower" and "upper" chains
+        #: (vertex ids from the leftmost corner to the rightmost, x increasing)
         self.frame_chains: dict[str, list[tuple]] = {}
         # Balls per (kind, id(pair), bits); an entry keeps its pair alive, so ids stay unique.
         self._balls: dict[tuple[str, int, int], tuple[Preimage, object]] = {}
@@ -125,10 +129,9 @@ class Sweep:
 
     @cached_property
     def lines(self) -> list[RealAlgebraic]:
-        """Sorted distinct x of the characteristic points and of the window's sides."""
+        """Sorted distinct x of the characteristic points and of the window's corners."""
         env = self.envelope
-        xmin, xmax = env.window[0], env.window[1]
-        xs = [RealAlgebraic.from_rational(xmin), RealAlgebraic.from_rational(xmax)]
+        xs = [RealAlgebraic.from_rational(x) for x in env.window.corner_xs]
         for p in env.characteristic_points():
             x = env.exact_x(p)
             if not any(x == q for q in xs):
@@ -164,7 +167,7 @@ class Sweep:
                 kind = point.kind if point is not None else "regular"
                 vertices[vid] = Vertex(vid, kind, x, y, group, point,
                                        point.also if point is not None else ())
-                side = self._side_of_window(point)
+                side = point.side if point is not None else None
                 r, left = self._branches(vid, group, line, critical, side)
                 rights += r if i < last else []
                 lefts += left if i > 0 else []
@@ -182,9 +185,8 @@ class Sweep:
     def _points_on_line(self, line: RealAlgebraic) -> list[list[Preimage]]:
         """Groups (points of the plane) of Γ ∩ R on the line, sorted by y exactly."""
         env = self.envelope
-        xmin, xmax = env.window[0], env.window[1]
-        # On the window's own sides x is exact; only y is tested there.
-        exact = "x" if line in (xmin, xmax) else None
+        # On the window's own vertical sides x is exact; only y is tested there.
+        exact = "x" if not env.window.turned and line in env.window.x_range else None
         groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact)]
         return sorted_by_balls(groups, lambda g, bits: self._point_ball(g[0], bits)[1],
                                env.prec_cap)
@@ -200,15 +202,11 @@ class Sweep:
         return [q for p in self.envelope.characteristic_points() if p.side is not None
                 for q in p.preimages if q.side is not None]
 
-    @staticmethod
-    def _side_of_window(point: CharacteristicPoint | None) -> int:
-        """+1 on the top side, -1 on the bottom side, 0 otherwise."""
-        side = point.side if point is not None else None
-        return {"top": 1, "bottom": -1}.get(side or "", 0)
-
     def _branches(self, vid: tuple, group: list[Preimage], line: RealAlgebraic,
-                  critical: list[Preimage], side: int) -> tuple[list[_Branch], list[_Branch]]:
-        """Arcs leaving a line point to the right and to the left, each bottom to top."""
+                  critical: list[Preimage], side: str | None
+                  ) -> tuple[list[_Branch], list[_Branch]]:
+        """Arcs leaving a line point to the right and to the left, each bottom to top; a
+        border point on the window's ``side`` sends only the arcs that enter the window."""
         env = self.envelope
         right: list[_Branch] = []
         left: list[_Branch] = []
@@ -220,7 +218,7 @@ class Sweep:
                     raise NonGenericError(
                         "several branches of the envelope meet at a cusp or vertical tangent "
                         f"(x ≈ {float(line):.6g})", hint=TURN_HINT)
-                if side != 0:
+                if side is not None and env.window.chain_of(side) is not None:
                     raise NonGenericError("a cusp or vertical tangent lies on the window side",
                                           hint=WindowError.hint)
                 to = right if env.fold_side(pair, line) > 0 else left
@@ -233,12 +231,27 @@ class Sweep:
                     regular_right.append(_Branch(vid, pair))
                 if end_side is None or end_side < 0:
                     regular_left.append(_Branch(vid, pair))
-        # Border points on the top (bottom) side send arcs downwards (upwards) only.
-        right += self._ordered([b for b in regular_right
-                                if side == 0 or self._slope_sign(b.pair) == -side], 1)
-        left += self._ordered([b for b in regular_left
-                               if side == 0 or self._slope_sign(b.pair) == side], -1)
+        right += self._ordered([b for b in regular_right if self._enters(b.pair, side, 1)],
+                               1)
+        left += self._ordered([b for b in regular_left if self._enters(b.pair, side, -1)],
+                              -1)
         return right, left
+
+    def _enters(self, pair: Preimage, side: str | None, direction: int) -> bool:
+        """Whether the branch of a regular pair leaving to the right (``direction`` 1) or
+        left (-1) enters the window from a point on its ``side``: the direction (1, slope)
+        times ``direction`` against the side's inward normal, a certified sign (Γ
+        crosses a side transversally, or the border points raised)."""
+        if side is None:
+            return True
+        nx, ny = self.envelope.window.inward(side)
+        if ny == 0:
+            return direction * nx > 0
+        sign = certified_sign(lambda bits: arb(nx) + arb(ny) * self._slope(pair, bits),
+                              self.envelope.prec_cap,
+                              WindowError(f"the envelope is tangent to the window's {side} "
+                                          "side"))
+        return direction * sign > 0
 
     def _ordered(self, branches: list[_Branch], direction: int) -> list[_Branch]:
         """Branches leaving one point to the right (``direction`` 1) or left (-1), bottom
@@ -265,12 +278,6 @@ class Sweep:
                                   "tangent")
 
         return sorted(branches, key=functools.cmp_to_key(cmp))
-
-    def _slope_sign(self, pair: Preimage) -> int:
-        """Certified sign of the slope of Γ at a regular pair (refined until decided)."""
-        return certified_sign(lambda bits: self._slope(pair, bits), self.envelope.prec_cap,
-                              NonGenericError("a horizontal tangent of the envelope is not a "
-                                              "turning point"))
 
     def _slope(self, pair: Preimage, bits: int = START_BITS) -> arb:
         """Ball of the slope dy/dx of Γ at a regular pair from about ``bits`` bits (more
@@ -340,8 +347,9 @@ class Sweep:
 
         Around a vertex, counter-clockwise from straight down: right-going arcs bottom to
         top, then left-going arcs top to bottom, with the frame's edges at their angles
-        (down -90°, right 0°, up 90°, left 180°). Arcs leave a top-side point downwards
-        (angles in (-90°, 0°) and (180°, 270°)) and a bottom-side point upwards.
+        (down -90°, right 0°, up 90°, left 180° for an unturned window). Arcs leave a
+        point of a side at angle φ on the upper chain downwards (angles in (-90°, φ) and
+        (180° + φ, 270°)), and one on the lower chain upwards.
         """
         import networkx as nx
 
@@ -356,9 +364,7 @@ class Sweep:
         for vid, vertex in vertices.items():
             if vid[0] != "p":
                 continue
-            side = self._side_of_window(vertex.point)
-            lo_r, hi_r = {1: (-90.0, 0.0), -1: (0.0, 90.0)}.get(side, (-90.0, 90.0))
-            lo_l, hi_l = {1: (180.0, 270.0), -1: (90.0, 180.0)}.get(side, (90.0, 270.0))
+            (lo_r, hi_r), (lo_l, hi_l) = self._arc_angles(vertex.point)
             right = starts.get(vid, [])
             left = list(reversed(ends.get(vid, [])))
             # Placeholder angles that only encode the certified orders within each range.
@@ -387,38 +393,60 @@ class Sweep:
             ) from exc
         return emb
 
+    def _arc_angles(self, point: CharacteristicPoint | None
+                    ) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The placeholder angle ranges of the right- and left-going arcs at a point: all
+        of either half-plane, or for a point on a side at angle φ (in (-90°, 90°]) the
+        parts inside the window (see :meth:`_embedding`)."""
+        window = self.envelope.window
+        side = point.side if point is not None else None
+        chain = window.chain_of(side) if side is not None else None
+        if side is None or chain is None:
+            return (-90.0, 90.0), (90.0, 270.0)
+        phi = window.angle(side)
+        phi = phi - 180.0 if phi > 90.0 else phi + 180.0 if phi <= -90.0 else phi
+        if chain == "upper":
+            return (-90.0, phi), (180.0 + phi, 270.0)
+        return (phi, 90.0), (90.0, 180.0 + phi)
+
+    @cached_property
+    def corner_lines(self) -> dict[str, int]:
+        """The index of the critical line through each corner of the window."""
+        return {name: next(i for i, line in enumerate(self.lines) if line == x)
+                for name, (x, _) in self.envelope.window.corners.items()}
+
     def _frame_edges(self, vertices: dict[tuple, Vertex]) -> dict[tuple, list]:
         """The window's sides as graph edges: corners plus the points of Γ on each side,
-        consecutive ones joined; returns the (angle, neighbour) entries per vertex and adds
-        the corner vertices."""
-        env = self.envelope
-        xmin, xmax, ymin, ymax = env.window
+        consecutive ones joined; returns the (angle, neighbour) entries per vertex, adds
+        the corner vertices and sets :attr:`frame_chains`."""
+        window = self.envelope.window
         corners = {}
-        for name, (x, y) in {"bl": (xmin, ymin), "br": (xmax, ymin), "tl": (xmin, ymax),
-                             "tr": (xmax, ymax)}.items():
+        for name, (x, y) in window.corners.items():
             cid = ("c", name)
             corners[name] = cid
             vertices[cid] = Vertex(cid, "corner", arb(x), arb(y), [])
-        last = len(self.lines) - 1
-        left = [corners["bl"], *sorted((v for v in vertices if v[0] == "p" and v[1] == 0),
-                                       key=lambda v: v[2]), corners["tl"]]
-        right = [corners["br"], *sorted((v for v in vertices if v[0] == "p" and v[1] == last),
-                                        key=lambda v: v[2]), corners["tr"]]
-        on_side: dict[int, list[tuple]] = {1: [], -1: []}
+        on_side: dict[str, list[tuple]] = {side: [] for side in SIDES}
         for vid, vertex in vertices.items():
-            if vid[0] == "p" and 0 < vid[1] < last:
-                side = self._side_of_window(vertex.point)
-                if side:
-                    on_side[side].append(vid)
-        bottom = [corners["bl"], *sorted(on_side[-1], key=lambda v: v[1]), corners["br"]]
-        top = [corners["tl"], *sorted(on_side[1], key=lambda v: v[1]), corners["tr"]]
-        self.frame_chains = {"l": left, "r": right, "b": bottom, "t": top}
+            if vid[0] == "p" and vertex.point is not None and vertex.point.side is not None:
+                on_side[vertex.point.side].append(vid)
         ring: dict[tuple, list] = {}
-        for chain, forward, backward in ((left, 90.0, 270.0), (right, 90.0, 270.0),
-                                         (bottom, 0.0, 180.0), (top, 0.0, 180.0)):
+        parts: dict[str, list[list[tuple]]] = {"lower": [], "upper": []}
+        for side, (first, second) in SIDES.items():
+            x0, x1 = window.corners[first][0], window.corners[second][0]
+            # Along a side, its points are in the order of their lines (of y on a
+            # vertical side), reversed when the side runs leftwards.
+            points = sorted(on_side[side], key=lambda v: (v[1], v[2]), reverse=x1 < x0)
+            chain = [corners[first], *points, corners[second]]
+            forward = window.angle(side)
             for a, b in itertools.pairwise(chain):
                 ring.setdefault(a, []).append((forward, b))
-                ring.setdefault(b, []).append((backward, a))
+                ring.setdefault(b, []).append((forward + 180.0, a))
+            part = window.chain_of(side)
+            if part is not None:
+                parts[part].append(chain if x0 < x1 else chain[::-1])
+        for part, chains in parts.items():
+            chains.sort(key=lambda chain: self.corner_lines[chain[0][1]])
+            self.frame_chains[part] = [chains[0][0]] + [v for c in chains for v in c[1:]]
         return ring
 
     # -- public views --------------------------------------------------------------------
@@ -440,8 +468,8 @@ class Sweep:
     @cached_property
     def framed(self) -> tuple[dict[tuple, Vertex], nx.PlanarEmbedding]:
         """G plus the window's frame (corners and side segments): the arrangement whose
-        faces inside R carry a covering degree. Returns (vertices, embedding); the sides
-        are then in ``frame_chains`` ("l", "r", "b", "t"), each in increasing order."""
+        faces inside R carry a covering degree. Returns (vertices, embedding); the
+        window's boundary is then in :attr:`frame_chains`."""
         vertices = dict(self.vertices)
         return vertices, self._embedding(vertices, self.arcs, frame=True)
 

@@ -31,7 +31,7 @@ from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minkowski_exact import NonGenericError, OnEnvelopeError, minkowski_sum
+from minkowski_exact import OnEnvelopeError, minkowski_sum
 from minkowski_exact.curves import Curve, PiecewiseCurve
 from minkowski_exact.frame import ROTATIONS
 
@@ -149,13 +149,49 @@ def test_turning_points_are_relative_to_the_users_axes():
     for p, x in zip(sorted(vertical, key=lambda p: float(p.x.mid())), expected, strict=True):
         assert p.x.contains(x) and p.y.contains(0) and p.x.rad() < 1e-15
 
-def test_windowed_axis_parallel_shape_is_refused_with_the_windowed_hint():
-    """A user window keeps the user's axes (turning the window's sides into the sweep is
-    not built): the rectangle ⊕ circle cut through its straight parts is refused, with
-    the hint to turn curves and window, never "change a radius"."""
-    with pytest.raises(NonGenericError) as refused:
-        minkowski_sum(polygon(RECTANGLE), "cos(t)/4, sin(t)/4", (-1, 1, "-1/2", "3/2"))
-    assert "window" in refused.value.hint and "radius" not in refused.value.hint
+def test_a_window_cutting_a_rectangle_through_its_straight_parts():
+    """The 2 × 1 rectangle ⊕ circle of radius 1/4 in a window whose right side x = 1 cuts
+    the four horizontal offset lines: the sweep turns curves and window together; the
+    border points are the exact (1, ±1/4), (1, 3/4), (1, 5/4) in the user's frame, every
+    face degree is the independent count at its sample, and the region is the left half
+    of the tube (the rectangle is symmetric about x = 1), one polygon with no hole."""
+    s = minkowski_sum(polygon(RECTANGLE), "cos(t)/4, sin(t)/4", (-1, 1, "-1/2", "3/2"))
+    assert s.frame == TURN and s.window == (-1, 1, fmpq(-1, 2), fmpq(3, 2))
+    border = sorted((p for p in s.characteristic_points() if p.kind == "border"),
+                    key=lambda p: float(p.y.mid()))
+    assert [p.side for p in border] == ["right"] * 4
+    for p, y in zip(border, (fmpq(-1, 4), fmpq(1, 4), fmpq(3, 4), fmpq(5, 4)), strict=True):
+        assert p.x.contains(1) and p.y.contains(y) and p.y.rad() < 1e-15
+    faces = s.faces()
+    inside = [f for f in faces if not f.unbounded]
+    for face in inside:
+        x, y = face.inside_sample
+        assert fmpq(-1) < x < 1 and fmpq(-1, 2) < y < fmpq(3, 2)  # in the user's window
+        z = (_as_fraction(x), _as_fraction(y))
+        assert face.degree == edge_pen_count(RECTANGLE, R, R, z), face
+    assert sorted(f.degree for f in inside) == [0, 0, 2, 4, 4]
+    assert faces[-1].unbounded and faces[-1].degree is None  # Γ leaves the window
+    tol = 1e-5
+    region = s.region(tol)
+    half_tube = (4 * R * 3 + (math.pi - 4) * R * R) / 2
+    assert region.geom_type == "Polygon" and len(region.interiors) == 0
+    assert abs(region.area - half_tube) <= 4 * tol * region.length
+    assert region.bounds[2] == pytest.approx(1, abs=1e-12)  # cut by the window's side
+
+
+def test_a_window_containing_the_shape_gives_the_whole_shapes_faces():
+    """A horizontal segment ⊕ circle in a window strictly containing the stadium: the same
+    faces as without a window (the turned window adds corners and no border point), the
+    outside of the window of degree 0."""
+    pen, segment = "cos(t)/4, sin(t)/4", "t, 1/2; t in [0, 1]"
+    windowed, whole = minkowski_sum(segment, pen, (-1, 2, -1, 2)), minkowski_sum(segment, pen)
+    assert windowed.frame == whole.frame == TURN
+    assert not any(p.kind == "border" for p in windowed.characteristic_points())
+    assert sorted(f.degree for f in windowed.faces()) == sorted(
+        f.degree for f in whole.faces()) == [0, 0, 1, 1, 2]
+    for z in (("1/2", "1/2"), ("1/2", "5/8"), ("-1/8", "1/2"), ("3/2", "3/2")):
+        assert windowed.degree_at(z) == whole.degree_at(z)
+    assert abs(windowed.region(1e-5).area - whole.region(1e-5).area) < 1e-9
 
 
 # -- glyphs -----------------------------------------------------------------------------------
@@ -295,6 +331,89 @@ def test_random_rectilinear_polygons(heights, pen):
     assert [(f.degree, f.sample) for f in s.faces()] == [
         (f.degree, None if f.sample is None else s.frame.back_point(f.sample))
         for f in turned.faces()]
+
+
+def pen_count(pieces, a: Fraction, b: Fraction, z: tuple[Fraction, Fraction]) -> int:
+    """How many t (each Bézier piece on [0, 1)) put α(t) on the ellipse z − β of
+    semi-axes (a, b): the pairs (u, v) with α(u) + β(v) = z, exactly (SymPy)."""
+    zx, zy, a_, b_ = (sp.Rational(c.numerator, c.denominator) for c in (*z, a, b))
+    count = 0
+    for piece in pieces:
+        n = len(piece) - 1
+        x, y = (sum(sp.binomial(n, i) * (1 - T) ** (n - i) * T**i
+                    * sp.Rational(c[k].numerator, c[k].denominator)
+                    for i, c in enumerate(piece)) for k in (0, 1))
+        poly = sp.Poly(sp.expand(((x - zx) / a_) ** 2 + ((y - zy) / b_) ** 2 - 1), T)
+        count += sum(1 for root in sp.real_roots(poly) if 0 <= root < 1)
+    return count
+
+
+@st.composite
+def extrema_contours(draw) -> list[list[tuple[Fraction, Fraction]]]:
+    """A closed contour as fonts draw them: on-curve points at its four axis extrema (the
+    tangent there horizontal or vertical), joined by quadratic or cubic Bézier quarters
+    whose control points lie on those tangents, with an optional axis-parallel straight
+    piece at each extremum (a stem). Counter-clockwise from the bottom."""
+    width, height = draw(st.integers(2, 4)), draw(st.integers(2, 4))
+    fractions = st.integers(1, 3).map(lambda k: Fraction(k, 4))
+    stems = [draw(st.sampled_from([Fraction(0), Fraction(1, 4)])) for _ in range(4)]
+    # the extremum (middle of the stem) on each side: bottom, right, top, left
+    bx, ry, tx, ly = (draw(fractions) * (width if k % 2 == 0 else height) for k in range(4))
+    ends = [((bx - stems[0], Fraction(0)), (bx + stems[0], Fraction(0))),
+            ((Fraction(width), ry - stems[1]), (Fraction(width), ry + stems[1])),
+            ((tx + stems[2], Fraction(height)), (tx - stems[2], Fraction(height))),
+            ((Fraction(0), ly + stems[3]), (Fraction(0), ly - stems[3]))]
+    cubic = draw(st.booleans())
+    pieces = []
+    for k in range(4):
+        start, end = ends[k][1], ends[(k + 1) % 4][0]
+        corner = (end[0], start[1]) if k % 2 == 0 else (start[0], end[1])
+        if cubic:  # controls on the two tangents, a fraction of the way to the corner
+            f, g = draw(fractions), draw(fractions)
+            near_start = tuple(s + f * (c - s) for s, c in zip(start, corner, strict=True))
+            near_end = tuple(e + g * (c - e) for e, c in zip(end, corner, strict=True))
+            pieces.append([start, near_start, near_end, end])
+        else:
+            pieces.append([start, corner, end])
+        following = ends[(k + 1) % 4]
+        if following[0] != following[1]:
+            pieces.append(list(following))
+    return pieces
+
+
+@settings(max_examples=max(1, settings.default.max_examples // 10), deadline=None)
+@given(pieces=extrema_contours(),
+       pen=st.sampled_from([(Fraction(3, 13), Fraction(3, 13)), (Fraction(2, 11), Fraction(2, 11)),
+                            (Fraction(3, 13), Fraction(2, 11))]))
+def test_random_contours_with_extrema_on_joints(pieces, pen):
+    """Random font-like contours (quadratic or cubic quarters joined at horizontal and
+    vertical extrema, stems on the axes) ⊕ a circle or an ellipse: answered (turned or
+    not), every face degree even and equal to the independent count at its sample, and
+    the same degrees for the contour turned by the user. The pens' curvature radii (r;
+    a²/b and b²/a) have denominators that no joint of the contours has: with small ones
+    a contour's curvature at a joint can equal the pen's, a cusp of Γ exactly at the
+    joint's image where the next piece's branch ends, special in every frame (found so:
+    (1/4, 1/6) against a quadratic quarter of curvature radius 3/8)."""
+    a, b = pen
+    contour = PiecewiseCurve(tuple(
+        Curve.bezier([(fmpq(x.numerator, x.denominator), fmpq(y.numerator, y.denominator))
+                      for x, y in piece]) for piece in pieces))
+    ellipse = Curve.parse(f"{a}*cos(t), {b}*sin(t)")
+    s = minkowski_sum(contour, ellipse)
+    inside = [f for f in s.faces() if not f.unbounded]
+    for face in inside:
+        z = tuple(_as_fraction(c) for c in face.inside_sample)
+        assert face.degree % 2 == 0 and face.degree == pen_count(pieces, a, b, z), face
+    # The contour turned by the user: by the sweep's own frame if it turned (then the
+    # very same faces), else by the first rotation (the same degrees at the same points).
+    frame = TURN if s.frame.is_identity else s.frame
+    turned = minkowski_sum(frame.turn_curve(contour), frame.turn_curve(ellipse))
+    for face in inside:
+        assert turned.degree_at(frame.turn_point(face.inside_sample)) == face.degree
+    if not s.frame.is_identity:
+        assert [(f.degree, f.sample) for f in s.faces()] == [
+            (f.degree, None if f.sample is None else frame.back_point(f.sample))
+            for f in turned.faces()]
 
 
 def test_straight_arcs_are_one_segment_on_the_exact_offset_line():

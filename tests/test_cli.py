@@ -240,18 +240,22 @@ def test_equal_circles_exit_4(capsys: pytest.CaptureFixture[str]) -> None:
 UNIT_SQUARE = "t, 0; t in [0,1] | 1, t; t in [0,1] | 1-t, 1; t in [0,1] | 0, 1-t; t in [0,1]"
 
 
-@pytest.mark.parametrize("argv", [["offset", UNIT_SQUARE, "1/4", "--window", "-1", "2", "-1", "2"],
-                                  ["points", UNIT_SQUARE, CIRCLE, "--window", "-3", "3", "-3",
-                                   "3"]])
-def test_axis_parallel_edges_in_a_window_hint_at_a_rotation_not_at_a_radius(
-        argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+def test_regression_axis_parallel_edges_in_a_window_are_answered(
+        capsys: pytest.CaptureFixture[str]) -> None:
     """Regression (issue 18): the unit square's horizontal and vertical edges are special
-    only relative to the axes; in a window the hint says so instead of "change a radius"."""
-    assert main(argv) == 4
-    err = capsys.readouterr().err
-    assert "horizontal or vertical straight piece" in err
-    hint = next(line for line in err.splitlines() if line.startswith("hint: "))
-    assert "rotation" in hint and "(3x - 4y)/5" in hint and "radius" not in hint
+    only relative to the axes; in a window they were refused (exit 4), now curves and
+    window are turned together. The offset's inner square has its four corners
+    (1/4, 1/4), ... as self-intersections, in the user's frame."""
+    assert main(["offset", UNIT_SQUARE, "1/4", "--window", "-1", "2", "-1", "2", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+
+    def middle(ends: list[str]) -> float:
+        return round(sum(float(e) for e in ends) / 2, 9)
+
+    crossings = sorted((middle(p["x"]), middle(p["y"])) for p in doc["points"]
+                       if p["kind"] == "self_intersection")
+    assert crossings == [(0.25, 0.25), (0.25, 0.75), (0.75, 0.25), (0.75, 0.75)]
+    assert main(["points", UNIT_SQUARE, CIRCLE, "--window", "-3", "3", "-3", "3"]) == 0
 
 
 def test_unit_square_offset_is_answered_without_a_window(
@@ -294,6 +298,7 @@ def test_piecewise_spec_on_the_command_line(capsys: pytest.CaptureFixture[str]) 
     assert json.loads(capsys.readouterr().out) == {"degree": 0}
     assert main(["degree", TRIANGLE, "cos(t)/4, sin(t)/4", "1", "1/2", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"degree": 2}
+    # A horizontal straight piece (swept turned): |z − α(t)| = 1 once, on t ↦ (t, 0)
     assert main(["degree", "t, 0; t in [0, 1] | 1 + t, t; t in [0, 1]", CIRCLE,
-                 "0", "0"]) == 4  # a horizontal straight piece: refused, non-generic
-    assert "rotate" in capsys.readouterr().err
+                 "0", "1/2", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"degree": 1}

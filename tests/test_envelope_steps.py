@@ -28,12 +28,13 @@ from minkowski_exact.envelope.lines import CandidateLines
 from minkowski_exact.envelope.pieces import Pieces
 from minkowski_exact.envelope.records import Preimage
 from minkowski_exact.envelope.solving import PieceSolver
+from minkowski_exact.envelope.window import SweepWindow
 from minkowski_exact.options import Options
 from minkowski_exact.serialize import graph_document, points_document
 from tests.cases import CIRCLE, HALF_CIRCLE, STAR_A, STAR_B, STAR_WINDOW
 
 X, Y = mpoly_ring(RING_NAMES).gens()[:2]
-WINDOW = (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))
+WINDOW = SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
 
 
 @pytest.fixture(scope="module")

@@ -16,9 +16,9 @@ import sympy as sp
 
 from minkowski_exact import (
     CurveSpecError,
-    NonGenericError,
     OnEnvelopeError,
     RegularityError,
+    UnsupportedError,
     minkowski_sum,
 )
 from minkowski_exact.curves import PiecewiseCurve
@@ -178,12 +178,6 @@ def test_a_horizontal_segment_is_a_stadium_in_a_turned_frame():
         s.degree_at(("1/2", "3/4"))
 
 
-def test_axis_parallel_straight_pieces_in_a_window_are_refused_with_a_hint():
-    with pytest.raises(NonGenericError, match="straight piece") as refused:
-        minkowski_sum("t, 1/2; t in [0, 1]", "cos(t)/4, sin(t)/4", (-1, 2, -1, 2))
-    assert "turn both curves and the window" in refused.value.hint
-
-
 def test_a_single_segment_is_a_stadium():
     """Segment ⊕ circle: degree 2 between the two offset segments, 1 in the end caps."""
     s = minkowski_sum("t, t/2; t in [0, 1]", "cos(t)/4, sin(t)/4")
@@ -302,3 +296,11 @@ def test_smooth_joints_on_one_factor_change_nothing(spec, expected):
     joint is a regular point of one factor of F (not on a line of D), located exactly."""
     s = minkowski_sum(spec, "cos(t)/4, sin(t)/4")
     assert sorted(f.degree for f in s.faces()) == expected
+
+
+def test_a_whole_straight_line_is_unsupported_not_special_for_the_axes():
+    """No frame makes a whole straight line generic: one refusal, with a hint that fits
+    (a segment covering the window), and no rotation hint."""
+    with pytest.raises(UnsupportedError, match="whole straight line") as refused:
+        minkowski_sum("t, 0", "cos(t)/4, sin(t)/4", (-1, 1, -1, 1))
+    assert "segment" in refused.value.hint and "rotat" not in refused.value.hint

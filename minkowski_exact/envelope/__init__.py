@@ -28,14 +28,16 @@ from .records import (
     distinct_pairs,
     same_parameters,
 )
-from .window import Window, curve_box, is_bounded, parse_window
+from .window import SIDES, SweepWindow, Window, curve_box, is_bounded, parse_window
 
 __all__ = [
     "KIND_ORDER",
+    "SIDES",
     "CharacteristicPoint",
     "Envelope",
     "Fiber",
     "Preimage",
+    "SweepWindow",
     "Window",
     "curve_box",
     "distinct_pairs",

@@ -14,7 +14,9 @@ Self-intersections need two pairs; they come from the fibers of the candidate li
 >>> from minkowski_exact.curves import Curve
 >>> from minkowski_exact.convolution import MinkowskiSum
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
->>> solver = PieceSolver(LocalGeometry(pieces), (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+>>> from minkowski_exact.envelope.window import SweepWindow
+>>> window = SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+>>> solver = PieceSolver(LocalGeometry(pieces), window)
 >>> sorted(p.kind for p in LocalSearch(solver).points.found)[:2]
 ['turning_horizontal', 'turning_horizontal']
 """
@@ -36,6 +38,7 @@ from .geometry import LocalGeometry
 from .pieces import Pieces, end_value, has_bounded_range, is_end_copy
 from .records import FoundPoint, Preimage
 from .solving import PieceSolver
+from .window import SIDES
 
 __all__ = ["CriticalPair", "LocalPoints", "LocalSearch"]
 
@@ -123,7 +126,8 @@ class LocalSearch:
         >>> from minkowski_exact.frame import IDENTITY, ROTATIONS
         >>> ellipse = ROTATIONS[1].turn_curve(Curve.ellipse(2, 1))  # x = 2(1 - t²)/(1 + t²)
         >>> tube = Pieces(ellipse, Curve.circle(fmpq(1, 4)), MinkowskiSum())
-        >>> window = (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))
+        >>> from minkowski_exact.envelope.window import SweepWindow
+        >>> window = SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
         >>> search = LocalSearch(PieceSolver(LocalGeometry(tube), window))
         >>> def vertical_at(axes):  # the ellipse's parameters of the vertical tangents
         ...     return {str(p.preimages[0].u.as_rational()) for p in
@@ -245,10 +249,8 @@ class LocalSearch:
     def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
         """Where Γ meets a side of the window (a transversal crossing, or WindowError)."""
         nx, ny, den = self.pieces.map(ca, cb)
-        xmin, xmax, ymin, ymax = self.solver.window
-        for side, num, value in (("left", nx, xmin), ("right", nx, xmax),
-                                 ("bottom", ny, ymin), ("top", ny, ymax)):
-            eq = num * value.q - den * value.p
+        for side in SIDES:
+            eq = self.solver.window.side_equation(side, nx, ny, den)
             try:
                 pres = self.solver.solve(eq, jac, ca, cb)
             except NonGenericError as exc:

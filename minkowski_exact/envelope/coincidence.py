@@ -9,7 +9,8 @@ are the fiber points. Points told apart by their y balls need no system.
 >>> from minkowski_exact.curves import Curve
 >>> from minkowski_exact.convolution import MinkowskiSum
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
->>> proof = Coincidence(LocalGeometry(pieces), (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+>>> from minkowski_exact.envelope.window import SweepWindow
+>>> proof = Coincidence(LocalGeometry(pieces), SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))))
 >>> proof.groups([], RealAlgebraic.from_rational(fmpq(0)), [])
 []
 """
@@ -28,7 +29,7 @@ from .geometry import LocalGeometry
 from .pieces import Pieces, end_value, is_end_copy
 from .records import Preimage
 from .solving import unique_hit
-from .window import Window
+from .window import SweepWindow
 
 __all__ = ["Coincidence"]
 
@@ -38,7 +39,7 @@ _PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
 class Coincidence:
     """Partitions the points of Γ found on one vertical line into points of the plane."""
 
-    def __init__(self, geometry: LocalGeometry, window: Window) -> None:
+    def __init__(self, geometry: LocalGeometry, window: SweepWindow) -> None:
         self.geometry = geometry
         self.pieces: Pieces = geometry.pieces
         self.window = window
@@ -127,7 +128,8 @@ class Coincidence:
             b = box_to_arb(box)
             vals = {"u": b["u1"], "v": b["v1"]}
             xb = eval_mpoly_arb(nx, vals) / eval_mpoly_arb(den, vals)
-        if not (xb > arb(self.window[0]) and xb < arb(self.window[1])):
+        xmin, xmax = self.window.x_range
+        if not (xb > arb(xmin) and xb < arb(xmax)):
             return False
         return unique_hit(xb, all_roots, bits) is line
 

@@ -60,7 +60,7 @@ from .records import (
     distinct_pairs,
 )
 from .solving import PieceSolver, unique_hit
-from .window import Window, default_window, image_box
+from .window import SweepWindow, Window, default_window, image_box
 
 __all__ = ["Envelope"]
 
@@ -92,7 +92,7 @@ class Envelope:
         self,
         a: Curve | PiecewiseCurve,
         b: Curve | PiecewiseCurve,
-        window: Window | None = None,
+        window: Window | SweepWindow | None = None,
         convolution: Convolution | None = None,
         options: Options | None = None,
     ) -> None:
@@ -100,8 +100,10 @@ class Envelope:
         self.convolution = convolution or MinkowskiSum()
         self.pieces = Pieces(a, b, self.convolution, self.options.max_degree)
         self.a, self.b = self.pieces.a, self.pieces.b
-        self.window: Window = (window if window is not None
-                               else default_window(self.a, self.b, self.convolution))
+        if window is None:
+            window = default_window(self.a, self.b, self.convolution)
+        #: the window in the sweep's frame (a box given as a tuple is not turned)
+        self.window = window if isinstance(window, SweepWindow) else SweepWindow(window)
         self.geometry = LocalGeometry(self.pieces, self.options.prec_cap)
         self.solver = PieceSolver(self.geometry, self.window)
         self.search = LocalSearch(self.solver, self.progress)
@@ -264,9 +266,11 @@ class Envelope:
         if point.x_exact is not None:
             return point.x_exact
         pre = point.preimages[0]
-        xmin, xmax, ymin, ymax = self.window
+        xmin, xmax, ymin, ymax = self.window.box
         if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
             candidates = self.lines.line_roots
+        elif point.side is not None and self.window.turned:
+            candidates = real_roots(self._x_polynomial(pre))  # a side is a general line
         elif point.side in ("left", "right"):
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
         elif point.side in ("bottom", "top"):

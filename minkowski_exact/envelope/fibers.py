@@ -123,8 +123,7 @@ class Fibers:
         if key not in self._other:
             # All real roots of the minimal polynomial in the window: the fiber system
             # finds the points on every one of them, and each must be told apart.
-            window = self.solver.window
-            roots = real_roots(minimal, window[0], window[1])
+            roots = real_roots(minimal, *self.solver.window.x_range)
             m = _RING.from_dict({(i, 0, 0, 0): c for i, c in enumerate(minimal.coeffs())
                                  if c != 0})
             groups = self.groups(m, roots, [*self.lines.line_roots, *roots])
@@ -138,11 +137,13 @@ class Fibers:
         strictly between two critical lines (there every point is simple and has one
         generating pair; unsorted, not cached)."""
         out = []
+        # c is inside the x-range: with the user's axes, the point's x needs no test
+        exact = None if self.solver.window.turned else "x"
         for ca, cb in self.pieces.pieces:
             nx, _, den = self.pieces.map(ca, cb)
             line = nx * c.q - den * c.p
             out += [p for p in self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
-                    if self.solver.in_window(p, exact_side="x")]
+                    if self.solver.in_window(p, exact_side=exact)]
         return out
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: list[RealAlgebraic],

@@ -13,8 +13,9 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 >>> from .implicit import implicit_equation
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
 >>> geometry = LocalGeometry(pieces)
+>>> from .window import SweepWindow
 >>> lines = CandidateLines(implicit_equation(pieces, geometry), pieces, geometry,
-...                        (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+...                        SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))))
 >>> sorted(str(r.as_rational()) for r in lines.line_roots)   # x = ±1/2, ±3/2
 ['-1/2', '-3/2', '1/2', '3/2']
 """
@@ -38,7 +39,7 @@ from .implicit import ImplicitEquation
 from .pieces import ChartPair, Pieces, leading_coefficient
 from .records import Preimage
 from .solving import unique_hit
-from .window import Window
+from .window import SweepWindow
 
 __all__ = ["CandidateLines", "LineFactor"]
 
@@ -57,7 +58,7 @@ class CandidateLines:
     """The factors of D and their roots, and which line a point of Γ lies on."""
 
     def __init__(self, implicit: ImplicitEquation, pieces: Pieces, geometry: LocalGeometry,
-                 window: Window, progress: Callable[[str], None] = lambda message: None,
+                 window: SweepWindow, progress: Callable[[str], None] = lambda message: None,
                  ) -> None:
         self.implicit = implicit
         self.pieces = pieces
@@ -99,7 +100,7 @@ class CandidateLines:
     def candidates(self) -> list[LineFactor]:
         """The factors with real roots in the window's x-range, with those roots only:
         the vertical lines that can carry singular points."""
-        xmin, xmax, _, _ = self.window
+        xmin, xmax = self.window.x_range
         out = []
         for factor in self.factors:
             inside = [r for r in factor.roots if xmin <= r <= xmax]
@@ -165,6 +166,6 @@ class CandidateLines:
     def roots_outside(self, m: fmpz_mpoly) -> list[RealAlgebraic]:
         """The real roots of m outside the window's x-range."""
         return [r for r in real_roots(to_fmpz_poly(m))
-                if r < self.window[0] or r > self.window[1]]
+                if r < self.window.x_range[0] or r > self.window.x_range[1]]
 
 

@@ -9,7 +9,8 @@ certainly outside the window, and keeps the solutions in the exact parameter ran
 >>> from minkowski_exact.curves import Curve
 >>> from minkowski_exact.convolution import MinkowskiSum
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
->>> solver = PieceSolver(LocalGeometry(pieces), (fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+>>> window = SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3)))
+>>> solver = PieceSolver(LocalGeometry(pieces), window)
 >>> ca, cb = pieces.chart_pairs[0]
 >>> nx, ny, den = pieces.map(ca, cb)
 >>> [float(solver.geometry.point_ball(p)[0].mid())    # y = 0 on J = 0, s finite
@@ -33,7 +34,7 @@ from ..limits import check_deadline
 from .geometry import LocalGeometry
 from .pieces import Pieces, in_range, outside_range, parameters_at_infinity, solving_domain
 from .records import Preimage
-from .window import Window
+from .window import SweepWindow
 
 __all__ = ["PieceSolver", "unique_hit"]
 
@@ -41,7 +42,7 @@ __all__ = ["PieceSolver", "unique_hit"]
 class PieceSolver:
     """Solves polynomial systems in (u, v) on the pieces, relative to a window."""
 
-    def __init__(self, geometry: LocalGeometry, window: Window) -> None:
+    def __init__(self, geometry: LocalGeometry, window: SweepWindow) -> None:
         self.geometry = geometry
         self.pieces: Pieces = geometry.pieces
         self.window = window
@@ -78,7 +79,7 @@ class PieceSolver:
         """For the solvers: whether a box of (u, v) balls certainly holds nothing to report
         (outside the charts' ranges or, if ``in_window_only``, mapped outside the window)."""
         nx, ny, den = self.pieces.map(ca, cb)
-        xmin, xmax, ymin, ymax = (arb(w) for w in self.window)
+        window = self.window
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
@@ -87,17 +88,18 @@ class PieceSolver:
                 return False
             vals = {"u": ub, "v": vb}
             d = eval_mpoly_arb(den, vals)
-            xb, yb = eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
-            return bool(xb < xmin or xb > xmax or yb < ymin or yb > ymax)
+            return window.ball_outside(eval_mpoly_arb(nx, vals) / d,
+                                       eval_mpoly_arb(ny, vals) / d)
 
         return outside
 
     def in_window(self, pre: Preimage, exact_side: str | None = None) -> bool:
-        """Whether f(pre) lies in the closed window; the ``exact_side`` coordinate is known
-        to be on a side and is not tested. Raises WindowError if it sits on a side."""
-        xmin, xmax, ymin, ymax = self.window
+        """Whether f(pre) lies in the closed window; the ``exact_side`` coordinate ("x" or
+        "y" of the window's box frame) is known to be on a side or inside and is not
+        tested. Raises WindowError if it sits on a side."""
+        xmin, xmax, ymin, ymax = self.window.box
         for bits in precision_ladder(self.prec_cap):
-            xb, yb = self.geometry.point_ball(pre, bits)
+            xb, yb = self.window.user_balls(*self.geometry.point_ball(pre, bits))
             decided = []
             for name, ball, lo, hi in (("x", xb, xmin, xmax), ("y", yb, ymin, ymax)):
                 if name == exact_side:

@@ -1,5 +1,7 @@
 """The window R of an analysis: exact rational bounds, and the default one of two bounded
-curves (a box strictly containing the whole convolution, so that Γ has no border points).
+curves (a box strictly containing the whole convolution, so that Γ has no border points);
+:class:`SweepWindow`, the window as the sweep sees it (the user's box turned with the
+curves when the sweep runs in a turned frame, :mod:`minkowski_exact.frame`).
 
 >>> from minkowski_exact.curves import Curve
 >>> parse_window(["-1/4", "1/4", "0.75", "5/4"])
@@ -10,20 +12,149 @@ curves (a box strictly containing the whole convolution, so that Γ has no borde
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
 
-from flint import arb, fmpq
+from flint import arb, fmpq, fmpz_mpoly
 
 from ..algebra.polys import arb_prec, arb_to_fmpq_interval, to_fmpz_poly
 from ..algebra.real_algebraic import real_roots
 from ..convolution import Convolution
 from ..curves import Curve, PiecewiseCurve, to_fmpq
-from ..errors import WindowError
+from ..errors import NonGenericError, WindowError
+from ..frame import IDENTITY, Rotation
 
-__all__ = ["Window", "curve_box", "default_window", "image_box", "is_bounded", "parse_window"]
+__all__ = ["SIDES", "SweepWindow", "Window", "curve_box", "default_window", "image_box",
+           "is_bounded", "parse_window"]
 
 #: (xmin, xmax, ymin, ymax), exact rationals with xmin < xmax and ymin < ymax.
 Window = tuple[fmpq, fmpq, fmpq, fmpq]
+
+#: The sides of a window, named in the frame of its box; each runs from its first corner
+#: to its second ("bl": bottom left, ...), the box's other coordinate increasing.
+SIDES = {"left": ("bl", "tl"), "right": ("br", "tr"), "bottom": ("bl", "br"),
+         "top": ("tl", "tr")}
+
+
+@dataclass(frozen=True)
+class SweepWindow:
+    """The window R in the sweep's frame: the axis-parallel ``box`` of a frame that
+    ``frame`` turns into the sweep's. With the identity it is the box itself; turned, a
+    rectangle with no vertical side, whose sides are general lines: the sweep's critical
+    lines then include its four corners, its section by a vertical line is bounded by a
+    lower and an upper chain of two sides each, and a point is located by its coordinates
+    in the box's frame (exact rationals against the box's rational sides).
+
+    >>> from minkowski_exact.frame import ROTATIONS
+    >>> w = SweepWindow((fmpq(0), fmpq(2), fmpq(0), fmpq(1)), ROTATIONS[1])
+    >>> w.corners["br"], w.x_range, w.section(fmpq(0))
+    ((6/5, 8/5), (-4/5, 6/5), (0, 5/3))
+    >>> [w.chain_of(side) for side in SIDES]
+    ['lower', 'upper', 'lower', 'upper']
+    """
+
+    box: Window
+    frame: Rotation = IDENTITY
+
+    @property
+    def turned(self) -> bool:
+        """Whether the box is turned (its sides are not axis-parallel in the sweep)."""
+        return not self.frame.is_identity
+
+    @cached_property
+    def corners(self) -> dict[str, tuple[fmpq, fmpq]]:
+        """The corners "bl", "br", "tl", "tr" in the sweep's frame, exactly."""
+        xmin, xmax, ymin, ymax = self.box
+        return {name: self.frame.turn_point((x, y)) for name, (x, y) in
+                {"bl": (xmin, ymin), "br": (xmax, ymin), "tl": (xmin, ymax),
+                 "tr": (xmax, ymax)}.items()}
+
+    @cached_property
+    def x_range(self) -> tuple[fmpq, fmpq]:
+        """The least and the greatest x of the window in the sweep's frame."""
+        xs = [x for x, _ in self.corners.values()]
+        return min(xs), max(xs)
+
+    @cached_property
+    def corner_xs(self) -> list[fmpq]:
+        """The distinct x of the corners, sorted (critical lines of the sweep); a turned
+        window with two corners on one vertical line is special for the sweep's axes."""
+        xs = sorted({x for x, _ in self.corners.values()})
+        if self.turned and len(xs) < 4:
+            raise NonGenericError("two corners of the turned window lie on one vertical line")
+        return xs
+
+    def form(self, side: str) -> tuple[fmpq, fmpq, fmpq]:
+        """(a, b, value): the side is a·x + b·y = value in the sweep's frame (a·x + b·y is
+        the box frame's x on "left"/"right", its y on "bottom"/"top")."""
+        xmin, xmax, ymin, ymax = self.box
+        c, s = self.frame.c, self.frame.s
+        if side in ("left", "right"):  # Rᵀ(x, y) = (c·x + s·y, c·y − s·x)
+            return c, s, xmin if side == "left" else xmax
+        return -s, c, ymin if side == "bottom" else ymax
+
+    def inward(self, side: str) -> tuple[fmpq, fmpq]:
+        """The side's normal pointing into the window, in the sweep's frame."""
+        a, b, _ = self.form(side)
+        return (a, b) if side in ("left", "bottom") else (-a, -b)
+
+    def chain_of(self, side: str) -> str | None:
+        """"lower" if the window lies above the side, "upper" if below, None for a
+        vertical side (the left and right sides of an unturned box)."""
+        ny = self.inward(side)[1]
+        return None if ny == 0 else "lower" if ny > 0 else "upper"
+
+    def angle(self, side: str) -> float:
+        """The direction of the side from its first corner to its second, in degrees:
+        a placeholder of the graph's rotation system (the orders it encodes are exact:
+        the direction's quadrant is that of exact rationals)."""
+        (x0, y0), (x1, y1) = (self.corners[c] for c in SIDES[side])
+        return math.degrees(math.atan2(float(y1 - y0), float(x1 - x0)))
+
+    def section(self, x: fmpq) -> tuple[fmpq, fmpq]:
+        """The window's bottom and top on the vertical line at a rational x of its
+        x-range: the highest of its lower chain and the lowest of its upper chain."""
+        if not self.turned:
+            return self.box[2], self.box[3]
+        lows: list[fmpq] = []
+        highs: list[fmpq] = []
+        for side in SIDES:
+            a, b, value = self.form(side)
+            y = (value - a * x) / b
+            (lows if self.chain_of(side) == "lower" else highs).append(y)
+        return max(lows), min(highs)
+
+    def side_equation(self, side: str, nx: fmpz_mpoly, ny: fmpz_mpoly,
+                      den: fmpz_mpoly) -> fmpz_mpoly:
+        """The side's equation on a piece whose map is (nx/den, ny/den), with integer
+        coefficients: a·nx + b·ny − value·den = 0, cleared of denominators."""
+        coefficients = self.form(side)
+        scale = math.lcm(*(int(q.q) for q in coefficients))
+        a, b, value = (int((q * scale).p) for q in coefficients)
+        return nx * a + ny * b - den * value
+
+    def user_balls(self, x: arb, y: arb) -> tuple[arb, arb]:
+        """Balls of a point's coordinates in the box's frame, from the sweep's."""
+        return (x, y) if not self.turned else self.frame.back_ball(x, y)
+
+    def ball_outside(self, x: arb, y: arb) -> bool:
+        """Whether a point given by sweep-frame balls is certainly outside the window."""
+        ux, uy = self.user_balls(x, y)
+        xmin, xmax, ymin, ymax = (arb(w) for w in self.box)
+        return bool(ux < xmin or ux > xmax or uy < ymin or uy > ymax)
+
+    def contains_box(self, box: Window) -> bool:
+        """Whether the window strictly contains a sweep-frame box (exactly)."""
+        xmin, xmax, ymin, ymax = self.box
+        points = [self.frame.back_point((x, y)) for x in box[:2] for y in box[2:]]
+        return all(xmin < x < xmax and ymin < y < ymax for x, y in points)
+
+    def user_box(self, frame: Rotation) -> Window:
+        """The window's box in the user's frame, for a sweep turned by ``frame``: its own
+        box when it was given there, the bounding box of the sweep-frame box otherwise."""
+        return self.box if self.frame == frame else frame.back_box(self.box)
 
 
 def parse_window(window: Sequence[object] | None) -> Window | None:
