@@ -41,7 +41,7 @@ from .algebra.polys import (
 )
 from .algebra.real_algebraic import real_roots
 from .curves import Curve, PiecewiseCurve, arc_ends, curve_pieces
-from .errors import TURN_HINT, NonGenericError, UnsupportedError
+from .errors import TURN_HINT, NonGenericError
 from .frame import Rotation
 
 __all__ = [
@@ -242,11 +242,12 @@ class MinkowskiSum(Convolution):
             if not curve.has_linear_component():
                 continue
             if curve.domain.kind != "arc":
-                # Not special for the axes: no frame helps, so no NonGenericError.
-                raise UnsupportedError(
-                    f"the curve {curve.as_sympy()} is a whole straight line, which is not "
-                    "supported", hint="give a segment of it that covers the window "
-                    "(\"...; t in [a, b]\")")
+                # Special in every frame (whole arcs of parallel tangents to the line's
+                # ends at infinity): a hint that fits, not the rotation's.
+                raise NonGenericError(
+                    f"the curve {curve.as_sympy()} is a whole straight line: its parallel "
+                    "tangents make whole arcs of J = 0", hint="give a segment of it that "
+                    "covers the window (\"...; t in [a, b]\")")
             if any(d.is_zero() for d in curve.derivative()[:2]):
                 raise NonGenericError(
                     f"the curve {curve.as_sympy()} is a horizontal or vertical straight piece: "

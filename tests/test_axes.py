@@ -27,7 +27,7 @@ import networkx as nx
 import pyclipper
 import pytest
 import sympy as sp
-from flint import fmpq
+from flint import arb, fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -100,6 +100,17 @@ def test_rectilinear_shape_plus_pen(points, pen, area):
     assert abs(region.area - area) <= 4 * tol * region.length
 
 
+def frame_free_points(analysis) -> list:
+    """The characteristic points whose kind does not depend on the axes (all but turning
+    points), as their kinds and generating pairs (exact algebraic numbers, as strings)."""
+    records = []
+    for p in analysis.characteristic_points():
+        kinds = sorted(k for k in p.kinds if not k.startswith("turning"))
+        if kinds:
+            records.append((kinds, sorted((str(q.u), str(q.v)) for q in p.pairs)))
+    return sorted(records)
+
+
 def test_turned_square_gives_the_turned_results():
     """The square turned by the user by (3/5, 4/5) is generic in its own axes; the square
     as drawn is swept in exactly that frame: equal generating pairs (exact algebraic
@@ -111,15 +122,7 @@ def test_turned_square_gives_the_turned_results():
     turned = minkowski_sum(TURN.turn_curve(square), TURN.turn_curve(Curve.parse(pen)))
     assert turned.frame.is_identity and drawn.frame == TURN
 
-    def invariant(analysis):
-        records = []
-        for p in analysis.characteristic_points():
-            kinds = sorted(k for k in p.kinds if not k.startswith("turning"))
-            if kinds:
-                records.append((kinds, sorted((str(q.u), str(q.v)) for q in p.pairs)))
-        return sorted(records)
-
-    assert invariant(drawn) == invariant(turned) != []
+    assert frame_free_points(drawn) == frame_free_points(turned) != []
     assert [(f.degree, f.sample) for f in drawn.faces()] == [
         (f.degree, None if f.sample is None else TURN.back_point(f.sample))
         for f in turned.faces()]
@@ -177,6 +180,22 @@ def test_a_window_cutting_a_rectangle_through_its_straight_parts():
     assert region.geom_type == "Polygon" and len(region.interiors) == 0
     assert abs(region.area - half_tube) <= 4 * tol * region.length
     assert region.bounds[2] == pytest.approx(1, abs=1e-12)  # cut by the window's side
+
+
+def test_a_vertical_tangent_on_a_window_sides_line_outside_the_window():
+    """Circles of radii 1 and 1/2: Γ has its vertical tangent (3/2, 0) on the line of the
+    window's right side x = 3/2, but below the window [−1, 3/2] × [1, 2]: answered in the
+    user's axes, with the two border points of the circle of radius 3/2, (−1, √5/2) on
+    the left side and (√5/2, 1) on the bottom, and the degrees of the exact counts."""
+    s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2", (-1, "3/2", 1, 2))
+    border = {p.side: p for p in s.characteristic_points() if p.kind == "border"}
+    assert s.frame.is_identity and sorted(border) == ["bottom", "left"]
+    half_root5 = arb(5).sqrt() / 2
+    assert border["left"].x.contains(-1) and border["left"].y.overlaps(half_root5)
+    assert border["bottom"].x.overlaps(half_root5) and border["bottom"].y.contains(1)
+    assert max(border["left"].y.rad(), border["bottom"].x.rad()) < 1e-15
+    assert sorted(f.degree for f in s.faces() if not f.unbounded) == [0, 2]
+    assert [s.degree_at(z) for z in (("1", "11/10"), ("-1/2", "3/2"))] == [2, 0]
 
 
 def test_a_window_containing_the_shape_gives_the_whole_shapes_faces():
@@ -278,6 +297,22 @@ def test_glyph_contour_as_the_font_gives_it(char, contour):
         assert degree == tube_count(pieces, PEN_RADIUS, z), z
         checked += 1
     assert checked >= 10
+
+
+def test_turned_glyph_gives_the_turned_results():
+    """DejaVu Sans 'o' (inner contour) ⊕ circle of radius 1/50 as the font gives it, and
+    turned by the user by the rotation the sweep chose: the same frame-free points (equal
+    generating pairs), the same faces (samples mapped back), the same degrees."""
+    contour, pen = glyph_curve("o", 1), Curve.circle(fmpq(1, 50))
+    drawn = minkowski_sum(contour, pen)
+    drawn_faces = drawn.faces()  # the frame turns when a step finds the axes special
+    assert not drawn.frame.is_identity
+    turned = minkowski_sum(drawn.frame.turn_curve(contour), drawn.frame.turn_curve(pen))
+    assert turned.frame.is_identity
+    assert frame_free_points(drawn) == frame_free_points(turned)
+    assert [(f.degree, f.sample) for f in drawn_faces] == [
+        (f.degree, None if f.sample is None else drawn.frame.back_point(f.sample))
+        for f in turned.faces()]
 
 
 # -- randomized ------------------------------------------------------------------------------

@@ -16,9 +16,9 @@ import sympy as sp
 
 from minkowski_exact import (
     CurveSpecError,
+    NonGenericError,
     OnEnvelopeError,
     RegularityError,
-    UnsupportedError,
     minkowski_sum,
 )
 from minkowski_exact.curves import PiecewiseCurve
@@ -298,9 +298,9 @@ def test_smooth_joints_on_one_factor_change_nothing(spec, expected):
     assert sorted(f.degree for f in s.faces()) == expected
 
 
-def test_a_whole_straight_line_is_unsupported_not_special_for_the_axes():
-    """No frame makes a whole straight line generic: one refusal, with a hint that fits
-    (a segment covering the window), and no rotation hint."""
-    with pytest.raises(UnsupportedError, match="whole straight line") as refused:
+def test_a_whole_straight_line_is_refused_with_a_hint_that_fits():
+    """No frame makes a whole straight line generic: refused with a hint that fits (a
+    segment covering the window), no rotation hint."""
+    with pytest.raises(NonGenericError, match="whole straight line") as refused:
         minkowski_sum("t, 0", "cos(t)/4, sin(t)/4", (-1, 1, -1, 1))
     assert "segment" in refused.value.hint and "rotat" not in refused.value.hint

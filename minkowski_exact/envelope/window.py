@@ -142,8 +142,14 @@ class SweepWindow:
     def ball_outside(self, x: arb, y: arb) -> bool:
         """Whether a point given by sweep-frame balls is certainly outside the window."""
         ux, uy = self.user_balls(x, y)
-        xmin, xmax, ymin, ymax = (arb(w) for w in self.box)
+        xmin, xmax, ymin, ymax = self._box_balls
         return bool(ux < xmin or ux > xmax or uy < ymin or uy > ymax)
+
+    @cached_property
+    def _box_balls(self) -> tuple[arb, arb, arb, arb]:
+        # made once: the solvers test every box they exclude against the window
+        xmin, xmax, ymin, ymax = (arb(w) for w in self.box)
+        return xmin, xmax, ymin, ymax
 
     def contains_box(self, box: Window) -> bool:
         """Whether the window strictly contains a sweep-frame box (exactly)."""
