@@ -18,7 +18,7 @@ from .analysis import (
     minkowski_sum,
     offset,
 )
-from .curves import Curve, Domain, PiecewiseCurve
+from .curves import Curve, Domain, PiecewiseCurve, Shape
 from .envelope import CharacteristicPoint, Envelope
 from .errors import (
     ComplexityLimitError,
@@ -49,6 +49,7 @@ __all__ = [
     "PiecewiseCurve",
     "PrecisionCapError",
     "RegularityError",
+    "Shape",
     "TimeLimitError",
     "UnsupportedError",
     "WindowError",

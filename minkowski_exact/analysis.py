@@ -29,8 +29,8 @@ from .algebra.polys import certified_sign, eval_poly_arb
 from .algebra.precision import DEFAULT_PREC_CAP
 from .approximate import Polyline
 from .convolution import Convolution, MinkowskiProduct, MinkowskiSum
-from .curves import Curve, PiecewiseCurve, parse_curve, to_fmpq
-from .degree import Degrees, Face, degree_at
+from .curves import Curve, Operand, PiecewiseCurve, Shape, parse_curve, to_fmpq
+from .degree import Degrees, Face, Membership, degree_at
 from .envelope import CharacteristicPoint, Envelope, SweepWindow, Window, parse_window
 from .errors import (
     TURN_HINT,
@@ -42,6 +42,7 @@ from .errors import (
     WindowError,
 )
 from .export import PolylineCache, boundary_polylines, faces_geojson, plot, region
+from .filled import FilledSum
 from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
 from .options import MAX_CURVE_DEGREE, Options
@@ -56,26 +57,33 @@ __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minko
 
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
-CurveLike = Curve | PiecewiseCurve | str
+CurveLike = Curve | PiecewiseCurve | Shape | str
+ShapeLike = CurveLike | Sequence[Curve | PiecewiseCurve | str]
 
 
 def minkowski_sum(
-    a: CurveLike,
-    b: CurveLike,
+    a: ShapeLike,
+    b: ShapeLike,
     window: Sequence[object] | None = None,
     *,
+    filled: bool = False,
+    fill_rule: str = "nonzero",
     prec_cap: int = DEFAULT_PREC_CAP,
     max_degree: int = MAX_CURVE_DEGREE,
     progress: Callable[[str], None] | None = None,
     timeout: float | None = None,
 ) -> MinkowskiSumAnalysis:
-    """The certified analysis of the Minkowski sum of two curves.
+    """The certified analysis of the Minkowski sum of two curves or shapes.
 
-    ``a``/``b`` are :class:`Curve` objects or spec strings; ``window`` is
-    ``(xmin, xmax, ymin, ymax)`` of exact rationals (ints, strings, fmpq) or None for a
-    window containing the whole envelope of two closed curves. ``prec_cap`` (bits),
-    ``max_degree``, ``progress`` and ``timeout`` (seconds per call) are the
-    :class:`~minkowski_exact.options.Options`.
+    ``a``/``b`` are :class:`Curve`, :class:`PiecewiseCurve` or :class:`Shape` objects,
+    spec strings (pieces joined by ``|``, contours by ``&``) or sequences of contours;
+    ``window`` is ``(xmin, xmax, ymin, ymax)`` of exact rationals (ints, strings, fmpq)
+    or None for a window containing the whole envelope of two bounded shapes. With
+    ``filled``, the region (:meth:`~MinkowskiSumAnalysis.region`, the boundary) is the
+    sum of the regions the contours bound by ``fill_rule`` ("nonzero" or "evenodd", see
+    :mod:`minkowski_exact.filled`); the faces and their degrees stay the curve sum's.
+    ``prec_cap`` (bits), ``max_degree``, ``progress`` and ``timeout`` (seconds per call)
+    are the :class:`~minkowski_exact.options.Options`.
 
     >>> s = minkowski_sum("cos(t), sin(t)", "t, t**4", ("-1/4", "1/4", "3/4", "5/4"))
     >>> sorted(p.kind for p in s.characteristic_points()).count("self_intersection")
@@ -83,7 +91,7 @@ def minkowski_sum(
     """
     options = Options(prec_cap, max_degree, progress, timeout)
     return MinkowskiSumAnalysis(_as_curve(a), _as_curve(b), parse_window(window),
-                                options=options)
+                                options=options, filled=fill_rule if filled else None)
 
 
 def minkowski_product(
@@ -181,10 +189,12 @@ class MinkowskiSumAnalysis:
     False
     """
 
-    def __init__(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
+    def __init__(self, a: Operand, b: Operand,
                  window: Window | None = None, convolution: Convolution | None = None,
-                 *, options: Options | None = None) -> None:
+                 *, options: Options | None = None, filled: str | None = None) -> None:
         self.options = options or Options()
+        #: the fill rule of a sum of filled shapes (None: the sum of the curves)
+        self.filled = filled
         self._a, self._b, self._window = a, b, window
         self._convolution = convolution or MinkowskiSum()
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
@@ -232,18 +242,18 @@ class MinkowskiSumAnalysis:
     def _turn(self, frame: Rotation) -> None:
         self.options.report(f"special for the axes: the sweep turns by ({frame.c}, {frame.s})")
         self.frame, self._stale = frame, True
-        for stage in ("sweep", "degrees", "polylines"):
+        for stage in ("sweep", "degrees", "polylines", "membership"):
             self.__dict__.pop(stage, None)
 
     # -- what the analysis is of -----------------------------------------------------------
 
     @property
-    def a(self) -> Curve | PiecewiseCurve:
+    def a(self) -> Operand:
         """The first curve, as given."""
         return self._a
 
     @property
-    def b(self) -> Curve | PiecewiseCurve:
+    def b(self) -> Operand:
         """The second curve, as given."""
         return self._b
 
@@ -270,6 +280,14 @@ class MinkowskiSumAnalysis:
     def degrees(self) -> Degrees:
         """The face degrees (paper §7)."""
         return Degrees(self.sweep)
+
+    @cached_property
+    def membership(self) -> Membership:
+        """The faces of the region: degree > 0 for the curves, the filled sum's faces
+        (:class:`~minkowski_exact.filled.FilledSum`) with ``filled``."""
+        if self.filled is None:
+            return self.degrees.membership
+        return FilledSum(self.degrees, self.filled).membership
 
     @cached_property
     def polylines(self) -> PolylineCache:
@@ -333,13 +351,23 @@ class MinkowskiSumAnalysis:
 
     @_limited
     def boundary(self) -> list[Arc]:
-        """The arcs separating a face of degree 0 from a face of non-zero degree."""
-        return self.degrees.boundary()
+        """The arcs of the region's boundary: between a face of degree 0 and one of
+        non-zero degree, or for filled shapes between the filled sum and its outside."""
+        return self.membership.boundary()
 
     @_limited
     def internal_edges(self) -> list[Arc]:
-        """The arcs between two faces of positive degree (paper §7 step 3, G_i)."""
-        return self.degrees.internal()
+        """The envelope's arcs inside the region (paper §7 step 3, G_i)."""
+        return self.membership.internal()
+
+    @_limited
+    def in_region(self, point: Sequence[object]) -> bool:
+        """Whether a rational point off Γ is in the region (the sum of the curves, where
+        the degree is positive, or of the filled shapes)."""
+        x, y = self.frame.turn_point(tuple(to_fmpq(c) for c in point))
+        if self.filled is None:
+            return degree_at(self.envelope, (x, y)) > 0
+        return FilledSum(self.degrees, self.filled).contains((x, y))
 
     # -- geometry out ------------------------------------------------------------------------
 
@@ -347,12 +375,14 @@ class MinkowskiSumAnalysis:
     def boundary_polylines(self, tol: float = 1e-6, *,
                            internal: bool = False) -> list[Polyline]:
         """Certified polylines of the boundary arcs (see :mod:`minkowski_exact.export`)."""
-        return boundary_polylines(self.degrees, tol, internal=internal, cache=self.polylines)
+        return boundary_polylines(self.degrees, tol, internal=internal, cache=self.polylines,
+                                  membership=self.membership)
 
     @_limited
     def region(self, tol: float = 1e-6) -> Any:
-        """The sum (degree > 0) inside the window as a shapely (Multi)Polygon."""
-        return region(self.degrees, tol, self.polylines)
+        """The region (the sum of the curves: degree > 0; or of the filled shapes)
+        inside the window as a shapely (Multi)Polygon."""
+        return region(self.degrees, tol, self.polylines, self.membership)
 
     @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:
@@ -417,6 +447,20 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         return [(self.side(p.arc), p) for p in self.boundary_polylines(tol)]
 
 
-def _as_curve(curve: CurveLike) -> Curve | PiecewiseCurve:
-    """A curve object, or one parsed from a spec (pieces separated by ``|``)."""
-    return curve if isinstance(curve, Curve | PiecewiseCurve) else parse_curve(curve)
+def _as_curve(curve: ShapeLike) -> Operand:
+    """A curve object, one parsed from a spec (pieces separated by ``|``, contours by
+    ``&``), or a shape of the contours in a sequence."""
+    if isinstance(curve, Curve | PiecewiseCurve | Shape):
+        return curve
+    if isinstance(curve, str):
+        return parse_curve(curve)
+    return Shape(tuple(c if isinstance(c, Curve | PiecewiseCurve) else _contour(c)
+                       for c in curve))
+
+
+def _contour(spec: str) -> Curve | PiecewiseCurve:
+    """A contour of a shape from its spec (a curve or pieces, no ``&``)."""
+    parsed = parse_curve(spec)
+    if isinstance(parsed, Shape):
+        raise CurveSpecError("a contour of a shape cannot itself be a shape (\"&\")")
+    return parsed

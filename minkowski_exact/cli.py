@@ -34,7 +34,7 @@ from minkowski_exact import __version__
 from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP
 from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offset_circle
 from minkowski_exact.convolution import MinkowskiProduct
-from minkowski_exact.curves import Curve, PiecewiseCurve, parse_curve, to_fmpq
+from minkowski_exact.curves import Curve, Operand, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
@@ -129,14 +129,14 @@ def _progress_printer() -> Callable[[str], None]:
 MIN_PREC_CAP = 64
 
 
-def _analysis(a: Curve | PiecewiseCurve | str, b: Curve | PiecewiseCurve | str,
+def _analysis(a: Operand | str, b: Operand | str,
               window: Sequence[object] | None,
               args: argparse.Namespace, *, progress: bool = True,
               cls: type[MinkowskiSumAnalysis] = MinkowskiSumAnalysis) -> MinkowskiSumAnalysis:
     """The analysis of A ⊕ B (A ⊗ B with --product) with the limits of the command line
     (--prec-cap, --max-degree)."""
-    ca = a if isinstance(a, Curve | PiecewiseCurve) else parse_curve(a)
-    cb = b if isinstance(b, Curve | PiecewiseCurve) else parse_curve(b)
+    ca = parse_curve(a) if isinstance(a, str) else a
+    cb = parse_curve(b) if isinstance(b, str) else b
     convolution = MinkowskiProduct() if getattr(args, "product", False) else None
     # --timeout is applied by _run around the whole command, not per call.
     options = Options(prec_cap=_limit(args, "prec_cap", DEFAULT_PREC_CAP),

@@ -40,7 +40,7 @@ from .algebra.polys import (
     to_fmpz_poly,
 )
 from .algebra.real_algebraic import real_roots
-from .curves import Curve, PiecewiseCurve, arc_ends, curve_pieces
+from .curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, curve_pieces
 from .errors import TURN_HINT, NonGenericError
 from .frame import Rotation
 
@@ -114,14 +114,16 @@ def charts(curve: Curve) -> list[Chart]:
     return out
 
 
-def end_charts(curve: Curve | PiecewiseCurve) -> list[Chart]:
+def end_charts(curve: Operand) -> list[Chart]:
     """The end charts of a bounded arc, or of the free ends and the corners of a
-    piecewise curve (none for other curves; a joint with a continuous tangent has no end
-    copy).
+    piecewise curve, or of every contour of a shape (none for other curves; a joint with
+    a continuous tangent has no end copy).
 
     >>> [c.lo for c in end_charts(Curve.parse("t, t**2; t in [0, 1]"))]
     [0, 1]
     """
+    if isinstance(curve, Shape):
+        return [chart for contour in curve.contours for chart in end_charts(contour)]
     if isinstance(curve, PiecewiseCurve):
         out = []
         if not curve.is_closed:
@@ -168,7 +170,7 @@ class Convolution:
     #: regular curves without straight pieces)
     allows_parameter_lines = False
 
-    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
+    def check_curves(self, a: Operand, b: Operand) -> None:
         """Raise a :class:`~minkowski_exact.errors.MinkowskiError` if the pair is outside
         what this convolution's envelope algorithm treats."""
 
@@ -193,8 +195,8 @@ class Convolution:
         or a rational direction (p, q) (the user's axes seen from a turned frame)."""
         raise NotImplementedError
 
-    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
-               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+    def turned(self, a: Operand, b: Operand, rotation: Rotation,
+               ) -> tuple[Operand, Operand]:
         """Two curves whose convolution is the rotation of this one's (see
         :mod:`minkowski_exact.frame`)."""
         raise NotImplementedError
@@ -236,7 +238,7 @@ class MinkowskiSum(Convolution):
     # tangent direction is constant); they are envelope components like the others.
     allows_parameter_lines = True
 
-    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
+    def check_curves(self, a: Operand, b: Operand) -> None:
         for curve in (*curve_pieces(a), *curve_pieces(b)):
             assert curve.domain is not None  # set by Curve.__post_init__
             if not curve.has_linear_component():
@@ -281,8 +283,8 @@ class MinkowskiSum(Convolution):
         return (_integral(_along(normal, ca.dx, ca.dy)),
                 _integral(_along(normal, cb.dx, cb.dy)))
 
-    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
-               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+    def turned(self, a: Operand, b: Operand, rotation: Rotation,
+               ) -> tuple[Operand, Operand]:
         # R(a) + R(b) = R(a + b)
         return rotation.turn_curve(a), rotation.turn_curve(b)
 
@@ -328,7 +330,7 @@ class MinkowskiProduct(Convolution):
     symbol = "⊗"
     allows_parameter_lines = True
 
-    def check_curves(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve) -> None:
+    def check_curves(self, a: Operand, b: Operand) -> None:
         for curve in (*curve_pieces(a), *curve_pieces(b)):
             if _passes_through_origin(curve):
                 raise NonGenericError(
@@ -373,8 +375,8 @@ class MinkowskiProduct(Convolution):
         fv = _complex_lift_product(ga.a, "u", gb.p, "v")
         return _integral(_along(normal, *fu)), _integral(_along(normal, *fv))
 
-    def turned(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, rotation: Rotation,
-               ) -> tuple[Curve | PiecewiseCurve, Curve | PiecewiseCurve]:
+    def turned(self, a: Operand, b: Operand, rotation: Rotation,
+               ) -> tuple[Operand, Operand]:
         # (R a)·b = R(a·b): multiplying by the unit complex number c + i·s turns the product
         return rotation.turn_curve(a), b
 

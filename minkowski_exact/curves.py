@@ -51,8 +51,11 @@ if TYPE_CHECKING:
 __all__ = [
     "Curve",
     "Domain",
+    "Operand",
     "PiecewiseCurve",
+    "Shape",
     "arc_ends",
+    "contours",
     "curve_pieces",
     "parse_curve",
     "to_fmpq",
@@ -843,24 +846,91 @@ class PiecewiseCurve:
         return tuple(piece.as_sympy() for piece in self.pieces)
 
 
-def parse_curve(spec: str) -> Curve | PiecewiseCurve:
-    """A curve spec, or pieces separated by ``|`` (see :class:`PiecewiseCurve`).
+@dataclass(frozen=True)
+class Shape:
+    """Several curves as one operand: the contours of a glyph (an outer one and its
+    holes), a profile with holes, or any curves side by side. The convolution of two
+    shapes is that of every pair of contours: its envelope is the union of their
+    envelopes, and a covering degree is the sum over the pairs (the pairs (u, v) of every
+    piece of one shape with every piece of the other).
+
+    >>> o = Shape.parse("cos(t), sin(t) & cos(t)/2, sin(t)/2")
+    >>> len(o.contours), len(o.pieces), o.degree
+    (2, 2, 2)
+    """
+
+    contours: tuple[Curve | PiecewiseCurve, ...]
+
+    def __post_init__(self) -> None:
+        contours = tuple(self.contours)
+        object.__setattr__(self, "contours", contours)
+        if not contours:
+            raise CurveSpecError("a shape needs at least one contour")
+        if any(not isinstance(c, Curve | PiecewiseCurve) for c in contours):
+            raise CurveSpecError("the contours of a shape are curves or piecewise curves")
+
+    @classmethod
+    def parse(cls, spec: str) -> Shape:
+        """Contours separated by ``&``, each a curve or a piecewise curve spec.
+
+        >>> Shape.parse("t, 0; t in [0, 1] | 1, t; t in [0, 1] & cos(t), sin(t)").degree
+        2
+        """
+        return cls(tuple(_parse_contour(part) for part in spec.split("&")))
+
+    @property
+    def pieces(self) -> tuple[Curve, ...]:
+        """Every piece of every contour."""
+        return tuple(piece for contour in self.contours for piece in curve_pieces(contour))
+
+    @property
+    def degree(self) -> int:
+        """The largest degree of a piece."""
+        return max(piece.degree for piece in self.pieces)
+
+    def as_sympy(self) -> tuple:
+        """Each contour's :meth:`Curve.as_sympy` (or :meth:`PiecewiseCurve.as_sympy`)."""
+        return tuple(contour.as_sympy() for contour in self.contours)
+
+
+#: What a convolution takes as an operand.
+Operand: TypeAlias = "Curve | PiecewiseCurve | Shape"
+
+
+def parse_curve(spec: str) -> Operand:
+    """A curve spec, pieces separated by ``|`` (see :class:`PiecewiseCurve`), or contours
+    separated by ``&`` (see :class:`Shape`).
 
     >>> type(parse_curve("t, t**2")).__name__, type(parse_curve("t, 0; t in [0, 1]")).__name__
     ('Curve', 'Curve')
     """
+    if isinstance(spec, str) and "&" in spec:
+        return Shape.parse(spec)
+    return _parse_contour(spec)
+
+
+def _parse_contour(spec: str) -> Curve | PiecewiseCurve:
     if isinstance(spec, str) and "|" in spec:
         return PiecewiseCurve.parse(spec)
     return Curve.parse(spec)
 
 
-def curve_pieces(curve: Curve | PiecewiseCurve) -> tuple[Curve, ...]:
-    """The pieces of a piecewise curve, or the curve itself.
+def contours(operand: Operand) -> tuple[Curve | PiecewiseCurve, ...]:
+    """The contours of a shape, or the curve itself.
+
+    >>> len(contours(Curve.circle()))
+    1
+    """
+    return operand.contours if isinstance(operand, Shape) else (operand,)
+
+
+def curve_pieces(curve: Operand) -> tuple[Curve, ...]:
+    """The pieces of a piecewise curve or a shape, or the curve itself.
 
     >>> len(curve_pieces(Curve.circle()))
     1
     """
-    return curve.pieces if isinstance(curve, PiecewiseCurve) else (curve,)
+    return curve.pieces if isinstance(curve, PiecewiseCurve | Shape) else (curve,)
 
 
 def arc_ends(curve: Curve) -> tuple[fmpq, fmpq]:

@@ -58,7 +58,7 @@ from .sweep import Arc, Sweep, left_face_cycles, rotation
 if TYPE_CHECKING:  # imported where faces are merged: networkx takes about 0.2 s to load
     from networkx.utils import UnionFind
 
-__all__ = ["Cell", "Degrees", "Face", "degree_at"]
+__all__ = ["Cell", "Degrees", "Face", "Membership", "degree_at"]
 
 
 
@@ -407,37 +407,78 @@ class Degrees:
         below, above = self._faces[1][arc.id]
         return self.faces[below], self.faces[above]
 
+    @cached_property
+    def membership(self) -> Membership:
+        """The sum of the curves: the faces of non-zero degree (paper §7 step 3)."""
+        return Membership(self, [bool(f.degree) for f in self.faces])
+
     def is_boundary(self, arc: Arc) -> bool:
         """Paper §7 step 3: the arc separates a face of degree 0 from a non-zero one."""
-        below, above = self.arc_faces(arc)
-        return (below.degree == 0) != (above.degree == 0)
+        return self.membership.is_boundary(arc)
 
     def regions(self) -> UnionFind:
         """Faces (by id) joined across internal arcs: each set is one connected region of
         positive degree, or a single face of degree 0 (paper §7 step 3)."""
-        from networkx.utils import UnionFind
-
-        regions = UnionFind(range(len(self.faces)))
-        for arc in self.internal():
-            below, above = self.arc_faces(arc)
-            regions.union(below.id, above.id)
-        return regions
+        return self.membership.regions()
 
     def boundary(self) -> list[Arc]:
         """The arcs of the boundary subgraph G_b."""
-        return [a for a in self.sweep.arcs if self.is_boundary(a)]
+        return self.membership.boundary()
 
     def internal(self) -> list[Arc]:
         """The arcs of the internal subgraph G_i (between two faces of positive degree);
         phantom arcs (parts of a corner's copy outside its turning fan, where the degree
         does not change) are left out."""
-        return [a for a in self.sweep.arcs if not self.is_boundary(a) and not self.phantom(a)]
+        return self.membership.internal()
 
     def phantom(self, arc: Arc) -> bool:
         """Whether the degree is the same on both sides of an arc: a part of a corner's
         end copy outside the turning fan (not an envelope arc, kept in the graph only)."""
         below, above = self.arc_faces(arc)
         return below.degree == above.degree
+
+
+@dataclass
+class Membership:
+    """Which faces of the arrangement make up a region, with the arcs that bound it and
+    its connected parts: the sum of the curves (the faces of non-zero degree,
+    :attr:`Degrees.membership`) or the sum of the filled shapes
+    (:mod:`minkowski_exact.filled`). ``inside`` is indexed by face id.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> s.degrees.membership.inside, len(s.degrees.membership.boundary())
+    ([False, True, False, False], 12)
+    """
+
+    degrees: Degrees
+    inside: list[bool]
+
+    def is_boundary(self, arc: Arc) -> bool:
+        """Whether the arc has the region on exactly one side."""
+        below, above = self.degrees.arc_faces(arc)
+        return self.inside[below.id] != self.inside[above.id]
+
+    def boundary(self) -> list[Arc]:
+        """The arcs that bound the region."""
+        return [a for a in self.degrees.sweep.arcs if self.is_boundary(a)]
+
+    def internal(self) -> list[Arc]:
+        """The envelope's arcs inside the region (phantom arcs left out)."""
+        return [a for a in self.degrees.sweep.arcs
+                if not self.degrees.phantom(a) and all(
+                    self.inside[f.id] for f in self.degrees.arc_faces(a))]
+
+    def regions(self) -> UnionFind:
+        """Faces (by id) joined across internal arcs: each set is one connected part of
+        the region, or a single face outside it."""
+        from networkx.utils import UnionFind
+
+        regions = UnionFind(range(len(self.inside)))
+        for arc in self.internal():
+            below, above = self.degrees.arc_faces(arc)
+            regions.union(below.id, above.id)
+        return regions
 
 
 def _crossing_degrees(cells: list[tuple[int, int, int]], face: int,

@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from .approximate import Polyline, approximate_arc
-from .degree import Degrees
+from .degree import Degrees, Membership
 from .envelope import CharacteristicPoint
 from .errors import MinkowskiError, PrecisionCapError
 from .frame import IDENTITY, Rotation
@@ -97,9 +97,11 @@ def _cache(degrees: Degrees, cache: PolylineCache | None) -> PolylineCache:
 
 
 def boundary_polylines(degrees: Degrees, tol: float = 1e-6, *, internal: bool = False,
-                       cache: PolylineCache | None = None) -> list[Polyline]:
-    """Certified polylines of the boundary arcs (and of the internal ones if asked), each
-    within Hausdorff distance ``tol`` of its arc; ``Polyline.bound`` is the bound achieved.
+                       cache: PolylineCache | None = None,
+                       membership: Membership | None = None) -> list[Polyline]:
+    """Certified polylines of the boundary arcs (of the curve sum, or of another
+    ``membership``'s region; every envelope arc if ``internal``), each within Hausdorff
+    distance ``tol`` of its arc; ``Polyline.bound`` is the bound achieved.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
@@ -109,7 +111,7 @@ def boundary_polylines(degrees: Degrees, tol: float = 1e-6, *, internal: bool = 
     cache = _cache(degrees, cache)
     # Phantom arcs (a corner's copy outside its turning fan) are no envelope arcs.
     arcs = ([a for a in degrees.sweep.arcs if not degrees.phantom(a)] if internal
-            else degrees.boundary())
+            else (membership or degrees.membership).boundary())
     return [cache.get(arc, tol) for arc in arcs]
 
 
@@ -236,15 +238,18 @@ def _simple_loops(cycle: list[tuple]) -> list[list[tuple]]:
     return loops
 
 
-def region(degrees: Degrees, tol: float = 1e-6, cache: PolylineCache | None = None) -> Any:
-    """The Minkowski sum (faces of degree > 0) inside the window as a shapely (Multi)Polygon
-    with holes; only the boundary arcs are approximated (paper §7 step 4)."""
+def region(degrees: Degrees, tol: float = 1e-6, cache: PolylineCache | None = None,
+           membership: Membership | None = None) -> Any:
+    """The Minkowski sum (faces of degree > 0, or the faces of another ``membership``
+    such as a filled sum's) inside the window as a shapely (Multi)Polygon with holes;
+    only the boundary arcs are approximated (paper §7 step 4)."""
     shapely = _shapely()
-    # Faces joined across internal arcs (both sides of positive degree) form one region.
-    regions = degrees.regions()
-    geometry = _FaceGeometry(degrees, _cache(degrees, cache), tol, degrees.boundary())
+    membership = membership or degrees.membership
+    # Faces joined across internal arcs (both sides inside) form one region.
+    regions = membership.regions()
+    geometry = _FaceGeometry(degrees, _cache(degrees, cache), tol, membership.boundary())
     polygons = _polygons(geometry, regions.__getitem__)
-    inside = [p for key, p in polygons.items() if degrees.faces[key].degree]
+    inside = [p for key, p in polygons.items() if membership.inside[key]]
     return shapely.ops.unary_union(inside) if inside else shapely.geometry.Polygon()
 
 

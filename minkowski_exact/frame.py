@@ -31,7 +31,7 @@ from fractions import Fraction
 from flint import arb, fmpq, fmpz_mpoly
 
 from .algebra.polys import primitive_part
-from .curves import Curve, PiecewiseCurve
+from .curves import Curve, Operand, PiecewiseCurve, Shape
 
 __all__ = ["IDENTITY", "ROTATIONS", "Rotation"]
 
@@ -128,8 +128,14 @@ class Rotation:
         a tangent is normal to it in one frame iff it is in the other."""
         return self.turn_point((fmpq(1), fmpq(0)) if axis == "x" else (fmpq(0), fmpq(1)))
 
-    def turn_curve(self, curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve:
-        """The curve t -> R(α(t)): the same parameter, domain and angle origin."""
+    def turn_curve(self, curve: Operand) -> Operand:
+        """The curve t -> R(α(t)): the same parameter, domain and angle origin (of every
+        contour of a shape)."""
+        if isinstance(curve, Shape):
+            return Shape(tuple(self._turn_contour(c) for c in curve.contours))
+        return self._turn_contour(curve)
+
+    def _turn_contour(self, curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve:
         if isinstance(curve, PiecewiseCurve):
             return PiecewiseCurve(tuple(self._turn_piece(p) for p in curve.pieces))
         return self._turn_piece(curve)

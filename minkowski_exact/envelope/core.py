@@ -40,7 +40,7 @@ from ..algebra.polys import mpoly_ring, resultant, squarefree_part, substitute, 
 from ..algebra.precision import START_BITS, precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, MinkowskiSum
-from ..curves import Curve, PiecewiseCurve
+from ..curves import Operand
 from ..errors import PrecisionCapError
 from ..frame import Rotation
 from ..limits import check_deadline
@@ -90,8 +90,8 @@ class Envelope:
 
     def __init__(
         self,
-        a: Curve | PiecewiseCurve,
-        b: Curve | PiecewiseCurve,
+        a: Operand,
+        b: Operand,
         window: Window | SweepWindow | None = None,
         convolution: Convolution | None = None,
         options: Options | None = None,

@@ -25,7 +25,7 @@ from flint import arb, fmpq, fmpz_mpoly
 from ..algebra.polys import irreducible_factors, mpoly_ring, to_fmpz_poly
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
-from ..curves import Curve, PiecewiseCurve, arc_ends, curve_pieces
+from ..curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, contours, curve_pieces
 from ..errors import ComplexityLimitError, NonGenericError
 from ..options import MAX_CURVE_DEGREE
 from .records import Joint, Preimage, same_parameters
@@ -64,18 +64,20 @@ class Pieces:
     hundreds of thousands of lookups of a sweep).
     """
 
-    def __init__(self, a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
+    def __init__(self, a: Operand, b: Operand,
                  convolution: Convolution, max_degree: int = MAX_CURVE_DEGREE) -> None:
         # An arc that closes up (alpha(a) = alpha(b)) is a closed curve with one joint.
         a, b = (_closed_arc_as_piecewise(c) for c in (a, b))
         self.a, self.b = a, b
         self.convolution = convolution
-        self.charts_a = [c for piece in curve_pieces(a) for c in charts(piece)]
-        self.charts_b = [c for piece in curve_pieces(b) for c in charts(piece)]
+        #: the closed curve of each chart at infinity (by the chart's identity)
+        self._closed_curve_of: dict[int, Curve] = {}
+        self.charts_a = self._charts(a)
+        self.charts_b = self._charts(b)
         #: equal points of consecutive pieces: ((piece, end), (next piece, start))
         self.joints: list[Joint] = [
             ((first, arc_ends(first)[1]), (second, arc_ends(second)[0]))
-            for curve in (a, b) if isinstance(curve, PiecewiseCurve)
+            for curve in (*contours(a), *contours(b)) if isinstance(curve, PiecewiseCurve)
             for first, second in curve.joints]
         for curve in (*curve_pieces(a), *curve_pieces(b)):
             if curve.degree > max_degree:
@@ -87,6 +89,15 @@ class Pieces:
         convolution.check_curves(a, b)
         self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+
+    def _charts(self, operand: Operand) -> list[Chart]:
+        out = []
+        for piece in curve_pieces(operand):
+            for chart in charts(piece):
+                if chart.at_infinity:
+                    self._closed_curve_of[id(chart)] = piece
+                out.append(chart)
+        return out
 
     # -- the pieces ---------------------------------------------------------------------
 
@@ -137,14 +148,14 @@ class Pieces:
     def piece_key(self, ca: Chart, cb: Chart) -> tuple:
         """Which curve pieces (or end copy) a chart pair parameterizes: the main chart and
         the chart at infinity of one closed curve give the same key."""
-        def side(chart: Chart, curve: Curve | PiecewiseCurve) -> tuple:
+        def side(chart: Chart) -> tuple:
             if chart.end:
                 return ("end", id(chart.curve), chart.lo)
-            if chart.at_infinity:  # only a closed curve has one; it is a single piece
-                return ("piece", id(curve_pieces(curve)[0]))
+            if chart.at_infinity:  # only a closed curve has one: its key is the curve's
+                return ("piece", id(self._closed_curve_of[id(chart)]))
             return ("piece", id(chart.curve))
 
-        return side(ca, self.a), side(cb, self.b)
+        return side(ca), side(cb)
 
     # -- exact data per piece -------------------------------------------------------------
 
@@ -358,9 +369,15 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
     return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
 
 
-def _closed_arc_as_piecewise(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve:
+def _closed_arc_as_piecewise(curve: Operand) -> Operand:
     """A bounded arc with alpha(a) = alpha(b) as a closed one-piece piecewise curve (its
-    two end copies would coincide); other curves unchanged."""
+    two end copies would coincide), also as a contour of a shape; other curves unchanged."""
+    if isinstance(curve, Shape):
+        return Shape(tuple(_closed_arc_contour(c) for c in curve.contours))
+    return _closed_arc_contour(curve)
+
+
+def _closed_arc_contour(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve:
     if isinstance(curve, Curve) and curve.domain is not None and curve.domain.kind == "arc":
         a, b = arc_ends(curve)
         if curve.point(a) == curve.point(b):

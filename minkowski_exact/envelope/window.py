@@ -22,7 +22,7 @@ from flint import arb, fmpq, fmpz_mpoly
 from ..algebra.polys import arb_prec, arb_to_fmpq_interval, to_fmpz_poly
 from ..algebra.real_algebraic import real_roots
 from ..convolution import Convolution
-from ..curves import Curve, PiecewiseCurve, to_fmpq
+from ..curves import Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
 from ..errors import NonGenericError, WindowError
 from ..frame import IDENTITY, Rotation
 
@@ -182,19 +182,22 @@ def parse_window(window: Sequence[object] | None) -> Window | None:
     return xmin, xmax, ymin, ymax
 
 
-def is_bounded(curve: Curve | PiecewiseCurve) -> bool:
-    """Whether the curve is a closed curve or a bounded arc (not on the whole line).
+def is_bounded(curve: Operand) -> bool:
+    """Whether the curve is a closed curve or a bounded arc (not on the whole line), or a
+    shape of such curves.
 
     >>> is_bounded(Curve.parse("t, t**2; t in [0, 1]")), is_bounded(Curve.parse("t, t**2"))
     (True, False)
     """
+    if isinstance(curve, Shape):
+        return all(is_bounded(contour) for contour in curve.contours)
     if isinstance(curve, PiecewiseCurve):
         return True
     assert curve.domain is not None  # set when a Curve is constructed
     return curve.domain.kind != "line"
 
 
-def curve_box(curve: Curve | PiecewiseCurve) -> Window:
+def curve_box(curve: Operand) -> Window:
     """Rational bounds (xmin, xmax, ymin, ymax) of a closed curve or a bounded arc: the
     extreme values of each coordinate are at its critical parameters, at the point at
     infinity or at the arc's ends.
@@ -202,8 +205,8 @@ def curve_box(curve: Curve | PiecewiseCurve) -> Window:
     >>> curve_box(Curve.circle(1))[1] - 1 < fmpq(1, 10**30)
     True
     """
-    if isinstance(curve, PiecewiseCurve):
-        boxes = [curve_box(piece) for piece in curve.pieces]
+    if isinstance(curve, PiecewiseCurve | Shape):
+        boxes = [curve_box(piece) for piece in curve_pieces(curve)]
         return (min(b[0] for b in boxes), max(b[1] for b in boxes),
                 min(b[2] for b in boxes), max(b[3] for b in boxes))
     dx, dy, _ = curve.derivative()
@@ -223,7 +226,7 @@ def curve_box(curve: Curve | PiecewiseCurve) -> Window:
     return out[0], out[1], out[2], out[3]
 
 
-def image_box(a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
+def image_box(a: Operand, b: Operand,
               convolution: Convolution) -> Window:
     """Rational bounds of the whole convolution of two bounded curves (of every point
     f(u, v), so of Γ and of the region it bounds).
@@ -235,7 +238,7 @@ def image_box(a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
     return convolution.image_box(curve_box(a), curve_box(b))
 
 
-def default_window(a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve,
+def default_window(a: Operand, b: Operand,
                    convolution: Convolution) -> Window:
     """For two bounded curves: a box strictly containing f(α, β) (so no border points),
     with integer sides at distance >= 1 from it (simple numbers for the user to read).

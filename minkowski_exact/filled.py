@@ -1,0 +1,172 @@
+"""The sum of two filled shapes: A ⊕ B = {a + b : a ∈ A, b ∈ B} for the regions A, B that
+the contours of two shapes bound (issue 19), face by face of the curve sum's arrangement.
+
+A boundary point a + b of A ⊕ B has a on ∂A and b on ∂B, so ∂(A ⊕ B) lies in ∂A ⊕ ∂B,
+whose envelope Γ is the curve sum's: every face of its arrangement is inside A ⊕ B or
+outside it as a whole. A face of non-zero degree lies in ∂A ⊕ ∂B ⊂ A ⊕ B. At the sample z
+of a face of degree 0 no pair (u, v) gives α(u) + β(v) = z, so z − ∂B misses ∂A: each
+contour of A lies wholly inside or outside z − B, and each contour of z − B wholly inside or
+outside A. Then A ∩ (z − B) is empty unless one of those contours lies in the other region
+(otherwise A ∩ (z − B) would have no boundary point: a bounded set open and closed in the
+plane). So one exact test per contour decides the face: z ∈ A ⊕ B iff a point p of a
+contour of A has z − p ∈ B, or a point q of a contour of B has z − q ∈ A.
+
+A point is in a region when the winding number of its contours around it is not zero (the
+``"nonzero"`` rule of fonts and SVG) or odd (``"evenodd"``). The winding number is the
+signed count of the crossings of a ray with the pieces: the crossings are the real roots of
+an exact polynomial (FLINT's isolation), their sides and directions exact signs at those
+roots; a ray through a joint or tangent to a piece is replaced by another one. Written here
+because shapely/GEOS decide point-in-polygon on floats of a sampled outline.
+
+>>> from minkowski_exact.analysis import minkowski_sum
+>>> s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2", filled=True)
+>>> [s.in_region(z) for z in ((0, 0), ("7/5", 0), (2, 0))]  # a disk of radius 3/2
+[True, True, False]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import cached_property
+
+from flint import fmpq
+
+from .algebra.real_algebraic import real_roots_with_multiplicity
+from .convolution import MinkowskiSum
+from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
+from .degree import Degrees, Membership, degree_at
+from .errors import CurveSpecError, InternalConsistencyError, NonGenericError, UnsupportedError
+
+__all__ = ["FILL_RULES", "FilledSum", "winding_number"]
+
+#: How the contours of a shape bound its region.
+FILL_RULES = ("nonzero", "evenodd")
+
+#: Rational ray directions, tried in turn until one misses every joint and tangency.
+_RAYS = ((1, 0), (0, 1), (-1, 0), (0, -1), (3, 4), (-4, 3), (5, -12), (-12, -5), (8, 15))
+
+
+class _SpecialRay(Exception):
+    """The ray passes through a joint or an arc's end, or is tangent to a piece."""
+
+
+def winding_number(operand: Operand, point: Sequence[object]) -> int:
+    """How many times the contours of ``operand`` wind around a rational point that is
+    on none of them (counter-clockwise positive), exactly.
+
+    >>> square = PiecewiseCurve.parse("t, 0; t in [0, 1] | 1, t; t in [0, 1] | "
+    ...                               "1 - t, 1; t in [0, 1] | 0, 1 - t; t in [0, 1]")
+    >>> winding_number(square, ("1/2", "1/2")), winding_number(square, (2, 0))
+    (1, 0)
+    """
+    px, py = (to_fmpq(c) for c in point)
+    for direction in _RAYS:
+        try:
+            return sum(_crossings(piece, (px, py), direction)
+                       for piece in curve_pieces(operand))
+        except _SpecialRay:
+            continue
+    raise NonGenericError(f"every test ray from ({px}, {py}) meets a joint of the contours "
+                          "or touches one of them")
+
+
+def _crossings(piece: Curve, point: tuple[fmpq, fmpq], direction: tuple[int, int]) -> int:
+    """The signed crossings of the ray from ``point`` along ``direction`` with a piece:
+    +1 where the piece crosses it counter-clockwise about the point, -1 clockwise."""
+    (px, py), (dx, dy) = point, direction
+    rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
+    across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
+    along = rx * dx + ry * dy  # W·(d · (α − p)): positive on the ray itself
+    if across.is_zero():
+        raise _SpecialRay  # a straight piece on the ray's line
+    at_infinity = piece.point_at_infinity()
+    if at_infinity is not None and (at_infinity[1] - py) * dx == (at_infinity[0] - px) * dy:
+        raise _SpecialRay
+    assert piece.domain is not None  # set by Curve.__post_init__
+    lo, hi = piece.domain.bounds or (None, None)
+    if lo is not None and hi is not None and (across(lo) == 0 or across(hi) == 0):
+        raise _SpecialRay  # through an end of the piece: a joint of the contour
+    slope = across.derivative()
+    total = 0
+    for root, multiplicity in real_roots_with_multiplicity(across, lo, hi):
+        if multiplicity > 1:
+            raise _SpecialRay  # tangent to the piece
+        weight = root.sign_at(piece.W)  # W has no root on the curve's domain
+        side = root.sign_at(along) * weight
+        if side == 0:
+            raise InternalConsistencyError("the point of a region test lies on a contour")
+        if side > 0:
+            total += root.sign_at(slope) * weight  # the sign of d × α' there
+    return total
+
+
+def _is_closed(contour: Curve | PiecewiseCurve) -> bool:
+    if isinstance(contour, PiecewiseCurve):
+        return contour.is_closed
+    assert contour.domain is not None  # set by Curve.__post_init__
+    if contour.domain.kind == "arc":
+        lo, hi = arc_ends(contour)
+        return contour.point(lo) == contour.point(hi)
+    return contour.domain.kind == "closed"
+
+
+def _point_on(contour: Curve | PiecewiseCurve) -> tuple[fmpq, fmpq]:
+    """A rational point of a contour: its first piece's start (or t = 0)."""
+    piece = curve_pieces(contour)[0]
+    assert piece.domain is not None  # set by Curve.__post_init__
+    start = piece.domain.bounds[0] if piece.domain.bounds else fmpq(0)
+    return piece.point(start)
+
+
+class FilledSum:
+    """Which faces of a curve sum's arrangement make up the sum of the filled shapes
+    (see the module docstring); ``rule`` is one of :data:`FILL_RULES` for both shapes.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> ring = "cos(t), sin(t) & cos(t)/2, sin(t)/2"  # an annulus, the hole of radius 1/2
+    >>> s = minkowski_sum(ring, "cos(t)/5, sin(t)/5", filled=True, fill_rule="evenodd")
+    >>> [s.in_region(z) for z in ((0, 0), ("2/5", 0), ("11/10", 0))]  # the hole shrinks
+    [False, True, True]
+    """
+
+    def __init__(self, degrees: Degrees, rule: str = "nonzero") -> None:
+        env = degrees.envelope
+        if not isinstance(env.convolution, MinkowskiSum):
+            raise UnsupportedError("filled shapes are summed, not multiplied (Minkowski "
+                                   "sums only)")
+        if rule not in FILL_RULES:
+            raise CurveSpecError(f"the fill rule is one of {', '.join(FILL_RULES)}, "
+                                 f"got {rule!r}")
+        for name, operand in (("first", env.a), ("second", env.b)):
+            for k, contour in enumerate(contours(operand)):
+                if not _is_closed(contour):
+                    raise CurveSpecError(f"contour {k + 1} of the {name} shape is open: a "
+                                         "filled shape is bounded by closed contours")
+        self.degrees, self.rule = degrees, rule
+
+    def _inside(self, operand: Operand, point: tuple[fmpq, fmpq]) -> bool:
+        winding = winding_number(operand, point)
+        return winding != 0 if self.rule == "nonzero" else winding % 2 == 1
+
+    def contains(self, z: Sequence[object]) -> bool:
+        """Whether a rational point (sweep frame) off Γ is in A ⊕ B."""
+        env = self.degrees.envelope
+        zx, zy = (to_fmpq(c) for c in z)
+        if degree_at(env, (zx, zy)) > 0:
+            return True
+        # z − ∂B misses ∂A: one point per contour decides (module docstring).
+        return (any(self._inside(env.b, (zx - px, zy - py))
+                    for px, py in map(_point_on, contours(env.a)))
+                or any(self._inside(env.a, (zx - qx, zy - qy))
+                       for qx, qy in map(_point_on, contours(env.b))))
+
+    @cached_property
+    def membership(self) -> Membership:
+        """The faces of the filled sum (the outside of the window is not one of them)."""
+        inside = []
+        for face in self.degrees.faces:
+            if face.unbounded:
+                inside.append(False)
+            else:
+                inside.append(bool(face.degree) or self.contains(face.inside_sample))
+        return Membership(self.degrees, inside)

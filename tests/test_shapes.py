@@ -1,0 +1,187 @@
+"""Shapes of several contours and sums of filled shapes (issue 19).
+
+A shape's envelope is the union of the envelopes of its contour pairs and its degree the sum
+over the pairs; the glyphs are DejaVu Sans outlines as the font gives them (``tests/data``),
+compared with pyclipper's integer offset of a dense sampling of all their contours, and their
+degrees with an independent count. The filled sums are checked against closed forms: a convex
+polygon P ⊕ a disk of radius r has area area(P) + perimeter(P)·r + πr², a disk ⊕ a disk is a
+disk, a ring ⊕ a disk closes the hole or shrinks it, two convex polygons sum to the convex
+hull of their vertex sums.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from fractions import Fraction
+
+import pyclipper
+import pytest
+import shapely.geometry
+from flint import fmpq
+
+from minkowski_exact import CurveSpecError, MinkowskiSumAnalysis, Shape, minkowski_sum
+from minkowski_exact.convolution import MinkowskiProduct
+from minkowski_exact.curves import Curve
+from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from minkowski_exact.filled import winding_number
+from tests.cases import TRIANGLE
+from tests.test_axes import GLYPHS, bezier_point, glyph_curve, glyph_pieces, tube_count
+
+PEN = Curve.circle(fmpq(1, 50))
+TOL = 1e-5
+
+
+def glyph_shape(char: str) -> Shape:
+    return Shape(tuple(glyph_curve(char, k) for k in range(len(GLYPHS["glyphs"][char]))))
+
+
+def clipper_tubes(char: str, radius: float, samples: int = 400) -> tuple[float, int, int]:
+    """Area, outer rings and holes of pyclipper's round offset of every contour of a glyph
+    (both sides of each closed polyline: the union of their tubes), in integer units."""
+    scale = 2**30
+    offset = pyclipper.PyclipperOffset(arc_tolerance=radius * scale * 1e-5)
+    for k in range(len(GLYPHS["glyphs"][char])):
+        path = [(round(x * scale), round(y * scale)) for piece in glyph_pieces(char, k)
+                for j in range(samples) for x, y in [bezier_point(piece, j / samples)]]
+        offset.AddPath(path, pyclipper.JT_ROUND, pyclipper.ET_CLOSEDLINE)
+    areas = [pyclipper.Area(ring) / scale**2 for ring in offset.Execute(radius * scale)]
+    return sum(areas), sum(a > 0 for a in areas), sum(a < 0 for a in areas)
+
+
+def test_glyph_of_two_contours_plus_circle():
+    """'o' of DejaVu Sans (outer and inner contour) ⊕ circle of radius 1/50: two tubes, each
+    with one hole, the area pyclipper's within 1e-3, and the degree at points near the
+    contours the sum over both contours of an independent count."""
+    s = minkowski_sum(glyph_shape("o"), PEN)
+    region = s.region(TOL)
+    area, outer, holes = clipper_tubes("o", 1 / 50)
+    polygons = list(getattr(region, "geoms", [region]))
+    assert (len(polygons), sorted(len(p.interiors) for p in polygons)) == (2, [1, 1])
+    assert (outer, holes) == (2, 2)
+    assert region.area == pytest.approx(area, rel=1e-3)
+    rng = random.Random(19)
+    contours = [glyph_pieces("o", k) for k in range(2)]
+    checked = 0
+    for _ in range(12):
+        piece = rng.choice(rng.choice(contours))
+        x, y = (Fraction(c).limit_denominator(10**6)
+                for c in bezier_point(piece, rng.randint(0, 64) / 64))
+        z = (x + Fraction(rng.randint(-40, 40), 1000), y + Fraction(rng.randint(-40, 40), 1000))
+        try:
+            degree = s.degree_at(z)
+        except OnEnvelopeError:
+            continue
+        assert degree == sum(tube_count(c, Fraction(1, 50), z) for c in contours), z
+        checked += 1
+    assert checked >= 10
+
+
+def polygon_spec(points: list[tuple[int, int]]) -> str:
+    return " | ".join(f"{x0} + ({x1 - x0})*t, {y0} + ({y1 - y0})*t; t in [0, 1]"
+                      for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1],
+                                                    strict=True))
+
+
+TRIANGLE_POINTS = [(0, 0), (2, 1), (1, 3)]  # tests.cases.TRIANGLE
+R = Fraction(1, 4)
+DISK = f"{R}*cos(t), {R}*sin(t)"
+
+
+@pytest.mark.parametrize(("spec", "area", "perimeter"), [
+    (polygon_spec([(0, 0), (2, 0), (2, 1), (0, 1)]), 2, 6),
+    (TRIANGLE, 2.5, 2 * math.sqrt(5) + math.sqrt(10)),
+], ids=["rectangle", "triangle"])
+def test_convex_polygon_plus_disk_filled(spec, area, perimeter):
+    """P ⊕ disk of radius 1/4: area(P) + perimeter(P)·r + πr², one polygon without a hole
+    (the curve sum's inner hole of degree 0 is inside the filled sum), and the region's
+    boundary is the outer offset only."""
+    s = minkowski_sum(spec, DISK, filled=True)
+    region = s.region(TOL)
+    assert region.geom_type == "Polygon" and not region.interiors
+    expected = area + perimeter * R + math.pi * R**2
+    assert abs(region.area - expected) <= 4 * TOL * region.length
+    curves = minkowski_sum(spec, DISK).region(TOL)  # the sum of the curves: a tube
+    assert len(curves.interiors) == 1 and curves.area < region.area
+
+
+def test_triangle_filled_matches_the_curve_sum_test_points():
+    """Degree-0 faces of the triangle ⊕ disk: the one inside the triangle's inner offset is
+    in the filled sum, the outside is not (exact point tests)."""
+    s = minkowski_sum(TRIANGLE, DISK, filled=True)
+    assert s.in_region((1, 1)) and s.in_region(("1", "7/5"))
+    assert not s.in_region((3, 3)) and not s.in_region((-1, 0))
+    assert minkowski_sum(TRIANGLE, DISK).in_region((1, 1)) is False  # degree 0 there
+
+
+@pytest.mark.parametrize(("r1", "r2"), [(1, Fraction(1, 2)), (Fraction(1, 3), 1)])
+def test_disk_plus_disk_is_a_disk(r1, r2):
+    s = minkowski_sum(f"{r1}*cos(t), {r1}*sin(t)", f"{r2}*cos(t), {r2}*sin(t)", filled=True)
+    region = s.region(TOL)
+    assert region.geom_type == "Polygon" and not region.interiors
+    assert abs(region.area - math.pi * float(r1 + r2) ** 2) <= 4 * TOL * region.length
+
+
+RING_EVENODD = "cos(t), sin(t) & cos(t)/2, sin(t)/2"
+RING_NONZERO = "cos(t), sin(t) & cos(t)/2, -sin(t)/2"  # the hole runs clockwise
+
+
+@pytest.mark.parametrize("ring, rule", [(RING_EVENODD, "evenodd"), (RING_NONZERO, "nonzero")])
+@pytest.mark.parametrize("r", [Fraction(1, 5), Fraction(3, 5)])
+def test_ring_plus_disk_closes_the_hole_or_not(ring, rule, r):
+    """The ring 1/2 ≤ |z| ≤ 1 ⊕ disk of radius r: for r ≥ 1/2 the disk of radius 1 + r,
+    else the ring 1/2 − r ≤ |z| ≤ 1 + r."""
+    s = minkowski_sum(ring, f"{r}*cos(t), {r}*sin(t)", filled=True, fill_rule=rule)
+    region = s.region(TOL)
+    outer, hole = float(1 + r), max(0.0, float(Fraction(1, 2) - r))
+    assert len(region.interiors) == (1 if hole else 0)
+    assert abs(region.area - math.pi * (outer**2 - hole**2)) <= 4 * TOL * region.length
+
+
+def test_the_nonzero_rule_fills_a_hole_that_runs_the_same_way():
+    """Both circles counter-clockwise: winding number 2 in the hole, so "nonzero" fills it
+    and "evenodd" does not."""
+    pen = "cos(t)/5, sin(t)/5"
+    assert minkowski_sum(RING_EVENODD, pen, filled=True).in_region((0, 0))
+    assert not minkowski_sum(RING_EVENODD, pen, filled=True, fill_rule="evenodd").in_region(
+        (0, 0))
+
+
+def test_two_convex_polygons_sum_to_the_hull_of_the_vertex_sums():
+    """A triangle ⊕ a square turned by (3/5, 4/5) (no two edges parallel): the filled sum
+    is the convex hull of the nine vertex sums, exactly a polygon (area to the tolerance)."""
+    square = [(0, 0), (3, 4), (-1, 7), (-4, 3)]  # side 5, turned
+    square = [(Fraction(x, 10), Fraction(y, 10)) for x, y in square]
+    spec = " | ".join(f"{x0} + ({x1 - x0})*t, {y0} + ({y1 - y0})*t; t in [0, 1]"
+                      for (x0, y0), (x1, y1) in zip(square, square[1:] + square[:1],
+                                                    strict=True))
+    s = minkowski_sum(TRIANGLE, spec, filled=True)
+    region = s.region(TOL)
+    hull = shapely.geometry.MultiPoint(
+        [(px + float(qx), py + float(qy)) for px, py in TRIANGLE_POINTS
+         for qx, qy in square]).convex_hull
+    assert region.geom_type == "Polygon" and not region.interiors
+    assert abs(region.area - hull.area) <= 4 * TOL * region.length
+    assert region.symmetric_difference(hull).area <= 4 * TOL * region.length
+
+
+def test_winding_numbers_exactly():
+    square = "t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | 0, 1 - t; " \
+             "t in [0, 1]"
+    shape = Shape.parse(f"{square} & 3*cos(t), 3*sin(t)")
+    # Inside both, inside the circle only, outside. The first ray from (−1, 0) runs along
+    # the square's bottom side and the one from (−1, 1) through its corner (0, 1): both
+    # are replaced by the next direction.
+    points = (("1/2", "1/2"), (2, 0), (-1, 0), (-1, 1), (4, 0))
+    assert [winding_number(shape, z) for z in points] == [2, 1, 1, 1, 0]
+
+
+def test_filled_needs_closed_contours_a_sum_and_a_known_rule():
+    with pytest.raises(CurveSpecError, match="open"):
+        minkowski_sum("t, t**2; t in [0, 1]", DISK, filled=True).region(1e-3)
+    product = MinkowskiSumAnalysis(Curve.circle(fmpq(1, 4)), Curve.parse(
+        "2 + cos(t)/2, sin(t)/2"), convolution=MinkowskiProduct(), filled="nonzero")
+    with pytest.raises(UnsupportedError, match="sums only"):
+        product.region(1e-3)
+    with pytest.raises(CurveSpecError, match="fill rule"):
+        minkowski_sum(DISK, "cos(t), sin(t)", filled=True, fill_rule="winding").region(1e-3)
