@@ -5,11 +5,11 @@ circle of radius 1/50 em is one job of ``minkowski-exact batch`` (points, graph 
 degrees), run on a local Dask cluster of 1, then 2 worker processes; prints jobs per
 minute for each and writes the results next to the JSON report.
 
-The contours are read with fontTools (TrueType quadratic Béziers, em scaled to 1, exact
-rationals) and turned by the rational rotation (3/5, 4/5): a font puts extrema on joints
-and draws axis-parallel stems, which the envelope refuses in the font's own axes until
-"Real shapes, part 1" is in. Needs the extras ``batch`` and fontTools
-(``pip install fonttools``), and a font (Debian: ``fonts-dejavu-core``).
+The contours are read by :func:`minkowski_exact.outlines.glyph_outline` (fontTools:
+TrueType quadratic Béziers, em scaled to 1, exact rationals) and turned by the rational
+rotation (3/5, 4/5), as before the sweep turned special configurations itself (issue 18),
+so that the figures stay comparable. Needs the extras ``batch`` and ``fonts``, and a font
+(Debian: ``fonts-dejavu-core``).
 """
 
 from __future__ import annotations
@@ -22,53 +22,14 @@ import time
 from fractions import Fraction
 from pathlib import Path
 
+from minkowski_exact.outlines import glyph_outline
+
 DEFAULT_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 RADIUS = "1/50"
 #: The rational rotation (cos, sin) = (3/5, 4/5).
 COS, SIN = Fraction(3, 5), Fraction(4, 5)
 
 Point = tuple[Fraction, Fraction]
-
-
-def contours(font_path: str, char: str) -> list[list[list[Point]]]:
-    """The contours of a character as lists of Bézier pieces (2 or 3 control points),
-    in em units (exact rationals)."""
-    from fontTools.pens.basePen import decomposeQuadraticSegment
-    from fontTools.pens.recordingPen import RecordingPen
-    from fontTools.ttLib import TTFont
-
-    font = TTFont(font_path)
-    em = font["head"].unitsPerEm
-    glyph_set = font.getGlyphSet()
-    pen = RecordingPen()
-    glyph_set[font.getBestCmap()[ord(char)]].draw(pen)
-
-    def point(p: tuple[float, float]) -> Point:
-        return Fraction(p[0]) / em, Fraction(p[1]) / em
-
-    out: list[list[list[Point]]] = []
-    pieces: list[list[Point]] = []
-    current: Point = (Fraction(0), Fraction(0))
-    start = current
-    for op, args in pen.value:
-        if op == "moveTo":
-            current = start = point(args[0])
-            pieces = []
-        elif op == "lineTo":
-            nxt = point(args[0])
-            if nxt != current:
-                pieces.append([current, nxt])
-            current = nxt
-        elif op == "qCurveTo":
-            for off, on in decomposeQuadraticSegment(args):
-                control, end = point(off), point(on)
-                pieces.append([current, control, end])
-                current = end
-        elif op in ("closePath", "endPath"):
-            if current != start:
-                pieces.append([current, start])
-            out.append(pieces)
-    return out
 
 
 def piece_spec(controls: list[Point]) -> str:
@@ -88,7 +49,7 @@ def font_jobs(font_path: str, chars: str, timeout: float) -> list[dict]:
     """One job per contour: contour ⊕ circle of radius 1/50 em."""
     jobs = []
     for char in chars:
-        for k, pieces in enumerate(contours(font_path, char)):
+        for k, pieces in enumerate(glyph_outline(font_path, char)):
             jobs.append({"id": f"{char}-{k}", "a": " | ".join(piece_spec(p) for p in pieces),
                          "b": f"{RADIUS}*cos(t), {RADIUS}*sin(t)",
                          "compute": ["points", "graph", "degrees"], "timeout": timeout})

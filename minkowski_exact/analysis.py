@@ -21,6 +21,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable, Sequence
 from functools import cached_property
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, ParamSpec, TypeVar
 
 from flint import arb, fmpz_mpoly
@@ -41,7 +42,14 @@ from .errors import (
     PrecisionCapError,
     WindowError,
 )
-from .export import PolylineCache, boundary_polylines, faces_geojson, plot, region
+from .export import (
+    PolylineCache,
+    boundary_polylines,
+    faces_geojson,
+    plot,
+    region,
+    write_region,
+)
 from .filled import FilledSum
 from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
@@ -385,6 +393,18 @@ class MinkowskiSumAnalysis:
         return region(self.degrees, tol, self.polylines, self.membership)
 
     @_limited
+    def write_region(self, out: str | Path, tol: float = 1e-6, *,
+                     internal: bool = False) -> Path:
+        """Write :meth:`region` to a ``.svg``, ``.dxf`` or ``.geojson`` file (see
+        :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
+        and the certified Hausdorff bound of its boundary polylines in the metadata."""
+        boundary = self.boundary_polylines(tol)
+        bound = max((p.bound for p in boundary), default=0.0)
+        lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
+            if internal else []
+        return write_region(self.region(tol), out, bound, lines)
+
+    @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:
         """GeoJSON FeatureCollection of the faces with their degrees."""
         return faces_geojson(self.degrees, tol, self.polylines)
@@ -400,7 +420,8 @@ class MinkowskiSumAnalysis:
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
         """The ``graph --json`` document (:func:`~minkowski_exact.serialize.graph_document`)."""
-        return graph_document(self.degrees, digits, self.frame)
+        return graph_document(self.degrees, digits, self.frame,
+                              None if self.filled is None else self.membership)
 
     @_limited
     def faces_json(self) -> list[dict]:

@@ -34,10 +34,11 @@ from minkowski_exact import __version__
 from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP
 from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offset_circle
 from minkowski_exact.convolution import MinkowskiProduct
-from minkowski_exact.curves import Curve, Operand, parse_curve, to_fmpq
+from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
 from minkowski_exact.errors import CurveSpecError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
+from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
 from minkowski_exact.serialize import points_document, side_name
@@ -142,7 +143,22 @@ def _analysis(a: Operand | str, b: Operand | str,
     options = Options(prec_cap=_limit(args, "prec_cap", DEFAULT_PREC_CAP),
                       max_degree=_limit(args, "max_degree", MAX_CURVE_DEGREE),
                       progress=_progress_printer() if progress else None)
-    return cls(ca, cb, parse_window(window), convolution, options=options)
+    filled = args.fill_rule if getattr(args, "filled", False) else None
+    return cls(ca, cb, parse_window(window), convolution, options=options, filled=filled)
+
+
+def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
+    """A and B of a pair command: two specs, or ``--glyph FONT:CHAR`` (A) and one spec."""
+    if args.glyph is None:
+        if args.b is None:
+            raise CurveSpecError("give two curves A and B (or --glyph FONT:CHAR and B)")
+        return parse_curve(args.a), parse_curve(args.b)
+    if args.b is not None:
+        raise CurveSpecError("with --glyph (the first operand) give only the curve B")
+    font, sep, char = args.glyph.rpartition(":")
+    if not sep or not font:
+        raise CurveSpecError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
+    return Shape.from_glyph(font, char), parse_curve(args.a)
 
 
 def _limit(args: argparse.Namespace, name: str, default: int) -> int:
@@ -189,12 +205,12 @@ def _mid_text(ball: arb, digits: int) -> str:
 
 def _cmd_points(args: argparse.Namespace) -> int:
     """``points A B [--window ...] [--json] [--digits N]``: certified characteristic points."""
-    return _print_points(_analysis(args.a, args.b, args.window, args), args)
+    return _print_points(_analysis(*_operands(args), args.window, args), args)
 
 
 def _cmd_graph(args: argparse.Namespace) -> int:
     """``graph A B [--window ...] [--json]``: the planar graph, its faces and degrees."""
-    analysis = _analysis(args.a, args.b, args.window, args)
+    analysis = _analysis(*_operands(args), args.window, args)
     doc = analysis.graph_json(args.digits)
     if args.json:
         print(json.dumps(doc, indent=2))
@@ -207,13 +223,15 @@ def _cmd_graph(args: argparse.Namespace) -> int:
           f"{len(analysis.sweep.lines)} critical lines, {len(doc['edges'])} monotone arcs "
           f"({boundary} on the boundary), {len(doc['faces'])} faces")
     table = Table(title="faces (degree = covering degree; certified twice)")
-    for column in ("face", "degree", "sample point", "arcs"):
+    filled = analysis.filled is not None
+    for column in ("face", "degree", "sample point", "arcs", *(["in region"] * filled)):
         table.add_column(column)
     for f in doc["faces"]:
         arcs = sum(1 for e in doc["edges"] if f["id"] in (e["face_below"], e["face_above"]))
         label = "outside the window" if f["unbounded"] else ", ".join(f["sample"])
         degree = "-" if f["degree"] is None else str(f["degree"])
-        table.add_row(str(f["id"]), degree, label, str(arcs))
+        inside = ["yes" if f["in_region"] else "no"] if filled else []
+        table.add_row(str(f["id"]), degree, label, str(arcs), *inside)
     Console().print(table)
     return 0
 
@@ -222,9 +240,21 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
-    analysis = _analysis(args.a, args.b, args.window, args)
+    analysis = _analysis(*_operands(args), args.window, args)
+    first = f"glyph {args.glyph}" if args.glyph else f"({args.a})"
+    second = args.a if args.glyph else args.b
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
-                         title=f"({args.a}) {analysis.convolution.symbol} ({args.b})")
+                         title=f"{first} {analysis.convolution.symbol} ({second})")
+    print(f"wrote {path}")
+    return 0
+
+
+def _cmd_region(args: argparse.Namespace) -> int:
+    """``region A B --out FILE.(svg|dxf|geojson) [--tol T] [--internal] [--filled]``."""
+    if not args.out.lower().endswith((".svg", ".dxf", ".geojson")):
+        raise CurveSpecError("--out must name a .svg, .dxf or .geojson file")
+    analysis = _analysis(*_operands(args), args.window, args)
+    path = analysis.write_region(args.out, args.tol, internal=args.internal)
     print(f"wrote {path}")
     return 0
 
@@ -251,7 +281,7 @@ def _cmd_offset(args: argparse.Namespace) -> int:
 
 def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
-    a, b = parse_curve(args.a), parse_curve(args.b)
+    a, b = _operands(args)
     x, y = (to_fmpq(v) for v in (args.x, args.y))
     # The count needs no window; one around the point keeps unbounded envelopes legal.
     window = args.window or (x - 1, x + 1, y - 1, y + 1)
@@ -382,6 +412,22 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--tol", type=float, default=None,
                       help="approximation tolerance (default: 1e-4 of the window diagonal)")
 
+    region = _add_pair_command(
+        sub, computing, "region", _cmd_region,
+        help="the Minkowski sum as a region file: SVG paths, DXF polylines or GeoJSON",
+        description="The region (the sum of the curves, or of the filled shapes with "
+        "--filled) inside the window, its boundary approximated within --tol with a "
+        "certified Hausdorff bound, which the file's metadata records; SVG (one path, "
+        "even-odd fill), DXF (layers REGION and INTERNAL, for CAD) or GeoJSON.",
+    )
+    region.add_argument("--out", required=True, help="output file, .svg, .dxf or .geojson")
+    region.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                        help="rectangle with rational corners")
+    region.add_argument("--internal", action="store_true",
+                        help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
+    region.add_argument("--tol", type=float, default=1e-6,
+                        help="approximation tolerance of the boundary (default 1e-6)")
+
     off = sub.add_parser(
         "offset", parents=computing,
         help="offsets of a curve at distance D (curve ⊕ circle of radius D)",
@@ -444,11 +490,21 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
                       **texts: str) -> argparse.ArgumentParser:
     """A subcommand taking two curve specs A and B."""
     p = sub.add_parser(name, parents=parents, **texts)
-    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)" (pieces joined by "|")')
-    p.add_argument("b", help='second curve, e.g. "t, t^4"')
+    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)" (pieces joined by "|", '
+                   'the contours of a shape by "&")')
+    p.add_argument("b", nargs="?", help='second curve, e.g. "t, t^4" (the only one with '
+                   "--glyph)")
+    p.add_argument("--glyph", metavar="FONT:CHAR",
+                   help="the first operand: the contours of a character in a TrueType or "
+                   "OpenType font (em scaled to 1)")
     p.add_argument("--product", action="store_true",
                    help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
                    "instead of the sum")
+    p.add_argument("--filled", action="store_true",
+                   help="the sum of the regions the contours bound (the region, its "
+                   "boundary, 'in_region' of the faces); the degrees stay the curves'")
+    p.add_argument("--fill-rule", choices=FILL_RULES, default="nonzero",
+                   help="how contours bound a region with --filled (default nonzero)")
     p.set_defaults(handler=handler)
     return p
 

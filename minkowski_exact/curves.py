@@ -37,6 +37,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
+from minkowski_exact.outlines import glyph_outline
 
 # SymPy is imported lazily, by the functions that build from or print SymPy expressions:
 # importing it takes about half a second, and curves parsed from spec strings
@@ -877,6 +878,24 @@ class Shape:
         2
         """
         return cls(tuple(_parse_contour(part) for part in spec.split("&")))
+
+    @classmethod
+    def from_outline(cls, outline: Sequence[Sequence[Sequence[tuple[ExactNumber,
+                                                                     ExactNumber]]]]) -> Shape:
+        """Closed contours given by the control points of their Bézier pieces (see
+        :mod:`minkowski_exact.outlines`), each piece a polynomial Bézier on [0, 1].
+
+        >>> Shape.from_outline([[[(0, 0), (1, 0)], [(1, 0), (0, 1)], [(0, 1), (0, 0)]]]).degree
+        1
+        """
+        return cls(tuple(PiecewiseCurve(tuple(Curve.bezier(piece) for piece in contour))
+                         for contour in outline))
+
+    @classmethod
+    def from_glyph(cls, font_path: str, char: str) -> Shape:
+        """The contours of a character's glyph in a TrueType or OpenType font, exactly,
+        the em scaled to 1 (fontTools, the ``fonts`` extra)."""
+        return cls.from_outline(glyph_outline(font_path, char))
 
     @property
     def pieces(self) -> tuple[Curve, ...]:

@@ -120,3 +120,9 @@ class TimeLimitError(ComplexityLimitError):
 
     hint = ("raise the time limit (--timeout SECONDS), shrink the window or use curves of "
             "lower degree")
+
+
+class MissingExtraError(MinkowskiError):
+    """An optional dependency (extra) is not installed."""
+
+    hint = "pip install 'minkowski_exact[geo,plot,fonts,dxf]'"

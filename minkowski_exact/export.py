@@ -22,6 +22,7 @@ calls, so that an arc is approximated once per tolerance.
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable, Sequence
 from fractions import Fraction
@@ -31,11 +32,12 @@ from typing import Any
 from .approximate import Polyline, approximate_arc
 from .degree import Degrees, Membership
 from .envelope import CharacteristicPoint
-from .errors import MinkowskiError, PrecisionCapError
+from .errors import MissingExtraError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep, left_face_cycles, rotation
 
-__all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region"]
+__all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region",
+           "write_region"]
 
 _MARKERS = {
     "turning_horizontal": ("^", "turning point"),
@@ -46,12 +48,6 @@ _MARKERS = {
     "endpoint": ("P", "end point"),
     "border": ("D", "border point"),
 }
-
-
-class MissingExtraError(MinkowskiError):
-    """An optional dependency (extra) is not installed."""
-
-    hint = "pip install 'minkowski_exact[geo,plot]'"
 
 
 def _shapely():
@@ -343,3 +339,77 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     fig.savefig(out, bbox_inches="tight", dpi=150)
     plt.close(fig)
     return out
+
+
+def write_region(region_shape: Any, out: str | Path, bound: float,
+                 internal: Sequence[Polyline] = ()) -> Path:
+    """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
+    path, even-odd filled, in the user's y-up coordinates), ``.dxf`` (closed polylines on
+    the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``; ``internal``
+    polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified Hausdorff
+    distance of the boundary to the exact one) goes into the file's metadata.
+
+    >>> import shapely.geometry, tempfile, pathlib
+    >>> square = shapely.geometry.box(0, 0, 1, 1)
+    >>> path = write_region(square, pathlib.Path(tempfile.mkdtemp()) / "r.svg", 1e-6)
+    >>> "hausdorff-bound" in path.read_text()
+    True
+    """
+    out = Path(out)
+    rings = [list(ring.coords) for polygon in getattr(region_shape, "geoms", [region_shape])
+             if not polygon.is_empty for ring in (polygon.exterior, *polygon.interiors)]
+    lines = [list(p.points) for p in internal]
+    suffix = out.suffix.lower()
+    if suffix == ".svg":
+        out.write_text(_region_svg(region_shape.bounds, rings, lines, bound))
+    elif suffix == ".dxf":
+        _region_dxf(out, rings, lines, bound)
+    elif suffix == ".geojson":
+        shapely = _shapely()
+        feature = {"type": "Feature", "geometry": shapely.geometry.mapping(region_shape),
+                   "properties": {"hausdorff_bound": bound}}
+        out.write_text(json.dumps({"type": "FeatureCollection", "features": [feature]},
+                                  default=list))
+    else:
+        raise ValueError("the region is written to a .svg, .dxf or .geojson file")
+    return out
+
+
+def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tuple]],
+                lines: list[list[tuple]], bound: float) -> str:
+    # SVG's y axis points down: a flip keeps the user's coordinates in the path data.
+    xmin, ymin, xmax, ymax = bounds if rings else (0.0, 0.0, 1.0, 1.0)
+    pad = 0.02 * max(xmax - xmin, ymax - ymin)
+    view = f"{xmin - pad!r} {-(ymax + pad)!r} {xmax - xmin + 2 * pad!r} {ymax - ymin + 2 * pad!r}"
+
+    def data(points: list[tuple], close: bool) -> str:
+        text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
+        return text + " Z" if close else text
+
+    region_path = " ".join(data(r[:-1], True) for r in rings)
+    internal = "".join(f'<path d="{data(points, False)}"/>' for points in lines)
+    return (f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{view}">'
+            f'<metadata><minkowski-exact hausdorff-bound="{bound!r}"/></metadata>'
+            f'<g transform="scale(1,-1)">'
+            f'<path id="region" fill="#4a7ab5" fill-rule="evenodd" stroke="none" '
+            f'd="{region_path}"/>'
+            f'<g id="internal" fill="none" stroke="black" stroke-width="{pad / 20!r}">'
+            f"{internal}</g></g></svg>\n")
+
+
+def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],
+                bound: float) -> None:
+    try:
+        import ezdxf
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise MissingExtraError("writing DXF needs ezdxf (the 'dxf' extra)") from exc
+    doc = ezdxf.new()
+    doc.header.custom_vars.append("HAUSDORFF_BOUND", repr(bound))
+    for name in ("REGION", "INTERNAL"):
+        doc.layers.add(name)
+    space = doc.modelspace()
+    for ring in rings:
+        space.add_lwpolyline(ring[:-1], close=True, dxfattribs={"layer": "REGION"})
+    for points in lines:
+        space.add_lwpolyline(points, dxfattribs={"layer": "INTERNAL"})
+    doc.saveas(out)

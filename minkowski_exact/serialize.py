@@ -26,7 +26,7 @@ from flint import arb
 
 from .algebra.polys import arb_to_fmpq_interval
 from .algebra.real_algebraic import RealAlgebraic
-from .degree import Degrees, Face
+from .degree import Degrees, Face, Membership
 from .envelope import CharacteristicPoint, Preimage, Window, distinct_pairs
 from .frame import IDENTITY, Rotation
 from .sweep import Vertex
@@ -71,9 +71,12 @@ def points_document(window: Window, points: Sequence[CharacteristicPoint],
             "points": [point_json(p, digits) for p in points]}
 
 
-def graph_document(degrees: Degrees, digits: int = 12,
-                   frame: Rotation = IDENTITY) -> dict[str, Any]:
+def graph_document(degrees: Degrees, digits: int = 12, frame: Rotation = IDENTITY,
+                   filled: Membership | None = None) -> dict[str, Any]:
     """The ``graph --json`` document: vertices, edges (monotone arcs), faces.
+
+    For a sum of filled shapes (``filled``: its faces), each face says whether it is
+    ``"in_region"`` and an edge's ``"boundary"`` is the filled region's.
 
     When the sweep ran turned (``frame``, :mod:`minkowski_exact.frame`), coordinates are
     mapped back to the user's, an edge's sample x is a ball like its y, and the document
@@ -100,11 +103,14 @@ def graph_document(degrees: Degrees, digits: int = 12,
             "degree_above": above.degree,
             "face_below": below.id,
             "face_above": above.id,
-            "boundary": degrees.is_boundary(arc),
+            "boundary": (filled or degrees.membership).is_boundary(arc),
         })
+    faces = faces_document([f.mapped_back(frame) for f in degrees.faces])
+    if filled is not None:
+        for face in faces:
+            face["in_region"] = filled.inside[face["id"]]
     doc = {"window": [str(w) for w in sweep.envelope.window.user_box(frame)],
-           "vertices": vertices, "edges": edges,
-           "faces": faces_document([f.mapped_back(frame) for f in degrees.faces])}
+           "vertices": vertices, "edges": edges, "faces": faces}
     if not frame.is_identity:
         doc["frame"] = [str(frame.c), str(frame.s)]
     return doc
