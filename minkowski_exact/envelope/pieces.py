@@ -26,7 +26,7 @@ from ..algebra.polys import irreducible_factors, mpoly_ring, to_fmpz_poly
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, contours, curve_pieces
-from ..errors import ComplexityLimitError, NonGenericError
+from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
 from .records import Joint, Preimage, same_parameters
 
@@ -181,6 +181,12 @@ class Pieces:
         if key not in self._jacobians:
             jac = self.convolution.jacobian(ca, cb)
             if jac.is_zero():
+                if ca.curve.has_linear_component() and cb.curve.has_linear_component():
+                    # (no coordinates: they may be those of a turned frame)
+                    raise UnsupportedError(
+                        "a straight piece of the first curve is parallel to one of the "
+                        "second: sums of polygons with parallel edges are not supported yet "
+                        "(their sum is a segment on which the corners' copies overlap)")
                 raise NonGenericError("the Jacobian condition vanishes identically")
             for name, chart in (("u", ca), ("v", cb)):
                 content = content_in(jac, name)

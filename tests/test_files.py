@@ -1,0 +1,183 @@
+"""Shapes from font files and regions written to SVG, DXF and GeoJSON (issue 19).
+
+The font is made by the test with fontTools' FontBuilder (so no font package is needed): a
+glyph 'a' whose outer contour is the unit square (em 1000, drawn clockwise as TrueType
+outer contours are) and whose hole is a rounded square of four quadratic pieces about
+(1/2, 1/2), counter-clockwise. Its filled sum with a disk that closes the hole is the
+rounded square of area 1 + 4r + πr²; with a smaller disk the hole shrinks to pyclipper's
+inward offset of it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import xml.etree.ElementTree as ET
+from fractions import Fraction
+
+import ezdxf
+import pyclipper
+import pytest
+import shapely.geometry
+from flint import fmpq
+
+from minkowski_exact import Shape, UnsupportedError, minkowski_sum
+from minkowski_exact.cli import main
+
+HOLE = [((400, 500), (400, 400), (500, 400)), ((500, 400), (600, 400), (600, 500)),
+        ((600, 500), (600, 600), (500, 600)), ((500, 600), (400, 600), (400, 500))]
+
+
+@pytest.fixture(scope="module")
+def font(tmp_path_factory) -> str:
+    from fontTools.fontBuilder import FontBuilder
+    from fontTools.pens.ttGlyphPen import TTGlyphPen
+
+    pen = TTGlyphPen(None)
+    pen.moveTo((0, 0))
+    for corner in ((0, 1000), (1000, 1000), (1000, 0)):
+        pen.lineTo(corner)
+    pen.closePath()
+    pen.moveTo(HOLE[0][0])
+    for _, off, on in HOLE:
+        pen.qCurveTo(off, on)
+    pen.closePath()
+    builder = FontBuilder(1000, isTTF=True)
+    builder.setupGlyphOrder([".notdef", "a"])
+    builder.setupCharacterMap({ord("a"): "a"})
+    builder.setupGlyf({".notdef": TTGlyphPen(None).glyph(), "a": pen.glyph()})
+    builder.setupHorizontalMetrics({".notdef": (1000, 0), "a": (1000, 0)})
+    builder.setupHorizontalHeader(ascent=1000, descent=0)
+    builder.setupNameTable({"familyName": "Test", "styleName": "Regular"})
+    builder.setupOS2()
+    builder.setupPost()
+    path = tmp_path_factory.mktemp("font") / "test.ttf"
+    builder.save(str(path))
+    return str(path)
+
+
+def test_glyph_contours_are_the_exact_control_points(font):
+    shape = Shape.from_glyph(font, "a")
+    outer, hole = shape.contours
+    assert [p.point(0) for p in outer.pieces] == [
+        (0, 0), (0, 1), (1, 1), (1, 0)]  # clockwise, em scaled to 1
+    for piece, (start, off, on) in zip(hole.pieces, HOLE, strict=True):
+        assert piece.degree == 2
+        # B(1/2) = (P0 + 2 P1 + P2) / 4, exactly
+        assert piece.point(fmpq(1, 2)) == tuple(
+            fmpq(s + 2 * c + e, 4000) for s, c, e in zip(start, off, on, strict=True))
+    assert hole.pieces[-1].point(1) == (fmpq(2, 5), fmpq(1, 2))  # closed
+
+
+def hole_eroded_area(r: float, samples: int = 2000) -> float:
+    """pyclipper's inward round offset of a dense sampling of the hole, in em²."""
+    scale = 2**30
+    path = []
+    for start, off, on in HOLE:
+        for k in range(samples):
+            t = k / samples
+            x, y = ((1 - t) ** 2 * s + 2 * t * (1 - t) * c + t * t * e
+                    for s, c, e in zip(start, off, on, strict=True))
+            path.append((round(x / 1000 * scale), round(y / 1000 * scale)))
+    offset = pyclipper.PyclipperOffset(arc_tolerance=r * scale * 1e-5)
+    offset.AddPath(path, pyclipper.JT_ROUND, pyclipper.ET_CLOSEDPOLYGON)
+    return sum(abs(pyclipper.Area(ring)) for ring in offset.Execute(-r * scale)) / scale**2
+
+
+@pytest.mark.parametrize("r", [Fraction(1, 4), Fraction(1, 20)])
+def test_glyph_with_a_hole_plus_disk_filled(font, r):
+    """r = 1/4 closes the hole (its contour is within 0.11 of the centre): the rounded
+    square 1 + 4r + πr²; r = 1/20 leaves the hole shrunk by r, one hole."""
+    s = minkowski_sum(Shape.from_glyph(font, "a"), f"{r}*cos(t), {r}*sin(t)", filled=True)
+    tol = 1e-5
+    region = s.region(tol)
+    outer = 1 + 4 * float(r) + math.pi * float(r) ** 2
+    assert region.geom_type == "Polygon"
+    if r == Fraction(1, 4):
+        assert not region.interiors
+        assert abs(region.area - outer) <= 4 * tol * region.length
+    else:
+        assert len(region.interiors) == 1
+        assert region.area == pytest.approx(outer - hole_eroded_area(float(r)), abs=1e-5)
+
+
+def svg_rings(path) -> list[list[tuple[float, float]]]:
+    """The rings of the region path of an SVG written by ``region --out x.svg``."""
+    root = ET.parse(path).getroot()
+    d = next(e for e in root.iter() if e.get("id") == "region").get("d")
+    rings = []
+    for ring in re.findall(r"M([^MZ]*)Z", d):
+        numbers = [float(v) for v in ring.replace("L", " ").split()]
+        rings.append(list(zip(numbers[::2], numbers[1::2], strict=True)))
+    return rings
+
+
+def test_region_files_round_trip(font, tmp_path, capsys):
+    """The CLI on the glyph ⊕ a disk of radius 1/4, filled: the SVG path and the DXF
+    polylines are the region's ring (the same area), the bound is in both files."""
+    pen = "cos(t)/4, sin(t)/4"
+    args = ["--glyph", f"{font}:a", pen, "--filled", "--tol", "1e-5"]
+    analysis = minkowski_sum(Shape.from_glyph(font, "a"), pen, filled=True)
+    expected = analysis.region(1e-5)
+    assert main(["region", *args, "--out", str(tmp_path / "r.svg")]) == 0
+    rings = svg_rings(tmp_path / "r.svg")
+    assert len(rings) == 1  # the disk closes the hole
+    polygons = [shapely.geometry.Polygon(r) for r in rings]
+    outer = max(polygons, key=lambda p: p.area)
+    area = outer.area - sum(p.area for p in polygons if p is not outer)
+    assert area == pytest.approx(expected.area, abs=1e-9)
+    metadata = next(e for e in ET.parse(tmp_path / "r.svg").getroot().iter()
+                    if e.get("hausdorff-bound") is not None)
+    bound = float(metadata.get("hausdorff-bound"))
+    assert 0 < bound <= 1e-5
+    assert main(["region", *args, "--internal", "--out", str(tmp_path / "r.dxf")]) == 0
+    doc = ezdxf.readfile(tmp_path / "r.dxf")
+    assert {"REGION", "INTERNAL"} <= {layer.dxf.name for layer in doc.layers}
+    loops = [shapely.geometry.Polygon(list(p.vertices()))
+             for p in doc.modelspace().query('LWPOLYLINE[layer=="REGION"]')]
+    assert sorted(round(p.area, 9) for p in loops) == sorted(round(p.area, 9)
+                                                              for p in polygons)
+    assert doc.modelspace().query('LWPOLYLINE[layer=="INTERNAL"]')  # the arcs inside
+    assert float(doc.header.custom_vars.get("HAUSDORFF_BOUND")) == bound
+    analysis.write_region(tmp_path / "r.geojson", 1e-5)
+    feature = json.loads((tmp_path / "r.geojson").read_text())["features"][0]
+    assert shapely.geometry.shape(feature["geometry"]).area == pytest.approx(expected.area)
+    assert feature["properties"]["hausdorff_bound"] == bound
+    capsys.readouterr()
+
+
+def test_cli_glyph_graph_marks_the_faces_of_the_filled_sum(font, capsys):
+    assert main(["graph", "--glyph", f"{font}:a", "cos(t)/4, sin(t)/4", "--filled",
+                 "--json"]) == 0
+    faces = json.loads(capsys.readouterr().out)["faces"]
+    inside = [f for f in faces if f["in_region"]]
+    # every face of positive degree is in the filled sum, and the closed hole too
+    assert all(f["in_region"] for f in faces if f["degree"])
+    assert any(f["degree"] == 0 for f in inside)
+    assert not any(f["in_region"] for f in faces if f["unbounded"])
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["graph", "--glyph", "/nonexistent.ttf:a", "cos(t), sin(t)"], "cannot read the font"),
+    (["graph", "--glyph", "{font}:z", "cos(t), sin(t)"], "has no glyph"),
+    (["graph", "--glyph", "{font}", "cos(t), sin(t)"], "FONT:CHAR"),
+    (["graph", "--glyph", "{font}:a", "cos(t), sin(t)", "t, t^2"], "only the curve B"),
+    (["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "x.txt"], ".svg, .dxf"),
+    (["graph", "t, t^2; t in [0, 1]", "cos(t), sin(t)", "--filled"], "open"),
+])
+def test_bad_files_and_arguments_exit_2_with_one_line(font, capsys, argv, message):
+    assert main([a.replace("{font}", font) for a in argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert err.splitlines()[0].startswith("error: ")
+
+
+def test_polygons_with_parallel_edges_are_refused_clearly():
+    """Unit square ⊕ a smaller square: J vanishes on the pairs of parallel edges; refused
+    as not supported yet, not as a perturbable input."""
+    square = "t, 0; t in [0,1] | 1, t; t in [0,1] | 1-t, 1; t in [0,1] | 0, 1-t; t in [0,1]"
+    small = square.replace("t, 0;", "t/4, 0;").replace("1, t;", "1/4, t/4;").replace(
+        "1-t, 1;", "(1-t)/4, 1/4;").replace("0, 1-t;", "0, (1-t)/4;")
+    with pytest.raises(UnsupportedError, match="parallel"):
+        minkowski_sum(square, small, filled=True).region(1e-3)
