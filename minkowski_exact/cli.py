@@ -148,13 +148,20 @@ def _analysis(a: Operand | str, b: Operand | str,
 
 
 def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
-    """A and B of a pair command: two specs, or ``--glyph FONT:CHAR`` (A) and one spec."""
-    if args.glyph is None:
+    """A and B of a pair command: two specs, or a file's shape (``--glyph FONT:CHAR`` or
+    ``--svg FILE[#ID]``) as A and one spec."""
+    if args.glyph is None and args.svg is None:
         if args.b is None:
-            raise CurveSpecError("give two curves A and B (or --glyph FONT:CHAR and B)")
+            raise CurveSpecError("give two curves A and B (or --glyph/--svg and B)")
         return parse_curve(args.a), parse_curve(args.b)
+    if args.glyph is not None and args.svg is not None:
+        raise CurveSpecError("give one of --glyph and --svg (the first operand)")
     if args.b is not None:
-        raise CurveSpecError("with --glyph (the first operand) give only the curve B")
+        raise CurveSpecError("with --glyph or --svg (the first operand) give only the "
+                             "curve B")
+    if args.svg is not None:
+        path, _, element = args.svg.partition("#")
+        return Shape.from_svg(path, element or None), parse_curve(args.a)
     font, sep, char = args.glyph.rpartition(":")
     if not sep or not font:
         raise CurveSpecError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
@@ -241,8 +248,9 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
-    first = f"glyph {args.glyph}" if args.glyph else f"({args.a})"
-    second = args.a if args.glyph else args.b
+    source = f"glyph {args.glyph}" if args.glyph else f"svg {args.svg}" if args.svg else None
+    first = source or f"({args.a})"
+    second = args.a if source else args.b
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
                          title=f"{first} {analysis.convolution.symbol} ({second})")
     print(f"wrote {path}")
@@ -497,6 +505,9 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     p.add_argument("--glyph", metavar="FONT:CHAR",
                    help="the first operand: the contours of a character in a TrueType or "
                    "OpenType font (em scaled to 1)")
+    p.add_argument("--svg", metavar="FILE[#ID]",
+                   help="the first operand: the paths, rectangles, polygons, circles and "
+                   "ellipses of an SVG file (or of its element ID), exactly, y down")
     p.add_argument("--product", action="store_true",
                    help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
                    "instead of the sum")

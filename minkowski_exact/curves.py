@@ -37,7 +37,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
-from minkowski_exact.outlines import glyph_outline
+from minkowski_exact.outlines import glyph_outline, svg_outline
 
 # SymPy is imported lazily, by the functions that build from or print SymPy expressions:
 # importing it takes about half a second, and curves parsed from spec strings
@@ -881,21 +881,36 @@ class Shape:
 
     @classmethod
     def from_outline(cls, outline: Sequence[Sequence[Sequence[tuple[ExactNumber,
-                                                                     ExactNumber]]]]) -> Shape:
-        """Closed contours given by the control points of their Bézier pieces (see
-        :mod:`minkowski_exact.outlines`), each piece a polynomial Bézier on [0, 1].
+                                                                     ExactNumber]]] | str],
+                     ) -> Shape:
+        """Contours given by the control points of their Bézier pieces, each a polynomial
+        Bézier on [0, 1], or by the spec of a closed curve (see
+        :mod:`minkowski_exact.outlines`).
 
         >>> Shape.from_outline([[[(0, 0), (1, 0)], [(1, 0), (0, 1)], [(0, 1), (0, 0)]]]).degree
         1
         """
-        return cls(tuple(PiecewiseCurve(tuple(Curve.bezier(piece) for piece in contour))
-                         for contour in outline))
+        return cls(tuple(
+            Curve.parse(contour) if isinstance(contour, str)
+            else PiecewiseCurve(tuple(Curve.bezier(piece) for piece in contour))
+            for contour in outline))
 
     @classmethod
     def from_glyph(cls, font_path: str, char: str) -> Shape:
         """The contours of a character's glyph in a TrueType or OpenType font, exactly,
         the em scaled to 1 (fontTools, the ``fonts`` extra)."""
         return cls.from_outline(glyph_outline(font_path, char))
+
+    @classmethod
+    def from_svg(cls, source: str, element_id: str | None = None) -> Shape:
+        """The contours of an SVG file (a path, or its text), or of one element of it by
+        id, or of path data (``"M 0 0 L 1 0 ..."``), exactly in the file's own axes
+        (svgelements, the ``svg`` extra; see :func:`minkowski_exact.outlines.svg_outline`).
+
+        >>> Shape.from_svg('<svg><circle cx="1" cy="2" r="0.5"/></svg>').contours[0].point(0)
+        (3/2, 2)
+        """
+        return cls.from_outline(svg_outline(source, element_id))
 
     @property
     def pieces(self) -> tuple[Curve, ...]:

@@ -344,7 +344,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
 def write_region(region_shape: Any, out: str | Path, bound: float,
                  internal: Sequence[Polyline] = ()) -> Path:
     """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
-    path, even-odd filled, in the user's y-up coordinates), ``.dxf`` (closed polylines on
+    path, even-odd filled, in the analysis' coordinates), ``.dxf`` (closed polylines on
     the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``; ``internal``
     polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified Hausdorff
     distance of the boundary to the exact one) goes into the file's metadata.
@@ -377,10 +377,11 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
 
 def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tuple]],
                 lines: list[list[tuple]], bound: float) -> str:
-    # SVG's y axis points down: a flip keeps the user's coordinates in the path data.
+    # The path data are the analysis' coordinates, unflipped, so that they read back as
+    # they are (SVG's y axis points down: a shape drawn y-up shows mirrored).
     xmin, ymin, xmax, ymax = bounds if rings else (0.0, 0.0, 1.0, 1.0)
     pad = 0.02 * max(xmax - xmin, ymax - ymin)
-    view = f"{xmin - pad!r} {-(ymax + pad)!r} {xmax - xmin + 2 * pad!r} {ymax - ymin + 2 * pad!r}"
+    view = f"{xmin - pad!r} {ymin - pad!r} {xmax - xmin + 2 * pad!r} {ymax - ymin + 2 * pad!r}"
 
     def data(points: list[tuple], close: bool) -> str:
         text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
@@ -390,11 +391,10 @@ def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tupl
     internal = "".join(f'<path d="{data(points, False)}"/>' for points in lines)
     return (f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{view}">'
             f'<metadata><minkowski-exact hausdorff-bound="{bound!r}"/></metadata>'
-            f'<g transform="scale(1,-1)">'
             f'<path id="region" fill="#4a7ab5" fill-rule="evenodd" stroke="none" '
             f'd="{region_path}"/>'
             f'<g id="internal" fill="none" stroke="black" stroke-width="{pad / 20!r}">'
-            f"{internal}</g></g></svg>\n")
+            f"{internal}</g></svg>\n")
 
 
 def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],

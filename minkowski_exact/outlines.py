@@ -1,5 +1,7 @@
 """Outlines read from files, as exact Bézier control points: the contours of a font's glyph
-(fontTools: TrueType quadratics, CFF cubics, composite glyphs).
+(fontTools: TrueType quadratics, CFF cubics, composite glyphs) and of an SVG drawing's
+paths, rectangles, polygons, circles and ellipses (svgelements' path lexer for the syntax,
+every number read as the exact rational it spells).
 
 A contour is a list of pieces, each the control points of a Bézier piece (2 for a straight
 piece, 3 quadratic, 4 cubic) as exact rationals; consecutive pieces share their end points
@@ -16,11 +18,15 @@ minkowski_exact.errors.CurveSpecError: cannot read the font /nonexistent.ttf: ..
 
 from __future__ import annotations
 
+import itertools
+import re
+import xml.etree.ElementTree as ET
 from fractions import Fraction
+from typing import Any
 
 from .errors import CurveSpecError, MissingExtraError
 
-__all__ = ["Contour", "Point", "glyph_outline"]
+__all__ = ["Contour", "Point", "glyph_outline", "svg_outline"]
 
 Point = tuple[Fraction, Fraction]
 #: One closed contour: its Bézier pieces' control points.
@@ -84,3 +90,291 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
     if not out:
         raise CurveSpecError(f"the glyph of {char!r} in {font_path} has no contour")
     return out
+
+
+# -- SVG --------------------------------------------------------------------------------------
+
+#: An affine map (a, b, c, d, e, f): (x, y) -> (a·x + c·y + e, b·x + d·y + f), as in SVG.
+Affine = tuple[Fraction, Fraction, Fraction, Fraction, Fraction, Fraction]
+_IDENTITY: Affine = (Fraction(1), Fraction(0), Fraction(0), Fraction(1), Fraction(0),
+                     Fraction(0))
+_DRAWN = ("path", "rect", "circle", "ellipse", "polygon", "polyline")
+_UNDRAWN = ("defs", "title", "desc", "metadata", "style")
+_IGNORED = ("svg", "g", *_UNDRAWN)
+
+
+def svg_outline(source: str, element_id: str | None = None) -> list[Contour | str]:
+    """The contours of an SVG file's drawn elements (or of the element ``element_id`` and
+    what it contains), or of path data given directly (a string starting with a path
+    command). A contour is a list of Bézier pieces, or the spec string of a closed
+    curve (a circle or an ellipse, exactly). Coordinates are the exact rationals the file
+    spells, in its own axes (y down), through the ``transform`` attributes (matrix,
+    translate, scale and quarter-turn rotations: exact; others are refused).
+
+    >>> svg_outline("M 0 0 h 1 v 1 h -1 z")
+    [[[(Fraction(0, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(0, 1))], \
+[(Fraction(1, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(1, 1))], \
+[(Fraction(1, 1), Fraction(1, 1)), (Fraction(0, 1), Fraction(1, 1))], \
+[(Fraction(0, 1), Fraction(1, 1)), (Fraction(0, 1), Fraction(0, 1))]]]
+    """
+    stripped = source.strip()
+    if stripped[:1] in tuple("MmLlHhVvCcSsQqTtAaZz") and not stripped.startswith("<"):
+        return list(_path_contours(stripped, _IDENTITY))
+    try:
+        root = ET.fromstring(source) if stripped.startswith("<") else ET.parse(source).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise CurveSpecError(f"cannot read the SVG {source[:60]}: {exc}") from None
+    if element_id is not None:
+        found = [(e, m) for e, m in _walk(root, _IDENTITY) if e.get("id") == element_id]
+        if not found:
+            raise CurveSpecError(f"the SVG has no element with id {element_id!r}")
+        element, matrix = found[0]  # its matrix has its own transform already
+        items = list(_walk(element, _IDENTITY, own=matrix))
+    else:
+        items = list(_walk(root, _IDENTITY))
+    out: list[Contour | str] = []
+    for element, matrix in items:
+        tag = element.tag.rsplit("}", 1)[-1]
+        if tag in _DRAWN:
+            out += _element_contours(tag, element, matrix)
+        elif tag not in _IGNORED:
+            raise CurveSpecError(f"the SVG element <{tag}> is not supported (paths, rect, "
+                                 "circle, ellipse, polygon and polyline are)")
+    if not out:
+        raise CurveSpecError("the SVG draws no path, rect, circle, ellipse or polygon")
+    return out
+
+
+def _walk(element, parent: Affine, own: Affine | None = None):
+    """Each element with the product of its and its ancestors' transforms (not what
+    metadata, definitions, titles and styles hold: they draw nothing)."""
+    matrix = own if own is not None else _local(element, parent)
+    yield element, matrix
+    if element.tag.rsplit("}", 1)[-1] not in _UNDRAWN:
+        for child in element:
+            yield from _walk(child, matrix)
+
+
+def _local(element, parent: Affine) -> Affine:
+    return _compose(parent, _transform(element.get("transform", "")))
+
+
+def _compose(m: Affine, n: Affine) -> Affine:
+    a, b, c, d, e, f = m
+    p, q, r, s, t, u = n
+    return (a * p + c * q, b * p + d * q, a * r + c * s, b * r + d * s, a * t + c * u + e,
+            b * t + d * u + f)
+
+
+_SVG_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+def _number(text: str) -> Fraction:
+    """An SVG number (a decimal, optionally in px) as the exact rational it spells."""
+    value = text.strip().removesuffix("px")
+    if not _SVG_NUMBER.fullmatch(value):
+        raise CurveSpecError(f"not an SVG number (units other than px are not supported): "
+                             f"{text.strip()!r}")
+    return Fraction(value)
+
+
+def _transform(text: str) -> Affine:
+    """An SVG transform list, exactly."""
+    matrix = _IDENTITY
+    for name, args in re.findall(r"([A-Za-z]+)\s*\(([^)]*)\)", text):
+        values = [_number(v) for v in re.split(r"[\s,]+", args.strip()) if v]
+        one = Fraction(1)
+        zero = Fraction(0)
+        if name == "matrix" and len(values) == 6:
+            step = tuple(values)
+        elif name == "translate" and len(values) in (1, 2):
+            step = (one, zero, zero, one, values[0], values[1] if len(values) == 2 else zero)
+        elif name == "scale" and len(values) in (1, 2):
+            sy = values[1] if len(values) == 2 else values[0]
+            step = (values[0], zero, zero, sy, zero, zero)
+        elif name == "rotate" and len(values) in (1, 3) and values[0] % 90 == 0:
+            c, s = {0: (1, 0), 1: (0, 1), 2: (-1, 0), 3: (0, -1)}[int(values[0] // 90) % 4]
+            step = (Fraction(c), Fraction(s), Fraction(-s), Fraction(c), zero, zero)
+            if len(values) == 3:  # about (cx, cy): translate(c) rotate translate(-c)
+                cx, cy = values[1], values[2]
+                step = _compose(_compose((one, zero, zero, one, cx, cy), step),
+                                (one, zero, zero, one, -cx, -cy))
+        else:
+            raise CurveSpecError(f"the SVG transform {name}({args.strip()}) is not exact "
+                                 "(matrix, translate, scale and quarter-turn rotate are)")
+        matrix = _compose(matrix, step)  # type: ignore[arg-type]
+    return matrix
+
+
+def _apply(m: Affine, point: Point) -> Point:
+    a, b, c, d, e, f = m
+    x, y = point
+    return a * x + c * y + e, b * x + d * y + f
+
+
+def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
+    def attribute(name: str, default: str | None = None) -> Fraction:
+        value = element.get(name, default)
+        if value is None:
+            raise CurveSpecError(f"the SVG <{tag}> has no {name}")
+        return _number(value)
+
+    if tag == "path":
+        return list(_path_contours(element.get("d", ""), m))
+    if tag in ("polygon", "polyline"):
+        numbers = [_number(v) for v in re.split(r"[\s,]+", element.get("points", "").strip())
+                   if v]
+        if len(numbers) % 2 or len(numbers) < 4:
+            raise CurveSpecError(f"the SVG <{tag}> needs pairs of coordinates")
+        points = list(zip(numbers[::2], numbers[1::2], strict=True))
+        return [_polyline(points, tag == "polygon", m)]
+    if tag == "rect":
+        if element.get("rx") or element.get("ry"):
+            raise CurveSpecError("rounded SVG rectangles (rx, ry) are not supported")
+        x, y = attribute("x", "0"), attribute("y", "0")
+        w, h = attribute("width"), attribute("height")
+        return [_polyline([(x, y), (x + w, y), (x + w, y + h), (x, y + h)], True, m)]
+    cx, cy = attribute("cx", "0"), attribute("cy", "0")
+    rx = attribute("r") if tag == "circle" else attribute("rx")
+    ry = rx if tag == "circle" else attribute("ry")
+    a, b, c, d = m[:4]
+    x0, y0 = _apply(m, (cx, cy))
+    # (cx + rx cos t, cy + ry sin t) through m: a closed rational curve, exactly
+    return [f"{x0} + ({a * rx})*cos(t) + ({c * ry})*sin(t), "
+            f"{y0} + ({b * rx})*cos(t) + ({d * ry})*sin(t)"]
+
+
+def _polyline(points: list[Point], closed: bool, m: Affine) -> Contour:
+    """Straight pieces through the points (back to the first one if ``closed``)."""
+    ends = [*points, points[0]] if closed else points
+    return [[_apply(m, p), _apply(m, q)] for p, q in itertools.pairwise(ends)
+            if p != q]
+
+
+def _path_contours(data: str, m: Affine) -> list[Contour]:
+    builder = _PathBuilder(m)
+    try:
+        _exact_lexer().parse(builder, data)
+    except CurveSpecError:
+        raise
+    except (ValueError, TypeError, IndexError) as exc:
+        raise CurveSpecError(f"bad SVG path data {data[:60]!r}: "
+                             f"{str(exc) or 'a command lacks numbers'}") from None
+    return builder.contours
+
+
+def _exact_lexer() -> Any:
+    """svgelements' path lexer, reading each number as the exact rational it spells
+    (its own reads floats, and adds relative coordinates in floats)."""
+    try:
+        import svgelements
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise MissingExtraError("reading SVG needs svgelements (the 'svg' extra)") from exc
+
+    class ExactLexer(svgelements.SVGLexicalParser):
+        pos: int
+        limit: int
+        pathd: str
+
+        def _number(self) -> Fraction | None:
+            while self.pos < self.limit:
+                match = svgelements.num_re.match(self.pathd, self.pos)
+                if match is None:
+                    return None
+                if match.lastgroup == "CLOSE":
+                    self.inline_close = match.group()
+                    return None
+                self.pos = match.end()
+                if match.lastgroup != "SKIP":
+                    return Fraction(match.group())
+            return None
+
+    return ExactLexer()
+
+
+class _Position:
+    def __init__(self, x: Fraction, y: Fraction) -> None:
+        self.x, self.y = x, y
+
+
+class _PathBuilder:
+    """The callbacks of svgelements' lexer: Bézier pieces in exact rationals (the lexer
+    makes relative coordinates absolute with :attr:`current_point`), through ``m``."""
+
+    def __init__(self, m: Affine) -> None:
+        self.m = m
+        self.contours: list[Contour] = []
+        self.current_point: _Position | None = None
+        self._start: Point | None = None
+        self._pieces: Contour = []
+        self._last_control: tuple[str, Point] | None = None
+
+    def _here(self) -> Point:
+        if self.current_point is None:
+            raise ValueError("a path must start with a move")
+        return self.current_point.x, self.current_point.y
+
+    def _to(self, point: Point, piece: list[Point], kind: str | None = None,
+            control: Point | None = None) -> None:
+        if len(piece) > 2 or piece[0] != point:
+            self._pieces.append([_apply(self.m, p) for p in piece])
+        self.current_point = _Position(*point)
+        self._last_control = (kind, control) if kind and control else None
+
+    def start(self) -> None:
+        pass
+
+    def end(self) -> None:
+        self._finish()
+
+    def _finish(self) -> None:
+        if self._pieces:
+            self.contours.append(self._pieces)
+        self._pieces = []
+
+    def move(self, coord, relative: bool) -> None:
+        self._finish()
+        self._start = (Fraction(coord[0]), Fraction(coord[1]))
+        self.current_point = _Position(*self._start)
+        self._last_control = None
+
+    def line(self, coord, relative: bool) -> None:
+        self._to(coord, [self._here(), coord])
+
+    def horizontal(self, value, relative: bool) -> None:
+        x, y = self._here()
+        self.line((x + value if relative else value, y), relative)
+
+    def vertical(self, value, relative: bool) -> None:
+        x, y = self._here()
+        self.line((x, y + value if relative else value), relative)
+
+    def quad(self, control, end, relative: bool) -> None:
+        self._to(end, [self._here(), control, end], "q", control)
+
+    def smooth_quad(self, end, relative: bool) -> None:
+        self.quad(self._reflected("q"), end, relative)
+
+    def cubic(self, c1, c2, end, relative: bool) -> None:
+        self._to(end, [self._here(), c1, c2, end], "c", c2)
+
+    def smooth_cubic(self, c2, end, relative: bool) -> None:
+        self.cubic(self._reflected("c"), c2, end, relative)
+
+    def _reflected(self, kind: str) -> Point:
+        x, y = self._here()
+        if self._last_control is None or self._last_control[0] != kind:
+            return x, y
+        cx, cy = self._last_control[1]
+        return 2 * x - cx, 2 * y - cy
+
+    def arc(self, *args, relative: bool) -> None:
+        raise CurveSpecError("SVG arcs (A) are not supported yet: convert them to Bézier "
+                             "curves, or use circle and ellipse elements (exact)")
+
+    def closed(self, relative: bool) -> None:
+        if self._start is not None and self._here() != self._start:
+            self.line(self._start, relative)
+        self._finish()
+        if self._start is not None:
+            self.current_point = _Position(*self._start)

@@ -181,3 +181,88 @@ def test_polygons_with_parallel_edges_are_refused_clearly():
         "1-t, 1;", "(1-t)/4, 1/4;").replace("0, 1-t;", "0, (1-t)/4;")
     with pytest.raises(UnsupportedError, match="parallel"):
         minkowski_sum(square, small, filled=True).region(1e-3)
+
+
+# -- SVG --------------------------------------------------------------------------------------
+
+DRAWING = """<svg xmlns="http://www.w3.org/2000/svg">
+  <title>test</title>
+  <path id="mixed" d="M 0 0 L 1 0 2 0 Q 3 0 3 1 T 4 3 C 4 4 2 4 1 4 S 0 3 0 2 Z"/>
+  <path id="relative" d="m 0.1 0.2 l 0.3 0.4 h 0.5 v -0.6 z"/>
+  <g transform="translate(10, 0.5)">
+    <rect id="rect" x="1" y="2" width="3" height="0.25" transform="scale(2 3)"/>
+  </g>
+  <circle id="disk" cx="-2" cy="0.5" r="0.75"/>
+</svg>"""
+
+
+@pytest.fixture(scope="module")
+def drawing(tmp_path_factory) -> str:
+    path = tmp_path_factory.mktemp("svg") / "drawing.svg"
+    path.write_text(DRAWING)
+    return str(path)
+
+
+def test_svg_elements_parse_to_the_exact_curves(drawing):
+    """Lines with an implicit repeat, a quadratic and its smooth continuation (T), a cubic
+    and its smooth continuation (S), Z; relative commands whose decimals add up exactly
+    (floats would give 0.4000000000000001); a rect through two transforms; a circle."""
+    mixed = Shape.from_svg(drawing, "mixed").contours[0]
+    starts = [p.point(0) for p in mixed.pieces]
+    assert starts == [(0, 0), (1, 0), (2, 0), (3, 1), (4, 3), (1, 4), (0, 2)]
+    assert [p.degree for p in mixed.pieces] == [1, 1, 2, 2, 3, 3, 1]
+    # T reflects the control point (3, 0) about (3, 1): (3, 2); B(1/2) = (P0 + 2P1 + P2)/4
+    assert mixed.pieces[3].point(fmpq(1, 2)) == (fmpq(13, 4), 2)
+    # S reflects (2, 4) about (1, 4): (0, 4); B(1/2) = (P0 + 3P1 + 3P2 + P3)/8
+    assert mixed.pieces[5].point(fmpq(1, 2)) == (fmpq(1, 8), fmpq(27, 8))
+    relative = Shape.from_svg(drawing, "relative").contours[0]
+    assert [p.point(0) for p in relative.pieces] == [
+        (fmpq(1, 10), fmpq(1, 5)), (fmpq(2, 5), fmpq(3, 5)), (fmpq(9, 10), fmpq(3, 5)),
+        (fmpq(9, 10), 0)]
+    rect = Shape.from_svg(drawing, "rect").contours[0]
+    assert [p.point(0) for p in rect.pieces] == [  # translate(10, 1/2) · scale(2, 3)
+        (12, fmpq(13, 2)), (18, fmpq(13, 2)), (18, fmpq(29, 4)), (12, fmpq(29, 4))]
+    disk = Shape.from_svg(drawing, "disk").contours[0]
+    assert disk.point(0) == (fmpq(-5, 4), fmpq(1, 2)) and disk.is_closed
+    assert len(Shape.from_svg(drawing).contours) == 4  # every drawn element
+
+
+def test_svg_region_round_trip(drawing, tmp_path):
+    """The disk and the rect of the drawing ⊕ a disk of radius 1/4, filled; the written
+    SVG reads back with the same parser to the region's rings, vertex for vertex."""
+    shape = Shape((Shape.from_svg(drawing, "disk").contours[0],))
+    s = minkowski_sum(shape, "cos(t)/4, sin(t)/4", filled=True)
+    region = s.region(1e-4)
+    assert abs(region.area - math.pi) <= 4e-4 * region.length  # radius 3/4 + 1/4
+    s.write_region(tmp_path / "out.svg", 1e-4)
+    back = Shape.from_svg(str(tmp_path / "out.svg"), "region").contours
+    assert len(back) == 1
+    vertices = [tuple(float(c) for c in p.point(0)) for p in back[0].pieces]
+    assert vertices == [tuple(c) for c in region.exterior.coords[:-1]]
+
+
+@pytest.mark.parametrize("svg, message", [
+    ('<svg><text>x</text></svg>', "<text> is not supported"),
+    ('<svg><path d="M 0 0 A 1 1 0 0 1 1 1 z"/></svg>', "arcs (A) are not supported"),
+    ('<svg><g transform="rotate(30)"><circle r="1"/></g></svg>', "rotate(30) is not exact"),
+    ('<svg><circle r="1cm"/></svg>', "units other than px"),
+    ('<svg><path d="M 0 0 L 1"/></svg>', "bad SVG path data"),
+    ('<svg><circle r="1"/', "cannot read the SVG"),
+])
+def test_bad_svg_exits_2_with_one_line(tmp_path, capsys, svg, message):
+    path = tmp_path / "bad.svg"
+    path.write_text(svg)
+    assert main(["points", "--svg", str(path), "cos(t)/4, sin(t)/4"]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_cli_svg_with_an_element_id(drawing, capsys):
+    assert main(["graph", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "--filled",
+                 "--json"]) == 0
+    faces = json.loads(capsys.readouterr().out)["faces"]
+    # the disk of radius 3/4 ⊕ 1/4: the curve sum's inner disk (degree 0) is filled
+    assert sorted((f["degree"], f["in_region"]) for f in faces if not f["unbounded"]) == [
+        (0, False), (0, True), (2, True)]
+    assert main(["graph", "--svg", f"{drawing}#nothing", "cos(t)/4, sin(t)/4"]) == 2
+    assert "no element with id 'nothing'" in capsys.readouterr().err
