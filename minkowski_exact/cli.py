@@ -289,6 +289,12 @@ def _cmd_offset(args: argparse.Namespace) -> int:
 
 def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
+    curves = 1 if args.glyph or args.svg else 2
+    if len(args.operands) != curves + 2:
+        raise CurveSpecError(f"degree takes {'B' if curves == 1 else 'A B'} X Y, got "
+                             f"{len(args.operands)} values")
+    *specs, args.x, args.y = args.operands
+    args.a, args.b = (*specs, None) if curves == 1 else specs
     a, b = _operands(args)
     x, y = (to_fmpq(v) for v in (args.x, args.y))
     # The count needs no window; one around the point keeps unbounded envelopes legal.
@@ -448,13 +454,11 @@ def build_parser() -> argparse.ArgumentParser:
     off.set_defaults(handler=_cmd_offset)
 
     degree = _add_pair_command(
-        sub, computing, "degree", _cmd_degree,
+        sub, computing, "degree", _cmd_degree, point=True,
         help="covering degree at a point (exit 3 on the envelope)",
         description="How many pairs (u, v) have alpha(u) + beta(v) = (X, Y): an exact count. "
         "Exit status 3 if the point lies on the envelope.",
     )
-    degree.add_argument("x", help="x of the point (exact rational, e.g. 1/3 or 0.25)")
-    degree.add_argument("y", help="y of the point")
     degree.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help=argparse.SUPPRESS)
     degree.add_argument("--json", action="store_true", help='print {"degree": N}')
@@ -495,13 +499,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, handler: Handler,
-                      **texts: str) -> argparse.ArgumentParser:
-    """A subcommand taking two curve specs A and B."""
+                      *, point: bool = False, **texts: str) -> argparse.ArgumentParser:
+    """A subcommand taking two curve specs A and B (and a point X Y if ``point``)."""
     p = sub.add_parser(name, parents=parents, **texts)
-    p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)" (pieces joined by "|", '
-                   'the contours of a shape by "&")')
-    p.add_argument("b", nargs="?", help='second curve, e.g. "t, t^4" (the only one with '
-                   "--glyph)")
+    if point:  # one list: argparse cannot split "A [B] X Y" around options by itself
+        p.add_argument("operands", nargs="+", metavar="A [B] X Y",
+                       help="the curves (B alone with --glyph or --svg) and the point's "
+                       "exact rational coordinates")
+    else:
+        p.add_argument("a", help='first curve, e.g. "cos(t), sin(t)" (pieces joined by '
+                       '"|", the contours of a shape by "&")')
+        p.add_argument("b", nargs="?", help='second curve, e.g. "t, t^4" (the only one '
+                       "with --glyph or --svg)")
     p.add_argument("--glyph", metavar="FONT:CHAR",
                    help="the first operand: the contours of a character in a TrueType or "
                    "OpenType font (em scaled to 1)")
@@ -618,7 +627,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = parser.parse_args(_protect_negative_numbers(argv))
+        args, extra = parser.parse_known_args(_protect_negative_numbers(argv))
+        # "degree A B --product X Y": argparse ends a positional list at an option; the
+        # rest of the operands come back unrecognized and are put after the first part.
+        if extra and hasattr(args, "operands") and not any(e.startswith("-") for e in extra):
+            args.operands += extra
+        elif extra:
+            parser.error(f"unrecognized arguments: {' '.join(extra)}")
     except SystemExit as exc:  # --help, --version and usage errors (status 2)
         return exc.code if isinstance(exc.code, int) else 2
     return _run(args.handler, args)

@@ -266,3 +266,15 @@ def test_cli_svg_with_an_element_id(drawing, capsys):
         (0, False), (0, True), (2, True)]
     assert main(["graph", "--svg", f"{drawing}#nothing", "cos(t)/4, sin(t)/4"]) == 2
     assert "no element with id 'nothing'" in capsys.readouterr().err
+
+
+def test_cli_degree_with_an_svg_operand(drawing, capsys):
+    """``degree --svg FILE#ID B X Y``: on the disk's circle (radius 3/4 about (−2, 1/2))
+    the pen of radius 1/4 meets it twice; at its centre never; an option between the
+    operands and the point is fine."""
+    for x, expected in (("-1.25", 2), ("-2", 0)):
+        assert main(["degree", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "--json",
+                     x, "0.5"]) == 0
+        assert json.loads(capsys.readouterr().out) == {"degree": expected}
+    assert main(["degree", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "1"]) == 2
+    assert "degree takes B X Y" in capsys.readouterr().err

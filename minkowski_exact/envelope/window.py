@@ -186,6 +186,7 @@ def is_bounded(curve: Operand) -> bool:
     """Whether the curve is a closed curve or a bounded arc (not on the whole line), or a
     shape of such curves.
 
+    >>> from minkowski_exact.curves import Curve
     >>> is_bounded(Curve.parse("t, t**2; t in [0, 1]")), is_bounded(Curve.parse("t, t**2"))
     (True, False)
     """
@@ -202,6 +203,7 @@ def curve_box(curve: Operand) -> Window:
     extreme values of each coordinate are at its critical parameters, at the point at
     infinity or at the arc's ends.
 
+    >>> from minkowski_exact.curves import Curve
     >>> curve_box(Curve.circle(1))[1] - 1 < fmpq(1, 10**30)
     True
     """
@@ -231,6 +233,7 @@ def image_box(a: Operand, b: Operand,
     """Rational bounds of the whole convolution of two bounded curves (of every point
     f(u, v), so of Γ and of the region it bounds).
 
+    >>> from minkowski_exact.curves import Curve
     >>> from minkowski_exact.convolution import MinkowskiSum
     >>> image_box(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())[1] >= fmpq(3, 2)
     True
@@ -243,6 +246,7 @@ def default_window(a: Operand, b: Operand,
     """For two bounded curves: a box strictly containing f(α, β) (so no border points),
     with integer sides at distance >= 1 from it (simple numbers for the user to read).
 
+    >>> from minkowski_exact.curves import Curve
     >>> from minkowski_exact.convolution import MinkowskiSum
     >>> default_window(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
     (-3, 3, -3, 3)
