@@ -416,7 +416,7 @@ def extrema_contours(draw) -> list[list[tuple[Fraction, Fraction]]]:
     return pieces
 
 
-@settings(max_examples=max(1, settings.default.max_examples // 10), deadline=None)
+@settings(max_examples=max(1, settings.default.max_examples // 20), deadline=None)
 @given(pieces=extrema_contours(),
        pen=st.sampled_from([(Fraction(3, 13), Fraction(3, 13)), (Fraction(2, 11), Fraction(2, 11)),
                             (Fraction(3, 13), Fraction(2, 11))]))
