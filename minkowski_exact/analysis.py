@@ -50,7 +50,7 @@ from .export import (
     region,
     write_region,
 )
-from .filled import FilledSum
+from .filled import FilledSum, check_filled
 from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
 from .options import MAX_CURVE_DEGREE, Options
@@ -203,6 +203,8 @@ class MinkowskiSumAnalysis:
         self.options = options or Options()
         #: the fill rule of a sum of filled shapes (None: the sum of the curves)
         self.filled = filled
+        if filled is not None:
+            check_filled(a, b, convolution or MinkowskiSum(), filled)
         self._a, self._b, self._window = a, b, window
         self._convolution = convolution or MinkowskiSum()
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
@@ -349,13 +351,7 @@ class MinkowskiSumAnalysis:
 
         Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ.
         """
-        if self.frame.is_identity:
-            return degree_at(self.envelope, point)
-        x, y = (to_fmpq(c) for c in point)
-        try:
-            return degree_at(self.envelope, self.frame.turn_point((x, y)))
-        except OnEnvelopeError as exc:  # its message has the sweep's coordinates
-            raise OnEnvelopeError(f"the point ({x}, {y}) lies on the envelope") from exc
+        return self._user_point(point, lambda z: degree_at(self.envelope, z))
 
     @_limited
     def boundary(self) -> list[Arc]:
@@ -372,10 +368,20 @@ class MinkowskiSumAnalysis:
     def in_region(self, point: Sequence[object]) -> bool:
         """Whether a rational point off Γ is in the region (the sum of the curves, where
         the degree is positive, or of the filled shapes)."""
-        x, y = self.frame.turn_point(tuple(to_fmpq(c) for c in point))
-        if self.filled is None:
-            return degree_at(self.envelope, (x, y)) > 0
-        return FilledSum(self.degrees, self.filled).contains((x, y))
+        return self._user_point(point, lambda z: degree_at(self.envelope, z) > 0
+                                if self.filled is None
+                                else FilledSum(self.degrees, self.filled).contains(z))
+
+    def _user_point(self, point: Sequence[object], test: Callable[[tuple], _R]) -> _R:
+        """A test at a user point run at its sweep-frame image, an OnEnvelopeError
+        restated in the user's coordinates."""
+        x, y = (to_fmpq(c) for c in point)
+        if self.frame.is_identity:
+            return test((x, y))
+        try:
+            return test(self.frame.turn_point((x, y)))
+        except OnEnvelopeError as exc:  # its message has the sweep's coordinates
+            raise OnEnvelopeError(f"the point ({x}, {y}) lies on the envelope") from exc
 
     # -- geometry out ------------------------------------------------------------------------
 
@@ -398,11 +404,13 @@ class MinkowskiSumAnalysis:
         """Write :meth:`region` to a ``.svg``, ``.dxf`` or ``.geojson`` file (see
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
         and the certified Hausdorff bound of its boundary polylines in the metadata."""
-        boundary = self.boundary_polylines(tol)
+        boundary = boundary_polylines(self.degrees, tol, cache=self.polylines,
+                                      membership=self.membership)
         bound = max((p.bound for p in boundary), default=0.0)
         lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
             if internal else []
-        return write_region(self.region(tol), out, bound, lines)
+        shape = region(self.degrees, tol, self.polylines, self.membership)
+        return write_region(shape, out, bound, lines)
 
     @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:
@@ -414,8 +422,9 @@ class MinkowskiSumAnalysis:
         """Write a PNG/SVG picture (see :func:`minkowski_exact.export.plot`)."""
         options.setdefault("title", f"{self.a.as_sympy()} {self.convolution.symbol} "
                                     f"{self.b.as_sympy()}")
-        return plot(self.degrees, out, cache=self.polylines,
-                    points=self.characteristic_points(), **options)
+        # the points in this frame directly: a nested public call could turn the frame
+        return plot(self.degrees, out, cache=self.polylines, membership=self.membership,
+                    points=self.envelope.points_for_axes(self.frame), **options)
 
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
@@ -426,7 +435,11 @@ class MinkowskiSumAnalysis:
     @_limited
     def faces_json(self) -> list[dict]:
         """The faces of the ``graph --json`` document, alone."""
-        return faces_document(self.faces())
+        faces = faces_document([f.mapped_back(self.frame) for f in self.degrees.faces])
+        if self.filled is not None:
+            for face in faces:
+                face["in_region"] = self.membership.inside[face["id"]]
+        return faces
 
 
 class OffsetAnalysis(MinkowskiSumAnalysis):
@@ -456,8 +469,9 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
     @_limited
     def offset_json(self, digits: int = 12) -> dict:
         """The ``offset --json`` document (:func:`~minkowski_exact.serialize.offset_document`)."""
-        return offset_document(self.degrees, [self.side(a) for a in self.edges()],
-                               self.characteristic_points(), digits, self.frame)
+        degrees = self.degrees
+        return offset_document(degrees, [self.side(a) for a in degrees.sweep.arcs],
+                               self.envelope.points_for_axes(self.frame), digits, self.frame)
 
     def untrimmed(self, tol: float = 1e-6) -> list[tuple[int, Polyline]]:
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""

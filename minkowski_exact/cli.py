@@ -163,6 +163,8 @@ def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
         path, _, element = args.svg.partition("#")
         return Shape.from_svg(path, element or None), parse_curve(args.a)
     font, sep, char = args.glyph.rpartition(":")
+    if args.glyph.endswith("::"):  # the colon's own glyph
+        font, sep, char = args.glyph[:-2], ":", ":"
     if not sep or not font:
         raise CurveSpecError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
     return Shape.from_glyph(font, char), parse_curve(args.a)

@@ -282,11 +282,15 @@ def _lists(coords):
 def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
          internal: bool = True, title: str | None = None,
          cache: PolylineCache | None = None,
-         points: Sequence[CharacteristicPoint] | None = None) -> Path:
+         points: Sequence[CharacteristicPoint] | None = None,
+         membership: Membership | None = None) -> Path:
     """Draw faces filled by degree (with a legend), the boundary solid, internal envelope
     arcs thin and dashed, and the characteristic ``points`` (default: the envelope's)
     marked as in the paper's Fig. 7; write a PNG or SVG by the file's extension. The
-    picture is in the cache's frame (:attr:`PolylineCache.frame`)."""
+    picture is in the cache's frame (:attr:`PolylineCache.frame`). With a ``membership``
+    (a filled sum's), its boundary is drawn solid and its faces of degree 0 are shaded
+    as "in the region"."""
+    membership = membership or degrees.membership
     try:
         import matplotlib
 
@@ -307,14 +311,17 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     cmap = plt.get_cmap("Blues", max(len(values), 2) + 1)
     colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
     fig, ax = plt.subplots(figsize=(7, 7 * (ymax - ymin) / (xmax - xmin)))
+    filled_zero = (0.85, 0.85, 0.85, 1.0)  # a face of degree 0 inside a filled sum
     for key, poly in polygons.items():
+        degree = faces[key].inside_degree
+        shade = filled_zero if membership.inside[key] and not degree else colour[degree]
         patch_x, patch_y = poly.exterior.xy
-        ax.fill(patch_x, patch_y, color=colour[faces[key].inside_degree], lw=0)
+        ax.fill(patch_x, patch_y, color=shade, lw=0)
         for hole in poly.interiors:
             hx, hy = hole.xy
             ax.fill(hx, hy, color="white", lw=0)
     for arc in degrees.sweep.arcs:
-        boundary = degrees.is_boundary(arc)
+        boundary = membership.is_boundary(arc)
         if not (boundary or internal):
             continue
         xs, ys = zip(*cache.get(arc, tol).points, strict=True)
@@ -330,6 +337,9 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     handles, _ = ax.get_legend_handles_labels()
     handles += [Patch(facecolor=colour[d], edgecolor="0.5", label=f"degree {d}")
                 for d in values]
+    if any(membership.inside[k] and not faces[k].inside_degree for k in polygons):
+        handles.append(Patch(facecolor=filled_zero, edgecolor="0.5",
+                             label="degree 0, in the filled sum"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)

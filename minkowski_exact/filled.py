@@ -32,12 +32,12 @@ from functools import cached_property
 from flint import fmpq
 
 from .algebra.real_algebraic import real_roots_with_multiplicity
-from .convolution import MinkowskiSum
+from .convolution import Convolution, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .degree import Degrees, Membership, degree_at
 from .errors import CurveSpecError, InternalConsistencyError, NonGenericError, UnsupportedError
 
-__all__ = ["FILL_RULES", "FilledSum", "winding_number"]
+__all__ = ["FILL_RULES", "FilledSum", "check_filled", "winding_number"]
 
 #: How the contours of a shape bound its region.
 FILL_RULES = ("nonzero", "evenodd")
@@ -100,6 +100,27 @@ def _crossings(piece: Curve, point: tuple[fmpq, fmpq], direction: tuple[int, int
     return total
 
 
+def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str) -> None:
+    """Refuse what a sum of filled shapes cannot be: a product, an unknown fill rule, an
+    open contour (checked before any computation).
+
+    >>> check_filled(Curve.circle(), Curve.circle(2), MinkowskiSum(), "winding")
+    Traceback (most recent call last):
+    ...
+    minkowski_exact.errors.CurveSpecError: the fill rule is one of nonzero, evenodd, got 'winding'
+    """
+    if not isinstance(convolution, MinkowskiSum):
+        raise UnsupportedError("filled shapes are summed, not multiplied (Minkowski sums "
+                               "only)")
+    if rule not in FILL_RULES:
+        raise CurveSpecError(f"the fill rule is one of {', '.join(FILL_RULES)}, got {rule!r}")
+    for name, operand in (("first", a), ("second", b)):
+        for k, contour in enumerate(contours(operand)):
+            if not _is_closed(contour):
+                raise CurveSpecError(f"contour {k + 1} of the {name} shape is open: a filled "
+                                     "shape is bounded by closed contours")
+
+
 def _is_closed(contour: Curve | PiecewiseCurve) -> bool:
     if isinstance(contour, PiecewiseCurve):
         return contour.is_closed
@@ -131,17 +152,7 @@ class FilledSum:
 
     def __init__(self, degrees: Degrees, rule: str = "nonzero") -> None:
         env = degrees.envelope
-        if not isinstance(env.convolution, MinkowskiSum):
-            raise UnsupportedError("filled shapes are summed, not multiplied (Minkowski "
-                                   "sums only)")
-        if rule not in FILL_RULES:
-            raise CurveSpecError(f"the fill rule is one of {', '.join(FILL_RULES)}, "
-                                 f"got {rule!r}")
-        for name, operand in (("first", env.a), ("second", env.b)):
-            for k, contour in enumerate(contours(operand)):
-                if not _is_closed(contour):
-                    raise CurveSpecError(f"contour {k + 1} of the {name} shape is open: a "
-                                         "filled shape is bounded by closed contours")
+        check_filled(env.a, env.b, env.convolution, rule)
         self.degrees, self.rule = degrees, rule
 
     def _inside(self, operand: Operand, point: tuple[fmpq, fmpq]) -> bool:

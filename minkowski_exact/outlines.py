@@ -19,6 +19,7 @@ minkowski_exact.errors.CurveSpecError: cannot read the font /nonexistent.ttf: ..
 from __future__ import annotations
 
 import itertools
+import os
 import re
 import xml.etree.ElementTree as ET
 from fractions import Fraction
@@ -48,9 +49,12 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
         font = TTFont(font_path)
         em = font["head"].unitsPerEm
         glyph_set = font.getGlyphSet()
-        name = font.getBestCmap().get(ord(char))
+        name = (font.getBestCmap() or {}).get(ord(char))
     except (OSError, TTLibError, KeyError) as exc:
         raise CurveSpecError(f"cannot read the font {font_path}: {exc}") from None
+    except Exception as exc:  # a broken file: fontTools' own checks (struct, assert)
+        raise CurveSpecError(f"cannot read the font {font_path}: {type(exc).__name__}: "
+                             f"{exc}") from None
     if name is None:
         raise CurveSpecError(f"the font {font_path} has no glyph for {char!r}")
     pen = DecomposingRecordingPen(glyph_set)
@@ -100,6 +104,9 @@ _IDENTITY: Affine = (Fraction(1), Fraction(0), Fraction(0), Fraction(1), Fractio
                      Fraction(0))
 _DRAWN = ("path", "rect", "circle", "ellipse", "polygon", "polyline")
 _UNDRAWN = ("defs", "title", "desc", "metadata", "style")
+_SVG_NS = "http://www.w3.org/2000/svg"
+#: Path data given directly: a move command followed by a number.
+_PATH_DATA = re.compile(r"[Mm]\s*[-+]?(\d|\.\d)")
 _IGNORED = ("svg", "g", *_UNDRAWN)
 
 
@@ -118,7 +125,7 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
 [(Fraction(0, 1), Fraction(1, 1)), (Fraction(0, 1), Fraction(0, 1))]]]
     """
     stripped = source.strip()
-    if stripped[:1] in tuple("MmLlHhVvCcSsQqTtAaZz") and not stripped.startswith("<"):
+    if _PATH_DATA.match(stripped) and not os.path.exists(source):
         return list(_path_contours(stripped, _IDENTITY))
     try:
         root = ET.fromstring(source) if stripped.startswith("<") else ET.parse(source).getroot()
@@ -134,7 +141,9 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
         items = list(_walk(root, _IDENTITY))
     out: list[Contour | str] = []
     for element, matrix in items:
-        tag = element.tag.rsplit("}", 1)[-1]
+        namespace, tag = _name(element)
+        if namespace not in ("", _SVG_NS) or element.get("display") == "none":
+            continue  # an editor's own data (Inkscape's namedview, ...), or not drawn
         if tag in _DRAWN:
             out += _element_contours(tag, element, matrix)
         elif tag not in _IGNORED:
@@ -147,16 +156,35 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
 
 def _walk(element, parent: Affine, own: Affine | None = None):
     """Each element with the product of its and its ancestors' transforms (not what
-    metadata, definitions, titles and styles hold: they draw nothing)."""
+    metadata, definitions, titles, styles, hidden elements and other namespaces hold:
+    they draw nothing)."""
     matrix = own if own is not None else _local(element, parent)
     yield element, matrix
-    if element.tag.rsplit("}", 1)[-1] not in _UNDRAWN:
+    namespace, tag = _name(element)
+    if tag not in _UNDRAWN and namespace in ("", _SVG_NS) and element.get("display") != "none":
         for child in element:
             yield from _walk(child, matrix)
 
 
+def _name(element) -> tuple[str, str]:
+    """(namespace, local name) of an element's tag."""
+    if isinstance(element.tag, str) and element.tag.startswith("{"):
+        namespace, _, tag = element.tag[1:].partition("}")
+        return namespace, tag
+    return "", element.tag if isinstance(element.tag, str) else ""
+
+
 def _local(element, parent: Affine) -> Affine:
-    return _compose(parent, _transform(element.get("transform", "")))
+    matrix = _compose(parent, _transform(element.get("transform", "")))
+    if _name(element)[1] == "svg" and (element.get("x") or element.get("y")):
+        # a nested viewport's origin; its own viewBox would scale: not supported
+        if element.get("viewBox"):
+            raise CurveSpecError("a nested <svg> with x, y and a viewBox is not supported")
+        zero, one = Fraction(0), Fraction(1)
+        shift = (one, zero, zero, one, _number(element.get("x", "0")),
+                 _number(element.get("y", "0")))
+        matrix = _compose(matrix, shift)
+    return matrix
 
 
 def _compose(m: Affine, n: Affine) -> Affine:
@@ -255,6 +283,7 @@ def _path_contours(data: str, m: Affine) -> list[Contour]:
     builder = _PathBuilder(m)
     try:
         _exact_lexer().parse(builder, data)
+        builder.end()  # the lexer does not call it: the last subpath, closed or not
     except CurveSpecError:
         raise
     except (ValueError, TypeError, IndexError) as exc:
@@ -325,7 +354,7 @@ class _PathBuilder:
         pass
 
     def end(self) -> None:
-        self._finish()
+        self._finish()  # idempotent: the lexer may call it, and we do
 
     def _finish(self) -> None:
         if self._pieces:
@@ -376,5 +405,6 @@ class _PathBuilder:
         if self._start is not None and self._here() != self._start:
             self.line(self._start, relative)
         self._finish()
+        self._last_control = None  # a following S or T reflects nothing (SVG 1.1, 8.3.6)
         if self._start is not None:
             self.current_point = _Position(*self._start)

@@ -22,7 +22,14 @@ import pytest
 import shapely.geometry
 from flint import fmpq
 
-from minkowski_exact import Shape, UnsupportedError, minkowski_sum
+from minkowski_exact import (
+    CurveSpecError,
+    OnEnvelopeError,
+    RegularityError,
+    Shape,
+    UnsupportedError,
+    minkowski_sum,
+)
 from minkowski_exact.cli import main
 
 HOLE = [((400, 500), (400, 400), (500, 400)), ((500, 400), (600, 400), (600, 500)),
@@ -278,3 +285,40 @@ def test_cli_degree_with_an_svg_operand(drawing, capsys):
         assert json.loads(capsys.readouterr().out) == {"degree": expected}
     assert main(["degree", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "1"]) == 2
     assert "degree takes B X Y" in capsys.readouterr().err
+
+
+def test_regression_svg_file_names_and_subpaths(tmp_path):
+    """From the review: a file named like path data ('star.svg') was read as path data; the
+    last subpath without Z was dropped (the lexer never calls end()); an S right after Z
+    reflected the previous curve's control point; a nested <svg x=...> lost its offset;
+    Inkscape's own elements and hidden ones were refused or drawn."""
+    star = tmp_path / "star.svg"
+    star.write_text('<svg xmlns="http://www.w3.org/2000/svg" '
+                    'xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd">'
+                    '<sodipodi:namedview id="view"/>'
+                    '<path d="M 0 0 L 1 0 L 1 1"/>'
+                    '<rect width="1" height="1" display="none"/>'
+                    '<svg x="10" y="0"><rect x="1" y="0" width="1" height="1"/></svg>'
+                    '</svg>')
+    open_path, nested = Shape.from_svg(str(star)).contours
+    assert [p.point(0) for p in open_path.pieces] == [(0, 0), (1, 0)]
+    assert not open_path.is_closed
+    assert nested.pieces[0].point(0) == (11, 0)
+    # S after Z: its first control is the current point (SVG 1.1, 8.3.6), so the cubic
+    # stops there (α'(0) = 0), which a regular curve refuses; reflecting the previous
+    # curve's control (−2, −1) gave a regular, wrong curve
+    with pytest.raises(RegularityError, match="not regular"):
+        Shape.from_svg("M0 0 C 1 1 2 1 0 0 Z S 1 -1 2 0")
+
+
+def test_regression_filled_checks_and_user_coordinates():
+    """From the review: a bad fill rule or an open contour was refused only after the
+    sweep; in_region restated no point in the user's frame."""
+    with pytest.raises(CurveSpecError, match="fill rule"):
+        minkowski_sum("cos(t), sin(t)", "cos(t)/3, sin(t)/3", filled=True, fill_rule="x")
+    square = "t, 0; t in [0,1] | 1, t; t in [0,1] | 1-t, 1; t in [0,1] | 0, 1-t; t in [0,1]"
+    s = minkowski_sum(square, "cos(t)/4, sin(t)/4", filled=True)
+    assert s.in_region(("1/2", "1/2")) and not s.in_region((2, 2))
+    assert not s.frame.is_identity
+    with pytest.raises(OnEnvelopeError, match=r"\(5/4, 1/3\)"):
+        s.in_region(("5/4", "1/3"))  # on the offset line x = 5/4
