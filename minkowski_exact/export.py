@@ -312,14 +312,13 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
     fig, ax = plt.subplots(figsize=(7, 7 * (ymax - ymin) / (xmax - xmin)))
     filled_zero = (0.85, 0.85, 0.85, 1.0)  # a face of degree 0 inside a filled sum
-    for key, poly in polygons.items():
+    for key, shape in polygons.items():
         degree = faces[key].inside_degree
         shade = filled_zero if membership.inside[key] and not degree else colour[degree]
-        patch_x, patch_y = poly.exterior.xy
-        ax.fill(patch_x, patch_y, color=shade, lw=0)
-        for hole in poly.interiors:
-            hx, hy = hole.xy
-            ax.fill(hx, hy, color="white", lw=0)
+        # one patch per polygon with its holes cut out (painting the holes white would
+        # cover the faces inside them when they are drawn first)
+        for polygon in getattr(shape, "geoms", [shape]):
+            ax.add_patch(_patch(polygon, shade))
     for arc in degrees.sweep.arcs:
         boundary = membership.is_boundary(arc)
         if not (boundary or internal):
@@ -349,6 +348,22 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     fig.savefig(out, bbox_inches="tight", dpi=150)
     plt.close(fig)
     return out
+
+
+def _patch(polygon: Any, colour: Any) -> Any:
+    """A matplotlib patch of a shapely polygon with holes (oriented for the nonzero
+    rule: the shell counter-clockwise, the holes clockwise)."""
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path as MplPath
+    from shapely.geometry.polygon import orient
+
+    vertices: list[tuple[float, float]] = []
+    codes: list[Any] = []
+    for ring in (orient(polygon, 1.0).exterior, *orient(polygon, 1.0).interiors):
+        points = list(ring.coords)
+        vertices += points
+        codes += [MplPath.MOVETO] + [MplPath.LINETO] * (len(points) - 2) + [MplPath.CLOSEPOLY]
+    return PathPatch(MplPath(vertices, codes), facecolor=colour, edgecolor="none", lw=0)
 
 
 def write_region(region_shape: Any, out: str | Path, bound: float,
