@@ -79,7 +79,7 @@ class PieceSolver:
         """For the solvers: whether a box of (u, v) balls certainly holds nothing to report
         (outside the charts' ranges or, if ``in_window_only``, mapped outside the window)."""
         nx, ny, den = self.pieces.map(ca, cb)
-        window = self.window
+        ball_outside = self.window.ball_outside
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
@@ -88,8 +88,7 @@ class PieceSolver:
                 return False
             vals = {"u": ub, "v": vb}
             d = eval_mpoly_arb(den, vals)
-            return window.ball_outside(eval_mpoly_arb(nx, vals) / d,
-                                       eval_mpoly_arb(ny, vals) / d)
+            return ball_outside(eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d)
 
         return outside
 

@@ -13,7 +13,7 @@ curves when the sweep runs in a turned frame, :mod:`minkowski_exact.frame`).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -139,17 +139,24 @@ class SweepWindow:
         """Balls of a point's coordinates in the box's frame, from the sweep's."""
         return (x, y) if not self.turned else self.frame.back_ball(x, y)
 
-    def ball_outside(self, x: arb, y: arb) -> bool:
-        """Whether a point given by sweep-frame balls is certainly outside the window."""
-        ux, uy = self.user_balls(x, y)
-        xmin, xmax, ymin, ymax = self._box_balls
-        return bool(ux < xmin or ux > xmax or uy < ymin or uy > ymax)
-
     @cached_property
-    def _box_balls(self) -> tuple[arb, arb, arb, arb]:
-        # made once: the solvers test every box they exclude against the window
+    def ball_outside(self) -> Callable[[arb, arb], bool]:
+        """Whether a point given by sweep-frame balls is certainly outside the window: a
+        function made once (the solvers test every box they exclude with it).
+
+        >>> SweepWindow((fmpq(0), fmpq(1), fmpq(0), fmpq(1))).ball_outside(arb(2), arb(0))
+        True
+        """
         xmin, xmax, ymin, ymax = (arb(w) for w in self.box)
-        return xmin, xmax, ymin, ymax
+        if not self.turned:
+            return lambda x, y: bool(x < xmin or x > xmax or y < ymin or y > ymax)
+        back = self.frame.back_ball
+
+        def outside(x: arb, y: arb) -> bool:
+            ux, uy = back(x, y)
+            return bool(ux < xmin or ux > xmax or uy < ymin or uy > ymax)
+
+        return outside
 
     def contains_box(self, box: Window) -> bool:
         """Whether the window strictly contains a sweep-frame box (exactly)."""
