@@ -182,10 +182,9 @@ def test_winding_numbers_exactly():
 def test_filled_needs_closed_contours_a_sum_and_a_known_rule():
     with pytest.raises(CurveSpecError, match="open"):
         minkowski_sum("t, t**2; t in [0, 1]", DISK, filled=True).region(1e-3)
-    product = MinkowskiSumAnalysis(Curve.circle(fmpq(1, 4)), Curve.parse(
-        "2 + cos(t)/2, sin(t)/2"), convolution=MinkowskiProduct(), filled="nonzero")
-    with pytest.raises(UnsupportedError, match="sums only"):
-        product.region(1e-3)
+    with pytest.raises(UnsupportedError, match="sums only"):  # at once, before the sweep
+        MinkowskiSumAnalysis(Curve.circle(fmpq(1, 4)), Curve.parse("2 + cos(t)/2, sin(t)/2"),
+                             convolution=MinkowskiProduct(), filled="nonzero")
     with pytest.raises(CurveSpecError, match="fill rule"):
         minkowski_sum(DISK, "cos(t), sin(t)", filled=True, fill_rule="winding").region(1e-3)
 
