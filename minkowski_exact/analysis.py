@@ -297,7 +297,7 @@ class MinkowskiSumAnalysis:
         (:class:`~minkowski_exact.filled.FilledSum`) with ``filled``."""
         if self.filled is None:
             return self.degrees.membership
-        return FilledSum(self.degrees, self.filled).membership
+        return FilledSum(self.envelope, self.filled).membership(self.degrees)
 
     @cached_property
     def polylines(self) -> PolylineCache:
@@ -370,7 +370,7 @@ class MinkowskiSumAnalysis:
         the degree is positive, or of the filled shapes)."""
         return self._user_point(point, lambda z: degree_at(self.envelope, z) > 0
                                 if self.filled is None
-                                else FilledSum(self.degrees, self.filled).contains(z))
+                                else FilledSum(self.envelope, self.filled).contains(z))
 
     def _user_point(self, point: Sequence[object], test: Callable[[tuple], _R]) -> _R:
         """A test at a user point run at its sweep-frame image, an OnEnvelopeError

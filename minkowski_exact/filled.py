@@ -27,7 +27,6 @@ because shapely/GEOS decide point-in-polygon on floats of a sampled outline.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import cached_property
 
 from flint import fmpq
 
@@ -35,6 +34,7 @@ from .algebra.real_algebraic import real_roots_with_multiplicity
 from .convolution import Convolution, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .degree import Degrees, Membership, degree_at
+from .envelope import Envelope
 from .errors import CurveSpecError, InternalConsistencyError, NonGenericError, UnsupportedError
 
 __all__ = ["FILL_RULES", "FilledSum", "check_filled", "winding_number"]
@@ -140,8 +140,9 @@ def _point_on(contour: Curve | PiecewiseCurve) -> tuple[fmpq, fmpq]:
 
 
 class FilledSum:
-    """Which faces of a curve sum's arrangement make up the sum of the filled shapes
-    (see the module docstring); ``rule`` is one of :data:`FILL_RULES` for both shapes.
+    """The sum of the filled shapes of an envelope's two operands: which points and which
+    faces of the curve sum's arrangement are in it (see the module docstring); ``rule`` is
+    one of :data:`FILL_RULES` for both shapes.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> ring = "cos(t), sin(t) & cos(t)/2, sin(t)/2"  # an annulus, the hole of radius 1/2
@@ -150,10 +151,9 @@ class FilledSum:
     [False, True, True]
     """
 
-    def __init__(self, degrees: Degrees, rule: str = "nonzero") -> None:
-        env = degrees.envelope
-        check_filled(env.a, env.b, env.convolution, rule)
-        self.degrees, self.rule = degrees, rule
+    def __init__(self, envelope: Envelope, rule: str = "nonzero") -> None:
+        check_filled(envelope.a, envelope.b, envelope.convolution, rule)
+        self.envelope, self.rule = envelope, rule
 
     def _inside(self, operand: Operand, point: tuple[fmpq, fmpq]) -> bool:
         winding = winding_number(operand, point)
@@ -161,23 +161,21 @@ class FilledSum:
 
     def contains(self, z: Sequence[object]) -> bool:
         """Whether a rational point (sweep frame) off Γ is in A ⊕ B."""
-        env = self.degrees.envelope
         zx, zy = (to_fmpq(c) for c in z)
-        if degree_at(env, (zx, zy)) > 0:
-            return True
-        # z − ∂B misses ∂A: one point per contour decides (module docstring).
+        return degree_at(self.envelope, (zx, zy)) > 0 or self._meets((zx, zy))
+
+    def _meets(self, z: tuple[fmpq, fmpq]) -> bool:
+        """For z of degree 0 (so z − ∂B misses ∂A): whether z − B meets A, decided by
+        one point per contour (module docstring)."""
+        env, (zx, zy) = self.envelope, z
         return (any(self._inside(env.b, (zx - px, zy - py))
                     for px, py in map(_point_on, contours(env.a)))
                 or any(self._inside(env.a, (zx - qx, zy - qy))
                        for qx, qy in map(_point_on, contours(env.b))))
 
-    @cached_property
-    def membership(self) -> Membership:
-        """The faces of the filled sum (the outside of the window is not one of them)."""
-        inside = []
-        for face in self.degrees.faces:
-            if face.unbounded:
-                inside.append(False)
-            else:
-                inside.append(bool(face.degree) or self.contains(face.inside_sample))
-        return Membership(self.degrees, inside)
+    def membership(self, degrees: Degrees) -> Membership:
+        """The faces of the filled sum among the faces of the envelope's ``degrees`` (the
+        outside of the window is not one of them)."""
+        inside = [not face.unbounded and (bool(face.degree) or self._meets(face.inside_sample))
+                  for face in degrees.faces]
+        return Membership(degrees, inside)

@@ -18,6 +18,7 @@ minkowski_exact.errors.CurveSpecError: cannot read the font /nonexistent.ttf: ..
 
 from __future__ import annotations
 
+import functools
 import itertools
 import os
 import re
@@ -282,7 +283,7 @@ def _polyline(points: list[Point], closed: bool, m: Affine) -> Contour:
 def _path_contours(data: str, m: Affine) -> list[Contour]:
     builder = _PathBuilder(m)
     try:
-        _exact_lexer().parse(builder, data)
+        _exact_lexer()().parse(builder, data)
         builder.end()  # the lexer does not call it: the last subpath, closed or not
     except CurveSpecError:
         raise
@@ -292,9 +293,10 @@ def _path_contours(data: str, m: Affine) -> list[Contour]:
     return builder.contours
 
 
+@functools.cache
 def _exact_lexer() -> Any:
-    """svgelements' path lexer, reading each number as the exact rational it spells
-    (its own reads floats, and adds relative coordinates in floats)."""
+    """svgelements' path lexer class, reading each number as the exact rational it spells
+    (its own reads floats, and adds relative coordinates in floats); made once."""
     try:
         import svgelements
     except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -318,7 +320,7 @@ def _exact_lexer() -> Any:
                     return Fraction(match.group())
             return None
 
-    return ExactLexer()
+    return ExactLexer
 
 
 class _Position:
