@@ -169,6 +169,10 @@ class Convolution:
     #: plane (a legitimate envelope component for products; impossible for the sum of two
     #: regular curves without straight pieces)
     allows_parameter_lines = False
+    #: whether the copy of a point of one curve is a translate of the other curve (a
+    #: sum): a straight piece's copies are then parallel segments with a constant degree
+    #: change, which :mod:`minkowski_exact.envelope.collinear` merges where they overlap
+    translates_copies = False
 
     def check_curves(self, a: Operand, b: Operand) -> None:
         """Raise a :class:`~minkowski_exact.errors.MinkowskiError` if the pair is outside
@@ -233,6 +237,7 @@ class MinkowskiSum(Convolution):
 
     name = "minkowski_sum"
     symbol = "⊕"
+    translates_copies = True
 
     # J = 0 has lines v = const exactly when the first curve has a straight piece (its
     # tangent direction is constant); they are envelope components like the others.

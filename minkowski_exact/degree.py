@@ -76,6 +76,9 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     [0, 2, 2, 6, 4, 0]
     """
     x0, y0 = (to_fmpq(c) for c in point)
+    if envelope.on_parallel_sum((x0, y0)):
+        raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the sum of two parallel "
+                              "straight pieces (a segment of pairs: no finite degree)")
     on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
     found: list[Preimage] = []
     for ca, cb in envelope.chart_pairs:
@@ -226,6 +229,9 @@ class Degrees:
         an end copy (:meth:`_end_copy_crossing`)."""
         env = self.envelope
         pair = arc.sample_pair
+        merged = env.straight_crossing(pair)
+        if merged is not None:  # straight copies of one line, merged: summed exactly
+            return merged
         if is_end_copy(pair.chart_a, pair.chart_b):
             return self._end_copy_crossing(pair)
 

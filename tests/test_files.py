@@ -27,7 +27,6 @@ from minkowski_exact import (
     OnEnvelopeError,
     RegularityError,
     Shape,
-    UnsupportedError,
     minkowski_sum,
 )
 from minkowski_exact.cli import main
@@ -180,14 +179,15 @@ def test_bad_files_and_arguments_exit_2_with_one_line(font, capsys, argv, messag
     assert err.splitlines()[0].startswith("error: ")
 
 
-def test_polygons_with_parallel_edges_are_refused_clearly():
-    """Unit square ⊕ a smaller square: J vanishes on the pairs of parallel edges; refused
-    as not supported yet, not as a perturbable input."""
+def test_polygons_with_parallel_edges_were_refused():
+    """Unit square ⊕ a square of side 1/4 (J vanishes on the pairs of parallel edges, once
+    refused as not supported): the square of side 5/4."""
     square = "t, 0; t in [0,1] | 1, t; t in [0,1] | 1-t, 1; t in [0,1] | 0, 1-t; t in [0,1]"
     small = square.replace("t, 0;", "t/4, 0;").replace("1, t;", "1/4, t/4;").replace(
         "1-t, 1;", "(1-t)/4, 1/4;").replace("0, 1-t;", "0, (1-t)/4;")
-    with pytest.raises(UnsupportedError, match="parallel"):
-        minkowski_sum(square, small, filled=True).region(1e-3)
+    region = minkowski_sum(square, small, filled=True).region(1e-3)
+    assert region.bounds == pytest.approx((0, 0, 1.25, 1.25), abs=1e-12)
+    assert region.area == pytest.approx(25 / 16, abs=1e-12)
 
 
 # -- SVG --------------------------------------------------------------------------------------

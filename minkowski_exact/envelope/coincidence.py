@@ -64,6 +64,8 @@ class Coincidence:
                    all_roots: list[RealAlgebraic]) -> bool:
         """Whether two fiber points of the line x = ``line`` are one point of the plane."""
         check_deadline()
+        if self.pieces.collinear(p, q):  # one non-vertical line: one point at one x
+            return True
         if all(value.is_rational() for value in (p.u, p.v, q.u, q.v)):
             return self._same_rational_point(p, q, line)
         system = None

@@ -5,6 +5,7 @@ The steps, each in its own module of this package:
 
 =====================  ==================================================================
 :mod:`.pieces`          charts, joints, end copies; the map f = (Nx, Ny)/D and J per piece
+:mod:`.collinear`       straight copies on one line (parallel edges) merged, exact changes
 :mod:`.window`          the window R (given, or the default one of two bounded curves)
 :mod:`.geometry`        balls of f and its derivatives at a pair; certified local signs
 :mod:`.solving`         certified solutions (u, v) of a system on a piece; the window test
@@ -84,7 +85,8 @@ class Envelope:
     * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
       :meth:`map_gradients`, :meth:`second_derivative`, :meth:`fold_side`,
       :meth:`range_end_side`, :meth:`at_range_end`, :meth:`same_pair`,
-      :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`;
+      :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`,
+      :meth:`straight_crossing`; :meth:`on_parallel_sum` for a point;
     * :meth:`progress`: report a step (and check the time limit).
     """
 
@@ -368,6 +370,15 @@ class Envelope:
     def corner_twin(self, pre: Preimage) -> Preimage | None:
         """The pair on the next piece at a corner (see :meth:`Pieces.corner_twin`)."""
         return self.pieces.corner_twin(pre)
+
+    def straight_crossing(self, pre: Preimage) -> int | None:
+        """The exact degree change crossing a merged straight copy upwards, None off one
+        (see :mod:`.collinear`)."""
+        return self.pieces.straight_crossing(pre.chart_a, pre.chart_b)
+
+    def on_parallel_sum(self, point: tuple[fmpq, fmpq]) -> bool:
+        """Whether a rational point lies on the sum of two parallel straight pieces."""
+        return any(segment.contains(point) for segment in self.pieces.parallel_sums)
 
     def same_pair(self, p: Preimage, q: Preimage) -> bool:
         """Whether two preimages are the same pair of curve points (exactly)."""

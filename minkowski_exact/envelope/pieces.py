@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from functools import cached_property
 
-from flint import arb, fmpq, fmpz_mpoly
+from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
 from ..algebra.polys import irreducible_factors, mpoly_ring, to_fmpz_poly
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
@@ -28,6 +28,7 @@ from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, contours, curve_pieces
 from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
+from .collinear import Segment, StraightCopies, parallel, straight_copies
 from .records import Joint, Preimage, same_parameters
 
 __all__ = [
@@ -102,16 +103,56 @@ class Pieces:
     # -- the pieces ---------------------------------------------------------------------
 
     @cached_property
+    def parallel_pairs(self) -> list[ChartPair]:
+        """The pairs of parallel straight pieces of a sum (J vanishes on the whole pair:
+        their sum is a segment, no piece of Γ; :mod:`.collinear`). For other convolutions
+        none: :meth:`jacobian` refuses such a pair."""
+        if not self.convolution.translates_copies:
+            return []
+        return [(ca, cb) for ca in self.charts_a for cb in self.charts_b
+                if parallel(ca.curve, cb.curve)]
+
+    @cached_property
     def chart_pairs(self) -> list[ChartPair]:
-        """The pairs of charts that cover the parameter domain (where J = 0 is Γ)."""
-        return [(ca, cb) for ca in self.charts_a for cb in self.charts_b]
+        """The pairs of charts that cover the parameter domain (where J = 0 is Γ), but
+        the parallel pairs."""
+        skip = {(id(ca), id(cb)) for ca, cb in self.parallel_pairs}
+        return [(ca, cb) for ca in self.charts_a for cb in self.charts_b
+                if (id(ca), id(cb)) not in skip]
+
+    @cached_property
+    def _straight(self) -> StraightCopies:
+        """The end copies with the straight ones of shared lines merged (sums only)."""
+        ends = [(ea, cb) for ea in end_charts(self.a) for cb in self.charts_b]
+        ends += [(ca, eb) for ca in self.charts_a for eb in end_charts(self.b)]
+        if not self.convolution.translates_copies:
+            return StraightCopies(ends, {}, [])
+        return straight_copies(ends, self.parallel_pairs)
 
     @cached_property
     def end_copies(self) -> list[ChartPair]:
         """For a bounded arc, the end charts of its ends paired with the other curve's
-        charts (curve u = end or v = end: the end copies)."""
-        ends = [(ea, cb) for ea in end_charts(self.a) for cb in self.charts_b]
-        return ends + [(ca, eb) for ca in self.charts_a for eb in end_charts(self.b)]
+        charts (curve u = end or v = end: the end copies); the straight copies of a line
+        that carries several are replaced by disjoint ones (:mod:`.collinear`)."""
+        return self._straight.pieces
+
+    @property
+    def parallel_sums(self) -> list[Segment]:
+        """The segments swept by the parallel pairs."""
+        return self._straight.parallel_sums
+
+    def straight_crossing(self, ca: Chart, cb: Chart) -> int | None:
+        """The degree change crossing a merged straight copy upwards (the sum over the
+        copies it stands for, exact), None for other pieces."""
+        merged = self._straight.merged.get((id(ca), id(cb)))
+        return None if merged is None else merged[1]
+
+    def collinear(self, p: Preimage, q: Preimage) -> bool:
+        """Whether two pairs lie on merged straight copies of one line (two of them meet
+        only end to end: at one x they are one point)."""
+        merged = self._straight.merged
+        first, second = (merged.get((id(r.chart_a), id(r.chart_b))) for r in (p, q))
+        return first is not None and second is not None and first[0] == second[0]
 
     @cached_property
     def pieces(self) -> list[ChartPair]:
@@ -122,8 +163,8 @@ class Pieces:
     @cached_property
     def main_pairs(self) -> list[ChartPair]:
         """One chart pair per pair of curve pieces: the main charts (no chart at s = ∞)."""
-        return [(ca, cb) for ca in self.charts_a if not ca.at_infinity
-                for cb in self.charts_b if not cb.at_infinity]
+        return [(ca, cb) for ca, cb in self.chart_pairs
+                if not ca.at_infinity and not cb.at_infinity]
 
     @cached_property
     def copy_at(self) -> dict[tuple[int, fmpq | None], Chart]:
@@ -185,16 +226,25 @@ class Pieces:
                     # (no coordinates: they may be those of a turned frame)
                     raise UnsupportedError(
                         "a straight piece of the first curve is parallel to one of the "
-                        "second: sums of polygons with parallel edges are not supported yet "
-                        "(their sum is a segment on which the corners' copies overlap)")
+                        "second: J vanishes on their whole pair, which only sums treat "
+                        "(parallel_pairs)")
                 raise NonGenericError("the Jacobian condition vanishes identically")
             for name, chart in (("u", ca), ("v", cb)):
                 content = content_in(jac, name)
                 if content.is_constant():
                     continue
                 for factor, mult in irreducible_factors(content):
-                    if not real_roots(to_fmpz_poly(factor), chart.lo, chart.hi):
+                    line = to_fmpz_poly(factor)
+                    if not real_roots(line, chart.lo, chart.hi):
                         jac = jac / factor**mult
+                    elif has_bounded_range(chart) and _vanishes_at_an_end(line, chart):
+                        # Half a fold along the boundary of the domain, which the
+                        # crossing rule's ±2 does not describe.
+                        raise UnsupportedError(
+                            "a curved piece ends tangent to a straight piece of the other "
+                            "curve (e.g. a rounded corner next to an edge parallel to one of "
+                            "the other shape's): its copy runs along the boundary of the "
+                            "parameter domain; not supported yet")
                     elif not self.convolution.allows_parameter_lines:
                         raise NonGenericError(
                             f"the parallel-tangent condition holds on a whole line {name} = "
@@ -208,12 +258,8 @@ class Pieces:
         """Lines ``var`` = const of J = 0 (products only), at-infinity charts only at
         s = 0, against the main charts of the other curve."""
         out = []
-        if var == "u":
-            pairs = [(ca, cb) for ca in self.charts_a
-                     for cb in self.charts_b if not cb.at_infinity]
-        else:
-            pairs = [(ca, cb) for ca in self.charts_a if not ca.at_infinity
-                     for cb in self.charts_b]
+        pairs = [(ca, cb) for ca, cb in self.chart_pairs
+                 if not (cb.at_infinity if var == "u" else ca.at_infinity)]
         for ca, cb in pairs:
             chart = ca if var == "u" else cb
             content = content_in(self.jacobian(ca, cb), var)
@@ -373,6 +419,12 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
     d = p.degrees()[index]
     terms = {m: c for m, c in p.to_dict().items() if m[index] == d}
     return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
+
+
+def _vanishes_at_an_end(p: fmpz_poly, chart: Chart) -> bool:
+    """Whether a polynomial in the chart's parameter vanishes at an end of its range."""
+    assert chart.lo is not None and chart.hi is not None
+    return p(chart.lo) == 0 or p(chart.hi) == 0
 
 
 def _closed_arc_as_piecewise(curve: Operand) -> Operand:

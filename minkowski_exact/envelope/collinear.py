@@ -1,0 +1,295 @@
+"""Straight copies on one line: the sums of polygons with parallel edges.
+
+For two parallel straight pieces (a rectangle ⊕ a rectangle: every edge of one is
+parallel to two of the other) J vanishes on their whole pair of ranges. Their sum is a
+segment swept by a one-parameter family of pairs, which has no preimage off its line: it
+changes no degree on either side and is not a piece of Γ; only a point on it has no finite
+degree (:attr:`StraightCopies.parallel_sums`). Its ends are carried by the end copies
+through it — a corner of one shape plus the straight piece of the other, a segment on the
+same line — and those overlap each other and the copies of other corners that happen to
+be collinear (the teeth of a comb), which the sweep cannot take (two arcs on one set of
+points). :func:`straight_copies` replaces the straight copies of every line that carries
+several (or a parallel sum) by disjoint ones, each a piece of one copy over a sub-range,
+with the sum of the degree changes of all the copies over it (zero where they cancel:
+then it is a phantom arc, kept so that face samples never land on it).
+
+The degree change of one straight copy P + β(v) (P an end of a piece of the other curve,
+β straight with tangent m) crossing its line along the normal N is the end-copy rule of
+:meth:`minkowski_exact.degree.Degrees._end_copy_crossing`, exactly: for each side of P (the
+piece that ends there, and at a corner the one that starts there), lower·sign(m × N)·
+sign(m × t) with t the side's tangent at P and lower = +1 if P is the start of its range,
+-1 its end. A side parallel to m adds nothing when it is straight: its pairs with β are a
+parallel pair, mapped onto the line. A curved side tangent to the line there would add a
+half fold along the line (an arc of J = 0 on the end of a range): refused.
+
+No library does this (CGAL's ``minkowski_sum_2`` merges parallel edges of the convolution
+cycle by slope, for polygons only); the data here are exact rationals throughout.
+
+>>> from minkowski_exact.curves import PiecewiseCurve
+>>> from minkowski_exact.convolution import MinkowskiSum
+>>> from minkowski_exact.envelope.pieces import Pieces
+>>> square = PiecewiseCurve.parse("t, t/3; t in [0, 1] | 1 - t/3, 1/3 + t; t in [0, 1] | "
+...                               "2/3 - t, 4/3 - t/3; t in [0, 1] | -1/3 + t/3, 1 - t; "
+...                               "t in [0, 1]")
+>>> pieces = Pieces(square, square, MinkowskiSum())
+>>> len(pieces.parallel_pairs), len(pieces.parallel_sums)  # each side with two sides
+(8, 8)
+>>> # the four sides of the sum, each in two halves (±2 upwards), and the two middle
+>>> # lines (phantoms: the copies there cancel)
+>>> sorted(pieces.straight_crossing(*p) for p in pieces.end_copies)
+[-2, -2, -2, -2, 0, 0, 0, 0, 2, 2, 2, 2]
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass
+from math import gcd, lcm
+
+from flint import fmpq
+
+from ..convolution import Chart
+from ..curves import Curve, arc_ends
+from ..errors import TURN_HINT, NonGenericError, UnsupportedError
+
+__all__ = ["Line", "Segment", "StraightCopies", "is_straight", "parallel", "straight_copies"]
+
+#: A piece of the augmented envelope: the chart of the first curve and of the second.
+ChartPair = tuple[Chart, Chart]
+
+
+@dataclass(frozen=True)
+class Line:
+    """A line of the plane, N·z = ``offset`` with N = (-d_y, d_x) for its primitive
+    integer ``direction`` d (first non-zero coordinate positive); s = d·z is the
+    coordinate along it.
+
+    >>> line = Line.through((fmpq(1), fmpq(2)), (fmpq(-2), fmpq(-4)))
+    >>> line, line.coordinate((fmpq(1), fmpq(1)))
+    (Line(direction=(1, 2), offset=0), 3)
+    """
+
+    direction: tuple[int, int]
+    offset: fmpq
+
+    @classmethod
+    def through(cls, point: tuple[fmpq, fmpq], tangent: tuple[fmpq, fmpq]) -> Line:
+        """The line through ``point`` along ``tangent`` (a non-zero rational vector)."""
+        scale = lcm(int(tangent[0].q), int(tangent[1].q))
+        dx, dy = (int(c * scale) for c in tangent)
+        g = gcd(dx, dy)
+        dx, dy = dx // g, dy // g
+        if dx < 0 or (dx == 0 and dy < 0):
+            dx, dy = -dx, -dy
+        return cls((dx, dy), -dy * point[0] + dx * point[1])
+
+    def coordinate(self, point: tuple[fmpq, fmpq]) -> fmpq:
+        """s = d·z, exactly."""
+        return self.direction[0] * point[0] + self.direction[1] * point[1]
+
+    def along(self, vector: tuple[fmpq, fmpq]) -> int:
+        """+1 if a vector parallel to the line points along its direction, -1 against."""
+        return 1 if self.coordinate(vector) > 0 else -1
+
+
+@dataclass(frozen=True)
+class Segment:
+    """The points of ``line`` with ``lo`` <= s <= ``hi``."""
+
+    line: Line
+    lo: fmpq
+    hi: fmpq
+
+    def contains(self, point: tuple[fmpq, fmpq]) -> bool:
+        """Exact membership of a rational point."""
+        (dx, dy), (x, y) = self.line.direction, point
+        return -dy * x + dx * y == self.line.offset and self.lo <= self.line.coordinate(
+            point) <= self.hi
+
+
+@dataclass(frozen=True)
+class _Copy:
+    """One straight end copy: its piece, its segment and its degree change along N."""
+
+    piece: ChartPair
+    segment: Segment
+    change: int
+
+
+@dataclass
+class StraightCopies:
+    """The end copies after the straight copies of each shared line are merged.
+
+    ``pieces`` are the end copies (the untouched ones, then the merged ones); ``merged``
+    gives, by the charts' identities, the line and the exact degree change crossing
+    upwards (along N: the lines are not vertical) of each merged copy; ``parallel_sums``
+    are the segments of the parallel pairs.
+    """
+
+    pieces: list[ChartPair]
+    merged: dict[tuple[int, int], tuple[Line, int]]
+    parallel_sums: list[Segment]
+
+
+def is_straight(curve: Curve) -> bool:
+    """Whether a curve piece is a straight segment (:meth:`Curve.has_linear_component`)."""
+    return curve.has_linear_component()
+
+
+def parallel(a: Curve, b: Curve) -> bool:
+    """Whether two pieces are straight and parallel (J vanishes on their whole pair)."""
+    if not (is_straight(a) and is_straight(b)):
+        return False
+    (ax, ay), (bx, by) = _tangent(a, arc_ends(a)[0]), _tangent(b, arc_ends(b)[0])
+    return ax * by - ay * bx == 0
+
+
+def straight_copies(end_copies: Sequence[ChartPair],
+                    parallel_pairs: Sequence[ChartPair]) -> StraightCopies:
+    """Merge the straight copies of each line that carries several of them or a parallel
+    sum into disjoint ones (see the module docstring); other copies are kept as they are.
+    Raises :class:`UnsupportedError` where a parallel sum is not covered by copies (its
+    end is a smooth joint) or a curved piece is tangent to a straight copy at its end."""
+    by_line: dict[Line, list[_Copy]] = {}
+    kept: list[ChartPair] = []
+    for piece in end_copies:
+        copy = _straight_copy(piece)
+        if copy is None:
+            kept.append(piece)
+        else:
+            by_line.setdefault(copy.segment.line, []).append(copy)
+    sums = [_parallel_sum(ca.curve, cb.curve) for ca, cb in parallel_pairs]
+    sums_on: dict[Line, list[Segment]] = {}
+    for segment in sums:
+        sums_on.setdefault(segment.line, []).append(segment)
+    merged: dict[tuple[int, int], tuple[Line, int]] = {}
+    out: list[ChartPair] = []
+    for line in by_line.keys() | sums_on.keys():
+        copies = by_line.get(line, [])
+        if len(copies) == 1 and line not in sums_on:
+            kept.append(copies[0].piece)
+            continue
+        if line.direction[0] == 0:
+            raise NonGenericError("straight copies of the envelope are vertical", hint=TURN_HINT)
+        for piece, change in _merge_line(line, copies, sums_on.get(line, [])):
+            # N = (-d_y, d_x) points upwards (d_x > 0): crossing along N is crossing up.
+            merged[(id(piece[0]), id(piece[1]))] = (line, change)
+            out.append(piece)
+    return StraightCopies(kept + out, merged, sums)
+
+
+@dataclass
+class _Run:
+    """Consecutive elementary intervals lo <= s <= hi of a line on one copy, with one sum
+    of changes."""
+
+    copy: _Copy
+    lo: fmpq
+    hi: fmpq
+    change: int
+
+
+def _merge_line(line: Line, copies: list[_Copy],
+                sums: list[Segment]) -> list[tuple[ChartPair, int]]:
+    """Disjoint pieces covering the copies of one line, each with the sum of the changes
+    along N of the copies over it: one elementary interval between consecutive ends after
+    another, a run kept on one copy while it covers and the sum stays."""
+    ends = sorted({e for c in copies for e in (c.segment.lo, c.segment.hi)}
+                  | {e for s in sums for e in (s.lo, s.hi)})
+    runs: list[_Run] = []
+    for lo, hi in itertools.pairwise(ends):
+        over = [c for c in copies if c.segment.lo <= lo and hi <= c.segment.hi]
+        if not over:
+            if any(s.lo <= lo and hi <= s.hi for s in sums):
+                raise UnsupportedError(
+                    "two parallel straight pieces meet a smooth joint where their sum ends "
+                    "(e.g. a rounded corner next to an edge parallel to the other shape's): "
+                    "not supported yet")
+            continue
+        change = sum(c.change for c in over)
+        last = runs[-1] if runs and runs[-1].hi == lo and runs[-1].copy in over else None
+        if last is not None and last.change == change:
+            last.hi = hi
+        else:
+            runs.append(_Run(over[0] if last is None else last.copy, lo, hi, change))
+    return [(_restricted(run.copy, line, run.lo, run.hi), run.change) for run in runs]
+
+
+def _restricted(copy: _Copy, line: Line, lo: fmpq, hi: fmpq) -> ChartPair:
+    """The copy's piece over the part lo <= s <= hi of its segment (a new chart of the
+    moving piece; the copy itself when that is all of it)."""
+    ca, cb = copy.piece
+    if (lo, hi) == (copy.segment.lo, copy.segment.hi):
+        return copy.piece
+    fixed, moving = (ca, cb) if ca.end else (cb, ca)
+    point = fixed.curve.point(fixed.lo)
+    params = sorted(_parameter_at(moving.curve, point, line, s) for s in (lo, hi))
+    chart = Chart(moving.curve, params[0], params[1])
+    return (ca, chart) if ca.end else (chart, cb)
+
+
+def _parameter_at(curve: Curve, shift: tuple[fmpq, fmpq], line: Line, s: fmpq) -> fmpq:
+    """The parameter of the straight ``curve`` whose point plus ``shift`` has coordinate
+    s on ``line`` (a rational root: the piece is a line of degree 1, as polygons' are)."""
+    (dx, dy) = line.direction
+    equation = (dx * (curve.X + shift[0] * curve.W) + dy * (curve.Y + shift[1] * curve.W)
+                - s * curve.W)
+    if equation.degree() != 1:
+        raise UnsupportedError(
+            "a straight piece with a parameterization of degree above 1 has parallel "
+            "copies that overlap: give it as a line of degree 1")
+    return -equation[0] / equation[1]
+
+
+def _straight_copy(piece: ChartPair) -> _Copy | None:
+    """The copy as a segment with its change along N, if its moving piece is straight."""
+    ca, cb = piece
+    fixed, moving = (ca, cb) if ca.end else (cb, ca)
+    if moving.end or moving.at_infinity or not is_straight(moving.curve):
+        return None
+    assert moving.lo is not None and moving.hi is not None  # a straight piece is an arc
+    point = fixed.curve.point(fixed.lo)
+    tangent = _tangent(moving.curve, moving.lo)
+    ends = [_plus(point, moving.curve.point(t)) for t in (moving.lo, moving.hi)]
+    line = Line.through(ends[0], tangent)
+    s0, s1 = sorted(line.coordinate(e) for e in ends)
+    return _Copy(piece, Segment(line, s0, s1), line.along(tangent) * _sides_change(
+        fixed, tangent))
+
+
+def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
+    """Σ lower·sign(m × t) over the sides of the copied point (see the module docstring)."""
+    assert fixed.lo is not None  # an end chart pins its parameter
+    sides = [(fixed.curve, fixed.lo, 1 if fixed.lo == arc_ends(fixed.curve)[0] else -1)]
+    if fixed.joint is not None:
+        sides.append((*fixed.joint, 1))
+    total = 0
+    for curve, t, lower in sides:
+        side = _tangent(curve, t)
+        cross = tangent[0] * side[1] - tangent[1] * side[0]
+        if cross == 0 and not is_straight(curve):
+            raise UnsupportedError(
+                "a curved piece ends tangent to a straight piece of the other shape (its "
+                "copy runs along the straight copies there): not supported yet")
+        total += lower * (1 if cross > 0 else -1 if cross < 0 else 0)
+    return total
+
+
+def _parallel_sum(a: Curve, b: Curve) -> Segment:
+    """The sum of two parallel straight pieces: a segment on their common line."""
+    points = [_plus(a.point(s), b.point(t)) for s in arc_ends(a) for t in arc_ends(b)]
+    line = Line.through(points[0], _tangent(a, arc_ends(a)[0]))
+    coords = [line.coordinate(p) for p in points]
+    return Segment(line, min(coords), max(coords))
+
+
+def _tangent(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
+    """A positive multiple of the curve's derivative at t (exact, non-zero: regular)."""
+    dx, dy = curve.tangent()
+    return fmpq(dx(t)), fmpq(dy(t))
+
+
+def _plus(p: tuple[fmpq, fmpq], q: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:
+    return p[0] + q[0], p[1] + q[1]
+

@@ -1,0 +1,159 @@
+"""Polygons ⊕ polygons with parallel edges (issue 19): the everyday filled sum.
+
+Two parallel straight pieces sum to a segment on which the corners' copies overlap; they
+are merged (:mod:`minkowski_exact.envelope.collinear`). References: pyclipper's Minkowski
+sum of integer polygons (Clipper's exact integer arithmetic: the sum of the pattern swept
+along the path, united with the path's interior), exact areas of closed forms, and an
+independent exact count of the pairs of points with a + b = z (a 2x2 linear system per
+pair of edges, in Fractions).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pyclipper
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from tests.test_shapes import polygon_spec
+
+TOL = 1e-4
+Point = tuple[int, int]
+
+RECTANGLE = [(0, 0), (2, 0), (2, 1), (0, 1)]
+SQUARE = [(0, 0), (1, 0), (1, 1), (0, 1)]
+L_SHAPE = [(0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)]
+# A square ring with a slit of width 1 on the right: a square of side 2 closes the slit
+# and leaves a hole 4 x 4.
+C_SHAPE = [(0, 0), (10, 0), (10, 4), (8, 4), (8, 2), (2, 2), (2, 8), (8, 8), (8, 5), (10, 5),
+           (10, 10), (0, 10)]
+COMB = [(0, 0), (9, 0), (9, 4), (8, 4), (8, 1), (6, 1), (6, 4), (5, 4), (5, 1), (3, 1), (3, 4),
+        (2, 4), (2, 1), (1, 1), (1, 4), (0, 4)]
+
+
+def clipper_sum(a: list[Point], b: list[Point]) -> tuple[float, int, int]:
+    """Area, outer rings and holes of A ⊕ B by pyclipper: B swept along ∂A, united with A
+    translated by a vertex of B."""
+    clipper = pyclipper.Pyclipper()
+    clipper.AddPaths(pyclipper.MinkowskiSum(b, a, True), pyclipper.PT_SUBJECT, True)
+    clipper.AddPath([(x + b[0][0], y + b[0][1]) for x, y in a], pyclipper.PT_SUBJECT, True)
+    tree = clipper.Execute2(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
+    area, outer, holes = 0.0, 0, 0
+    todo = list(tree.Childs)
+    while todo:
+        node = todo.pop()
+        ring = abs(pyclipper.Area(node.Contour))
+        area, outer, holes = ((area - ring, outer, holes + 1) if node.IsHole
+                              else (area + ring, outer + 1, holes))
+        todo += node.Childs
+    return area, outer, holes
+
+
+def pair_count(a: list[Point], b: list[Point], z: tuple[Fraction, Fraction]) -> int:
+    """The number of pairs of boundary points with a + b = z, exactly: per pair of edges
+    the 2x2 system a0 + s·da + b0 + t·db = z, s and t in [0, 1) (each vertex once), for z
+    off Γ and off the parallel sums."""
+    count = 0
+    for (a0, a1) in zip(a, a[1:] + a[:1], strict=True):
+        for (b0, b1) in zip(b, b[1:] + b[:1], strict=True):
+            da = (a1[0] - a0[0], a1[1] - a0[1])
+            db = (b1[0] - b0[0], b1[1] - b0[1])
+            rx, ry = z[0] - a0[0] - b0[0], z[1] - a0[1] - b0[1]
+            det = da[0] * db[1] - da[1] * db[0]
+            if det == 0:  # parallel: a segment of pairs, none off its line
+                continue
+            s = Fraction(rx * db[1] - ry * db[0], det)
+            t = Fraction(da[0] * ry - da[1] * rx, det)
+            count += 0 <= s < 1 and 0 <= t < 1
+    return count
+
+
+def region_parts(region) -> tuple[int, int]:
+    polygons = list(getattr(region, "geoms", [region]))
+    return len(polygons), sum(len(p.interiors) for p in polygons)
+
+
+def test_two_rectangles_sum_to_a_rectangle():
+    """[0, 2] x [0, 1] ⊕ [0, 1]²: the rectangle [0, 3] x [0, 2], every edge of one parallel
+    to two of the other."""
+    region = minkowski_sum(polygon_spec(RECTANGLE), polygon_spec(SQUARE), filled=True).region(
+        TOL)
+    assert region.geom_type == "Polygon" and not region.interiors
+    assert region.bounds == pytest.approx((0, 0, 3, 2), abs=1e-12)
+    assert region.area == pytest.approx(6, abs=1e-12)
+
+
+def test_rectangles_curve_sum_degrees_against_an_exact_count():
+    """The curve sum: degree 2 inside (4 on the middle cross where the copies of the four
+    sides overlap as segments only), 0 outside; every face's degree is the independent
+    count at its sample, and a point on the sum of two parallel sides has no degree."""
+    s = minkowski_sum(polygon_spec(RECTANGLE), polygon_spec(SQUARE))
+    faces = [f for f in s.faces() if not f.unbounded]
+    assert sorted(f.degree for f in faces) == [0, 2]
+    for face in faces:
+        z = tuple(Fraction(int(c.p), int(c.q)) for c in face.sample)
+        assert face.degree == pair_count(RECTANGLE, SQUARE, z)
+    with pytest.raises(OnEnvelopeError, match="lies on"):
+        s.degree_at(("1/2", 1))  # on (bottom side of A) + (top side of B)
+    assert s.degree_at(("1/2", "1/2")) == pair_count(RECTANGLE, SQUARE,
+                                                     (Fraction(1, 2), Fraction(1, 2))) == 2
+
+
+@pytest.mark.parametrize(("a", "b", "parts"), [
+    (L_SHAPE, SQUARE, (1, 0)),
+    (L_SHAPE, [(0, 0), (2, 0), (0, 1)], (1, 0)),
+    (C_SHAPE, [(0, 0), (2, 0), (2, 2), (0, 2)], (1, 1)),
+    (COMB, SQUARE, (1, 0)),
+    (COMB, [(0, 0), (1, 0), (1, 2), (0, 2)], (1, 0)),
+], ids=["L+square", "L+triangle", "C+square-hole", "comb+square", "comb+tall"])
+def test_polygon_sums_match_pyclipper(a, b, parts):
+    """Filled sums of polygons with parallel (and collinear) edges: the area is Clipper's
+    exact one, with the same rings and holes (the C's slit closes into a hole)."""
+    region = minkowski_sum(polygon_spec(a), polygon_spec(b), filled=True).region(TOL)
+    area, outer, holes = clipper_sum(a, b)
+    assert (outer, holes) == parts
+    assert region_parts(region) == parts
+    assert region.area == pytest.approx(area, abs=1e-9)
+
+
+def test_parallel_sum_next_to_a_smooth_joint_is_refused():
+    """A stadium (straight sides joined smoothly to half circles) ⊕ a square: the half
+    circles end tangent to the square's sides (not supported yet: a clear error, not a
+    wrong degree)."""
+    stadium = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); "
+               "t in [-1, 1] | 2 - 2*t, 1; t in [0, 1] | -(1 - t**2)/(1 + t**2), "
+               "-2*t/(1 + t**2); t in [-1, 1]")
+    with pytest.raises(UnsupportedError, match="ends tangent"):
+        minkowski_sum(stadium, polygon_spec(SQUARE), filled=True).region(TOL)
+
+
+@st.composite
+def staircases(draw) -> list[Point]:
+    """An orthogonal polygon: a staircase of 1-3 steps over the x-axis (every edge
+    axis-parallel, many collinear)."""
+    steps = draw(st.integers(1, 3))
+    widths = draw(st.lists(st.integers(1, 3), min_size=steps, max_size=steps))
+    heights = sorted(draw(st.lists(st.integers(1, 4), min_size=steps, max_size=steps,
+                                   unique=True)), reverse=True)
+    points = [(0, 0), (sum(widths), 0)]
+    x = sum(widths)
+    for w, h in zip(reversed(widths), reversed(heights), strict=True):
+        points += [(x, h), (x - w, h)]
+        x -= w
+    return [p for k, p in enumerate(points) if p != points[k - 1]]
+
+
+@settings(max_examples=6, deadline=None)
+@given(staircases(), st.integers(1, 3), st.integers(1, 3))
+def test_staircase_plus_rectangle_matches_pyclipper(stairs, w, h):
+    """Random orthogonal polygons ⊕ rectangles: the area is Clipper's, one ring, no hole."""
+    rectangle = [(0, 0), (w, 0), (w, h), (0, h)]
+    region = minkowski_sum(polygon_spec(stairs), polygon_spec(rectangle), filled=True).region(
+        TOL)
+    area, outer, holes = clipper_sum(stairs, rectangle)
+    assert region_parts(region) == (outer, holes) == (1, 0)
+    assert region.area == pytest.approx(area, abs=1e-9)
