@@ -37,7 +37,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
-from minkowski_exact.outlines import glyph_outline, svg_outline
+from minkowski_exact.outlines import ConicPiece, glyph_outline, svg_outline
 
 # SymPy is imported lazily, by the functions that build from or print SymPy expressions:
 # importing it takes about half a second, and curves parsed from spec strings
@@ -880,19 +880,20 @@ class Shape:
         return cls(tuple(_parse_contour(part) for part in spec.split("&")))
 
     @classmethod
-    def from_outline(cls, outline: Sequence[Sequence[Sequence[tuple[ExactNumber,
-                                                                     ExactNumber]]] | str],
-                     ) -> Shape:
+    def from_outline(cls, outline: Sequence[Sequence[Sequence[tuple[ExactNumber, ExactNumber]]
+                                                  | ConicPiece] | str]) -> Shape:
         """Contours given by the control points of their Bézier pieces, each a polynomial
-        Bézier on [0, 1], or by the spec of a closed curve (see
-        :mod:`minkowski_exact.outlines`).
+        Bézier on [0, 1] or a rational quadratic one (a conic piece: an SVG arc), or by the
+        spec of a closed curve (see :mod:`minkowski_exact.outlines`).
 
         >>> Shape.from_outline([[[(0, 0), (1, 0)], [(1, 0), (0, 1)], [(0, 1), (0, 0)]]]).degree
         1
         """
         return cls(tuple(
             Curve.parse(contour) if isinstance(contour, str)
-            else PiecewiseCurve(tuple(Curve.bezier(piece) for piece in contour))
+            else PiecewiseCurve(tuple(
+                Curve.rational_bezier(piece.points, piece.weights)
+                if isinstance(piece, ConicPiece) else Curve.bezier(piece) for piece in contour))
             for contour in outline))
 
     @classmethod

@@ -4,8 +4,9 @@ paths, rectangles, polygons, circles and ellipses (svgelements' path lexer for t
 every number read as the exact rational it spells).
 
 A contour is a list of pieces, each the control points of a Bézier piece (2 for a straight
-piece, 3 quadratic, 4 cubic) as exact rationals; consecutive pieces share their end points
-and the last ends where the first begins. Font units are divided by the em (units per em),
+piece, 3 quadratic, 4 cubic) as exact rationals, or a :class:`ConicPiece` (an SVG arc: a
+rational quadratic Bézier, exactly); consecutive pieces share their end points and the
+last ends where the first begins. Font units are divided by the em (units per em),
 so that the em is 1; fontTools gives integer coordinates (the implied on-curve points of
 TrueType halves of integers), which are exact floats, so nothing is rounded.
 :meth:`minkowski_exact.curves.Shape.from_glyph` builds the curves.
@@ -20,19 +21,31 @@ from __future__ import annotations
 
 import functools
 import itertools
+import math
 import os
 import re
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
 from .errors import CurveSpecError, MissingExtraError
 
-__all__ = ["Contour", "Point", "glyph_outline", "svg_outline"]
+__all__ = ["ConicPiece", "Contour", "Point", "arc_pieces", "glyph_outline", "svg_outline"]
 
 Point = tuple[Fraction, Fraction]
-#: One closed contour: its Bézier pieces' control points.
-Contour = list[list[Point]]
+
+
+@dataclass(frozen=True)
+class ConicPiece:
+    """A rational quadratic Bézier piece with exact weights: an arc of an ellipse."""
+
+    points: tuple[Point, Point, Point]
+    weights: tuple[Fraction, Fraction, Fraction]
+
+
+#: One closed contour: its Bézier pieces' control points (or conic pieces).
+Contour = list[list[Point] | ConicPiece]
 
 
 def glyph_outline(font_path: str, char: str) -> list[Contour]:
@@ -258,11 +271,9 @@ def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
         points = list(zip(numbers[::2], numbers[1::2], strict=True))
         return [_polyline(points, tag == "polygon", m)]
     if tag == "rect":
-        if element.get("rx") or element.get("ry"):
-            raise CurveSpecError("rounded SVG rectangles (rx, ry) are not supported")
         x, y = attribute("x", "0"), attribute("y", "0")
         w, h = attribute("width"), attribute("height")
-        return [_polyline([(x, y), (x + w, y), (x + w, y + h), (x, y + h)], True, m)]
+        return [_rounded_rectangle(x, y, w, h, element.get("rx"), element.get("ry"), m)]
     cx, cy = attribute("cx", "0"), attribute("cy", "0")
     rx = attribute("r") if tag == "circle" else attribute("rx")
     ry = rx if tag == "circle" else attribute("ry")
@@ -271,6 +282,28 @@ def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
     # (cx + rx cos t, cy + ry sin t) through m: a closed rational curve, exactly
     return [f"{x0} + ({a * rx})*cos(t) + ({c * ry})*sin(t), "
             f"{y0} + ({b * rx})*cos(t) + ({d * ry})*sin(t)"]
+
+
+def _rounded_rectangle(x: Fraction, y: Fraction, w: Fraction, h: Fraction, rx_text: str | None,
+                       ry_text: str | None, m: Affine) -> Contour:
+    """An SVG rect, its corners rounded by quarter ellipses when rx or ry is given (one
+    stands for both; each at most half the side, SVG 1.1 §9.2)."""
+    given_x = _number(rx_text) if rx_text else None
+    given_y = _number(ry_text) if ry_text else None
+    rx = min(given_x if given_x is not None else given_y or Fraction(0), w / 2)
+    ry = min(given_y if given_y is not None else given_x or Fraction(0), h / 2)
+    if rx == 0 or ry == 0:
+        return _polyline([(x, y), (x + w, y), (x + w, y + h), (x, y + h)], True, m)
+    path = _PathBuilder(m)
+    path.move((x + rx, y), False)
+    for line_end, arc_end in (((x + w - rx, y), (x + w, y + ry)),
+                              ((x + w, y + h - ry), (x + w - rx, y + h)),
+                              ((x + rx, y + h), (x, y + h - ry)),
+                              ((x, y + ry), (x + rx, y))):
+        path.line(line_end, False)  # (none where the corners meet: rx = w/2)
+        path.arc(rx, ry, 0, False, True, arc_end, False)
+    path.closed(False)
+    return path.contours[0]
 
 
 def _polyline(points: list[Point], closed: bool, m: Affine) -> Contour:
@@ -321,6 +354,121 @@ def _exact_lexer() -> Any:
             return None
 
     return ExactLexer
+
+
+def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fraction,
+               large_arc: bool, sweep: bool, end: Point) -> list[list[Point] | ConicPiece]:
+    """An SVG elliptical arc (endpoint parameterization) as exact pieces: conic pieces of
+    at most a quarter turn each, or a straight piece when a radius is 0 (SVG 1.1, F.6.2).
+
+    The centre follows the SVG implementation notes (F.6.5) in exact rationals; it is
+    rational only when the square roots there are, and the ellipse's axes only for a
+    rotation by a multiple of 90°: other arcs raise :class:`CurveSpecError` (draw them as
+    Bézier curves). No SVG library computes the centre exactly, hence this function.
+
+    >>> half = arc_pieces((Fraction(1), Fraction(0)), (Fraction(1), Fraction(1)), Fraction(0),
+    ...                   False, True, (Fraction(-1), Fraction(0)))
+    >>> [p.points[2] for p in half]  # a half turn through (0, 1): two quarter pieces
+    [(Fraction(0, 1), Fraction(1, 1)), (Fraction(-1, 1), Fraction(0, 1))]
+    """
+    if start == end:
+        return []  # SVG: an arc to its own start is not drawn
+    rx, ry = abs(radii[0]), abs(radii[1])
+    if rx == 0 or ry == 0:
+        return [[start, end]]
+    if rotation % 90 != 0:
+        raise CurveSpecError(f"the SVG arc's rotation {rotation}° is not a multiple of 90°: "
+                             "its ellipse is not exactly rational (use Bézier curves)")
+    c, s = {0: (1, 0), 1: (0, 1), 2: (-1, 0), 3: (0, -1)}[int(rotation // 90) % 4]
+
+    def turned(x: Fraction, y: Fraction, sign: int) -> Point:  # by ±rotation
+        return c * x - sign * s * y, sign * s * x + c * y
+
+    # F.6.5.1: the half chord in the ellipse's axes
+    x1, y1 = turned((start[0] - end[0]) / 2, (start[1] - end[1]) / 2, -1)
+    scale = x1**2 / rx**2 + y1**2 / ry**2
+    if scale > 1:  # F.6.6: radii too small, scaled up to reach: the centre is the midpoint
+        root = _rational_sqrt(scale)
+        if root is None:
+            raise CurveSpecError("the SVG arc's radii are too small and their scaled value "
+                                 f"sqrt({scale}) is irrational: draw it as Bézier curves")
+        rx, ry = rx * root, ry * root
+    radicand = (rx**2 * ry**2 - rx**2 * y1**2 - ry**2 * x1**2) / (rx**2 * y1**2 + ry**2 * x1**2)
+    root = _rational_sqrt(max(radicand, Fraction(0)))
+    if root is None:
+        raise CurveSpecError(f"the SVG arc's centre is irrational (sqrt({radicand})): draw it "
+                             "as Bézier curves")
+    if large_arc == sweep:
+        root = -root
+    cx, cy = root * rx * y1 / ry, -root * ry * x1 / rx
+    # the ends on the unit circle of the ellipse's frame (rational points)
+    u = ((x1 - cx) / rx, (y1 - cy) / ry)
+    v = ((-x1 - cx) / rx, (-y1 - cy) / ry)
+    mx, my = (start[0] + end[0]) / 2, (start[1] + end[1]) / 2
+    ox, oy = turned(cx, cy, 1)
+
+    def to_plane(p: Point) -> Point:  # a point of the unit circle's frame -> the drawing
+        x, y = turned(rx * p[0], ry * p[1], 1)
+        return x + ox + mx, y + oy + my
+
+    if sweep:  # the angle increases from u to v
+        return [_conic(to_plane, a, b) for a, b in _quarters(u, v)]
+    pieces = [_conic(to_plane, a, b) for a, b in reversed(_quarters(v, u))]
+    return [ConicPiece(p.points[::-1], p.weights[::-1]) for p in pieces]
+
+
+def _quarters(u: Point, v: Point) -> list[tuple[Point, Point]]:
+    """The arc of the unit circle from u counter-clockwise to v, cut at the axes: pairs
+    of consecutive points, each pair within one closed quadrant."""
+    axes = [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1)), (Fraction(-1), Fraction(0)),
+            (Fraction(0), Fraction(-1))]
+    k = _quadrant(u)
+    out, here = [], u
+    for _ in range(5):
+        if _quadrant(v) == k and (_half_tangent(v, k) > _half_tangent(here, k)):
+            out.append((here, v))
+            return out
+        ahead = axes[(k + 1) % 4]
+        out.append((here, ahead))
+        if ahead == v:
+            return out
+        here, k = ahead, (k + 1) % 4
+    raise AssertionError("an arc of the unit circle spans at most four quadrants")
+
+
+def _quadrant(p: Point) -> int:
+    """k with p at an angle in [k·90°, (k + 1)·90°)."""
+    x, y = p
+    return 0 if x > 0 and y >= 0 else 1 if x <= 0 < y else 2 if x < 0 and y <= 0 else 3
+
+
+def _half_tangent(p: Point, k: int) -> Fraction:
+    """tan(σ/2) for the angle σ of p past k·90° (in [0, 1) within quadrant k)."""
+    x, y = p
+    for _ in range(k):
+        x, y = y, -x  # turn back by 90°
+    return y / (1 + x)
+
+
+def _conic(to_plane, a: Point, b: Point) -> ConicPiece:
+    """The quarter-circle arc from a to b (counter-clockwise, one quadrant) as a rational
+    quadratic Bézier: with t = tan(σ/2) the circle is ((1 - t²), 2t)/(1 + t²); on
+    t in [ta, tb] its Bernstein weights are 1 + ta², 1 + ta·tb, 1 + tb² and the middle
+    control point the intersection of the end tangents."""
+    k = _quadrant(a)
+    ta, tb = _half_tangent(a, k), _half_tangent(b, k)  # (b may be the next axis: 1)
+    weights = (1 + ta**2, 1 + ta * tb, 1 + tb**2)
+    mid = ((1 - ta * tb) / weights[1], (ta + tb) / weights[1])  # in the quadrant's frame
+    x, y = mid
+    for _ in range(k):
+        x, y = -y, x  # turn forward by 90°
+    return ConicPiece((to_plane(a), to_plane((x, y)), to_plane(b)), weights)
+
+
+def _rational_sqrt(q: Fraction) -> Fraction | None:
+    """The exact square root of a non-negative rational, or None if irrational."""
+    p, r = math.isqrt(q.numerator), math.isqrt(q.denominator)
+    return Fraction(p, r) if p * p == q.numerator and r * r == q.denominator else None
 
 
 class _Position:
@@ -399,9 +547,18 @@ class _PathBuilder:
         cx, cy = self._last_control[1]
         return 2 * x - cx, 2 * y - cy
 
-    def arc(self, *args, relative: bool) -> None:
-        raise CurveSpecError("SVG arcs (A) are not supported yet: convert them to Bézier "
-                             "curves, or use circle and ellipse elements (exact)")
+    def arc(self, rx, ry, rotation, large_arc: bool, sweep: bool, end,
+            relative: bool) -> None:
+        start = self._here()
+        for piece in arc_pieces(start, (Fraction(rx), Fraction(ry)), Fraction(rotation),
+                                large_arc, sweep, end):
+            if isinstance(piece, ConicPiece):
+                points = tuple(_apply(self.m, p) for p in piece.points)
+                self._pieces.append(ConicPiece(points, piece.weights))  # type: ignore[arg-type]
+            else:
+                self._pieces.append([_apply(self.m, p) for p in piece])
+        self.current_point = _Position(*end)
+        self._last_control = None
 
     def closed(self, relative: bool) -> None:
         if self._start is not None and self._here() != self._start:

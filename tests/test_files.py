@@ -10,6 +10,7 @@ inward offset of it.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import re
@@ -250,7 +251,8 @@ def test_svg_region_round_trip(drawing, tmp_path):
 
 @pytest.mark.parametrize("svg, message", [
     ('<svg><text>x</text></svg>', "<text> is not supported"),
-    ('<svg><path d="M 0 0 A 1 1 0 0 1 1 1 z"/></svg>', "arcs (A) are not supported"),
+    ('<svg><path d="M 0 0 A 1 1 0 0 1 1 0 z"/></svg>', "centre is irrational"),
+    ('<svg><path d="M 0 0 A 1 2 30 0 1 1 1 z"/></svg>', "not a multiple of 90"),
     ('<svg><g transform="rotate(30)"><circle r="1"/></g></svg>', "rotate(30) is not exact"),
     ('<svg><circle r="1cm"/></svg>', "units other than px"),
     ('<svg><path d="M 0 0 L 1"/></svg>', "bad SVG path data"),
@@ -262,6 +264,49 @@ def test_bad_svg_exits_2_with_one_line(tmp_path, capsys, svg, message):
     assert main(["points", "--svg", str(path), "cos(t)/4, sin(t)/4"]) == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
+
+
+ARC_FLAGS = [  # (large, sweep): the centre and the angle swept, from (1, 0) to (0, 1)
+    (0, 1, (0, 0), 90), (1, 1, (1, 1), 270), (0, 0, (1, 1), -90), (1, 0, (0, 0), -270)]
+
+
+@pytest.mark.parametrize(("large", "sweep", "centre", "turn"), ARC_FLAGS)
+def test_svg_arc_is_the_exact_circle_arc_its_flags_choose(large, sweep, centre, turn):
+    """A 1 1 0 large sweep 0 1 from (1, 0): each flag pair picks its centre and direction
+    (SVG 1.1, F.6.5); every piece is a rational conic on the unit circle about it, exactly
+    (points at rational parameters), the pieces join and turn by the expected angle."""
+    pieces = Shape.from_svg(f"M 1 0 A 1 1 0 {large} {sweep} 0 1 Z").contours[0].pieces
+    arcs = [p for p in pieces if not p.has_linear_component()]
+    assert arcs[0].point(0) == (1, 0) and arcs[-1].point(1) == (0, 1)
+    for piece in arcs:
+        for t in (0, fmpq(1, 3), fmpq(1, 2), 1):
+            x, y = piece.point(t)
+            assert (x - centre[0]) ** 2 + (y - centre[1]) ** 2 == 1
+    for first, second in itertools.pairwise(arcs):
+        assert first.point(1) == second.point(0)
+    angles = [math.atan2(float(y) - centre[1], float(x) - centre[0]) for piece in arcs
+              for t in range(9) for x, y in [piece.point(fmpq(t, 8))]]
+    swept = sum(math.remainder(b - a, 2 * math.pi) for a, b in itertools.pairwise(angles))
+    assert math.degrees(swept) == pytest.approx(turn)
+
+
+def test_svg_arcs_rounded_rect_and_scaled_radii():
+    """A rect with rx is the rounded rectangle (area 12 − (4 − π) for 4 x 3, r = 1, by its
+    exact curves' ⊕ with a small disk: the closed form area + perimeter·r + πr²); radii too
+    small for their chord are scaled up (a half circle about the midpoint); a zero radius
+    draws a line."""
+    rect = Shape.from_svg('<svg xmlns="http://www.w3.org/2000/svg"><rect width="4" height="3" '
+                          'rx="1"/></svg>')
+    assert [p.point(0) for p in rect.pieces] == [(1, 0), (3, 0), (4, 1), (4, 2), (3, 3), (1, 3),
+                                                 (0, 2), (0, 1)]
+    region = minkowski_sum(rect, "cos(t)/4, sin(t)/4", filled=True).region(1e-6)
+    area, perimeter = 12 - (4 - math.pi), 6 + 2 * math.pi
+    assert region.area == pytest.approx(area + perimeter / 4 + math.pi / 16, abs=4e-6 * 20)
+    half = Shape.from_svg("M 0 0 A 1 1 0 0 1 4 0 Z").contours[0].pieces
+    assert half[0].point(1) == (2, 2) or half[0].point(1) == (2, -2)  # radius 2 about (2, 0)
+    assert all((x - 2) ** 2 + y**2 == 4 for p in half[:-1] for x, y in [p.point(fmpq(1, 3))])
+    line = Shape.from_svg("M 0 0 A 0 1 0 0 1 1 1 L 0 1 Z").contours[0].pieces
+    assert all(p.has_linear_component() for p in line)
 
 
 def test_cli_svg_with_an_element_id(drawing, capsys):
