@@ -9,7 +9,11 @@ reuses the binary while the sources are unchanged. If the Debian headers (libcga
 libgmp-dev, libmpfr-dev, libmpfi-dev, libboost-dev) or g++ are missing it returns a note
 saying which packages are missing instead; this module never installs anything.
 
-Input format of the peer: ``#`` comment lines, then lines ``i j c`` for c·x^i·y^j.
+The same build makes ``polygon_sum`` (``cgal_peer/polygon_sum.cpp``: CGAL's exact
+``minkowski_sum_2`` of two polygons), the peer of the polygon group
+(:mod:`benchmarks.polygon_sums`).
+
+Input format of the curve peer: ``#`` comment lines, then lines ``i j c`` for c·x^i·y^j.
 Its report contains ``TIME compute <seconds> s`` (curve construction -> certified topology,
 parsing excluded), which is what we time; one fresh process per run.
 """
@@ -25,7 +29,7 @@ import tempfile
 from pathlib import Path
 
 PEER_SRC = Path(__file__).resolve().parent / "cgal_peer"
-SOURCES = ("build.sh", "curve_topology.cpp")  # everything the build reads
+SOURCES = ("build.sh", "curve_topology.cpp", "polygon_sum.cpp")  # everything the build reads
 CACHE = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "minkowski_exact" / "peers"
 INCLUDE = Path("/usr/include")
 HEADERS = {  # Debian package -> a header it installs, relative to /usr/include
@@ -37,6 +41,7 @@ HEADERS = {  # Debian package -> a header it installs, relative to /usr/include
 }
 VARIANT = "core"  # CORE::BigInt integers (build.sh also knows "gmp": CGAL::Gmpz + MPFI)
 BINARY = f"curve_topology_{VARIANT}"
+POLYGON_BINARY = "polygon_sum"  # CGAL's minkowski_sum_2: the polygon group's peer
 MODES = ("ca", "arr")
 
 
@@ -90,7 +95,7 @@ def build(timeout: float = 300) -> tuple[Path | None, str]:
                                   cwd=tmp, capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             return None, f"CGAL peer build timed out after {timeout:.0f} s"
-        if proc.returncode != 0 or not (tmp / BINARY).exists():
+        if proc.returncode != 0 or not all((tmp / b).exists() for b in (BINARY, POLYGON_BINARY)):
             tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
             return None, "CGAL peer build failed: " + " | ".join(tail)
         if target.exists() and not (target / BINARY).exists():

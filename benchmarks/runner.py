@@ -44,6 +44,7 @@ from benchmarks.cases import Case, get_cases
 
 STAGES = ("elimination_s", "points_s", "sweep_s", "degrees_s", "approx_s")
 DEFAULT_JSON = Path(__file__).parent / "results" / "latest.json"
+POLYGON_JSON = DEFAULT_JSON.with_name("polygons.json")  # the polygon group's default
 
 
 def _rss_mb() -> float:
@@ -277,6 +278,9 @@ def main(argv: list[str] | None = None) -> int:
     if argv[:1] == ["--worker"]:
         return _worker_main(argv[1:])
     ap = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.split("\n")[0])
+    ap.add_argument("--group", choices=("curves", "polygons"), default="curves",
+                    help="curves (default): curve pairs beside CGAL's curve analysis; polygons: "
+                         "filled polygon sums beside CGAL's minkowski_sum_2")
     ap.add_argument("--case", nargs="+", action="extend", help="case names (default: all)")
     ap.add_argument("--json", type=Path, default=DEFAULT_JSON, help=f"output (default {DEFAULT_JSON})")
     ap.add_argument("--repeat", type=int, default=5, help="runs per case (median; default 5)")
@@ -293,6 +297,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-polygonal", action="store_true")
     ap.add_argument("--list", action="store_true", help="list the cases and exit")
     args = ap.parse_args(argv)
+    if args.group == "polygons":
+        return _polygons_main(args)
     cases = get_cases(args.case)
     if args.list:
         for c in cases:
@@ -321,6 +327,44 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _polygons_main(args) -> int:
+    """The polygon group: ours and CGAL's minkowski_sum_2 per case, in the same run."""
+    from benchmarks import polygon_sums
+
+    cases = polygon_sums.get_polygon_cases(args.case)
+    if args.list:
+        for c in cases:
+            print(f"{c.name:16} {c.note}")
+        return 0
+    cgal_dir, note = (None, "CGAL peer skipped (--no-cgal)") if args.no_cgal else peers.build()
+    print(note, file=sys.stderr)
+    workdir = peers.CACHE / "inputs"
+    workdir.mkdir(parents=True, exist_ok=True)
+    doc = {"machine": machine(), "repeat": args.repeat, "timeout_s": args.timeout,
+           "notes": [note], "polygon_cases": []}
+    if args.json == DEFAULT_JSON:  # the curve group's results stay
+        args.json = POLYGON_JSON
+    for case in cases:
+        print(f"... {case.name}", file=sys.stderr, flush=True)
+        result, _, failure = _spawn(["polygon", case.name, str(args.repeat)], args.timeout)
+        if result is None:
+            result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure}
+        rec = {"name": case.name, "note": case.note, "vertices": [len(case.a), len(case.b)],
+               "ours": result}
+        if cgal_dir is not None:
+            path = workdir / f"polygon_{case.name}.txt"
+            polygon_sums.write_input(case, path)
+            rec["cgal"] = polygon_sums.run_cgal(cgal_dir / peers.POLYGON_BINARY, path,
+                                                args.peer_repeat or args.repeat, args.timeout)
+            rec["compare"] = polygon_sums.compare(result, rec["cgal"])
+        doc["polygon_cases"].append(rec)
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(doc, indent=1) + "\n")
+    polygon_sums.print_polygon_report(doc)
+    print(f"JSON written to {args.json}")
+    return 0
+
+
 def _worker_main(argv: list[str]) -> int:
     kind, name, repeat = argv[0], argv[1], int(argv[2])
 
@@ -333,6 +377,10 @@ def _worker_main(argv: list[str]) -> int:
                        approx_limit=float(argv[5]))
     elif kind == "sympy":
         res = _sympy_worker(name, repeat, emit)
+    elif kind == "polygon":
+        from benchmarks import polygon_sums
+
+        res = polygon_sums.run_ours(polygon_sums.get_polygon_cases([name])[0], repeat, emit)
     else:
         raise SystemExit(f"unknown worker {kind}")
     print("RESULT " + json.dumps(res), flush=True)

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds the CGAL peer of the benchmark runner from curve_topology.cpp (this directory).
+# Builds the CGAL peers of the benchmark runner (this directory): curve_topology.cpp in
+# each variant below, and polygon_sum.cpp (CGAL's minkowski_sum_2, the polygon group's
+# peer) -> OUTDIR/polygon_sum.
 #
 #   build.sh [OUTDIR] [VARIANT ...]     OUTDIR defaults to the current directory
 #
@@ -12,7 +14,8 @@
 # libgmp-dev libmpfr-dev libmpfi-dev libboost-dev. About half a minute to two minutes per
 # variant. The compiler is $CXX (default g++).
 set -euo pipefail
-SRC="$(cd "$(dirname "$0")" && pwd)/curve_topology.cpp"
+HERE="$(cd "$(dirname "$0")" && pwd)"
+SRC="$HERE/curve_topology.cpp"
 OUT="${1:-.}"
 shift || true
 VARIANTS=("$@")
@@ -30,3 +33,5 @@ for v in "${VARIANTS[@]}"; do
   echo "+ $CXX ${FLAGS[*]} ${extra[*]} curve_topology.cpp -o $OUT/curve_topology_$v ${libs[*]}"
   "$CXX" "${FLAGS[@]}" "${extra[@]}" "$SRC" -o "$OUT/curve_topology_$v" "${libs[@]}"
 done
+echo "+ $CXX ${FLAGS[*]} polygon_sum.cpp -o $OUT/polygon_sum -lmpfr -lgmp"
+"$CXX" "${FLAGS[@]}" "$HERE/polygon_sum.cpp" -o "$OUT/polygon_sum" -lmpfr -lgmp
