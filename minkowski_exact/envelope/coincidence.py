@@ -11,7 +11,7 @@ are the fiber points. Points told apart by their y balls need no system.
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
 >>> from minkowski_exact.envelope.window import SweepWindow
 >>> proof = Coincidence(LocalGeometry(pieces), SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))))
->>> proof.groups([], RealAlgebraic.from_rational(fmpq(0)), [])
+>>> proof.groups([], RealAlgebraic.from_rational(fmpq(0)), SortedRoots([]))
 []
 """
 
@@ -28,7 +28,7 @@ from ..limits import check_deadline
 from .geometry import LocalGeometry
 from .pieces import Pieces, end_value, is_end_copy
 from .records import Preimage
-from .solving import unique_hit
+from .solving import SortedRoots, unique_hit
 from .window import SweepWindow
 
 __all__ = ["Coincidence"]
@@ -46,7 +46,7 @@ class Coincidence:
         self.prec_cap = geometry.prec_cap
 
     def groups(self, pres: list[Preimage], line: RealAlgebraic,
-               all_roots: list[RealAlgebraic]) -> list[list[Preimage]]:
+               all_roots: SortedRoots) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
         groups: list[list[Preimage]] = []
         for p in pres:
@@ -61,7 +61,7 @@ class Coincidence:
         return groups
 
     def same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
-                   all_roots: list[RealAlgebraic]) -> bool:
+                   all_roots: SortedRoots) -> bool:
         """Whether two fiber points of the line x = ``line`` are one point of the plane."""
         check_deadline()
         if self.pieces.collinear(p, q):  # one non-vertical line: one point at one x
@@ -122,7 +122,8 @@ class Coincidence:
         return _rational_value(nx, at) / d, _rational_value(ny, at) / d
 
     def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
-                         line: RealAlgebraic, all_roots: list[RealAlgebraic], bits: int) -> bool:
+                         line: RealAlgebraic, all_roots: SortedRoots,
+                         bits: int) -> bool:
         """Whether x over the (u1, v1) part of ``box`` can only be the root ``line`` of D:
         its ball meets no other isolating interval of the roots of D in the window."""
         nx, _, den = self.pieces.map(p.chart_a, p.chart_b)

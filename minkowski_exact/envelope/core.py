@@ -60,7 +60,7 @@ from .records import (
     Preimage,
     distinct_pairs,
 )
-from .solving import PieceSolver, unique_hit
+from .solving import PieceSolver, SortedRoots, unique_hit
 from .window import SweepWindow, Window, default_window, image_box
 
 __all__ = ["Envelope"]
@@ -269,8 +269,9 @@ class Envelope:
             return point.x_exact
         pre = point.preimages[0]
         xmin, xmax, ymin, ymax = self.window.box
+        candidates: list[RealAlgebraic] | SortedRoots
         if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
-            candidates = self.lines.line_roots
+            candidates = self.lines.sorted_line_roots
         elif point.side is not None and self.window.turned:
             candidates = real_roots(self._x_polynomial(pre))  # a side is a general line
         elif point.side in ("left", "right"):

@@ -53,7 +53,7 @@ from .pieces import (
     solving_domain,
 )
 from .records import Preimage
-from .solving import PieceSolver
+from .solving import PieceSolver, SortedRoots
 
 __all__ = ["Fiber", "Fibers", "compose_x"]
 
@@ -104,7 +104,8 @@ class Fibers:
         for factor in self.lines.candidates:
             m, roots = factor.polynomial, factor.roots
             self.progress(f"points of the envelope on {len(roots)} candidate line(s)")
-            groups = self.groups(m, roots, self.lines.line_roots, self.lines.pieces_meeting_on(m))
+            groups = self.groups(m, roots, self.lines.sorted_line_roots,
+                                 self.lines.pieces_meeting_on(m))
             out.update({offset + k: g for k, g in groups.items()})
             offset += len(roots)
         return out
@@ -116,7 +117,7 @@ class Fibers:
                 if r == line:
                     if f not in self._full:
                         self._full[f] = self.groups(factor.polynomial, factor.roots,
-                                                    self.lines.line_roots)
+                                                    self.lines.sorted_line_roots)
                     return Fiber(line, self._full[f].get(k, []))
         minimal = line.minimal_polynomial()
         key = tuple(int(c) for c in minimal.coeffs())
@@ -126,7 +127,7 @@ class Fibers:
             roots = real_roots(minimal, *self.solver.window.x_range)
             m = _RING.from_dict({(i, 0, 0, 0): c for i, c in enumerate(minimal.coeffs())
                                  if c != 0})
-            groups = self.groups(m, roots, [*self.lines.line_roots, *roots])
+            groups = self.groups(m, roots, self.lines.sorted_line_roots.plus(roots))
             self._other[key] = (roots, groups)
         roots, groups = self._other[key]
         k = next(i for i, r in enumerate(roots) if r == line)
@@ -139,14 +140,14 @@ class Fibers:
         out = []
         # c is inside the x-range: with the user's axes, the point's x needs no test
         exact = None if self.solver.window.turned else "x"
-        for ca, cb in self.pieces.pieces:
+        for ca, cb in self._pieces_over(self.pieces.pieces, [c]):
             nx, _, den = self.pieces.map(ca, cb)
             line = nx * c.q - den * c.p
             out += [p for p in self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
                     if self.solver.in_window(p, exact_side=exact)]
         return out
 
-    def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: list[RealAlgebraic],
+    def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
         """The points of Γ on the lines x = roots[k] (the real roots of m in the window),
         by k, grouped into points of the plane; ``all_roots`` are every line a point may
@@ -157,7 +158,8 @@ class Fibers:
         known = self.critical_pairs_on(m)
         outside = self.lines.roots_outside(m)
         key = tuple(_coefficients(m))
-        for ca, cb in self.pieces.pieces if pieces is None else pieces:
+        for ca, cb in self._pieces_over(self.pieces.pieces if pieces is None else pieces,
+                                        roots):
             slot = (key, id(ca), id(cb))
             if slot not in self._solutions:
                 found = self.line_by_line(m, roots, all_roots, outside, ca, cb, known)
@@ -171,6 +173,17 @@ class Fibers:
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
 
+    def _pieces_over(self, pieces: Sequence[ChartPair],
+                     xs: Sequence[RealAlgebraic | fmpq]) -> list[ChartPair]:
+        """The pieces whose image box meets one of the lines x = xs (locality: the others
+        cannot have a point there; exact comparisons with the box's rational bounds)."""
+        out = []
+        for ca, cb in pieces:
+            box = self.pieces.image_box(ca, cb)
+            if box is None or any(box[0] <= x <= box[1] for x in xs):
+                out.append((ca, cb))
+        return out
+
     def critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
         """The cusp and vertical-turning pairs whose x is a root of the factor m of D.
 
@@ -183,7 +196,7 @@ class Fibers:
                 if c.vertical and self.lines.factor_of(c.pair) == target]
 
     def composed(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
-                  all_roots: list[RealAlgebraic], outside: list[RealAlgebraic],
+                  all_roots: SortedRoots, outside: list[RealAlgebraic],
                   ca: Chart, cb: Chart, known: Sequence[Preimage]) -> _LineSolutions:
         """The fiber of one piece from the composed system {D^d·m(Nx/D) = 0, J = 0}."""
         nx, _, den = self.pieces.map(ca, cb)
@@ -193,7 +206,7 @@ class Fibers:
                 if (k := self.lines.line_of(pre, roots, all_roots, outside)) is not None]
 
     def line_by_line(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
-                      all_roots: list[RealAlgebraic], outside: list[RealAlgebraic],
+                      all_roots: SortedRoots, outside: list[RealAlgebraic],
                       ca: Chart, cb: Chart, known: Sequence[Preimage],
                       ) -> _LineSolutions | None:
         """The fiber of one piece on each line x = roots[k], solved line by line, as

@@ -38,7 +38,7 @@ from .geometry import LocalGeometry
 from .implicit import ImplicitEquation
 from .pieces import ChartPair, Pieces, leading_coefficient
 from .records import Preimage
-from .solving import unique_hit
+from .solving import SortedRoots, unique_hit
 from .window import SweepWindow
 
 __all__ = ["CandidateLines", "LineFactor"]
@@ -113,6 +113,11 @@ class CandidateLines:
         """The roots of D in the window's x-range, over all candidate factors."""
         return [r for factor in self.candidates for r in factor.roots]
 
+    @cached_property
+    def sorted_line_roots(self) -> SortedRoots:
+        """:attr:`line_roots` in exact order (for :func:`unique_hit`)."""
+        return SortedRoots(self.line_roots)
+
     def index_of(self, m: fmpz_mpoly) -> int | None:
         """Index of m in :attr:`factors` (None if m is not a factor of D)."""
         return next((k for k, f in enumerate(self.factors) if f.polynomial == m), None)
@@ -147,7 +152,7 @@ class CandidateLines:
         return [piece for piece in self.pieces.pieces if self.pieces.piece_key(*piece) in keys]
 
     def line_of(self, pre: Preimage, roots: list[RealAlgebraic],
-                all_roots: list[RealAlgebraic], outside: list[RealAlgebraic]) -> int | None:
+                all_roots: SortedRoots, outside: list[RealAlgebraic]) -> int | None:
         """Index of the root of m (in the window) that is the x of f(pre), or None when
         that x is a root of m outside the window's x-range (``outside``).
 
@@ -158,7 +163,7 @@ class CandidateLines:
         for bits in precision_ladder(self.prec_cap):
             xb, _ = self.geometry.point_ball(pre, bits)
             # Candidates: every root of D in the window and the roots of m outside it.
-            hit = unique_hit(xb, [*all_roots, *outside], bits)
+            hit = unique_hit(xb, all_roots.plus(outside), bits)
             if hit is not None:
                 return next((i for i, r in enumerate(roots) if r is hit), None)
         raise NonGenericError("cannot separate two candidate vertical lines")

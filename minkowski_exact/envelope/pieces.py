@@ -30,6 +30,7 @@ from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
 from .collinear import Segment, StraightCopies, parallel, straight_copies
 from .records import Joint, Preimage, same_parameters
+from .window import Window, curve_box
 
 __all__ = [
     "ChartPair",
@@ -90,6 +91,8 @@ class Pieces:
         convolution.check_curves(a, b)
         self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+        self._boxes: dict[tuple[int, int], Window | None] = {}
+        self._curve_boxes: dict[int, Window | None] = {}
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -155,16 +158,50 @@ class Pieces:
         return first is not None and second is not None and first[0] == second[0]
 
     @cached_property
+    def envelope_pairs(self) -> list[ChartPair]:
+        """The chart pairs whose curve J = 0 is not empty for a reason known at once: a
+        non-zero constant J (two straight pieces in different directions) has no point."""
+        return [(ca, cb) for ca, cb in self.chart_pairs
+                if not self.jacobian(ca, cb).is_constant()]
+
+    @cached_property
     def pieces(self) -> list[ChartPair]:
         """The chart pairs of the augmented envelope, paper eq. (4): the domain's pairs
-        (curve J = 0), then the end copies."""
-        return [*self.chart_pairs, *self.end_copies]
+        (curve J = 0; :attr:`envelope_pairs`), then the end copies."""
+        return [*self.envelope_pairs, *self.end_copies]
 
     @cached_property
     def main_pairs(self) -> list[ChartPair]:
-        """One chart pair per pair of curve pieces: the main charts (no chart at s = ∞)."""
-        return [(ca, cb) for ca, cb in self.chart_pairs
+        """One chart pair per pair of curve pieces: the main charts (no chart at s = ∞),
+        of the :attr:`envelope_pairs`."""
+        return [(ca, cb) for ca, cb in self.envelope_pairs
                 if not ca.at_infinity and not cb.at_infinity]
+
+    def image_box(self, ca: Chart, cb: Chart) -> Window | None:
+        """Rational bounds of f over the piece's charts (a superset of its part of Γ and
+        of every image point of its pairs), None when a curve is unbounded. Only "cannot
+        meet" is decided with it (locality): a line or a point outside misses the piece."""
+        key = (id(ca), id(cb))
+        if key not in self._boxes:
+            boxes = [self._chart_box(c) for c in (ca, cb)]
+            self._boxes[key] = (None if boxes[0] is None or boxes[1] is None
+                                else self.convolution.image_box(boxes[0], boxes[1]))
+        return self._boxes[key]
+
+    def _chart_box(self, chart: Chart) -> Window | None:
+        """Bounds of a chart's curve points: the point of an end chart, the box of the
+        closed curve of a chart at infinity, the piece's box (a restricted chart lies in
+        it), None on the whole line."""
+        if chart.end:
+            x, y = chart.curve.point(end_value(chart))
+            return x, x, y, y
+        curve = self._closed_curve_of.get(id(chart), chart.curve)
+        assert curve.domain is not None
+        if curve.domain.kind == "line":
+            return None
+        if id(curve) not in self._curve_boxes:
+            self._curve_boxes[id(curve)] = curve_box(curve)
+        return self._curve_boxes[id(curve)]
 
     @cached_property
     def copy_at(self) -> dict[tuple[int, fmpq | None], Chart]:

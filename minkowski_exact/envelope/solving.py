@@ -20,6 +20,8 @@ certainly outside the window, and keeps the solutions in the exact parameter ran
 
 from __future__ import annotations
 
+import bisect
+import functools
 from collections.abc import Callable, Sequence
 
 from flint import arb, fmpq, fmpz_mpoly
@@ -36,7 +38,7 @@ from .pieces import Pieces, in_range, outside_range, parameters_at_infinity, sol
 from .records import Preimage
 from .window import SweepWindow
 
-__all__ = ["PieceSolver", "unique_hit"]
+__all__ = ["PieceSolver", "SortedRoots", "unique_hit"]
 
 
 class PieceSolver:
@@ -116,16 +118,50 @@ class PieceSolver:
         )
 
 
-def unique_hit(ball: arb, roots: list[RealAlgebraic], bits: int) -> RealAlgebraic | None:
+class SortedRoots:
+    """Real algebraic numbers in their exact order, so that the few that can meet a ball
+    are found by bisection: :func:`unique_hit` against thousands of candidate lines (a
+    shape of many pieces) then costs a logarithm, not a pass over all of them. A few
+    more numbers (:meth:`plus`) ride along unsorted, so the sort is made once.
+
+    >>> roots = SortedRoots([RealAlgebraic.from_rational(fmpq(k)) for k in (3, 0, 1)])
+    >>> [str(r.as_rational()) for r in roots.near(arb(fmpq(1, 2), fmpq(1, 2)), 64)]
+    ['0', '1']
+    """
+
+    def __init__(self, roots: Sequence[RealAlgebraic],
+                 extra: Sequence[RealAlgebraic] = ()) -> None:
+        self.roots = sorted(roots, key=functools.cmp_to_key(RealAlgebraic.compare))
+        self.extra = list(extra)
+
+    def plus(self, extra: Sequence[RealAlgebraic]) -> SortedRoots:
+        """These numbers and ``extra`` (not sorted: a few)."""
+        out = SortedRoots([])
+        out.roots, out.extra = self.roots, [*self.extra, *extra]
+        return out
+
+    def near(self, ball: arb, bits: int) -> list[RealAlgebraic]:
+        """The sorted numbers within 2^(1 - bits) of the ball — every one whose isolating
+        interval, once refined to width 2^-bits, can meet it (exact comparisons) — and
+        the extra ones."""
+        lo, hi = arb_to_fmpq_interval(ball)
+        margin = fmpq(1, 2 ** max(bits - 1, 0))
+        start = bisect.bisect_left(self.roots, lo - margin)
+        end = bisect.bisect_right(self.roots, hi + margin, lo=start)
+        return [*self.roots[start:end], *self.extra]
+
+
+def unique_hit(ball: arb, roots: Sequence[RealAlgebraic] | SortedRoots,
+               bits: int) -> RealAlgebraic | None:
     """The only root whose isolating interval meets ``ball`` (after refining), or None.
 
-    >>> from flint import fmpq
     >>> roots = [RealAlgebraic.from_rational(fmpq(k)) for k in (0, 1)]
     >>> unique_hit(arb(1), roots, 64) is roots[1], unique_hit(arb(fmpq(1, 2), 1), roots, 64)
     (True, None)
     """
     hits = []
-    for r in roots:
+    candidates = roots.near(ball, bits) if isinstance(roots, SortedRoots) else roots
+    for r in candidates:
         r.refine_bits(bits)
         if ball.overlaps(r.to_arb(bits + 64)):
             hits.append(r)
