@@ -81,7 +81,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
                               "straight pieces (a segment of pairs: no finite degree)")
     on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
     found: list[Preimage] = []
-    for ca, cb in envelope.chart_pairs:
+    for ca, cb in envelope.pairs_near((x0, y0)):
         nx, ny, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
         fy = ny * y0.q - den * y0.p
@@ -105,7 +105,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
 
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
     """Whether a rational point of F = 0 has a real generating pair on J = 0."""
-    for ca, cb in envelope.chart_pairs:
+    for ca, cb in envelope.pairs_near((x0, y0)):
         nx, _, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
         jac = envelope.convolution.jacobian(ca, cb)

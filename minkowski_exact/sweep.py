@@ -30,6 +30,7 @@
 
 from __future__ import annotations
 
+import bisect
 import functools
 import itertools
 from collections.abc import Callable
@@ -132,11 +133,19 @@ class Sweep:
         """Sorted distinct x of the characteristic points and of the window's corners."""
         env = self.envelope
         xs = [RealAlgebraic.from_rational(x) for x in env.window.corner_xs]
-        for p in env.characteristic_points():
-            x = env.exact_x(p)
-            if not any(x == q for q in xs):
-                xs.append(x)
-        return sorted(xs, key=functools.cmp_to_key(RealAlgebraic.compare))
+        xs += [env.exact_x(p) for p in env.characteristic_points()]
+        xs.sort(key=functools.cmp_to_key(RealAlgebraic.compare))
+        return [x for k, x in enumerate(xs) if k == 0 or x != xs[k - 1]]
+
+    @cached_property
+    def _records_on(self) -> dict[int, list[CharacteristicPoint]]:
+        """The characteristic points by the index of their critical line (bisection in
+        the exact order of the lines)."""
+        env = self.envelope
+        out: dict[int, list[CharacteristicPoint]] = {}
+        for record in env.characteristic_points():
+            out.setdefault(bisect.bisect_left(self.lines, env.exact_x(record)), []).append(record)
+        return out
 
     @cached_property
     def strip_x(self) -> list[fmpq]:
@@ -151,7 +160,6 @@ class Sweep:
         vertices: dict[tuple, Vertex] = {}
         right_of: list[list[_Branch]] = []
         left_of: list[list[_Branch]] = []
-        records = env.characteristic_points()
         critical = env.critical_preimages()
         last = len(self.lines) - 1
         for i, line in enumerate(self.lines):
@@ -161,7 +169,7 @@ class Sweep:
             lefts: list[_Branch] = []
             for k, group in enumerate(groups):
                 vid = ("p", i, k)
-                point = next((r for r in records
+                point = next((r for r in self._records_on.get(i, [])
                               if any(p.same_as(q) for p in group for q in r.preimages)), None)
                 x, y = self._point_ball(group[0])
                 kind = point.kind if point is not None else "regular"

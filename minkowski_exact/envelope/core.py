@@ -86,7 +86,7 @@ class Envelope:
       :meth:`map_gradients`, :meth:`second_derivative`, :meth:`fold_side`,
       :meth:`range_end_side`, :meth:`at_range_end`, :meth:`same_pair`,
       :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`,
-      :meth:`straight_crossing`; :meth:`on_parallel_sum` for a point;
+      :meth:`straight_crossing`; :meth:`on_parallel_sum`, :meth:`pairs_near` for a point;
     * :meth:`progress`: report a step (and check the time limit).
     """
 
@@ -376,6 +376,17 @@ class Envelope:
         """The exact degree change crossing a merged straight copy upwards, None off one
         (see :mod:`.collinear`)."""
         return self.pieces.straight_crossing(pre.chart_a, pre.chart_b)
+
+    def pairs_near(self, point: tuple[fmpq, fmpq]) -> list[ChartPair]:
+        """The chart pairs of the domain whose image box contains a rational point: the
+        only ones that can have a pair mapped to it (locality for exact counts)."""
+        x, y = point
+        out = []
+        for ca, cb in self.chart_pairs:
+            box = self.pieces.image_box(ca, cb)
+            if box is None or (box[0] <= x <= box[1] and box[2] <= y <= box[3]):
+                out.append((ca, cb))
+        return out
 
     def on_parallel_sum(self, point: tuple[fmpq, fmpq]) -> bool:
         """Whether a rational point lies on the sum of two parallel straight pieces."""

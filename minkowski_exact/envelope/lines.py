@@ -13,7 +13,7 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 >>> from .implicit import implicit_equation
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
 >>> geometry = LocalGeometry(pieces)
->>> from .window import SweepWindow
+>>> from .window import SweepWindow, Window
 >>> lines = CandidateLines(implicit_equation(pieces, geometry), pieces, geometry,
 ...                        SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))))
 >>> sorted(str(r.as_rational()) for r in lines.line_roots)   # x = ±1/2, ±3/2
@@ -39,9 +39,24 @@ from .implicit import ImplicitEquation
 from .pieces import ChartPair, Pieces, leading_coefficient
 from .records import Preimage
 from .solving import SortedRoots, unique_hit
-from .window import SweepWindow
+from .window import SweepWindow, Window
 
 __all__ = ["CandidateLines", "LineFactor"]
+
+
+def _union_of(by_key: dict[tuple, list[Window | None]], keys: set[tuple]) -> list[Window] | None:
+    """The image boxes of the pieces with these keys (the owners of a factor of F), None
+    if one is unbounded."""
+    boxes = [box for key in keys for box in by_key.get(key, [])]
+    return [box for box in boxes if box is not None] if None not in boxes else None
+
+
+def _boxes_meet(first: list[Window] | None, second: list[Window] | None) -> bool:
+    """Whether a box of one list meets a box of the other (closed boxes; None: any)."""
+    if first is None or second is None:
+        return True
+    return any(a[0] <= b[1] and b[0] <= a[1] and a[2] <= b[3] and b[2] <= a[3]
+               for a in first for b in second)
 
 
 @dataclass
@@ -81,8 +96,16 @@ class CandidateLines:
         self.progress(f"discriminant of the implicit envelope ({len(factors)} factor(s))")
         parts = [({i}, f.discriminant("y") * leading_coefficient(f, 1))
                  for i, f in enumerate(factors)]
+        # Locality: two factors can only meet on Γ where pieces of both have points, so
+        # a pair whose owners' image boxes are apart needs no resultant.
+        by_key: dict[tuple, list[Window | None]] = {}
+        for piece in self.pieces.pieces:
+            by_key.setdefault(self.pieces.piece_key(*piece), []).append(
+                self.pieces.image_box(*piece))
+        boxes = [_union_of(by_key, owners) for owners in self.implicit.owners]
         parts += [({i, j}, resultant(factors[i], factors[j], "y"))
-                  for i, j in itertools.combinations(range(len(factors)), 2)]
+                  for i, j in itertools.combinations(range(len(factors)), 2)
+                  if _boxes_meet(boxes[i], boxes[j])]
         out: list[fmpz_mpoly] = []
         sources: list[set[int]] = []
         for origin, part in parts:
