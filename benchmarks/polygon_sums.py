@@ -1,0 +1,234 @@
+# ruff: noqa: E501
+"""The polygon group (``python -m benchmarks --group polygons``): filled sums of polygons
+beside CGAL's exact ``minkowski_sum_2``.
+
+Cases (:func:`polygon_cases`), integer vertices, modelled on the shapes of CGAL's own
+Minkowski_sum_2 test data (generated here, not copied): two rectangles (every edge parallel
+to two others), an L and a C (a hole) with a square, combs with k teeth, a knife (thin
+spikes), a room plan with a star robot (CGAL's ``rooms_star`` example layout), random
+star-shaped polygons, and convex n-gons with vertices on a circle for the scaling (n up to
+400 with ``--case``). For each case, in a fresh subprocess with the runner's time limit:
+
+* ours: ``minkowski_sum(A, B, filled=True)``, its face degrees, and the region as shapely
+  geometry at tolerance 1e-9 (polygon sums have straight arcs only): ``total_s`` (wall,
+  median), ``total_cpu_s`` (CPU of the worker), area, rings and holes;
+* CGAL: ``benchmarks/cgal_peer/polygon_sum.cpp`` (reduced convolution, exact rationals):
+  its ``TIME compute`` (sum + exact area), exact area, holes.
+
+The report gives both times, their ratio, the area difference |ours − CGAL's exact area|
+and the holes of each (which must agree).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import statistics
+import subprocess
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+
+Point = tuple[int, int]
+TOL = 1e-9
+
+
+@dataclass
+class PolygonCase:
+    name: str
+    a: list[Point]
+    b: list[Point]
+    note: str = ""
+
+    def spec(self, points: list[Point]) -> str:
+        """The polygon as a piecewise spec of segments (t in [0, 1] each)."""
+        return " | ".join(f"{x0} + ({x1 - x0})*t, {y0} + ({y1 - y0})*t; t in [0, 1]"
+                          for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True))
+
+
+def _rectangle(w: int, h: int, x: int = 0, y: int = 0) -> list[Point]:
+    return [(x, y), (x + w, y), (x + w, y + h), (x, y + h)]
+
+
+def comb(teeth: int, width: int = 2, gap: int = 2, height: int = 6) -> list[Point]:
+    """A comb: a base bar with ``teeth`` rectangular teeth pointing up."""
+    pitch = width + gap
+    length = teeth * pitch - gap
+    points = [(0, 0), (length, 0)]
+    for k in reversed(range(teeth)):
+        x = k * pitch
+        points += [(x + width, 1), (x + width, 1 + height), (x, 1 + height), (x, 1)]
+    return _simplified(points)  # the outer teeth's sides run on into the bar's
+
+
+def knife(spikes: int) -> list[Point]:
+    """A handle with ``spikes`` thin triangular blades (sharp reflex corners)."""
+    points = [(0, 0), (4, 0)]
+    for k in range(spikes):
+        points += [(4 + 3 * k + 1, 20), (4 + 3 * k + 3, 0)]
+    points += [(4 + 3 * spikes, -2), (0, -2)]
+    return _simplified(points)
+
+
+def _simplified(points: list[Point]) -> list[Point]:
+    """Drop repeated and collinear consecutive vertices (a straight angle is no corner)."""
+    out: list[Point] = []
+    for p in points:
+        if out and p == out[-1]:
+            continue
+        out.append(p)
+    changed = True
+    while changed:
+        changed = False
+        for k in range(len(out)):
+            (ax, ay), (bx, by), (cx, cy) = out[k - 1], out[k], out[(k + 1) % len(out)]
+            if (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) == 0:
+                del out[k]
+                changed = True
+                break
+    return out
+
+
+ROOMS = [(0, 8), (0, 0), (17, 0), (17, 18), (0, 18), (0, 9), (6, 9), (6, 10), (1, 10), (1, 17),
+         (8, 17), (8, 14), (9, 14), (9, 17), (16, 17), (16, 10), (9, 10), (8, 9), (16, 9),
+         (16, 1), (9, 1), (9, 8), (8, 8), (8, 1), (1, 1), (1, 8)]  # a room plan (one wall)
+STAR_ROBOT = [(0, -3), (1, -1), (3, 0), (1, 1), (0, 3), (-1, 1), (-3, 0), (-1, -1)]
+
+
+def random_star(n: int, seed: int, radius: int = 100) -> list[Point]:
+    """A random star-shaped polygon: n integer vertices at increasing angles, random radii
+    (fixed seed: the same polygon every run)."""
+    rng = random.Random(seed)
+    angles = sorted(rng.uniform(0, 2 * math.pi) for _ in range(n))
+    points = [(round(r * math.cos(t)), round(r * math.sin(t)))
+              for t in angles for r in [rng.uniform(0.3, 1.0) * radius]]
+    return _simplified(points)
+
+
+def circle_gon(n: int, radius: int = 10**4) -> list[Point]:
+    """A convex n-gon with integer vertices near a circle (rounded, then simplified)."""
+    return _simplified([(round(radius * math.cos(2 * math.pi * k / n)),
+                         round(radius * math.sin(2 * math.pi * k / n))) for k in range(n)])
+
+
+def polygon_cases() -> list[PolygonCase]:
+    square = _rectangle(1, 1)
+    cases = [
+        PolygonCase("rectangles", _rectangle(2, 1), square, "[0,2]x[0,1] ⊕ unit square: all edges parallel"),
+        PolygonCase("l_square", [(0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)], square, "L ⊕ unit square"),
+        PolygonCase("c_hole", [(0, 0), (10, 0), (10, 4), (8, 4), (8, 2), (2, 2), (2, 8), (8, 8),
+                                (8, 5), (10, 5), (10, 10), (0, 10)], _rectangle(2, 2),
+                    "C ⊕ 2x2 square: the slit closes, a hole"),
+        PolygonCase("comb_4", comb(4), square, "comb of 4 teeth ⊕ unit square"),
+        PolygonCase("comb_8", comb(8), _rectangle(3, 1), "comb of 8 teeth ⊕ 3x1 (gaps close)"),
+        PolygonCase("knife_4", knife(4), [(0, 0), (2, 0), (1, 1)], "knife of 4 blades ⊕ triangle"),
+        PolygonCase("rooms_star", ROOMS, STAR_ROBOT, "room plan ⊕ star robot (CGAL's rooms_star layout)"),
+        PolygonCase("random_16", random_star(16, 1), random_star(8, 2, 20), "random star 16 ⊕ random star 8"),
+    ]
+    for n in (8, 16, 32, 64, 128, 256, 400):
+        cases.append(PolygonCase(f"ngon_{n}", circle_gon(n), square, f"convex {n}-gon ⊕ unit square (scaling)"))
+    return cases
+
+
+DEFAULT_CASES = ("rectangles", "l_square", "c_hole", "comb_4", "comb_8", "knife_4",
+                 "rooms_star", "random_16", "ngon_8", "ngon_16", "ngon_32")
+
+
+def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
+    by_name = {c.name: c for c in polygon_cases()}
+    names = list(names or DEFAULT_CASES)
+    unknown = [n for n in names if n not in by_name]
+    if unknown:
+        raise SystemExit(f"unknown polygon case(s): {', '.join(unknown)}; known: {', '.join(by_name)}")
+    return [by_name[n] for n in names]
+
+
+# ----------------------------------------------------------------- ours (in the worker)
+def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
+    """Time the filled sum on ``case`` ``repeat`` times (fresh object, caches emptied)."""
+    from benchmarks.runner import _clear_caches
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.errors import MinkowskiError
+
+    runs = []
+    info: dict = {}
+    for k in range(repeat):
+        _clear_caches()
+        start, cpu = time.perf_counter(), time.process_time()
+        try:
+            s = minkowski_sum(case.spec(case.a), case.spec(case.b), filled=True)
+            region = s.region(TOL)
+        except MinkowskiError as exc:
+            return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300]}
+        runs.append({"total_s": time.perf_counter() - start, "total_cpu_s": time.process_time() - cpu})
+        if emit:
+            emit({"run": k, **runs[-1]})
+        if k == 0:
+            polygons = list(getattr(region, "geoms", [region]))
+            info = {"area": region.area, "rings": len(polygons),
+                    "holes": sum(len(p.interiors) for p in polygons),
+                    "arcs": len(s.edges()), "faces": len(s.faces()) - 1}
+    return {"status": "ok", **info, "runs": len(runs),
+            **{key: statistics.median(r[key] for r in runs) for key in ("total_s", "total_cpu_s")}}
+
+
+# ----------------------------------------------------------------- CGAL peer
+def write_input(case: PolygonCase, path: Path) -> None:
+    lines = [f"# {case.name}: {case.note}", "A", *(f"{x} {y}" for x, y in case.a),
+             "B", *(f"{x} {y}" for x, y in case.b)]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
+    """Median compute time, exact area and holes of CGAL's sum, one process per run."""
+    times, report = [], {}
+    try:
+        for _ in range(repeat):
+            proc = subprocess.run([str(binary), str(path)], capture_output=True, text=True,
+                                  timeout=timeout)
+            if proc.returncode != 0:
+                return {"error": f"exit {proc.returncode}: {proc.stderr.strip()[-200:]}"}
+            report = dict(line.split(" ", 1) for line in proc.stdout.splitlines() if " " in line)
+            times.append(float(report["TIME"].split()[1]))
+    except subprocess.TimeoutExpired:
+        return {"error": f"timeout ({timeout:.0f} s)"}
+    holes = int(report["holes"].split()[0])
+    return {"median_s": statistics.median(times), "runs": len(times),
+            "area": str(Fraction(report["area"].strip())), "holes": holes}
+
+
+def compare(ours: dict, cgal: dict) -> dict:
+    """The ratio of the times and the agreement of the results."""
+    out: dict = {}
+    if ours.get("status") == "ok" and "median_s" in cgal:
+        out["ratio_total"] = ours["total_s"] / cgal["median_s"]
+        out["area_error"] = abs(ours["area"] - float(Fraction(cgal["area"])))
+        out["holes_agree"] = ours["holes"] == cgal["holes"]
+    return out
+
+
+def print_polygon_report(doc: dict, console=None) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = console or Console(width=200)
+    t = Table(title="polygon sums, filled (s: median wall; cpu: median CPU of our worker)")
+    for col in ("case", "|A|", "|B|", "status", "arcs", "faces", "ours s", "cpu s", "CGAL s",
+                "ours/CGAL", "area", "|Δarea|", "holes (CGAL)"):
+        t.add_column(col, justify="left" if col in ("case", "status") else "right")
+    for c in doc["polygon_cases"]:
+        o, g, cmp = c["ours"], c.get("cgal", {}), c.get("compare", {})
+        status = o["status"] if o["status"] == "ok" else f"{o['status']}: {o.get('error', '')}"
+        t.add_row(c["name"], str(c["vertices"][0]), str(c["vertices"][1]), status,
+                  str(o.get("arcs", "—")), str(o.get("faces", "—")),
+                  _f(o.get("total_s")), _f(o.get("total_cpu_s")),
+                  _f(g.get("median_s"), 5) if "median_s" in g else g.get("error", "—"),
+                  _f(cmp.get("ratio_total"), 0), _f(o.get("area"), 4),
+                  _f(cmp.get("area_error"), 12) if "area_error" in cmp else "—",
+                  f"{o.get('holes', '—')} ({g.get('holes', '—')})")
+    console.print(t)
+
+
+def _f(v, digits=3) -> str:
+    return "—" if v is None else f"{v:.{digits}f}"
