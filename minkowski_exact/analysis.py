@@ -309,8 +309,9 @@ class MinkowskiSumAnalysis:
     @_limited
     def characteristic_points(self) -> list[CharacteristicPoint]:
         """All characteristic points of Γ in the window, certified and merged by point;
-        turning points are relative to the user's axes."""
-        return self.envelope.points_for_axes(self.frame)
+        turning points are relative to the user's axes (the sweep's own vertices at the
+        ends of cut corner copies, kind ``cut``, are no points of Γ: left out)."""
+        return [p for p in self.envelope.points_for_axes(self.frame) if p.kind != "cut"]
 
     @_limited
     def implicit_equation(self) -> fmpz_mpoly:

@@ -137,6 +137,8 @@ class Cell:
     below: Arc | None
     above: Arc | None
     degree: int = 0
+    #: the open y-interval of the sample line between ``below`` and ``above``
+    gap: tuple[fmpq, fmpq] | None = None
 
 
 @dataclass
@@ -205,7 +207,8 @@ class Degrees:
                 above = arcs[k] if k < len(arcs) else None
                 if below is not None:
                     rise += self._crossing(below)
-                out.append((Cell(i, k, (c, rational_between(lo, hi)), below, above), rise))
+                out.append((Cell(i, k, (c, rational_between(lo, hi)), below, above,
+                                 gap=(lo, hi)), rise))
         return out
 
     def _gaps(self, arcs: list[Arc], ymin: fmpq, ymax: fmpq) -> list[tuple[fmpq, fmpq]]:
@@ -312,14 +315,14 @@ class Degrees:
         counted = {}
         for k, (root, cells) in enumerate(groups.items()):
             env.progress(f"degrees: face {k + 1} of {len(groups)}")
-            counted[root] = degree_at(env, cells[0].sample)
+            counted[root] = self._count(cells)  # (degree, the face's sample)
         anchor = next(iter(groups))
-        degrees = _crossing_degrees(crossing, anchor, counted[anchor])
+        degrees = _crossing_degrees(crossing, anchor, counted[anchor][0])
         for root, cells in groups.items():
-            if degrees[root] != counted[root]:
+            if degrees[root] != counted[root][0]:
                 raise InternalConsistencyError(
                     f"crossing rule gives degree {degrees[root]}, the exact count "
-                    f"{counted[root]} at {cells[0].sample}"
+                    f"{counted[root][0]} at {counted[root][1]}"
                 )
             for cell in cells:
                 cell.degree = degrees[root]
@@ -336,9 +339,12 @@ class Degrees:
             merged.setdefault(find[root], []).extend(cells)
         faces: list[Face] = []
         index: dict[int, int] = {}
+        samples: dict[int, tuple[fmpq, fmpq]] = {}
+        for root in groups:  # a merged face keeps its first part's sample
+            samples.setdefault(find[root], counted[root][1])
         for root, cells in merged.items():
             index[root] = len(faces)
-            faces.append(Face(len(faces), cells[0].degree, cells[0].sample, False, cells))
+            faces.append(Face(len(faces), cells[0].degree, samples[root], False, cells))
         outer = find[outer]
         index[outer] = len(faces)
         faces.append(Face(len(faces), self._outside_degree(), self._outside_sample(), True))
@@ -349,6 +355,22 @@ class Degrees:
             arc_faces[arc.id] = (below, above)
         half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
         return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises]
+
+    def _count(self, cells: list[Cell]) -> tuple[int, tuple[fmpq, fmpq]]:
+        """The exact count at a sample of a face; the face's first cell takes the first
+        sample that lies on no dropped phantom (a part of a corner copy outside its fan or
+        a straight copy that cancels, which are no arcs, :mod:`~minkowski_exact.envelope.
+        fans`): points of the cells' gaps in turn."""
+        for cell in cells:
+            assert cell.gap is not None
+            lo, hi = cell.gap
+            for z in (cell.sample, *((cell.sample[0], lo + (hi - lo) * fmpq(j, 17))
+                                     for j in (8, 5, 11, 3, 13, 7, 10, 2, 15))):
+                try:
+                    return degree_at(self.envelope, z), z
+                except OnEnvelopeError:
+                    continue
+        raise InternalConsistencyError("every sample of a face lies on a phantom copy")
 
     def _lower_half_edge(self, cell: Cell) -> tuple:
         if cell.below is not None:

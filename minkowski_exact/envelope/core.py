@@ -56,7 +56,7 @@ from .records import (
     KIND_ORDER,
     CharacteristicPoint,
     FoundPoint,
-    Joint,
+    Joints,
     Preimage,
     distinct_pairs,
 )
@@ -158,7 +158,7 @@ class Envelope:
         return self.pieces.chart_pairs
 
     @property
-    def joints(self) -> list[Joint]:
+    def joints(self) -> Joints:
         """Equal points of consecutive pieces: ((piece, end), (next piece, start))."""
         return self.pieces.joints
 

@@ -175,12 +175,12 @@ class Fibers:
 
     def _pieces_over(self, pieces: Sequence[ChartPair],
                      xs: Sequence[RealAlgebraic | fmpq]) -> list[ChartPair]:
-        """The pieces whose image box meets one of the lines x = xs (locality: the others
+        """The pieces whose envelope box meets one of the lines x = xs (locality: the others
         cannot have a point there; exact comparisons with the box's rational bounds)."""
         out = []
         for ca, cb in pieces:
-            box = self.pieces.image_box(ca, cb)
-            if box is None or any(box[0] <= x <= box[1] for x in xs):
+            boxes = self.pieces.envelope_boxes(ca, cb)
+            if boxes is None or any(b[0] <= x <= b[1] for b in boxes for x in xs):
                 out.append((ca, cb))
         return out
 

@@ -44,11 +44,12 @@ from .window import SweepWindow, Window
 __all__ = ["CandidateLines", "LineFactor"]
 
 
-def _union_of(by_key: dict[tuple, list[Window | None]], keys: set[tuple]) -> list[Window] | None:
-    """The image boxes of the pieces with these keys (the owners of a factor of F), None
+def _union_of(by_key: dict[tuple, list[list[Window] | None]],
+              keys: set[tuple]) -> list[Window] | None:
+    """The envelope boxes of the pieces with these keys (the owners of a factor of F), None
     if one is unbounded."""
-    boxes = [box for key in keys for box in by_key.get(key, [])]
-    return [box for box in boxes if box is not None] if None not in boxes else None
+    lists = [boxes for key in keys for boxes in by_key.get(key, [])]
+    return None if any(b is None for b in lists) else [b for bs in lists if bs for b in bs]
 
 
 def _boxes_meet(first: list[Window] | None, second: list[Window] | None) -> bool:
@@ -97,11 +98,11 @@ class CandidateLines:
         parts = [({i}, f.discriminant("y") * leading_coefficient(f, 1))
                  for i, f in enumerate(factors)]
         # Locality: two factors can only meet on Γ where pieces of both have points, so
-        # a pair whose owners' image boxes are apart needs no resultant.
-        by_key: dict[tuple, list[Window | None]] = {}
+        # a pair whose owners' envelope boxes are apart needs no resultant.
+        by_key: dict[tuple, list[list[Window] | None]] = {}
         for piece in self.pieces.pieces:
             by_key.setdefault(self.pieces.piece_key(*piece), []).append(
-                self.pieces.image_box(*piece))
+                self.pieces.envelope_boxes(*piece))
         boxes = [_union_of(by_key, owners) for owners in self.implicit.owners]
         parts += [({i, j}, resultant(factors[i], factors[j], "y"))
                   for i, j in itertools.combinations(range(len(factors)), 2)

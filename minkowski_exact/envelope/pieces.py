@@ -22,15 +22,22 @@ from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
-from ..algebra.polys import irreducible_factors, mpoly_ring, to_fmpz_poly
+from ..algebra.polys import (
+    arb_prec,
+    arb_to_fmpq_interval,
+    irreducible_factors,
+    mpoly_ring,
+    to_fmpz_poly,
+)
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, contours, curve_pieces
 from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
 from .collinear import Segment, StraightCopies, parallel, straight_copies
-from .records import Joint, Preimage, same_parameters
-from .window import Window, curve_box
+from .fans import fan_charts
+from .records import Joints, Preimage, same_parameters
+from .window import Window, range_box
 
 __all__ = [
     "ChartPair",
@@ -77,10 +84,10 @@ class Pieces:
         self.charts_a = self._charts(a)
         self.charts_b = self._charts(b)
         #: equal points of consecutive pieces: ((piece, end), (next piece, start))
-        self.joints: list[Joint] = [
+        self.joints = Joints(
             ((first, arc_ends(first)[1]), (second, arc_ends(second)[0]))
             for curve in (*contours(a), *contours(b)) if isinstance(curve, PiecewiseCurve)
-            for first, second in curve.joints]
+            for first, second in curve.joints)
         for curve in (*curve_pieces(a), *curve_pieces(b)):
             if curve.degree > max_degree:
                 raise ComplexityLimitError(
@@ -92,7 +99,10 @@ class Pieces:
         self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
         self._boxes: dict[tuple[int, int], Window | None] = {}
-        self._curve_boxes: dict[int, Window | None] = {}
+        self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
+        self._curve_boxes: dict[tuple, Window] = {}
+        #: the charts of corner copies cut to their turning fans (their ends are cuts)
+        self.cut_charts: set[int] = set()
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -101,6 +111,25 @@ class Pieces:
                 if chart.at_infinity:
                     self._closed_curve_of[id(chart)] = piece
                 out.append(chart)
+        return out
+
+    def _copies_of(self, end: Chart, others: list[Chart], end_is_a: bool) -> list[ChartPair]:
+        """The end copies of one end chart over the other curve's charts, a corner's cut
+        to its turning fan per piece for sums (:mod:`.fans`)."""
+        out: list[ChartPair] = []
+        by_piece: dict[int, list[Chart]] = {}
+        for chart in others:
+            piece = self._closed_curve_of.get(id(chart), chart.curve)
+            by_piece.setdefault(id(piece), []).append(chart)
+        for group in by_piece.values():
+            closed = self._closed_curve_of.get(id(group[-1]))
+            cut = (fan_charts(end, group, closed) if self.convolution.translates_copies
+                   else None)
+            if cut is None:
+                cut = group
+            else:
+                self.cut_charts.update(id(chart) for chart in cut)
+            out += [(end, c) if end_is_a else (c, end) for c in cut]
         return out
 
     # -- the pieces ---------------------------------------------------------------------
@@ -126,8 +155,8 @@ class Pieces:
     @cached_property
     def _straight(self) -> StraightCopies:
         """The end copies with the straight ones of shared lines merged (sums only)."""
-        ends = [(ea, cb) for ea in end_charts(self.a) for cb in self.charts_b]
-        ends += [(ca, eb) for ca in self.charts_a for eb in end_charts(self.b)]
+        ends = [p for ea in end_charts(self.a) for p in self._copies_of(ea, self.charts_b, True)]
+        ends += [p for eb in end_charts(self.b) for p in self._copies_of(eb, self.charts_a, False)]
         if not self.convolution.translates_copies:
             return StraightCopies(ends, {}, [])
         return straight_copies(ends, self.parallel_pairs)
@@ -178,20 +207,61 @@ class Pieces:
                 if not ca.at_infinity and not cb.at_infinity]
 
     def image_box(self, ca: Chart, cb: Chart) -> Window | None:
-        """Rational bounds of f over the piece's charts (a superset of its part of Γ and
-        of every image point of its pairs), None when a curve is unbounded. Only "cannot
-        meet" is decided with it (locality): a line or a point outside misses the piece."""
+        """Rational bounds of f over the piece's charts (a superset of every image point
+        of its pairs), None when a curve is unbounded. Only "cannot meet" is decided with
+        it (locality): a point outside has no preimage on the piece."""
         key = (id(ca), id(cb))
         if key not in self._boxes:
-            boxes = [self._chart_box(c) for c in (ca, cb)]
-            self._boxes[key] = (None if boxes[0] is None or boxes[1] is None
-                                else self.convolution.image_box(boxes[0], boxes[1]))
+            self._boxes[key] = self._sum_box(self._chart_box(ca), self._chart_box(cb))
         return self._boxes[key]
+
+    def envelope_boxes(self, ca: Chart, cb: Chart) -> list[Window] | None:
+        """Rational boxes whose union holds the piece's part of Γ (J = 0, or the end
+        copy), None when unbounded: the image box, or for a J in one parameter only (a
+        straight piece with another: J = 0 is lines v = const) one box per line, none
+        without a line. A vertical line outside them has no point of the piece's Γ."""
+        key = (id(ca), id(cb))
+        if key not in self._envelope_boxes:
+            lines = None if ca.end or cb.end else self._line_points(ca, cb)
+            if lines is None:
+                box = self.image_box(ca, cb)
+                self._envelope_boxes[key] = None if box is None else [box]
+            else:
+                moving_is_b, points = lines
+                boxes = [self._sum_box(self._chart_box(ca), p) if moving_is_b
+                         else self._sum_box(p, self._chart_box(cb)) for p in points]
+                self._envelope_boxes[key] = (None if any(b is None for b in boxes)
+                                             else [b for b in boxes if b is not None])
+        return self._envelope_boxes[key]
+
+    def _sum_box(self, first: Window | None, second: Window | None) -> Window | None:
+        return (None if first is None or second is None
+                else self.convolution.image_box(first, second))
+
+    def _line_points(self, ca: Chart, cb: Chart) -> tuple[bool, list[Window]] | None:
+        """For a pair whose J depends on one parameter only: whether it is v, and a box
+        of each curve point on a line of J = 0 (at s = ∞ only s = 0 counts); None for
+        other pairs."""
+        jac = self.jacobian(ca, cb)
+        degrees = jac.degrees()
+        for k, chart in ((3, cb), (2, ca)):
+            if degrees[5 - k] != 0 or degrees[k] == 0:  # J in the other parameter too
+                continue
+            line = to_fmpz_poly(content_in(jac, RING_NAMES[k]))
+            roots = ([RealAlgebraic.from_rational(fmpq(0))] if line(0) == 0 else []
+                     ) if chart.at_infinity else real_roots(line, chart.lo, chart.hi)
+            boxes = []
+            with arb_prec(128):
+                for r in roots:
+                    x, y = chart.curve.point_arb(r.refine_bits(64).to_arb(128))
+                    boxes.append((*arb_to_fmpq_interval(x), *arb_to_fmpq_interval(y)))
+            return k == 3, boxes
+        return None
 
     def _chart_box(self, chart: Chart) -> Window | None:
         """Bounds of a chart's curve points: the point of an end chart, the box of the
-        closed curve of a chart at infinity, the piece's box (a restricted chart lies in
-        it), None on the whole line."""
+        closed curve of a chart at infinity, of the chart's range (a restricted chart's is
+        its own), None on the whole line."""
         if chart.end:
             x, y = chart.curve.point(end_value(chart))
             return x, x, y, y
@@ -199,9 +269,12 @@ class Pieces:
         assert curve.domain is not None
         if curve.domain.kind == "line":
             return None
-        if id(curve) not in self._curve_boxes:
-            self._curve_boxes[id(curve)] = curve_box(curve)
-        return self._curve_boxes[id(curve)]
+        own = curve.domain.bounds or (None, None)
+        span = own if chart.at_infinity else (chart.lo, chart.hi)
+        key = (id(curve), *span)
+        if key not in self._curve_boxes:
+            self._curve_boxes[key] = range_box(curve, *span)
+        return self._curve_boxes[key]
 
     @cached_property
     def copy_at(self) -> dict[tuple[int, fmpq | None], Chart]:
@@ -218,10 +291,10 @@ class Pieces:
         return out
 
     @cached_property
-    def smooth_joints(self) -> list[Joint]:
+    def smooth_joints(self) -> Joints:
         """The joints where the tangent is continuous (no corner)."""
-        return [j for j in self.joints
-                if not PiecewiseCurve.is_corner(j[0][0], j[1][0])]
+        return Joints(j for j in self.joints
+                      if not PiecewiseCurve.is_corner(j[0][0], j[1][0]))
 
     def piece_key(self, ca: Chart, cb: Chart) -> tuple:
         """Which curve pieces (or end copy) a chart pair parameterizes: the main chart and

@@ -18,7 +18,7 @@ reports before the records of one point of the plane are merged.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from flint import arb, fmpq
@@ -32,6 +32,7 @@ __all__ = [
     "CharacteristicPoint",
     "FoundPoint",
     "Joint",
+    "Joints",
     "Preimage",
     "distinct_pairs",
     "same_parameters",
@@ -47,6 +48,7 @@ KIND_ORDER = (
     "inflection",
     "endpoint",
     "border",
+    "cut",  # the free end of a phantom stub of a corner copy cut to its fan (not Γ's)
 )
 
 #: Equal points of consecutive pieces of a piecewise curve: ((piece, end), (next, start)).
@@ -143,29 +145,54 @@ class CharacteristicPoint:
         return next((p.side for p in self.preimages if p.side is not None), None)
 
 
-def same_parameters(p: Preimage, q: Preimage, joints: Sequence[Joint] = ()) -> bool:
+class Joints:
+    """The joints of the pieces, indexed by piece: a piece has at most two (its start and
+    its end), so whether two curve points are the two sides of a joint is decided without
+    a pass over all of them (shapes of hundreds of pieces).
+
+    >>> len(Joints([])), list(Joints([]))
+    (0, [])
+    """
+
+    def __init__(self, joints: Iterable[Joint] = ()) -> None:
+        self.pairs: list[Joint] = list(joints)
+        #: per piece (by identity): (its parameter there, the other piece's id, its parameter)
+        self.by_piece: dict[int, list[tuple[fmpq, int, fmpq]]] = {}
+        for (curve_end, end), (curve_start, start) in self.pairs:
+            self.by_piece.setdefault(id(curve_end), []).append((end, id(curve_start), start))
+            self.by_piece.setdefault(id(curve_start), []).append((start, id(curve_end), end))
+
+    def __iter__(self) -> Iterator[Joint]:
+        return iter(self.pairs)
+
+    def __len__(self) -> int:
+        return len(self.pairs)
+
+
+def same_parameters(p: Preimage, q: Preimage, joints: Joints | Sequence[Joint] = ()) -> bool:
     """Whether two preimages are the same pair of curve points: equal parameters of the
     same curve piece (possibly on two pieces of the augmented envelope, an arc of J = 0
     ending on the end copy through it), or the two sides of a joint in ``joints``."""
-    return (_same_curve_point(p.chart_a, p.u, q.chart_a, q.u, joints)
-            and _same_curve_point(p.chart_b, p.v, q.chart_b, q.v, joints))
+    index = joints if isinstance(joints, Joints) else Joints(joints)
+    return (_same_curve_point(p.chart_a, p.u, q.chart_a, q.u, index)
+            and _same_curve_point(p.chart_b, p.v, q.chart_b, q.v, index))
 
 
 def _same_curve_point(c1: Chart, t1: RealAlgebraic, c2: Chart, t2: RealAlgebraic,
-                      joints: Sequence[Joint]) -> bool:
+                      joints: Joints) -> bool:
     if c1.at_infinity == c2.at_infinity and c1.curve == c2.curve and t1 == t2:
         return True
-    for (curve_end, end), (curve_start, start) in joints:
-        for (ca, ta), (cb, tb) in (((c1, t1), (c2, t2)), ((c2, t2), (c1, t1))):
-            if (ca.curve is curve_end and not ca.at_infinity and ta == end
-                    and cb.curve is curve_start and not cb.at_infinity and tb == start):
-                return True
-    return False
+    if c1.at_infinity or c2.at_infinity:
+        return False
+    return any(other == id(c2.curve) and t1 == here and t2 == there
+               for here, other, there in joints.by_piece.get(id(c1.curve), ()))
 
 
-def distinct_pairs(group: list[Preimage], joints: Sequence[Joint] = ()) -> list[Preimage]:
+def distinct_pairs(group: list[Preimage],
+                   joints: Joints | Sequence[Joint] = ()) -> list[Preimage]:
     """The preimages of one point with repeated pairs dropped (a pair can lie on two
     pieces of the augmented envelope, or on both sides of a joint)."""
+    joints = joints if isinstance(joints, Joints) else Joints(joints)
     distinct: list[Preimage] = []
     for p in group:
         if not any(same_parameters(p, q, joints) for q in distinct):

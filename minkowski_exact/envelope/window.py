@@ -22,12 +22,12 @@ from flint import arb, fmpq, fmpz_mpoly
 from ..algebra.polys import arb_prec, arb_to_fmpq_interval, to_fmpz_poly
 from ..algebra.real_algebraic import real_roots
 from ..convolution import Convolution
-from ..curves import Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
+from ..curves import Curve, Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
 from ..errors import NonGenericError, WindowError
 from ..frame import IDENTITY, Rotation
 
 __all__ = ["SIDES", "SweepWindow", "Window", "curve_box", "default_window", "image_box",
-           "is_bounded", "parse_window"]
+           "is_bounded", "parse_window", "range_box"]
 
 #: (xmin, xmax, ymin, ymax), exact rationals with xmin < xmax and ymin < ymax.
 Window = tuple[fmpq, fmpq, fmpq, fmpq]
@@ -218,12 +218,22 @@ def curve_box(curve: Operand) -> Window:
         boxes = [curve_box(piece) for piece in curve_pieces(curve)]
         return (min(b[0] for b in boxes), max(b[1] for b in boxes),
                 min(b[2] for b in boxes), max(b[3] for b in boxes))
-    dx, dy, _ = curve.derivative()
     assert curve.domain is not None  # set when a Curve is constructed
     lo, hi = curve.domain.bounds or (None, None)
+    return range_box(curve, lo, hi)
+
+
+def range_box(curve: Curve, lo: fmpq | None, hi: fmpq | None) -> Window:
+    """Rational bounds of a closed curve (lo, hi None) or of its points with lo <= t <= hi.
+
+    >>> from minkowski_exact.curves import Curve
+    >>> range_box(Curve.circle(1), fmpq(0), fmpq(1))[:2]  # the quarter from (1, 0) to (0, 1)
+    (0, 1)
+    """
+    dx, dy, _ = curve.derivative()
     out = []
     for num, coord in ((dx, 0), (dy, 1)):
-        if curve.domain.kind == "arc":
+        if lo is not None:
             values = [arb(curve.point(end)[coord]) for end in (lo, hi)]
         else:
             values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]

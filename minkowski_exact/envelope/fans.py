@@ -1,0 +1,163 @@
+"""Corner copies cut to their turning fans.
+
+The end copy of a corner P of one curve over a curved piece β of the other changes the
+degree only where β's tangent lies strictly between the corner's two tangents, or their
+opposites (:meth:`minkowski_exact.degree.Degrees._end_copy_crossing`: ±2 there, 0
+elsewhere). The rest is a phantom: no envelope, the same degree on both sides. Whole
+phantom copies make the arrangement grow with the square of the corners — each corner's
+copy of a pen meets its neighbours' copies, an n-gon ⊕ a circle had n whole circles — so
+:func:`fan_charts` keeps, for one corner and one piece, the parameter intervals of the fan
+only, each extended by a short rational stub past the fan's boundary (chart ranges are
+rational; the boundary is a root of β' × t, in general irrational). The stubs are phantom
+arcs with a free end (kind ``cut``, no characteristic point of Γ); the dropped parts are
+no arcs at all, so a face sample may land on one: :class:`~minkowski_exact.degree.Degrees`
+then takes another sample.
+
+For a closed piece the parameter runs over the circle ℝ ∪ {∞}; a copy with a fan
+interval through t = ∞ stays whole (of a circle pen, the copies of two corners: the outer
+and the inner fan that hold the angle of t = ∞).
+
+>>> from minkowski_exact.curves import Curve, PiecewiseCurve
+>>> from minkowski_exact.convolution import charts, end_charts
+>>> square = PiecewiseCurve.parse("t, t/3; t in [0, 1] | 1 - t/3, 1/3 + t; t in [0, 1] | "
+...                               "2/3 - t, 4/3 - t/3; t in [0, 1] | -1/3 + t/3, 1 - t; "
+...                               "t in [0, 1]")
+>>> circle = Curve.circle(fmpq(1, 5))
+>>> cuts = [fan_charts(c, charts(circle), circle) for c in end_charts(square)]
+>>> # two quarter arcs each with their stubs, or the whole copy (a fan holds t = ∞)
+>>> [None if cut is None else len(cut) for cut in cuts]
+[None, 2, None, 2]
+"""
+
+from __future__ import annotations
+
+import itertools
+
+from flint import fmpq
+
+from ..algebra.real_algebraic import RealAlgebraic, rational_between, real_roots
+from ..convolution import Chart
+from ..curves import Curve, arc_ends
+from .collinear import is_straight
+
+__all__ = ["fan_charts"]
+
+#: A stub reaches about 2^-STUB_BITS of the way from the fan's boundary to the next root.
+STUB_BITS = 8
+
+
+def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list[Chart] | None:
+    """The charts of the moving piece (its main chart, and the one at infinity of a
+    closed curve ``closed``) cut to the turning fan of the ``corner`` end chart: new
+    charts over the fan intervals plus stubs (an empty list: the copy is all phantom), or
+    None when the copy stays as it is (no corner, a straight or unbounded piece, a fan
+    boundary at t = ∞ or a fan interval through it)."""
+    main = next(c for c in moving if not c.at_infinity)
+    curve = main.curve
+    assert curve.domain is not None
+    if corner.joint is None or is_straight(curve) or curve.domain.kind == "line":
+        return None
+    following, start = corner.joint
+    assert corner.lo is not None
+    sides = (_tangent(corner.curve, corner.lo), _tangent(following, start))
+    dx, dy = curve.tangent()
+    crosses = [dx * t[1] - dy * t[0] for t in sides]
+    if any(g.is_zero() for g in crosses):
+        return None
+
+    def in_fan(t: fmpq) -> bool:  # the two sides' signs differ: Δ = ±2
+        return (crosses[0](t) > 0) != (crosses[1](t) > 0)
+
+    product = crosses[0] * crosses[1]
+    if curve.domain.kind == "arc":
+        lo, hi = arc_ends(curve)
+        roots = real_roots(product, lo, hi, lo_open=True, hi_open=True)
+        return _arc_runs(curve, lo, hi, roots, in_fan)
+    assert closed is not None
+    at_infinity = _tangent(closed.chart_at_infinity(), fmpq(0))
+    if any(t[0] * at_infinity[1] - t[1] * at_infinity[0] == 0 for t in sides):
+        return None
+    return _closed_runs(curve, real_roots(product), in_fan)
+
+
+def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],
+              in_fan) -> list[Chart]:
+    """The fan runs of a bounded piece: maximal unions of fan intervals between roots."""
+    ends: list[RealAlgebraic | fmpq] = [lo, *roots, hi]
+    fan = [in_fan(rational_between(a, b)) for a, b in itertools.pairwise(ends)]
+    out = []
+    k = 0
+    while k < len(fan):
+        if not fan[k]:
+            k += 1
+            continue
+        first = k
+        while k + 1 < len(fan) and fan[k + 1]:
+            k += 1
+        a = lo if first == 0 else _toward(ends[first], ends[first - 1], below=True)
+        b = hi if k == len(fan) - 1 else _toward(ends[k + 1], ends[k + 2], below=False)
+        out.append(Chart(curve, a, b))
+        k += 1
+    return out
+
+
+def _closed_runs(curve: Curve, roots: list[RealAlgebraic], in_fan) -> list[Chart] | None:
+    """The fan runs of a closed piece, on the circle of parameters ℝ ∪ {∞}."""
+    if not roots:
+        return [] if not in_fan(fmpq(0)) else None
+    n = len(roots)
+    # interval k runs from roots[k] up to roots[k + 1]; the last one through t = ∞
+    samples = [rational_between(roots[k], roots[k + 1]) for k in range(n - 1)]
+    samples.append(fmpq(roots[-1].hi) + 1)
+    fan = [in_fan(t) for t in samples]
+    if all(fan):
+        return None
+    out = []
+    # start after a phantom interval so that no run is cut in two by the wrap
+    first = next(k for k in range(n) if not fan[k]) + 1
+    k = 0
+    while k < n:
+        i = (first + k) % n
+        if not fan[i]:
+            k += 1
+            continue
+        j = k
+        while j + 1 < n and fan[(first + j + 1) % n]:
+            j += 1
+        start, end = (first + k) % n, (first + j + 1) % n  # the run's first and last roots
+        # stubs down from the first root and up from the last (towards ∓∞ past the ends)
+        a = _toward(roots[start], roots[start - 1] if start > 0 else None, below=True)
+        b = _toward(roots[end], roots[end + 1] if end + 1 < n else None, below=False)
+        if any((first + m) % n == n - 1 for m in range(k, j + 1)):
+            # Through t = ∞: a chart s = -1/t would hold it, but its pairs would not be
+            # the same pairs as the main chart's (where arcs of J = 0 end on the copy).
+            return None
+        out.append(Chart(curve, a, b))
+        k = j + 1
+    return out
+
+
+def _toward(r: RealAlgebraic | fmpq, other: RealAlgebraic | fmpq | None,
+            below: bool) -> fmpq:
+    """A rational past the root r (below or above it), about 2^-STUB_BITS of the way to
+    the next root ``other`` on that side (None: none up to ∓∞): the end of a stub past a
+    fan's boundary, short but a definite distance from it (so that the boundary, where an
+    arc of J = 0 ends tangent to the copy, and the stub's end separate at low precision)."""
+    if other is None:
+        bound = r if not isinstance(r, RealAlgebraic) else (r.lo if below else r.hi)
+        q = bound - 1 if below else bound + 1
+    else:
+        q = rational_between(other, r) if below else rational_between(r, other)
+    exact = r.as_rational() if isinstance(r, RealAlgebraic) else r
+    if exact is None:  # irrational: its interval well inside (q, r], then a step past it
+        assert isinstance(r, RealAlgebraic)
+        r.refine(abs(q - (r.lo if below else r.hi)) / 2 ** (STUB_BITS + 1))
+        exact = r.lo if below else r.hi
+    return exact + (q - exact) / 2**STUB_BITS
+
+
+def _tangent(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
+    """A positive multiple of the curve's derivative at t (exact)."""
+    dx, dy = curve.tangent()
+    return fmpq(dx(t)), fmpq(dy(t))
+
