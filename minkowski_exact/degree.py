@@ -79,7 +79,10 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     if envelope.on_parallel_sum((x0, y0)):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the sum of two parallel "
                               "straight pieces (a segment of pairs: no finite degree)")
-    on_implicit = substitute(substitute(envelope.implicit_equation(), "x", x0), "y", y0)
+    # F(z) = 0 iff one of its factors vanishes at z (F itself, their product, is large
+    # for shapes of many pieces)
+    on_implicit = any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
+                      for f in envelope.implicit.factors)
     found: list[Preimage] = []
     for ca, cb in envelope.pairs_near((x0, y0)):
         nx, ny, den = envelope.map(ca, cb)
@@ -90,13 +93,13 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
         except NonGenericError as exc:
             # Off Γ the map f is a local diffeomorphism at every preimage, so the system
             # has simple solutions only; a multiple one means z is a singular value.
-            if on_implicit.is_zero():
+            if on_implicit:
                 raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from exc
             raise
         if any(envelope.at_range_end(p) for p in pairs):
             raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on an end copy of the envelope")
         found += pairs
-    if on_implicit.is_zero() and _on_envelope(envelope, x0, y0):
+    if on_implicit and _on_envelope(envelope, x0, y0):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope")
     # A joint of a piecewise curve is the end of one piece and the start of the next: one
     # curve point, counted once.

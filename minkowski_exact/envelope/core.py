@@ -76,7 +76,8 @@ class Envelope:
 
     * the data: :attr:`a`, :attr:`b`, :attr:`window`, :attr:`convolution`,
       :attr:`prec_cap`, :attr:`charts_a`, :attr:`charts_b`, :attr:`chart_pairs`,
-      :attr:`joints`, :meth:`map`, :meth:`jacobian`, :meth:`implicit_equation`,
+      :attr:`joints`, :meth:`map`, :meth:`jacobian`, :meth:`implicit_equation` (its
+      factors in :attr:`implicit`),
       :meth:`image_box`;
     * points and lines: :meth:`characteristic_points` (:meth:`points_for_axes` for a
       user in another frame), :meth:`critical_preimages`,
