@@ -10,10 +10,14 @@ pair of edges, in Fractions).
 
 from __future__ import annotations
 
+import functools
+import math
 from fractions import Fraction
 
 import pyclipper
 import pytest
+import shapely.geometry
+import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -157,3 +161,56 @@ def test_staircase_plus_rectangle_matches_pyclipper(stairs, w, h):
     area, outer, holes = clipper_sum(stairs, rectangle)
     assert region_parts(region) == (outer, holes) == (1, 0)
     assert region.area == pytest.approx(area, abs=1e-9)
+
+
+def rational_ngon(n: int) -> list[tuple[Fraction, Fraction]]:
+    """n rational points of the unit circle ((1 - t², 2t)/(1 + t²)), in order: a convex
+    polygon with no two parallel edges for the n used here."""
+    points = []
+    for k in range(n):
+        t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(50)
+        points.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+    return points
+
+
+def circle_pairs(polygon, r: Fraction, z) -> int:
+    """The pairs (edge point, circle point) with a + b = z, exactly: per edge the roots
+    u in [0, 1) of |z − a(u)|² = r² (SymPy counts the real roots of the quadratic)."""
+    u = sympy.Symbol("u")
+    count = 0
+    for (x0, y0), (x1, y1) in zip(polygon, polygon[1:] + polygon[:1], strict=True):
+        px = sympy.Rational(z[0]) - (x0 + (x1 - x0) * u)
+        py = sympy.Rational(z[1]) - (y0 + (y1 - y0) * u)
+        poly = sympy.Poly(sympy.expand(px**2 + py**2 - r**2), u)
+        count += poly.count_roots(0, 1) - (poly.eval(1) == 0)
+    return count
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.fractions(-3, 3, max_denominator=64), st.fractions(-3, 3, max_denominator=64))
+def test_ngon_plus_circle_degrees_with_corner_copies_cut_to_their_fans(x, y):
+    """A 12-gon ⊕ a circle of radius 1/5: the corners' copies of the circle keep only
+    their turning fans (and short stubs); the degree at any point off Γ is still the exact
+    count of the pairs a + b = z (SymPy), and the filled sum is area + perimeter·r + πr²."""
+    polygon = rational_ngon(12)
+    s = ngon_sum()  # one analysis for every example
+    try:
+        degree = s.degree_at((x, y))
+    except OnEnvelopeError:
+        return
+    assert degree == circle_pairs(polygon, Fraction(1, 5), (x, y))
+
+
+@functools.cache
+def ngon_sum():
+    return minkowski_sum(polygon_spec(rational_ngon(12)), "cos(t)/5, sin(t)/5")
+
+
+def test_ngon_plus_disk_filled_area_closed_form():
+    polygon = rational_ngon(12)
+    region = minkowski_sum(polygon_spec(polygon), "cos(t)/5, sin(t)/5", filled=True).region(
+        TOL)
+    area = shapely.geometry.Polygon([(float(x), float(y)) for x, y in polygon])
+    expected = area.area + area.length / 5 + math.pi / 25
+    assert region.geom_type == "Polygon" and not region.interiors
+    assert abs(region.area - expected) <= 4 * TOL * region.length
