@@ -10,8 +10,10 @@ same line — and those overlap each other and the copies of other corners that 
 be collinear (the teeth of a comb), which the sweep cannot take (two arcs on one set of
 points). :func:`straight_copies` replaces the straight copies of every line that carries
 several (or a parallel sum) by disjoint ones, each a piece of one copy over a sub-range,
-with the sum of the degree changes of all the copies over it (zero where they cancel:
-then it is a phantom arc, kept so that face samples never land on it).
+with the sum of the degree changes of all the copies over it. Where that sum is zero, and
+for a lone straight copy outside its corner's fan (its change is constant along it), there
+is no arc at all: a phantom changes no degree, and a face sample that lands on it is
+replaced (:class:`~minkowski_exact.degree.Degrees`).
 
 The degree change of one straight copy P + β(v) (P an end of a piece of the other curve,
 β straight with tangent m) crossing its line along the normal N is the end-copy rule of
@@ -34,10 +36,10 @@ cycle by slope, for polygons only); the data here are exact rationals throughout
 >>> pieces = Pieces(square, square, MinkowskiSum())
 >>> len(pieces.parallel_pairs), len(pieces.parallel_sums)  # each side with two sides
 (8, 8)
->>> # the four sides of the sum, each in two halves (±2 upwards), and the two middle
->>> # lines (phantoms: the copies there cancel)
+>>> # the four sides of the sum, each in two halves (±2 upwards); on the two middle
+>>> # lines the copies cancel: no arc
 >>> sorted(pieces.straight_crossing(*p) for p in pieces.end_copies)
-[-2, -2, -2, -2, 0, 0, 0, 0, 2, 2, 2, 2]
+[-2, -2, -2, -2, 2, 2, 2, 2]
 """
 
 from __future__ import annotations
@@ -168,7 +170,8 @@ def straight_copies(end_copies: Sequence[ChartPair],
     for line in by_line.keys() | sums_on.keys():
         copies = by_line.get(line, [])
         if len(copies) == 1 and line not in sums_on:
-            kept.append(copies[0].piece)
+            if copies[0].change != 0:  # a straight phantom (outside its fan) is dropped
+                kept.append(copies[0].piece)
             continue
         if line.direction[0] == 0:
             raise NonGenericError("straight copies of the envelope are vertical", hint=TURN_HINT)
@@ -213,7 +216,8 @@ def _merge_line(line: Line, copies: list[_Copy],
             last.hi = hi
         else:
             runs.append(_Run(over[0] if last is None else last.copy, lo, hi, change))
-    return [(_restricted(run.copy, line, run.lo, run.hi), run.change) for run in runs]
+    return [(_restricted(run.copy, line, run.lo, run.hi), run.change) for run in runs
+            if run.change != 0]  # where the copies cancel there is no arc
 
 
 def _restricted(copy: _Copy, line: Line, lo: fmpq, hi: fmpq) -> ChartPair:
