@@ -41,10 +41,6 @@ class PolygonCase:
     b: list[Point]
     note: str = ""
 
-    def spec(self, points: list[Point]) -> str:
-        """The polygon as a piecewise spec of segments (t in [0, 1] each)."""
-        return " | ".join(f"{x0} + ({x1 - x0})*t, {y0} + ({y1 - y0})*t; t in [0, 1]"
-                          for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True))
 
 
 def _rectangle(w: int, h: int, x: int = 0, y: int = 0) -> list[Point]:
@@ -149,6 +145,7 @@ def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
     """Time the filled sum on ``case`` ``repeat`` times (fresh object, caches emptied)."""
     from benchmarks.runner import _clear_caches
     from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve
     from minkowski_exact.errors import MinkowskiError
 
     runs = []
@@ -157,7 +154,8 @@ def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
         _clear_caches()
         start, cpu = time.perf_counter(), time.process_time()
         try:
-            s = minkowski_sum(case.spec(case.a), case.spec(case.b), filled=True)
+            s = minkowski_sum(PiecewiseCurve.polygon(case.a), PiecewiseCurve.polygon(case.b),
+                              filled=True)
             region = s.region(TOL)
         except MinkowskiError as exc:
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300]}

@@ -810,6 +810,19 @@ class PiecewiseCurve:
         """
         return cls(tuple(Curve.parse(piece) for piece in spec.split("|")))
 
+    @classmethod
+    def polygon(cls, points: Sequence[tuple[ExactNumber, ExactNumber]]) -> PiecewiseCurve:
+        """The closed polygon through the points (exact rationals), one straight piece of
+        degree 1 on t in [0, 1] per edge.
+
+        >>> square = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+        >>> len(square.pieces), square.is_closed, square.pieces[1].point(fmpq(1, 2))
+        (4, True, (1, 1/2))
+        """
+        ring = [(to_fmpq(x), to_fmpq(y)) for x, y in points]
+        return cls(tuple(Curve.bezier([p, q]) for p, q in zip(ring, ring[1:] + ring[:1],
+                                                               strict=True)))
+
     @property
     def is_closed(self) -> bool:
         """Whether the last piece ends exactly where the first begins."""

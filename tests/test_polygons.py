@@ -21,6 +21,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from benchmarks.ngon_scaling import rational_ngon
 from minkowski_exact import minkowski_sum
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
 from tests.test_shapes import polygon_spec
@@ -161,16 +162,6 @@ def test_staircase_plus_rectangle_matches_pyclipper(stairs, w, h):
     area, outer, holes = clipper_sum(stairs, rectangle)
     assert region_parts(region) == (outer, holes) == (1, 0)
     assert region.area == pytest.approx(area, abs=1e-9)
-
-
-def rational_ngon(n: int) -> list[tuple[Fraction, Fraction]]:
-    """n rational points of the unit circle ((1 - t², 2t)/(1 + t²)), in order: a convex
-    polygon with no two parallel edges for the n used here."""
-    points = []
-    for k in range(n):
-        t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(50)
-        points.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
-    return points
 
 
 def circle_pairs(polygon, r: Fraction, z) -> int:
