@@ -311,7 +311,7 @@ class MinkowskiSumAnalysis:
         """All characteristic points of Γ in the window, certified and merged by point;
         turning points are relative to the user's axes (the sweep's own vertices at the
         ends of cut corner copies, kind ``cut``, are no points of Γ: left out)."""
-        return [p for p in self.envelope.points_for_axes(self.frame) if p.kind != "cut"]
+        return self.envelope.points_of_gamma(self.frame)
 
     @_limited
     def implicit_equation(self) -> fmpz_mpoly:
@@ -425,7 +425,7 @@ class MinkowskiSumAnalysis:
                                     f"{self.b.as_sympy()}")
         # the points in this frame directly: a nested public call could turn the frame
         return plot(self.degrees, out, cache=self.polylines, membership=self.membership,
-                    points=self.envelope.points_for_axes(self.frame), **options)
+                    points=self.envelope.points_of_gamma(self.frame), **options)
 
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
@@ -472,7 +472,7 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         """The ``offset --json`` document (:func:`~minkowski_exact.serialize.offset_document`)."""
         degrees = self.degrees
         return offset_document(degrees, [self.side(a) for a in degrees.sweep.arcs],
-                               self.envelope.points_for_axes(self.frame), digits, self.frame)
+                               self.envelope.points_of_gamma(self.frame), digits, self.frame)
 
     def untrimmed(self, tol: float = 1e-6) -> list[tuple[int, Polyline]]:
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""

@@ -23,6 +23,7 @@ from hypothesis import strategies as st
 
 from benchmarks.ngon_scaling import rational_ngon
 from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
 from tests.test_shapes import polygon_spec
 
@@ -205,3 +206,19 @@ def test_ngon_plus_disk_filled_area_closed_form():
     expected = area.area + area.length / 5 + math.pi / 25
     assert region.geom_type == "Polygon" and not region.interiors
     assert abs(region.area - expected) <= 4 * TOL * region.length
+
+
+def test_regression_plot_and_offset_json_with_cut_corner_copies(tmp_path):
+    """From the review: the free ends of the phantom stubs of cut corner copies (kind
+    ``cut``, sweep vertices only) reached the plot (no marker for them: KeyError) and the
+    offset JSON; they are no characteristic points of Γ."""
+    from minkowski_exact import offset
+
+    square = PiecewiseCurve.polygon([(0, 0), (3, 1), (2, 4), (-1, 3)])
+    s = minkowski_sum(square, "cos(t)/5, sin(t)/5")
+    assert s.envelope.pieces.cut_charts  # the corners' copies are cut
+    s.plot(tmp_path / "cut.png")
+    assert (tmp_path / "cut.png").stat().st_size > 0
+    assert all(p.kind != "cut" for p in s.characteristic_points())
+    points = offset(square, "1/5").offset_json()["points"]
+    assert points and all(p["kind"] != "cut" for p in points)
