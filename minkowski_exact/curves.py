@@ -632,6 +632,15 @@ class Curve:
         dX, dY, _ = self.derivative()
         return dX, dY
 
+    def tangent_at(self, t: fmpq) -> tuple[fmpq, fmpq]:
+        """A positive multiple of alpha'(t), exactly (the derivative's numerators; W² > 0).
+
+        >>> Curve.circle().tangent_at(fmpq(0))
+        (0, 2)
+        """
+        dx, dy = self.tangent()
+        return fmpq(dx(t)), fmpq(dy(t))
+
     def speed_squared(self) -> fmpq_poly:
         """``S = dX² + dY²`` so that ``|alpha'|² = S/W⁴`` (positive on the domain).
 
@@ -794,7 +803,7 @@ class PiecewiseCurve:
                     f"piece {k + 1} ends at {first.point(end)} but the next one starts at "
                     f"{second.point(start)}: pieces must join exactly"
                 )
-            (ax, ay), (bx, by) = _tangent_at(first, end), _tangent_at(second, start)
+            (ax, ay), (bx, by) = first.tangent_at(end), second.tangent_at(start)
             if ax * by - ay * bx == 0 and ax * bx + ay * by < 0:
                 raise RegularityError(
                     f"the curve turns back at the joint {first.point(end)} (the tangent "
@@ -846,8 +855,8 @@ class PiecewiseCurve:
         >>> PiecewiseCurve.is_corner(a, b)
         True
         """
-        (ax, ay), (bx, by) = (_tangent_at(first, arc_ends(first)[1]),
-                              _tangent_at(second, arc_ends(second)[0]))
+        (ax, ay), (bx, by) = (first.tangent_at(arc_ends(first)[1]),
+                              second.tangent_at(arc_ends(second)[0]))
         return ax * by - ay * bx != 0
 
     @property
@@ -990,12 +999,6 @@ def arc_ends(curve: Curve) -> tuple[fmpq, fmpq]:
     """
     assert curve.domain is not None and curve.domain.bounds is not None  # an arc
     return curve.domain.bounds
-
-
-def _tangent_at(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
-    """A positive multiple of alpha'(t) (the derivative numerators; W² > 0)."""
-    dx, dy, _ = curve.derivative()
-    return dx(t), dy(t)
 
 
 # --- building from SymPy expressions (Curve.from_sympy) ------------------------------

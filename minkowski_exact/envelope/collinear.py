@@ -143,7 +143,7 @@ def parallel(a: Curve, b: Curve) -> bool:
     """Whether two pieces are straight and parallel (J vanishes on their whole pair)."""
     if not (is_straight(a) and is_straight(b)):
         return False
-    (ax, ay), (bx, by) = _tangent(a, arc_ends(a)[0]), _tangent(b, arc_ends(b)[0])
+    (ax, ay), (bx, by) = a.tangent_at(arc_ends(a)[0]), b.tangent_at(arc_ends(b)[0])
     return ax * by - ay * bx == 0
 
 
@@ -211,7 +211,8 @@ def _merge_line(line: Line, copies: list[_Copy],
                     "not supported yet")
             continue
         change = sum(c.change for c in over)
-        last = runs[-1] if runs and runs[-1].hi == lo and runs[-1].copy in over else None
+        last = (runs[-1] if runs and runs[-1].hi == lo
+                and any(c is runs[-1].copy for c in over) else None)
         if last is not None and last.change == change:
             last.hi = hi
         else:
@@ -254,7 +255,7 @@ def _straight_copy(piece: ChartPair) -> _Copy | None:
         return None
     assert moving.lo is not None and moving.hi is not None  # a straight piece is an arc
     point = fixed.curve.point(fixed.lo)
-    tangent = _tangent(moving.curve, moving.lo)
+    tangent = moving.curve.tangent_at(moving.lo)
     ends = [_plus(point, moving.curve.point(t)) for t in (moving.lo, moving.hi)]
     line = Line.through(ends[0], tangent)
     s0, s1 = sorted(line.coordinate(e) for e in ends)
@@ -270,7 +271,7 @@ def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
         sides.append((*fixed.joint, 1))
     total = 0
     for curve, t, lower in sides:
-        side = _tangent(curve, t)
+        side = curve.tangent_at(t)
         cross = tangent[0] * side[1] - tangent[1] * side[0]
         if cross == 0 and not is_straight(curve):
             raise UnsupportedError(
@@ -283,15 +284,9 @@ def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
 def _parallel_sum(a: Curve, b: Curve) -> Segment:
     """The sum of two parallel straight pieces: a segment on their common line."""
     points = [_plus(a.point(s), b.point(t)) for s in arc_ends(a) for t in arc_ends(b)]
-    line = Line.through(points[0], _tangent(a, arc_ends(a)[0]))
+    line = Line.through(points[0], a.tangent_at(arc_ends(a)[0]))
     coords = [line.coordinate(p) for p in points]
     return Segment(line, min(coords), max(coords))
-
-
-def _tangent(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
-    """A positive multiple of the curve's derivative at t (exact, non-zero: regular)."""
-    dx, dy = curve.tangent()
-    return fmpq(dx(t)), fmpq(dy(t))
 
 
 def _plus(p: tuple[fmpq, fmpq], q: tuple[fmpq, fmpq]) -> tuple[fmpq, fmpq]:

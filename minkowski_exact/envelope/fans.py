@@ -59,7 +59,7 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list
         return None
     following, start = corner.joint
     assert corner.lo is not None
-    sides = (_tangent(corner.curve, corner.lo), _tangent(following, start))
+    sides = (corner.curve.tangent_at(corner.lo), following.tangent_at(start))
     dx, dy = curve.tangent()
     crosses = [dx * t[1] - dy * t[0] for t in sides]
     if any(g.is_zero() for g in crosses):
@@ -74,7 +74,7 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list
         roots = real_roots(product, lo, hi, lo_open=True, hi_open=True)
         return _arc_runs(curve, lo, hi, roots, in_fan)
     assert closed is not None
-    at_infinity = _tangent(closed.chart_at_infinity(), fmpq(0))
+    at_infinity = closed.chart_at_infinity().tangent_at(fmpq(0))
     if any(t[0] * at_infinity[1] - t[1] * at_infinity[0] == 0 for t in sides):
         return None
     return _closed_runs(curve, real_roots(product), in_fan)
@@ -155,9 +155,4 @@ def _toward(r: RealAlgebraic | fmpq, other: RealAlgebraic | fmpq | None,
         exact = r.lo if below else r.hi
     return exact + (q - exact) / 2**STUB_BITS
 
-
-def _tangent(curve: Curve, t: fmpq) -> tuple[fmpq, fmpq]:
-    """A positive multiple of the curve's derivative at t (exact)."""
-    dx, dy = curve.tangent()
-    return fmpq(dx(t)), fmpq(dy(t))
 

@@ -13,7 +13,7 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 >>> from .implicit import implicit_equation
 >>> pieces = Pieces(Curve.circle(1), Curve.circle(fmpq(1, 2)), MinkowskiSum())
 >>> geometry = LocalGeometry(pieces)
->>> from .window import SweepWindow, Window
+>>> from .window import SweepWindow
 >>> lines = CandidateLines(implicit_equation(pieces, geometry), pieces, geometry,
 ...                        SweepWindow((fmpq(-3), fmpq(3), fmpq(-3), fmpq(3))))
 >>> sorted(str(r.as_rational()) for r in lines.line_roots)   # x = ±1/2, ±3/2

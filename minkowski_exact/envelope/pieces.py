@@ -101,8 +101,7 @@ class Pieces:
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._curve_boxes: dict[tuple, Window] = {}
-        #: the charts of corner copies cut to their turning fans (their ends are cuts)
-        self.cut_charts: set[int] = set()
+        self._cut_charts: set[int] = set()
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -122,13 +121,13 @@ class Pieces:
             piece = self._closed_curve_of.get(id(chart), chart.curve)
             by_piece.setdefault(id(piece), []).append(chart)
         for group in by_piece.values():
-            closed = self._closed_curve_of.get(id(group[-1]))
+            closed = next((self._closed_curve_of[id(c)] for c in group if c.at_infinity), None)
             cut = (fan_charts(end, group, closed) if self.convolution.translates_copies
                    else None)
             if cut is None:
                 cut = group
             else:
-                self.cut_charts.update(id(chart) for chart in cut)
+                self._cut_charts.update(id(chart) for chart in cut)
             out += [(end, c) if end_is_a else (c, end) for c in cut]
         return out
 
@@ -167,6 +166,13 @@ class Pieces:
         charts (curve u = end or v = end: the end copies); the straight copies of a line
         that carries several are replaced by disjoint ones (:mod:`.collinear`)."""
         return self._straight.pieces
+
+    @property
+    def cut_charts(self) -> set[int]:
+        """The charts (by identity) of the corner copies cut to their turning fans: their
+        ends are cuts, not points of Γ (made with the end copies)."""
+        _ = self._straight  # the copies are cut when the end copies are made
+        return self._cut_charts
 
     @property
     def parallel_sums(self) -> list[Segment]:
@@ -227,8 +233,8 @@ class Pieces:
                 box = self.image_box(ca, cb)
                 self._envelope_boxes[key] = None if box is None else [box]
             else:
-                moving_is_b, points = lines
-                boxes = [self._sum_box(self._chart_box(ca), p) if moving_is_b
+                lines_in_v, points = lines
+                boxes = [self._sum_box(self._chart_box(ca), p) if lines_in_v
                          else self._sum_box(p, self._chart_box(cb)) for p in points]
                 self._envelope_boxes[key] = (None if any(b is None for b in boxes)
                                              else [b for b in boxes if b is not None])
@@ -239,9 +245,9 @@ class Pieces:
                 else self.convolution.image_box(first, second))
 
     def _line_points(self, ca: Chart, cb: Chart) -> tuple[bool, list[Window]] | None:
-        """For a pair whose J depends on one parameter only: whether it is v, and a box
-        of each curve point on a line of J = 0 (at s = ∞ only s = 0 counts); None for
-        other pairs."""
+        """For a pair whose J depends on one parameter only: whether it is v (the lines
+        are v = const), and a box of that curve's point on each line of J = 0 (at s = ∞
+        only s = 0 counts); None for other pairs."""
         jac = self.jacobian(ca, cb)
         degrees = jac.degrees()
         for k, chart in ((3, cb), (2, ca)):

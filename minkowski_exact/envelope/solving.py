@@ -129,10 +129,9 @@ class SortedRoots:
     ['0', '1']
     """
 
-    def __init__(self, roots: Sequence[RealAlgebraic],
-                 extra: Sequence[RealAlgebraic] = ()) -> None:
+    def __init__(self, roots: Sequence[RealAlgebraic]) -> None:
         self.roots = sorted(roots, key=functools.cmp_to_key(RealAlgebraic.compare))
-        self.extra = list(extra)
+        self.extra: list[RealAlgebraic] = []
 
     def plus(self, extra: Sequence[RealAlgebraic]) -> SortedRoots:
         """These numbers and ``extra`` (not sorted: a few)."""
@@ -143,7 +142,9 @@ class SortedRoots:
     def near(self, ball: arb, bits: int) -> list[RealAlgebraic]:
         """The sorted numbers within 2^(1 - bits) of the ball — every one whose isolating
         interval, once refined to width 2^-bits, can meet it (exact comparisons) — and
-        the extra ones."""
+        the extra ones (all of them for a ball that is not finite)."""
+        if not ball.is_finite():
+            return [*self.roots, *self.extra]
         lo, hi = arb_to_fmpq_interval(ball)
         margin = fmpq(1, 2 ** max(bits - 1, 0))
         start = bisect.bisect_left(self.roots, lo - margin)
