@@ -197,7 +197,8 @@ def _merge_line(line: Line, copies: list[_Copy],
                 sums: list[Segment]) -> list[tuple[ChartPair, int]]:
     """Disjoint pieces covering the copies of one line, each with the sum of the changes
     along N of the copies over it: one elementary interval between consecutive ends after
-    another, a run kept on one copy while it covers and the sum stays."""
+    another, a run kept on one copy while it covers and the sum stays (a new run on the
+    copy that reaches farthest)."""
     ends = sorted({e for c in copies for e in (c.segment.lo, c.segment.hi)}
                   | {e for s in sums for e in (s.lo, s.hi)})
     runs: list[_Run] = []
@@ -216,7 +217,9 @@ def _merge_line(line: Line, copies: list[_Copy],
         if last is not None and last.change == change:
             last.hi = hi
         else:
-            runs.append(_Run(over[0] if last is None else last.copy, lo, hi, change))
+            # a new carrier reaches farthest: fewest switches (each a vertex of the sweep)
+            carrier = max(over, key=lambda c: c.segment.hi) if last is None else last.copy
+            runs.append(_Run(carrier, lo, hi, change))
     return [(_restricted(run.copy, line, run.lo, run.hi), run.change) for run in runs
             if run.change != 0]  # where the copies cancel there is no arc
 
