@@ -517,8 +517,9 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
                    help="the first operand: the contours of a character in a TrueType or "
                    "OpenType font (em scaled to 1)")
     p.add_argument("--svg", metavar="FILE[#ID]",
-                   help="the first operand: the paths, rectangles, polygons, circles and "
-                   "ellipses of an SVG file (or of its element ID), exactly, y down")
+                   help="the first operand: the paths (arcs too), rectangles (rounded too), "
+                   "polygons, circles and ellipses of an SVG file (or of its element ID), "
+                   "exactly, y down")
     p.add_argument("--product", action="store_true",
                    help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
                    "instead of the sum")
