@@ -192,7 +192,7 @@ def test_filled_needs_closed_contours_a_sum_and_a_known_rule():
 @pytest.mark.slow
 def test_glyph_of_three_contours_plus_circle():
     """'B' of DejaVu Sans (outer contour and two counters) ⊕ circle of radius 1/50: three
-    tubes, each with one hole, the area pyclipper's within 1e-3 (about 90 s: ``-m slow``)."""
+    tubes, each with one hole, the area pyclipper's within 1e-3 (about 25 s: ``-m slow``)."""
     s = minkowski_sum(glyph_shape("B"), PEN)
     region = s.region(TOL)
     area, outer, holes = clipper_tubes("B", 1 / 50)
