@@ -82,9 +82,29 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list
 
 def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],
               in_fan) -> list[Chart]:
-    """The fan runs of a bounded piece: maximal unions of fan intervals between roots."""
+    """The fan runs of a bounded piece: its range cut at the roots."""
     ends: list[RealAlgebraic | fmpq] = [lo, *roots, hi]
-    fan = [in_fan(rational_between(a, b)) for a, b in itertools.pairwise(ends)]
+    return _runs(curve, ends, [in_fan(rational_between(a, b))
+                               for a, b in itertools.pairwise(ends)], bounded=True)
+
+
+def _closed_runs(curve: Curve, roots: list[RealAlgebraic], in_fan) -> list[Chart] | None:
+    """The fan runs of a closed piece, on the circle of parameters ℝ ∪ {∞}: None when the
+    interval through t = ∞ (after the last root, before the first) is in the fan — a chart
+    s = -1/t would hold it, but its pairs would not be the same pairs as the main chart's
+    (where arcs of J = 0 end on the copy). The other intervals lie between two roots."""
+    if not roots:  # one sign of each side all round: in the fan everywhere or nowhere
+        return None if in_fan(fmpq(0)) else []
+    if in_fan(fmpq(roots[-1].hi) + 1):
+        return None
+    return _runs(curve, list(roots), [in_fan(rational_between(a, b))
+                                      for a, b in itertools.pairwise(roots)], bounded=False)
+
+
+def _runs(curve: Curve, ends: list, fan: list[bool], bounded: bool) -> list[Chart]:
+    """Charts over the maximal runs of fan intervals (interval k from ends[k] to
+    ends[k + 1]), a stub past each end that is a root (for a bounded piece its range's
+    own ends are none; a closed piece's stubs past its outer roots reach towards ∓∞)."""
     out = []
     k = 0
     while k < len(fan):
@@ -94,46 +114,16 @@ def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],
         first = k
         while k + 1 < len(fan) and fan[k + 1]:
             k += 1
-        a = lo if first == 0 else _toward(ends[first], ends[first - 1], below=True)
-        b = hi if k == len(fan) - 1 else _toward(ends[k + 1], ends[k + 2], below=False)
+        if bounded and first == 0:
+            a = ends[0]
+        else:
+            a = _toward(ends[first], ends[first - 1] if first > 0 else None, below=True)
+        if bounded and k == len(fan) - 1:
+            b = ends[-1]
+        else:
+            b = _toward(ends[k + 1], ends[k + 2] if k + 2 < len(ends) else None, below=False)
         out.append(Chart(curve, a, b))
         k += 1
-    return out
-
-
-def _closed_runs(curve: Curve, roots: list[RealAlgebraic], in_fan) -> list[Chart] | None:
-    """The fan runs of a closed piece, on the circle of parameters ℝ ∪ {∞}."""
-    if not roots:
-        return [] if not in_fan(fmpq(0)) else None
-    n = len(roots)
-    # interval k runs from roots[k] up to roots[k + 1]; the last one through t = ∞
-    samples = [rational_between(roots[k], roots[k + 1]) for k in range(n - 1)]
-    samples.append(fmpq(roots[-1].hi) + 1)
-    fan = [in_fan(t) for t in samples]
-    if all(fan):
-        return None
-    out = []
-    # start after a phantom interval so that no run is cut in two by the wrap
-    first = next(k for k in range(n) if not fan[k]) + 1
-    k = 0
-    while k < n:
-        i = (first + k) % n
-        if not fan[i]:
-            k += 1
-            continue
-        j = k
-        while j + 1 < n and fan[(first + j + 1) % n]:
-            j += 1
-        start, end = (first + k) % n, (first + j + 1) % n  # the run's first and last roots
-        # stubs down from the first root and up from the last (towards ∓∞ past the ends)
-        a = _toward(roots[start], roots[start - 1] if start > 0 else None, below=True)
-        b = _toward(roots[end], roots[end + 1] if end + 1 < n else None, below=False)
-        if any((first + m) % n == n - 1 for m in range(k, j + 1)):
-            # Through t = ∞: a chart s = -1/t would hold it, but its pairs would not be
-            # the same pairs as the main chart's (where arcs of J = 0 end on the copy).
-            return None
-        out.append(Chart(curve, a, b))
-        k = j + 1
     return out
 
 
