@@ -84,7 +84,8 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     on_implicit = any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
                       for f in envelope.implicit.factors)
     found: list[Preimage] = []
-    for ca, cb in envelope.pairs_near((x0, y0)):
+    near = envelope.pairs_near((x0, y0))
+    for ca, cb in near:
         nx, ny, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
         fy = ny * y0.q - den * y0.p
@@ -99,16 +100,17 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
         if any(envelope.at_range_end(p) for p in pairs):
             raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on an end copy of the envelope")
         found += pairs
-    if on_implicit and _on_envelope(envelope, x0, y0):
+    if on_implicit and _on_envelope(envelope, x0, y0, near):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope")
     # A joint of a piecewise curve is the end of one piece and the start of the next: one
     # curve point, counted once.
     return len(distinct_pairs(found, envelope.joints))
 
 
-def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
-    """Whether a rational point of F = 0 has a real generating pair on J = 0."""
-    for ca, cb in envelope.pairs_near((x0, y0)):
+def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> bool:
+    """Whether a rational point of F = 0 has a real generating pair on J = 0 (on one of
+    the chart pairs ``near`` it)."""
+    for ca, cb in near:
         nx, _, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
         jac = envelope.convolution.jacobian(ca, cb)
