@@ -40,7 +40,6 @@ from .algebra.polys import (
     arb_to_fmpq_interval,
     certified_sign,
     substitute,
-    to_fmpz_poly,
 )
 from .algebra.precision import precision_ladder
 from .algebra.real_algebraic import rational_between, real_roots
@@ -120,7 +119,7 @@ def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> b
                 if not yb.contains(y0):
                     break
                 # y(pre) = y0 exactly iff y0 is the root of F(x0, y) inside the ball.
-                fy = to_fmpz_poly(substitute(envelope.implicit_equation(), "x", x0))
+                fy = envelope.implicit.restricted("x", x0)
                 roots = [r for r in real_roots(fy) if yb.overlaps(r.to_arb(bits + 64))]
                 if len(roots) == 1:
                     if roots[0] == y0:

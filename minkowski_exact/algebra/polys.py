@@ -35,6 +35,7 @@ if TYPE_CHECKING:  # SymPy is imported lazily: only the conversions below need i
 __all__ = [
     "HomogeneousComposition",
     "MpolyEvaluator",
+    "PolynomialIndex",
     "arb_prec",
     "arb_to_fmpq_interval",
     "certified_sign",
@@ -294,6 +295,37 @@ def _mpoly_factorization(p: fmpz_mpoly, squarefree: bool) -> list[tuple[fmpz_mpo
         _, q_facs = q.factor_squarefree() if squarefree else q.factor()
         ring = p.context()
         return [(_from_fmpq_mpoly(f, ring), int(e)) for f, e in q_facs if not f.is_constant()]
+
+
+class PolynomialIndex:
+    """The positions of distinct polynomials in a list, found without comparing each new
+    one with all of them (FLINT's polynomials are not hashable): candidates of the same
+    degrees and number of terms are compared exactly.
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> index = PolynomialIndex()
+    >>> index.add(x + y), index.add(x - y), index.index(y + x), index.index(x)
+    (0, 1, 0, None)
+    """
+
+    def __init__(self) -> None:
+        self._items: dict[tuple[tuple[int, ...], int], list[tuple[fmpz_mpoly, int]]] = {}
+        self._count = 0
+
+    def index(self, p: fmpz_mpoly) -> int | None:
+        """The position of a polynomial equal to p, or None."""
+        return next((k for q, k in self._items.get(_shape(p), ()) if q == p), None)
+
+    def add(self, p: fmpz_mpoly) -> int:
+        """Record p (not yet recorded) at the next position; returns that position."""
+        self._items.setdefault(_shape(p), []).append((p, self._count))
+        self._count += 1
+        return self._count - 1
+
+
+def _shape(p: fmpz_mpoly) -> tuple[tuple[int, ...], int]:
+    """Degrees and number of terms: equal for equal polynomials."""
+    return tuple(p.degrees()), len(p)
 
 
 @overload

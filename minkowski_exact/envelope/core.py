@@ -32,7 +32,8 @@ of :class:`Envelope` listed in its docstring.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
@@ -59,11 +60,22 @@ from .records import (
     Joints,
     Preimage,
     distinct_pairs,
+    pair_key,
 )
 from .solving import PieceSolver, SortedRoots, unique_hit
 from .window import SweepWindow, Window, default_window, image_box
 
 __all__ = ["Envelope"]
+
+
+@dataclass
+class _Merged:
+    """One point of the plane while the search's records are merged: its kinds, its
+    preimages with their :func:`pair_key`, and its exact x when one record knew it."""
+
+    kinds: set[str]
+    pairs: list[tuple[Preimage, Hashable]]
+    x_exact: RealAlgebraic | None
 
 _RING = mpoly_ring(RING_NAMES)
 _X = _RING.gens()[0]
@@ -236,20 +248,32 @@ class Envelope:
         return points
 
     def _merge(self, found: list[FoundPoint]) -> list[CharacteristicPoint]:
-        """One record per point of the plane: records sharing a preimage are merged."""
-        records: list[tuple[set[str], list[Preimage], RealAlgebraic | None]] = []
-        for point in found:
-            pres = point.preimages
-            hit = [r for r in records if any(self.same_pair(p, q) for p in pres for q in r[1])]
-            kinds, merged, xe = {point.kind}, list(pres), point.x_exact
+        """One record per point of the plane: records sharing a preimage are merged.
+
+        A record is only tested against the records holding a preimage with the same
+        :func:`pair_key` (the others cannot share a pair), so the merge of thousands of
+        points is not quadratic; records keep their order of last change."""
+        records: dict[int, _Merged] = {}  # by serial: dicts keep the order of insertion
+        by_key: dict[Hashable, set[int]] = {}
+        for serial, point in enumerate(found):
+            keyed: list[tuple[Preimage, Hashable]] = [(p, pair_key(p, self.joints))
+                                                      for p in point.preimages]
+            near = sorted({i for _, key in keyed for i in by_key.get(key, ()) if i in records})
+            hit = [records.pop(i) for i in near if any(
+                key == k and self.same_pair(p, q) for p, key in keyed for q, k in records[i].pairs)]
+            merged = _Merged({point.kind}, keyed, point.x_exact)
             for r in hit:
-                kinds |= r[0]
-                merged += [q for q in r[1] if not any(q.same_as(p) for p in merged)]
-                xe = xe or r[2]
-                records.remove(r)
-            records.append((kinds, merged, xe))
+                merged.kinds |= r.kinds
+                merged.pairs += [(q, k) for q, k in r.pairs
+                                 if not any(q.same_as(p) for p, _ in merged.pairs)]
+                merged.x_exact = merged.x_exact or r.x_exact
+            records[serial] = merged
+            for _, key in merged.pairs:
+                by_key.setdefault(key, set()).add(serial)
         out = []
-        for kinds, pres, xe in records:
+        for record in records.values():
+            kinds, xe = record.kinds, record.x_exact
+            pres = [p for p, _ in record.pairs]
             ordered = [k for k in KIND_ORDER if k in kinds]
             xb, yb = self.point_ball(pres[0], START_BITS)
             out.append(CharacteristicPoint(ordered[0], tuple(ordered[1:]), pres, xb, yb, xe,
@@ -285,8 +309,7 @@ class Envelope:
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
         elif point.side in ("bottom", "top"):
             side = ymin if point.side == "bottom" else ymax
-            candidates = real_roots(to_fmpz_poly(substitute(self.implicit_equation(), "y",
-                                                            side)))
+            candidates = real_roots(self.implicit.restricted("y", side))
         else:
             candidates = real_roots(self._x_polynomial(pre))
         for bits in precision_ladder(self.prec_cap):

@@ -112,13 +112,14 @@ class Fibers:
 
     def fiber_at(self, line: RealAlgebraic) -> Fiber:
         """The fiber of the vertical line x = ``line`` over every piece."""
-        for f, factor in enumerate(self.lines.candidates):
-            for k, r in enumerate(factor.roots):
-                if r == line:
-                    if f not in self._full:
-                        self._full[f] = self.groups(factor.polynomial, factor.roots,
-                                                    self.lines.sorted_line_roots)
-                    return Fiber(line, self._full[f].get(k, []))
+        place = self.lines.candidate_place(line)
+        if place is not None:
+            f, k = place
+            if f not in self._full:
+                factor = self.lines.candidates[f]
+                self._full[f] = self.groups(factor.polynomial, factor.roots,
+                                            self.lines.sorted_line_roots)
+            return Fiber(line, self._full[f].get(k, []))
         minimal = line.minimal_polynomial()
         key = tuple(int(c) for c in minimal.coeffs())
         if key not in self._other:
@@ -140,7 +141,7 @@ class Fibers:
         out = []
         # c is inside the x-range: with the user's axes, the point's x needs no test
         exact = None if self.solver.window.turned else "x"
-        for ca, cb in self._pieces_over(self.pieces.pieces, [c]):
+        for ca, cb in self.pieces.over_lines(self.pieces.pieces, [c]):
             nx, _, den = self.pieces.map(ca, cb)
             line = nx * c.q - den * c.p
             out += [p for p in self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
@@ -158,7 +159,7 @@ class Fibers:
         known = self.critical_pairs_on(m)
         outside = self.lines.roots_outside(m)
         key = tuple(_coefficients(m))
-        for ca, cb in self._pieces_over(self.pieces.pieces if pieces is None else pieces,
+        for ca, cb in self.pieces.over_lines(self.pieces.pieces if pieces is None else pieces,
                                         roots):
             slot = (key, id(ca), id(cb))
             if slot not in self._solutions:
@@ -172,17 +173,6 @@ class Fibers:
                 fiber.setdefault(k, []).append(pre)
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
-
-    def _pieces_over(self, pieces: Sequence[ChartPair],
-                     xs: Sequence[RealAlgebraic | fmpq]) -> list[ChartPair]:
-        """The pieces whose envelope box meets one of the lines x = xs (locality: the others
-        cannot have a point there; exact comparisons with the box's rational bounds)."""
-        out = []
-        for ca, cb in pieces:
-            boxes = self.pieces.envelope_boxes(ca, cb)
-            if boxes is None or any(b[0] <= x <= b[1] for b in boxes for x in xs):
-                out.append((ca, cb))
-        return out
 
     def critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
         """The cusp and vertical-turning pairs whose x is a root of the factor m of D.

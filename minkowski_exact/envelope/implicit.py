@@ -21,10 +21,12 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from functools import cached_property
 
-from flint import fmpq, fmpz_mpoly
+from flint import fmpq, fmpz_mpoly, fmpz_poly
 
 from ..algebra.polys import (
+    PolynomialIndex,
     arb_prec,
     eval_mpoly_arb,
     irreducible_factors,
@@ -64,9 +66,25 @@ class ImplicitEquation:
     irreducible factors, and for each factor the pieces (by :meth:`Pieces.piece_key`)
     whose image lies on it."""
 
-    polynomial: fmpz_mpoly
     factors: list[fmpz_mpoly]
     owners: list[set[tuple]]
+
+    @cached_property
+    def polynomial(self) -> fmpz_mpoly:
+        """F, the product of the factors: made only when asked for (for a shape of many
+        pieces it is large, and the steps work factor by factor)."""
+        out = _RING.from_dict({(0, 0, 0, 0): 1})
+        for f in self.factors:
+            out = out * f
+        return out
+
+    def restricted(self, var: str, value: fmpq) -> fmpz_poly:
+        """F with ``var`` = ``value``, a polynomial in the other variable, made factor by
+        factor; the same roots as ``substitute(F, var, value)``."""
+        out = fmpz_poly([1])
+        for f in self.factors:
+            out *= to_fmpz_poly(substitute(f, var, value))
+        return out
 
 
 def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
@@ -80,19 +98,22 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
     # component needs the eliminant of the chart pair that holds it.
     at_infinity = [pair for var in ("u", "v") for pair, chart, _ in pieces.parameter_lines(var)
                    if chart.at_infinity]
+    seen = PolynomialIndex()
     for pair in [*pieces.main_pairs, *at_infinity]:
         for f in _eliminant_factors(pieces, *pair):
-            if not any(f == g for g in factors):
+            if seen.index(f) is None:
+                seen.add(f)
                 factors.append(f)
     kept: list[fmpz_mpoly] = []
     owners: list[set[tuple]] = []
+    kept_index = PolynomialIndex()
 
     def keep(f: fmpz_mpoly, ca: Chart, cb: Chart) -> None:
-        k = next((i for i, g in enumerate(kept) if g == f), None)
+        k = kept_index.index(f)
         if k is None:
+            k = kept_index.add(f)
             kept.append(f)
             owners.append(set())
-            k = len(kept) - 1
         owners[k].add(pieces.piece_key(ca, cb))
 
     witnesses = _Witnesses(pieces, geometry, factors)
@@ -102,10 +123,7 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
     for piece in pieces.end_copies:
         for f in _copy_factors(pieces, *piece):
             keep(f, *piece)
-    out = _RING.from_dict({(0, 0, 0, 0): 1})
-    for f in kept:
-        out = out * f
-    return ImplicitEquation(out, kept, owners)
+    return ImplicitEquation(kept, owners)
 
 
 def _eliminant_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:

@@ -29,7 +29,7 @@ from functools import cached_property
 
 from flint import fmpz_mpoly
 
-from ..algebra.polys import irreducible_factors, resultant, to_fmpz_poly
+from ..algebra.polys import PolynomialIndex, irreducible_factors, resultant, to_fmpz_poly
 from ..algebra.precision import precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..errors import TURN_HINT, NonGenericError
@@ -89,7 +89,7 @@ class CandidateLines:
     @cached_property
     def factors(self) -> list[LineFactor]:
         """Irreducible factors of D = disc_y F · lc_y F with all their real roots."""
-        if self.implicit.polynomial.is_constant():
+        if not self.implicit.factors:
             return []
         factors = self.implicit.factors
         if any(f.degrees()[1] == 0 for f in factors):
@@ -109,13 +109,14 @@ class CandidateLines:
                   if _boxes_meet(boxes[i], boxes[j])]
         out: list[fmpz_mpoly] = []
         sources: list[set[int]] = []
+        seen = PolynomialIndex()
         for origin, part in parts:
             for m, _ in irreducible_factors(part):
-                k = next((i for i, g in enumerate(out) if g == m), None)
+                k = seen.index(m)
                 if k is None:
+                    k = seen.add(m)
                     out.append(m)
                     sources.append(set())
-                    k = len(out) - 1
                 sources[k] |= origin
         return [LineFactor(m, real_roots(to_fmpz_poly(m)), s) for m, s in zip(out, sources,
                                                                               strict=True)]
@@ -142,9 +143,29 @@ class CandidateLines:
         """:attr:`line_roots` in exact order (for :func:`unique_hit`)."""
         return SortedRoots(self.line_roots)
 
+    def candidate_place(self, line: RealAlgebraic) -> tuple[int, int] | None:
+        """(index in :attr:`candidates`, index among its roots) of the candidate root equal
+        to ``line``, or None: the roots near a ball of ``line`` found by bisection, then
+        compared exactly."""
+        near = self.sorted_line_roots.near(line.to_arb(), 64)
+        return next((self._places[id(r)] for r in near if r == line), None)
+
+    @cached_property
+    def _places(self) -> dict[int, tuple[int, int]]:
+        """(factor, root) indices of each candidate root, by identity."""
+        return {id(r): (f, k) for f, factor in enumerate(self.candidates)
+                for k, r in enumerate(factor.roots)}
+
     def index_of(self, m: fmpz_mpoly) -> int | None:
         """Index of m in :attr:`factors` (None if m is not a factor of D)."""
-        return next((k for k, f in enumerate(self.factors) if f.polynomial == m), None)
+        return self._factor_index.index(m)
+
+    @cached_property
+    def _factor_index(self) -> PolynomialIndex:
+        index = PolynomialIndex()
+        for factor in self.factors:
+            index.add(factor.polynomial)
+        return index
 
     def factor_of(self, pair: Preimage) -> int:
         """Index in :attr:`factors` of the factor of D with x(pair) among its roots, for
@@ -154,16 +175,24 @@ class CandidateLines:
         known = self._factor_of.get(id(pair))
         if known is not None:
             return known[1]
-        candidates = [(k, r) for k, f in enumerate(self.factors) for r in f.roots]
         for bits in precision_ladder(self.prec_cap):
             xb, _ = self.geometry.point_ball(pair, bits)
-            for _, r in candidates:
-                r.refine_bits(bits)
-            hits = [k for k, r in candidates if xb.overlaps(r.to_arb(bits + 64))]
-            if len(hits) == 1:
-                self._factor_of[id(pair)] = (pair, hits[0])
-                return hits[0]
+            hit = unique_hit(xb, self._all_roots, bits)
+            if hit is not None:
+                k = self._factor_of_root[id(hit)]
+                self._factor_of[id(pair)] = (pair, k)
+                return k
         raise NonGenericError("cannot tell which line of D a cusp lies on")
+
+    @cached_property
+    def _all_roots(self) -> SortedRoots:
+        """Every real root of every factor of D, in exact order."""
+        return SortedRoots([r for f in self.factors for r in f.roots])
+
+    @cached_property
+    def _factor_of_root(self) -> dict[int, int]:
+        """The index of its factor, by the identity of a root."""
+        return {id(r): k for k, f in enumerate(self.factors) for r in f.roots}
 
     def pieces_meeting_on(self, m: fmpz_mpoly) -> list[ChartPair]:
         """The pieces that can have a self-intersection or a vertical tangent on the
@@ -196,5 +225,4 @@ class CandidateLines:
         """The real roots of m outside the window's x-range."""
         return [r for r in real_roots(to_fmpz_poly(m))
                 if r < self.window.x_range[0] or r > self.window.x_range[1]]
-
 

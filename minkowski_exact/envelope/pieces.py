@@ -18,6 +18,10 @@ sides of a joint). It is the one place that reads the curve kinds of the charts
 
 from __future__ import annotations
 
+import bisect
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
@@ -239,6 +243,32 @@ class Pieces:
                 self._envelope_boxes[key] = (None if any(b is None for b in boxes)
                                              else [b for b in boxes if b is not None])
         return self._envelope_boxes[key]
+
+    def over_lines(self, pieces: Sequence[ChartPair],
+                   xs: Sequence[RealAlgebraic | fmpq]) -> list[ChartPair]:
+        """The pieces (of ``pieces``, in their order) whose envelope boxes meet one of the
+        vertical lines x = xs: the others cannot have a point there (locality). The boxes'
+        x-ranges, rounded outward to floats and sorted, pick a superset by bisection; the
+        exact rational test then decides, so the answer is the exact one."""
+        index = self._x_index
+        hits: set[int] = set()
+        for x in xs:
+            lo, hi = _outward_floats(*(arb_to_fmpq_interval(x.to_arb())
+                                        if isinstance(x, RealAlgebraic) else (x, x)))
+            end = bisect.bisect_right(index.lows, hi)
+            hits.update(k for k in index.order[:end] if index.highs[k] >= lo)
+        out = []
+        for ca, cb in pieces:
+            k = index.position.get((id(ca), id(cb)))
+            if (k in hits and _meets(index.boxes[k], xs) if k is not None
+                    else _meets(self.envelope_boxes(ca, cb), xs)):
+                out.append((ca, cb))
+        return out
+
+    @cached_property
+    def _x_index(self) -> _XIndex:
+        return _XIndex([(self.envelope_boxes(ca, cb), (id(ca), id(cb)))
+                        for ca, cb in self.pieces])
 
     def _sum_box(self, first: Window | None, second: Window | None) -> Window | None:
         return (None if first is None or second is None
@@ -557,3 +587,44 @@ def _closed_arc_contour(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve
         if curve.point(a) == curve.point(b):
             return PiecewiseCurve((curve,))
     return curve
+
+
+@dataclass
+class _XIndex:
+    """The x-ranges of the pieces' envelope boxes, for :meth:`Pieces.over_lines`: per
+    piece (by position) its exact boxes and its x-range rounded outward (everything for
+    an unbounded piece, nothing for one without boxes); the positions sorted by the
+    lower end."""
+
+    boxes: list[list[Window] | None]
+    lows: list[float]
+    order: list[int]
+    highs: list[float]
+    position: dict[tuple[int, int], int]
+
+    def __init__(self, pieces: list[tuple[list[Window] | None, tuple[int, int]]]) -> None:
+        self.boxes = [boxes for boxes, _ in pieces]
+        self.position = {key: k for k, (_, key) in enumerate(pieces)}
+        ranges = [(-math.inf, math.inf) if boxes is None
+                  else _outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
+                  if boxes else (math.inf, -math.inf) for boxes in self.boxes]
+        self.highs = [hi for _, hi in ranges]
+        self.order = sorted(range(len(ranges)), key=lambda k: ranges[k][0])
+        self.lows = [ranges[k][0] for k in self.order]
+
+
+def _meets(boxes: list[Window] | None, xs: Sequence[RealAlgebraic | fmpq]) -> bool:
+    """Whether one of the boxes (all the plane for None) meets a line x = xs, exactly."""
+    return boxes is None or any(b[0] <= x <= b[1] for b in boxes for x in xs)
+
+
+def _outward_floats(lo: fmpq, hi: fmpq) -> tuple[float, float]:
+    """Floats below ``lo`` and above ``hi`` (round to nearest, then one step outward)."""
+    return (math.nextafter(_float(lo), -math.inf), math.nextafter(_float(hi), math.inf))
+
+
+def _float(q: fmpq) -> float:
+    try:
+        return float(q)
+    except OverflowError:
+        return math.inf if q > 0 else -math.inf

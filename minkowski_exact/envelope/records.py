@@ -18,7 +18,7 @@ reports before the records of one point of the plane are merged.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from flint import arb, fmpq
@@ -35,6 +35,7 @@ __all__ = [
     "Joints",
     "Preimage",
     "distinct_pairs",
+    "pair_key",
     "same_parameters",
 ]
 
@@ -186,6 +187,32 @@ def _same_curve_point(c1: Chart, t1: RealAlgebraic, c2: Chart, t2: RealAlgebraic
         return False
     return any(other == id(c2.curve) and t1 == here and t2 == there
                for here, other, there in joints.by_piece.get(id(c1.curve), ()))
+
+
+def pair_key(p: Preimage, joints: Joints) -> tuple[Hashable, Hashable]:
+    """A hashable key shared by any two preimages that :func:`same_parameters` calls one
+    pair: per curve point its piece, or at a joint both sides of the joint. Equal keys
+    decide nothing; different keys prove "not the same pair", so that finding the equal
+    pairs among thousands is a dictionary lookup followed by exact tests.
+
+    >>> from flint import fmpq
+    >>> from minkowski_exact.convolution import charts
+    >>> c = charts(Curve.circle(1))[0]
+    >>> half = RealAlgebraic.from_rational(fmpq(1, 2))
+    >>> pair_key(Preimage(c, c, half, half, {}), Joints()) == pair_key(
+    ...     Preimage(c, c, half, half, {}), Joints())
+    True
+    """
+    return _point_key(p.chart_a, p.u, joints), _point_key(p.chart_b, p.v, joints)
+
+
+def _point_key(chart: Chart, t: RealAlgebraic, joints: Joints) -> Hashable:
+    """The key of one curve point (see :func:`_same_curve_point`)."""
+    if chart.at_infinity:
+        return "at infinity", id(chart.curve)
+    sides = frozenset(side for here, other, there in joints.by_piece.get(id(chart.curve), ())
+                      if t == here for side in ((id(chart.curve), here), (other, there)))
+    return sides or ("piece", id(chart.curve))
 
 
 def distinct_pairs(group: list[Preimage],
