@@ -3,8 +3,9 @@ number of pieces — a convex n-gon with rational vertices on the unit circle �
 radius 1/5, in-process from construction to every face degree (CPU seconds, arcs, faces).
 
 The vertices are the rational points ((1 - t²), 2t)/(1 + t²) of the circle for t the
-best rational approximation with denominator ≤ 50 of tan(π(k + 0.37)/n): no two edges
-parallel, no edge axis-parallel for the n of the README's table.
+best rational approximation with denominator ≤ max(50, n) of tan(π(k + 0.37)/n): a
+convex polygon without an axis-parallel edge (a fixed bound of 50 made two vertices equal
+from n = 200 on).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from fractions import Fraction
 def rational_ngon(n: int) -> list[tuple[Fraction, Fraction]]:
     points = []
     for k in range(n):
-        t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(50)
+        t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(max(50, n))
         points.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
     return points
 

@@ -23,7 +23,7 @@ from collections.abc import Callable
 
 from flint import arb, fmpz_mpoly
 
-from ..algebra.polys import arb_prec, certified_sign, eval_mpoly_arb, mpoly_ring
+from ..algebra.polys import arb_prec, certified_sign, derivative, eval_mpoly_arb, mpoly_ring
 from ..algebra.precision import DEFAULT_PREC_CAP, START_BITS
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES
@@ -72,14 +72,14 @@ class LocalGeometry:
         jac = self.pieces.jacobian(pre.chart_a, pre.chart_b)
         with arb_prec(bits + 64):
             vals = pre.balls(bits)
-            ju, jv = (eval_mpoly_arb(jac.derivative(n), vals) for n in ("u", "v"))
+            ju, jv = (eval_mpoly_arb(derivative(jac, n), vals) for n in ("u", "v"))
             d = eval_mpoly_arb(den, vals)
-            d_flow = jv * eval_mpoly_arb(den.derivative("u"), vals) - ju * eval_mpoly_arb(
-                den.derivative("v"), vals)
+            d_flow = jv * eval_mpoly_arb(derivative(den, "u"), vals) - ju * eval_mpoly_arb(
+                derivative(den, "v"), vals)
             out = []
             for num in (nx, ny):
-                n_flow = jv * eval_mpoly_arb(num.derivative("u"), vals) - ju * eval_mpoly_arb(
-                    num.derivative("v"), vals)
+                n_flow = jv * eval_mpoly_arb(derivative(num, "u"), vals) - ju * eval_mpoly_arb(
+                    derivative(num, "v"), vals)
                 out.append((n_flow * d - eval_mpoly_arb(num, vals) * d_flow) / (d * d))
             return out[0], out[1]
 
@@ -92,8 +92,8 @@ class LocalGeometry:
             vals = pre.balls(bits)
             d = eval_mpoly_arb(den, vals)
             for var in ("u", "v"):
-                dd = eval_mpoly_arb(den.derivative(var), vals)
-                gx, gy = ((eval_mpoly_arb(num.derivative(var), vals) * d
+                dd = eval_mpoly_arb(derivative(den, var), vals)
+                gx, gy = ((eval_mpoly_arb(derivative(num, var), vals) * d
                            - eval_mpoly_arb(num, vals) * dd) / (d * d) for num in (nx, ny))
                 out[var] = (gx, gy)
         return out
