@@ -78,10 +78,10 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     if envelope.on_parallel_sum((x0, y0)):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the sum of two parallel "
                               "straight pieces (a segment of pairs: no finite degree)")
-    # F(z) = 0 iff one of its factors vanishes at z (F itself, their product, is large
-    # for shapes of many pieces)
+    # Whether z is on the curve F = 0 near Γ: a factor of a piece whose box holds z
+    # vanishes there (F itself, the product of all, is large for shapes of many pieces)
     on_implicit = any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
-                      for f in envelope.implicit.factors)
+                      for f in envelope.factors_near((x0, y0)))
     found: list[Preimage] = []
     near = envelope.pairs_near((x0, y0))
     for ca, cb in near:

@@ -418,6 +418,19 @@ class Envelope:
                 out.append((ca, cb))
         return out
 
+    def factors_near(self, point: tuple[fmpq, fmpq]) -> list[fmpz_mpoly]:
+        """The factors of F owned by a piece of Γ (a domain pair or an end copy) whose
+        image box contains a rational point: where Γ passes through the point, one of
+        them vanishes there (the other factors of a shape of many pieces need no test)."""
+        x, y = point
+        keys = set()
+        for ca, cb in self.pieces.pieces:
+            box = self.pieces.image_box(ca, cb)
+            if box is None or (box[0] <= x <= box[1] and box[2] <= y <= box[3]):
+                keys.add(self.pieces.piece_key(ca, cb))
+        return [f for f, owners in zip(self.implicit.factors, self.implicit.owners,
+                                       strict=True) if owners & keys]
+
     def on_parallel_sum(self, point: tuple[fmpq, fmpq]) -> bool:
         """Whether a rational point lies on the sum of two parallel straight pieces."""
         return any(segment.contains(point) for segment in self.pieces.parallel_sums)
