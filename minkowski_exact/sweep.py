@@ -171,7 +171,7 @@ class Sweep:
                 vid = ("p", i, k)
                 point = next((r for r in self._records_on.get(i, [])
                               if any(p.same_as(q) for p in group for q in r.preimages)), None)
-                x, y = self.envelope.point_ball(group[0])
+                x, y = self._point_ball(group[0])
                 kind = point.kind if point is not None else "regular"
                 vertices[vid] = Vertex(vid, kind, x, y, group, point,
                                        point.also if point is not None else ())
@@ -196,7 +196,7 @@ class Sweep:
         # On the window's own vertical sides x is exact; only y is tested there.
         exact = "x" if not env.window.turned and line in env.window.x_range else None
         groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact)]
-        return sorted_by_balls(groups, lambda g, bits: self.envelope.point_ball(g[0], bits)[1],
+        return sorted_by_balls(groups, lambda g, bits: self._point_ball(g[0], bits)[1],
                                env.prec_cap)
 
     def _in_window(self, group: list[Preimage], exact: str | None) -> bool:
@@ -302,6 +302,12 @@ class Sweep:
 
         return self._cached("slope", pair, bits, compute)
 
+    def _point_ball(self, pair: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
+        """``Envelope.point_ball``, cached: the sorts and the vertices ask for the same
+        balls (a ball stays a valid enclosure when its pair is refined later)."""
+        return self._cached("point", pair, bits,
+                            lambda: self.envelope.point_ball(pair, bits))
+
     def _cached(self, kind: str, pair: Preimage, bits: int, compute: Callable[[], object]):
         key = (kind, id(pair), bits)
         if key not in self._balls:
@@ -313,7 +319,7 @@ class Sweep:
         k-th is on the strip's k-th arc)."""
         env = self.envelope
         return sorted_by_balls(env.points_on_rational_line(c),
-                               lambda p, bits: self.envelope.point_ball(p, bits)[1], env.prec_cap)
+                               lambda p, bits: self._point_ball(p, bits)[1], env.prec_cap)
 
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
                        vertices: dict[tuple, Vertex]) -> list[Arc]:
@@ -327,7 +333,7 @@ class Sweep:
         arcs: list[Arc] = []
         for k, (start, group, end) in enumerate(zip(rights, samples, lefts, strict=True)):
             sid = ("s", i, k)
-            x, y = self.envelope.point_ball(group[0])
+            x, y = self._point_ball(group[0])
             vertices[sid] = Vertex(sid, "sample", x, y, group)
             direction = self._rise_sign(start.pair, group[0])
             arcs.append(Arc(len(arcs), i, start.vertex, end.vertex, sid, c, start.pair,
@@ -339,8 +345,7 @@ class Sweep:
         is strictly y-monotone in its open strip and continuous at its end, so this is its
         ``y_direction`` (decided on the balls the sorts computed; no slope needed)."""
         return certified_sign(
-            lambda bits: (self.envelope.point_ball(sample, bits)[1]
-                          - self.envelope.point_ball(start, bits)[1]),
+            lambda bits: self._point_ball(sample, bits)[1] - self._point_ball(start, bits)[1],
             self.envelope.prec_cap,
             InternalConsistencyError("an arc's sample has the y of its left end"))
 

@@ -42,26 +42,17 @@ class LocalGeometry:
     def __init__(self, pieces: Pieces, prec_cap: int = DEFAULT_PREC_CAP) -> None:
         self.pieces = pieces
         self.prec_cap = prec_cap
-        # Point balls by (identity of the pair, bits); an entry keeps its pair alive, so
-        # ids stay unique. The steps ask for the same balls again and again (the line of
-        # a point, its window test, the sorts of the sweep), and a ball stays a valid
-        # enclosure when its pair is refined later.
-        self._point_balls: dict[tuple[int, int], tuple[Preimage, tuple[arb, arb]]] = {}
 
     def point_ball(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls containing f(u, v) for a preimage, refined to about ``bits`` bits.
 
         The parameters are refined first, then f is evaluated in arb.
         """
-        key = (id(pre), bits)
-        if key not in self._point_balls:
-            nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
-            with arb_prec(bits + 64):
-                vals = pre.balls(bits)
-                d = eval_mpoly_arb(den, vals)
-                self._point_balls[key] = (pre, (eval_mpoly_arb(nx, vals) / d,
-                                                eval_mpoly_arb(ny, vals) / d))
-        return self._point_balls[key][1]
+        nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
+        with arb_prec(bits + 64):
+            vals = pre.balls(bits)
+            d = eval_mpoly_arb(den, vals)
+            return eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
 
     def flow_derivatives(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls of (dx/ds, dy/ds) along J = 0 at a preimage, for the flow
