@@ -1,0 +1,131 @@
+"""The indexes that keep the envelope's steps local on shapes of many pieces (issue 20):
+each must give exactly what the pass over everything it replaces gave.
+
+The shape is a unit square turned so that its sides have the directions (3, 4)/5 and
+(-4, 3)/5 (rational unit normals, no axis-parallel side) ⊕ a circle of radius 1/5: its
+envelope holds the sides moved by ±1/5 along their normals, so the midpoints of the sides
+moved so are rational points of Γ.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from flint import fmpq, fmpz_poly
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.algebra.polys import substitute, to_fmpz_poly
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
+from minkowski_exact.curves import Curve, PiecewiseCurve
+from minkowski_exact.degree import degree_at
+from minkowski_exact.envelope.records import KIND_ORDER, pair_key, same_parameters
+from minkowski_exact.errors import OnEnvelopeError
+from tests.cases import STAR_A, STAR_B, STAR_WINDOW
+
+R = fmpq(1, 5)
+SQUARE = [(fmpq(0), fmpq(0)), (fmpq(3, 5), fmpq(4, 5)), (fmpq(-1, 5), fmpq(7, 5)),
+          (fmpq(-4, 5), fmpq(3, 5))]
+
+
+@pytest.fixture(scope="module")
+def square_env():
+    s = minkowski_sum(PiecewiseCurve.polygon(SQUARE), Curve.circle(R))
+    assert s.frame.is_identity  # no side is axis-parallel: the user's frame is generic
+    s.faces()
+    return s.envelope
+
+
+@pytest.fixture(scope="module")
+def star_env():
+    s = minkowski_sum(STAR_A, STAR_B, STAR_WINDOW)
+    s.faces()
+    return s.envelope
+
+
+def _offset_midpoints() -> list[tuple[fmpq, fmpq]]:
+    """The midpoints of the square's sides moved by ±R along their unit normals."""
+    out = []
+    for p, q in zip(SQUARE, SQUARE[1:] + SQUARE[:1], strict=True):
+        dx, dy = q[0] - p[0], q[1] - p[1]  # a unit vector
+        mx, my = (p[0] + q[0]) / 2, (p[1] + q[1]) / 2
+        out += [(mx + sign * R * dy, my - sign * R * dx) for sign in (1, -1)]
+    return out
+
+
+def _found(env):
+    return [*env.search.points.found, *env._self_intersections]
+
+
+@pytest.mark.parametrize("case", ["square_env", "star_env"])
+def test_pair_key_is_shared_by_every_two_preimages_of_one_pair(case, request):
+    env = request.getfixturevalue(case)
+    pres = [p for point in _found(env) for p in point.preimages]
+    same = [(p, q) for p, q in itertools.combinations(pres, 2)
+            if same_parameters(p, q, env.joints)]
+    assert same
+    assert all(pair_key(p, env.joints) == pair_key(q, env.joints) for p, q in same)
+    if case == "square_env":  # the two sides of a corner: one pair on two pieces
+        assert any(p.chart_a.curve is not q.chart_a.curve for p, q in same)
+
+
+def _pairwise_merge(env, found):
+    """The merge as it was before the keys: every record tested against every record."""
+    records = []
+    for point in found:
+        pres = point.preimages
+        hit = [r for r in records if any(env.same_pair(p, q) for p in pres for q in r[1])]
+        kinds, merged, xe = {point.kind}, list(pres), point.x_exact
+        for r in hit:
+            kinds |= r[0]
+            merged += [q for q in r[1] if not any(q.same_as(p) for p in merged)]
+            xe = xe or r[2]
+            records.remove(r)
+        records.append((kinds, merged, xe))
+    return records
+
+
+@pytest.mark.parametrize("case", ["square_env", "star_env"])
+def test_merge_by_keys_is_the_pairwise_merge(case, request):
+    env = request.getfixturevalue(case)
+    expected = _pairwise_merge(env, _found(env))
+    got = env._merge(_found(env))
+    assert len(got) == len(expected) > 4
+    # Same records (their order is the display order, by the balls), kinds and pairs in
+    # the same order, the same exact x.
+    by_first = {id(pres[0]): (kinds, pres, xe) for kinds, pres, xe in expected}
+    for point in got:
+        kinds, pres, xe = by_first[id(point.preimages[0])]
+        assert [point.kind, *point.also] == [k for k in KIND_ORDER if k in kinds]
+        assert [id(p) for p in point.preimages] == [id(p) for p in pres]
+        assert point.x_exact is xe
+
+
+def test_pieces_over_lines_is_the_exact_box_test(square_env):
+    pieces = square_env.pieces
+    lines: list = [fmpq(k, 17) for k in range(-30, 30)]
+    lines += [RealAlgebraic.isolated(fmpz_poly([-k, 0, 25]), 0, 1) for k in (2, 3)]  # √k/5
+    lines += [fmpq(-4, 5) - R, fmpq(3, 5) + R]  # on the ends of the boxes
+    for xs in [[x] for x in lines] + [lines[:3], lines[-4:]]:
+        exact = [pc for pc in pieces.pieces
+                 if (boxes := pieces.envelope_boxes(*pc)) is None
+                 or any(b[0] <= x <= b[1] for b in boxes for x in xs)]
+        assert pieces.over_lines(pieces.pieces, xs) == exact
+    assert 0 < len(pieces.over_lines(pieces.pieces, [fmpq(0)])) < len(pieces.pieces)
+
+
+def test_restricted_f_has_the_roots_of_f_restricted(square_env):
+    implicit = square_env.implicit
+    for var, value in (("y", fmpq(1, 3)), ("x", fmpq(-2, 7)), ("x", fmpq(0))):
+        whole = real_roots(to_fmpz_poly(substitute(implicit.polynomial, var, value)))
+        assert real_roots(implicit.restricted(var, value)) == whole
+        assert whole
+
+
+def test_factors_near_a_point_of_gamma_vanish_there(square_env):
+    for z in _offset_midpoints():
+        near = square_env.factors_near(z)
+        assert len(near) < len(square_env.implicit.factors)
+        assert any(substitute(substitute(f, "x", z[0]), "y", z[1]).is_zero() for f in near)
+        with pytest.raises(OnEnvelopeError):
+            degree_at(square_env, z)
