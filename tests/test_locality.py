@@ -13,12 +13,15 @@ import itertools
 
 import pytest
 from flint import fmpq, fmpz_poly
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
 from minkowski_exact.algebra.polys import substitute, to_fmpz_poly
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.curves import Curve, PiecewiseCurve
 from minkowski_exact.degree import degree_at
+from minkowski_exact.envelope.lines import _boxes_meet, _pairs_that_may_meet
 from minkowski_exact.envelope.records import KIND_ORDER, pair_key, same_parameters
 from minkowski_exact.errors import OnEnvelopeError
 from tests.cases import STAR_A, STAR_B, STAR_WINDOW
@@ -129,3 +132,18 @@ def test_factors_near_a_point_of_gamma_vanish_there(square_env):
         assert any(substitute(substitute(f, "x", z[0]), "y", z[1]).is_zero() for f in near)
         with pytest.raises(OnEnvelopeError):
             degree_at(square_env, z)
+
+
+_BOX = st.tuples(*[st.fractions(-3, 3, max_denominator=7)] * 4).map(
+    lambda c: (fmpq(min(c[0], c[1]).numerator, min(c[0], c[1]).denominator),
+               fmpq(max(c[0], c[1]).numerator, max(c[0], c[1]).denominator),
+               fmpq(min(c[2], c[3]).numerator, min(c[2], c[3]).denominator),
+               fmpq(max(c[2], c[3]).numerator, max(c[2], c[3]).denominator)))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.one_of(st.none(), st.lists(_BOX, max_size=3)), max_size=12))
+def test_factor_pairs_swept_by_x_are_the_pairs_whose_boxes_meet(boxes):
+    expected = [(i, j) for i, j in itertools.combinations(range(len(boxes)), 2)
+                if _boxes_meet(boxes[i], boxes[j])]
+    assert _pairs_that_may_meet(boxes) == expected

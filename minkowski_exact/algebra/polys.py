@@ -19,6 +19,7 @@ x^4 + x^2 - 1
 from __future__ import annotations
 
 import contextlib
+import math
 from collections import OrderedDict
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from functools import cache
@@ -48,6 +49,7 @@ __all__ = [
     "irreducible_factors",
     "mpoly_ring",
     "mpoly_to_sympy",
+    "outward_floats",
     "primitive_part",
     "register_composition",
     "resultant",
@@ -98,6 +100,26 @@ def _dyadic_to_fmpq(x: arb) -> fmpq:
     """The exact value of an exact (radius 0) arb, i.e. a dyadic number, as fmpq."""
     m, e = x.man_exp()
     return fmpq(fmpz(m) << int(e)) if e >= 0 else fmpq(fmpz(m), fmpz(1) << int(-e))
+
+
+def outward_floats(lo: fmpq, hi: fmpq) -> tuple[float, float]:
+    """Floats a ≤ lo and b ≥ hi (round to nearest, then one step outward; ±inf past the
+    float range): an enclosure for cheap "cannot meet" tests on many intervals, whose
+    positive answers are then tested exactly.
+
+    >>> from fractions import Fraction
+    >>> a, b = outward_floats(fmpq(1, 3), fmpq(1, 3))
+    >>> Fraction(a) < Fraction(1, 3) < Fraction(b)
+    True
+    """
+    return math.nextafter(_float(lo), -math.inf), math.nextafter(_float(hi), math.inf)
+
+
+def _float(q: fmpq) -> float:
+    try:
+        return float(q)
+    except OverflowError:
+        return math.inf if q > 0 else -math.inf
 
 
 def arb_to_fmpq_interval(x: arb) -> tuple[fmpq, fmpq]:

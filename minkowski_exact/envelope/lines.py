@@ -22,14 +22,20 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 
 from __future__ import annotations
 
-import itertools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 
 from flint import fmpz_mpoly
 
-from ..algebra.polys import PolynomialIndex, irreducible_factors, resultant, to_fmpz_poly
+from ..algebra.polys import (
+    PolynomialIndex,
+    irreducible_factors,
+    outward_floats,
+    resultant,
+    to_fmpz_poly,
+)
 from ..algebra.precision import precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..errors import TURN_HINT, NonGenericError
@@ -50,6 +56,24 @@ def _union_of(by_key: dict[tuple, list[list[Window] | None]],
     if one is unbounded."""
     lists = [boxes for key in keys for boxes in by_key.get(key, [])]
     return None if any(b is None for b in lists) else [b for bs in lists if bs for b in bs]
+
+
+def _pairs_that_may_meet(boxes: list[list[Window] | None]) -> list[tuple[int, int]]:
+    """The pairs i < j (in order) whose box lists meet: the lists' x-ranges, rounded
+    outward to floats, are swept in order of their left ends, so that only pairs whose
+    ranges overlap are tested exactly (a shape of many pieces has thousands of factors)."""
+    # No list (unbounded): everything; an empty list: nothing but the unbounded ones.
+    ranges = [(-math.inf, math.inf) if bs is None else (math.inf, -math.inf) if not bs
+              else outward_floats(min(b[0] for b in bs), max(b[1] for b in bs))
+              for bs in boxes]
+    out = []
+    active: list[int] = []
+    for k in sorted(range(len(ranges)), key=lambda k: ranges[k][0]):
+        lo = ranges[k][0]
+        active = [a for a in active if ranges[a][1] >= lo]
+        out += [(min(a, k), max(a, k)) for a in active if _boxes_meet(boxes[a], boxes[k])]
+        active.append(k)
+    return sorted(out)
 
 
 def _boxes_meet(first: list[Window] | None, second: list[Window] | None) -> bool:
@@ -105,8 +129,7 @@ class CandidateLines:
                 self.pieces.envelope_boxes(*piece))
         boxes = [_union_of(by_key, owners) for owners in self.implicit.owners]
         parts += [({i, j}, resultant(factors[i], factors[j], "y"))
-                  for i, j in itertools.combinations(range(len(factors)), 2)
-                  if _boxes_meet(boxes[i], boxes[j])]
+                  for i, j in _pairs_that_may_meet(boxes)]
         out: list[fmpz_mpoly] = []
         sources: list[set[int]] = []
         seen = PolynomialIndex()
@@ -202,7 +225,16 @@ class CandidateLines:
         k = self.index_of(m)
         assert k is not None, "m is a factor of D"
         keys = set().union(*(self.implicit.owners[i] for i in self.factors[k].sources))
-        return [piece for piece in self.pieces.pieces if self.pieces.piece_key(*piece) in keys]
+        positions = sorted(p for key in keys for p in self._positions_by_key.get(key, ()))
+        return [self.pieces.pieces[p] for p in positions]
+
+    @cached_property
+    def _positions_by_key(self) -> dict[tuple, list[int]]:
+        """The positions in ``pieces.pieces`` of the pieces of each key."""
+        out: dict[tuple, list[int]] = {}
+        for p, piece in enumerate(self.pieces.pieces):
+            out.setdefault(self.pieces.piece_key(*piece), []).append(p)
+        return out
 
     def line_of(self, pre: Preimage, roots: list[RealAlgebraic],
                 all_roots: SortedRoots, outside: list[RealAlgebraic]) -> int | None:

@@ -31,6 +31,7 @@ from ..algebra.polys import (
     arb_to_fmpq_interval,
     irreducible_factors,
     mpoly_ring,
+    outward_floats,
     to_fmpz_poly,
 )
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
@@ -102,6 +103,7 @@ class Pieces:
         convolution.check_curves(a, b)
         self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
+        self._parameter_lines: dict[str, list[ParameterLine]] = {}
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._curve_boxes: dict[tuple, Window] = {}
@@ -253,7 +255,7 @@ class Pieces:
         index = self._x_index
         hits: set[int] = set()
         for x in xs:
-            lo, hi = _outward_floats(*(arb_to_fmpq_interval(x.to_arb())
+            lo, hi = outward_floats(*(arb_to_fmpq_interval(x.to_arb())
                                         if isinstance(x, RealAlgebraic) else (x, x)))
             end = bisect.bisect_right(index.lows, hi)
             hits.update(k for k in index.order[:end] if index.highs[k] >= lo)
@@ -402,7 +404,13 @@ class Pieces:
 
     def parameter_lines(self, var: str) -> list[ParameterLine]:
         """Lines ``var`` = const of J = 0 (products only), at-infinity charts only at
-        s = 0, against the main charts of the other curve."""
+        s = 0, against the main charts of the other curve (found once per variable: the
+        witnesses of every pair ask for them)."""
+        if var not in self._parameter_lines:
+            self._parameter_lines[var] = self._find_parameter_lines(var)
+        return self._parameter_lines[var]
+
+    def _find_parameter_lines(self, var: str) -> list[ParameterLine]:
         out = []
         pairs = [(ca, cb) for ca, cb in self.chart_pairs
                  if not (cb.at_infinity if var == "u" else ca.at_infinity)]
@@ -606,7 +614,7 @@ class _XIndex:
         self.boxes = [boxes for boxes, _ in pieces]
         self.position = {key: k for k, (_, key) in enumerate(pieces)}
         ranges = [(-math.inf, math.inf) if boxes is None
-                  else _outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
+                  else outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
                   if boxes else (math.inf, -math.inf) for boxes in self.boxes]
         self.highs = [hi for _, hi in ranges]
         self.order = sorted(range(len(ranges)), key=lambda k: ranges[k][0])
@@ -616,15 +624,3 @@ class _XIndex:
 def _meets(boxes: list[Window] | None, xs: Sequence[RealAlgebraic | fmpq]) -> bool:
     """Whether one of the boxes (all the plane for None) meets a line x = xs, exactly."""
     return boxes is None or any(b[0] <= x <= b[1] for b in boxes for x in xs)
-
-
-def _outward_floats(lo: fmpq, hi: fmpq) -> tuple[float, float]:
-    """Floats below ``lo`` and above ``hi`` (round to nearest, then one step outward)."""
-    return (math.nextafter(_float(lo), -math.inf), math.nextafter(_float(hi), math.inf))
-
-
-def _float(q: fmpq) -> float:
-    try:
-        return float(q)
-    except OverflowError:
-        return math.inf if q > 0 else -math.inf
