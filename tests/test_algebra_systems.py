@@ -8,9 +8,17 @@ import random
 import mpmath
 import pytest
 from flint import arb, fmpq
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring
-from minkowski_exact.algebra.systems import DEFAULT_PREC_CAP, Solution2D, solve_2d
+from minkowski_exact.algebra.systems import (
+    DEFAULT_PREC_CAP,
+    Solution2D,
+    _solve_by_slots,
+    _solve_triangular,
+    solve_2d,
+)
 from minkowski_exact.errors import NonGenericError, PrecisionCapError
 
 RING = mpoly_ring(("u", "v"))
@@ -99,13 +107,27 @@ def test_ring_with_extra_unused_variable():
 
 
 def test_close_solutions_need_precision():
+    """The general method (product boxes) needs the precision to part them."""
     f, g = u**2 + v**2 - 1, 10**80 * (v - 1) + 5  # v = 1 - 5e-80, so u = ±1e-40 roughly
+    bounds = {"u": (None, None), "v": (None, None)}
     with pytest.raises((PrecisionCapError, NonGenericError)):
-        solve_2d(f, g, UV, prec_cap=64)
-    sols = solve_2d(f, g, UV)
+        _solve_by_slots(f, g, UV, bounds, 64, (), None)
+    sols = _solve_by_slots(f, g, UV, bounds, DEFAULT_PREC_CAP, (), None)
     assert len(sols) == 2
     assert sols[0].values["u"] < 0 < sols[1].values["u"]
     assert DEFAULT_PREC_CAP == 2048
+
+
+def test_close_solutions_on_a_rational_line_are_exact_at_any_cap():
+    """g pins v to a rational: u solves f(u, 1 - 5e-80) = 0 exactly, at any cap."""
+    f, g = u**2 + v**2 - 1, 10**80 * (v - 1) + 5
+    sols = solve_2d(f, g, UV, prec_cap=64)
+    assert [s.values["v"] for s in sols] == [fmpq(10**80 - 5, 10**80)] * 2
+    assert sols[0].values["u"] == -sols[1].values["u"] and sols[0].values["u"] < 0
+    # u is the root of u² = 1 - v² (v exact): its minimal polynomial says so
+    minimal = sols[1].values["u"].minimal_polynomial()
+    assert minimal.degree() == 2 and minimal[1] == 0
+    assert fmpq(-minimal[0], minimal[2]) == 1 - fmpq(10**80 - 5, 10**80) ** 2
 
 
 def test_random_systems_solutions_check_out():
@@ -274,3 +296,36 @@ def test_solve_on_a_line_multiple_known_outside_and_point():
     # the domain bounds the free coordinate (closed)
     f2, g2 = u + v**2 - 1, u - v**2 + 1  # on u = 0: v = ±1
     assert [s.values["v"] for s in solve_2d_at(f2, g2, UV, {"u": 0}, {"v": (0, 1)})] == [1]
+
+
+@settings(max_examples=80, deadline=None)
+@given(roots=st.lists(st.fractions(-2, 2, max_denominator=5), min_size=1, max_size=3,
+                      unique=True),
+       coeffs=st.lists(st.integers(-4, 4), min_size=6, max_size=6),
+       pinned=st.sampled_from(["u", "v"]))
+def test_systems_pinned_to_rational_lines_match_the_general_method(roots, coeffs, pinned):
+    """g in one variable with rational roots (an end copy's J): the direct solutions on
+    each line are the general method's, with the same values, count and order."""
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    w, z = (u, v) if pinned == "u" else (v, u)
+    g = ring.from_dict({(0, 0): 1})
+    for r in roots:
+        g *= w * r.denominator - r.numerator
+    a, b, c, d, e, k = coeffs
+    f = a * z**3 + b * z**2 * w + c * z + d * w**2 + e * w * z + k
+    assume(not f.is_constant() and f.gcd(g).is_constant())
+    bounds = {"u": (fmpq(-3), fmpq(3)), "v": (fmpq(-3), fmpq(3))}
+    try:
+        general = _solve_by_slots(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, (), None)
+    except NonGenericError:  # a tangential solution: the direct method leaves it too
+        assert _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None) is None
+        return
+    direct = _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None)
+    assert direct is not None
+    assert [(s.values["u"], s.values["v"]) for s in direct] == [
+        (s.values["u"], s.values["v"]) for s in general]
+    for s in direct:  # each box holds its solution
+        for name in ("u", "v"):
+            lo, hi = s.box[name]
+            assert lo <= s.values[name] <= hi and lo < hi

@@ -166,7 +166,6 @@ def solve_2d(
     >>> len(solve_2d(u**2 + v**2 - 1, u - v, ("u", "v"), {"u": (0, None)}))
     1
     """
-    u, v = variables
     if f.context() != g.context():
         raise ValueError("f and g must belong to the same ring")
     for p in (f, g):
@@ -183,6 +182,22 @@ def solve_2d(
         name: tuple(None if b is None else fmpq(b) for b in domain.get(name, (None, None)))
         for name in variables
     }
+    if not known:
+        triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside)
+        if triangular is not None:
+            return triangular
+    return _solve_by_slots(f, g, variables, bounds, prec_cap, known, outside)
+
+
+def _solve_by_slots(
+    f: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
+    bounds: Mapping[str, tuple[fmpq | None, ...]], prec_cap: int,
+    known: Sequence[dict[str, RealAlgebraic]], outside: Callable[[arb, arb], bool] | None,
+) -> list[Solution2D]:
+    """The general method of :func:`solve_2d`: product boxes of the slots of the roots of
+    both eliminants, excluded or accepted by Krawczyk (or columns, for a large second
+    eliminant)."""
+    u, v = variables
     u_slots = _slots(to_fmpz_poly(resultant(f, g, v)), *bounds[u])
     system = SquareSystem([f, g], (u, v))
     v_eliminant = to_fmpz_poly(resultant(f, g, u))
@@ -245,6 +260,50 @@ def solve_2d(
         )
         for i, j in accepted
     ]
+
+
+def _solve_triangular(
+    f: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
+    bounds: Mapping[str, tuple[fmpq | None, ...]], prec_cap: int,
+    outside: Callable[[arb, arb], bool] | None,
+) -> list[Solution2D] | None:
+    """The solutions of a system whose g is in one variable w only and has rational roots
+    only (an end copy gives one: J = w - end), or None when the general method is needed.
+    Above each simple root r of g the solutions are the simple roots z of f(r, z), exactly;
+    a multiple root, or f(r, z) ≡ 0, is left to the general method (which certifies or
+    refuses it). Each box is a slot of r among the roots of g times a slot of z among the
+    roots of f(r, z): no other solution lies in it, as in :func:`solve_2d`; sorted the
+    same way. (Irrational roots were tried too, through Res_w(f, m_r): slower than the
+    general method on the lines of J = 0 of straight pieces.)"""
+    degrees = dict(zip(f.context().names(), g.degrees(), strict=True))
+    alone = [name for name in variables if degrees[name] > 0]
+    if len(alone) != 1:
+        return None
+    w = alone[0]
+    z = variables[1] if w == variables[0] else variables[0]
+    out = []
+    for ws in _slots(to_fmpz_poly(g), *bounds[w]):
+        r = ws.root.as_rational()
+        if ws.mult > 1 or r is None:
+            return None
+        on_line = substitute(f, w, r)
+        if on_line.is_zero():
+            return None
+        z_slots = _slots(to_fmpz_poly(on_line), *bounds[z])
+        if any(zs.mult > 1 for zs in z_slots):
+            return None
+        for zs in z_slots:
+            if outside is not None:
+                with arb_prec(128):
+                    balls = {w: ws.ball(), z: zs.ball()}
+                    if outside(balls[variables[0]], balls[variables[1]]):
+                        continue
+            out.append(Solution2D({w: ws.root, z: zs.root}, {w: (ws.lo, ws.hi),
+                                                             z: (zs.lo, zs.hi)}))
+    u, v = variables
+    out.sort(key=cmp_to_key(lambda a, b: a.values[u].compare(b.values[u])
+                            or a.values[v].compare(b.values[v])))
+    return out
 
 
 def _box(u: str, su: _Slot, v: str, sv: _Slot) -> dict[str, tuple[fmpq, fmpq]]:
