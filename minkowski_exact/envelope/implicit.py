@@ -99,11 +99,15 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
     at_infinity = [pair for var in ("u", "v") for pair, chart, _ in pieces.parameter_lines(var)
                    if chart.at_infinity]
     seen = PolynomialIndex()
-    for pair in [*pieces.main_pairs, *at_infinity]:
-        for f in _eliminant_factors(pieces, *pair):
-            if seen.index(f) is None:
-                seen.add(f)
+    of_pair: dict[tuple[int, int], list[fmpz_mpoly]] = {}
+    for ca, cb in [*pieces.main_pairs, *at_infinity]:
+        own = of_pair.setdefault((id(ca), id(cb)), [])
+        for f in _eliminant_factors(pieces, ca, cb):
+            k = seen.index(f)
+            if k is None:
+                k = seen.add(f)
                 factors.append(f)
+            own.append(factors[k])
     kept: list[fmpz_mpoly] = []
     owners: list[set[tuple]] = []
     kept_index = PolynomialIndex()
@@ -116,7 +120,7 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
             owners.append(set())
         owners[k].add(pieces.piece_key(ca, cb))
 
-    witnesses = _Witnesses(pieces, geometry, factors)
+    witnesses = _Witnesses(pieces, geometry, factors, of_pair)
     for ca, cb in pieces.main_pairs:
         for f in witnesses.witnessed_factors(ca, cb):
             keep(f, ca, cb)
@@ -163,11 +167,13 @@ def _copy_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
 class _Witnesses:
     """Finds, for one main chart pair, the factors of the eliminant that carry Γ."""
 
-    def __init__(self, pieces: Pieces, geometry: LocalGeometry,
-                 factors: list[fmpz_mpoly]) -> None:
+    def __init__(self, pieces: Pieces, geometry: LocalGeometry, factors: list[fmpz_mpoly],
+                 of_pair: dict[tuple[int, int], list[fmpz_mpoly]]) -> None:
         self.pieces = pieces
         self.geometry = geometry
         self.factors = factors
+        #: the factors of each chart pair's own eliminant (by the charts' identities)
+        self.of_pair = of_pair
 
     def witnessed_factors(self, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
         kept: list[fmpz_mpoly] = []
@@ -238,11 +244,14 @@ class _Witnesses:
         return points
 
     def _owning_factor(self, pre: Preimage) -> fmpz_mpoly | None:
-        """The only factor vanishing at f(pre), or None if the point is on several."""
+        """The only factor of its pair's eliminant vanishing at f(pre), or None if the point
+        is on several. (The pair's branch through the point lies on one of those; the
+        factors of other pairs need no test: a shape of many pieces has thousands.)"""
+        candidates = self.of_pair.get((id(pre.chart_a), id(pre.chart_b)), self.factors)
         for bits in precision_ladder(_WITNESS_PREC):
             xb, yb = self.geometry.point_ball(pre, bits)
             with arb_prec(bits + 64):
-                live = [f for f in self.factors
+                live = [f for f in candidates
                         if eval_mpoly_arb(f, {"x": xb, "y": yb}).contains(0)]
             if len(live) == 1:
                 return live[0]
