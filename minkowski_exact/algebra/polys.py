@@ -320,9 +320,9 @@ def _mpoly_factorization(p: fmpz_mpoly, squarefree: bool) -> list[tuple[fmpz_mpo
 
 
 class PolynomialIndex:
-    """The positions of distinct polynomials in a list, found without comparing each new
-    one with all of them (FLINT's polynomials are not hashable): candidates of the same
-    degrees and number of terms are compared exactly.
+    """The positions of distinct polynomials in a list, by their terms (FLINT's
+    polynomials are not hashable; a pass of exact comparisons over thousands of factors
+    of one shape, e.g. lines, was quadratic).
 
     >>> x, y = mpoly_ring(("x", "y")).gens()
     >>> index = PolynomialIndex()
@@ -331,23 +331,21 @@ class PolynomialIndex:
     """
 
     def __init__(self) -> None:
-        self._items: dict[tuple[tuple[int, ...], int], list[tuple[fmpz_mpoly, int]]] = {}
-        self._count = 0
+        self._positions: dict[tuple, int] = {}
 
     def index(self, p: fmpz_mpoly) -> int | None:
         """The position of a polynomial equal to p, or None."""
-        return next((k for q, k in self._items.get(_shape(p), ()) if q == p), None)
+        return self._positions.get(_terms_key(p))
 
     def add(self, p: fmpz_mpoly) -> int:
         """Record p (not yet recorded) at the next position; returns that position."""
-        self._items.setdefault(_shape(p), []).append((p, self._count))
-        self._count += 1
-        return self._count - 1
+        self._positions[_terms_key(p)] = len(self._positions)
+        return len(self._positions) - 1
 
 
-def _shape(p: fmpz_mpoly) -> tuple[tuple[int, ...], int]:
-    """Degrees and number of terms: equal for equal polynomials."""
-    return tuple(p.degrees()), len(p)
+def _terms_key(p: fmpz_mpoly) -> tuple:
+    """The variables and the (exponents, coefficient) terms: equal iff the polynomials are."""
+    return tuple(p.context().names()), tuple(p.terms())
 
 
 @overload
