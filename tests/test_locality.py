@@ -109,11 +109,14 @@ def test_pieces_over_lines_is_the_exact_box_test(square_env):
     lines: list = [fmpq(k, 17) for k in range(-30, 30)]
     lines += [RealAlgebraic.isolated(fmpz_poly([-k, 0, 25]), 0, 1) for k in (2, 3)]  # √k/5
     lines += [fmpq(-4, 5) - R, fmpq(3, 5) + R]  # on the ends of the boxes
+    lines += [fmpq(10) ** 400, -fmpq(10) ** 400]  # past the float range
     for xs in [[x] for x in lines] + [lines[:3], lines[-4:]]:
         exact = [pc for pc in pieces.pieces
                  if (boxes := pieces.envelope_boxes(*pc)) is None
                  or any(b[0] <= x <= b[1] for b in boxes for x in xs)]
         assert pieces.over_lines(pieces.pieces, xs) == exact
+        some = pieces.pieces[::3]  # a list of some of them: checked one by one
+        assert pieces.over_lines(some, xs) == [pc for pc in exact if pc in some]
     assert 0 < len(pieces.over_lines(pieces.pieces, [fmpq(0)])) < len(pieces.pieces)
 
 

@@ -18,7 +18,6 @@ sides of a joint). It is the one place that reads the curve kinds of the charts
 
 from __future__ import annotations
 
-import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -249,16 +248,16 @@ class Pieces:
     def over_lines(self, pieces: Sequence[ChartPair],
                    xs: Sequence[RealAlgebraic | fmpq]) -> list[ChartPair]:
         """The pieces (of ``pieces``, in their order) whose envelope boxes meet one of the
-        vertical lines x = xs: the others cannot have a point there (locality). The boxes'
-        x-ranges, rounded outward to floats and sorted, pick a superset by bisection; the
-        exact rational test then decides, so the answer is the exact one."""
+        vertical lines x = xs: the others cannot have a point there (locality). A grid of
+        the boxes' x-ranges, rounded outward to floats, picks a superset; the exact
+        rational test then decides, so the answer is the exact one."""
         index = self._x_index
         hits: set[int] = set()
         for x in xs:
-            lo, hi = outward_floats(*(arb_to_fmpq_interval(x.to_arb())
-                                        if isinstance(x, RealAlgebraic) else (x, x)))
-            end = bisect.bisect_right(index.lows, hi)
-            hits.update(k for k in index.order[:end] if index.highs[k] >= lo)
+            hits |= index.candidates(*outward_floats(*(
+                arb_to_fmpq_interval(x.to_arb()) if isinstance(x, RealAlgebraic) else (x, x))))
+        if pieces is self.pieces:  # the usual case: only the candidates are looked at
+            return [self.pieces[k] for k in sorted(hits) if _meets(index.boxes[k], xs)]
         out = []
         for ca, cb in pieces:
             k = index.position.get((id(ca), id(cb)))
@@ -601,24 +600,53 @@ def _closed_arc_contour(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve
 class _XIndex:
     """The x-ranges of the pieces' envelope boxes, for :meth:`Pieces.over_lines`: per
     piece (by position) its exact boxes and its x-range rounded outward (everything for
-    an unbounded piece, nothing for one without boxes); the positions sorted by the
-    lower end."""
-
-    boxes: list[list[Window] | None]
-    lows: list[float]
-    order: list[int]
-    highs: list[float]
-    position: dict[tuple[int, int], int]
+    an unbounded piece, nothing for one without boxes), registered in the cells of a
+    grid of as many equal cells as pieces that the range meets; a range over more than
+    :data:`_WIDE` cells is kept apart and is a candidate everywhere. The cell of a float
+    is monotone in it, so a range meeting a query range shares a cell with it.
+    (A grid, not an interval tree: the pieces of one shape are short and even.)"""
 
     def __init__(self, pieces: list[tuple[list[Window] | None, tuple[int, int]]]) -> None:
         self.boxes = [boxes for boxes, _ in pieces]
         self.position = {key: k for k, (_, key) in enumerate(pieces)}
-        ranges = [(-math.inf, math.inf) if boxes is None
-                  else outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
-                  if boxes else (math.inf, -math.inf) for boxes in self.boxes]
-        self.highs = [hi for _, hi in ranges]
-        self.order = sorted(range(len(ranges)), key=lambda k: ranges[k][0])
-        self.lows = [ranges[k][0] for k in self.order]
+        self.ranges = [(-math.inf, math.inf) if boxes is None
+                       else outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
+                       if boxes else (math.inf, -math.inf) for boxes in self.boxes]
+        finite = [k for k, (lo, hi) in enumerate(self.ranges)
+                  if lo <= hi and math.isfinite(lo) and math.isfinite(hi)]
+        bounded = set(finite)
+        self.wide = {k for k, (lo, hi) in enumerate(self.ranges)
+                     if lo <= hi and k not in bounded}
+        self.cells: list[list[int]] = [[] for _ in range(max(len(finite), 1))]
+        self.start = min((self.ranges[k][0] for k in finite), default=0.0)
+        end = max((self.ranges[k][1] for k in finite), default=1.0)
+        self.step = (end - self.start) / len(self.cells) or 1.0
+        for k in finite:
+            first, last = (self._cell(x) for x in self.ranges[k])
+            if last - first > _WIDE:
+                self.wide.add(k)
+            else:
+                for c in range(first, last + 1):
+                    self.cells[c].append(k)
+
+    def _cell(self, x: float) -> int:
+        offset = (x - self.start) / self.step
+        if not math.isfinite(offset):  # ±inf: a query past the float range
+            return 0 if offset < 0 else len(self.cells) - 1
+        return min(max(int(offset), 0), len(self.cells) - 1)
+
+    def candidates(self, lo: float, hi: float) -> set[int]:
+        """The pieces whose float range may meet [lo, hi] (a superset of those that do)."""
+        first, last = self._cell(lo), self._cell(hi)
+        out = set(self.wide)
+        for c in range(first, last + 1):
+            out.update(k for k in self.cells[c]
+                       if self.ranges[k][0] <= hi and lo <= self.ranges[k][1])
+        return out
+
+
+#: A range over more cells than this is a candidate of every query.
+_WIDE = 64
 
 
 def _meets(boxes: list[Window] | None, xs: Sequence[RealAlgebraic | fmpq]) -> bool:
