@@ -31,7 +31,6 @@ import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
-from typing import TYPE_CHECKING
 
 from flint import arb, fmpq
 
@@ -53,10 +52,7 @@ from .errors import (
     PrecisionCapError,
 )
 from .frame import Rotation
-from .sweep import Arc, Sweep, left_face_cycles, rotation
-
-if TYPE_CHECKING:  # imported where faces are merged: networkx takes about 0.2 s to load
-    from networkx.utils import UnionFind
+from .sweep import Arc, Sweep, UnionFind, left_face_cycles
 
 __all__ = ["Cell", "Degrees", "Face", "Membership", "degree_at"]
 
@@ -293,16 +289,13 @@ class Degrees:
     def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]], dict[tuple, int],
                               list[Cell]]:
         sw, env = self.sweep, self.envelope
-        emb = sw.framed[1]
         face_of: dict[tuple, int] = {}
-        cycles = left_face_cycles(rotation(emb))
+        cycles = left_face_cycles(sw.framed_rotation[1])
         for k, cycle in enumerate(cycles):
             for half_edge in cycle:
                 face_of[half_edge] = k
         # A face of the plane may be several traversal cycles (nested components): a
         # cell's lower and upper boundary belong to the same face.
-        from networkx.utils import UnionFind
-
         find = UnionFind(range(len(cycles)))
         for cell, _ in self._rises:
             find.union(face_of[self._lower_half_edge(cell)], face_of[self._upper_half_edge(cell)])
@@ -432,7 +425,7 @@ class Degrees:
 
     @property
     def half_edge_faces(self) -> dict[tuple, int]:
-        """Face index (in ``faces``) on the left of each half-edge of ``sweep.framed``."""
+        """Face index (in ``faces``) on the left of each half-edge of ``sweep.framed_rotation``."""
         return self._faces[2]
 
     def arc_faces(self, arc: Arc) -> tuple[Face, Face]:
@@ -449,7 +442,7 @@ class Degrees:
         """Paper §7 step 3: the arc separates a face of degree 0 from a non-zero one."""
         return self.membership.is_boundary(arc)
 
-    def regions(self) -> UnionFind:
+    def regions(self) -> UnionFind[int]:
         """Faces (by id) joined across internal arcs: each set is one connected region of
         positive degree, or a single face of degree 0 (paper §7 step 3)."""
         return self.membership.regions()
@@ -502,11 +495,9 @@ class Membership:
                 if not self.degrees.phantom(a) and all(
                     self.inside[f.id] for f in self.degrees.arc_faces(a))]
 
-    def regions(self) -> UnionFind:
+    def regions(self) -> UnionFind[int]:
         """Faces (by id) joined across internal arcs: each set is one connected part of
         the region, or a single face outside it."""
-        from networkx.utils import UnionFind
-
         regions = UnionFind(range(len(self.inside)))
         for arc in self.internal():
             below, above = self.degrees.arc_faces(arc)

@@ -34,7 +34,7 @@ from .degree import Degrees, Membership
 from .envelope import CharacteristicPoint
 from .errors import MissingExtraError, PrecisionCapError
 from .frame import IDENTITY, Rotation
-from .sweep import Arc, Sweep, left_face_cycles, rotation
+from .sweep import Arc, Sweep, left_face_cycles
 
 __all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region",
            "write_region"]
@@ -118,10 +118,9 @@ class _FaceGeometry:
                  arcs: Sequence[Arc]):
         self.degrees, self.tol, self.frame = degrees, tol, cache.frame
         self.lines = {a.id: cache.get(a, tol) for a in arcs}
-        vertices, emb = degrees.sweep.framed
+        vertices, ring = degrees.sweep.framed_rotation
         self.vertices = vertices
         kept_samples = {a.sample for a in arcs}
-        ring = rotation(emb)
         # Dropping an arc removes its sample vertex and the two half-edges through it.
         self.ring = {
             v: [w for w in ws if w[0] != "s" or w in kept_samples]

@@ -17,8 +17,8 @@
    decided exactly or by arb signs, no float comparisons.
 4. Each arc becomes two graph edges through its sample point on x = c, so the graph is
    simple and straight-line; its rotation system comes from the same orders and is
-   checked by networkx (``PlanarEmbedding.check_structure``: Euler's formula on every
-   component).
+   checked (:func:`check_planar`: twin half-edges, and Euler's formula on every
+   component). :meth:`Sweep.graph` hands it out as a networkx ``PlanarEmbedding``.
 
 >>> from minkowski_exact.curves import Curve
 >>> from minkowski_exact.envelope import Envelope
@@ -33,10 +33,10 @@ from __future__ import annotations
 import bisect
 import functools
 import itertools
-from collections.abc import Callable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, replace
 from functools import cached_property
-from typing import TYPE_CHECKING, TypeVar
+from typing import TYPE_CHECKING, Generic, TypeVar
 
 from flint import arb, fmpq
 
@@ -47,14 +47,20 @@ from .envelope import SIDES, CharacteristicPoint, Envelope, Preimage
 from .errors import TURN_HINT, InternalConsistencyError, NonGenericError, WindowError
 from .frame import Rotation
 
-# networkx (about 0.2 s to import) is imported where a graph is built, so that the
-# characteristic points alone never load it.
+# networkx (about 0.2 s to import) is imported only where a user asks for a networkx
+# graph (Sweep.graph, Sweep.framed): the sweep, the degrees and the regions run on the
+# rotation system itself.
 if TYPE_CHECKING:
     import networkx as nx
 
-__all__ = ["Arc", "Sweep", "Vertex", "left_face_cycles", "rotation", "sorted_by_balls"]
+__all__ = ["Arc", "Ring", "Sweep", "UnionFind", "Vertex", "check_planar", "left_face_cycles",
+           "rotation", "sorted_by_balls"]
+
+#: A rotation system: each vertex's neighbours in counter-clockwise order.
+Ring = dict[tuple, list[tuple]]
 
 _Item = TypeVar("_Item")
+_Key = TypeVar("_Key", bound=Hashable)
 
 
 @dataclass
@@ -155,7 +161,7 @@ class Sweep:
     # -- the graph -----------------------------------------------------------------------
 
     @cached_property
-    def _built(self) -> tuple[dict[tuple, Vertex], list[Arc], nx.PlanarEmbedding]:
+    def _built(self) -> tuple[dict[tuple, Vertex], list[Arc], Ring]:
         env = self.envelope
         vertices: dict[tuple, Vertex] = {}
         right_of: list[list[_Branch]] = []
@@ -187,8 +193,7 @@ class Sweep:
             arcs += self._connect_strip(i, right_of[i], left_of[i + 1], vertices)
         for k, arc in enumerate(arcs):
             arc.id = k  # strips number their arcs from 0; ids are global
-        embedding = self._embedding(vertices, arcs)
-        return vertices, arcs, embedding
+        return vertices, arcs, self._rotation_system(vertices, arcs)
 
     def _points_on_line(self, line: RealAlgebraic) -> list[list[Preimage]]:
         """Groups (points of the plane) of Γ ∩ R on the line, sorted by y exactly."""
@@ -349,9 +354,10 @@ class Sweep:
             self.envelope.prec_cap,
             InternalConsistencyError("an arc's sample has the y of its left end"))
 
-    def _embedding(self, vertices: dict[tuple, Vertex], arcs: list[Arc],
-                   frame: bool = False) -> nx.PlanarEmbedding:
-        """The rotation system of G (and of the window's frame when ``frame``).
+    def _rotation_system(self, vertices: dict[tuple, Vertex], arcs: list[Arc],
+                         frame: bool = False) -> Ring:
+        """The rotation system of G (and of the window's frame when ``frame``), checked by
+        :func:`check_planar`.
 
         Around a vertex, counter-clockwise from straight down: right-going arcs bottom to
         top, then left-going arcs top to bottom, with the frame's edges at their angles
@@ -359,8 +365,6 @@ class Sweep:
         point of a side at angle φ on the upper chain downwards (angles in (-90°, φ) and
         (180° + φ, 270°)), and one on the lower chain upwards.
         """
-        import networkx as nx
-
         angles: dict[tuple, list[tuple[float, tuple]]] = {vid: [] for vid in vertices}
         starts: dict[tuple, list[tuple]] = {}
         ends: dict[tuple, list[tuple]] = {}
@@ -382,24 +386,11 @@ class Sweep:
                             for k, w in enumerate(left)]
         for vid, ring in frame_edges.items():
             angles.setdefault(vid, []).extend(ring)
-        emb = nx.PlanarEmbedding()
-        for vid, vertex in vertices.items():
-            emb.add_node(vid, vertex=vertex)
-        for vid, ring in angles.items():
-            previous = None
-            for _, w in sorted(ring, key=lambda aw: (aw[0] + 90.0) % 360.0):
-                if previous is None:
-                    emb.add_half_edge(vid, w)
-                else:
-                    emb.add_half_edge(vid, w, cw=previous)
-                previous = w
-        try:
-            emb.check_structure()
-        except nx.NetworkXException as exc:
-            raise InternalConsistencyError(
-                f"the sweep's rotation system is not planar: {exc}"
-            ) from exc
-        return emb
+        # Counter-clockwise from straight down (the placeholder angles are in [-90, 270)).
+        system = {vid: [w for _, w in sorted(angles[vid], key=lambda aw: (aw[0] + 90.0) % 360.0)]
+                  for vid in vertices}
+        check_planar(system)
+        return system
 
     def _arc_angles(self, point: CharacteristicPoint | None
                     ) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -469,44 +460,53 @@ class Sweep:
         """The monotone arcs (each is two graph edges through its sample vertex)."""
         return self._built[1]
 
-    def graph(self) -> nx.PlanarEmbedding:
-        """The graph G with its planar embedding; node attribute ``vertex``."""
+    @property
+    def rotation_system(self) -> Ring:
+        """The rotation system of G: each vertex's neighbours counter-clockwise (vertices
+        in the order of :attr:`vertices`), certified planar by :func:`check_planar`."""
         return self._built[2]
+
+    def graph(self) -> nx.PlanarEmbedding:
+        """The graph G with its planar embedding; node attribute ``vertex`` (networkx is
+        imported here, for the user: the sweep itself runs on :attr:`rotation_system`)."""
+        return self._graph
+
+    @cached_property
+    def _graph(self) -> nx.PlanarEmbedding:
+        return _planar_embedding(self.vertices, self.rotation_system)
+
+    @cached_property
+    def framed_rotation(self) -> tuple[dict[tuple, Vertex], Ring]:
+        """G plus the window's frame (corners and side segments): the arrangement whose
+        faces inside R carry a covering degree. Returns (vertices, rotation system); the
+        window's boundary is then in :attr:`frame_chains`."""
+        vertices = dict(self.vertices)
+        return vertices, self._rotation_system(vertices, self.arcs, frame=True)
 
     @cached_property
     def framed(self) -> tuple[dict[tuple, Vertex], nx.PlanarEmbedding]:
-        """G plus the window's frame (corners and side segments): the arrangement whose
-        faces inside R carry a covering degree. Returns (vertices, embedding); the
-        window's boundary is then in :attr:`frame_chains`."""
-        vertices = dict(self.vertices)
-        return vertices, self._embedding(vertices, self.arcs, frame=True)
+        """:attr:`framed_rotation` with its rotation system as a networkx
+        ``PlanarEmbedding`` (node attribute ``vertex``)."""
+        vertices, system = self.framed_rotation
+        return vertices, _planar_embedding(vertices, system)
 
     @cached_property
     def faces(self) -> list[list[tuple]]:
-        """Faces of the embedding (vertex cycles); the outer faces of the components are
+        """Faces of the embedding (vertex cycles, each face on the right of its walk, as
+        networkx's ``PlanarEmbedding.traverse_face``); the outer faces of the components are
         merged into one unbounded face by Euler's formula (see :attr:`face_count`)."""
-        emb = self.graph()
-        seen: set[tuple] = set()
-        faces = []
-        for v, w in emb.edges():
-            if (v, w) not in seen:
-                faces.append(emb.traverse_face(v, w, mark_half_edges=seen))
-        return faces
+        return [[v for v, _ in cycle]
+                for cycle in left_face_cycles(self.rotation_system, right=True)]
 
     @property
     def face_count(self) -> int:
         """Faces of G in the plane: V - E + F = 1 + C (C components, isolated points
         included)."""
-        import networkx as nx
-
-        emb = self.graph()
-        v, e = emb.number_of_nodes(), emb.number_of_edges() // 2
-        plain = nx.Graph()  # to_undirected() would deep-copy the arb attributes
-        plain.add_nodes_from(emb.nodes)
-        plain.add_edges_from(emb.edges())
-        c = nx.number_connected_components(plain)
+        system = self.rotation_system
+        v, e = len(system), sum(len(ws) for ws in system.values()) // 2
+        c = len(set(map(_components(system).__getitem__, system)))
         f = 1 + c - v + e
-        isolated = sum(1 for n in emb.nodes if emb.degree(n) == 0)
+        isolated = sum(1 for ws in system.values() if not ws)
         # Per component with edges, the traversal finds E_i - V_i + 2 faces, one outer each.
         if len(self.faces) - (c - isolated) + 1 != f:
             raise InternalConsistencyError("Euler's formula fails on the sweep graph")
@@ -531,19 +531,119 @@ def sorted_by_balls(items: list[_Item], key: Callable[[_Item, int], arb],
     return sorted(items, key=functools.cmp_to_key(cmp))
 
 
-def rotation(emb: nx.PlanarEmbedding) -> dict[tuple, list[tuple]]:
-    """Each vertex's neighbours in counter-clockwise order (the sweep's convention)."""
+def rotation(emb: nx.PlanarEmbedding) -> Ring:
+    """Each vertex's neighbours in counter-clockwise order (the sweep's convention) in a
+    networkx embedding: :attr:`Sweep.rotation_system` for :meth:`Sweep.graph`."""
     return {v: list(reversed(list(emb.neighbors_cw_order(v)))) for v in emb.nodes}
 
 
-def left_face_cycles(ring: dict[tuple, list[tuple]]) -> list[list[tuple]]:
+def _planar_embedding(vertices: dict[tuple, Vertex], system: Ring) -> nx.PlanarEmbedding:
+    """A rotation system as a networkx ``PlanarEmbedding`` (node attribute ``vertex``)."""
+    import networkx as nx
+
+    emb = nx.PlanarEmbedding()
+    for vid, vertex in vertices.items():
+        emb.add_node(vid, vertex=vertex)
+    for vid, ws in system.items():
+        for k, w in enumerate(ws):  # each one counter-clockwise from the one before
+            emb.add_half_edge(vid, w, cw=ws[k - 1] if k else None)
+    return emb
+
+
+class UnionFind(Generic[_Key]):
+    """Disjoint sets of hashable items: ``find[x]`` is the representative of x's set (x
+    joins as a set of its own when new), ``union(a, b)`` joins two sets (union by size,
+    path halving).
+
+    Written here rather than taken from ``networkx.utils.UnionFind`` (the same two
+    operations) so that the sweep, the degrees and the regions never import networkx,
+    about 0.2 s of every run's start-up.
+
+    >>> find = UnionFind(range(4))
+    >>> find.union(0, 2); find.union(3, 2)
+    >>> find[3] == find[0], find[1] == find[0]
+    (True, False)
+    """
+
+    def __init__(self, items: Iterable[_Key] = ()):
+        self._parent: dict[_Key, _Key] = {x: x for x in items}
+        self._size = dict.fromkeys(self._parent, 1)
+
+    def __getitem__(self, x: _Key) -> _Key:
+        parent = self._parent
+        if x not in parent:
+            parent[x], self._size[x] = x, 1
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    def union(self, a: _Key, b: _Key) -> None:
+        ra, rb = self[a], self[b]
+        if ra == rb:
+            return
+        if self._size[ra] < self._size[rb]:
+            ra, rb = rb, ra
+        self._parent[rb] = ra
+        self._size[ra] += self._size[rb]
+
+
+def _components(system: Ring) -> UnionFind[tuple]:
+    """The connected components of a rotation system's graph."""
+    find = UnionFind(system)
+    for v, ws in system.items():
+        for w in ws:
+            find.union(v, w)
+    return find
+
+
+def check_planar(system: Ring) -> None:
+    """Certify a rotation system as a planar embedding, exactly (what networkx's
+    ``PlanarEmbedding.check_structure`` checks, written here as the sweep needs no other
+    part of networkx): no neighbour twice around a vertex, every half-edge with its twin,
+    and Euler's formula V − E + F = 2 for the face cycles of every connected component with
+    edges (a rotation system of genus 0). Raises :class:`InternalConsistencyError`.
+
+    >>> check_planar({0: [1, 3], 1: [2, 0], 2: [3, 1], 3: [0, 2]})
+    >>> try:
+    ...     check_planar({0: [1], 1: []})
+    ... except InternalConsistencyError as exc:
+    ...     print(exc)
+    the sweep's rotation system is not planar: the half-edge (0, 1) has no twin
+    """
+
+    def fail(why: str) -> InternalConsistencyError:
+        return InternalConsistencyError(f"the sweep's rotation system is not planar: {why}")
+
+    for v, ws in system.items():
+        if len(set(ws)) != len(ws):
+            raise fail(f"a neighbour appears twice around {v}")
+        for w in ws:
+            if v not in system.get(w, ()):
+                raise fail(f"the half-edge {(v, w)} has no twin")
+    find = _components(system)
+    twice: dict[tuple, int] = {}  # 2(V - E + F) per component with edges
+    for v, ws in system.items():
+        if ws:
+            root = find[v]
+            twice[root] = twice.get(root, 0) + 2 - len(ws)  # a vertex, half its half-edges
+    for cycle in left_face_cycles(system):
+        twice[find[cycle[0][0]]] += 2
+    if any(count != 4 for count in twice.values()):
+        raise fail("Euler's formula fails on a component")
+
+
+def left_face_cycles(ring: Ring, right: bool = False) -> list[list[tuple]]:
     """The face cycles of a rotation system, each as its half-edges (v, w) with the face on
-    their left: at w the walk goes on to the neighbour clockwise from v.
+    their left: at w the walk goes on to the neighbour clockwise from v (with ``right``,
+    the faces on their right: counter-clockwise from v). The cycles start at the
+    half-edges in the order of ``ring``.
 
     >>> square = {0: [1, 3], 1: [2, 0], 2: [3, 1], 3: [0, 2]}  # counter-clockwise rings
     >>> sorted(len(c) for c in left_face_cycles(square))
     [4, 4]
     """
+    step = 1 if right else -1
     position = {v: {w: i for i, w in enumerate(ws)} for v, ws in ring.items()}
     seen: set[tuple] = set()
     cycles = []
@@ -557,6 +657,6 @@ def left_face_cycles(ring: dict[tuple, list[tuple]]) -> list[list[tuple]]:
                 seen.add((a, b))
                 cycle.append((a, b))
                 around = ring[b]
-                a, b = b, around[(position[b][a] - 1) % len(around)]
+                a, b = b, around[(position[b][a] + step) % len(around)]
             cycles.append(cycle)
     return cycles

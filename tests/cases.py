@@ -26,7 +26,7 @@ from hypothesis import HealthCheck, settings
 
 from minkowski_exact import MinkowskiSumAnalysis
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic
-from minkowski_exact.sweep import Sweep
+from minkowski_exact.sweep import Sweep, rotation
 
 # -- curve specs and windows ------------------------------------------------------------
 
@@ -151,6 +151,10 @@ def check_euler(sw: Sweep) -> tuple[int, int]:
     V − E + F = 1 + C. Returns (F, C)."""
     emb = sw.graph()
     emb.check_structure()
+    # The sweep runs on its own rotation system; networkx's embedding is the same one.
+    assert rotation(emb) == sw.rotation_system
+    assert rotation(sw.framed[1]) == sw.framed_rotation[1]
+    sw.framed[1].check_structure()
     for v, w in emb.edges():
         assert emb.has_edge(w, v), "half-edge without twin"
     g = undirected(sw)
@@ -177,7 +181,19 @@ def check_euler(sw: Sweep) -> tuple[int, int]:
     c = len(components)
     assert v_count - e_count + faces == 1 + c
     assert sw.face_count == faces
+    assert sw.faces == [emb.traverse_face(v, w) for v, w in _first_half_edges(emb)]
     return faces, c
+
+
+def _first_half_edges(emb: nx.PlanarEmbedding) -> list[tuple]:
+    """One half-edge per face, the first of each face in ``emb.edges()`` order."""
+    seen: set[tuple] = set()
+    firsts = []
+    for v, w in emb.edges():
+        if (v, w) not in seen:
+            firsts.append((v, w))
+            emb.traverse_face(v, w, mark_half_edges=seen)
+    return firsts
 
 
 # -- hypothesis ------------------------------------------------------------------------------

@@ -48,6 +48,29 @@ def test_example_star_needs_neither_sympy_nor_networkx() -> None:
     assert done.stdout.strip() == "[]"
 
 
+def test_graph_json_and_faces_do_not_import_networkx() -> None:
+    # The sweep certifies its rotation system itself (issue 20): networkx (about 0.2 s to
+    # import) is loaded only when a user asks for the PlanarEmbedding.
+    code = (
+        "import contextlib, io, sys\n"
+        "from minkowski_exact import minkowski_sum\n"
+        "from minkowski_exact.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        f"    assert main(['graph', *{STAR_ARGS!r}, '--json']) == 0\n"
+        "s = minkowski_sum('cos(t), sin(t)', '1/2*cos(t), 1/2*sin(t)')\n"
+        "assert sorted(f.degree for f in s.faces()) == [0, 0, 0, 2]\n"
+        "assert len(set(map(s.degrees.regions().__getitem__, range(4)))) == 4\n"
+        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib')"
+        " if m in sys.modules))\n"
+        "s.graph()\n"
+        "print('networkx' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split("\n")[:2] == ["[]", "True"]
+
+
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
 def test_example_curves_are_the_parsed_specs(name: str) -> None:
     built, example = EXAMPLES[name].curves(), EXAMPLES[name]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import itertools
 from collections import Counter
 
+import networkx as nx
 import pytest
 import sympy
 from flint import arb, fmpq
@@ -23,8 +24,8 @@ from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.analysis import minkowski_sum
 from minkowski_exact.curves import Curve
 from minkowski_exact.envelope import Envelope
-from minkowski_exact.errors import NonGenericError, WindowError
-from minkowski_exact.sweep import Sweep
+from minkowski_exact.errors import InternalConsistencyError, NonGenericError, WindowError
+from minkowski_exact.sweep import Sweep, check_planar
 from tests.cases import (
     CIRCLE,
     STAR_A,
@@ -450,6 +451,49 @@ def test_two_circles(circles_sweep):
     # Each closed curve is one cycle: every non-sample vertex has two arcs.
     g = undirected(sw)
     assert all(d == 2 for _, d in g.degree())
+
+
+# -- 3. The planarity certificate of the rotation system ----------------------------------
+
+
+def test_check_planar_agrees_with_networkx_on_every_rotation_of_k4_and_k33():
+    # K4 is planar, K3,3 is not: every rotation system of either (each vertex's neighbours
+    # in some cyclic order) is certified exactly when networkx's check_structure accepts
+    # it, i.e. when Euler's formula holds (genus 0).
+    k4 = {v: [w for w in range(4) if w != v] for v in range(4)}
+    k33 = {v: [w for w in range(6) if (w < 3) != (v < 3)] for v in range(6)}
+    for graph, planar_count in ((k4, 2), (k33, 0)):
+        accepted = 0
+        # Fixing each ring's first neighbour, the permutations of the rest are its cyclic
+        # orders.
+        for orders in itertools.product(*(itertools.permutations(ws[1:])
+                                          for ws in graph.values())):
+            system = {v: [ws[0], *rest] for (v, ws), rest in zip(graph.items(), orders,
+                                                                  strict=True)}
+            emb = nx.PlanarEmbedding()
+            for v, ws in system.items():
+                for k, w in enumerate(ws):
+                    emb.add_half_edge(v, w, cw=ws[k - 1] if k else None)
+            try:
+                emb.check_structure()
+                theirs = True
+            except nx.NetworkXException:
+                theirs = False
+            try:
+                check_planar(system)
+                ours = True
+            except InternalConsistencyError:
+                ours = False
+            assert ours == theirs, system
+            accepted += ours
+        assert accepted == planar_count  # the mirror images of K4's one embedding
+
+
+def test_check_planar_refuses_a_half_edge_without_twin_or_a_double_neighbour():
+    with pytest.raises(InternalConsistencyError, match="has no twin"):
+        check_planar({0: [1, 2], 1: [0], 2: []})
+    with pytest.raises(InternalConsistencyError, match="appears twice"):
+        check_planar({0: [1, 1], 1: [0, 0]})
 
 
 # -- Minkowski sum is commutative: the same Γ whichever curve comes first ----------------
