@@ -9,7 +9,7 @@ import random
 import pytest
 from flint import arb, fmpq, fmpz_poly
 
-from minkowski_exact.algebra.parametric import solve_on_lines
+from minkowski_exact.algebra.parametric import _LineFamily, _without_nonreal_factors, solve_on_lines
 from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.algebra.systems import solve_2d
@@ -181,3 +181,49 @@ def test_tangent_solutions_are_divided_out():
                          outside=lambda ub, vb: bool(vb > 3))
     assert [len(line) for line in far] == [2, 1]
     assert far[1][0].multiplicity == 1
+
+
+# Two concentric circles of radii 1 and 1/2 in their half-angle parameters u, v: x is the
+# sum of their x, and g = 0 where their tangents are parallel (u = v, or uv = -1: opposite
+# points).
+CIRCLES_NUM = 2 * (1 - u**2) * (1 + v**2) + (1 - v**2) * (1 + u**2)
+CIRCLES_DEN = 2 * (1 + u**2) * (1 + v**2)
+CIRCLES_G = (u - v) * (1 + u * v)
+
+
+def test_the_circles_points_at_infinity_are_divided_out():
+    # Both eliminants have the factor 1 + t² (the points t = ±i at infinity of the
+    # circles) on every line, doubled: without it the line x = 3/2, through the vertical
+    # tangent (u, v) = (0, 0) (a known double solution) and no other, is solved line by line.
+    m = fmpz_poly([-3, 2])
+    zero = RealAlgebraic.from_rational(0)
+    (line,) = solve_on_lines(CIRCLES_NUM, CIRCLES_DEN, CIRCLES_G, UV, "x", m, real_roots(m),
+                             tangent=[[{"u": zero, "v": zero}]])
+    assert [(s.values["u"], s.values["v"], s.multiplicity) for s in line] == [(0, 0, 0)]
+
+
+def test_only_factors_without_real_roots_are_divided_out():
+    # (t² - 2)(1 + t²)(t - x): 1 + t² goes, t² - 2 (real roots on every line) stays.
+    t2 = fmpz_poly([-2, 0, 1]) * fmpz_poly([1, 0, 1])
+    product = [fmpz_poly([0, -c]) + fmpz_poly([b]) for c, b in zip(
+        [*t2.coeffs(), 0], [0, *t2.coeffs()], strict=True)]
+    assert _without_nonreal_factors(product) == [fmpz_poly([0, 2]), fmpz_poly([-2]),
+                                                 fmpz_poly([0, -1]), fmpz_poly([1])]
+
+
+def test_two_solutions_with_one_coordinate_step_aside_at_once():
+    # On x = 0 the solutions (1, ±1) share u = 1 and (-1, ±1) u = -1: double roots of the
+    # eliminant that no tangent explains, seen exactly (m divides its discriminant); the
+    # composed system finds the four.
+    m = fmpz_poly([0, 1])
+    family = _LineFamily(CIRCLES_NUM, CIRCLES_DEN, CIRCLES_G, UV, "x", m, 4096)
+    assert family.keeps_degree and family.multiple_on_lines
+    assert solve_on_lines(CIRCLES_NUM, CIRCLES_DEN, CIRCLES_G, UV, "x", m,
+                          real_roots(m)) is None
+    exact = solve_2d(_composed(m, CIRCLES_NUM, CIRCLES_DEN), CIRCLES_G, UV)
+    assert sorted((s.values["u"], s.values["v"]) for s in exact) == [
+        (-1, -1), (-1, 1), (1, -1), (1, 1)]
+    # Off those lines the roots are simple.
+    other = fmpz_poly([-1, 4])
+    assert not _LineFamily(CIRCLES_NUM, CIRCLES_DEN, CIRCLES_G, UV, "x", other,
+                           4096).multiple_on_lines

@@ -20,6 +20,10 @@ exact isolation and factoring take seconds. Here each line is solved on its own 
   solution: it is excluded (an equation's enclosure excludes 0), dropped (``outside``) or
   accepted by the Krawczyk test with x ranging over the ball of r. Each root being
   simple, every real solution is simple and every box is decided at some precision.
+* Factors of S_u (or S_v) in u (v) alone that have no real root are divided out first
+  (:func:`_without_nonreal_factors`, exact): on every line they add the same non-real
+  roots, often multiple ones — (1 + u²)² for a circle's points at infinity u = ±i of
+  u = tan(θ/2) — that the isolation could never separate; the real roots stay.
 * Known tangent solutions (cusps and vertical tangents of an envelope: double roots of
   both eliminants) are divided out of S_u(r, .) and S_v(r, .) first. Where a multiple
   root is not explained so (isolation never succeeds), or a box stays undecided, up to
@@ -47,6 +51,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import itertools
 from collections.abc import Callable, Sequence
 from functools import cached_property
@@ -58,11 +63,12 @@ from minkowski_exact.algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
     homogeneous_composition,
+    mpoly_ring,
     resultant,
     squarefree_part,
     to_fmpz_poly,
 )
-from minkowski_exact.algebra.real_algebraic import RealAlgebraic, sign_at_rational
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots, sign_at_rational
 from minkowski_exact.algebra.systems import DEFAULT_PREC_CAP, Solution2D, coefficients_in
 from minkowski_exact.errors import InternalConsistencyError, PrecisionCapError
 
@@ -111,6 +117,8 @@ def solve_on_lines(
     tangent = tangent or [[] for _ in roots]
     if not family.keeps_degree:
         return None
+    if any(not known for known in tangent) and family.multiple_on_lines:
+        return None  # a multiple root that no tangent solution explains: never isolated
     domain = domain or {}
     out = []
     for r, known in zip(roots, tangent, strict=True):
@@ -135,7 +143,7 @@ class _LineFamily:
         u, v = variables
         self._parametric = {u: resultant(line, g, v), v: resultant(line, g, u)}
         # Coefficients in u (resp. v) of S_u (resp. S_v), as polynomials in x.
-        self.eliminants = {name: coefficients_in(s, parameter, name)
+        self.eliminants = {name: _without_nonreal_factors(coefficients_in(s, parameter, name))
                            for name, s in self._parametric.items()}
         self.height = max(c.height_bits() for cs in self.eliminants.values() for c in cs)
         self.irrational = {}
@@ -155,6 +163,24 @@ class _LineFamily:
         """Whether S_u and S_v keep their degree on the lines x = root of m (m divides
         neither leading coefficient): no solution escapes to infinity there."""
         return all(cs[-1] % self.m != 0 for cs in self.eliminants.values())
+
+    @cached_property
+    def multiple_on_lines(self) -> bool:
+        """Whether S_u(r, .) or S_v(r, .) has a multiple root, complex ones included, on
+        the lines x = r of m: m divides its discriminant in the eliminated variable
+        (exact remainder; with :attr:`keeps_degree`, the leading coefficient does not
+        vanish there). Unless it is a known tangent solution, no precision isolates such
+        a root: :meth:`solve_at` would climb to the precision cap for nothing (e.g. two
+        solutions with the same u, (0, ±1) on the circles' line x = 0)."""
+        if any(len(cs) < 2 for cs in self.eliminants.values()):
+            return False  # no root at all (solve_at: no solution)
+        ring = mpoly_ring(("x", "t"))
+        for cs in self.eliminants.values():
+            s = ring.from_dict({(j, k): c[j] for k, c in enumerate(cs)
+                                for j in range(c.degree() + 1) if c[j]})
+            if to_fmpz_poly(resultant(s, s.derivative("t"), "t")) % self.m == 0:
+                return True
+        return False
 
     def solve_at(self, r: RealAlgebraic, known: Sequence[dict[str, RealAlgebraic]],
                  domain: dict[str, tuple[fmpq | None, fmpq | None]],
@@ -227,6 +253,32 @@ class _LineFamily:
                 raise InternalConsistencyError("the composed fiber system is not 0-dimensional")
             cache[name] = squarefree_part(eliminant)
         return cache[name]
+
+
+def _without_nonreal_factors(coefficients: list[fmpz_poly]) -> list[fmpz_poly]:
+    """S = sum c_k(x) t^k (the coefficients c_k) divided by its irreducible factors in t
+    alone that have no real root (exactly: FLINT's factoring, exact real root isolation).
+    On every line x = r the quotient has the real roots of S, none lost, and S's degree
+    less the same constant (its leading coefficient is S's over an integer).
+
+    >>> # (1 + t²)² (t - x): the double roots ±i on every line go, the real root x stays
+    >>> _without_nonreal_factors([fmpz_poly([0, -1]), fmpz_poly([1]), fmpz_poly([0, -2]),
+    ...                           fmpz_poly([2]), fmpz_poly([0, -1]), fmpz_poly([1])])
+    [(-1)*x, 1]
+    """
+    # S as a polynomial in x: coefficients d_j(t); the factors in t alone divide them all.
+    top = max(c.degree() for c in coefficients)
+    in_x = [fmpz_poly([c[j] for c in coefficients]) for j in range(top + 1)]
+    common = functools.reduce(fmpz_poly.gcd, in_x)
+    dropped = fmpz_poly([1])
+    for factor, power in common.factor()[1]:
+        if not real_roots(factor):
+            dropped *= factor**power
+    if dropped.degree() < 1:
+        return coefficients
+    quotients = [d // dropped for d in in_x]  # exact: ``dropped`` divides every d_j
+    return [fmpz_poly([q[k] for q in quotients])
+            for k in range(max(q.degree() for q in quotients) + 1)]
 
 
 def _real_roots(coefficients: list[fmpz_poly], r_ball: arb, bits: int, prec: int,
