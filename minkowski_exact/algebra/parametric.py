@@ -56,14 +56,13 @@ import itertools
 from collections.abc import Callable, Sequence
 from functools import cached_property
 
-from flint import acb, acb_poly, arb, fmpq, fmpz_mpoly, fmpz_poly
+from flint import acb, acb_poly, arb, fmpq, fmpq_poly, fmpz_mpoly, fmpz_poly
 
 from minkowski_exact.algebra.krawczyk import SquareSystem, box_to_arb
 from minkowski_exact.algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
     homogeneous_composition,
-    mpoly_ring,
     resultant,
     squarefree_part,
     to_fmpz_poly,
@@ -166,19 +165,19 @@ class _LineFamily:
 
     @cached_property
     def multiple_on_lines(self) -> bool:
-        """Whether S_u(r, .) or S_v(r, .) has a multiple root, complex ones included, on
-        the lines x = r of m: m divides its discriminant in the eliminated variable
-        (exact remainder; with :attr:`keeps_degree`, the leading coefficient does not
-        vanish there). Unless it is a known tangent solution, no precision isolates such
-        a root: :meth:`solve_at` would climb to the precision cap for nothing (e.g. two
-        solutions with the same u, (0, ±1) on the circles' line x = 0)."""
-        if any(len(cs) < 2 for cs in self.eliminants.values()):
-            return False  # no root at all (solve_at: no solution)
-        ring = mpoly_ring(("x", "t"))
+        """Whether, on the line x = r of a linear m (r rational), S_u(r, .) or S_v(r, .)
+        has a multiple root, complex ones included: a nonconstant gcd with its derivative,
+        exactly (with :attr:`keeps_degree`, the degree does not drop there). Unless it is
+        a known tangent solution, no precision isolates such a root: :meth:`solve_at`
+        would climb to the precision cap for nothing (e.g. two solutions with the same
+        u, (±1, ±1) on the circles' line x = 0). Not tried for m of higher degree: the
+        discriminant in x takes seconds for large eliminants."""
+        if self.m.degree() != 1 or any(len(cs) < 2 for cs in self.eliminants.values()):
+            return False  # (no root at all on a constant eliminant: solve_at says so)
+        r = fmpq(-self.m[0], self.m[1])
         for cs in self.eliminants.values():
-            s = ring.from_dict({(j, k): c[j] for k, c in enumerate(cs)
-                                for j in range(c.degree() + 1) if c[j]})
-            if to_fmpz_poly(resultant(s, s.derivative("t"), "t")) % self.m == 0:
+            s = fmpq_poly([c(r) for c in cs])
+            if s.gcd(s.derivative()).degree() > 0:
                 return True
         return False
 
