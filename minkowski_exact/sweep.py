@@ -170,7 +170,7 @@ class Sweep:
         last = len(self.lines) - 1
         for i, line in enumerate(self.lines):
             self._progress(f"sweep: points on critical line {i + 1} of {len(self.lines)}")
-            groups = self._points_on_line(line)
+            groups = self._points_on_line(i, line)
             rights: list[_Branch] = []
             lefts: list[_Branch] = []
             for k, group in enumerate(groups):
@@ -195,25 +195,25 @@ class Sweep:
             arc.id = k  # strips number their arcs from 0; ids are global
         return vertices, arcs, self._rotation_system(vertices, arcs)
 
-    def _points_on_line(self, line: RealAlgebraic) -> list[list[Preimage]]:
-        """Groups (points of the plane) of Γ ∩ R on the line, sorted by y exactly."""
+    def _points_on_line(self, i: int, line: RealAlgebraic) -> list[list[Preimage]]:
+        """Groups (points of the plane) of Γ ∩ R on the i-th line, sorted by y exactly."""
         env = self.envelope
         # On the window's own vertical sides x is exact; only y is tested there.
         exact = "x" if not env.window.turned and line in env.window.x_range else None
-        groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact)]
+        # A border point's pairs can only be met on its own line (a pair is one point).
+        border = [q for p in self._records_on.get(i, []) if p.side is not None
+                  for q in p.preimages if q.side is not None]
+        groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact, border)]
         return sorted_by_balls(groups, lambda g, bits: self._point_ball(g[0], bits)[1],
                                env.prec_cap)
 
-    def _in_window(self, group: list[Preimage], exact: str | None) -> bool:
-        """Border points are in the window by construction; others are located."""
-        if any(b.same_as(g) for g in group for b in self._border_pairs):
+    def _in_window(self, group: list[Preimage], exact: str | None,
+                   border: list[Preimage]) -> bool:
+        """Border points (their pairs ``border``) are in the window by construction;
+        others are located."""
+        if any(b.same_as(g) for g in group for b in border):
             return True
         return self.envelope.in_window(group[0], exact_side=exact)
-
-    @cached_property
-    def _border_pairs(self) -> list[Preimage]:
-        return [q for p in self.envelope.characteristic_points() if p.side is not None
-                for q in p.preimages if q.side is not None]
 
     def _branches(self, vid: tuple, group: list[Preimage], line: RealAlgebraic,
                   critical: list[Preimage], side: str | None
