@@ -28,7 +28,6 @@ from flint import arb, fmpz_mpoly
 
 from .algebra.polys import certified_sign, eval_poly_arb
 from .algebra.precision import DEFAULT_PREC_CAP
-from .approximate import Polyline
 from .convolution import Convolution, MinkowskiProduct, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, Shape, parse_curve, to_fmpq
 from .degree import Degrees, Face, Membership, degree_at
@@ -42,14 +41,6 @@ from .errors import (
     PrecisionCapError,
     WindowError,
 )
-from .export import (
-    PolylineCache,
-    boundary_polylines,
-    faces_geojson,
-    plot,
-    region,
-    write_region,
-)
 from .filled import FilledSum, check_filled
 from .frame import IDENTITY, ROTATIONS, Rotation
 from .limits import time_limit
@@ -60,8 +51,20 @@ from .sweep import Arc, Sweep
 if TYPE_CHECKING:  # networkx is imported by the sweep, when a graph is built
     import networkx as nx
 
+    from .approximate import Polyline
+    from .export import PolylineCache
+
 __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum",
            "offset"]
+
+def _export():
+    """The geometry-out stage (:mod:`~minkowski_exact.export` with
+    :mod:`~minkowski_exact.approximate`), imported when first asked for: the points, the
+    graph and the degrees need neither (about 8 ms of start-up to compile them)."""
+    from . import export
+
+    return export
+
 
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
@@ -302,7 +305,7 @@ class MinkowskiSumAnalysis:
     @cached_property
     def polylines(self) -> PolylineCache:
         """Certified polylines computed so far, per arc and tolerance (user's frame)."""
-        return PolylineCache(self.sweep, self.frame)
+        return _export().PolylineCache(self.sweep, self.frame)
 
     # -- the envelope ----------------------------------------------------------------------
 
@@ -390,14 +393,14 @@ class MinkowskiSumAnalysis:
     def boundary_polylines(self, tol: float = 1e-6, *,
                            internal: bool = False) -> list[Polyline]:
         """Certified polylines of the boundary arcs (see :mod:`minkowski_exact.export`)."""
-        return boundary_polylines(self.degrees, tol, internal=internal, cache=self.polylines,
-                                  membership=self.membership)
+        return _export().boundary_polylines(self.degrees, tol, internal=internal,
+                                            cache=self.polylines, membership=self.membership)
 
     @_limited
     def region(self, tol: float = 1e-6) -> Any:
         """The region (the sum of the curves: degree > 0; or of the filled shapes)
         inside the window as a shapely (Multi)Polygon."""
-        return region(self.degrees, tol, self.polylines, self.membership)
+        return _export().region(self.degrees, tol, self.polylines, self.membership)
 
     @_limited
     def write_region(self, out: str | Path, tol: float = 1e-6, *,
@@ -405,18 +408,19 @@ class MinkowskiSumAnalysis:
         """Write :meth:`region` to a ``.svg``, ``.dxf`` or ``.geojson`` file (see
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
         and the certified Hausdorff bound of its boundary polylines in the metadata."""
-        boundary = boundary_polylines(self.degrees, tol, cache=self.polylines,
-                                      membership=self.membership)
+        export = _export()
+        boundary = export.boundary_polylines(self.degrees, tol, cache=self.polylines,
+                                             membership=self.membership)
         bound = max((p.bound for p in boundary), default=0.0)
         lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
             if internal else []
-        shape = region(self.degrees, tol, self.polylines, self.membership)
-        return write_region(shape, out, bound, lines)
+        shape = export.region(self.degrees, tol, self.polylines, self.membership)
+        return export.write_region(shape, out, bound, lines)
 
     @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:
         """GeoJSON FeatureCollection of the faces with their degrees."""
-        return faces_geojson(self.degrees, tol, self.polylines)
+        return _export().faces_geojson(self.degrees, tol, self.polylines)
 
     @_limited
     def plot(self, out: Any, **options: Any) -> Any:
@@ -424,8 +428,9 @@ class MinkowskiSumAnalysis:
         options.setdefault("title", f"{self.a.as_sympy()} {self.convolution.symbol} "
                                     f"{self.b.as_sympy()}")
         # the points in this frame directly: a nested public call could turn the frame
-        return plot(self.degrees, out, cache=self.polylines, membership=self.membership,
-                    points=self.envelope.points_of_gamma(self.frame), **options)
+        return _export().plot(self.degrees, out, cache=self.polylines,
+                              membership=self.membership,
+                              points=self.envelope.points_of_gamma(self.frame), **options)
 
     @_limited
     def graph_json(self, digits: int = 12) -> dict:

@@ -24,7 +24,6 @@ import itertools
 import math
 import os
 import re
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
@@ -141,6 +140,8 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
     stripped = source.strip()
     if _PATH_DATA.match(stripped) and not os.path.exists(source):
         return list(_path_contours(stripped, _IDENTITY))
+    import xml.etree.ElementTree as ET  # here: a few ms of every start-up otherwise
+
     try:
         root = ET.fromstring(source) if stripped.startswith("<") else ET.parse(source).getroot()
     except (OSError, ET.ParseError) as exc:

@@ -50,7 +50,8 @@ def test_example_star_needs_neither_sympy_nor_networkx() -> None:
 
 def test_graph_json_and_faces_do_not_import_networkx() -> None:
     # The sweep certifies its rotation system itself (issue 20): networkx (about 0.2 s to
-    # import) is loaded only when a user asks for the PlanarEmbedding.
+    # import) is loaded only when a user asks for the PlanarEmbedding; the geometry-out
+    # stage (export) and the SVG reader's XML parser only when asked for too.
     code = (
         "import contextlib, io, sys\n"
         "from minkowski_exact import minkowski_sum\n"
@@ -60,8 +61,8 @@ def test_graph_json_and_faces_do_not_import_networkx() -> None:
         "s = minkowski_sum('cos(t), sin(t)', '1/2*cos(t), 1/2*sin(t)')\n"
         "assert sorted(f.degree for f in s.faces()) == [0, 0, 0, 2]\n"
         "assert len(set(map(s.degrees.regions().__getitem__, range(4)))) == 4\n"
-        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib')"
-        " if m in sys.modules))\n"
+        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib',"
+        " 'minkowski_exact.export', 'xml.etree.ElementTree') if m in sys.modules))\n"
         "s.graph()\n"
         "print('networkx' in sys.modules)\n"
     )
