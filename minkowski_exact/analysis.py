@@ -48,7 +48,7 @@ from .options import MAX_CURVE_DEGREE, Options
 from .serialize import faces_document, graph_document, offset_document
 from .sweep import Arc, Sweep
 
-if TYPE_CHECKING:  # networkx is imported by the sweep, when a graph is built
+if TYPE_CHECKING:  # networkx is imported by the sweep when a user asks for graph()
     import networkx as nx
 
     from .approximate import Polyline

@@ -31,6 +31,20 @@ def test_installed_script_version() -> None:
     assert done.stdout.strip() == "minkowski-exact 0.1.0"
 
 
+#: Modules too slow to import for a command that does not need them.
+SLOW_IMPORTS = ("sympy", "networkx", "shapely", "matplotlib")
+#: The code that prints which of ``modules`` a fresh interpreter has loaded.
+LOADED = "print(sorted(m for m in {modules!r} if m in sys.modules))\n"
+
+
+def fresh_run(code: str) -> list[str]:
+    """The output lines of ``code`` run in a fresh interpreter (nothing imported yet)."""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False)
+    assert done.returncode == 0, done.stderr
+    return done.stdout.splitlines()
+
+
 def test_example_star_needs_neither_sympy_nor_networkx() -> None:
     # Start-up time of the main job (issue 9): the example builds its curves from exact
     # coefficients and its points need no graph, so the slow imports stay out.
@@ -39,13 +53,9 @@ def test_example_star_needs_neither_sympy_nor_networkx() -> None:
         "from minkowski_exact.cli import main\n"
         "with contextlib.redirect_stdout(io.StringIO()):\n"
         "    assert main(['example', 'star']) == 0\n"
-        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib')"
-        " if m in sys.modules))\n"
+        + LOADED.format(modules=SLOW_IMPORTS)
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          check=False)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "[]"
+    assert fresh_run(code) == ["[]"]
 
 
 def test_graph_json_and_faces_do_not_import_networkx() -> None:
@@ -61,15 +71,12 @@ def test_graph_json_and_faces_do_not_import_networkx() -> None:
         "s = minkowski_sum('cos(t), sin(t)', '1/2*cos(t), 1/2*sin(t)')\n"
         "assert sorted(f.degree for f in s.faces()) == [0, 0, 0, 2]\n"
         "assert len(set(map(s.degrees.regions().__getitem__, range(4)))) == 4\n"
-        "print(sorted(m for m in ('sympy', 'networkx', 'shapely', 'matplotlib',"
-        " 'minkowski_exact.export', 'xml.etree.ElementTree') if m in sys.modules))\n"
-        "s.graph()\n"
+        + LOADED.format(modules=(*SLOW_IMPORTS, "minkowski_exact.export",
+                                 "xml.etree.ElementTree"))
+        + "s.graph()\n"
         "print('networkx' in sys.modules)\n"
     )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          check=False)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.split("\n")[:2] == ["[]", "True"]
+    assert fresh_run(code) == ["[]", "True"]
 
 
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
