@@ -200,11 +200,9 @@ class Sweep:
         env = self.envelope
         # On the window's own vertical sides x is exact; only y is tested there.
         exact = "x" if not env.window.turned and line in env.window.x_range else None
-        # A border point's pairs can only be met on its own line (a pair is one point). On a
-        # vertical side the location test decides them as when they were found (y strictly
-        # inside the side), without telling their pairs apart from the line's exactly.
+        # A border point's pairs can only be met on its own line (a pair is one point).
         border = [q for p in self._records_on.get(i, []) if p.side is not None
-                  for q in p.preimages if q.side is not None] if exact is None else []
+                  for q in p.preimages if q.side is not None]
         groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact, border)]
         return sorted_by_balls(groups, lambda g, bits: self._point_ball(g[0], bits)[1],
                                env.prec_cap)
