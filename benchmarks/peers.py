@@ -11,7 +11,9 @@ saying which packages are missing instead; this module never installs anything.
 
 The same build makes ``polygon_sum`` (``cgal_peer/polygon_sum.cpp``: CGAL's exact
 ``minkowski_sum_2`` of two polygons), the peer of the polygon group
-(:mod:`benchmarks.polygon_sums`).
+(:mod:`benchmarks.polygon_sums`), and ``polygon_offset`` (``cgal_peer/polygon_offset.cpp``:
+CGAL's ``approximated_offset_2`` / ``approximated_inset_2`` of a polygon by a radius), the
+peer of the shapes group (:mod:`benchmarks.shapes`); both read ``cgal_peer/polygon_input.h``.
 
 Input format of the curve peer: ``#`` comment lines, then lines ``i j c`` for c·x^i·y^j.
 Its report contains ``TIME compute <seconds> s`` (curve construction -> certified topology,
@@ -29,7 +31,8 @@ import tempfile
 from pathlib import Path
 
 PEER_SRC = Path(__file__).resolve().parent / "cgal_peer"
-SOURCES = ("build.sh", "curve_topology.cpp", "polygon_sum.cpp")  # everything the build reads
+SOURCES = ("build.sh", "curve_topology.cpp", "polygon_input.h", "polygon_sum.cpp",
+           "polygon_offset.cpp")  # everything the build reads
 CACHE = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "minkowski_exact" / "peers"
 INCLUDE = Path("/usr/include")
 HEADERS = {  # Debian package -> a header it installs, relative to /usr/include
@@ -42,6 +45,8 @@ HEADERS = {  # Debian package -> a header it installs, relative to /usr/include
 VARIANT = "core"  # CORE::BigInt integers (build.sh also knows "gmp": CGAL::Gmpz + MPFI)
 BINARY = f"curve_topology_{VARIANT}"
 POLYGON_BINARY = "polygon_sum"  # CGAL's minkowski_sum_2: the polygon group's peer
+OFFSET_BINARY = "polygon_offset"  # CGAL's approximated_offset_2: the shapes group's peer
+BINARIES = (BINARY, POLYGON_BINARY, OFFSET_BINARY)
 MODES = ("ca", "arr")
 
 
@@ -70,18 +75,29 @@ def _missing_packages(cxx: str) -> list[str]:
     return missing
 
 
-def build(timeout: float = 300) -> tuple[Path | None, str]:
-    """(directory with the peer binary, note). The directory is None if unavailable."""
+def _target(cxx: str) -> Path:
+    """The cache directory of the build of the current sources with ``cxx``."""
+    digest = hashlib.sha256(f"{VARIANT}\0{cxx}\0".encode())
+    for name in SOURCES:
+        digest.update(name.encode() + b"\0" + (PEER_SRC / name).read_bytes())
+    return CACHE / "cgal_peer" / digest.hexdigest()[:16]
+
+
+def cached() -> Path | None:
+    """The directory of an earlier build of the current sources, or None (never builds)."""
+    target = _target(os.environ.get("CXX", "g++"))
+    return target if all((target / b).exists() for b in BINARIES) else None
+
+
+def build(timeout: float = 600) -> tuple[Path | None, str]:
+    """(directory with the peer binaries, note). The directory is None if unavailable."""
     cxx = os.environ.get("CXX", "g++")
     missing = _missing_packages(cxx)
     if missing:
         return None, ("CGAL peer skipped: missing Debian packages " + " ".join(missing)
                       + " (apt-get install -y " + " ".join(missing) + ")")
-    digest = hashlib.sha256(f"{VARIANT}\0{cxx}\0".encode())
-    for name in SOURCES:
-        digest.update(name.encode() + b"\0" + (PEER_SRC / name).read_bytes())
-    target = CACHE / "cgal_peer" / digest.hexdigest()[:16]
-    if (target / BINARY).exists():
+    target = _target(cxx)
+    if all((target / b).exists() for b in BINARIES):
         return target, f"CGAL peer: cached build in {target}"
     # Build in a fresh directory and rename it into place, so that an interrupted or
     # concurrent build never leaves a half-written binary under ``target``.
@@ -95,7 +111,7 @@ def build(timeout: float = 300) -> tuple[Path | None, str]:
                                   cwd=tmp, capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             return None, f"CGAL peer build timed out after {timeout:.0f} s"
-        if proc.returncode != 0 or not all((tmp / b).exists() for b in (BINARY, POLYGON_BINARY)):
+        if proc.returncode != 0 or not all((tmp / b).exists() for b in BINARIES):
             tail = (proc.stderr or proc.stdout).strip().splitlines()[-3:]
             return None, "CGAL peer build failed: " + " | ".join(tail)
         if target.exists() and not (target / BINARY).exists():

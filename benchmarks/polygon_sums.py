@@ -26,9 +26,11 @@ import random
 import statistics
 import subprocess
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
+from typing import Any
 
 Point = tuple[int, int]
 TOL = 1e-9
@@ -141,11 +143,13 @@ def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
 
 
 # ----------------------------------------------------------------- ours (in the worker)
-def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
-    """Time the filled sum on ``case`` ``repeat`` times (fresh object, caches emptied)."""
-    from benchmarks.runner import _clear_caches
-    from minkowski_exact import minkowski_sum
-    from minkowski_exact.curves import PiecewiseCurve
+def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
+               describe: Callable[[Any], dict] | None = None) -> dict:
+    """Time ``compute()`` ``repeat`` times, each run cold (the library's caches emptied):
+    the medians of ``total_s`` (wall) and ``total_cpu_s`` (CPU of this process), the peak
+    RSS, and ``describe(result)`` of the first run (outside the timed span). A library
+    error ends it as ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
+    from benchmarks.runner import _clear_caches, _rss_mb
     from minkowski_exact.errors import MinkowskiError
 
     runs = []
@@ -154,21 +158,42 @@ def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
         _clear_caches()
         start, cpu = time.perf_counter(), time.process_time()
         try:
-            s = minkowski_sum(PiecewiseCurve.polygon(case.a), PiecewiseCurve.polygon(case.b),
-                              filled=True)
-            region = s.region(TOL)
+            result = compute()
+            runs.append({"total_s": time.perf_counter() - start,
+                         "total_cpu_s": time.process_time() - cpu})
+            if emit:
+                emit({"run": k, **runs[-1]})
+            if k == 0 and describe is not None:
+                info = describe(result)
         except MinkowskiError as exc:
-            return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300]}
-        runs.append({"total_s": time.perf_counter() - start, "total_cpu_s": time.process_time() - cpu})
-        if emit:
-            emit({"run": k, **runs[-1]})
-        if k == 0:
-            polygons = list(getattr(region, "geoms", [region]))
-            info = {"area": region.area, "rings": len(polygons),
-                    "holes": sum(len(p.interiors) for p in polygons),
-                    "arcs": len(s.edges()), "faces": len(s.faces()) - 1}
-    return {"status": "ok", **info, "runs": len(runs),
+            return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
+                    "peak_rss_mb": _rss_mb()}
+    return {"status": "ok", **info, "runs": len(runs), "peak_rss_mb": _rss_mb(),
             **{key: statistics.median(r[key] for r in runs) for key in ("total_s", "total_cpu_s")}}
+
+
+def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
+    """Time the filled sum on ``case`` ``repeat`` times (fresh object, caches emptied)."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve
+
+    def compute():
+        s = minkowski_sum(PiecewiseCurve.polygon(case.a), PiecewiseCurve.polygon(case.b),
+                          filled=True)
+        return s, s.region(TOL)
+
+    def describe(result) -> dict:
+        s, region = result
+        return {**region_info(region), "arcs": len(s.edges()), "faces": len(s.faces()) - 1}
+
+    return timed_runs(compute, repeat, emit, describe)
+
+
+def region_info(region) -> dict:
+    """Area, rings and holes of a shapely (Multi)Polygon."""
+    polygons = list(getattr(region, "geoms", [region]))
+    return {"area": region.area, "rings": len(polygons),
+            "holes": sum(len(p.interiors) for p in polygons)}
 
 
 # ----------------------------------------------------------------- CGAL peer
@@ -178,22 +203,39 @@ def write_input(case: PolygonCase, path: Path) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
-    """Median compute time, exact area and holes of CGAL's sum, one process per run."""
-    times, report = [], {}
+def run_peer(command: list[str], repeat: int, timeout: float) -> tuple[list[dict], str | None]:
+    """Run a polygon peer ``repeat`` times, one process each: (the reports, error or None).
+
+    A report maps the first word of each output line to the rest ("area" -> "6", ...),
+    except ``TIME <what> <seconds> s`` lines, which give ``"TIME <what>"`` -> seconds."""
+    reports = []
     try:
         for _ in range(repeat):
-            proc = subprocess.run([str(binary), str(path)], capture_output=True, text=True,
-                                  timeout=timeout)
+            proc = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
             if proc.returncode != 0:
-                return {"error": f"exit {proc.returncode}: {proc.stderr.strip()[-200:]}"}
-            report = dict(line.split(" ", 1) for line in proc.stdout.splitlines() if " " in line)
-            times.append(float(report["TIME"].split()[1]))
+                return reports, f"exit {proc.returncode}: {proc.stderr.strip()[-200:]}"
+            report: dict = {}
+            for line in proc.stdout.splitlines():
+                words = line.split()
+                if len(words) >= 3 and words[0] == "TIME":
+                    report[f"TIME {words[1]}"] = float(words[2])
+                elif words:
+                    report[words[0]] = line.split(" ", 1)[1].strip() if len(words) > 1 else ""
+            reports.append(report)
     except subprocess.TimeoutExpired:
-        return {"error": f"timeout ({timeout:.0f} s)"}
-    holes = int(report["holes"].split()[0])
-    return {"median_s": statistics.median(times), "runs": len(times),
-            "area": str(Fraction(report["area"].strip())), "holes": holes}
+        return reports, f"timeout ({timeout:.0f} s)"
+    return reports, None
+
+
+def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
+    """Median compute time, exact area and holes of CGAL's sum, one process per run."""
+    reports, error = run_peer([str(binary), str(path)], repeat, timeout)
+    if error:
+        return {"error": error}
+    report = reports[-1]
+    return {"median_s": statistics.median(r["TIME compute"] for r in reports),
+            "runs": len(reports), "area": str(Fraction(report["area"])),
+            "holes": int(report["holes"].split()[0])}
 
 
 def compare(ours: dict, cgal: dict) -> dict:
@@ -228,5 +270,5 @@ def print_polygon_report(doc: dict, console=None) -> None:
     console.print(t)
 
 
-def _f(v, digits=3) -> str:
+def _f(v, digits=3) -> str:  # (used by the shapes group's report too)
     return "—" if v is None else f"{v:.{digits}f}"

@@ -45,6 +45,9 @@ from benchmarks.cases import Case, get_cases
 STAGES = ("elimination_s", "points_s", "sweep_s", "degrees_s", "approx_s")
 DEFAULT_JSON = Path(__file__).parent / "results" / "latest.json"
 POLYGON_JSON = DEFAULT_JSON.with_name("polygons.json")  # the polygon group's default
+SHAPES_JSON = DEFAULT_JSON.with_name("shapes.json")  # the shapes group's default
+#: per group: (runs per case, seconds per case) when --repeat / --timeout are not given
+GROUP_DEFAULTS = {"curves": (5, 120.0), "polygons": (5, 120.0), "shapes": (3, 600.0)}
 
 
 def _rss_mb() -> float:
@@ -278,13 +281,16 @@ def main(argv: list[str] | None = None) -> int:
     if argv[:1] == ["--worker"]:
         return _worker_main(argv[1:])
     ap = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.split("\n")[0])
-    ap.add_argument("--group", choices=("curves", "polygons"), default="curves",
+    ap.add_argument("--group", choices=tuple(GROUP_DEFAULTS), default="curves",
                     help="curves (default): curve pairs beside CGAL's curve analysis; polygons: "
-                         "filled polygon sums beside CGAL's minkowski_sum_2")
+                         "filled polygon sums beside CGAL's minkowski_sum_2; shapes: n-gon ⊕ "
+                         "circle beside CGAL's approximated_offset_2, and glyph contours")
     ap.add_argument("--case", nargs="+", action="extend", help="case names (default: all)")
     ap.add_argument("--json", type=Path, default=DEFAULT_JSON, help=f"output (default {DEFAULT_JSON})")
-    ap.add_argument("--repeat", type=int, default=5, help="runs per case (median; default 5)")
-    ap.add_argument("--timeout", type=float, default=120, help="seconds per case (default 120)")
+    ap.add_argument("--repeat", type=int, default=None,
+                    help="runs per case (median; default 5, shapes 3)")
+    ap.add_argument("--timeout", type=float, default=None,
+                    help="seconds per case (default 120, shapes 600)")
     ap.add_argument("--peer-repeat", type=int, default=None,
                     help="runs of the CGAL peer per mode (default: --repeat; its slow cases "
                          "take minutes per run)")
@@ -296,9 +302,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-sympy", action="store_true")
     ap.add_argument("--no-polygonal", action="store_true")
     ap.add_argument("--list", action="store_true", help="list the cases and exit")
+    ap.add_argument("--large", action="store_true",
+                    help="shapes: the n-gons 200 and 400 too (minutes each)")
+    ap.add_argument("--all-glyphs", action="store_true",
+                    help="shapes: every contour of the 62 digits and letters (default: o e S 8)")
     args = ap.parse_args(argv)
+    repeat, timeout = GROUP_DEFAULTS[args.group]
+    args.repeat = args.repeat or repeat
+    args.timeout = args.timeout or timeout
     if args.group == "polygons":
         return _polygons_main(args)
+    if args.group == "shapes":
+        from benchmarks import shapes
+
+        if args.json == DEFAULT_JSON:  # the curve group's results stay
+            args.json = SHAPES_JSON
+        return shapes.main(args)
     cases = get_cases(args.case)
     if args.list:
         for c in cases:
@@ -381,6 +400,10 @@ def _worker_main(argv: list[str]) -> int:
         from benchmarks import polygon_sums
 
         res = polygon_sums.run_ours(polygon_sums.get_polygon_cases([name])[0], repeat, emit)
+    elif kind == "shape":
+        from benchmarks import shapes
+
+        res = shapes.worker(name, repeat, emit)
     else:
         raise SystemExit(f"unknown worker {kind}")
     print("RESULT " + json.dumps(res), flush=True)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the CGAL peers of the benchmark runner (this directory): curve_topology.cpp in
-# each variant below, and polygon_sum.cpp (CGAL's minkowski_sum_2, the polygon group's
-# peer) -> OUTDIR/polygon_sum.
+# each variant below, polygon_sum.cpp (CGAL's minkowski_sum_2, the polygon group's
+# peer) -> OUTDIR/polygon_sum, and polygon_offset.cpp (CGAL's approximated_offset_2, the
+# shapes group's peer) -> OUTDIR/polygon_offset; both include polygon_input.h.
 #
 #   build.sh [OUTDIR] [VARIANT ...]     OUTDIR defaults to the current directory
 #
@@ -35,3 +36,5 @@ for v in "${VARIANTS[@]}"; do
 done
 echo "+ $CXX ${FLAGS[*]} polygon_sum.cpp -o $OUT/polygon_sum -lmpfr -lgmp"
 "$CXX" "${FLAGS[@]}" "$HERE/polygon_sum.cpp" -o "$OUT/polygon_sum" -lmpfr -lgmp
+echo "+ $CXX ${FLAGS[*]} polygon_offset.cpp -o $OUT/polygon_offset -lmpfr -lgmp"
+"$CXX" "${FLAGS[@]}" "$HERE/polygon_offset.cpp" -o "$OUT/polygon_offset" -lmpfr -lgmp

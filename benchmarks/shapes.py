@@ -1,0 +1,411 @@
+# ruff: noqa: E501
+"""The shapes group (``python -m benchmarks --group shapes``): curved sums at scale, beside
+CGAL's exact polygon offset.
+
+Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's time limit:
+
+* ``ngon_N``: the convex N-gon with rational vertices of :func:`benchmarks.ngon_scaling.rational_ngon`
+  (no two edges parallel, none axis-parallel) ⊕ the circle of radius 1/5, filled
+  (``minkowski_sum(P, "cos(t)/5, sin(t)/5", filled=True)``): the filled sum is the offset
+  of the filled polygon by 1/5. N = 12, 24, 48, 96 by default; 200 and 400 with
+  ``--large`` or by name. Ours: construction → every face degree (``s.faces()``) is the
+  timed span (``total_s`` wall, ``total_cpu_s`` CPU, median over ``--repeat`` cold runs);
+  then, once and outside that span, its own stage ``region_s``: ``s.region(1e-6)``
+  (shapely polygon whose boundary is within 1e-6 of the exact one, as CGAL's ε) and its
+  area. ``exact_area`` is Steiner's formula area(P) + r·perimeter(P) + π r² of the offset
+  of a convex polygon, the reference for both areas.
+  CGAL: ``cgal_peer/polygon_offset.cpp`` — ``approximated_offset_2`` (Gps_circle_segment_traits_2
+  over Epeck, ε = 1e-6), ``TIME compute`` = the offset and its area (median over
+  ``--peer-repeat`` processes), and ``approximated_inset_2`` beside it (``inset_s``; the
+  tube around the boundary, our curve sum's region, is the offset minus the inset).
+* ``glyph_C_K``: contour K of the glyph of C in DejaVu Sans (:func:`minkowski_exact.outlines.glyph_outline`,
+  em = 1, exact) ⊕ the circle of radius 1/50 em, the curve sum to its face degrees (as in
+  :mod:`benchmarks.batch_font`, without turning it: the library turns internally where it
+  must). Default characters ``o e S 8``; ``--all-glyphs`` takes the 62 digits and letters;
+  ``--case glyph_S`` names every contour of one character. No CGAL peer (its offset takes
+  polygons only). The report gives the time per contour, its median, p95, max and total.
+
+The growth exponent k of time ≈ c·N^k is fitted by least squares of log time on log N over
+the n-gon cases that finished, for ours (wall and CPU) and CGAL; it is printed and stored in
+the JSON (``growth``). ``python -m benchmarks.report shapes`` renders the README's table
+from the JSON and draws ``docs/img/shapes_scaling.png``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import statistics
+import string
+import sys
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+
+from benchmarks import peers, polygon_sums
+from benchmarks.ngon_scaling import rational_ngon
+
+RADIUS = Fraction(1, 5)
+CIRCLE = "cos(t)/5, sin(t)/5"
+GLYPH_PEN = "cos(t)/50, sin(t)/50"  # radius 1/50 em
+NGON_NS = (12, 24, 48, 96, 200, 400)
+DEFAULT_NS = (12, 24, 48, 96)
+DEFAULT_GLYPHS = "oeS8"
+ALL_GLYPHS = string.digits + string.ascii_letters
+FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+REGION_TOL = 1e-6
+EPS = 1e-6  # CGAL's approximation bound
+PLOT = Path(__file__).resolve().parent.parent / "docs" / "img" / "shapes_scaling.png"
+
+
+@dataclass
+class ShapeCase:
+    name: str
+    kind: str  # "ngon" or "glyph"
+    n: int = 0  # pieces of the polygon or of the contour
+    char: str = ""
+    contour: int = 0
+    note: str = ""
+
+
+def ngon_case(n: int) -> ShapeCase:
+    return ShapeCase(f"ngon_{n}", "ngon", n, note=f"convex {n}-gon ⊕ circle r = 1/5, filled")
+
+
+def glyph_cases(chars: str, font: str = FONT) -> list[ShapeCase]:
+    from minkowski_exact.outlines import glyph_outline
+
+    return [ShapeCase(f"glyph_{c}_{k}", "glyph", len(pieces), c, k,
+                      f"contour {k} of '{c}' ⊕ circle r = 1/50 em")
+            for c in chars for k, pieces in enumerate(glyph_outline(font, c))]
+
+
+def font_note(font: str = FONT) -> str | None:
+    """Why the glyph cases are skipped, or None when the font is there."""
+    if os.path.exists(font):
+        return None
+    return f"glyph cases skipped: no font {font} (Debian: apt-get install fonts-dejavu-core)"
+
+
+def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bool = False,
+                    font: str = FONT) -> list[ShapeCase]:
+    """The named cases (``ngon_N``, ``glyph_C`` for every contour of C, ``glyph_C_K``), or
+    the default set (plus N = 200, 400 with ``large``, all 62 characters with ``all_glyphs``)."""
+    glyphs = font_note(font) is None
+    if not names:
+        cases = [ngon_case(n) for n in (NGON_NS if large else DEFAULT_NS)]
+        return cases + (glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font)
+                        if glyphs else [])
+    cases = []
+    for name in names:
+        kind, _, rest = name.partition("_")
+        if kind == "ngon" and rest.isdigit() and int(rest) >= 3:
+            cases.append(ngon_case(int(rest)))
+        elif kind == "glyph" and glyphs and rest[:1] in ALL_GLYPHS and rest[1:2] in ("", "_"):
+            found = [c for c in glyph_cases(rest[0], font)
+                     if c.name == name or len(rest) == 1]
+            if not found:
+                raise SystemExit(f"unknown shape case {name}: '{rest[0]}' has contours "
+                                 f"0 … {len(glyph_cases(rest[0], font)) - 1}")
+            cases += found
+        else:
+            raise SystemExit(f"unknown shape case {name}: ngon_N (N ≥ 3; the table's "
+                             f"{', '.join(map(str, NGON_NS))}), glyph_C or glyph_C_K"
+                             + ("" if glyphs else f" ({font_note(font)})"))
+    return cases
+
+
+# ----------------------------------------------------------------- ours (in the worker)
+def steiner_area(points: list[tuple[Fraction, Fraction]], r: Fraction) -> float:
+    """Area of the offset of the convex polygon by r: area + r·perimeter + π r²."""
+    pairs = list(zip(points, points[1:] + points[:1], strict=True))
+    area = abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in pairs)) / 2
+    perimeter = math.fsum(math.hypot(x1 - x0, y1 - y0) for (x0, y0), (x1, y1) in pairs)
+    return float(area) + float(r) * perimeter + math.pi * float(r) ** 2
+
+
+def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT) -> dict:
+    """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs)."""
+    import time
+
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve, Shape
+
+    if case.kind == "ngon":
+        points = rational_ngon(case.n)
+        polygon = PiecewiseCurve.polygon(points)
+
+        def compute():
+            s = minkowski_sum(polygon, CIRCLE, filled=True)
+            s.faces()
+            return s
+    else:
+        contour = Shape.from_glyph(font, case.char).contours[case.contour]
+
+        def compute():
+            s = minkowski_sum(contour, GLYPH_PEN)
+            s.faces()
+            return s
+
+    def describe(s) -> dict:
+        info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
+        if case.kind == "ngon":
+            start = time.perf_counter()
+            region = s.region(REGION_TOL)
+            info["region_s"] = time.perf_counter() - start
+            info.update(polygon_sums.region_info(region), region_tol=REGION_TOL,
+                        exact_area=steiner_area(points, RADIUS))
+        return info
+
+    return polygon_sums.timed_runs(compute, repeat, emit, describe)
+
+
+# ----------------------------------------------------------------- CGAL peer
+def write_offset_input(case: ShapeCase, path: Path) -> None:
+    path.write_text("\n".join([f"# {case.name}: {case.note}", "A",
+                               *(f"{x} {y}" for x, y in rational_ngon(case.n)),
+                               f"radius {RADIUS}"]) + "\n")
+
+
+def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
+    """Median offset and inset times and the areas of CGAL's approximated offset."""
+    reports, error = polygon_sums.run_peer([str(binary), str(path), str(EPS)], repeat, timeout)
+    if error:
+        return {"error": error}
+    last = reports[-1]
+    return {"median_s": statistics.median(r["TIME compute"] for r in reports),
+            "inset_s": statistics.median(r["TIME inset"] for r in reports),
+            "runs": len(reports), "eps": EPS, "area": float(last["area_double"]),
+            "holes": int(last["holes"].split()[0]), "curves": int(last["holes"].split()[2]),
+            "inset_area": float(last["inset_area_double"].split()[0])}
+
+
+def compare(ours: dict, cgal: dict) -> dict:
+    out: dict = {}
+    if ours.get("status") == "ok" and "median_s" in cgal:
+        out["ratio_total"] = ours["total_s"] / cgal["median_s"]
+        out["area_diff"] = abs(ours["area"] - cgal["area"])
+        out["cgal_exact_diff"] = abs(cgal["area"] - ours["exact_area"])
+    if ours.get("status") == "ok" and "exact_area" in ours:
+        out["ours_exact_diff"] = abs(ours["area"] - ours["exact_area"])
+    return out
+
+
+# ----------------------------------------------------------------- statistics
+def growth_exponent(ns: list[int], times: list[float]) -> float | None:
+    """Least-squares slope of log time on log n (None with fewer than two points)."""
+    if len(ns) < 2:
+        return None
+    xs, ys = [math.log(n) for n in ns], [math.log(t) for t in times]
+    mx, my = statistics.fmean(xs), statistics.fmean(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / sxx if sxx else None
+
+
+def growth(doc: dict) -> dict:
+    """The fitted exponents over the n-gon cases that finished (each series on its own n)."""
+    rows = [c for c in doc["shape_cases"] if c["kind"] == "ngon"]
+    out: dict = {}
+    for key, pick in (("ours_total_s", lambda c: c["ours"].get("total_s")),
+                      ("ours_cpu_s", lambda c: c["ours"].get("total_cpu_s")),
+                      ("cgal_offset_s", lambda c: c.get("cgal", {}).get("median_s"))):
+        pts = [(c["n"], pick(c)) for c in rows if pick(c)]
+        out[key] = {"exponent": growth_exponent([n for n, _ in pts], [t for _, t in pts]),
+                    "ns": [n for n, _ in pts]}
+    return out
+
+
+def percentile(values: list[float], q: float) -> float:
+    """Nearest-rank percentile (q in (0, 100])."""
+    ordered = sorted(values)
+    return ordered[max(0, math.ceil(q / 100 * len(ordered)) - 1)]
+
+
+def glyph_stats(doc: dict) -> dict | None:
+    done = [c["ours"] for c in doc["shape_cases"]
+            if c["kind"] == "glyph" and c["ours"].get("status") == "ok"]
+    if not done:
+        return None
+    wall = [o["total_s"] for o in done]
+    cpu = [o["total_cpu_s"] for o in done]
+    failed = sum(1 for c in doc["shape_cases"]
+                 if c["kind"] == "glyph" and c["ours"].get("status") != "ok")
+    return {"contours": len(done), "failed": failed,
+            "chars": "".join(dict.fromkeys(c["char"] for c in doc["shape_cases"] if c["kind"] == "glyph")),
+            "total_s": math.fsum(wall), "median_s": statistics.median(wall),
+            "p95_s": percentile(wall, 95), "max_s": max(wall), "total_cpu_s": math.fsum(cpu),
+            "p95_cpu_s": percentile(cpu, 95), "max_cpu_s": max(cpu)}
+
+
+# ----------------------------------------------------------------- the group
+def main(args) -> int:
+    """``python -m benchmarks --group shapes``: run the cases, write the JSON, report."""
+    from benchmarks.runner import _spawn, machine
+
+    cases = get_shape_cases(args.case, args.large, args.all_glyphs)
+    notes = [n for n in [font_note()] if n]
+    if args.list:
+        for c in cases:
+            print(f"{c.name:16} {c.note}")
+        return 0
+    cgal_dir, note = (None, "CGAL peer skipped (--no-cgal)") if args.no_cgal else peers.build()
+    notes.append(note)
+    print("\n".join(notes), file=sys.stderr)
+    workdir = peers.CACHE / "inputs"
+    workdir.mkdir(parents=True, exist_ok=True)
+    doc: dict = {"machine": machine(), "repeat": args.repeat,
+                 "peer_repeat": args.peer_repeat or args.repeat, "timeout_s": args.timeout,
+                 "region_tol": REGION_TOL, "cgal_eps": EPS, "notes": notes, "shape_cases": []}
+    for case in cases:
+        print(f"... {case.name}", file=sys.stderr, flush=True)
+        result, partial, failure = _spawn(["shape", case.name, str(args.repeat)], args.timeout)
+        if result is None:
+            result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure,
+                      "completed_runs": len({p["run"] for p in partial})}
+        rec = {"name": case.name, "kind": case.kind, "n": case.n, "char": case.char,
+               "contour": case.contour, "note": case.note, "ours": result}
+        if cgal_dir is not None and case.kind == "ngon":
+            path = workdir / f"offset_{case.name}.txt"
+            write_offset_input(case, path)
+            rec["cgal"] = run_cgal(cgal_dir / peers.OFFSET_BINARY, path,
+                                   args.peer_repeat or args.repeat, args.timeout)
+            rec["compare"] = compare(result, rec["cgal"])
+        elif case.kind == "ngon":
+            rec["compare"] = compare(result, {})
+        doc["shape_cases"].append(rec)
+        doc["growth"], doc["glyphs"] = growth(doc), glyph_stats(doc)
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(doc, indent=1) + "\n")
+    print_report(doc)
+    print(f"JSON written to {args.json}")
+    return 0
+
+
+def worker(name: str, repeat: int, emit) -> dict:
+    return run_ours(get_shape_cases([name])[0], repeat, emit)
+
+
+# ----------------------------------------------------------------- reports
+def _g(v, digits=3) -> str:
+    """A time or a difference to ``digits`` significant digits."""
+    return "—" if v is None else f"{v:.{digits}g}"
+
+
+def ngon_rows(doc: dict) -> list[list[str]]:
+    rows = []
+    for c in doc["shape_cases"]:
+        if c["kind"] != "ngon":
+            continue
+        o, g, cmp = c["ours"], c.get("cgal", {}), c.get("compare", {})
+        status = "ok" if o["status"] == "ok" else f"{o['status']}: {o.get('error', '')}"
+        cgal = _g(g.get("median_s")) if "median_s" in g else g.get("error", "—")
+        rows.append([str(c["n"]), status, str(o.get("arcs", "—")), str(o.get("faces", "—")),
+                     _g(o.get("total_s")), _g(o.get("total_cpu_s")), _g(o.get("region_s")),
+                     cgal, _g(g.get("inset_s")), _g(cmp.get("ratio_total"), 4),
+                     polygon_sums._f(o.get("area"), 7), polygon_sums._f(g.get("area"), 7),
+                     _g(cmp.get("area_diff"), 2), _g(cmp.get("ours_exact_diff"), 2),
+                     _g(cmp.get("cgal_exact_diff"), 2), polygon_sums._f(o.get("peak_rss_mb"), 0)])
+    return rows
+
+
+NGON_COLUMNS = ("n", "status", "arcs", "faces", "ours s", "ours cpu s", "region s", "CGAL s",
+                "CGAL inset s", "ours/CGAL", "area (ours)", "area (CGAL)", "|Δ area|",
+                "|ours − exact|", "|CGAL − exact|", "peak MB")
+GLYPH_COLUMNS = ("contours", "chars", "median s", "p95 s", "max s", "total s", "total cpu s",
+                 "failed")
+
+
+def _glyph_row(st: dict) -> list[str]:
+    return [str(st["contours"]), st["chars"], _g(st["median_s"]), _g(st["p95_s"]),
+            _g(st["max_s"]), _g(st["total_s"]), _g(st["total_cpu_s"]), str(st["failed"])]
+
+
+def _growth_line(doc: dict) -> str:
+    g = doc.get("growth") or growth(doc)
+    parts = [f"{label} n^{_g(g[key]['exponent'])}" for key, label in
+             (("ours_total_s", "ours (wall)"), ("ours_cpu_s", "ours (CPU)"),
+              ("cgal_offset_s", "CGAL offset")) if g[key]["exponent"] is not None]
+    return "growth exponents (least squares of log time on log n): " + (", ".join(parts) or "—")
+
+
+def print_report(doc: dict, console=None) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = console or Console(width=220)
+    t = Table(title=f"n-gon ⊕ circle r = 1/5, filled (s: median wall of {doc['repeat']}; region at "
+                    f"{doc['region_tol']:g}, outside the total; CGAL approximated_offset_2, ε = {doc['cgal_eps']:g})")
+    for col in NGON_COLUMNS:
+        t.add_column(col, justify="left" if col == "status" else "right")
+    for row in ngon_rows(doc):
+        t.add_row(*row)
+    console.print(t)
+    console.print(_growth_line(doc))
+    glyphs = [c for c in doc["shape_cases"] if c["kind"] == "glyph"]
+    if glyphs:
+        g = Table(title="glyph contours ⊕ circle r = 1/50 em (DejaVu Sans), to face degrees")
+        for col in ("contour", "pieces", "status", "arcs", "faces", "s", "cpu s", "peak MB"):
+            g.add_column(col, justify="left" if col in ("contour", "status") else "right")
+        for c in glyphs:
+            o = c["ours"]
+            g.add_row(c["name"], str(c["n"]), o["status"] if o["status"] == "ok" else f"{o['status']}: {o.get('error', '')}",
+                      str(o.get("arcs", "—")), str(o.get("faces", "—")), _g(o.get("total_s")),
+                      _g(o.get("total_cpu_s")), polygon_sums._f(o.get("peak_rss_mb"), 0))
+        console.print(g)
+        st = doc.get("glyphs") or glyph_stats(doc)
+        if st:
+            s = Table(title="glyph contours: per contour (wall s)")
+            for col in GLYPH_COLUMNS:
+                s.add_column(col, justify="right")
+            s.add_row(*_glyph_row(st))
+            console.print(s)
+    for note in doc.get("notes", []):
+        console.print(note)
+
+
+def markdown(doc: dict) -> str:
+    """The README's tables of a shapes document."""
+    def table(columns, rows) -> list[str]:
+        return ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns),
+                *("| " + " | ".join(r) + " |" for r in rows)]
+
+    lines = table(NGON_COLUMNS, ngon_rows(doc))
+    lines += ["", _growth_line(doc)]
+    st = doc.get("glyphs") or glyph_stats(doc)
+    if st:
+        lines += ["", *table(GLYPH_COLUMNS, [_glyph_row(st)])]
+    return "\n".join(lines)
+
+
+def plot(doc: dict, out: Path = PLOT) -> Path:
+    """Time against n, log-log, ours (wall, CPU) and CGAL's offset, with the fitted lines."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = [c for c in doc["shape_cases"] if c["kind"] == "ngon"]
+    g = doc.get("growth") or growth(doc)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=120)
+    for key, label, pick, style in (
+            ("ours_total_s", "ours, to face degrees (wall)", lambda c: c["ours"].get("total_s"), "o-"),
+            ("ours_cpu_s", "ours (CPU)", lambda c: c["ours"].get("total_cpu_s"), "s--"),
+            ("cgal_offset_s", f"CGAL approximated_offset_2 (ε = {doc['cgal_eps']:g})",
+             lambda c: c.get("cgal", {}).get("median_s"), "^-")):
+        pts = [(c["n"], pick(c)) for c in rows if pick(c)]
+        if not pts:
+            continue
+        k = g[key]["exponent"]
+        ax.loglog([n for n, _ in pts], [t for _, t in pts], style,
+                  label=label + ("" if k is None else f": ~n^{k:.2f}"))
+    ax.set_xlabel("n (polygon vertices)")
+    ax.set_ylabel("seconds")
+    ax.set_title("convex n-gon ⊕ circle of radius 1/5, filled")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out)
+    plt.close(fig)
+    return out
