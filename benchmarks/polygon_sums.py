@@ -22,6 +22,7 @@ and the holes of each (which must agree).
 from __future__ import annotations
 
 import math
+import os
 import random
 import statistics
 import subprocess
@@ -169,6 +170,7 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
                     "peak_rss_mb": _rss_mb()}
     return {"status": "ok", **info, "runs": len(runs), "peak_rss_mb": _rss_mb(),
+            "load_average": list(os.getloadavg()),
             **{key: statistics.median(r[key] for r in runs) for key in ("total_s", "total_cpu_s")}}
 
 

@@ -1,7 +1,14 @@
 # ruff: noqa: E501
-"""The rich table of a benchmark document (see :mod:`benchmarks.runner`)."""
+"""The rich table of a benchmark document (see :mod:`benchmarks.runner`), and
+``python -m benchmarks.report [curves|polygons|shapes] [--json FILE] [--plot PNG]``: the
+report of a saved JSON document again; for shapes the README's markdown tables and the
+plot ``docs/img/shapes_scaling.png`` (see :mod:`benchmarks.shapes`)."""
 
 from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
 
 from rich.console import Console
 from rich.table import Table
@@ -66,3 +73,35 @@ def print_report(doc: dict, console: Console | None = None) -> None:
     console.print(p)
     for n in doc.get("notes", []):
         console.print(f"note: {n}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    from benchmarks import polygon_sums, shapes
+    from benchmarks.runner import DEFAULT_JSON, POLYGON_JSON, SHAPES_JSON
+
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.report",
+                                 description="the report of a saved benchmark document")
+    ap.add_argument("group", nargs="?", choices=("curves", "polygons", "shapes"),
+                    default="shapes")
+    ap.add_argument("--json", type=Path, default=None,
+                    help="the document (default: the group's default JSON)")
+    ap.add_argument("--plot", type=Path, default=shapes.PLOT,
+                    help=f"shapes: the plot to write (default {shapes.PLOT})")
+    ap.add_argument("--no-plot", action="store_true")
+    args = ap.parse_args(argv)
+    path = args.json or {"curves": DEFAULT_JSON, "polygons": POLYGON_JSON,
+                         "shapes": SHAPES_JSON}[args.group]
+    doc = json.loads(path.read_text())
+    if args.group == "curves":
+        print_report(doc)
+    elif args.group == "polygons":
+        polygon_sums.print_polygon_report(doc)
+    else:
+        print(shapes.markdown(doc))
+        if not args.no_plot:
+            print(f"plot written to {shapes.plot(doc, args.plot)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

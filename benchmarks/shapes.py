@@ -125,8 +125,10 @@ def steiner_area(points: list[tuple[Fraction, Fraction]], r: Fraction) -> float:
     return float(area) + float(r) * perimeter + math.pi * float(r) ** 2
 
 
-def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT) -> dict:
-    """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs)."""
+def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
+             region_tol: float = REGION_TOL) -> dict:
+    """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs); for an
+    n-gon, then its region at ``region_tol`` (``region_s``, not in the total)."""
     import time
 
     from minkowski_exact import minkowski_sum
@@ -152,9 +154,9 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT) -> dict:
         info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
         if case.kind == "ngon":
             start = time.perf_counter()
-            region = s.region(REGION_TOL)
+            region = s.region(region_tol)
             info["region_s"] = time.perf_counter() - start
-            info.update(polygon_sums.region_info(region), region_tol=REGION_TOL,
+            info.update(polygon_sums.region_info(region), region_tol=region_tol,
                         exact_area=steiner_area(points, RADIUS))
         return info
 
@@ -367,8 +369,10 @@ def print_report(doc: dict, console=None) -> None:
 def markdown(doc: dict) -> str:
     """The README's tables of a shapes document."""
     def table(columns, rows) -> list[str]:
-        return ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns),
-                *("| " + " | ".join(r) + " |" for r in rows)]
+        def line(cells) -> str:  # a '|' in a cell is escaped (GitHub markdown)
+            return "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
+
+        return [line(columns), "|" + "---|" * len(columns), *map(line, rows)]
 
     lines = table(NGON_COLUMNS, ngon_rows(doc))
     lines += ["", _growth_line(doc)]
@@ -399,6 +403,9 @@ def plot(doc: dict, out: Path = PLOT) -> Path:
         k = g[key]["exponent"]
         ax.loglog([n for n, _ in pts], [t for _, t in pts], style,
                   label=label + ("" if k is None else f": ~n^{k:.2f}"))
+    ns = sorted({c["n"] for c in rows})
+    ax.set_xticks(ns, [str(n) for n in ns])
+    ax.set_xticks([], minor=True)
     ax.set_xlabel("n (polygon vertices)")
     ax.set_ylabel("seconds")
     ax.set_title("convex n-gon ⊕ circle of radius 1/5, filled")

@@ -28,3 +28,38 @@ def test_polygon_group_case_and_peer_input(tmp_path):
     assert lines[1:7] == ["A", "0 0", "2 0", "2 1", "0 1", "B"]
     cgal = {"median_s": 1e-4, "area": str(Fraction(6)), "holes": 0}
     assert polygon_sums.compare(res, cgal)["holes_agree"]
+
+
+def test_shapes_group_ngon_glyph_and_peer(tmp_path):
+    """The shapes group on a pentagon ⊕ circle (filled: the offset, whose area Steiner's
+    formula gives) and on the dot of an 'i'; CGAL's offset when its binary is built."""
+    from benchmarks import peers, shapes
+
+    case = shapes.get_shape_cases(["ngon_5"])[0]
+    res = shapes.run_ours(case, repeat=1, region_tol=1e-3)
+    assert (res["status"], res["holes"], res["rings"]) == ("ok", 0, 1)
+    assert abs(res["area"] - res["exact_area"]) < 1e-2
+    assert res["total_s"] < res["total_s"] + res["region_s"]
+    path = tmp_path / "offset.txt"
+    shapes.write_offset_input(case, path)
+    lines = path.read_text().splitlines()
+    assert (lines[1], len(lines), lines[-1]) == ("A", 8, "radius 1/5")
+    bindir = peers.cached()
+    if bindir is not None:  # built by an earlier run of the group (a build takes minutes)
+        cgal = shapes.run_cgal(bindir / peers.OFFSET_BINARY, path, 1, 60)
+        assert abs(cgal["area"] - res["exact_area"]) < 1e-5
+        assert cgal["holes"] == 0 and 0 < cgal["inset_area"] < cgal["area"]
+        assert shapes.compare(res, cgal)["area_diff"] < 1e-2
+    doc = {"shape_cases": [{"kind": "ngon", "n": n, "ours": {"status": "ok", "total_s": n**1.5,
+                                                              "total_cpu_s": n**1.5},
+                            "cgal": {"median_s": 1e-4 * n}} for n in (10, 20, 40)],
+           "cgal_eps": 1e-6}
+    g = shapes.growth(doc)
+    assert abs(g["ours_total_s"]["exponent"] - 1.5) < 1e-12
+    assert abs(g["cgal_offset_s"]["exponent"] - 1) < 1e-12
+    assert "n^1.5" in shapes.markdown(doc)
+    assert shapes.plot(doc, tmp_path / "plot.png").stat().st_size > 0
+    if shapes.font_note() is None:
+        dot = shapes.get_shape_cases(["glyph_i_1"])[0]
+        res = shapes.run_ours(dot, repeat=1)
+        assert res["status"] == "ok" and res["faces"] >= 2
