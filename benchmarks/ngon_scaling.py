@@ -3,8 +3,11 @@ number of pieces — a convex n-gon with rational vertices on the unit circle �
 radius 1/5, in-process from construction to every face degree (CPU seconds, arcs, faces).
 
 The vertices are the rational points ((1 - t²), 2t)/(1 + t²) of the circle for t the
-best rational approximation with denominator ≤ 50 of tan(π(k + 0.37)/n): no two edges
-parallel, no edge axis-parallel for the n of the README's table.
+best rational approximation with denominator ≤ 50 of tan(π(k + 0.37)/n): distinct, in
+strictly convex position, no edge axis-parallel (some opposite edges come out exactly
+parallel, as for n = 12, 48, 96: no matter for a sum with a circle). Where denominators
+≤ 50 cannot give that (n = 200: repeated vertices), the bound is doubled until they do
+(100, 200, 400, ...); n ≤ 96 keeps the README table's polygons.
 """
 
 from __future__ import annotations
@@ -16,11 +19,26 @@ from fractions import Fraction
 
 
 def rational_ngon(n: int) -> list[tuple[Fraction, Fraction]]:
-    points = []
+    denominator = 50
+    while True:
+        points = []
+        for k in range(n):
+            t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(denominator)
+            points.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+        if _proper(points):
+            return points
+        denominator *= 2
+
+
+def _proper(points: list[tuple[Fraction, Fraction]]) -> bool:
+    """Distinct vertices in strictly convex (counter-clockwise) position, no edge
+    axis-parallel."""
+    n = len(points)
     for k in range(n):
-        t = Fraction(math.tan(math.pi * (k + 0.37) / n)).limit_denominator(50)
-        points.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
-    return points
+        (ax, ay), (bx, by), (cx, cy) = points[k - 1], points[k], points[(k + 1) % n]
+        if bx == cx or by == cy or (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) <= 0:
+            return False
+    return True
 
 
 def main(argv: list[str]) -> int:
