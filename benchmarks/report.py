@@ -83,15 +83,18 @@ def main(argv: list[str] | None = None) -> int:
                                  description="the report of a saved benchmark document")
     ap.add_argument("group", nargs="?", choices=("curves", "polygons", "shapes"),
                     default="shapes")
-    ap.add_argument("--json", type=Path, default=None,
-                    help="the document (default: the group's default JSON)")
+    ap.add_argument("--json", type=Path, nargs="+", default=None,
+                    help="the document (default: the group's default JSON); shapes: several "
+                         "are merged, case by case, later ones first (a --large run beside "
+                         "the default one)")
     ap.add_argument("--plot", type=Path, default=shapes.PLOT,
                     help=f"shapes: the plot to write (default {shapes.PLOT})")
     ap.add_argument("--no-plot", action="store_true")
     args = ap.parse_args(argv)
-    path = args.json or {"curves": DEFAULT_JSON, "polygons": POLYGON_JSON,
-                         "shapes": SHAPES_JSON}[args.group]
-    doc = json.loads(path.read_text())
+    paths = args.json or [{"curves": DEFAULT_JSON, "polygons": POLYGON_JSON,
+                           "shapes": SHAPES_JSON}[args.group]]
+    docs = [json.loads(path.read_text()) for path in paths]
+    doc = shapes.merged(docs) if args.group == "shapes" else docs[0]
     if args.group == "curves":
         print_report(doc)
     elif args.group == "polygons":

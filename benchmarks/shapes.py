@@ -39,6 +39,7 @@ import os
 import statistics
 import string
 import sys
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -129,8 +130,6 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
              region_tol: float = REGION_TOL) -> dict:
     """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs); for an
     n-gon, then its region at ``region_tol`` (``region_s``, not in the total)."""
-    import time
-
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
@@ -282,6 +281,22 @@ def main(args) -> int:
     print_report(doc)
     print(f"JSON written to {args.json}")
     return 0
+
+
+def merged(docs: list[dict]) -> dict:
+    """One shapes document of several runs: the first one's settings, every case (a case
+    in a later document replaces the same case of an earlier one), n-gons by n, the growth
+    and glyph statistics recomputed."""
+    by_name: dict = {}
+    for doc in docs:
+        by_name.update({c["name"]: c for c in doc["shape_cases"]})
+    cases = sorted(by_name.values(), key=lambda c: (c["kind"] != "ngon", c["n"] if c["kind"] == "ngon" else 0))
+    out = {**docs[0], "shape_cases": cases}
+    if len(docs) > 1:
+        out["notes"] = [n for doc in docs for n in doc.get("notes", [])]
+        out["repeat"] = "/".join(str(doc["repeat"]) for doc in docs)
+    out["growth"], out["glyphs"] = growth(out), glyph_stats(out)
+    return out
 
 
 def worker(name: str, repeat: int, emit) -> dict:
