@@ -261,9 +261,12 @@ def main(args) -> int:
     for case in cases:
         print(f"... {case.name}", file=sys.stderr, flush=True)
         result, partial, failure = _spawn(["shape", case.name, str(args.repeat)], args.timeout)
-        if result is None:
+        if result is None:  # the runs that finished still give the timed span
+            runs = list({p["run"]: p for p in partial}.values())
             result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure,
-                      "completed_runs": len({p["run"] for p in partial})}
+                      "completed_runs": len(runs)}
+            result.update({key: statistics.median(r[key] for r in runs)
+                           for key in ("total_s", "total_cpu_s") if runs})
         rec = {"name": case.name, "kind": case.kind, "n": case.n, "char": case.char,
                "contour": case.contour, "note": case.note, "ours": result}
         if cgal_dir is not None and case.kind == "ngon":
