@@ -293,7 +293,8 @@ def merged(docs: list[dict]) -> dict:
     by_name: dict = {}
     for doc in docs:
         by_name.update({c["name"]: c for c in doc["shape_cases"]})
-    cases = sorted(by_name.values(), key=lambda c: (c["kind"] != "ngon", c["n"] if c["kind"] == "ngon" else 0))
+    cases = sorted(by_name.values(), key=lambda c: (c["n"], 0, 0) if c["kind"] == "ngon"
+                   else (math.inf, ALL_GLYPHS.find(c["char"]), c["contour"]))
     out = {**docs[0], "shape_cases": cases}
     if len(docs) > 1:
         out["notes"] = [n for doc in docs for n in doc.get("notes", [])]
@@ -337,7 +338,8 @@ GLYPH_COLUMNS = ("contours", "chars", "median s", "p95 s", "max s", "total s", "
 
 
 def _glyph_row(st: dict) -> list[str]:
-    return [str(st["contours"]), st["chars"], _g(st["median_s"]), _g(st["p95_s"]),
+    chars = "the 62 digits and letters" if set(st["chars"]) == set(ALL_GLYPHS) else st["chars"]
+    return [str(st["contours"]), chars, _g(st["median_s"]), _g(st["p95_s"]),
             _g(st["max_s"]), _g(st["total_s"]), _g(st["total_cpu_s"]), str(st["failed"])]
 
 
