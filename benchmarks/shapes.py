@@ -91,17 +91,19 @@ def font_note(font: str = FONT) -> str | None:
 
 def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bool = False,
                     font: str = FONT) -> list[ShapeCase]:
-    """The named cases (``ngon_N``, ``glyph_C`` for every contour of C, ``glyph_C_K``), or
-    the default set (plus N = 200, 400 with ``large``, all 62 characters with ``all_glyphs``)."""
+    """The named cases (``ngon_N``, ``glyph_C`` for every contour of C, ``glyph_C_K``;
+    ``ngons`` / ``glyphs`` for those of the set), or the set: n-gons 12 … 96 (to 400 with
+    ``large``) and the contours of o e S 8 (of all 62 characters with ``all_glyphs``)."""
     glyphs = font_note(font) is None
-    if not names:
-        cases = [ngon_case(n) for n in (NGON_NS if large else DEFAULT_NS)]
-        return cases + (glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font)
-                        if glyphs else [])
+    names = names or ["ngons", "glyphs"]
     cases = []
     for name in names:
         kind, _, rest = name.partition("_")
-        if kind == "ngon" and rest.isdigit() and int(rest) >= 3:
+        if name == "ngons":
+            cases += [ngon_case(n) for n in (NGON_NS if large else DEFAULT_NS)]
+        elif name == "glyphs":
+            cases += glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font) if glyphs else []
+        elif kind == "ngon" and rest.isdigit() and int(rest) >= 3:
             cases.append(ngon_case(int(rest)))
         elif kind == "glyph" and glyphs and rest[:1] in ALL_GLYPHS and rest[1:2] in ("", "_"):
             found = [c for c in glyph_cases(rest[0], font)
@@ -111,7 +113,7 @@ def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bo
                                  f"0 … {len(glyph_cases(rest[0], font)) - 1}")
             cases += found
         else:
-            raise SystemExit(f"unknown shape case {name}: ngon_N (N ≥ 3; the table's "
+            raise SystemExit(f"unknown shape case {name}: ngons, glyphs, ngon_N (N ≥ 3; the table's "
                              f"{', '.join(map(str, NGON_NS))}), glyph_C or glyph_C_K"
                              + ("" if glyphs else f" ({font_note(font)})"))
     return cases
