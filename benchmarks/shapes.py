@@ -311,8 +311,10 @@ def worker(name: str, repeat: int, emit) -> dict:
 
 # ----------------------------------------------------------------- reports
 def _g(v, digits=3) -> str:
-    """A time or a difference to ``digits`` significant digits."""
-    return "—" if v is None else f"{v:.{digits}g}"
+    """A time or a difference to ``digits`` significant digits (whole from 10^digits on)."""
+    if v is None:
+        return "—"
+    return f"{v:.0f}" if abs(v) >= 10**digits else f"{v:.{digits}g}"
 
 
 def ngon_rows(doc: dict) -> list[list[str]]:
