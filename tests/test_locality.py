@@ -17,12 +17,20 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
-from minkowski_exact.algebra.polys import substitute, to_fmpz_poly
+from minkowski_exact.algebra.polys import outward_floats, substitute, to_fmpz_poly
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
+from minkowski_exact.convolution import charts
 from minkowski_exact.curves import Curve, PiecewiseCurve
 from minkowski_exact.degree import degree_at
 from minkowski_exact.envelope.lines import _boxes_meet, _pairs_that_may_meet
-from minkowski_exact.envelope.records import KIND_ORDER, pair_key, same_parameters
+from minkowski_exact.envelope.pieces import _XIndex
+from minkowski_exact.envelope.records import (
+    KIND_ORDER,
+    Joints,
+    Preimage,
+    pair_key,
+    same_parameters,
+)
 from minkowski_exact.errors import OnEnvelopeError
 from tests.cases import STAR_A, STAR_B, STAR_WINDOW
 
@@ -70,6 +78,26 @@ def test_pair_key_is_shared_by_every_two_preimages_of_one_pair(case, request):
     assert all(pair_key(p, env.joints) == pair_key(q, env.joints) for p, q in same)
     if case == "square_env":  # the two sides of a corner: one pair on two pieces
         assert any(p.chart_a.curve is not q.chart_a.curve for p, q in same)
+
+
+def test_pair_key_of_two_equal_pieces_regression():
+    """Two distinct but equal pieces are one curve for same_parameters (a contour given
+    twice): the key compared the pieces' identities (found by a review)."""
+    circle = charts(Curve.circle(1))[0]
+    half = RealAlgebraic.from_rational(fmpq(1, 2))
+    one = RealAlgebraic.from_rational(fmpq(1))
+    first, second, other = (Curve.parse(spec) for spec in (
+        "t, 1 - t; t in [0, 1]", "t, 1 - t; t in [0, 1]", "1 + t, t; t in [0, 1]"))
+    assert first == second and first is not second
+    joints = Joints([((first, fmpq(1)), (other, fmpq(0)))])  # only `first` has the joint
+    for t in (half, one):  # inside the piece, and on the joint of its equal twin
+        p, q = (Preimage(charts(c)[0], circle, t, half, {}) for c in (first, second))
+        assert same_parameters(p, q, joints)
+        assert pair_key(p, joints) == pair_key(q, joints)
+    zero = RealAlgebraic.from_rational(fmpq(0))
+    across = Preimage(charts(other)[0], circle, zero, half, {})  # the joint's other side
+    p = Preimage(charts(second)[0], circle, one, half, {})
+    assert pair_key(p, joints) == pair_key(across, joints)
 
 
 def _pairwise_merge(env, found):
@@ -150,3 +178,16 @@ def test_factor_pairs_swept_by_x_are_the_pairs_whose_boxes_meet(boxes):
     expected = [(i, j) for i, j in itertools.combinations(range(len(boxes)), 2)
                 if _boxes_meet(boxes[i], boxes[j])]
     assert _pairs_that_may_meet(boxes) == expected
+
+
+def test_x_index_past_the_float_range_regression():
+    """Ranges spanning more than the largest float made the cell arithmetic overflow
+    (inf step, NaN cell): a query from -inf missed the pieces it meets (found by a
+    review)."""
+    huge = fmpq(17 * 10**307)
+    boxes = [[(-huge, fmpq(0), fmpq(0), fmpq(1))], [(fmpq(0), huge, fmpq(0), fmpq(1))],
+             [(fmpq(0), fmpq(1), fmpq(0), fmpq(1))], None, []]
+    index = _XIndex([(b, (k, k)) for k, b in enumerate(boxes)])
+    assert index.candidates(*outward_floats(-fmpq(2) ** 1100, fmpq(1, 2))) == {0, 1, 2, 3}
+    assert index.candidates(*outward_floats(fmpq(2), fmpq(3))) >= {1, 3}
+    assert 2 not in index.candidates(*outward_floats(fmpq(2), fmpq(3)))

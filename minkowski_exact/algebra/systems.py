@@ -267,14 +267,15 @@ def _solve_triangular(
     bounds: Mapping[str, tuple[fmpq | None, ...]], prec_cap: int,
     outside: Callable[[arb, arb], bool] | None,
 ) -> list[Solution2D] | None:
-    """The solutions of a system whose g is in one variable w only and has rational roots
-    only (an end copy gives one: J = w - end), or None when the general method is needed.
-    Above each simple root r of g the solutions are the simple roots z of f(r, z), exactly;
-    a multiple root, or f(r, z) ≡ 0, is left to the general method (which certifies or
-    refuses it). Each box is a slot of r among the roots of g times a slot of z among the
-    roots of f(r, z): no other solution lies in it, as in :func:`solve_2d`; sorted the
-    same way. (Irrational roots were tried too, through Res_w(f, m_r): slower than the
-    general method on the lines of J = 0 of straight pieces.)"""
+    """The solutions of a system whose g is in one variable w only, with rational roots
+    only in the domain of w (an end copy gives one: J = w - end), or None when the general
+    method is needed. Above each simple root r of g the solutions are the simple roots z
+    of f(r, z), exactly (f(r, z) ≢ 0: f and g have no common factor); a multiple root is
+    left to the general method (which certifies or refuses it). Each box is a slot of r
+    among the roots of g times a slot of z among the roots of f(r, z): no other solution
+    lies in it, as in :func:`solve_2d`; sorted the same way. (Irrational roots were tried
+    too, through Res_w(f, m_r): slower than the general method on the lines of J = 0 of
+    straight pieces.)"""
     degrees = dict(zip(f.context().names(), g.degrees(), strict=True))
     alone = [name for name in variables if degrees[name] > 0]
     if len(alone) != 1:
@@ -286,10 +287,7 @@ def _solve_triangular(
         r = ws.root.as_rational()
         if ws.mult > 1 or r is None:
             return None
-        on_line = substitute(f, w, r)
-        if on_line.is_zero():
-            return None
-        z_slots = _slots(to_fmpz_poly(on_line), *bounds[z])
+        z_slots = _slots(to_fmpz_poly(substitute(f, w, r)), *bounds[z])
         if any(zs.mult > 1 for zs in z_slots):
             return None
         for zs in z_slots:

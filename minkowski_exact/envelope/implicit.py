@@ -246,13 +246,16 @@ class _Witnesses:
     def _owning_factor(self, pre: Preimage) -> fmpz_mpoly | None:
         """The only factor of its pair's eliminant vanishing at f(pre), or None if the point
         is on several. (The pair's branch through the point lies on one of those; the
-        factors of other pairs need no test: a shape of many pieces has thousands.)"""
-        candidates = self.of_pair.get((id(pre.chart_a), id(pre.chart_b)), self.factors)
+        factors of other pairs need no test: a shape of many pieces has thousands. All
+        are tested only where none of the pair's own vanishes.)"""
+        own = self.of_pair.get((id(pre.chart_a), id(pre.chart_b)), self.factors)
         for bits in precision_ladder(_WITNESS_PREC):
             xb, yb = self.geometry.point_ball(pre, bits)
             with arb_prec(bits + 64):
-                live = [f for f in candidates
-                        if eval_mpoly_arb(f, {"x": xb, "y": yb}).contains(0)]
+                live = [f for f in own if eval_mpoly_arb(f, {"x": xb, "y": yb}).contains(0)]
+                if not live:  # a line of J = 0 whose image a common factor took out
+                    live = [f for f in self.factors
+                            if eval_mpoly_arb(f, {"x": xb, "y": yb}).contains(0)]
             if len(live) == 1:
                 return live[0]
             if not live:

@@ -18,9 +18,9 @@ sides of a joint). It is the one place that reads the curve kinds of the charts
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
@@ -596,14 +596,14 @@ def _closed_arc_contour(curve: Curve | PiecewiseCurve) -> Curve | PiecewiseCurve
     return curve
 
 
-@dataclass
 class _XIndex:
     """The x-ranges of the pieces' envelope boxes, for :meth:`Pieces.over_lines`: per
     piece (by position) its exact boxes and its x-range rounded outward (everything for
     an unbounded piece, nothing for one without boxes), registered in the cells of a
     grid of as many equal cells as pieces that the range meets; a range over more than
     :data:`_WIDE` cells is kept apart and is a candidate everywhere. The cell of a float
-    is monotone in it, so a range meeting a query range shares a cell with it.
+    is monotone in it (found by bisection in the cells' left ends, no arithmetic that
+    could overflow), so a range meeting a query range shares a cell with it.
     (A grid, not an interval tree: the pieces of one shape are short and even.)"""
 
     def __init__(self, pieces: list[tuple[list[Window] | None, tuple[int, int]]]) -> None:
@@ -618,9 +618,12 @@ class _XIndex:
         self.wide = {k for k, (lo, hi) in enumerate(self.ranges)
                      if lo <= hi and k not in bounded}
         self.cells: list[list[int]] = [[] for _ in range(max(len(finite), 1))]
-        self.start = min((self.ranges[k][0] for k in finite), default=0.0)
-        end = max((self.ranges[k][1] for k in finite), default=1.0)
-        self.step = (end - self.start) / len(self.cells) or 1.0
+        start = min((self.ranges[k][0] for k in finite), default=0.0)
+        span = max((self.ranges[k][1] for k in finite), default=1.0) - start
+        # The cells' left ends, non-decreasing whatever the rounding (an overflow of the
+        # span gives inf, never a smaller end)
+        self.lefts = [start, *(start + span * c / len(self.cells)
+                               for c in range(1, len(self.cells)))]
         for k in finite:
             first, last = (self._cell(x) for x in self.ranges[k])
             if last - first > _WIDE:
@@ -630,10 +633,8 @@ class _XIndex:
                     self.cells[c].append(k)
 
     def _cell(self, x: float) -> int:
-        offset = (x - self.start) / self.step
-        if not math.isfinite(offset):  # ±inf: a query past the float range
-            return 0 if offset < 0 else len(self.cells) - 1
-        return min(max(int(offset), 0), len(self.cells) - 1)
+        """The cell of x: a bisection in the left ends, so monotone in x (±inf included)."""
+        return max(bisect.bisect_right(self.lefts, x) - 1, 0)
 
     def candidates(self, lo: float, hi: float) -> set[int]:
         """The pieces whose float range may meet [lo, hi] (a superset of those that do)."""

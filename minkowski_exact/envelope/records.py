@@ -162,6 +162,24 @@ class Joints:
         for (curve_end, end), (curve_start, start) in self.pairs:
             self.by_piece.setdefault(id(curve_end), []).append((end, id(curve_start), start))
             self.by_piece.setdefault(id(curve_start), []).append((start, id(curve_end), end))
+        # For pair_key: the joint sides as (piece by value, parameter) — equal pieces are
+        # one curve for same_parameters — grouped into the components of the joints.
+        neighbours: dict[tuple[Curve, fmpq], list[tuple[Curve, fmpq]]] = {}
+        for a, b in self.pairs:
+            neighbours.setdefault(a, []).append(b)
+            neighbours.setdefault(b, []).append(a)
+        #: per joint side: the number of its component
+        self.component: dict[tuple[Curve, fmpq], int] = {}
+        #: per piece (by value): the parameters of its joint sides
+        self.sides_of: dict[Curve, list[fmpq]] = {}
+        for number, first in enumerate(neighbours):
+            self.sides_of.setdefault(first[0], []).append(first[1])
+            todo = [first]
+            while todo:  # numbered by the first side reached: components are disjoint
+                side = todo.pop()
+                if side not in self.component:
+                    self.component[side] = number
+                    todo += neighbours[side]
 
     def __iter__(self) -> Iterator[Joint]:
         return iter(self.pairs)
@@ -191,9 +209,10 @@ def _same_curve_point(c1: Chart, t1: RealAlgebraic, c2: Chart, t2: RealAlgebraic
 
 def pair_key(p: Preimage, joints: Joints) -> tuple[Hashable, Hashable]:
     """A hashable key shared by any two preimages that :func:`same_parameters` calls one
-    pair: per curve point its piece, or at a joint both sides of the joint. Equal keys
-    decide nothing; different keys prove "not the same pair", so that finding the equal
-    pairs among thousands is a dictionary lookup followed by exact tests.
+    pair: per curve point its piece (by value, as :func:`same_parameters` compares
+    pieces), or at a joint the component of the joints through it. Equal keys decide
+    nothing; different keys prove "not the same pair", so that finding the equal pairs
+    among thousands is a dictionary lookup followed by exact tests.
 
     >>> from flint import fmpq
     >>> from minkowski_exact.convolution import charts
@@ -209,10 +228,11 @@ def pair_key(p: Preimage, joints: Joints) -> tuple[Hashable, Hashable]:
 def _point_key(chart: Chart, t: RealAlgebraic, joints: Joints) -> Hashable:
     """The key of one curve point (see :func:`_same_curve_point`)."""
     if chart.at_infinity:
-        return "at infinity", id(chart.curve)
-    sides = frozenset(side for here, other, there in joints.by_piece.get(id(chart.curve), ())
-                      if t == here for side in ((id(chart.curve), here), (other, there)))
-    return sides or ("piece", id(chart.curve))
+        return "at infinity", chart.curve
+    here = next((q for q in joints.sides_of.get(chart.curve, ()) if t == q), None)
+    if here is None:
+        return "piece", chart.curve
+    return "joint", joints.component[(chart.curve, here)]
 
 
 def distinct_pairs(group: list[Preimage],
