@@ -601,7 +601,7 @@ class _XIndex:
     piece (by position) its exact boxes and its x-range rounded outward (everything for
     an unbounded piece, nothing for one without boxes), registered in the cells of a
     grid of as many equal cells as pieces that the range meets; a range over more than
-    :data:`_WIDE` cells is kept apart and is a candidate everywhere. The cell of a float
+    :data:`_WIDE` cells is kept apart and tested at every query. The cell of a float
     is monotone in it (found by bisection in the cells' left ends, no arithmetic that
     could overflow), so a range meeting a query range shares a cell with it.
     (A grid, not an interval tree: the pieces of one shape are short and even.)"""
@@ -638,15 +638,14 @@ class _XIndex:
 
     def candidates(self, lo: float, hi: float) -> set[int]:
         """The pieces whose float range may meet [lo, hi] (a superset of those that do)."""
-        first, last = self._cell(lo), self._cell(hi)
-        out = set(self.wide)
-        for c in range(first, last + 1):
-            out.update(k for k in self.cells[c]
-                       if self.ranges[k][0] <= hi and lo <= self.ranges[k][1])
+        ranges = self.ranges
+        out = {k for k in self.wide if ranges[k][0] <= hi and lo <= ranges[k][1]}
+        for c in range(self._cell(lo), self._cell(hi) + 1):
+            out.update(k for k in self.cells[c] if ranges[k][0] <= hi and lo <= ranges[k][1])
         return out
 
 
-#: A range over more cells than this is a candidate of every query.
+#: A range over more cells than this is tested at every query (not put in its cells).
 _WIDE = 64
 
 
