@@ -41,7 +41,7 @@ from .algebra.polys import (
     substitute,
 )
 from .algebra.precision import precision_ladder
-from .algebra.real_algebraic import rational_between, real_roots
+from .algebra.real_algebraic import RealAlgebraic, rational_between, real_roots
 from .curves import to_fmpq
 from .envelope import Envelope, Preimage, distinct_pairs, is_bounded, is_end_copy
 from .errors import (
@@ -105,6 +105,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> bool:
     """Whether a rational point of F = 0 has a real generating pair on J = 0 (on one of
     the chart pairs ``near`` it)."""
+    on_line: list[RealAlgebraic] | None = None  # the real roots of F(x0, y), when needed
     for ca, cb in near:
         nx, _, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
@@ -115,8 +116,9 @@ def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> b
                 if not yb.contains(y0):
                     break
                 # y(pre) = y0 exactly iff y0 is the root of F(x0, y) inside the ball.
-                fy = envelope.implicit.restricted("x", x0)
-                roots = [r for r in real_roots(fy) if yb.overlaps(r.to_arb(bits + 64))]
+                if on_line is None:
+                    on_line = real_roots(envelope.implicit.restricted("x", x0))
+                roots = [r for r in on_line if yb.overlaps(r.to_arb(bits + 64))]
                 if len(roots) == 1:
                     if roots[0] == y0:
                         return True

@@ -22,7 +22,6 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
@@ -32,7 +31,6 @@ from flint import fmpz_mpoly
 from ..algebra.polys import (
     PolynomialIndex,
     irreducible_factors,
-    outward_floats,
     resultant,
     to_fmpz_poly,
 )
@@ -45,7 +43,7 @@ from .implicit import ImplicitEquation
 from .pieces import ChartPair, Pieces, leading_coefficient
 from .records import Preimage
 from .solving import SortedRoots, unique_hit
-from .window import SweepWindow, Window
+from .window import SweepWindow, Window, float_x_range
 
 __all__ = ["CandidateLines", "LineFactor"]
 
@@ -63,9 +61,7 @@ def _pairs_that_may_meet(boxes: list[list[Window] | None]) -> list[tuple[int, in
     outward to floats, are swept in order of their left ends, so that only pairs whose
     ranges overlap are tested exactly (a shape of many pieces has thousands of factors)."""
     # No list (unbounded): everything; an empty list: nothing but the unbounded ones.
-    ranges = [(-math.inf, math.inf) if bs is None else (math.inf, -math.inf) if not bs
-              else outward_floats(min(b[0] for b in bs), max(b[1] for b in bs))
-              for bs in boxes]
+    ranges = [float_x_range(bs) for bs in boxes]
     out = []
     active: list[int] = []
     for k in sorted(range(len(ranges)), key=lambda k: ranges[k][0]):

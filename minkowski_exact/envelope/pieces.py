@@ -41,7 +41,7 @@ from ..options import MAX_CURVE_DEGREE
 from .collinear import Segment, StraightCopies, parallel, straight_copies
 from .fans import fan_charts
 from .records import Joints, Preimage, same_parameters
-from .window import Window, range_box
+from .window import Window, float_x_range, range_box
 
 __all__ = [
     "ChartPair",
@@ -609,9 +609,7 @@ class _XIndex:
     def __init__(self, pieces: list[tuple[list[Window] | None, tuple[int, int]]]) -> None:
         self.boxes = [boxes for boxes, _ in pieces]
         self.position = {key: k for k, (_, key) in enumerate(pieces)}
-        self.ranges = [(-math.inf, math.inf) if boxes is None
-                       else outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
-                       if boxes else (math.inf, -math.inf) for boxes in self.boxes]
+        self.ranges = [float_x_range(boxes) for boxes in self.boxes]
         finite = [k for k, (lo, hi) in enumerate(self.ranges)
                   if lo <= hi and math.isfinite(lo) and math.isfinite(hi)]
         bounded = set(finite)

@@ -19,18 +19,32 @@ from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly
 
-from ..algebra.polys import arb_prec, arb_to_fmpq_interval, to_fmpz_poly
+from ..algebra.polys import arb_prec, arb_to_fmpq_interval, outward_floats, to_fmpz_poly
 from ..algebra.real_algebraic import real_roots
 from ..convolution import Convolution
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
 from ..errors import NonGenericError, WindowError
 from ..frame import IDENTITY, Rotation
 
-__all__ = ["SIDES", "SweepWindow", "Window", "curve_box", "default_window", "image_box",
-           "is_bounded", "parse_window", "range_box"]
+__all__ = ["SIDES", "SweepWindow", "Window", "curve_box", "default_window", "float_x_range",
+           "image_box", "is_bounded", "parse_window", "range_box"]
 
 #: (xmin, xmax, ymin, ymax), exact rationals with xmin < xmax and ymin < ymax.
 Window = tuple[fmpq, fmpq, fmpq, fmpq]
+
+def float_x_range(boxes: list[Window] | None) -> tuple[float, float]:
+    """Floats around the x-range of a list of boxes, for "cannot meet" prefilters:
+    rounded outward; everything for None (unbounded), an empty range (lo > hi) for [].
+
+    >>> float_x_range(None), float_x_range([])
+    ((-inf, inf), (inf, -inf))
+    """
+    if boxes is None:
+        return -math.inf, math.inf
+    if not boxes:
+        return math.inf, -math.inf
+    return outward_floats(min(b[0] for b in boxes), max(b[1] for b in boxes))
+
 
 #: The sides of a window, named in the frame of its box; each runs from its first corner
 #: to its second ("bl": bottom left, ...), the box's other coordinate increasing.
