@@ -312,9 +312,8 @@ class MinkowskiSumAnalysis:
     @_limited
     def characteristic_points(self) -> list[CharacteristicPoint]:
         """All characteristic points of Γ in the window, certified and merged by point;
-        turning points are relative to the user's axes (the sweep's own vertices at the
-        ends of cut corner copies, kind ``cut``, are no points of Γ: left out)."""
-        return self.envelope.points_of_gamma(self.frame)
+        turning points are relative to the user's axes."""
+        return self.envelope.points_for_axes(self.frame)
 
     @_limited
     def implicit_equation(self) -> fmpz_mpoly:
@@ -430,7 +429,7 @@ class MinkowskiSumAnalysis:
         # the points in this frame directly: a nested public call could turn the frame
         return _export().plot(self.degrees, out, cache=self.polylines,
                               membership=self.membership,
-                              points=self.envelope.points_of_gamma(self.frame), **options)
+                              points=self.envelope.points_for_axes(self.frame), **options)
 
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
@@ -477,7 +476,7 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         """The ``offset --json`` document (:func:`~minkowski_exact.serialize.offset_document`)."""
         degrees = self.degrees
         return offset_document(degrees, [self.side(a) for a in degrees.sweep.arcs],
-                               self.envelope.points_of_gamma(self.frame), digits, self.frame)
+                               self.envelope.points_for_axes(self.frame), digits, self.frame)
 
     def untrimmed(self, tol: float = 1e-6) -> list[tuple[int, Polyline]]:
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""

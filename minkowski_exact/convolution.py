@@ -39,7 +39,7 @@ from .algebra.polys import (
     primitive_part,
     to_fmpz_poly,
 )
-from .algebra.real_algebraic import real_roots
+from .algebra.real_algebraic import RealAlgebraic, real_roots
 from .curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, curve_pieces
 from .errors import TURN_HINT, NonGenericError
 from .frame import Rotation
@@ -74,16 +74,17 @@ class Chart:
     """One parameter chart of a curve, with the part of its parameter line that counts.
 
     ``curve`` is the parameterization used in this chart. For the main chart the domain is
-    the curve's own (``lo``/``hi`` None when unbounded). For ``at_infinity`` charts
-    (s = -1/t) only s = 0 counts; solving uses s in [-1/2, 1/2].
+    the curve's own (``lo``/``hi`` None when unbounded); a corner copy cut to its turning
+    fan (:mod:`minkowski_exact.envelope.fans`) has a part of it, between exact roots. For
+    ``at_infinity`` charts (s = -1/t) only s = 0 counts; solving uses s in [-1/2, 1/2].
 
     >>> [c.label for c in charts(Curve.parse("cos(t), sin(t)"))]
     ['s', 's_inf']
     """
 
     curve: Curve
-    lo: fmpq | None
-    hi: fmpq | None
+    lo: fmpq | RealAlgebraic | None
+    hi: fmpq | RealAlgebraic | None
     at_infinity: bool = False
     #: an end chart pins the parameter to lo == hi, an end of a bounded arc: paired with a
     #: chart of the other curve it carries the end copy of paper eq. (4)
@@ -96,6 +97,27 @@ class Chart:
     def label(self) -> str:
         """The chart's parameter name (``s_inf`` = -1/s for the chart at infinity)."""
         return self.curve.param
+
+    def rational_ends(self) -> tuple[fmpq, fmpq]:
+        """The ends of a bounded range known to be rational: those of every chart but a
+        fan's (cut at its boundary), which the callers never get (end charts, straight
+        pieces, the charts of pieces that are no end copies)."""
+        assert isinstance(self.lo, fmpq) and isinstance(self.hi, fmpq), "rational ends"
+        return self.lo, self.hi
+
+    def outer_range(self) -> tuple[fmpq | None, fmpq | None]:
+        """Rational bounds of the range (None: unbounded): its ends, or for an
+        irrational end (a fan's boundary) the outer end of its isolating interval.
+
+        >>> from minkowski_exact.algebra.real_algebraic import real_roots
+        >>> sqrt2 = real_roots(fmpq_poly([-2, 0, 1]), 0)[0]
+        >>> lo, hi = Chart(Curve.circle(1), fmpq(0), sqrt2).outer_range()
+        >>> lo, hi >= sqrt2
+        (0, True)
+        """
+        lo = self.lo.lo if isinstance(self.lo, RealAlgebraic) else self.lo
+        hi = self.hi.hi if isinstance(self.hi, RealAlgebraic) else self.hi
+        return lo, hi
 
 
 def charts(curve: Curve) -> list[Chart]:

@@ -326,7 +326,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
         ax.plot(xs, ys, ls="-" if boundary else "--", color="black" if boundary else "0.35",
                 lw=1.6 if boundary else 0.7)
     seen = set()
-    for p in env.points_of_gamma() if points is None else points:
+    for p in env.characteristic_points() if points is None else points:
         marker, label = _MARKERS[p.kind]
         ax.plot(float(p.x.mid()), float(p.y.mid()), marker, color="crimson", ms=6,
                 mfc="none" if p.kind == "cusp" else "crimson",

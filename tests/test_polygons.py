@@ -23,7 +23,9 @@ from hypothesis import strategies as st
 
 from benchmarks.ngon_scaling import rational_ngon
 from minkowski_exact import minkowski_sum
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.curves import PiecewiseCurve
+from minkowski_exact.envelope.pieces import is_end_copy
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
 from tests.test_shapes import polygon_spec
 
@@ -209,16 +211,62 @@ def test_ngon_plus_disk_filled_area_closed_form():
 
 
 def test_regression_plot_and_offset_json_with_cut_corner_copies(tmp_path):
-    """From the review: the free ends of the phantom stubs of cut corner copies (kind
+    """From the review: the free ends of the phantom stubs of cut corner copies (then kind
     ``cut``, sweep vertices only) reached the plot (no marker for them: KeyError) and the
-    offset JSON; they are no characteristic points of Γ."""
+    offset JSON. The copies are now cut exactly at their fans' boundaries (no stubs):
+    plot and JSON show only kinds of Γ's characteristic points."""
     from minkowski_exact import offset
+    from minkowski_exact.envelope.records import KIND_ORDER
 
     square = PiecewiseCurve.polygon([(0, 0), (3, 1), (2, 4), (-1, 3)])
     s = minkowski_sum(square, "cos(t)/5, sin(t)/5")
-    assert s.envelope.pieces.cut_charts  # the corners' copies are cut
+    assert _fan_ends(s)  # the corners' copies are cut
     s.plot(tmp_path / "cut.png")
     assert (tmp_path / "cut.png").stat().st_size > 0
-    assert all(p.kind != "cut" for p in s.characteristic_points())
+    assert {p.kind for p in s.characteristic_points()} <= set(KIND_ORDER)
     points = offset(square, "1/5").offset_json()["points"]
-    assert points and all(p["kind"] != "cut" for p in points)
+    assert points and {p["kind"] for p in points} <= set(KIND_ORDER)
+
+
+def _fan_ends(s) -> list:
+    """(end chart, moving chart, irrational range end) of the corner copies cut to fans."""
+    return [(ca if ca.end else cb, cb if ca.end else ca, end)
+            for ca, cb in s.envelope.pieces.end_copies
+            for end in ((cb if ca.end else ca).lo, (cb if ca.end else ca).hi)
+            if isinstance(end, RealAlgebraic)]
+
+
+@pytest.mark.parametrize("vertices", [
+    rational_ngon(7),
+    [(0, 0), (4, 1), (3, 3), (1, 2), (-1, 3)],  # a reflex corner
+])
+def test_fan_copies_end_on_endpoints_of_gamma(vertices):
+    """A corner copy is cut exactly where the pen's tangent turns parallel to a side of
+    the corner: there the side piece's arc of J = 0 ends on the copy, so each irrational
+    end of a fan chart is the parameter of an ``endpoint`` of Γ on that copy, and every
+    critical line holds a characteristic point of Γ (or a window corner)."""
+    s = minkowski_sum(PiecewiseCurve.polygon(vertices), "cos(t)/5, sin(t)/5")
+    env = s.envelope
+    ends = _fan_ends(s)
+    assert ends
+    on_copies = [(q.chart_a, q.v) if q.chart_a.end else (q.chart_b, q.u)
+                 for p in env.characteristic_points() if p.kind == "endpoint"
+                 for q in p.preimages if is_end_copy(q.chart_a, q.chart_b)]
+    for fixed, _, end in ends:
+        assert any(chart == fixed and value == end for chart, value in on_copies)
+    xs = {env.exact_x(p) for p in env.characteristic_points()}
+    xs |= {RealAlgebraic.from_rational(x) for x in env.window.corner_xs}
+    assert len(s.sweep.lines) == len(xs)
+
+
+def test_convex_ngon_sum_has_only_points_of_gamma():
+    """A convex n-gon ⊕ a small circle: 4n endpoints (the ends of the two offset
+    segments of every edge), n self-intersections (the inner offsets of adjacent edges),
+    turning points; no vertex of the sweep's own (the rational stubs of the fans made
+    one per fan boundary, a third of the critical lines)."""
+    n = 9
+    s = minkowski_sum(PiecewiseCurve.polygon(rational_ngon(n)), "cos(t)/5, sin(t)/5")
+    kinds = [p.kind for p in s.characteristic_points()]
+    assert kinds.count("endpoint") == 4 * n and kinds.count("self_intersection") == n
+    assert set(kinds) == {"endpoint", "self_intersection", "turning_horizontal",
+                          "turning_vertical"}

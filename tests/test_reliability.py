@@ -23,6 +23,7 @@ from flint import arb, fmpq
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from benchmarks.ngon_scaling import rational_ngon
 from minkowski_exact import (
     ComplexityLimitError,
     Curve,
@@ -36,6 +37,7 @@ from minkowski_exact import (
     minkowski_sum,
     time_limit,
 )
+from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.limits import check_deadline
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
 from tests.cases import (
@@ -371,10 +373,11 @@ def test_unparsable_specs_are_refused(spec: str) -> None:
 # -- 7. Time limits -------------------------------------------------------------------------
 
 
-def test_time_limit_stops_the_star_within_a_bounded_overshoot() -> None:
-    """The star takes seconds; time_limit(0.2) stops it with TimeLimitError naming the
-    limit, at most 2 s late (a single exact step is never interrupted)."""
-    s = minkowski_sum(STAR_A, STAR_B, STAR_WINDOW)
+def test_time_limit_stops_a_long_job_within_a_bounded_overshoot() -> None:
+    """A 24-gon ⊕ a circle takes seconds (the star, once, now takes less than the
+    limit); time_limit(0.2) stops it with TimeLimitError naming the limit, at most 2 s
+    late (a single exact step is never interrupted)."""
+    s = minkowski_sum(PiecewiseCurve.polygon(rational_ngon(24)), "cos(t)/5, sin(t)/5")
     start = time.perf_counter()
     with pytest.raises(TimeLimitError, match=r"time limit of 0\.2 s"), time_limit(0.2):
         s.faces()

@@ -32,7 +32,6 @@ from flint import fmpz_mpoly
 from ..algebra.polys import irreducible_factors, mpoly_ring, squarefree_part, to_fmpz_poly
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart, Normal
-from ..curves import arc_ends
 from ..errors import NonGenericError, WindowError
 from ..frame import Rotation
 from .geometry import LocalGeometry
@@ -209,8 +208,7 @@ class LocalSearch:
         for chart, var in ((ca, _U), (cb, _V)):
             if not has_bounded_range(chart):
                 continue
-            assert chart.lo is not None and chart.hi is not None
-            for end in (chart.lo, chart.hi):
+            for end in chart.rational_ends():
                 end_chart = self.pieces.copy_at.get((id(chart.curve), end))
                 line = var * int(end.q) - int(end.p)
                 for pre in self.solver.solve(line, jac, ca, cb):
@@ -239,17 +237,14 @@ class LocalSearch:
                     continue
                 assert moving.lo is not None and moving.hi is not None
                 fixed = RealAlgebraic.from_rational(end_value(ca if fixed_a else cb))
-                domain = moving.curve.domain
-                own = arc_ends(moving.curve) if domain and domain.kind == "arc" else ()
                 for end in (moving.lo, moving.hi):
-                    value = RealAlgebraic.from_rational(end)
+                    value = (end if isinstance(end, RealAlgebraic)
+                             else RealAlgebraic.from_rational(end))
                     u, v = (fixed, value) if fixed_a else (value, fixed)
                     box = {"u": (u.lo - 1, u.lo + 1), "v": (v.lo - 1, v.lo + 1)}
                     pre = Preimage(ca, cb, u, v, box)
-                    # a copy cut to its turning fan ends in a phantom stub: no point of Γ
-                    cut = id(moving) in self.pieces.cut_charts and end not in own
                     if self.solver.in_window(pre):
-                        yield FoundPoint("cut" if cut else "endpoint", [pre])
+                        yield FoundPoint("endpoint", [pre])
 
     def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
         """Where Γ meets a side of the window (a transversal crossing, or WindowError)."""

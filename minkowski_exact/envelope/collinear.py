@@ -256,10 +256,10 @@ def _straight_copy(piece: ChartPair) -> _Copy | None:
     fixed, moving = (ca, cb) if ca.end else (cb, ca)
     if moving.end or moving.at_infinity or not is_straight(moving.curve):
         return None
-    assert moving.lo is not None and moving.hi is not None  # a straight piece is an arc
-    point = fixed.curve.point(fixed.lo)
-    tangent = moving.curve.tangent_at(moving.lo)
-    ends = [_plus(point, moving.curve.point(t)) for t in (moving.lo, moving.hi)]
+    lo, hi = moving.rational_ends()  # a straight piece is an arc
+    point = fixed.curve.point(fixed.rational_ends()[0])
+    tangent = moving.curve.tangent_at(lo)
+    ends = [_plus(point, moving.curve.point(t)) for t in (lo, hi)]
     line = Line.through(ends[0], tangent)
     s0, s1 = sorted(line.coordinate(e) for e in ends)
     return _Copy(piece, Segment(line, s0, s1), line.along(tangent) * _sides_change(
@@ -268,8 +268,8 @@ def _straight_copy(piece: ChartPair) -> _Copy | None:
 
 def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
     """Σ lower·sign(m × t) over the sides of the copied point (see the module docstring)."""
-    assert fixed.lo is not None  # an end chart pins its parameter
-    sides = [(fixed.curve, fixed.lo, 1 if fixed.lo == arc_ends(fixed.curve)[0] else -1)]
+    pinned = fixed.rational_ends()[0]  # an end chart pins its parameter
+    sides = [(fixed.curve, pinned, 1 if pinned == arc_ends(fixed.curve)[0] else -1)]
     if fixed.joint is not None:
         sides.append((*fixed.joint, 1))
     total = 0

@@ -44,7 +44,7 @@ from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, MinkowskiSum
 from ..curves import Operand
 from ..errors import PrecisionCapError
-from ..frame import IDENTITY, Rotation
+from ..frame import Rotation
 from ..limits import check_deadline
 from ..options import Options
 from .characteristic import LocalSearch
@@ -92,7 +92,7 @@ class Envelope:
       factors in :attr:`implicit`),
       :meth:`image_box`;
     * points and lines: :meth:`characteristic_points` (:meth:`points_for_axes` for a
-      user in another frame, :meth:`points_of_gamma` what a user is shown),
+      user in another frame),
       :meth:`critical_preimages`,
       :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`, :meth:`solve`,
       :meth:`in_window`;
@@ -231,11 +231,6 @@ class Envelope:
         if axes not in self._points_by_axes:
             self._points_by_axes[axes] = self._points_seen_from(axes)
         return list(self._points_by_axes[axes])
-
-    def points_of_gamma(self, axes: Rotation = IDENTITY) -> list[CharacteristicPoint]:
-        """:meth:`points_for_axes` without the sweep's own ``cut`` vertices (the free ends
-        of phantom stubs, :mod:`.fans`): the characteristic points a user is shown."""
-        return [p for p in self.points_for_axes(axes) if p.kind != "cut"]
 
     def _points_seen_from(self, axes: Rotation) -> list[CharacteristicPoint]:
         found = [f for f in (*self.search.points.found, *self._self_intersections)

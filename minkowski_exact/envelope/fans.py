@@ -7,10 +7,13 @@ elsewhere). The rest is a phantom: no envelope, the same degree on both sides. W
 phantom copies make the arrangement grow with the square of the corners — each corner's
 copy of a pen meets its neighbours' copies, an n-gon ⊕ a circle had n whole circles — so
 :func:`fan_charts` keeps, for one corner and one piece, the parameter intervals of the fan
-only, each extended by a short rational stub past the fan's boundary (chart ranges are
-rational; the boundary is a root of β' × t, in general irrational). The stubs are phantom
-arcs with a free end (kind ``cut``, no characteristic point of Γ); the dropped parts are
-no arcs at all, so a face sample may land on one: :class:`~minkowski_exact.degree.Degrees`
+only. They are cut exactly at the fan's boundary, a root of β' × t (irrational in
+general: the chart's range end is then a :class:`RealAlgebraic`). There the arc of J = 0
+of the corner's side piece with β ends, tangent to the copy, at the same pair of curve
+points: the copy's end is that endpoint of Γ, on the same vertical line, and needs no
+line of its own. (Rational stubs past the boundary, as cut before, gave a third of the
+critical lines of an n-gon ⊕ a circle and half of its arcs.) The dropped parts are no
+arcs at all, so a face sample may land on one: :class:`~minkowski_exact.degree.Degrees`
 then takes another sample.
 
 For a closed piece the parameter runs over the circle ℝ ∪ {∞}; a copy with a fan
@@ -24,7 +27,7 @@ and the inner fan that hold the angle of t = ∞).
 ...                               "t in [0, 1]")
 >>> circle = Curve.circle(fmpq(1, 5))
 >>> cuts = [fan_charts(c, charts(circle), circle) for c in end_charts(square)]
->>> # two quarter arcs each with their stubs, or the whole copy (a fan holds t = ∞)
+>>> # two quarter arcs, or the whole copy (a fan holds t = ∞)
 >>> [None if cut is None else len(cut) for cut in cuts]
 [None, 2, None, 2]
 """
@@ -42,14 +45,11 @@ from .collinear import is_straight
 
 __all__ = ["fan_charts"]
 
-#: A stub reaches about 2^-STUB_BITS of the way from the fan's boundary to the next root.
-STUB_BITS = 8
-
 
 def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list[Chart] | None:
     """The charts of the moving piece (its main chart, and the one at infinity of a
     closed curve ``closed``) cut to the turning fan of the ``corner`` end chart: new
-    charts over the fan intervals plus stubs (an empty list: the copy is all phantom), or
+    charts over the fan intervals (an empty list: the copy is all phantom), or
     None when the copy stays as it is (no corner, a straight or unbounded piece, a fan
     boundary at t = ∞ or a fan interval through it)."""
     main = next(c for c in moving if not c.at_infinity)
@@ -58,8 +58,7 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list
     if corner.joint is None or is_straight(curve) or curve.domain.kind == "line":
         return None
     following, start = corner.joint
-    assert corner.lo is not None
-    sides = (corner.curve.tangent_at(corner.lo), following.tangent_at(start))
+    sides = (corner.curve.tangent_at(corner.rational_ends()[0]), following.tangent_at(start))
     dx, dy = curve.tangent()
     crosses = [dx * t[1] - dy * t[0] for t in sides]
     if any(g.is_zero() for g in crosses):
@@ -85,7 +84,7 @@ def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],
     """The fan runs of a bounded piece: its range cut at the roots."""
     ends: list[RealAlgebraic | fmpq] = [lo, *roots, hi]
     return _runs(curve, ends, [in_fan(rational_between(a, b))
-                               for a, b in itertools.pairwise(ends)], bounded=True)
+                               for a, b in itertools.pairwise(ends)])
 
 
 def _closed_runs(curve: Curve, roots: list[RealAlgebraic], in_fan) -> list[Chart] | None:
@@ -98,13 +97,13 @@ def _closed_runs(curve: Curve, roots: list[RealAlgebraic], in_fan) -> list[Chart
     if in_fan(fmpq(roots[-1].hi) + 1):
         return None
     return _runs(curve, list(roots), [in_fan(rational_between(a, b))
-                                      for a, b in itertools.pairwise(roots)], bounded=False)
+                                      for a, b in itertools.pairwise(roots)])
 
 
-def _runs(curve: Curve, ends: list, fan: list[bool], bounded: bool) -> list[Chart]:
+def _runs(curve: Curve, ends: list, fan: list[bool]) -> list[Chart]:
     """Charts over the maximal runs of fan intervals (interval k from ends[k] to
-    ends[k + 1]), a stub past each end that is a root (for a bounded piece its range's
-    own ends are none; a closed piece's stubs past its outer roots reach towards ∓∞)."""
+    ends[k + 1]), each from the first interval's lower end to the last one's upper end:
+    exact roots, irrational in general (a fan's boundary), or a bounded piece's own ends."""
     out = []
     k = 0
     while k < len(fan):
@@ -114,35 +113,6 @@ def _runs(curve: Curve, ends: list, fan: list[bool], bounded: bool) -> list[Char
         first = k
         while k + 1 < len(fan) and fan[k + 1]:
             k += 1
-        if bounded and first == 0:
-            a = ends[0]
-        else:
-            a = _toward(ends[first], ends[first - 1] if first > 0 else None, below=True)
-        if bounded and k == len(fan) - 1:
-            b = ends[-1]
-        else:
-            b = _toward(ends[k + 1], ends[k + 2] if k + 2 < len(ends) else None, below=False)
-        out.append(Chart(curve, a, b))
+        out.append(Chart(curve, ends[first], ends[k + 1]))
         k += 1
     return out
-
-
-def _toward(r: RealAlgebraic | fmpq, other: RealAlgebraic | fmpq | None,
-            below: bool) -> fmpq:
-    """A rational past the root r (below or above it), about 2^-STUB_BITS of the way to
-    the next root ``other`` on that side (None: none up to ∓∞): the end of a stub past a
-    fan's boundary, short but a definite distance from it (so that the boundary, where an
-    arc of J = 0 ends tangent to the copy, and the stub's end separate at low precision)."""
-    if other is None:
-        bound = r if not isinstance(r, RealAlgebraic) else (r.lo if below else r.hi)
-        q = bound - 1 if below else bound + 1
-    else:
-        q = rational_between(other, r) if below else rational_between(r, other)
-    exact = r.as_rational() if isinstance(r, RealAlgebraic) else r
-    if exact is None:  # irrational: its interval well inside (q, r], then a step past it
-        assert isinstance(r, RealAlgebraic)
-        r.refine(abs(q - (r.lo if below else r.hi)) / 2 ** (STUB_BITS + 1))
-        exact = r.lo if below else r.hi
-    return exact + (q - exact) / 2**STUB_BITS
-
-

@@ -220,7 +220,7 @@ class _Witnesses:
             raise NonGenericError("J(u, v) has a repeated factor: the envelope is degenerate")
         critical = squarefree_part(critical)
         if cb.lo is not None and cb.hi is not None:
-            for end in (cb.lo, cb.hi):
+            for end in cb.rational_ends():
                 critical = critical * substitute(jac, "v", end)
         crit_poly = to_fmpz_poly(squarefree_part(critical)) if not critical.is_constant() \
             else None

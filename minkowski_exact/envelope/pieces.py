@@ -106,7 +106,6 @@ class Pieces:
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._curve_boxes: dict[tuple, Window] = {}
-        self._cut_charts: set[int] = set()
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -129,11 +128,7 @@ class Pieces:
             closed = next((self._closed_curve_of[id(c)] for c in group if c.at_infinity), None)
             cut = (fan_charts(end, group, closed) if self.convolution.translates_copies
                    else None)
-            if cut is None:
-                cut = group
-            else:
-                self._cut_charts.update(id(chart) for chart in cut)
-            out += [(end, c) if end_is_a else (c, end) for c in cut]
+            out += [(end, c) if end_is_a else (c, end) for c in (group if cut is None else cut)]
         return out
 
     # -- the pieces ---------------------------------------------------------------------
@@ -171,13 +166,6 @@ class Pieces:
         charts (curve u = end or v = end: the end copies); the straight copies of a line
         that carries several are replaced by disjoint ones (:mod:`.collinear`)."""
         return self._straight.pieces
-
-    @property
-    def cut_charts(self) -> set[int]:
-        """The charts (by identity) of the corner copies cut to their turning fans: their
-        ends are cuts, not points of Γ (made with the end copies)."""
-        _ = self._straight  # the copies are cut when the end copies are made
-        return self._cut_charts
 
     @property
     def parallel_sums(self) -> list[Segment]:
@@ -314,14 +302,14 @@ class Pieces:
         return self._curve_boxes[key]
 
     @cached_property
-    def copy_at(self) -> dict[tuple[int, fmpq | None], Chart]:
+    def copy_at(self) -> dict[tuple[int, fmpq], Chart]:
         """The end chart whose copy passes through each (piece, range end) that has one:
         free ends of arcs, and both sides of a corner (the end of one piece and the start
         of the next); joints with a continuous tangent have none. Keyed by the identity
         of the piece's curve."""
         out = {}
         for chart in [*end_charts(self.a), *end_charts(self.b)]:
-            out[(id(chart.curve), chart.lo)] = chart
+            out[(id(chart.curve), end_value(chart))] = chart
             if chart.joint is not None:
                 following, start = chart.joint
                 out[(id(following), start)] = chart
@@ -501,8 +489,8 @@ def parameters_at_infinity(ca: Chart, cb: Chart) -> list[str]:
 
 def end_value(chart: Chart) -> fmpq:
     """The parameter value an end chart pins (the end of a bounded range it copies)."""
-    assert chart.end and chart.lo is not None, "an end chart pins its parameter"
-    return chart.lo
+    assert chart.end, "an end chart pins its parameter"
+    return chart.rational_ends()[0]
 
 
 def range_end(chart: Chart, value: RealAlgebraic) -> int:
@@ -523,17 +511,20 @@ def solving_domain(ca: Chart, cb: Chart) -> dict[str, tuple[fmpq | None, fmpq | 
 
 def _solving_range(chart: Chart) -> tuple[fmpq | None, fmpq | None]:
     """The interval a chart's parameter is solved on: its own, widened by 1 if bounded."""
+    lo, hi = chart.outer_range()
     if not has_bounded_range(chart):
-        return chart.lo, chart.hi
-    assert chart.lo is not None and chart.hi is not None
-    return chart.lo - 1, chart.hi + 1
+        return lo, hi
+    assert lo is not None and hi is not None
+    return lo - 1, hi + 1
 
 
 def outside_range(ball: arb, chart: Chart) -> bool:
     """Whether a ball lies certainly outside a bounded chart's closed range."""
     if not has_bounded_range(chart):
         return False
-    return bool(ball < arb(chart.lo) or ball > arb(chart.hi))
+    lo, hi = chart.outer_range()
+    assert lo is not None and hi is not None
+    return bool(ball < arb(lo) or ball > arb(hi))
 
 
 def in_range(value: RealAlgebraic, chart: Chart) -> bool:
@@ -576,8 +567,7 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
 
 def _vanishes_at_an_end(p: fmpz_poly, chart: Chart) -> bool:
     """Whether a polynomial in the chart's parameter vanishes at an end of its range."""
-    assert chart.lo is not None and chart.hi is not None
-    return p(chart.lo) == 0 or p(chart.hi) == 0
+    return any(p(end) == 0 for end in chart.rational_ends())
 
 
 def _closed_arc_as_piecewise(curve: Operand) -> Operand:

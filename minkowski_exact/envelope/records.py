@@ -49,7 +49,6 @@ KIND_ORDER = (
     "inflection",
     "endpoint",
     "border",
-    "cut",  # the free end of a phantom stub of a corner copy cut to its fan (not Γ's)
 )
 
 #: Equal points of consecutive pieces of a piecewise curve: ((piece, end), (next, start)).

@@ -20,7 +20,7 @@ from functools import cached_property
 from flint import arb, fmpq, fmpz_mpoly
 
 from ..algebra.polys import arb_prec, arb_to_fmpq_interval, outward_floats, to_fmpz_poly
-from ..algebra.real_algebraic import real_roots
+from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import Convolution
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
 from ..errors import NonGenericError, WindowError
@@ -237,7 +237,8 @@ def curve_box(curve: Operand) -> Window:
     return range_box(curve, lo, hi)
 
 
-def range_box(curve: Curve, lo: fmpq | None, hi: fmpq | None) -> Window:
+def range_box(curve: Curve, lo: fmpq | RealAlgebraic | None,
+              hi: fmpq | RealAlgebraic | None) -> Window:
     """Rational bounds of a closed curve (lo, hi None) or of its points with lo <= t <= hi.
 
     >>> from minkowski_exact.curves import Curve
@@ -247,12 +248,14 @@ def range_box(curve: Curve, lo: fmpq | None, hi: fmpq | None) -> Window:
     dx, dy, _ = curve.derivative()
     out = []
     for num, coord in ((dx, 0), (dy, 1)):
-        if lo is not None:
-            values = [arb(curve.point(end)[coord]) for end in (lo, hi)]
-        else:
-            values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
         critical = [] if num.is_zero() else real_roots(to_fmpz_poly(num), lo, hi)
         with arb_prec(128):  # a constant coordinate (num = 0) has its value at the ends
+            if lo is None:
+                values = [arb(curve.chart_at_infinity().point(fmpq(0))[coord])]
+            else:  # an irrational end (a fan's boundary) by its ball
+                values = [curve.point_arb(end.to_arb(128))[coord]
+                          if isinstance(end, RealAlgebraic) else arb(curve.point(end)[coord])
+                          for end in (lo, hi)]
             values += [curve.point_arb(r.to_arb(128))[coord] for r in critical]
         intervals = [arb_to_fmpq_interval(v) for v in values]
         out += [min(lo for lo, _ in intervals), max(hi for _, hi in intervals)]
