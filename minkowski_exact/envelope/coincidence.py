@@ -17,11 +17,13 @@ are the fiber points. Points told apart by their y balls need no system.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from flint import arb, fmpq, fmpq_mat, fmpz_mpoly
 
 from ..algebra.krawczyk import box_to_arb, krawczyk_unique
 from ..algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, substitute
-from ..algebra.precision import precision_ladder
+from ..algebra.precision import START_BITS, precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic
 from ..errors import NonGenericError
 from ..limits import check_deadline
@@ -32,6 +34,28 @@ from .solving import SortedRoots, unique_hit
 from .window import SweepWindow
 
 __all__ = ["Coincidence"]
+
+
+@dataclass
+class _YBall:
+    """A fiber point's y ball at the ladder's first precision, kept while the intervals
+    of its parameters stay as they were (the ball is a function of them and is evaluated
+    again when a refinement changed them: every decision is the one a fresh evaluation
+    gives, and numbers are refined in the same order as without it)."""
+
+    pre: Preimage
+    _state: tuple | None = None
+    _ball: arb | None = None
+
+    def get(self, geometry: LocalGeometry) -> arb:
+        if self._ball is None or self._state != self._intervals():
+            self._ball = geometry.point_ball(self.pre, START_BITS)[1]
+            self._state = self._intervals()  # after the evaluation, which refines first
+        return self._ball
+
+    def _intervals(self) -> tuple:
+        return self.pre.u.lo, self.pre.u.hi, self.pre.v.lo, self.pre.v.hi
+
 
 _PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
 
@@ -49,13 +73,27 @@ class Coincidence:
                all_roots: SortedRoots) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
         groups: list[list[Preimage]] = []
+        firsts: list[_YBall] = []
         for p in pres:
-            # Being the same point of the plane is an equivalence, decided exactly: one
-            # member of a group stands for all of it.
-            home = next((g for g in groups if self.pieces.same_pair(g[0], p)
-                         or self.same_point(g[0], p, line, all_roots)), None)
+            y = _YBall(p)
+            home = None
+            for group, first in zip(groups, firsts, strict=True):
+                if self.pieces.same_pair(group[0], p):
+                    home = group
+                    break
+                exact = self._decided_exactly(group[0], p, line)
+                if exact is None:
+                    # The ladder's first step with balls evaluated only when their
+                    # parameters changed (a line has ~10 points; each point's ball was
+                    # evaluated again for every group): balls apart are two points.
+                    exact = (first.get(self.geometry).overlaps(y.get(self.geometry))
+                             and self._same_by_balls(group[0], p, line, all_roots))
+                if exact:
+                    home = group
+                    break
             if home is None:
                 groups.append([p])
+                firsts.append(y)
             else:
                 home.append(p)
         return groups
@@ -63,11 +101,23 @@ class Coincidence:
     def same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
                    all_roots: SortedRoots) -> bool:
         """Whether two fiber points of the line x = ``line`` are one point of the plane."""
+        exact = self._decided_exactly(p, q, line)
+        return self._same_by_balls(p, q, line, all_roots) if exact is None else exact
+
+    def _decided_exactly(self, p: Preimage, q: Preimage, line: RealAlgebraic) -> bool | None:
+        """Two fiber points on merged straight copies, or with rational parameters only,
+        are compared exactly; None for the others."""
         check_deadline()
         if self.pieces.collinear(p, q):  # one non-vertical line: one point at one x
             return True
         if all(value.is_rational() for value in (p.u, p.v, q.u, q.v)):
             return self._same_rational_point(p, q, line)
+        return None
+
+    def _same_by_balls(self, p: Preimage, q: Preimage, line: RealAlgebraic,
+                       all_roots: SortedRoots) -> bool:
+        """Two fiber points told apart by their y balls, or proved one point by the
+        Krawczyk test of the pair system, up the precision ladder."""
         system = None
         for bits in precision_ladder(self.prec_cap):
             _, yp = self.geometry.point_ball(p, bits)
