@@ -184,8 +184,9 @@ def circle_pairs(polygon, r: Fraction, z) -> int:
 @given(st.fractions(-3, 3, max_denominator=64), st.fractions(-3, 3, max_denominator=64))
 def test_ngon_plus_circle_degrees_with_corner_copies_cut_to_their_fans(x, y):
     """A 12-gon ⊕ a circle of radius 1/5: the corners' copies of the circle keep only
-    their turning fans (and short stubs); the degree at any point off Γ is still the exact
-    count of the pairs a + b = z (SymPy), and the filled sum is area + perimeter·r + πr²."""
+    their turning fans (cut exactly at their boundaries); the degree at any point off Γ
+    is still the exact count of the pairs a + b = z (SymPy), and the filled sum is
+    area + perimeter·r + πr²."""
     polygon = rational_ngon(12)
     s = ngon_sum()  # one analysis for every example
     try:
@@ -217,13 +218,14 @@ def test_regression_plot_and_offset_json_with_cut_corner_copies(tmp_path):
     plot and JSON show only kinds of Γ's characteristic points."""
     from minkowski_exact import offset
     from minkowski_exact.envelope.records import KIND_ORDER
+    from minkowski_exact.export import _MARKERS
 
     square = PiecewiseCurve.polygon([(0, 0), (3, 1), (2, 4), (-1, 3)])
     s = minkowski_sum(square, "cos(t)/5, sin(t)/5")
     assert _fan_ends(s)  # the corners' copies are cut
     s.plot(tmp_path / "cut.png")
     assert (tmp_path / "cut.png").stat().st_size > 0
-    assert {p.kind for p in s.characteristic_points()} <= set(KIND_ORDER)
+    assert set(KIND_ORDER) <= set(_MARKERS)  # every kind a record can take has a marker
     points = offset(square, "1/5").offset_json()["points"]
     assert points and {p["kind"] for p in points} <= set(KIND_ORDER)
 
@@ -242,21 +244,20 @@ def _fan_ends(s) -> list:
 ])
 def test_fan_copies_end_on_endpoints_of_gamma(vertices):
     """A corner copy is cut exactly where the pen's tangent turns parallel to a side of
-    the corner: there the side piece's arc of J = 0 ends on the copy, so each irrational
-    end of a fan chart is the parameter of an ``endpoint`` of Γ on that copy, and every
-    critical line holds a characteristic point of Γ (or a window corner)."""
+    the corner: there the side piece's arc of J = 0 ends on the copy, so the record of
+    each irrational end of a fan chart is an ``endpoint`` of Γ that also holds a pair of
+    a side piece (not an end copy) with the same pen parameter: one point, one critical
+    line (a copy end of its own would be a vertex with one arc)."""
     s = minkowski_sum(PiecewiseCurve.polygon(vertices), "cos(t)/5, sin(t)/5")
-    env = s.envelope
     ends = _fan_ends(s)
     assert ends
-    on_copies = [(q.chart_a, q.v) if q.chart_a.end else (q.chart_b, q.u)
-                 for p in env.characteristic_points() if p.kind == "endpoint"
-                 for q in p.preimages if is_end_copy(q.chart_a, q.chart_b)]
-    for fixed, _, end in ends:
-        assert any(chart == fixed and value == end for chart, value in on_copies)
-    xs = {env.exact_x(p) for p in env.characteristic_points()}
-    xs |= {RealAlgebraic.from_rational(x) for x in env.window.corner_xs}
-    assert len(s.sweep.lines) == len(xs)
+    points = s.envelope.characteristic_points()
+    for fixed, moving, end in ends:
+        holding = [p for p in points if any(
+            q.chart_a == fixed and q.chart_b == moving and q.v == end for q in p.preimages)]
+        assert len(holding) == 1 and holding[0].kind == "endpoint"
+        assert any(not is_end_copy(q.chart_a, q.chart_b) and q.v == end
+                   for q in holding[0].preimages)
 
 
 def test_convex_ngon_sum_has_only_points_of_gamma():

@@ -81,14 +81,14 @@ class Coincidence:
                 if self.pieces.same_pair(group[0], p):
                     home = group
                     break
-                exact = self._decided_exactly(group[0], p, line)
-                if exact is None:
+                same = self._decided_exactly(group[0], p, line)
+                if same is None:
                     # The ladder's first step with balls evaluated only when their
                     # parameters changed (a line has ~10 points; each point's ball was
                     # evaluated again for every group): balls apart are two points.
-                    exact = (first.get(self.geometry).overlaps(y.get(self.geometry))
-                             and self._same_by_balls(group[0], p, line, all_roots))
-                if exact:
+                    same = (first.get(self.geometry).overlaps(y.get(self.geometry))
+                            and self._same_by_balls(group[0], p, line, all_roots))
+                if same:
                     home = group
                     break
             if home is None:
@@ -97,12 +97,6 @@ class Coincidence:
             else:
                 home.append(p)
         return groups
-
-    def same_point(self, p: Preimage, q: Preimage, line: RealAlgebraic,
-                   all_roots: SortedRoots) -> bool:
-        """Whether two fiber points of the line x = ``line`` are one point of the plane."""
-        exact = self._decided_exactly(p, q, line)
-        return self._same_by_balls(p, q, line, all_roots) if exact is None else exact
 
     def _decided_exactly(self, p: Preimage, q: Preimage, line: RealAlgebraic) -> bool | None:
         """Two fiber points on merged straight copies, or with rational parameters only,

@@ -231,7 +231,7 @@ def _restricted(copy: _Copy, line: Line, lo: fmpq, hi: fmpq) -> ChartPair:
     if (lo, hi) == (copy.segment.lo, copy.segment.hi):
         return copy.piece
     fixed, moving = (ca, cb) if ca.end else (cb, ca)
-    point = fixed.curve.point(fixed.lo)
+    point = fixed.curve.point(fixed.rational_ends()[0])
     params = sorted(_parameter_at(moving.curve, point, line, s) for s in (lo, hi))
     chart = Chart(moving.curve, params[0], params[1])
     return (ca, chart) if ca.end else (chart, cb)
