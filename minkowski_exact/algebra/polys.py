@@ -18,10 +18,9 @@ x^4 + x^2 - 1
 
 from __future__ import annotations
 
-import contextlib
 import math
 from collections import OrderedDict
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from functools import cache
 from typing import TYPE_CHECKING, overload
 
@@ -61,20 +60,33 @@ __all__ = [
 ]
 
 
-@contextlib.contextmanager
-def arb_prec(bits: int) -> Iterator[None]:
+def arb_prec(bits: int) -> _WorkingPrecision:
     """Temporarily set the global arb working precision (python-flint keeps it global).
 
     >>> with arb_prec(200):
     ...     flint.ctx.prec
     200
     """
-    old = flint.ctx.prec
-    flint.ctx.prec = int(bits)
-    try:
-        yield
-    finally:
-        flint.ctx.prec = old
+    return _WorkingPrecision(int(bits))
+
+
+class _WorkingPrecision:
+    """The context manager of :func:`arb_prec`: a class, not ``contextlib``'s generator
+    form, whose entry and exit cost several times more (the solvers enter one about a
+    hundred thousand times in a sum of 48 pieces)."""
+
+    __slots__ = ("_bits", "_old")
+
+    def __init__(self, bits: int) -> None:
+        self._bits = bits
+        self._old = 0
+
+    def __enter__(self) -> None:
+        self._old = flint.ctx.prec
+        flint.ctx.prec = self._bits
+
+    def __exit__(self, *exc_info: object) -> None:
+        flint.ctx.prec = self._old
 
 
 def certified_sign(value_at: Callable[[int], arb], cap: int, error: Exception,
