@@ -148,6 +148,24 @@ def test_pieces_over_lines_is_the_exact_box_test(square_env):
     assert 0 < len(pieces.over_lines(pieces.pieces, [fmpq(0)])) < len(pieces.pieces)
 
 
+@pytest.mark.parametrize("case", ["square_env", "star_env"])
+def test_pairs_holding_a_point_are_the_exact_image_box_test(case, request):
+    """Pieces.holding (an x-index of the image boxes, for pairs_near and factors_near)
+    gives the pairs, in their order, whose image box holds the point: a scan of all."""
+    env = request.getfixturevalue(case)
+    pieces = env.pieces
+    points = [(fmpq(i, 7), fmpq(j, 5)) for i in range(-20, 21, 3) for j in range(-9, 12, 4)]
+    points += [(b[0], b[2]) for pc in pieces.chart_pairs  # the corners of the boxes
+               if (b := pieces.image_box(*pc)) is not None]
+    for pairs in (pieces.chart_pairs, pieces.pieces):
+        for x, y in points:
+            exact = [pc for pc in pairs if (b := pieces.image_box(*pc)) is None
+                     or (b[0] <= x <= b[1] and b[2] <= y <= b[3])]
+            assert pieces.holding(pairs, (x, y)) == exact
+    if case == "square_env":  # a corner's pieces hold its point, the far ones do not
+        assert 0 < len(pieces.holding(pieces.pieces, SQUARE[0])) < len(pieces.pieces)
+
+
 def test_restricted_f_has_the_roots_of_f_restricted(square_env):
     implicit = square_env.implicit
     for var, value in (("y", fmpq(1, 3)), ("x", fmpq(-2, 7)), ("x", fmpq(0))):

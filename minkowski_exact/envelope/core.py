@@ -405,24 +405,14 @@ class Envelope:
     def pairs_near(self, point: tuple[fmpq, fmpq]) -> list[ChartPair]:
         """The chart pairs of the domain whose image box contains a rational point: the
         only ones that can have a pair mapped to it (locality for exact counts)."""
-        x, y = point
-        out = []
-        for ca, cb in self.chart_pairs:
-            box = self.pieces.image_box(ca, cb)
-            if box is None or (box[0] <= x <= box[1] and box[2] <= y <= box[3]):
-                out.append((ca, cb))
-        return out
+        return self.pieces.holding(self.chart_pairs, point)
 
     def factors_near(self, point: tuple[fmpq, fmpq]) -> list[fmpz_mpoly]:
         """The factors of F owned by a piece of Γ (a domain pair or an end copy) whose
         image box contains a rational point: where Γ passes through the point, one of
         them vanishes there (the other factors of a shape of many pieces need no test)."""
-        x, y = point
-        keys = set()
-        for ca, cb in self.pieces.pieces:
-            box = self.pieces.image_box(ca, cb)
-            if box is None or (box[0] <= x <= box[1] and box[2] <= y <= box[3]):
-                keys.add(self.pieces.piece_key(ca, cb))
+        keys = {self.pieces.piece_key(ca, cb)
+                for ca, cb in self.pieces.holding(self.pieces.pieces, point)}
         return [f for f, owners in zip(self.implicit.factors, self.implicit.owners,
                                        strict=True) if owners & keys]
 

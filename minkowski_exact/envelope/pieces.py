@@ -106,6 +106,8 @@ class Pieces:
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._curve_boxes: dict[tuple, Window] = {}
+        #: image-box indexes of lists of pairs (by identity; each entry keeps its list)
+        self._image_indexes: dict[int, tuple[Sequence[ChartPair], _XIndex]] = {}
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -253,6 +255,23 @@ class Pieces:
                     else _meets(self.envelope_boxes(ca, cb), xs)):
                 out.append((ca, cb))
         return out
+
+    def holding(self, pairs: Sequence[ChartPair],
+                point: tuple[fmpq, fmpq]) -> list[ChartPair]:
+        """The pairs (of ``pairs``, in their order: :attr:`chart_pairs` or :attr:`pieces`)
+        whose :meth:`image_box` holds a rational point: the only ones that can have a pair
+        mapped to it. A grid of the boxes' x-ranges picks the candidates, the exact test
+        decides (a face sample of a shape of many pieces is near a few of them)."""
+        key = id(pairs)
+        if key not in self._image_indexes:
+            boxes = [self.image_box(ca, cb) for ca, cb in pairs]
+            self._image_indexes[key] = (pairs, _XIndex([
+                (None if box is None else [box], (id(ca), id(cb)))
+                for box, (ca, cb) in zip(boxes, pairs, strict=True)]))
+        index = self._image_indexes[key][1]
+        x, y = point
+        return [pairs[k] for k in sorted(index.candidates(*outward_floats(x, x)))
+                if _holds(index.boxes[k], x, y)]
 
     @cached_property
     def _x_index(self) -> _XIndex:
@@ -635,6 +654,11 @@ class _XIndex:
 
 #: A range over more cells than this is tested at every query (not put in its cells).
 _WIDE = 64
+
+
+def _holds(boxes: list[Window] | None, x: fmpq, y: fmpq) -> bool:
+    """Whether one of the boxes (all the plane for None) holds the point (x, y), exactly."""
+    return boxes is None or any(b[0] <= x <= b[1] and b[2] <= y <= b[3] for b in boxes)
 
 
 def _meets(boxes: list[Window] | None, xs: Sequence[RealAlgebraic | fmpq]) -> bool:
