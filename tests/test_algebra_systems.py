@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 import random
 
 import mpmath
@@ -326,6 +327,42 @@ def test_systems_pinned_to_rational_lines_match_the_general_method(roots, coeffs
     assert [(s.values["u"], s.values["v"]) for s in direct] == [
         (s.values["u"], s.values["v"]) for s in general]
     for s in direct:  # each box holds its solution
+        for name in ("u", "v"):
+            lo, hi = s.box[name]
+            assert lo <= s.values[name] <= hi and lo < hi
+
+
+@settings(max_examples=80, deadline=None)
+@given(g_coeffs=st.tuples(st.integers(1, 5), st.integers(-6, 6), st.integers(-9, -1)),
+       a_coeffs=st.lists(st.integers(-4, 4), min_size=3, max_size=3),
+       b_coeffs=st.lists(st.integers(-6, 6), min_size=3, max_size=3),
+       pinned=st.sampled_from(["u", "v"]))
+def test_linear_systems_over_irrational_roots_match_the_general_method(
+        g_coeffs, a_coeffs, b_coeffs, pinned):
+    """g in one variable with irrational roots (a straight piece's J), f linear in the
+    other (x along the piece): z = -b(r)/a(r) above each root r, the general method's
+    solutions with the same values, count and order, each box holding its solution. Only
+    an a that vanishes at a root of g (no solution above it) may leave the system to the
+    general method."""
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    w, z = (u, v) if pinned == "u" else (v, u)
+    p, q, r = g_coeffs  # p w² + q w + r with p > 0 > r: two real roots
+    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)  # irrational ones
+    g = p * w**2 + q * w + r
+    a = sum((c * w**k for k, c in enumerate(a_coeffs)), ring.from_dict({}))
+    b = sum((c * w**k for k, c in enumerate(b_coeffs)), ring.from_dict({}))
+    f = a * z + b
+    assume(not a.is_zero() and f.gcd(g).is_constant())
+    bounds = {"u": (fmpq(-20), fmpq(20)), "v": (fmpq(-20), fmpq(20))}
+    general = _solve_by_slots(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, (), None)
+    direct = _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None)
+    if direct is None:
+        assert not a.gcd(g).is_constant()  # a(r) = 0: the ball of a(r) never excludes 0
+        return
+    assert [(s.values["u"], s.values["v"]) for s in direct] == [
+        (s.values["u"], s.values["v"]) for s in general]
+    for s in direct:
         for name in ("u", "v"):
             lo, hi = s.box[name]
             assert lo <= s.values[name] <= hi and lo < hi

@@ -20,6 +20,7 @@ Only FLINT types are used here (no SymPy), for speed.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cmp_to_key
@@ -123,11 +124,7 @@ def _slots(eliminant: fmpz_poly, lo: fmpq | None, hi: fmpq | None) -> list[_Slot
         while a.hi >= b.lo:
             wider = a if a.hi - a.lo >= b.hi - b.lo else b
             wider.shrink((wider.hi - wider.lo) / 2)
-    return [
-        s
-        for s in slots
-        if (lo is None or s.root.compare(lo) >= 0) and (hi is None or s.root.compare(hi) <= 0)
-    ]
+    return _inside(slots, (lo, hi))
 
 
 def _check_variables(p: fmpz_mpoly, variables: tuple[str, str]) -> None:
@@ -267,15 +264,17 @@ def _solve_triangular(
     bounds: Mapping[str, tuple[fmpq | None, ...]], prec_cap: int,
     outside: Callable[[arb, arb], bool] | None,
 ) -> list[Solution2D] | None:
-    """The solutions of a system whose g is in one variable w only, with rational roots
-    only in the domain of w (an end copy gives one: J = w - end), or None when the general
-    method is needed. Above each simple root r of g the solutions are the simple roots z
-    of f(r, z), exactly (f(r, z) ≢ 0: f and g have no common factor); a multiple root is
+    """The solutions of a system whose g is in one variable w only (an end copy gives
+    one: J = w - end; a straight piece of one curve: J in the other's parameter), or None
+    when the general method is needed. Above each simple rational root r of g the
+    solutions are the simple roots z of f(r, z), exactly (f(r, z) ≢ 0: f and g have no
+    common factor); above an irrational one, the value z = -b(r)/a(r) of an f linear in z
+    (:func:`_linear_solution`). A multiple root, or an irrational one under another f, is
     left to the general method (which certifies or refuses it). Each box is a slot of r
-    among the roots of g times a slot of z among the roots of f(r, z): no other solution
-    lies in it, as in :func:`solve_2d`; sorted the same way. (Irrational roots were tried
-    too, through Res_w(f, m_r): slower than the general method on the lines of J = 0 of
-    straight pieces.)"""
+    among the roots of g times a slot of z: no other solution lies in it, as in
+    :func:`solve_2d`; sorted the same way. (Irrational roots under any f, through the
+    roots of Res_w(f, m_r) told apart by balls, were slower than the general method: the
+    isolation of that resultant cost as much as the general method's boxes.)"""
     degrees = dict(zip(f.context().names(), g.degrees(), strict=True))
     alone = [name for name in variables if degrees[name] > 0]
     if len(alone) != 1:
@@ -284,12 +283,18 @@ def _solve_triangular(
     z = variables[1] if w == variables[0] else variables[0]
     out = []
     for ws in _slots(to_fmpz_poly(g), *bounds[w]):
+        if ws.mult > 1:
+            return None
         r = ws.root.as_rational()
-        if ws.mult > 1 or r is None:
-            return None
-        z_slots = _slots(to_fmpz_poly(substitute(f, w, r)), *bounds[z])
-        if any(zs.mult > 1 for zs in z_slots):
-            return None
+        if r is None:
+            linear = _linear_solution(f, w, z, ws, bounds[z], prec_cap)
+            if linear is None:
+                return None
+            z_slots = linear
+        else:
+            z_slots = _slots(to_fmpz_poly(substitute(f, w, r)), *bounds[z])
+            if any(zs.mult > 1 for zs in z_slots):
+                return None
         for zs in z_slots:
             if outside is not None:
                 with arb_prec(128):
@@ -302,6 +307,57 @@ def _solve_triangular(
     out.sort(key=cmp_to_key(lambda a, b: a.values[u].compare(b.values[u])
                             or a.values[v].compare(b.values[v])))
     return out
+
+
+def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
+                     z_bounds: tuple[fmpq | None, ...], prec_cap: int) -> list[_Slot] | None:
+    """Above an irrational simple root r of g (the slot ``ws``), the solution of a system
+    whose f is linear in z, f = a(w) z + b(w) with a(r) != 0: z = -b(r)/a(r), a root of
+    h(z) = Res_w(f, m_r) (m_r the minimal polynomial of r; h vanishes at the values at r
+    and at its conjugates). For a quadratic h, a double root is z (one value for r and its
+    conjugate: rational); else the interval of the ball of -b(r)/a(r) at whose ends h
+    changes sign holds exactly one root of h, so that one is z; the slot of z
+    is then any interval about it: above w = r, f has no other zero, so the box holds
+    one solution. Its Jacobian determinant a(r)·g'(r) is not 0: a simple solution. A
+    list of that slot, empty if z is outside ``z_bounds``; None for an f not linear in z,
+    an h not quadratic, or no decision at the precision cap (the general method decides).
+    A straight piece's line of J = 0 on a line x = c is such a system (x is linear along
+    the piece, J depends on the other parameter only)."""
+    names = f.context().names()
+    if f.degrees()[names.index(z)] != 1:
+        return None
+    b, a = coefficients_in(f, w, z)
+    gen = f.context().gens()[names.index(w)]
+    m_w = sum((int(c) * gen**k for k, c in enumerate(ws.root.minimal_polynomial().coeffs())
+               if c != 0), f.context().from_dict({}))
+    h = to_fmpz_poly(resultant(f, m_w, w))
+    if h.degree() != 2:
+        return None
+    h = fmpz_poly([c // h.content() for c in h.coeffs()])
+    c0, c1, c2 = (int(c) for c in h.coeffs())
+    disc = c1 * c1 - 4 * c0 * c2
+    if disc == 0:  # r and its conjugate give one value: z = -c1 / 2c2
+        return _inside([_Slot(RealAlgebraic.from_rational(fmpq(-c1, 2 * c2)), 1)], z_bounds)
+    irreducible = disc < 0 or math.isqrt(disc) ** 2 != disc
+    for bits in precision_ladder(prec_cap, start=16):
+        ws.shrink(fmpq(1, 2**bits))
+        with arb_prec(2 * bits + 64):
+            rb = ws.ball()
+            ar = a(rb)
+            if ar.contains(0):
+                continue
+            lo, hi = arb_to_fmpq_interval(-b(rb) / ar)
+        if sign_at_rational(h, lo) * sign_at_rational(h, hi) < 0:
+            root = RealAlgebraic.isolated(h, lo, hi, minimal=irreducible)
+            return _inside([_Slot(root, 1)], z_bounds)
+    return None
+
+
+def _inside(slots: list[_Slot], bounds: tuple[fmpq | None, ...]) -> list[_Slot]:
+    """The slots whose root lies in the closed ``bounds`` (None: unbounded), exactly."""
+    low, high = bounds
+    return [s for s in slots if (low is None or s.root.compare(low) >= 0)
+            and (high is None or s.root.compare(high) <= 0)]
 
 
 def _box(u: str, su: _Slot, v: str, sv: _Slot) -> dict[str, tuple[fmpq, fmpq]]:
