@@ -8,17 +8,20 @@ import random
 
 import mpmath
 import pytest
-from flint import arb, fmpq
+from flint import arb, fmpq, fmpz_poly
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from minkowski_exact.algebra.parametric import solve_on_lines
 from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring
+from minkowski_exact.algebra.real_algebraic import real_roots
 from minkowski_exact.algebra.systems import (
     DEFAULT_PREC_CAP,
     Solution2D,
     _solve_by_slots,
     _solve_triangular,
     solve_2d,
+    solve_linear_on_lines,
 )
 from minkowski_exact.errors import NonGenericError, PrecisionCapError
 
@@ -366,3 +369,33 @@ def test_linear_systems_over_irrational_roots_match_the_general_method(
         for name in ("u", "v"):
             lo, hi = s.box[name]
             assert lo <= s.values[name] <= hi and lo < hi
+
+
+@settings(max_examples=40, deadline=None)
+@given(g_coeffs=st.tuples(st.integers(1, 4), st.integers(-5, 5), st.integers(-7, -1)),
+       a_coeffs=st.lists(st.integers(-3, 3), min_size=2, max_size=2),
+       b_coeffs=st.lists(st.integers(-4, 4), min_size=3, max_size=3),
+       m_coeffs=st.tuples(st.integers(-7, -1), st.integers(-3, 3), st.integers(1, 3)))
+def test_linear_fibers_on_lines_match_the_line_method(g_coeffs, a_coeffs, b_coeffs,
+                                                      m_coeffs):
+    """solve_linear_on_lines (a straight piece's fibers: g in v alone, x = num/den linear
+    in u) gives the line method's solutions on every line of m, same values and order."""
+    ring = mpoly_ring(("x", "y", "u", "v"))
+    _, _, uu, vv = ring.gens()
+    p, q, r = g_coeffs
+    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)
+    g = p * vv**2 + q * vv + r
+    a = sum((c * vv**k for k, c in enumerate(a_coeffs)), ring.from_dict({}))
+    assume(not a.is_zero() and a.gcd(g).is_constant())
+    num = a * uu + sum((c * vv**k for k, c in enumerate(b_coeffs)), ring.from_dict({}))
+    den = vv**2 + 1
+    m = fmpz_poly(list(m_coeffs))  # c0 + c1 x + c2 x² with c0 < 0 < c2: two real roots
+    assume(len(m.factor()[1]) == 1 and m.factor()[1][0][1] == 1)
+    roots = real_roots(m)
+    domain = {"u": (fmpq(-30), fmpq(30)), "v": (fmpq(-30), fmpq(30))}
+    direct = solve_linear_on_lines(num, den, g, ("u", "v"), "x", m, roots, domain)
+    general = solve_on_lines(num, den, g, ("u", "v"), "x", m, roots, domain)
+    assert direct is not None and general is not None
+    assert [[(s.values["u"], s.values["v"]) for s in line] for line in direct] == [
+        [(s.values["u"], s.values["v"]) for s in line] for line in general]
+    assert any(direct)

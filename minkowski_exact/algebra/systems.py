@@ -35,6 +35,7 @@ from minkowski_exact.algebra.polys import (
     derivative,
     evaluator,
     resultant,
+    squarefree_part,
     substitute,
     to_fmpz_poly,
 )
@@ -327,9 +328,7 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     if f.degrees()[names.index(z)] != 1:
         return None
     b, a = coefficients_in(f, w, z)
-    gen = f.context().gens()[names.index(w)]
-    m_w = sum((int(c) * gen**k for k, c in enumerate(ws.root.minimal_polynomial().coeffs())
-               if c != 0), f.context().from_dict({}))
+    m_w = _in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
     h = to_fmpz_poly(resultant(f, m_w, w))
     if h.degree() != 2:
         return None
@@ -346,18 +345,116 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
             ar = a(rb)
             if ar.contains(0):
                 continue
-            lo, hi = arb_to_fmpq_interval(-b(rb) / ar)
-        if sign_at_rational(h, lo) * sign_at_rational(h, hi) < 0:
-            root = RealAlgebraic.isolated(h, lo, hi, minimal=irreducible)
+            ball = -b(rb) / ar
+        root = _root_in_hull(h, ball, minimal=irreducible)
+        if root is not None:
             return _inside([_Slot(root, 1)], z_bounds)
     return None
 
 
+def _root_in_hull(h: fmpz_poly, ball: arb, *, minimal: bool = False) -> RealAlgebraic | None:
+    """The root of the squarefree primitive ``h`` in the rational hull [lo, hi] of a ball
+    that holds a root of h, when h changes sign at lo and hi and h' has no zero on
+    [lo, hi] (h is monotone there: exactly one root); None when this ball cannot tell."""
+    lo, hi = arb_to_fmpq_interval(ball)
+    if sign_at_rational(h, lo) * sign_at_rational(h, hi) >= 0:
+        return None
+    if h.degree() > 2:  # a quadratic has one root between two signs; others need h'
+        with arb_prec(max(64, 2 * h.height_bits())):
+            if h.derivative()(arb(lo).union(arb(hi))).contains(0):
+                return None
+    return RealAlgebraic.isolated(h, lo, hi, minimal=minimal)
+
+
+def solve_linear_on_lines(
+    num: fmpz_mpoly, den: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
+    parameter: str, m: fmpz_poly, roots: Sequence[RealAlgebraic],
+    domain: Mapping[str, tuple[fmpq | None, fmpq | None]], *, prec_cap: int = DEFAULT_PREC_CAP,
+    outside: Callable[[arb, arb], bool] | None = None,
+) -> list[list[Solution2D]] | None:
+    """:func:`~minkowski_exact.algebra.parametric.solve_on_lines` for a g in one variable w
+    with simple roots and num, den of degree at most 1 in the other, z (a straight piece's
+    J, x linear along the piece): on the line x = r the solution above a root s of g is
+    z = -(B(s) - r E(s))/(A(s) - r C(s)) for num = A z + B, den = C z + E. It is the root
+    of h(z) = Res_w(Res_x(num - x·den, m), m_s) (values at every pair of conjugates of r
+    and s) in the hull of its ball where h changes sign and is monotone
+    (:func:`_root_in_hull`): no Krawczyk boxes, one h per root of g for all the lines of
+    m. The box of a solution is the slot of s times that hull: above w = s on the line,
+    num - r·den has one zero. One list per root of m, sorted by (u, v); None when the
+    method does not apply (den vanishing there, a multiple root of g) or does not decide
+    by ``prec_cap`` bits: the general methods decide."""
+    names = num.context().names()
+    alone = [name for name in variables if g.degrees()[names.index(name)] > 0]
+    if len(alone) != 1:
+        return None
+    w = alone[0]
+    z = variables[1] if w == variables[0] else variables[0]
+    if num.degrees()[names.index(z)] > 1 or den.degrees()[names.index(z)] > 1:
+        return None
+    (b_, a_), (e_, c_) = (_padded(coefficients_in(p, w, z)) for p in (num, den))
+    ring = num.context()
+    x = ring.gens()[names.index(parameter)]
+    on_lines = resultant(num - x * den, _in_variable(m, x), parameter)
+    out: list[list[Solution2D]] = [[] for _ in roots]
+    for ws in _slots(to_fmpz_poly(g), *domain[w]):
+        if ws.mult > 1:
+            return None
+        h = to_fmpz_poly(resultant(on_lines, _in_variable(ws.root.minimal_polynomial(),
+                                                          ring.gens()[names.index(w)]), w))
+        if h.is_zero():
+            return None
+        h = squarefree_part(h)
+        for k, r in enumerate(roots):
+            root = None
+            for bits in precision_ladder(prec_cap, start=16):
+                ws.shrink(fmpq(1, 2**bits))
+                r.refine_bits(bits)
+                with arb_prec(2 * bits + 64):
+                    sb, rb = ws.ball(), r.to_arb(2 * bits + 64)
+                    below = a_(sb) - rb * c_(sb)
+                    if below.contains(0):
+                        continue
+                    ball = -(b_(sb) - rb * e_(sb)) / below
+                root = _root_in_hull(h, ball)
+                if root is not None:
+                    break
+            if root is None:
+                return None
+            if not _in_bounds(root, domain[z]):
+                continue
+            if outside is not None:
+                with arb_prec(128):
+                    balls = {w: ws.ball(), z: arb(root.lo).union(arb(root.hi))}
+                    if outside(balls[variables[0]], balls[variables[1]]):
+                        continue
+            out[k].append(Solution2D({w: ws.root, z: root},
+                                     {w: (ws.lo, ws.hi), z: (root.lo, root.hi)}))
+    first, second = variables
+    for sols in out:
+        sols.sort(key=cmp_to_key(lambda a, b: a.values[first].compare(b.values[first])
+                                 or a.values[second].compare(b.values[second])))
+    return out
+
+
+def _padded(coefficients: list[fmpz_poly]) -> tuple[fmpz_poly, fmpz_poly]:
+    """(degree 0, degree 1) coefficients of a polynomial of degree at most 1."""
+    return coefficients[0], coefficients[1] if len(coefficients) > 1 else fmpz_poly([])
+
+
+def _in_variable(p: fmpz_poly, gen: fmpz_mpoly) -> fmpz_mpoly:
+    """The univariate p as a polynomial in the ring variable ``gen``."""
+    return sum((int(c) * gen**k for k, c in enumerate(p.coeffs()) if c != 0),
+               gen.context().from_dict({}))
+
+
 def _inside(slots: list[_Slot], bounds: tuple[fmpq | None, ...]) -> list[_Slot]:
     """The slots whose root lies in the closed ``bounds`` (None: unbounded), exactly."""
+    return [s for s in slots if _in_bounds(s.root, bounds)]
+
+
+def _in_bounds(value: RealAlgebraic, bounds: tuple[fmpq | None, ...]) -> bool:
     low, high = bounds
-    return [s for s in slots if (low is None or s.root.compare(low) >= 0)
-            and (high is None or s.root.compare(high) <= 0)]
+    return (low is None or value.compare(low) >= 0) and (high is None or value.compare(high) <= 0)
 
 
 def _box(u: str, su: _Slot, v: str, sv: _Slot) -> dict[str, tuple[fmpq, fmpq]]:

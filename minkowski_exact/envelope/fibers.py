@@ -39,6 +39,7 @@ from ..algebra.polys import (
     to_fmpz_poly,
 )
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
+from ..algebra.systems import solve_linear_on_lines
 from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError, PrecisionCapError
 from ..limits import check_deadline
@@ -230,10 +231,15 @@ class Fibers:
             except NonGenericError:
                 return None  # far outside the window: the composed systems prune there
         nx, _, den = self.pieces.map(ca, cb)
-        found = solve_on_lines(nx, den, self.pieces.jacobian(ca, cb), ("u", "v"), "x",
-                               to_fmpz_poly(m), roots, solving_domain(ca, cb),
-                               prec_cap=self.solver.prec_cap,
-                               outside=self.solver.outside_test(ca, cb), tangent=tangent)
+        jac, line = self.pieces.jacobian(ca, cb), to_fmpz_poly(m)
+        domain, prune = solving_domain(ca, cb), self.solver.outside_test(ca, cb)
+        cap = self.solver.prec_cap
+        # A straight piece's line of J = 0 (no tangent solutions): solved directly.
+        found = (None if any(tangent) else solve_linear_on_lines(
+            nx, den, jac, ("u", "v"), "x", line, roots, domain, prec_cap=cap, outside=prune))
+        if found is None:
+            found = solve_on_lines(nx, den, jac, ("u", "v"), "x", line, roots, domain,
+                                   prec_cap=cap, outside=prune, tangent=tangent)
         if found is None:
             return None
         return [(k, Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box)))
