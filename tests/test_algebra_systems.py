@@ -21,6 +21,7 @@ from minkowski_exact.algebra.systems import (
     _solve_by_slots,
     _solve_triangular,
     solve_2d,
+    solve_2d_linear_in,
     solve_linear_on_lines,
 )
 from minkowski_exact.errors import NonGenericError, PrecisionCapError
@@ -399,3 +400,36 @@ def test_linear_fibers_on_lines_match_the_line_method(g_coeffs, a_coeffs, b_coef
     assert [[(s.values["u"], s.values["v"]) for s in line] for line in direct] == [
         [(s.values["u"], s.values["v"]) for s in line] for line in general]
     assert any(direct)
+
+
+@settings(max_examples=60, deadline=None)
+@given(coeffs=st.lists(st.lists(st.integers(-4, 4), min_size=3, max_size=3), min_size=4,
+                       max_size=4),
+       z_name=st.sampled_from(["u", "v"]))
+def test_systems_linear_in_one_variable_match_the_general_method(coeffs, z_name):
+    """f and g of degree 1 in z (a point's preimages on a straight piece: both coordinates
+    linear along it): solve_2d_linear_in gives the general method's solutions, same
+    values, count and order, each box holding its solution; None only for a multiple
+    root of the eliminant or no decision, never a wrong answer."""
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    z, w = (u, v) if z_name == "u" else (v, u)
+    a, b, c, e = (sum((k * w**i for i, k in enumerate(cs)), ring.from_dict({}))
+                  for cs in coeffs)
+    f, g = a * z + b, c * z + e
+    assume(not a.is_zero() and not c.is_zero() and f.gcd(g).is_constant())
+    bounds = {"u": (fmpq(-20), fmpq(20)), "v": (fmpq(-20), fmpq(20))}
+    try:
+        general = _solve_by_slots(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, (), None)
+    except (NonGenericError, PrecisionCapError):
+        general = None
+    direct = solve_2d_linear_in(z_name, f, g, ("u", "v"), bounds)
+    if direct is None:
+        return
+    assert general is not None
+    assert [(s.values["u"], s.values["v"]) for s in direct] == [
+        (s.values["u"], s.values["v"]) for s in general]
+    for s in direct:
+        for name in ("u", "v"):
+            lo, hi = s.box[name]
+            assert lo <= s.values[name] <= hi and lo < hi

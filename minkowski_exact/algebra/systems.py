@@ -282,18 +282,59 @@ def _solve_triangular(
         return None
     w = alone[0]
     z = variables[1] if w == variables[0] else variables[0]
+    return _solve_over_roots(to_fmpz_poly(g), [f], w, z, variables, bounds, prec_cap, outside)
+
+
+def solve_2d_linear_in(
+    z: str, f: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
+    domain: Mapping[str, tuple[fmpq | None, fmpq | None]], *,
+    prec_cap: int = DEFAULT_PREC_CAP, outside: Callable[[arb, arb], bool] | None = None,
+) -> list[Solution2D] | None:
+    """:func:`solve_2d` for f and g both of degree 1 in ``z`` (the parameter of a straight
+    piece: both coordinates are linear along it), or None when they are not or the
+    direct method does not decide. With f = a z + b and g = c z + e, the solutions lie
+    above the roots w of E = a·e - c·b (their resultant in z), one each: z is the root of
+    f(w, z), or of g where f vanishes on the whole line (E(w) = a(w)·g(w, z) there). A
+    multiple root of E is left to the general method, as everything
+    :func:`_solve_triangular` leaves. Same boxes, order and certification."""
+    names = f.context().names()
+    if f.degrees()[names.index(z)] != 1 or g.degrees()[names.index(z)] != 1:
+        return None
+    w = variables[1] if z == variables[0] else variables[0]
+    (b, a), (e, c) = (coefficients_in(p, w, z) for p in (f, g))
+    eliminant = a * e - c * b
+    if eliminant.is_zero() or eliminant.degree() < 1:
+        return None
+    bounds = {name: tuple(None if x is None else fmpq(x) for x in domain.get(name, (None, None)))
+              for name in variables}
+    return _solve_over_roots(eliminant, [f, g], w, z, variables, bounds, prec_cap, outside)
+
+
+def _solve_over_roots(
+    eliminant: fmpz_poly, equations: list[fmpz_mpoly], w: str, z: str,
+    variables: tuple[str, str], bounds: Mapping[str, tuple[fmpq | None, ...]],
+    prec_cap: int, outside: Callable[[arb, arb], bool] | None,
+) -> list[Solution2D] | None:
+    """The solutions above the simple roots r of ``eliminant`` (in w): the roots z of the
+    first of ``equations`` not identically 0 on w = r, exactly for a rational r
+    (simple roots only), by :func:`_linear_solution` for an irrational one; None when a
+    root is multiple or the direct methods do not decide."""
     out = []
-    for ws in _slots(to_fmpz_poly(g), *bounds[w]):
+    for ws in _slots(eliminant, *bounds[w]):
         if ws.mult > 1:
             return None
         r = ws.root.as_rational()
         if r is None:
-            linear = _linear_solution(f, w, z, ws, bounds[z], prec_cap)
+            linear = _linear_solution(equations[0], w, z, ws, bounds[z], prec_cap)
             if linear is None:
                 return None
             z_slots = linear
         else:
-            z_slots = _slots(to_fmpz_poly(substitute(f, w, r)), *bounds[z])
+            on_line = next((q for q in (to_fmpz_poly(substitute(eq, w, r)) for eq in equations)
+                            if not q.is_zero()), None)
+            if on_line is None:
+                return None
+            z_slots = _slots(on_line, *bounds[z])
             if any(zs.mult > 1 for zs in z_slots):
                 return None
         for zs in z_slots:
@@ -321,7 +362,9 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     is then any interval about it: above w = r, f has no other zero, so the box holds
     one solution. Its Jacobian determinant a(r)·g'(r) is not 0: a simple solution. A
     list of that slot, empty if z is outside ``z_bounds``; None for an f not linear in z,
-    an h not quadratic, or no decision at the precision cap (the general method decides).
+    an h identically 0, or no decision at the precision cap (the general method decides).
+    An h of higher degree (r of higher degree) is made squarefree and its root needs h'
+    without a zero on the hull too (:func:`_root_in_hull`).
     A straight piece's line of J = 0 on a line x = c is such a system (x is linear along
     the piece, J depends on the other parameter only)."""
     names = f.context().names()
@@ -330,14 +373,19 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     b, a = coefficients_in(f, w, z)
     m_w = _in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
     h = to_fmpz_poly(resultant(f, m_w, w))
-    if h.degree() != 2:
+    if h.degree() < 1:
         return None
-    h = fmpz_poly([c // h.content() for c in h.coeffs()])
-    c0, c1, c2 = (int(c) for c in h.coeffs())
-    disc = c1 * c1 - 4 * c0 * c2
-    if disc == 0:  # r and its conjugate give one value: z = -c1 / 2c2
-        return _inside([_Slot(RealAlgebraic.from_rational(fmpq(-c1, 2 * c2)), 1)], z_bounds)
-    irreducible = disc < 0 or math.isqrt(disc) ** 2 != disc
+    irreducible = False
+    if h.degree() == 2:
+        h = fmpz_poly([c // h.content() for c in h.coeffs()])
+        c0, c1, c2 = (int(c) for c in h.coeffs())
+        disc = c1 * c1 - 4 * c0 * c2
+        if disc == 0:  # r and its conjugate give one value: z = -c1 / 2c2
+            return _inside([_Slot(RealAlgebraic.from_rational(fmpq(-c1, 2 * c2)), 1)],
+                           z_bounds)
+        irreducible = disc < 0 or math.isqrt(disc) ** 2 != disc
+    else:  # a root of g of higher degree: h' excludes a second root from the hull
+        h = squarefree_part(h)
     for bits in precision_ladder(prec_cap, start=16):
         ws.shrink(fmpq(1, 2**bits))
         with arb_prec(2 * bits + 64):

@@ -29,8 +29,8 @@ from flint import arb, fmpq, fmpz_mpoly
 from ..algebra.polys import arb_to_fmpq_interval, eval_mpoly_arb
 from ..algebra.precision import precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic
-from ..algebra.systems import solve_2d, solve_2d_at
-from ..convolution import Chart
+from ..algebra.systems import solve_2d, solve_2d_at, solve_2d_linear_in
+from ..convolution import RING_NAMES, Chart
 from ..errors import WindowError
 from ..limits import check_deadline
 from .geometry import LocalGeometry
@@ -67,14 +67,26 @@ class PieceSolver:
         # At-infinity charts count only at s = 0 (elsewhere they repeat the main chart):
         # solved on that line, not in the plane.
         fixed: dict[str, fmpq | int] = {name: 0 for name in parameters_at_infinity(ca, cb)}
-        if fixed:
+        straight = None if fixed or known_values else self._straight_parameter(ca, cb)
+        sols = None if straight is None else solve_2d_linear_in(
+            straight, f, g, ("u", "v"), domain, prec_cap=self.prec_cap, outside=outside)
+        if sols is None and fixed:
             sols = solve_2d_at(f, g, ("u", "v"), fixed, domain, prec_cap=self.prec_cap,
                                known=known_values, outside=outside)
-        else:
+        elif sols is None:
             sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap,
                             known=known_values, outside=outside)
         return [Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box)) for s in sols
                 if in_range(s.values["u"], ca) and in_range(s.values["v"], cb)]
+
+    def _straight_parameter(self, ca: Chart, cb: Chart) -> str | None:
+        """The parameter of the straight piece of a pair of pieces (J depends on the other
+        only), for :func:`solve_2d_linear_in`; None for other pairs and end copies."""
+        if ca.end or cb.end:
+            return None
+        degrees = self.pieces.jacobian(ca, cb).degrees()
+        u_in, v_in = (degrees[RING_NAMES.index(name)] > 0 for name in ("u", "v"))
+        return "u" if v_in and not u_in else "v" if u_in and not v_in else None
 
     def outside_test(self, ca: Chart, cb: Chart,
                      in_window_only: bool = True) -> Callable[[arb, arb], bool]:
