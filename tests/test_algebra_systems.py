@@ -13,7 +13,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact.algebra.parametric import solve_on_lines
-from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring
+from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, to_fmpz_poly
 from minkowski_exact.algebra.real_algebraic import real_roots
 from minkowski_exact.algebra.systems import (
     DEFAULT_PREC_CAP,
@@ -400,6 +400,27 @@ def test_linear_fibers_on_lines_match_the_line_method(g_coeffs, a_coeffs, b_coef
     assert [[(s.values["u"], s.values["v"]) for s in line] for line in direct] == [
         [(s.values["u"], s.values["v"]) for s in line] for line in general]
     assert any(direct)
+    for s in (s for line in direct for s in line):
+        for name in ("u", "v"):
+            lo, hi = s.box[name]
+            assert lo <= s.values[name] <= hi and lo < hi
+
+
+def test_regression_rational_fiber_box_has_width():
+    """From the review: on a rational line above a rational root, the direct fiber's z
+    box was its root's point interval (u in [2, 2]); Krawczyk boxes built from it have no
+    interior. Now a slot's width, as the general methods give."""
+    ring = mpoly_ring(("x", "y", "u", "v"))
+    _, _, uu, vv = ring.gens()
+    lines = solve_linear_on_lines(uu + vv, ring.from_dict({(0, 0, 0, 0): 1}), vv - 1,
+                                  ("u", "v"), "x", fmpz_poly([-3, 1]),
+                                  real_roots(fmpz_poly([-3, 1])),
+                                  {"u": (fmpq(-9), fmpq(9)), "v": (fmpq(-9), fmpq(9))})
+    assert lines is not None
+    ((solution,),) = lines
+    assert solution.values["u"] == 2 and solution.values["v"] == 1
+    lo, hi = solution.box["u"]
+    assert lo < 2 < hi
 
 
 @settings(max_examples=60, deadline=None)
@@ -424,7 +445,9 @@ def test_systems_linear_in_one_variable_match_the_general_method(coeffs, z_name)
     except (NonGenericError, PrecisionCapError):
         general = None
     direct = solve_2d_linear_in(z_name, f, g, ("u", "v"), bounds)
-    if direct is None:
+    if direct is None:  # only where the general method refuses, or E has a multiple root
+        eliminant = to_fmpz_poly(a * e - c * b)
+        assert general is None or not eliminant.gcd(eliminant.derivative()).is_constant()
         return
     assert general is not None
     assert [(s.values["u"], s.values["v"]) for s in direct] == [

@@ -59,6 +59,8 @@ __all__ = [
     "coefficients_in",
     "solve_2d",
     "solve_2d_at",
+    "solve_2d_linear_in",
+    "solve_linear_on_lines",
 ]
 
 #: From this degree of the second eliminant Res_u(f, g) on, its real roots are not isolated
@@ -293,17 +295,20 @@ def solve_2d_linear_in(
     """:func:`solve_2d` for f and g both of degree 1 in ``z`` (the parameter of a straight
     piece: both coordinates are linear along it), or None when they are not or the
     direct method does not decide. With f = a z + b and g = c z + e, the solutions lie
-    above the roots w of E = a·e - c·b (their resultant in z), one each: z is the root of
-    f(w, z), or of g where f vanishes on the whole line (E(w) = a(w)·g(w, z) there). A
-    multiple root of E is left to the general method, as everything
-    :func:`_solve_triangular` leaves. Same boxes, order and certification."""
+    above the roots w of E = a·e - c·b = a·g - c·f (their resultant in z), at most one
+    each: z is the root of f(w, z), or of g where f vanishes on the whole line (where
+    a(w) != 0, E(w) = a(w)·g(w, z)). E' = a·g_w - c·f_w is minus the Jacobian determinant
+    at a solution, so a simple root of E is a simple solution; a multiple one is left to
+    the general method, as everything :func:`_solve_triangular` leaves. Same boxes,
+    order and certification. (Unlike :func:`solve_2d` it does not test gcd(f, g): a
+    common factor in z makes E = 0, one in w a multiple root of E, both None.)"""
     names = f.context().names()
     if f.degrees()[names.index(z)] != 1 or g.degrees()[names.index(z)] != 1:
         return None
     w = variables[1] if z == variables[0] else variables[0]
     (b, a), (e, c) = (coefficients_in(p, w, z) for p in (f, g))
     eliminant = a * e - c * b
-    if eliminant.is_zero() or eliminant.degree() < 1:
+    if eliminant.degree() < 1:
         return None
     bounds = {name: tuple(None if x is None else fmpq(x) for x in domain.get(name, (None, None)))
               for name in variables}
@@ -317,15 +322,17 @@ def _solve_over_roots(
 ) -> list[Solution2D] | None:
     """The solutions above the simple roots r of ``eliminant`` (in w): the roots z of the
     first of ``equations`` not identically 0 on w = r, exactly for a rational r
-    (simple roots only), by :func:`_linear_solution` for an irrational one; None when a
-    root is multiple or the direct methods do not decide."""
+    (simple roots only), by :func:`_linear_solution` of the first equation that decides
+    for an irrational one; None when a root is multiple or no equation decides."""
     out = []
     for ws in _slots(eliminant, *bounds[w]):
         if ws.mult > 1:
             return None
         r = ws.root.as_rational()
         if r is None:
-            linear = _linear_solution(equations[0], w, z, ws, bounds[z], prec_cap)
+            # the first equation that decides (one vanishing on the whole line does not)
+            linear = next((found for eq in equations if (found := _linear_solution(
+                eq, w, z, ws, bounds[z], prec_cap)) is not None), None)
             if linear is None:
                 return None
             z_slots = linear
@@ -360,9 +367,10 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     conjugate: rational); else the interval of the ball of -b(r)/a(r) at whose ends h
     changes sign holds exactly one root of h, so that one is z; the slot of z
     is then any interval about it: above w = r, f has no other zero, so the box holds
-    one solution. Its Jacobian determinant a(r)·g'(r) is not 0: a simple solution. A
-    list of that slot, empty if z is outside ``z_bounds``; None for an f not linear in z,
-    an h identically 0, or no decision at the precision cap (the general method decides).
+    one solution, a simple one (r is a simple root of the eliminant: see its callers). A
+    list of that slot, empty if z is outside ``z_bounds`` or f is a non-zero constant on
+    the line (a(r) = 0 != b(r)); None for an f not linear in z or vanishing on the whole
+    line (h = 0), or no decision at the precision cap (the general method decides).
     An h of higher degree (r of higher degree) is made squarefree and its root needs h'
     without a zero on the hull too (:func:`_root_in_hull`).
     A straight piece's line of J = 0 on a line x = c is such a system (x is linear along
@@ -373,11 +381,14 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     b, a = coefficients_in(f, w, z)
     m_w = _in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
     h = to_fmpz_poly(resultant(f, m_w, w))
-    if h.degree() < 1:
+    if h.is_zero():  # f vanishes on the whole line w = r
         return None
+    if h.degree() < 1:  # a(r) = 0 != b(r): f is a non-zero constant on the line
+        return []
     irreducible = False
-    if h.degree() == 2:
+    if h.degree() == 2:  # primitive, positive leading coefficient (the minimal polynomial)
         h = fmpz_poly([c // h.content() for c in h.coeffs()])
+        h = -h if h.coeffs()[-1] < 0 else h
         c0, c1, c2 = (int(c) for c in h.coeffs())
         disc = c1 * c1 - 4 * c0 * c2
         if disc == 0:  # r and its conjugate give one value: z = -c1 / 2c2
@@ -405,6 +416,8 @@ def _root_in_hull(h: fmpz_poly, ball: arb, *, minimal: bool = False) -> RealAlge
     that holds a root of h, when h changes sign at lo and hi and h' has no zero on
     [lo, hi] (h is monotone there: exactly one root); None when this ball cannot tell."""
     lo, hi = arb_to_fmpq_interval(ball)
+    if lo == hi:  # an exact ball (e.g. b = 0): its point is the root if h vanishes there
+        return RealAlgebraic.from_rational(lo) if sign_at_rational(h, lo) == 0 else None
     if sign_at_rational(h, lo) * sign_at_rational(h, hi) >= 0:
         return None
     if h.degree() > 2:  # a quadratic has one root between two signs; others need h'
@@ -429,8 +442,9 @@ def solve_linear_on_lines(
     (:func:`_root_in_hull`): no Krawczyk boxes, one h per root of g for all the lines of
     m. The box of a solution is the slot of s times that hull: above w = s on the line,
     num - r·den has one zero. One list per root of m, sorted by (u, v); None when the
-    method does not apply (den vanishing there, a multiple root of g) or does not decide
-    by ``prec_cap`` bits: the general methods decide."""
+    method does not apply (a multiple root of g) or does not decide by ``prec_cap`` bits
+    (A(s) - r C(s) = 0: a vertical segment on the line): the general methods decide.
+    As for the line method, den must not vanish at a solution (the caller's map)."""
     names = num.context().names()
     alone = [name for name in variables if g.degrees()[names.index(name)] > 0]
     if len(alone) != 1:
@@ -451,6 +465,8 @@ def solve_linear_on_lines(
                                                           ring.gens()[names.index(w)]), w))
         if h.is_zero():
             return None
+        if h.degree() < 1:  # num - x·den has no zero above s on any line of m
+            continue
         h = squarefree_part(h)
         for k, r in enumerate(roots):
             root = None
@@ -475,8 +491,11 @@ def solve_linear_on_lines(
                     balls = {w: ws.ball(), z: arb(root.lo).union(arb(root.hi))}
                     if outside(balls[variables[0]], balls[variables[1]]):
                         continue
-            out[k].append(Solution2D({w: ws.root, z: root},
-                                     {w: (ws.lo, ws.hi), z: (root.lo, root.hi)}))
+            # Above s on the line, num - r·den has one zero: any interval about it is a
+            # box (a rational root's own interval is a point: widened, as slots are).
+            q = root.as_rational() if root.lo == root.hi else None
+            z_box = (root.lo, root.hi) if q is None else (q - 1, q + 1)
+            out[k].append(Solution2D({w: ws.root, z: root}, {w: (ws.lo, ws.hi), z: z_box}))
     first, second = variables
     for sols in out:
         sols.sort(key=cmp_to_key(lambda a, b: a.values[first].compare(b.values[first])
