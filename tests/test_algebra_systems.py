@@ -41,6 +41,17 @@ def _random_poly(rng: random.Random, size: int):
                RING.constant(0))
 
 
+def _assert_same_solutions(direct: list[Solution2D], general: list[Solution2D]) -> None:
+    """A direct method's solutions are the reference's, in the same order (exactly), and
+    each box has width and holds its solution."""
+    assert [(s.values["u"], s.values["v"]) for s in direct] == [
+        (s.values["u"], s.values["v"]) for s in general]
+    for s in direct:
+        for name in ("u", "v"):
+            lo, hi = s.box[name]
+            assert lo <= s.values[name] <= hi and lo < hi
+
+
 def _check_inside(sol: Solution2D, name: str, closed: mpmath.mpf) -> None:
     r = sol.values[name].refine(fmpq(1, 10**20))
     assert _mp(r.lo) <= closed <= _mp(r.hi)
@@ -328,12 +339,7 @@ def test_systems_pinned_to_rational_lines_match_the_general_method(roots, coeffs
         return
     direct = _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None)
     assert direct is not None
-    assert [(s.values["u"], s.values["v"]) for s in direct] == [
-        (s.values["u"], s.values["v"]) for s in general]
-    for s in direct:  # each box holds its solution
-        for name in ("u", "v"):
-            lo, hi = s.box[name]
-            assert lo <= s.values[name] <= hi and lo < hi
+    _assert_same_solutions(direct, general)
 
 
 @settings(max_examples=80, deadline=None)
@@ -361,15 +367,8 @@ def test_linear_systems_over_irrational_roots_match_the_general_method(
     bounds = {"u": (fmpq(-20), fmpq(20)), "v": (fmpq(-20), fmpq(20))}
     general = _solve_by_slots(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, (), None)
     direct = _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None)
-    if direct is None:
-        assert not a.gcd(g).is_constant()  # a(r) = 0: the ball of a(r) never excludes 0
-        return
-    assert [(s.values["u"], s.values["v"]) for s in direct] == [
-        (s.values["u"], s.values["v"]) for s in general]
-    for s in direct:
-        for name in ("u", "v"):
-            lo, hi = s.box[name]
-            assert lo <= s.values[name] <= hi and lo < hi
+    assert direct is not None  # a(r) = 0 != b(r) too: no solution above r, decided
+    _assert_same_solutions(direct, general)
 
 
 @settings(max_examples=40, deadline=None)
@@ -397,13 +396,9 @@ def test_linear_fibers_on_lines_match_the_line_method(g_coeffs, a_coeffs, b_coef
     direct = solve_linear_on_lines(num, den, g, ("u", "v"), "x", m, roots, domain)
     general = solve_on_lines(num, den, g, ("u", "v"), "x", m, roots, domain)
     assert direct is not None and general is not None
-    assert [[(s.values["u"], s.values["v"]) for s in line] for line in direct] == [
-        [(s.values["u"], s.values["v"]) for s in line] for line in general]
-    assert any(direct)
-    for s in (s for line in direct for s in line):
-        for name in ("u", "v"):
-            lo, hi = s.box[name]
-            assert lo <= s.values[name] <= hi and lo < hi
+    assert len(direct) == len(general) and any(direct)
+    for on_line, expected in zip(direct, general, strict=True):
+        _assert_same_solutions(on_line, expected)
 
 
 def test_regression_rational_fiber_box_has_width():
@@ -450,9 +445,4 @@ def test_systems_linear_in_one_variable_match_the_general_method(coeffs, z_name)
         assert general is None or not eliminant.gcd(eliminant.derivative()).is_constant()
         return
     assert general is not None
-    assert [(s.values["u"], s.values["v"]) for s in direct] == [
-        (s.values["u"], s.values["v"]) for s in general]
-    for s in direct:
-        for name in ("u", "v"):
-            lo, hi = s.box[name]
-            assert lo <= s.values[name] <= hi and lo < hi
+    _assert_same_solutions(direct, general)
