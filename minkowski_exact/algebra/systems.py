@@ -177,11 +177,7 @@ def solve_2d(
         )
     if f.is_constant() or g.is_constant():
         return []  # a nonzero constant never vanishes
-    domain = domain or {}
-    bounds = {
-        name: tuple(None if b is None else fmpq(b) for b in domain.get(name, (None, None)))
-        for name in variables
-    }
+    bounds = _rational_bounds(domain or {}, variables)
     if not known:
         triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside)
         if triangular is not None:
@@ -310,9 +306,8 @@ def solve_2d_linear_in(
     eliminant = a * e - c * b
     if eliminant.degree() < 1:
         return None
-    bounds = {name: tuple(None if x is None else fmpq(x) for x in domain.get(name, (None, None)))
-              for name in variables}
-    return _solve_over_roots(eliminant, [f, g], w, z, variables, bounds, prec_cap, outside)
+    return _solve_over_roots(eliminant, [f, g], w, z, variables,
+                             _rational_bounds(domain, variables), prec_cap, outside)
 
 
 def _solve_over_roots(
@@ -345,17 +340,10 @@ def _solve_over_roots(
             if any(zs.mult > 1 for zs in z_slots):
                 return None
         for zs in z_slots:
-            if outside is not None:
-                with arb_prec(128):
-                    balls = {w: ws.ball(), z: zs.ball()}
-                    if outside(balls[variables[0]], balls[variables[1]]):
-                        continue
-            out.append(Solution2D({w: ws.root, z: zs.root}, {w: (ws.lo, ws.hi),
-                                                             z: (zs.lo, zs.hi)}))
-    u, v = variables
-    out.sort(key=cmp_to_key(lambda a, b: a.values[u].compare(b.values[u])
-                            or a.values[v].compare(b.values[v])))
-    return out
+            box = {w: (ws.lo, ws.hi), z: (zs.lo, zs.hi)}
+            if not _pruned(outside, variables, box):
+                out.append(Solution2D({w: ws.root, z: zs.root}, box))
+    return _sorted_by_values(out, variables)
 
 
 def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
@@ -486,21 +474,43 @@ def solve_linear_on_lines(
                 return None
             if not _in_bounds(root, domain[z]):
                 continue
-            if outside is not None:
-                with arb_prec(128):
-                    balls = {w: ws.ball(), z: arb(root.lo).union(arb(root.hi))}
-                    if outside(balls[variables[0]], balls[variables[1]]):
-                        continue
+            if _pruned(outside, variables, {w: (ws.lo, ws.hi), z: (root.lo, root.hi)}):
+                continue
             # Above s on the line, num - r·den has one zero: any interval about it is a
             # box (a rational root's own interval is a point: widened, as slots are).
             q = root.as_rational() if root.lo == root.hi else None
             z_box = (root.lo, root.hi) if q is None else (q - 1, q + 1)
             out[k].append(Solution2D({w: ws.root, z: root}, {w: (ws.lo, ws.hi), z: z_box}))
+    return [_sorted_by_values(sols, variables) for sols in out]
+
+
+def _rational_bounds(domain: Mapping[str, tuple[fmpq | int | None, fmpq | int | None]],
+                     variables: tuple[str, str]) -> dict[str, tuple[fmpq | None, ...]]:
+    """The domain's bounds per variable as exact rationals (None: unbounded)."""
+    return {name: tuple(None if b is None else fmpq(b) for b in domain.get(name, (None, None)))
+            for name in variables}
+
+
+def _pruned(outside: Callable[[arb, arb], bool] | None, variables: tuple[str, str],
+            box: Mapping[str, tuple[fmpq, fmpq]]) -> bool:
+    """Whether the caller's ``outside`` test proves a solution's box of no interest."""
+    if outside is None:
+        return False
+    with arb_prec(128):
+        balls = {name: arb(lo).union(arb(hi)) for name, (lo, hi) in box.items()}
+        return bool(outside(balls[variables[0]], balls[variables[1]]))
+
+
+def _sorted_by_values(solutions: list[Solution2D],
+                      variables: tuple[str, str]) -> list[Solution2D]:
+    """Solutions in the exact order of their values (first variable, then second)."""
     first, second = variables
-    for sols in out:
-        sols.sort(key=cmp_to_key(lambda a, b: a.values[first].compare(b.values[first])
-                                 or a.values[second].compare(b.values[second])))
-    return out
+
+    def order(a: Solution2D, b: Solution2D) -> int:
+        return a.values[first].compare(b.values[first]) or a.values[second].compare(
+            b.values[second])
+
+    return sorted(solutions, key=cmp_to_key(order))
 
 
 def _padded(coefficients: list[fmpz_poly]) -> tuple[fmpz_poly, fmpz_poly]:
