@@ -12,17 +12,21 @@ tests/test_reliability.py scales its example counts with the profile's ``max_exa
 
 Fixtures: ``star`` and ``circles``, the analyses of the paper's examples (the specs are in
 tests/cases.py), built once per module that uses them (module scope: a module's tests share
-one analysis and its caches, other modules build their own).
+one analysis and its caches, other modules build their own); ``slow_clock``, a clock for
+the time limits on which every reading is a second later than the one before, so that a
+limit below a second expires at the pipeline's first check on any machine.
 """
 
 from __future__ import annotations
 
 import os
+import time
+from types import SimpleNamespace
 
 import pytest
 from hypothesis import HealthCheck, settings
 
-from minkowski_exact import MinkowskiSumAnalysis, minkowski_sum
+from minkowski_exact import MinkowskiSumAnalysis, limits, minkowski_sum
 from tests.cases import CIRCLE, HALF_CIRCLE, STAR_A, STAR_B, STAR_WINDOW
 
 settings.register_profile(
@@ -56,3 +60,18 @@ def circles() -> MinkowskiSumAnalysis:
     """Paper Example 2: the unit circle ⊕ the circle of radius 1/2, the annulus
     1/2 < |z| < 3/2 (default window)."""
     return minkowski_sum(CIRCLE, HALF_CIRCLE)
+
+
+@pytest.fixture
+def slow_clock(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The time limits read a clock that moves one second per reading (from now).
+
+    A test of a time limit must not race the machine: on a fast one the work may finish
+    inside any real limit. Under this clock a limit of less than a second set before the
+    work expires at the work's first :func:`~minkowski_exact.limits.check_deadline`, however
+    fast the machine, and a limit of a million seconds outlasts a million checks.
+    """
+    readings = iter(range(1, 1 << 62))
+    start = time.monotonic()
+    monkeypatch.setattr(limits, "time", SimpleNamespace(
+        monotonic=lambda: start + next(readings)))

@@ -25,9 +25,8 @@ from minkowski_exact.cli import main
 from minkowski_exact.jobs import Job, JobError, read_jobs, run_job
 from tests.cases import CIRCLE, HALF_CIRCLE, STAR_ARGS, STAR_B, STAR_WINDOW
 
-#: ellipse(2, 1) ⊕ a trigonometric curve of degree 2: a job of a few seconds.
-SLOW_A, SLOW_B = "2*cos(t), sin(t)", "cos(t) + 1/10*cos(2*t), sin(t) - 1/10*sin(2*t)"
 #: ellipse(2, 1) ⊕ a non-convex trigonometric curve of degree 3: about 20 s to its points.
+SLOW_A = "2*cos(t), sin(t)"
 SLOWER_B = "cos(t) + 1/10*cos(3*t), sin(t) - 1/10*sin(3*t)"
 
 EIGHT_JOBS = [
@@ -36,7 +35,8 @@ EIGHT_JOBS = [
      "compute": ["points", "graph"]},
     {"id": "bad-spec", "a": "cos(t), sin(", "b": STAR_B},
     {"id": "equal-circles", "a": CIRCLE, "b": CIRCLE},  # paper Example 2: non-generic
-    {"id": "time-limit", "a": SLOW_A, "b": SLOWER_B, "compute": ["graph"], "timeout": 0.5},
+    # about 20 s of work under a limit of 0.01 s: no machine finishes it in time
+    {"id": "time-limit", "a": SLOW_A, "b": SLOWER_B, "compute": ["graph"], "timeout": 0.01},
     {"id": "offset", "op": "offset", "a": "t, t**2", "distance": "1",
      "window": ["-2", "2", "-3/2", "3"], "compute": ["points", "graph"]},
     {"id": "product", "op": "product", "a": CIRCLE, "b": "2 + cos(t)/2, sin(t)/2",
@@ -191,36 +191,57 @@ def _wait_for(predicate, seconds: float, what: str) -> None:
         time.sleep(0.05)
 
 
+#: Run in a process of its own: a batch of JOBS into OUT on a local cluster of two worker
+#: threads, whose job "held" waits (after touching GATE) until the process is killed.
+_HELD_BATCH = """
+import sys, threading
+from distributed import Client, LocalCluster
+import minkowski_exact.batch as batch
+
+jobs, out, gate = sys.argv[1:]
+real_run_job = batch.run_job
+
+def run_job(job):
+    if job.id == "held":
+        open(gate, "w").close()
+        threading.Event().wait()  # until the process is killed
+    return real_run_job(job)
+
+batch.run_job = run_job
+with LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                  dashboard_address=None) as cluster, Client(cluster) as client:
+    batch.run_batch(jobs, out, client=client)
+"""
+
+
 def test_resume_after_the_batch_process_is_killed(tmp_path):
-    # The third job (~20 s) runs on one worker while the other does the first two: the batch
-    # process (and its local cluster) is killed once their results are written; the resumed
-    # batch computes only the third. Regression: the third had a time limit of 8 s in the
-    # killed run, and on a slow machine it ran out before the first two were written (three
-    # records at the kill); now it has no limit there, and one of 2 s in the resumed run.
+    # The batch process (and its local cluster) is killed once the first two results are
+    # written while the third job is running, held there by the test (an event, not a
+    # race: earlier versions gave it ~20 s of work and a time limit, and on a slow machine
+    # it ran out before the first two were written); the resumed batch computes only it.
     first_two = [{"id": "first", "a": CIRCLE, "b": HALF_CIRCLE},
                  {"id": "second", "a": CIRCLE, "b": "1/3*cos(t), 1/2*sin(t)"}]
-    third = {"id": "third", "a": SLOW_A, "b": SLOWER_B}
-    jobs = _write(tmp_path / "jobs.jsonl", [*first_two, third])
-    out = tmp_path / "results.jsonl"
-    argv = [sys.executable, "-m", "minkowski_exact.cli", "batch", str(jobs), "--out", str(out),
-            "--workers", "2"]
+    held = {"id": "held", "a": CIRCLE, "b": "1/6*cos(t), 1/3*sin(t)", "compute": ["graph"]}
+    jobs = _write(tmp_path / "jobs.jsonl", [*first_two, held])
+    out, gate = tmp_path / "results.jsonl", tmp_path / "held-started"
+    argv = [sys.executable, "-c", _HELD_BATCH, str(jobs), str(out), str(gate)]
     proc = subprocess.Popen(argv, start_new_session=True, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, cwd=Path(__file__).parent.parent)
     try:
-        _wait_for(lambda: out.exists() and out.read_text().count("\n") >= 2, 120,
-                  "two results")
+        _wait_for(lambda: gate.exists() and out.exists()
+                  and out.read_text().count("\n") >= 2, 120, "two results and the held job")
     finally:
         os.killpg(proc.pid, signal.SIGKILL)  # the batch and its workers, mid-job
         proc.wait()
     written = out.read_text().splitlines()
     assert sorted(json.loads(line)["id"] for line in written) == ["first", "second"]
-    _write(jobs, [*first_two, {**third, "timeout": 2}])
     summary = run_batch(jobs, out, workers=1, resume=True)
     assert summary.skipped == 2
     final = out.read_text().splitlines()
-    assert [json.loads(line)["id"] for line in final] == ["first", "second", "third"]
+    assert [json.loads(line)["id"] for line in final] == ["first", "second", "held"]
     assert sorted(final[:2]) == sorted(written)  # the records of the killed run
-    assert json.loads(final[2])["error"]["type"] == "TimeLimitError"
+    third = json.loads(final[2])
+    assert third["status"] == "ok" and third["result"]["graph"]["faces"]
 
 
 def test_regression_results_keep_the_mode_of_the_file(tmp_path):
@@ -253,36 +274,53 @@ def test_resume_drops_a_torn_last_line(tmp_path):
 
 
 def test_a_killed_worker_loses_no_job(tmp_path):
+    # The job "held" waits on its first worker until the test kills that worker (the worker
+    # writes its pid to a gate file, then blocks: an event, not a sleep; regression: a
+    # "slow" job of a few seconds had finished on a fast machine before the test looked for
+    # its worker). The job runs again, unheld, on a restarted or the other worker.
     jobs = _write(tmp_path / "jobs.jsonl", [
-        {"id": "slow", "a": SLOW_A, "b": SLOW_B, "compute": ["graph"]},
+        {"id": "held", "a": CIRCLE, "b": "1/6*cos(t), 1/3*sin(t)", "compute": ["graph"]},
         *({"id": f"quick{k}", "a": CIRCLE, "b": f"1/{k + 2}*cos(t), 1/3*sin(t)"}
           for k in range(4)),
     ])
-    out = tmp_path / "results.jsonl"
+    out, gate = tmp_path / "results.jsonl", tmp_path / "held-by"
+
+    def hold_the_first_run() -> None:
+        """On a worker: its batch.run_job holds the job "held" if it is the first to run it."""
+        import minkowski_exact.batch as batch
+        real_run_job = batch.run_job
+
+        def run_job(job):
+            if job.id == "held":
+                try:
+                    fd = os.open(gate.with_suffix(".lock"), os.O_CREAT | os.O_EXCL)
+                except FileExistsError:  # a later run: compute it
+                    return real_run_job(job)
+                os.close(fd)
+                gate.with_suffix(".tmp").write_text(str(os.getpid()))
+                gate.with_suffix(".tmp").rename(gate)  # the pid appears whole
+                threading.Event().wait()  # until this worker is killed
+            return real_run_job(job)
+
+        batch.run_job = run_job
+
     with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
         cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                dashboard_address=None)
     with cluster, Client(cluster) as client:
+        client.run(hold_the_first_run)
         result: dict = {}
         runner = threading.Thread(
             target=lambda: result.update(summary=run_batch(jobs, out, client=client)))
         runner.start()
-
-        def slow_worker() -> str | None:
-            return next((w for w, keys in client.processing().items()
-                         if any(k.startswith("minkowski-slow-") for k in keys)), None)
-
-        _wait_for(lambda: slow_worker() is not None, 60, "the slow job to start")
-        time.sleep(1.0)  # inside the job
-        address = slow_worker()
-        pid = client.run(os.getpid, workers=[address])[address]
-        os.kill(pid, signal.SIGKILL)
+        _wait_for(gate.exists, 120, "the held job to start")
+        os.kill(int(gate.read_text()), signal.SIGKILL)
         runner.join(300)
         assert not runner.is_alive()
     records = _records(out)
-    assert sorted(r["id"] for r in records) == ["quick0", "quick1", "quick2", "quick3", "slow"]
-    slow = next(r for r in records if r["id"] == "slow")
-    assert slow["status"] == "ok" and slow["result"]["graph"]["faces"]
+    assert sorted(r["id"] for r in records) == ["held", "quick0", "quick1", "quick2", "quick3"]
+    held = next(r for r in records if r["id"] == "held")
+    assert held["status"] == "ok" and held["result"]["graph"]["faces"]
 
 
 def test_star_cli_args_are_the_star(eight_results):

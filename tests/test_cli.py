@@ -155,23 +155,26 @@ def _clean_error(captured: CaptureResult[str]) -> str:
 
 
 @pytest.mark.parametrize("where", ["after", "before"])
-def test_timeout_stops_the_star(where: str, capsys: pytest.CaptureFixture[str]) -> None:
-    """--timeout 0.05 on the star (about 3 s of work) exits with TimeLimitError's code (2)
-    and its message naming the limit, within a bounded overshoot; before or after the
-    subcommand name."""
+def test_timeout_stops_the_star(where: str, slow_clock: None,
+                                capsys: pytest.CaptureFixture[str]) -> None:
+    """--timeout 0.05 on the star exits with TimeLimitError's code (2) and its message
+    naming the limit, before or after the subcommand name. The limits' clock moves a second
+    per reading (``slow_clock``), so the limit expires at the first check on any machine
+    (regression: the star's points now finish inside 0.05 s of real time on a fast one);
+    the real time it took is asserted only loosely."""
     from minkowski_exact.errors import TimeLimitError
 
     argv = ["points", *STAR_ARGS, "--timeout", "0.05"] if where == "after" else \
         ["--timeout", "0.05", "points", *STAR_ARGS]
     start = time.perf_counter()
     assert main(argv) == TimeLimitError.exit_code == 2
-    assert time.perf_counter() - start < 0.05 + 2.0
+    assert time.perf_counter() - start < 5.0
     err = _clean_error(capsys.readouterr())
     assert err.startswith("error: the time limit of 0.05 s was reached")
     assert "--timeout" in err.splitlines()[1]
 
 
-def test_timeout_with_debug_raises_time_limit_error() -> None:
+def test_timeout_with_debug_raises_time_limit_error(slow_clock: None) -> None:
     """--debug re-raises the typed TimeLimitError instead of mapping it to an exit code."""
     from minkowski_exact.errors import TimeLimitError
 

@@ -120,7 +120,8 @@ def test_options_reach_every_stage():
     assert any(m.startswith("degrees: face") for m in messages)
 
 
-def test_timeout_option_stops_a_long_call():
+def test_timeout_option_stops_a_long_call(slow_clock):
+    # slow_clock: the limit expires at the first check, however fast the machine
     s = minkowski_sum(STAR_A, STAR_B, STAR_WINDOW, timeout=1e-6)
     with pytest.raises(TimeLimitError, match="time limit of 1e-06 s"):
         s.faces()

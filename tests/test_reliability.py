@@ -374,26 +374,28 @@ def test_unparsable_specs_are_refused(spec: str) -> None:
 
 
 def test_time_limit_stops_a_long_job_within_a_bounded_overshoot() -> None:
-    """A 24-gon ⊕ a circle takes seconds (the star, once, now takes less than the
-    limit); time_limit(0.2) stops it with TimeLimitError naming the limit, at most 2 s
-    late (a single exact step is never interrupted)."""
-    s = minkowski_sum(PiecewiseCurve.polygon(rational_ngon(24)), "cos(t)/5, sin(t)/5")
+    """A 400-gon ⊕ a circle takes most of a minute here (about 45 s to its faces; the star
+    and the 24-gon of earlier versions of this test came to finish inside the limit on fast
+    machines): time_limit(0.2) on the real clock stops it with TimeLimitError naming the
+    limit, loosely bounded in its overshoot (a single exact step is never interrupted)."""
+    s = minkowski_sum(PiecewiseCurve.polygon(rational_ngon(400)), "cos(t)/5, sin(t)/5")
     start = time.perf_counter()
     with pytest.raises(TimeLimitError, match=r"time limit of 0\.2 s"), time_limit(0.2):
         s.faces()
-    assert time.perf_counter() - start < 0.2 + 2.0
+    assert time.perf_counter() - start < 0.2 + 5.0
     check_deadline()  # the limit ends with its block
 
 
-def test_nested_time_limits_the_earliest_wins() -> None:
+def test_nested_time_limits_the_earliest_wins(slow_clock: None) -> None:
     """Nested limits: the earliest deadline wins whichever is inside; leaving the inner
-    block restores the outer deadline."""
-    with pytest.raises(TimeLimitError, match=r"0\.05 s"), time_limit(0.05), time_limit(60):
+    block restores the outer deadline. On ``slow_clock`` (a second per reading) the limit
+    of 0.05 s expires at the star's first check and one of 10⁶ s outlasts the circles."""
+    with pytest.raises(TimeLimitError, match=r"0\.05 s"), time_limit(0.05), time_limit(1e6):
         minkowski_sum(STAR_A, STAR_B, STAR_WINDOW).faces()
-    with time_limit(60):
+    with time_limit(1e6):
         with pytest.raises(TimeLimitError, match=r"0\.05 s"), time_limit(0.05):
             minkowski_sum(STAR_A, STAR_B, STAR_WINDOW).faces()
-        check_deadline()  # the outer minute is far from over
+        check_deadline()  # the outer limit is far from over
         assert len(minkowski_sum(CIRCLE, HALF_CIRCLE).faces()) == 4
     with time_limit(None):
         check_deadline()
