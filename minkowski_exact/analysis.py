@@ -24,7 +24,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ParamSpec, TypeVar
 
-from flint import arb, fmpz_mpoly
+from flint import arb, fmpq, fmpz_mpoly
 
 from .algebra.polys import certified_sign, eval_poly_arb
 from .algebra.precision import DEFAULT_PREC_CAP
@@ -369,11 +369,27 @@ class MinkowskiSumAnalysis:
 
     @_limited
     def in_region(self, point: Sequence[object]) -> bool:
-        """Whether a rational point off Γ is in the region (the sum of the curves, where
-        the degree is positive, or of the filled shapes)."""
-        return self._user_point(point, lambda z: degree_at(self.envelope, z) > 0
-                                if self.filled is None
-                                else FilledSum(self.envelope, self.filled).contains(z))
+        """Whether a rational point is in the region (the sum of the curves, where the
+        degree is positive, or of the filled shapes): any point off the region's own
+        boundary, also on Γ (an internal arc, a phantom arc) when it lies inside a strip of
+        the sweep. Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on the
+        boundary, and on Γ at a critical line's x.
+
+        >>> s = minkowski_sum("t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | "
+        ...                   "0, 1 - t; t in [0, 1]", "cos(t)/4, sin(t)/4", filled=True)
+        >>> s.in_region(("17/20", "4/5")), s.in_region(("17/20", "6/5"))  # on Γ, inside
+        (True, True)
+        """
+        return self._user_point(point, self._in_region)
+
+    def _in_region(self, z: tuple[fmpq, fmpq]) -> bool:
+        """:meth:`in_region` in the sweep's frame: the exact count (with the filled test)
+        off Γ; on Γ, the region's faces on the two sides of the arc through z."""
+        try:
+            return (degree_at(self.envelope, z) > 0 if self.filled is None
+                    else FilledSum(self.envelope, self.filled).contains(z))
+        except OnEnvelopeError:
+            return self.membership.contains_on_envelope(z)
 
     def _user_point(self, point: Sequence[object], test: Callable[[tuple], _R]) -> _R:
         """A test at a user point run at its sweep-frame image, an OnEnvelopeError

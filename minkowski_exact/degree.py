@@ -92,7 +92,9 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
             if on_implicit:
                 raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from exc
             raise
-        if any(envelope.at_range_end(p) for p in pairs):
+        # A pair at a corner off its turning fan (a phantom arc) is one preimage, counted
+        # once with its twin on the next piece (distinct_pairs below).
+        if any(envelope.on_end_copy(p) for p in pairs):
             raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on an end copy of the envelope")
         found += pairs
     if on_implicit and _on_envelope(envelope, x0, y0, near):
@@ -357,9 +359,9 @@ class Degrees:
 
     def _count(self, cells: list[Cell]) -> tuple[int, tuple[fmpq, fmpq]]:
         """The exact count at a sample of a face; the face's first cell takes the first
-        sample that lies on no dropped phantom (a part of a corner copy outside its fan or
-        a straight copy that cancels, which are no arcs, :mod:`~minkowski_exact.envelope.
-        fans`): points of the cells' gaps in turn."""
+        sample that lies on no dropped straight copy that cancels (no arc, but a segment
+        of pairs: no finite count; a dropped part of a corner copy outside its fan is
+        counted, :meth:`Pieces.on_end_copy`): points of the cells' gaps in turn."""
         for cell in cells:
             assert cell.gap is not None
             lo, hi = cell.gap
@@ -458,6 +460,43 @@ class Degrees:
         does not change) are left out."""
         return self.membership.internal()
 
+    def arc_through(self, z: tuple[fmpq, fmpq]) -> Arc:
+        """The arc of the sweep through a rational point z of Γ (sweep frame) that lies
+        strictly inside a strip: the k-th point of Γ on the line x = z_x from below is on
+        the strip's k-th arc (:meth:`Sweep.points_across`), and z is the one whose y-ball
+        keeps z_y when the others' exclude it (z is known to be on Γ, exactly, and the
+        points of Γ on the line are distinct). On a critical line (a vertex's x) or
+        outside the window it raises :class:`OnEnvelopeError`: the side of such a
+        point is not told here.
+
+        >>> from minkowski_exact.analysis import minkowski_sum
+        >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+        >>> arc = s.degrees.arc_through((fmpq(3, 10), fmpq(2, 5)))  # |z| = 1/2
+        >>> [f.degree for f in s.degrees.arc_faces(arc)]
+        [0, 2]
+        """
+        sw, env = self.sweep, self.envelope
+        x0, y0 = z
+        strip = sum(1 for line in sw.lines if line < x0) - 1
+        if strip < 0 or strip >= len(sw.strip_x) or sw.lines[strip + 1] == x0:
+            raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope on a critical "
+                                  "line or outside the window, where its side is not told")
+        arcs = [a for a in sw.arcs if a.strip == strip]
+        pairs = sw.points_across(x0)
+        if len(pairs) != len(arcs):
+            raise InternalConsistencyError(
+                f"{len(arcs)} arcs cross strip {strip}, {len(pairs)} points x = {x0}")
+        for bits in precision_ladder(env.prec_cap):
+            with arb_prec(bits + 64):
+                y0_ball = arb(y0)  # the rational's own enclosure: overlapping may hold it
+            holding = [k for k, p in enumerate(pairs)
+                       if env.point_ball(p, bits)[1].overlaps(y0_ball)]
+            if not holding:
+                raise InternalConsistencyError(f"no arc of Γ passes through ({x0}, {y0})")
+            if len(holding) == 1:
+                return arcs[holding[0]]
+        raise PrecisionCapError(f"cannot tell which arc of Γ passes through ({x0}, {y0})")
+
     def phantom(self, arc: Arc) -> bool:
         """Whether the degree is the same on both sides of an arc: a part of a corner's
         end copy outside the turning fan (not an envelope arc, kept in the graph only)."""
@@ -495,6 +534,17 @@ class Membership:
         return [a for a in self.degrees.sweep.arcs
                 if not self.degrees.phantom(a) and all(
                     self.inside[f.id] for f in self.degrees.arc_faces(a))]
+
+    def contains_on_envelope(self, z: tuple[fmpq, fmpq]) -> bool:
+        """Whether a rational point of Γ (sweep frame) is inside the region: on an
+        internal arc (the region on both sides; phantom arcs too) True, on an arc with the
+        region on neither side False; on the region's own boundary, or where
+        :meth:`Degrees.arc_through` cannot place it, :class:`OnEnvelopeError`."""
+        below, above = self.degrees.arc_faces(self.degrees.arc_through(z))
+        if self.inside[below.id] != self.inside[above.id]:
+            raise OnEnvelopeError(f"the point ({z[0]}, {z[1]}) lies on the boundary of the "
+                                  "region")
+        return self.inside[below.id]
 
     def regions(self) -> UnionFind[int]:
         """Faces (by id) joined across internal arcs: each set is one connected part of

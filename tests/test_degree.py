@@ -561,3 +561,113 @@ def test_cli_graph_json_two_circles(window, capsys):
     for f in doc["faces"]:
         x, y = (Fraction(c) for c in f["sample"])
         assert ellipse_count(1, 1, "1/2", (x, y)) == f["degree"]
+
+
+# -- points on corner copies: phantom arcs and the turning fan (issue 28) -----------------
+
+#: An L-shaped hexagon (counter-clockwise): five convex corners and one reflex, at (1, 1).
+L_SHAPE = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+PEN_RADIUS = Fraction(1, 4)
+#: Rational unit directions (Pythagorean triples), every sign and order.
+DIRECTIONS = sorted({(Fraction(sx * p, h), Fraction(sy * q, h))
+                     for p, q, h in ((3, 4, 5), (5, 12, 13))
+                     for p, q in ((p, q), (q, p)) for sx in (1, -1) for sy in (1, -1)})
+
+
+def _polygon_recount(polygon, z, r: Fraction) -> int | None:
+    """The points of the polygon's boundary at distance r from z, by SymPy (each edge
+    P + t(Q − P), t in [0, 1]: the real roots of |P + t(Q − P) − z|² = r², a vertex once):
+    the covering degree of polygon ⊕ circle(r) at z, independently of the library; None
+    where an edge touches the circle (a double root: z on an offset line, on Γ)."""
+    import sympy
+
+    t = sympy.Symbol("t")
+    points = set()
+    for k, (p, nxt) in enumerate(zip(polygon, polygon[1:] + polygon[:1], strict=True)):
+        dx, dy = sympy.Rational(nxt[0] - p[0]), sympy.Rational(nxt[1] - p[1])
+        ex = sympy.Rational(p[0]) - sympy.Rational(z[0])
+        ey = sympy.Rational(p[1]) - sympy.Rational(z[1])
+        poly = sympy.Poly((ex + t * dx) ** 2 + (ey + t * dy) ** 2 - sympy.Rational(r) ** 2, t)
+        roots = poly.real_roots()
+        if len(set(roots)) < len(roots):
+            return None
+        for root in roots:
+            if 0 <= root <= 1:
+                # a vertex is the end of one edge and the start of the next: once
+                points.add((k + 1) % len(polygon) if root == 1 else (k, root) if root else k)
+    return len(points)
+
+
+@pytest.fixture(scope="module")
+def l_shape_sum():
+    from minkowski_exact import PiecewiseCurve
+
+    return minkowski_sum(PiecewiseCurve.polygon(L_SHAPE), Curve.circle(PEN_RADIUS))
+
+
+def _on_corner_copies():
+    """(vertex, direction, z) for z = vertex + r·direction on every corner's copy, with
+    whether the copy is inside the corner's turning fan there: the pen's tangent b ⊥ d has
+    a₋ × b = a₋ · d and a₊ × b = a₊ · d (a± the edge directions), opposite signs inside."""
+    out = []
+    n = len(L_SHAPE)
+    for k, v in enumerate(L_SHAPE):
+        before, after = L_SHAPE[k - 1], L_SHAPE[(k + 1) % n]
+        a_in = (v[0] - before[0], v[1] - before[1])
+        a_out = (after[0] - v[0], after[1] - v[1])
+        for d in DIRECTIONS:
+            z = (v[0] + PEN_RADIUS * d[0], v[1] + PEN_RADIUS * d[1])
+            dots = [a[0] * d[0] + a[1] * d[1] for a in (a_in, a_out)]
+            out.append((v, d, z, dots[0] * dots[1] < 0))
+    return out
+
+
+@pytest.mark.parametrize("vertex, direction, z, in_fan", _on_corner_copies(),
+                         ids=lambda value: str(value))
+def test_points_on_corner_copies_get_their_degree_unless_in_the_fan(
+        l_shape_sum, vertex, direction, z, in_fan):
+    # Regression (issue 28): every point of a corner's copy was refused, also outside the
+    # turning fan (a phantom arc, where the degree does not change). Now such a point has
+    # the count of SymPy's recount (the corner once) and of its neighbours 10⁻⁶ across the
+    # copy; inside the fan (a real arc: the degree jumps by 2) it is refused.
+    eps = Fraction(1, 10**6)
+    near = [(z[0] + s * eps * direction[0], z[1] + s * eps * direction[1]) for s in (1, -1)]
+    recount = _polygon_recount(L_SHAPE, z, PEN_RADIUS)
+    if in_fan or recount is None:
+        with pytest.raises(OnEnvelopeError):
+            l_shape_sum.degree_at(z)
+        if in_fan and recount is not None:
+            outside, inside = (l_shape_sum.degree_at(p) for p in near)
+            assert abs(outside - inside) == 2
+        return
+    assert l_shape_sum.degree_at(z) == recount
+    assert [l_shape_sum.degree_at(p) for p in near] == [recount, recount]
+
+
+def test_phantom_and_internal_points_of_a_square_sum():
+    # The cases of issue 28: unit square ⊕ circle of radius 1/4. (17/20, 6/5) is on the
+    # copy of the corner (1, 1) outside its fan: degree 2, as its four neighbours 10⁻⁶ away;
+    # (17/20, 4/5) is on the copy's inner arc (in the fan): on Γ, refused by degree_at, but
+    # strictly inside the filled sum (and inside the curve sum: degrees 2 and 4 beside it).
+    from minkowski_exact import PiecewiseCurve
+
+    square = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+    curves = minkowski_sum(square, "cos(t)/4, sin(t)/4")
+    filled = minkowski_sum(square, "cos(t)/4, sin(t)/4", filled=True)
+    phantom, internal = (q("17/20"), q("6/5")), (q("17/20"), q("4/5"))
+    assert curves.degree_at(phantom) == 2
+    e = q("1/1000000")
+    assert [curves.degree_at((phantom[0] + dx, phantom[1] + dy))
+            for dx, dy in ((e, 0), (-e, 0), (0, e), (0, -e))] == [2, 2, 2, 2]
+    with pytest.raises(OnEnvelopeError):
+        curves.degree_at(internal)
+    assert filled.in_region(phantom) is True and filled.in_region(internal) is True
+    assert curves.in_region(internal) is True
+    # the inner offset line y = 3/4: inside the filled square, the curve sum's boundary
+    assert filled.in_region((q("1/2"), q("3/4"))) is True
+    for s in (curves, filled):  # on the outer boundary: refused
+        with pytest.raises(OnEnvelopeError):
+            s.in_region((q("1/2"), q("5/4")))
+    with pytest.raises(OnEnvelopeError):
+        curves.in_region((q("1/2"), q("3/4")))
+

@@ -98,7 +98,7 @@ class Envelope:
       :meth:`in_window`;
     * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
       :meth:`map_gradients`, :meth:`second_derivative`, :meth:`fold_side`,
-      :meth:`range_end_side`, :meth:`at_range_end`, :meth:`same_pair`,
+      :meth:`range_end_side`, :meth:`on_end_copy`, :meth:`same_pair`,
       :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`,
       :meth:`straight_crossing`; :meth:`on_parallel_sum`, :meth:`pairs_near` for a point;
     * :meth:`progress`: report a step (and check the time limit).
@@ -385,9 +385,10 @@ class Envelope:
         """Which side of its vertical line a piece goes on from a range end (or None)."""
         return self.geometry.range_end_side(pre)
 
-    def at_range_end(self, pre: Preimage) -> bool:
-        """Whether a pair has a parameter at a free end or a corner (see :class:`Pieces`)."""
-        return self.pieces.at_range_end(pre)
+    def on_end_copy(self, pre: Preimage) -> bool:
+        """Whether a pair's image is on an end copy where the degree changes (a free end,
+        or a corner's copy over its turning fan: see :meth:`Pieces.on_end_copy`)."""
+        return self.pieces.on_end_copy(pre)
 
     def copied_end(self, pre: Preimage) -> tuple[bool, int]:
         """Which end an end copy copies (see :meth:`Pieces.copied_end`)."""

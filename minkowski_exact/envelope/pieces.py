@@ -475,14 +475,37 @@ class Pieces:
             return Preimage(main, pre.chart_b, value, pre.v, pre.box)
         return Preimage(pre.chart_a, main, pre.u, value, pre.box)
 
-    def at_range_end(self, pre: Preimage) -> bool:
-        """Whether a pair of the parameter domain has a parameter at a free end of a
-        bounded arc or at a corner (its image is then on an end copy; smooth joints of
-        pieces do not count). At a corner this includes the part of the copy outside
-        the turning fan, where the degree does not change: refused all the same."""
-        return any((id(chart.curve), value.as_rational()) in self.copy_at
-                   for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v))
-                   if range_end(chart, value) != 0)
+    def on_end_copy(self, pre: Preimage) -> bool:
+        """Whether a pair's image lies on an end copy where the degree changes: a
+        parameter at a free end of a bounded arc, or at a corner with the other curve's
+        tangent inside the corner's turning fan (or on its boundary), or at corners of
+        both curves. Smooth joints of pieces do not count, nor does a corner's copy outside
+        its fan (a phantom arc: one preimage passes from one piece to the next there).
+
+        The fan test, exactly: near the corner c of α, with the tangents a₋ (end of one
+        piece) and a₊ (start of the next) and b = β'(v), the preimages of z + δ are
+        u - c = (δ × b)/(a₋ × b) < 0 on the first piece and (δ × b)/(a₊ × b) > 0 on the
+        second: one preimage on either side of the copy when a₋ × b and a₊ × b have one
+        sign, none on one side and two on the other when their signs differ (the ±2 of
+        :meth:`~minkowski_exact.sweep.Sweep` crossing an end copy at a corner). The signs
+        are exact: a rational vector against the tangent polynomials at the algebraic v.
+        """
+        ends = [(end, other, other_value)
+                for chart, value, other, other_value in ((pre.chart_a, pre.u, pre.chart_b, pre.v),
+                                                         (pre.chart_b, pre.v, pre.chart_a, pre.u))
+                if range_end(chart, value) != 0 and (at := value.as_rational()) is not None
+                and (end := self.copy_at.get((id(chart.curve), at))) is not None]
+        if len(ends) != 1:
+            return bool(ends)  # no end, or an end of each curve: a corner point of both
+        end, other, other_value = ends[0]
+        if end.joint is None or other.end:
+            return True  # a free end: one preimage ends there
+        following, start = end.joint
+        dx, dy = other.curve.tangent()
+        signs = {other_value.sign_at(ty * dx - tx * dy)  # t × β'(v), up to a common sign
+                 for tx, ty in (end.curve.tangent_at(end_value(end)),
+                                following.tangent_at(start))}
+        return signs not in ({1}, {-1})
 
 
 # -- predicates on charts ------------------------------------------------------------------
