@@ -27,7 +27,7 @@ from __future__ import annotations
 import itertools
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 from functools import cached_property
 from math import comb
@@ -696,6 +696,16 @@ class Curve:
         kx, ky, den = _reduce([-factor * dY, factor * dX], S * S)
         return kx, ky, den
 
+    def reflected(self) -> Curve:
+        """The point reflection z ↦ −z: the same parameterization negated (a turn by π,
+        so a contour keeps its orientation). A robot's configuration-space obstacle is
+        obstacle ⊕ (−robot): the reference points where the robot meets the obstacle.
+
+        >>> Curve.parse("1 + cos(t), sin(t)").reflected().point(0)
+        (-2, 0)
+        """
+        return replace(self, X=-self.X, Y=-self.Y)
+
     def has_linear_component(self) -> bool:
         """Whether the curve is (a piece of) a straight line: ``C`` is identically zero.
 
@@ -859,6 +869,14 @@ class PiecewiseCurve:
                               second.tangent_at(arc_ends(second)[0]))
         return ax * by - ay * bx != 0
 
+    def reflected(self) -> PiecewiseCurve:
+        """The point reflection z ↦ −z of every piece (see :meth:`Curve.reflected`).
+
+        >>> PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)]).reflected().pieces[0].point(1)
+        (-1, 0)
+        """
+        return PiecewiseCurve(tuple(piece.reflected() for piece in self.pieces))
+
     @property
     def degree(self) -> int:
         """The largest degree of a piece."""
@@ -939,6 +957,14 @@ class Shape:
     def pieces(self) -> tuple[Curve, ...]:
         """Every piece of every contour."""
         return tuple(piece for contour in self.contours for piece in curve_pieces(contour))
+
+    def reflected(self) -> Shape:
+        """The point reflection z ↦ −z of every contour (see :meth:`Curve.reflected`).
+
+        >>> Shape.parse("2 + cos(t), sin(t) & t, 0; t in [0, 1]").reflected().contours[0].point(0)
+        (-3, 0)
+        """
+        return Shape(tuple(contour.reflected() for contour in self.contours))
 
     @property
     def degree(self) -> int:

@@ -20,7 +20,13 @@ import pytest
 import shapely.geometry
 from flint import fmpq
 
-from minkowski_exact import CurveSpecError, MinkowskiSumAnalysis, Shape, minkowski_sum
+from minkowski_exact import (
+    CurveSpecError,
+    MinkowskiSumAnalysis,
+    PiecewiseCurve,
+    Shape,
+    minkowski_sum,
+)
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
@@ -200,3 +206,32 @@ def test_glyph_of_three_contours_plus_circle():
     assert (len(polygons), sorted(len(p.interiors) for p in polygons)) == (3, [1, 1, 1])
     assert (outer, holes) == (3, 3)
     assert region.area == pytest.approx(area, rel=1e-3)
+
+
+def test_configuration_space_obstacle_is_the_sum_with_the_reflected_robot():
+    # Issue 31: the obstacle of a robot's reference point is obstacle ⊕ (−robot). For the
+    # triangle robot (0, 0), (1, 0), (0, 1) and the square [3, 5]², the reference point at
+    # (13/5, 13/5) puts the robot's corner (18/5, 13/5) inside the square (a collision), at
+    # (27/5, 27/5) the whole robot is right of x = 5 (free). The region is the hull of
+    # (3, 2), (5, 2), (5, 5), (2, 5), (2, 3): area 9 − 1/2.
+    square = PiecewiseCurve.polygon([(3, 3), (5, 3), (5, 5), (3, 5)])
+    robot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
+    c_space = minkowski_sum(square, robot.reflected(), filled=True)
+    assert c_space.in_region(("13/5", "13/5")) is True
+    assert c_space.in_region(("27/5", "27/5")) is False
+    assert c_space.region(1e-9).area == pytest.approx(8.5, abs=1e-8)
+    # the unreflected sum is the wrong set: (13/5, 13/5) outside, (27/5, 27/5) inside
+    wrong = minkowski_sum(square, robot, filled=True)
+    assert not wrong.in_region(("13/5", "13/5")) and wrong.in_region(("27/5", "27/5"))
+
+
+def test_reflected_negates_every_point_and_keeps_the_orientation():
+    shape = Shape.parse("2 + cos(t), sin(t) & t, 0; t in [0, 1] | 1, t; t in [0, 1]")
+    mirrored = shape.reflected()
+    for contour, image in zip(shape.pieces, mirrored.pieces, strict=True):
+        for t in (fmpq(0), fmpq(1, 3), fmpq(1)):
+            x, y = contour.point(t)
+            assert image.point(t) == (-x, -y)
+    # a counter-clockwise circle stays counter-clockwise (winding +1 about its centre)
+    assert winding_number(mirrored.contours[0], (-2, 0)) == 1
+    assert winding_number(Curve.parse("cos(t), sin(t)").reflected(), (0, 0)) == 1
