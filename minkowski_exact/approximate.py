@@ -70,6 +70,9 @@ class Polyline:
     sample_index: int
     bound: float
 
+    def __repr__(self) -> str:
+        return f"Polyline(arc {self.arc.id}, {len(self.points)} points, bound {self.bound:.2g})"
+
 
 def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
     """Upper bound on the distance between a monotone arc from p to q and the segment pq,

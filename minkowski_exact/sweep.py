@@ -79,6 +79,11 @@ class Vertex:
     point: CharacteristicPoint | None = None
     also: tuple[str, ...] = ()
 
+    def __repr__(self) -> str:
+        # short: the pairs' charts hold whole curves (a REPL printed 10⁵ characters)
+        return (f"Vertex({self.id}, {self.kind!r}, x≈{float(self.x.mid()):.6g}, "
+                f"y≈{float(self.y.mid()):.6g}, {len(self.preimages)} pairs)")
+
     def mapped_back(self, frame: Rotation) -> Vertex:
         """The vertex seen from the user's frame when the sweep ran turned by ``frame``
         (:mod:`minkowski_exact.frame`): balls mapped back, and the turning kinds, which
@@ -110,6 +115,11 @@ class Arc:
     right_pair: Preimage
     sample_pair: Preimage
     y_direction: int
+
+    def __repr__(self) -> str:
+        # short: the pairs' charts hold whole curves (a REPL printed 10⁵ characters)
+        return (f"Arc({self.id}, strip {self.strip}, {self.left} → {self.right}, "
+                f"{'rising' if self.y_direction > 0 else 'falling'})")
 
 
 @dataclass

@@ -554,3 +554,20 @@ def test_random_sums_satisfy_the_invariants():
     check()
     assert stats["total"] >= 4
     assert stats["refused"] * 2 <= stats["total"], stats
+
+
+def test_regression_reprs_of_arcs_polylines_and_pairs_are_short(star):
+    # Issue 31: s.boundary(), s.internal_edges() printed 94,000 characters in a REPL (every
+    # arc's pairs printed their charts' whole curves); an arc, a vertex, a polyline and a
+    # pair now say what they are in one short line.
+    text = repr((star.boundary(), star.internal_edges()))
+    assert len(text) < 5000
+    arc = star.boundary()[0]
+    assert repr(arc) == (f"Arc({arc.id}, strip {arc.strip}, {arc.left} → {arc.right}, "
+                         f"{'rising' if arc.y_direction > 0 else 'falling'})")
+    line = star.boundary_polylines(1e-6)[0]
+    assert repr(line) == (f"Polyline(arc {line.arc.id}, {len(line.points)} points, "
+                          f"bound {line.bound:.2g})")
+    cusp = next(p for p in star.characteristic_points() if p.kind == "cusp")
+    assert repr(cusp.preimages[0]).startswith("Preimage(u: θ=")
+    assert all(len(repr(v)) < 120 for v in star.sweep.vertices.values())

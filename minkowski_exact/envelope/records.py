@@ -71,6 +71,11 @@ class Preimage:
     #: for a border point: the window side it solves exactly ("left", "right", ...)
     side: str | None = None
 
+    def __repr__(self) -> str:
+        # short: the charts hold whole curves; the parameters as the points table shows them
+        u, v = self.parameter_text()
+        return f"Preimage(u: {u}, v: {v})"
+
     def balls(self, bits: int) -> dict[str, arb]:
         """{"u": ball, "v": ball} after refining both to about ``bits`` bits."""
         self.u.refine_bits(bits)
