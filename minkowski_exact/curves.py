@@ -717,6 +717,32 @@ class Curve:
         """
         return self.curvature_numerator().is_zero()
 
+    def angle_ball(self, value: arb, at_infinity: bool = False) -> arb:
+        """For a trigonometric curve, an enclosure of the angle t of a chart parameter's
+        ball: t = m + 2·atan(s), or m + π + 2·atan(s') in the chart at infinity (s' = −1/s;
+        both up to a multiple of 2π), reduced to (−π, π] by a whole number of turns.
+
+        >>> c = Curve.parse("cos(t), sin(t)")
+        >>> [round(float(b.mid()), 12) for b in (c.angle_ball(arb(1)),
+        ...                                      c.chart_at_infinity().angle_ball(arb(0), True))]
+        [1.570796326795, 3.14159265359]
+        """
+        assert self.trig, "a trigonometric curve"
+        from minkowski_exact.spec import PiMultiple
+
+        m = self.theta_offset
+        if isinstance(m, PiMultiple):
+            turns = m.q
+        elif m == 0:
+            turns = Fraction(0)
+        else:  # from_sympy's origins are 0, π/2, π, −π/2: m/π is rational
+            import sympy
+
+            turns = Fraction(str(sympy.Rational(m / sympy.pi)))
+        angle = arb.pi() * (arb(turns.numerator) / turns.denominator
+                            + (1 if at_infinity else 0)) + 2 * value.atan()
+        return angle - 2 * arb.pi() * round(float(angle.mid()) / (2 * 3.141592653589793))
+
     # -- checks --------------------------------------------------------------------------
 
     def _angle(self, s: fmpq | None) -> str:

@@ -1,7 +1,8 @@
 """Every JSON form of the command line and the API, in one place (see ``docs/design.md``).
 
 * a characteristic point: ``{"kind", "x": [lo, hi], "y": [lo, hi], "params": [[u_lo,
-  u_hi, v_lo, v_hi], ...], "also": [...]}`` (``also`` only when non-empty);
+  u_hi, v_lo, v_hi], ...], "pairs": [{"u": {"chart", "value", "angle"}, "v": ...}, ...],
+  "also": [...]}`` (``also`` only when non-empty, ``angle`` for trigonometric curves);
 * ``points --json``: ``{"window": [...], "points": [...]}``;
 * ``graph --json``: ``{"window", "vertices", "edges", "faces"}``, each edge with its sample,
   ``y_direction``, the degrees and faces on both sides and whether it is on the boundary.
@@ -31,8 +32,8 @@ from .envelope import CharacteristicPoint, Preimage, Window, distinct_pairs
 from .frame import IDENTITY, Rotation
 from .sweep import Vertex
 
-__all__ = ["ball_strings", "faces_document", "graph_document", "offset_document",
-           "pairs_json", "point_json", "points_document", "side_name"]
+__all__ = ["ball_strings", "faces_document", "graph_document", "named_pairs_json",
+           "offset_document", "pairs_json", "point_json", "points_document", "side_name"]
 
 
 def ball_strings(b: arb, digits: int) -> tuple[str, str]:
@@ -51,13 +52,32 @@ def pairs_json(pairs: Sequence[Preimage], digits: int) -> list[list[str]]:
     return [[*p.u.enclosure(digits), *p.v.enclosure(digits)] for p in pairs]
 
 
+def named_pairs_json(pairs: Sequence[Preimage], digits: int) -> list[dict[str, Any]]:
+    """Each generating pair as ``{"u": ..., "v": ...}``, a parameter as ``{"chart":
+    name, "value": [lo, hi]}`` in its chart (``s`` = tan((t − m)/2) of a trigonometric
+    curve, ``s_inf`` = −1/s at infinity, else the curve's own), with ``"angle": [lo, hi]``,
+    the angle t in (−π, π], for a trigonometric curve (what the points table shows)."""
+    def one(chart: Any, value: RealAlgebraic) -> dict[str, Any]:
+        out: dict[str, Any] = {"chart": chart.label, "value": list(value.enclosure(digits))}
+        if chart.curve.trig:
+            bits = 4 * digits + 64
+            angle = chart.curve.angle_ball(value.refine_bits(bits).to_arb(bits),
+                                           chart.at_infinity)
+            out["angle"] = list(ball_strings(angle, digits))
+        return out
+
+    return [{"u": one(p.chart_a, p.u), "v": one(p.chart_b, p.v)} for p in pairs]
+
+
 def point_json(point: CharacteristicPoint, digits: int = 12) -> dict[str, Any]:
-    """The record of one characteristic point: kind, x/y enclosures, params, also."""
+    """The record of one characteristic point: kind, x/y enclosures, params (and the same
+    pairs named, with their charts and angles: ``pairs``), also."""
     out: dict[str, Any] = {
         "kind": point.kind,
         "x": list(ball_strings(point.x, digits)),
         "y": list(ball_strings(point.y, digits)),
         "params": pairs_json(point.pairs, digits),
+        "pairs": named_pairs_json(point.pairs, digits),
     }
     if point.also:
         out["also"] = list(point.also)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from fractions import Fraction
 
 import pytest
@@ -29,7 +30,7 @@ def test_points_json_follows_the_contract(capsys: pytest.CaptureFixture[str]) ->
     points = data["points"]
     assert len(points) == 13
     for p in points:
-        assert set(p) <= {"kind", "x", "y", "params", "also"}
+        assert set(p) <= {"kind", "x", "y", "params", "pairs", "also"}
         assert p["kind"] in KINDS and set(p.get("also", [])) <= KINDS
         for key in ("x", "y"):
             lo, hi = _interval(p[key])
@@ -38,6 +39,19 @@ def test_points_json_follows_the_contract(capsys: pytest.CaptureFixture[str]) ->
             assert len(quad) == 4
             _interval(quad[:2]), _interval(quad[2:])
         assert len(p["params"]) == (2 if p["kind"] == "self_intersection" else 1)
+        # the same pairs named: u on the circle's chart s = tan(t/2) with its angle t
+        # (2·atan of the enclosure, so both ends agree with the params' u to rounding),
+        # v on the quartic's own t
+        assert len(p["pairs"]) == len(p["params"])
+        for quad, pair in zip(p["params"], p["pairs"], strict=True):
+            u, v = pair["u"], pair["v"]
+            assert u["chart"] in ("s", "s_inf") and v == {"chart": "t", "value": quad[2:]}
+            if u["chart"] == "s":
+                assert u["value"] == quad[:2]
+                s_lo = float(quad[0])
+                a_lo, a_hi = _interval(u["angle"])
+                assert a_lo <= a_hi and float(a_hi - a_lo) < 1e-11
+                assert abs(float(a_lo) - 2 * math.atan(s_lo)) < 1e-9
     turning = [p for p in points if p["kind"] == "turning_horizontal"]
     assert len(turning) == 1 and turning[0]["also"] == ["inflection"]
     lo, hi = _interval(turning[0]["y"])
