@@ -52,7 +52,7 @@ if TYPE_CHECKING:  # networkx is imported by the sweep when a user asks for grap
     import networkx as nx
 
     from .approximate import Polyline
-    from .export import PolylineCache
+    from .export import PolylineCache, Profile
 
 __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum",
            "offset"]
@@ -412,6 +412,23 @@ class MinkowskiSumAnalysis:
                                             cache=self.polylines, membership=self.membership)
 
     @_limited
+    def profiles(self, tol: float = 1e-6) -> list[Profile]:
+        """The region's boundary as chained paths, the region on their left (outer
+        boundaries counter-clockwise, holes clockwise; open where the window cuts them),
+        each with its certified bound (:func:`~minkowski_exact.export.boundary_profiles`).
+
+        >>> o = offset("t, 0; t in [0, 2] | 2, t; t in [0, 1] | 2 - 2*t, 1; t in [0, 1] | "
+        ...            "0, 1 - t; t in [0, 1]", "1/4")
+        >>> def area(p):  # shoelace: > 0 counter-clockwise
+        ...     return sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1)
+        ...                in zip(p.points, p.points[1:])) / 2
+        >>> [(p.closed, round(area(p), 4)) for p in o.profiles(1e-6)]  # 3.5 + π/16, 3/4
+        [(True, 3.6963), (True, -0.75)]
+        """
+        return _export().boundary_profiles(self.degrees, tol, cache=self.polylines,
+                                           membership=self.membership)
+
+    @_limited
     def region(self, tol: float = 1e-6) -> Any:
         """The region (the sum of the curves: degree > 0; or of the filled shapes)
         inside the window as a shapely (Multi)Polygon."""
@@ -498,9 +515,11 @@ class OffsetAnalysis(MinkowskiSumAnalysis):
         """Certified polylines of every envelope arc with its side: [(side, Polyline)]."""
         return [(self.side(p.arc), p) for p in self.boundary_polylines(tol, internal=True)]
 
-    def trimmed(self, tol: float = 1e-6) -> list[tuple[int, Polyline]]:
-        """Certified polylines of the true offset (the boundary arcs): [(side, Polyline)]."""
-        return [(self.side(p.arc), p) for p in self.boundary_polylines(tol)]
+    def trimmed(self, tol: float = 1e-6) -> list[Profile]:
+        """The true offset (the boundary arcs) as chained, oriented profiles, as a CAM
+        tool takes them (see :meth:`profiles`; :meth:`untrimmed` has every arc's polyline
+        with its side)."""
+        return self.profiles(tol)
 
 
 def _as_curve(curve: ShapeLike) -> Operand:

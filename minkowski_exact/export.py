@@ -25,6 +25,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -36,8 +37,8 @@ from .errors import MissingExtraError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep, left_face_cycles
 
-__all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region",
-           "write_region"]
+__all__ = ["PolylineCache", "Profile", "boundary_polylines", "boundary_profiles",
+           "faces_geojson", "plot", "region", "write_region"]
 
 _MARKERS = {
     "turning_horizontal": ("^", "turning point"),
@@ -109,6 +110,76 @@ def boundary_polylines(degrees: Degrees, tol: float = 1e-6, *, internal: bool = 
     arcs = ([a for a in degrees.sweep.arcs if not degrees.phantom(a)] if internal
             else (membership or degrees.membership).boundary())
     return [cache.get(arc, tol) for arc in arcs]
+
+
+@dataclass(frozen=True, repr=False)
+class Profile:
+    """One chained path of a region's boundary, oriented with the region on its left (an
+    outer boundary runs counter-clockwise, a hole clockwise), as a CAM tool or a font
+    takes it: ``points`` from start to end (a ``closed`` profile ends where it starts; an
+    open one ends on the window), ``arcs`` the ids of its arcs in order, ``bound`` a proven
+    Hausdorff bound to the exact boundary (its polylines' largest, plus the float gaps
+    between consecutive arcs' end points, which the chain closes).
+    """
+
+    points: list[tuple[float, float]]
+    closed: bool
+    arcs: tuple[int, ...]
+    bound: float
+
+    def __repr__(self) -> str:
+        return (f"Profile({'closed' if self.closed else 'open'}, {len(self.arcs)} arcs, "
+                f"{len(self.points)} points, bound {self.bound:.2g})")
+
+
+def boundary_profiles(degrees: Degrees, tol: float = 1e-6, *,
+                      cache: PolylineCache | None = None,
+                      membership: Membership | None = None) -> list[Profile]:
+    """The boundary arcs of a region (the curve sum's, or another ``membership``'s)
+    chained at their common vertices into :class:`Profile` paths, each arc run so that
+    the region is on its left: an arc runs left to right (x increasing in the sweep's
+    frame) when the region is above it. Open paths (cut by the window) come first.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> [(p.closed, p.points[0] == p.points[-1]) for p in boundary_profiles(s.degrees, 1e-3)]
+    [(True, True), (True, True)]
+    """
+    cache = _cache(degrees, cache)
+    membership = membership or degrees.membership
+    leaving: dict[tuple, list[tuple[Arc, bool]]] = {}  # vertex -> (arc, run forward)
+    for arc in membership.boundary():
+        forward = membership.inside[degrees.arc_faces(arc)[1].id]
+        leaving.setdefault(arc.left if forward else arc.right, []).append((arc, forward))
+    reached = {arc.right if forward else arc.left
+               for steps in leaving.values() for arc, forward in steps}
+    starts = [v for v in leaving if v not in reached] + list(leaving)
+    profiles = []
+    for start in starts:
+        while leaving.get(start):
+            points: list[tuple[float, float]] = []
+            arcs: list[Arc] = []
+            gap = 0.0
+            vertex = start
+            while leaving.get(vertex):
+                arc, forward = leaving[vertex].pop()
+                line = cache.get(arc, tol).points
+                line = line if forward else line[::-1]
+                if points:
+                    gap = max(gap, math.dist(points[-1], line[0]))
+                    line = line[1:]
+                points += line
+                arcs.append(arc)
+                vertex = arc.right if forward else arc.left
+                if vertex == start:
+                    break
+            closed = vertex == start
+            if closed:  # the last arc's end is the first one's start: one point
+                gap = max(gap, math.dist(points[-1], points[0]))
+                points[-1] = points[0]
+            bound = max(cache.get(a, tol).bound for a in arcs) + gap * (1 + 1e-15)
+            profiles.append(Profile(points, closed, tuple(a.id for a in arcs), bound))
+    return profiles
 
 
 class _FaceGeometry:

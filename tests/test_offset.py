@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import itertools
 import json
 import math
 from fractions import Fraction
@@ -53,9 +54,12 @@ def test_trimming_drops_the_swallowtail(parabola):
     for arc in parabola.boundary():
         assert arc.left not in cusp_vertices and arc.right not in cusp_vertices
     assert len(inner) > len([a for a in inner if parabola.degrees.is_boundary(a)])
+    # trimmed: the boundary chained into two open profiles (the window cuts both offsets),
+    # the tube on their left, every boundary arc once
     trimmed = parabola.trimmed(1e-4)
-    assert len(trimmed) == len(parabola.boundary())
-    assert all(line.bound <= 1e-4 for _, line in trimmed)
+    assert [p.closed for p in trimmed] == [False, False]
+    assert sorted(a for p in trimmed for a in p.arcs) == sorted(a.id for a in parabola.boundary())
+    assert all(p.bound <= 1e-4 + 1e-12 for p in trimmed)
     assert len(parabola.untrimmed(1e-3)) == len(parabola.edges())
 
 
@@ -102,3 +106,32 @@ def test_offset_json_names_end_caps_neither_side(capsys):
         on_cap = any(abs(math.hypot(x - ex, y - ey) - 0.25) < 1e-9
                      for ex, ey in ((0, 0), (1, 0.5)))
         assert (edge["side"] == "neither") == on_cap, edge
+
+
+def test_trimmed_profiles_of_a_rectangle_are_two_closed_oriented_rings():
+    # Issue 31: trimmed() returned 140 separate (side, Polyline) pieces for a simple profile.
+    # A 2 × 1 rectangle offset by 1/4: the outer offset (counter-clockwise, area
+    # 2 + 1/4·2·3 + π/16) and the inner one (a hole, clockwise, area (3/2)·(1/2)); every
+    # point of both at distance 1/4 from the rectangle's boundary within the bound.
+    import shapely.geometry
+
+    rectangle = [(0, 0), (2, 0), (2, 1), (0, 1)]
+    spec = " | ".join(f"{x0} + {x1 - x0}*t, {y0} + {y1 - y0}*t; t in [0, 1]"
+                      for (x0, y0), (x1, y1) in zip(rectangle, rectangle[1:] + rectangle[:1],
+                                                    strict=True))
+    profiles = offset(spec, "1/4").trimmed(1e-6)
+    assert [p.closed for p in profiles] == [True, True]
+
+    def area(points):
+        return sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in itertools.pairwise(points)) / 2
+
+    outer, inner = sorted(profiles, key=lambda p: -area(p.points))
+    for p, exact in ((outer, 3.5 + math.pi / 16), (inner, -0.75)):
+        length = sum(math.dist(a, b) for a, b in itertools.pairwise(p.points))
+        assert p.points[0] == p.points[-1]
+        assert abs(area(p.points) - exact) <= p.bound * length + 1e-12
+    edges = shapely.geometry.LinearRing(rectangle)
+    for p in profiles:
+        assert p.bound <= 1e-6 + 1e-12
+        assert all(abs(edges.distance(shapely.geometry.Point(q)) - 0.25) <= p.bound + 1e-12
+                   for q in p.points)
