@@ -246,7 +246,8 @@ def _cmd_graph(args: argparse.Namespace) -> int:
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
-    """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
+    """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]
+    [--points | --no-points]``."""
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
@@ -254,6 +255,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     first = source or f"({args.a})"
     second = args.a if source else args.b
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
+                         mark_points=args.points,
                          title=f"{first} {analysis.convolution.symbol} ({second})")
     print(f"wrote {path}")
     return 0
@@ -419,14 +421,19 @@ def build_parser() -> argparse.ArgumentParser:
         help="picture of the faces (by degree), boundary, internal arcs and points",
         description="Draw the Minkowski sum in the window: faces filled by covering degree, "
         "the boundary solid, internal envelope arcs dashed (with --internal), and the "
-        "characteristic points marked as in the paper's Fig. 7.",
+        "characteristic points marked as in the paper's Fig. 7 (--points; by default only "
+        "when they are few). The view frames what is drawn, not the window.",
     )
     plot.add_argument("--out", required=True, help="output file, .png or .svg")
     plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                       help="rectangle with rational corners")
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
     plot.add_argument("--tol", type=float, default=None,
-                      help="approximation tolerance (default: 1e-4 of the window diagonal)")
+                      help="approximation tolerance (default: a quarter of a pixel of the "
+                      "picture, which frames the shape drawn)")
+    plot.add_argument("--points", action=argparse.BooleanOptionalAction, default=None,
+                      help="mark the characteristic points (default: only when they are "
+                      "few; export.MAX_MARKED_POINTS)")
 
     region = _add_pair_command(
         sub, computing, "region", _cmd_region,

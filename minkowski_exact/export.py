@@ -4,8 +4,10 @@ Faces are assembled combinatorially from the framed graph (its face cycles), nev
 point-in-polygon tests: each half-edge is replaced by the polyline of its arc (or a straight
 window side), so every polygon carries the certified degree of its face. The orientation
 of a cycle (outer boundary or hole) is read from the signed area of its polyline, accepted
-only when that area exceeds the perimeter times the tolerance (the most the approximation
-can move it); otherwise a finer tolerance is asked for.
+only when that area exceeds twice the sum of its segments' lengths times their bounds (the
+most the approximation can move it); otherwise the arcs of that face alone are approximated
+again, :data:`REFINE_FACTOR` times finer, round after round, down to :data:`REFINE_FLOOR`
+of the tolerance (then :class:`~minkowski_exact.errors.PrecisionCapError`).
 
 Shapely (extra ``geo``) and matplotlib (extra ``plot``) are imported only when used.
 
@@ -22,6 +24,7 @@ calls, so that an arc is approximated once per tolerance.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from collections.abc import Callable, Sequence
@@ -37,7 +40,7 @@ from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep, left_face_cycles
 
 __all__ = ["PolylineCache", "boundary_polylines", "faces_geojson", "plot", "region",
-           "write_region"]
+           "view_box", "write_region"]
 
 _MARKERS = {
     "turning_horizontal": ("^", "turning point"),
@@ -111,13 +114,28 @@ def boundary_polylines(degrees: Degrees, tol: float = 1e-6, *, internal: bool = 
     return [cache.get(arc, tol) for arc in arcs]
 
 
+#: A face whose orientation its polylines cannot tell (too thin for the tolerance) has its
+#: arcs approximated again this many times finer, round after round, ...
+REFINE_FACTOR = 16
+#: ... down to this fraction of the tolerance asked for (16⁵ ≈ 10⁶ times finer), below
+#: which the face is called degenerate (:class:`~minkowski_exact.errors.PrecisionCapError`).
+REFINE_FLOOR = REFINE_FACTOR**-5
+
+
 class _FaceGeometry:
-    """Face cycles of the framed graph (optionally without some arcs) as coordinate rings."""
+    """Face cycles of the framed graph (optionally without some arcs) as coordinate rings.
+
+    Every arc starts at the tolerance ``tol``; :meth:`cycles` refines the arcs of a face
+    too thin for its orientation to be read (see :data:`REFINE_FLOOR`), so an arc's
+    polyline (:meth:`line`) may end finer than ``tol``, never coarser, and both faces
+    beside an arc always share its polyline.
+    """
 
     def __init__(self, degrees: Degrees, cache: PolylineCache, tol: float,
                  arcs: Sequence[Arc]):
-        self.degrees, self.tol, self.frame = degrees, tol, cache.frame
+        self.degrees, self.tol, self.frame, self.cache = degrees, tol, cache.frame, cache
         self.lines = {a.id: cache.get(a, tol) for a in arcs}
+        self.arc_tol = {a.id: tol for a in arcs}
         vertices, ring = degrees.sweep.framed_rotation
         self.vertices = vertices
         kept_samples = {a.sample for a in arcs}
@@ -128,7 +146,12 @@ class _FaceGeometry:
         }
         self.by_sample = {a.sample: a for a in arcs}
 
-    def _half_edge_points(self, a: tuple, b: tuple) -> list[tuple[float, float]]:
+    def line(self, arc: Arc) -> Polyline:
+        """The polyline of ``arc`` the rings are made of (at ``tol`` or finer)."""
+        return self.lines[arc.id]
+
+    def _half_edge(self, a: tuple, b: tuple) -> tuple[list[tuple[float, float]], Arc | None]:
+        """The points of the half-edge a → b and its arc (None: a straight window side)."""
         for sample, forward in ((b, True), (a, False)):
             arc = self.by_sample.get(sample)
             if arc is None:
@@ -142,13 +165,14 @@ class _FaceGeometry:
             # piece runs left to right; orient it from a to b.
             if starts_left != towards_sample:
                 piece = list(reversed(piece))
-            return piece
+            return piece, arc
         va, vb = self.vertices[a], self.vertices[b]
         ends = [(float(va.x.mid()), float(va.y.mid())), (float(vb.x.mid()), float(vb.y.mid()))]
-        return self.frame.back_floats(ends)[0]  # a straight window side
+        return self.frame.back_floats(ends)[0], None
 
-    def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
-        """(half-edges, closed coordinate ring, orientation ±1) of each simple face loop.
+    def rings(self) -> list[tuple[list[tuple], list[tuple[float, float]], float]]:
+        """(half-edges, closed coordinate ring, area slack) of each simple face loop, the
+        slack bounding how far the polylines can move the ring's area from the exact one.
 
         A face cycle that passes a vertex twice (a face pinched at a self-intersection) is
         split there into simple loops, so every ring is simple: the face's outer boundary
@@ -161,28 +185,80 @@ class _FaceGeometry:
                 if all((b, a) in twins for a, b in loop):
                     continue  # both sides of dangling edges only: no area
                 coords: list[tuple[float, float]] = []
+                slack = 0.0
                 for a, b in loop:
-                    pts = self._half_edge_points(a, b)
+                    pts, arc = self._half_edge(a, b)
+                    if arc is not None:
+                        # a monotone sub-arc and its chord bound at most half the box
+                        # of its ends, h·|chord| / 2 with h ≤ the bound: 2·bound·length
+                        # leaves room for the rounding
+                        slack += 2 * self.lines[arc.id].bound * _length(pts)
                     coords += pts if not coords else pts[1:]
-                out.append((loop, coords, self._orientation(coords)))
+                out.append((loop, coords, slack))
         return out
 
-    def _orientation(self, coords: list[tuple[float, float]]) -> int:
-        # The polyline's own signed area, exactly (floats are exact rationals): no rounding
-        # can flip the sign; only the approximation can move it, by about tol·perimeter.
-        twice = Fraction(0)
-        perimeter = 0.0
-        for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True):
-            twice += Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
-            perimeter += math.hypot(x1 - x0, y1 - y0)
-        area = float(twice / 2)
-        # Moving every point by at most tol changes the area by at most about tol·perimeter.
-        if abs(area) <= 2 * self.tol * perimeter + 1e-12 * perimeter**2:
-            raise PrecisionCapError(
-                "a face is too thin for this tolerance to tell its outer boundary from a "
-                "hole: use a smaller tolerance"
-            )
-        return 1 if area > 0 else -1
+    def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
+        """(half-edges, closed coordinate ring, orientation ±1) of each simple face loop
+        (:meth:`rings`), refining the arcs of the loops too thin to tell their
+        orientation :data:`REFINE_FACTOR` times, round after round, down to ``tol`` ·
+        :data:`REFINE_FLOOR`."""
+        while True:
+            out, thin = [], set()
+            for loop, coords, slack in self.rings():
+                orientation = _orientation(coords, slack)
+                if orientation:
+                    out.append((loop, coords, orientation))
+                    continue
+                arcs = {arc.id for a, b in loop
+                        if (arc := self._half_edge(a, b)[1]) is not None}
+                if not arcs:  # window sides only: nothing to refine
+                    raise self._too_thin()
+                thin |= arcs
+            if not thin:
+                return out
+            self._refine(thin)
+
+    def _too_thin(self) -> PrecisionCapError:
+        return PrecisionCapError(
+            "a face is too thin to tell its outer boundary from a hole, even with its arcs "
+            f"refined to {self.tol * REFINE_FLOOR:.3g} (the floor: {REFINE_FACTOR}^-5 of the "
+            f"tolerance {self.tol:.3g})")
+
+    def _refine(self, arc_ids: set[int]) -> None:
+        finer = {i: self.arc_tol[i] / REFINE_FACTOR for i in arc_ids}
+        if min(finer.values()) < self.tol * REFINE_FLOOR * (1 - 1e-9):
+            raise self._too_thin()
+        arcs = {arc.id: arc for arc in self.by_sample.values()}
+        for i, arc_tol in finer.items():
+            self.arc_tol[i] = arc_tol
+            self.lines[i] = self.cache.get(arcs[i], arc_tol)
+
+
+def _length(points: list[tuple[float, float]]) -> float:
+    return sum(math.hypot(x1 - x0, y1 - y0)
+               for (x0, y0), (x1, y1) in itertools.pairwise(points))
+
+
+def _orientation(coords: list[tuple[float, float]], slack: float) -> int:
+    """+1 (counter-clockwise), -1 (clockwise) or 0 (undecided) for a closed ring whose
+    exact curve's area is within ``slack`` of the polyline's.
+
+    The polyline's own signed area is summed exactly (floats are exact rationals): no
+    rounding can flip its sign; only the approximation can move it, by at most ``slack``.
+
+    >>> _orientation([(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)], 0.1)
+    1
+    >>> _orientation([(0.0, 0.0), (0.0, 1.0), (1.0, 0.0)], 0.6)
+    0
+    """
+    twice = Fraction(0)
+    for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True):
+        twice += Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
+    area = float(twice / 2)
+    perimeter = _length([*coords, coords[0]])
+    if abs(area) <= slack + 1e-12 * perimeter**2:
+        return 0
+    return 1 if area > 0 else -1
 
 
 def _polygons(geometry: _FaceGeometry, group_of: Callable[[int], int]) -> dict[int, Any]:
@@ -278,17 +354,42 @@ def _lists(coords):
         not isinstance(coords[0][0], float | int) else [list(c) for c in coords]
 
 
+#: The picture: its longer side is FIGURE_INCHES long at DPI dots per inch ...
+FIGURE_INCHES, DPI = 7.0, 150
+#: ... and its default tolerance this fraction of one of its pixels (of the framed view).
+PIXEL_FRACTION = 0.25
+#: The view: the bounding box of what is drawn, grown by this fraction of its longer side.
+MARGIN = 0.04
+#: Characteristic points are marked by default only when there are at most this many.
+MAX_MARKED_POINTS = 40
+
+
 def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
          internal: bool = True, title: str | None = None,
          cache: PolylineCache | None = None,
          points: Sequence[CharacteristicPoint] | None = None,
-         membership: Membership | None = None) -> Path:
+         membership: Membership | None = None,
+         mark_points: bool | None = None) -> Path:
     """Draw faces filled by degree (with a legend), the boundary solid, internal envelope
     arcs thin and dashed, and the characteristic ``points`` (default: the envelope's)
     marked as in the paper's Fig. 7; write a PNG or SVG by the file's extension. The
     picture is in the cache's frame (:attr:`PolylineCache.frame`). With a ``membership``
     (a filled sum's), its boundary is drawn solid and its faces of degree 0 are shaded
-    as "in the region"."""
+    as "in the region".
+
+    The view frames what is drawn (the faces of non-zero degree or in the region, the
+    arcs drawn, the marked points; :func:`view_box`), not the analysis window. The
+    tolerance ``tol`` defaults to :data:`PIXEL_FRACTION` of a pixel of that view (the
+    longer side :data:`FIGURE_INCHES` at :data:`DPI`); a face too thin for it has its
+    arcs refined (:data:`REFINE_FLOOR`). The points are marked if ``mark_points``, or by
+    default when there are at most :data:`MAX_MARKED_POINTS`.
+
+    >>> import tempfile, pathlib
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> plot(s.degrees, pathlib.Path(tempfile.mkdtemp()) / "a.png").suffix
+    '.png'
+    """
     membership = membership or degrees.membership
     try:
         import matplotlib
@@ -302,14 +403,21 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     if out.suffix.lower() not in (".png", ".svg"):
         raise ValueError("the picture must be a .png or .svg file")
     env, faces, cache = degrees.envelope, degrees.faces, _cache(degrees, cache)
-    xmin, xmax, ymin, ymax = (float(w) for w in env.window.user_box(cache.frame))
-    tol = tol or math.hypot(xmax - xmin, ymax - ymin) * 1e-4
-    polygons = _polygons(_FaceGeometry(degrees, cache, tol, degrees.sweep.arcs),
-                         lambda face: face)
+    points = list(env.characteristic_points() if points is None else points)
+    marked = points if (len(points) <= MAX_MARKED_POINTS if mark_points is None
+                        else mark_points) else []
+    drawn = [a for a in degrees.sweep.arcs if internal or membership.is_boundary(a)]
+    xmin, xmax, ymin, ymax = view_box(degrees, cache, tol, membership=membership,
+                                      arcs=drawn, points=marked)
+    side = max(xmax - xmin, ymax - ymin)
+    tol = tol or PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
+    geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
+    polygons = _polygons(geometry, lambda face: face)
     values = sorted({faces[k].inside_degree for k in polygons})
     cmap = plt.get_cmap("Blues", max(len(values), 2) + 1)
     colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
-    fig, ax = plt.subplots(figsize=(7, 7 * (ymax - ymin) / (xmax - xmin)))
+    fig, ax = plt.subplots(figsize=(FIGURE_INCHES * (xmax - xmin) / side,
+                                    FIGURE_INCHES * (ymax - ymin) / side))
     filled_zero = (0.85, 0.85, 0.85, 1.0)  # a face of degree 0 inside a filled sum
     for key, shape in polygons.items():
         degree = faces[key].inside_degree
@@ -318,15 +426,13 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
         # cover the faces inside them when they are drawn first)
         for polygon in getattr(shape, "geoms", [shape]):
             ax.add_patch(_patch(polygon, shade))
-    for arc in degrees.sweep.arcs:
+    for arc in drawn:
         boundary = membership.is_boundary(arc)
-        if not (boundary or internal):
-            continue
-        xs, ys = zip(*cache.get(arc, tol).points, strict=True)
+        xs, ys = zip(*geometry.line(arc).points, strict=True)
         ax.plot(xs, ys, ls="-" if boundary else "--", color="black" if boundary else "0.35",
                 lw=1.6 if boundary else 0.7)
     seen = set()
-    for p in env.characteristic_points() if points is None else points:
+    for p in marked:
         marker, label = _MARKERS[p.kind]
         ax.plot(float(p.x.mid()), float(p.y.mid()), marker, color="crimson", ms=6,
                 mfc="none" if p.kind == "cusp" else "crimson",
@@ -344,9 +450,48 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     ax.set_aspect("equal")
     ax.set_title(title or f"{env.a.as_sympy()} {env.convolution.symbol} {env.b.as_sympy()}",
                  fontsize=9)
-    fig.savefig(out, bbox_inches="tight", dpi=150)
+    fig.savefig(out, bbox_inches="tight", dpi=DPI)
     plt.close(fig)
     return out
+
+
+def view_box(degrees: Degrees, cache: PolylineCache | None = None, tol: float | None = None,
+             *, membership: Membership | None = None, arcs: Sequence[Arc] | None = None,
+             points: Sequence[CharacteristicPoint] = ()) -> tuple[float, float, float, float]:
+    """(xmin, xmax, ymin, ymax) of a picture's view: the bounding box of the faces of
+    non-zero degree or in the ``membership``'s region, the ``arcs`` (default: all) and
+    the ``points``, from polylines at ``tol`` (default: :data:`PIXEL_FRACTION` of a pixel
+    of the window's view), grown by that tolerance and a :data:`MARGIN`; the window when
+    nothing is drawn. A drawing matter: no certified decision depends on it.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> [round(c, 2) for c in view_box(s.degrees)]  # the annulus of radius 3/2, not the window
+    [-1.62, 1.62, -1.62, 1.62]
+    """
+    cache = _cache(degrees, cache)
+    membership = membership or degrees.membership
+    arcs = degrees.sweep.arcs if arcs is None else arcs
+    window = tuple(float(w) for w in degrees.envelope.window.user_box(cache.frame))
+    if tol is None:
+        side = max(window[1] - window[0], window[3] - window[2])
+        tol = PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
+    faces = degrees.faces
+    geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
+    shown = degrees.half_edge_faces
+    outside = len(faces) - 1
+    xy = [(float(p.x.mid()), float(p.y.mid())) for p in points]
+    for loop, coords, _ in geometry.rings():  # orientation needs no deciding here
+        face = shown[loop[0]]
+        if face != outside and (faces[face].inside_degree or membership.inside[face]):
+            xy += coords
+    for arc in arcs:
+        xy += geometry.line(arc).points
+    if not xy:
+        return window  # type: ignore[return-value]
+    xs, ys = [x for x, _ in xy], [y for _, y in xy]
+    pad = tol + MARGIN * max(max(xs) - min(xs), max(ys) - min(ys), tol)
+    return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
 
 
 def _patch(polygon: Any, colour: Any) -> Any:
