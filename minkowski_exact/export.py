@@ -407,7 +407,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     marked = points if (len(points) <= MAX_MARKED_POINTS if mark_points is None
                         else mark_points) else []
     drawn = [a for a in degrees.sweep.arcs if internal or membership.is_boundary(a)]
-    xmin, xmax, ymin, ymax = view_box(degrees, cache, tol, membership=membership,
+    xmin, xmax, ymin, ymax = view_box(degrees, cache.frame, membership=membership,
                                       arcs=drawn, points=marked)
     side = max(xmax - xmin, ymax - ymin)
     tol = tol or PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
@@ -455,42 +455,41 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     return out
 
 
-def view_box(degrees: Degrees, cache: PolylineCache | None = None, tol: float | None = None,
-             *, membership: Membership | None = None, arcs: Sequence[Arc] | None = None,
+def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
+             membership: Membership | None = None, arcs: Sequence[Arc] | None = None,
              points: Sequence[CharacteristicPoint] = ()) -> tuple[float, float, float, float]:
-    """(xmin, xmax, ymin, ymax) of a picture's view: the bounding box of the faces of
-    non-zero degree or in the ``membership``'s region, the ``arcs`` (default: all) and
-    the ``points``, from polylines at ``tol`` (default: :data:`PIXEL_FRACTION` of a pixel
-    of the window's view), grown by that tolerance and a :data:`MARGIN`; the window when
-    nothing is drawn. A drawing matter: no certified decision depends on it.
+    """(xmin, xmax, ymin, ymax) of a picture's view in the user's ``frame``: the bounding
+    box of the faces of non-zero degree or in the ``membership``'s region, of the
+    ``arcs`` (default: all) and of the ``points``, grown by a :data:`MARGIN`; the window
+    when nothing is drawn. Every half-edge of the framed graph is x- and y-monotone in
+    the sweep's frame, so it lies in the box of its two end vertices: their midpoints
+    give the box, no polyline is needed. A drawing matter: nothing certified depends on
+    it.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
     >>> [round(c, 2) for c in view_box(s.degrees)]  # the annulus of radius 3/2, not the window
     [-1.62, 1.62, -1.62, 1.62]
     """
-    cache = _cache(degrees, cache)
     membership = membership or degrees.membership
     arcs = degrees.sweep.arcs if arcs is None else arcs
-    window = tuple(float(w) for w in degrees.envelope.window.user_box(cache.frame))
-    if tol is None:
-        side = max(window[1] - window[0], window[3] - window[2])
-        tol = PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
-    faces = degrees.faces
-    geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
-    shown = degrees.half_edge_faces
+    faces, vertices = degrees.faces, degrees.sweep.framed_rotation[0]
     outside = len(faces) - 1
-    xy = [(float(p.x.mid()), float(p.y.mid())) for p in points]
-    for loop, coords, _ in geometry.rings():  # orientation needs no deciding here
-        face = shown[loop[0]]
-        if face != outside and (faces[face].inside_degree or membership.inside[face]):
-            xy += coords
-    for arc in arcs:
-        xy += geometry.line(arc).points
+    ends = [(arc.left, arc.right) for arc in arcs]
+    ends += [edge for edge, face in degrees.half_edge_faces.items() if face != outside
+             and (faces[face].inside_degree or membership.inside[face])]
+    corners = []
+    for a, b in ends:
+        (xa, ya), (xb, yb) = ((float(vertices[v].x.mid()), float(vertices[v].y.mid()))
+                              for v in (a, b))
+        corners += [(xa, ya), (xa, yb), (xb, ya), (xb, yb)]  # the half-edge's box
+    xy = frame.back_floats(corners)[0] + [(float(p.x.mid()), float(p.y.mid()))
+                                          for p in points]
     if not xy:
-        return window  # type: ignore[return-value]
+        box = degrees.envelope.window.user_box(frame)
+        return float(box[0]), float(box[1]), float(box[2]), float(box[3])
     xs, ys = [x for x, _ in xy], [y for _, y in xy]
-    pad = tol + MARGIN * max(max(xs) - min(xs), max(ys) - min(ys), tol)
+    pad = MARGIN * max(max(xs) - min(xs), max(ys) - min(ys)) or 1.0
     return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
 
 
