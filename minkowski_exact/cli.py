@@ -526,7 +526,7 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     p.add_argument("--svg", metavar="FILE[#ID]",
                    help="the first operand: the paths (arcs too), rectangles (rounded too), "
                    "polygons, circles and ellipses of an SVG file (or of its element ID), "
-                   "exactly, y down")
+                   "exactly, upright as a viewer shows them (SVG's y down read as y up)")
     p.add_argument("--product", action="store_true",
                    help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
                    "instead of the sum")

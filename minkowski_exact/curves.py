@@ -927,11 +927,13 @@ class Shape:
     @classmethod
     def from_svg(cls, source: str, element_id: str | None = None) -> Shape:
         """The contours of an SVG file (a path, or its text), or of one element of it by
-        id, or of path data (``"M 0 0 L 1 0 ..."``), exactly in the file's own axes
-        (svgelements, the ``svg`` extra; see :func:`minkowski_exact.outlines.svg_outline`).
+        id, or of path data (``"M 0 0 L 1 0 ..."``), exactly, SVG's y-down axes mapped to
+        the analysis' y-up plane, (x, y) -> (x, -y), so that the shape is the one a viewer
+        shows (svgelements, the ``svg`` extra; see
+        :func:`minkowski_exact.outlines.svg_outline`).
 
         >>> Shape.from_svg('<svg><circle cx="1" cy="2" r="0.5"/></svg>').contours[0].point(0)
-        (3/2, 2)
+        (3/2, -2)
         """
         return cls.from_outline(svg_outline(source, element_id))
 

@@ -512,8 +512,10 @@ def _patch(polygon: Any, colour: Any) -> Any:
 def write_region(region_shape: Any, out: str | Path, bound: float,
                  internal: Sequence[Polyline] = ()) -> Path:
     """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
-    path, even-odd filled, in the analysis' coordinates), ``.dxf`` (closed polylines on
-    the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``; ``internal``
+    path, even-odd filled, in the analysis' coordinates inside a ``scale(1,-1)`` group, so
+    that it shows upright and reads back as written: :func:`_region_svg`), ``.dxf``
+    (closed polylines on the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``;
+    ``internal``
     polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified Hausdorff
     distance of the boundary to the exact one) goes into the file's metadata.
 
@@ -545,11 +547,22 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
 
 def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tuple]],
                 lines: list[list[tuple]], bound: float) -> str:
-    # The path data are the analysis' coordinates, unflipped, so that they read back as
-    # they are (SVG's y axis points down: a shape drawn y-up shows mirrored).
+    """The SVG document of a region: the path data are the analysis' coordinates (y up)
+    as they are, in a group ``y-up`` with ``transform="scale(1,-1)"`` (SVG's y axis
+    points down), so that every viewer shows the shape upright and
+    :func:`~minkowski_exact.outlines.svg_outline` (which maps SVG's y-down to y-up)
+    reads back the coordinates written; the viewBox frames the region, in the flipped
+    document's coordinates.
+
+    >>> text = _region_svg((0.0, 1.0, 2.0, 3.0), [[(0.0, 1.0), (2.0, 1.0), (2.0, 3.0),
+    ...                     (0.0, 1.0)]], [], 1e-6)
+    >>> 'viewBox="-0.04 -3.04 2.08 2.08"' in text, 'transform="scale(1,-1)"' in text
+    (True, True)
+    """
     xmin, ymin, xmax, ymax = bounds if rings else (0.0, 0.0, 1.0, 1.0)
     pad = 0.02 * max(xmax - xmin, ymax - ymin)
-    view = f"{xmin - pad!r} {ymin - pad!r} {xmax - xmin + 2 * pad!r} {ymax - ymin + 2 * pad!r}"
+    view = (f"{xmin - pad!r} {-(ymax + pad)!r} {xmax - xmin + 2 * pad!r} "
+            f"{ymax - ymin + 2 * pad!r}")
 
     def data(points: list[tuple], close: bool) -> str:
         text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
@@ -559,10 +572,11 @@ def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tupl
     internal = "".join(f'<path d="{data(points, False)}"/>' for points in lines)
     return (f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{view}">'
             f'<metadata><minkowski-exact hausdorff-bound="{bound!r}"/></metadata>'
+            f'<g id="y-up" transform="scale(1,-1)">'
             f'<path id="region" fill="#4a7ab5" fill-rule="evenodd" stroke="none" '
             f'd="{region_path}"/>'
             f'<g id="internal" fill="none" stroke="black" stroke-width="{pad / 20!r}">'
-            f"{internal}</g></svg>\n")
+            f"{internal}</g></g></svg>\n")
 
 
 def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],

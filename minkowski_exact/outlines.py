@@ -115,6 +115,10 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
 Affine = tuple[Fraction, Fraction, Fraction, Fraction, Fraction, Fraction]
 _IDENTITY: Affine = (Fraction(1), Fraction(0), Fraction(0), Fraction(1), Fraction(0),
                      Fraction(0))
+#: SVG's user space (y down) to the plane of the analysis (y up): (x, y) -> (x, -y), so
+#: that a drawing is the shape its viewer shows, upright.
+_Y_UP: Affine = (Fraction(1), Fraction(0), Fraction(0), Fraction(-1), Fraction(0),
+                 Fraction(0))
 _DRAWN = ("path", "rect", "circle", "ellipse", "polygon", "polyline")
 _UNDRAWN = ("defs", "title", "desc", "metadata", "style")
 _SVG_NS = "http://www.w3.org/2000/svg"
@@ -128,18 +132,18 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
     what it contains), or of path data given directly (a string starting with a path
     command). A contour is a list of Bézier pieces, or the spec string of a closed
     curve (a circle or an ellipse, exactly). Coordinates are the exact rationals the file
-    spells, in its own axes (y down), through the ``transform`` attributes (matrix,
-    translate, scale and quarter-turn rotations: exact; others are refused).
+    spells through the ``transform`` attributes (matrix, translate, scale and quarter-turn
+    rotations: exact; others are refused), mapped from SVG's y-down axes to the y-up
+    plane of the analysis, (x, y) -> (x, -y): the shape is the one a viewer shows,
+    upright (and a region written by :func:`~minkowski_exact.export.write_region` reads
+    back as it was computed).
 
-    >>> svg_outline("M 0 0 h 1 v 1 h -1 z")
-    [[[(Fraction(0, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(0, 1))], \
-[(Fraction(1, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(1, 1))], \
-[(Fraction(1, 1), Fraction(1, 1)), (Fraction(0, 1), Fraction(1, 1))], \
-[(Fraction(0, 1), Fraction(1, 1)), (Fraction(0, 1), Fraction(0, 1))]]]
+    >>> [[tuple(map(str, p)) for p in piece] for piece in svg_outline("M 0 0 h 1 v 1")[0]]
+    [[('0', '0'), ('1', '0')], [('1', '0'), ('1', '-1')]]
     """
     stripped = source.strip()
     if _PATH_DATA.match(stripped) and not os.path.exists(source):
-        return list(_path_contours(stripped, _IDENTITY))
+        return list(_path_contours(stripped, _Y_UP))
     import xml.etree.ElementTree as ET  # here: a few ms of every start-up otherwise
 
     try:
@@ -147,13 +151,13 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
     except (OSError, ET.ParseError) as exc:
         raise CurveSpecError(f"cannot read the SVG {source[:60]}: {exc}") from None
     if element_id is not None:
-        found = [(e, m) for e, m in _walk(root, _IDENTITY) if e.get("id") == element_id]
+        found = [(e, m) for e, m in _walk(root, _Y_UP) if e.get("id") == element_id]
         if not found:
             raise CurveSpecError(f"the SVG has no element with id {element_id!r}")
         element, matrix = found[0]  # its matrix has its own transform already
         items = list(_walk(element, _IDENTITY, own=matrix))
     else:
-        items = list(_walk(root, _IDENTITY))
+        items = list(_walk(root, _Y_UP))
     out: list[Contour | str] = []
     for element, matrix in items:
         namespace, tag = _name(element)

@@ -211,27 +211,33 @@ def drawing(tmp_path_factory) -> str:
     return str(path)
 
 
+def y_up(*points: tuple) -> list[tuple]:
+    """Points of an SVG file (y down) in the analysis' plane (y up): (x, -y)."""
+    return [(x, -y) for x, y in points]
+
+
 def test_svg_elements_parse_to_the_exact_curves(drawing):
     """Lines with an implicit repeat, a quadratic and its smooth continuation (T), a cubic
     and its smooth continuation (S), Z; relative commands whose decimals add up exactly
-    (floats would give 0.4000000000000001); a rect through two transforms; a circle."""
+    (floats would give 0.4000000000000001); a rect through two transforms; a circle; all
+    of them mapped from the file's y-down axes to y up."""
     mixed = Shape.from_svg(drawing, "mixed").contours[0]
     starts = [p.point(0) for p in mixed.pieces]
-    assert starts == [(0, 0), (1, 0), (2, 0), (3, 1), (4, 3), (1, 4), (0, 2)]
+    assert starts == y_up((0, 0), (1, 0), (2, 0), (3, 1), (4, 3), (1, 4), (0, 2))
     assert [p.degree for p in mixed.pieces] == [1, 1, 2, 2, 3, 3, 1]
     # T reflects the control point (3, 0) about (3, 1): (3, 2); B(1/2) = (P0 + 2P1 + P2)/4
-    assert mixed.pieces[3].point(fmpq(1, 2)) == (fmpq(13, 4), 2)
+    assert [mixed.pieces[3].point(fmpq(1, 2))] == y_up((fmpq(13, 4), 2))
     # S reflects (2, 4) about (1, 4): (0, 4); B(1/2) = (P0 + 3P1 + 3P2 + P3)/8
-    assert mixed.pieces[5].point(fmpq(1, 2)) == (fmpq(1, 8), fmpq(27, 8))
+    assert [mixed.pieces[5].point(fmpq(1, 2))] == y_up((fmpq(1, 8), fmpq(27, 8)))
     relative = Shape.from_svg(drawing, "relative").contours[0]
-    assert [p.point(0) for p in relative.pieces] == [
+    assert [p.point(0) for p in relative.pieces] == y_up(
         (fmpq(1, 10), fmpq(1, 5)), (fmpq(2, 5), fmpq(3, 5)), (fmpq(9, 10), fmpq(3, 5)),
-        (fmpq(9, 10), 0)]
+        (fmpq(9, 10), 0))
     rect = Shape.from_svg(drawing, "rect").contours[0]
-    assert [p.point(0) for p in rect.pieces] == [  # translate(10, 1/2) · scale(2, 3)
-        (12, fmpq(13, 2)), (18, fmpq(13, 2)), (18, fmpq(29, 4)), (12, fmpq(29, 4))]
+    assert [p.point(0) for p in rect.pieces] == y_up(  # translate(10, 1/2) · scale(2, 3)
+        (12, fmpq(13, 2)), (18, fmpq(13, 2)), (18, fmpq(29, 4)), (12, fmpq(29, 4)))
     disk = Shape.from_svg(drawing, "disk").contours[0]
-    assert disk.point(0) == (fmpq(-5, 4), fmpq(1, 2)) and disk.is_closed
+    assert [disk.point(0)] == y_up((fmpq(-5, 4), fmpq(1, 2))) and disk.is_closed
     assert len(Shape.from_svg(drawing).contours) == 4  # every drawn element
 
 
@@ -266,7 +272,8 @@ def test_bad_svg_exits_2_with_one_line(tmp_path, capsys, svg, message):
     assert message in err and "Traceback" not in err
 
 
-ARC_FLAGS = [  # (large, sweep): the centre and the angle swept, from (1, 0) to (0, 1)
+ARC_FLAGS = [  # (large, sweep): the centre and the angle swept, from (1, 0) to (0, 1), in
+    # the file's y-down axes (read y up: the centre (x, -y), the angle of opposite sign)
     (0, 1, (0, 0), 90), (1, 1, (1, 1), 270), (0, 0, (1, 1), -90), (1, 0, (0, 0), -270)]
 
 
@@ -274,10 +281,13 @@ ARC_FLAGS = [  # (large, sweep): the centre and the angle swept, from (1, 0) to 
 def test_svg_arc_is_the_exact_circle_arc_its_flags_choose(large, sweep, centre, turn):
     """A 1 1 0 large sweep 0 1 from (1, 0): each flag pair picks its centre and direction
     (SVG 1.1, F.6.5); every piece is a rational conic on the unit circle about it, exactly
-    (points at rational parameters), the pieces join and turn by the expected angle."""
+    (points at rational parameters), the pieces join and turn by the expected angle (all
+    read in the y-up plane: the mirror image)."""
     pieces = Shape.from_svg(f"M 1 0 A 1 1 0 {large} {sweep} 0 1 Z").contours[0].pieces
     arcs = [p for p in pieces if not p.has_linear_component()]
-    assert arcs[0].point(0) == (1, 0) and arcs[-1].point(1) == (0, 1)
+    [centre] = y_up(centre)
+    turn = -turn
+    assert arcs[0].point(0) == (1, 0) and arcs[-1].point(1) == (0, -1)
     for piece in arcs:
         for t in (0, fmpq(1, 3), fmpq(1, 2), 1):
             x, y = piece.point(t)
@@ -297,8 +307,8 @@ def test_svg_arcs_rounded_rect_and_scaled_radii():
     draws a line."""
     rect = Shape.from_svg('<svg xmlns="http://www.w3.org/2000/svg"><rect width="4" height="3" '
                           'rx="1"/></svg>')
-    assert [p.point(0) for p in rect.pieces] == [(1, 0), (3, 0), (4, 1), (4, 2), (3, 3), (1, 3),
-                                                 (0, 2), (0, 1)]
+    assert [p.point(0) for p in rect.pieces] == y_up((1, 0), (3, 0), (4, 1), (4, 2), (3, 3),
+                                                     (1, 3), (0, 2), (0, 1))
     region = minkowski_sum(rect, "cos(t)/4, sin(t)/4", filled=True).region(1e-6)
     area, perimeter = 12 - (4 - math.pi), 6 + 2 * math.pi
     assert region.area == pytest.approx(area + perimeter / 4 + math.pi / 16, abs=4e-6 * 20)
@@ -321,12 +331,12 @@ def test_cli_svg_with_an_element_id(drawing, capsys):
 
 
 def test_cli_degree_with_an_svg_operand(drawing, capsys):
-    """``degree --svg FILE#ID B X Y``: on the disk's circle (radius 3/4 about (−2, 1/2))
-    the pen of radius 1/4 meets it twice; at its centre never; an option between the
-    operands and the point is fine."""
+    """``degree --svg FILE#ID B X Y``: on the disk's circle (radius 3/4 about (−2, 1/2)
+    in the file, (−2, −1/2) read y up) the pen of radius 1/4 meets it twice; at its centre
+    never; an option between the operands and the point is fine."""
     for x, expected in (("-1.25", 2), ("-2", 0)):
         assert main(["degree", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "--json",
-                     x, "0.5"]) == 0
+                     x, "-0.5"]) == 0
         assert json.loads(capsys.readouterr().out) == {"degree": expected}
     assert main(["degree", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "1"]) == 2
     assert "degree takes B X Y" in capsys.readouterr().err
