@@ -221,7 +221,7 @@ class _FaceGeometry:
     def _too_thin(self) -> PrecisionCapError:
         return PrecisionCapError(
             "a face is too thin to tell its outer boundary from a hole, even with its arcs "
-            f"refined to {self.tol * REFINE_FLOOR:.3g} (the floor: {REFINE_FACTOR}^-5 of the "
+            f"refined to {self.tol * REFINE_FLOOR:.3g} (the floor: {REFINE_FLOOR:.3g} of the "
             f"tolerance {self.tol:.3g})")
 
     def _refine(self, arc_ids: set[int]) -> None:
@@ -408,7 +408,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
                         else mark_points) else []
     drawn = [a for a in degrees.sweep.arcs if internal or membership.is_boundary(a)]
     xmin, xmax, ymin, ymax = view_box(degrees, cache.frame, membership=membership,
-                                      arcs=drawn, points=marked)
+                                      arcs=drawn, points=points)
     side = max(xmax - xmin, ymax - ymin)
     tol = tol or PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
     geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
@@ -457,14 +457,18 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
 
 def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
              membership: Membership | None = None, arcs: Sequence[Arc] | None = None,
-             points: Sequence[CharacteristicPoint] = ()) -> tuple[float, float, float, float]:
+             points: Sequence[CharacteristicPoint] | None = None
+             ) -> tuple[float, float, float, float]:
     """(xmin, xmax, ymin, ymax) of a picture's view in the user's ``frame``: the bounding
-    box of the faces of non-zero degree or in the ``membership``'s region, of the
-    ``arcs`` (default: all) and of the ``points``, grown by a :data:`MARGIN`; the window
-    when nothing is drawn. Every half-edge of the framed graph is x- and y-monotone in
-    the sweep's frame, so it lies in the box of its two end vertices: their midpoints
-    give the box, no polyline is needed. A drawing matter: nothing certified depends on
-    it.
+    box of the faces of non-zero degree or in the ``membership``'s region and of the
+    ``arcs`` (default: all), grown by a :data:`MARGIN`; the window when nothing is drawn.
+
+    Every half-edge of the framed graph is x- and y-monotone in the sweep's frame, so its
+    extremes are its end vertices, or, when the sweep ran turned, the turning points
+    relative to the user's axes among the characteristic ``points`` (default: the
+    envelope's, in the sweep's frame; all lie on arcs beside the faces drawn, and so in
+    the box): their midpoints give the box, no
+    polyline is needed. A drawing matter: nothing certified depends on it.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
@@ -473,19 +477,17 @@ def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
     """
     membership = membership or degrees.membership
     arcs = degrees.sweep.arcs if arcs is None else arcs
+    points = degrees.envelope.characteristic_points() if points is None else points
     faces, vertices = degrees.faces, degrees.sweep.framed_rotation[0]
     outside = len(faces) - 1
-    ends = [(arc.left, arc.right) for arc in arcs]
-    ends += [edge for edge, face in degrees.half_edge_faces.items() if face != outside
-             and (faces[face].inside_degree or membership.inside[face])]
-    corners = []
-    for a, b in ends:
-        (xa, ya), (xb, yb) = ((float(vertices[v].x.mid()), float(vertices[v].y.mid()))
-                              for v in (a, b))
-        corners += [(xa, ya), (xa, yb), (xb, ya), (xb, yb)]  # the half-edge's box
-    xy = frame.back_floats(corners)[0] + [(float(p.x.mid()), float(p.y.mid()))
-                                          for p in points]
-    if not xy:
+    ends = {v for arc in arcs for v in (arc.left, arc.right)}
+    ends |= {v for edge, face in degrees.half_edge_faces.items() if face != outside
+             and (faces[face].inside_degree or membership.inside[face]) for v in edge}
+    xy = frame.back_floats([(float(vertices[v].x.mid()), float(vertices[v].y.mid()))
+                            for v in ends])[0]
+    if xy:
+        xy += [(float(p.x.mid()), float(p.y.mid())) for p in points]
+    else:
         box = degrees.envelope.window.user_box(frame)
         return float(box[0]), float(box[1]), float(box[2]), float(box[3])
     xs, ys = [x for x, _ in xy], [y for _, y in xy]
