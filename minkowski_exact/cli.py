@@ -428,7 +428,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                       help="rectangle with rational corners")
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
-    plot.add_argument("--tol", type=float, default=None,
+    plot.add_argument("--tol", type=_positive("the tolerance"), default=None,
                       help="approximation tolerance (default: a quarter of a pixel of the "
                       "picture, which frames the shape drawn)")
     plot.add_argument("--points", action=argparse.BooleanOptionalAction, default=None,
@@ -448,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="rectangle with rational corners")
     region.add_argument("--internal", action="store_true",
                         help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    region.add_argument("--tol", type=float, default=1e-6,
+    region.add_argument("--tol", type=_positive("the tolerance"), default=1e-6,
                         help="approximation tolerance of the boundary (default 1e-6)")
 
     off = sub.add_parser(
@@ -539,20 +539,30 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     return p
 
 
-def _positive_seconds(text: str) -> float:
-    """``--timeout``: a positive, finite number of seconds.
+def _positive(what: str, unit: str = "") -> Callable[[str], float]:
+    """An argparse type: a positive, finite number (``what`` names it in the errors, in
+    ``unit`` if given).
 
-    >>> _positive_seconds("0.5")
+    >>> _positive("the time limit", "seconds")("0.5")
     0.5
     """
-    try:
-        seconds = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number of seconds: {text.strip()!r}") from None
-    if not (math.isfinite(seconds) and seconds > 0):
-        raise argparse.ArgumentTypeError(
-            f"the time limit must be a positive number of seconds, not {text.strip()!r}")
-    return seconds
+    of = f" of {unit}" if unit else ""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number{of}: {text.strip()!r}") from None
+        if not (math.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(
+                f"{what} must be a positive number{of}, not {text.strip()!r}")
+        return value
+
+    return parse
+
+
+#: ``--timeout``: a positive, finite number of seconds.
+_positive_seconds = _positive("the time limit", "seconds")
 
 
 def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:

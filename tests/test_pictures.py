@@ -192,3 +192,13 @@ def test_upright_svg_of_a_glyph_reads_as_drawn():
     ys = [float(p.point(0)[1]) for p in shape.contours[0].pieces]
     assert max(ys) == 0 and min(ys) == -4
     assert math.isclose(sum(ys), -(0 + 0 + 1 + 1 + 4 + 4 + 1 + 1))
+
+
+@pytest.mark.parametrize("command, tol", [("plot", "-1"), ("plot", "0"), ("region", "nan")])
+def test_a_tolerance_not_positive_exits_2(command, tol, tmp_path, capsys):
+    """Once a ValueError deep in the approximation (exit 1, 'internal error')."""
+    out = tmp_path / ("x.png" if command == "plot" else "x.svg")
+    assert main([command, CIRCLE, HALF_CIRCLE, "--tol", tol, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "the tolerance must be a positive number" in err and "internal error" not in err
+    assert not out.exists()
