@@ -189,9 +189,10 @@ class _FaceGeometry:
                 for a, b in loop:
                     pts, arc = self._half_edge(a, b)
                     if arc is not None:
-                        # a monotone sub-arc and its chord bound at most half the box
-                        # of its ends, h·|chord| / 2 with h ≤ the bound: 2·bound·length
-                        # leaves room for the rounding
+                        # a monotone sub-arc and its chord bound at most the box of
+                        # their ends, h·|chord| with h ≤ the bound (or a strip of width
+                        # ≤ the bound along the chord): 2·bound·length leaves room for
+                        # the points' enclosures and rounding
                         slack += 2 * self.lines[arc.id].bound * _length(pts)
                     coords += pts if not coords else pts[1:]
                 out.append((loop, coords, slack))
@@ -378,7 +379,7 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     as "in the region".
 
     The view frames what is drawn (the faces of non-zero degree or in the region, the
-    arcs drawn, the marked points; :func:`view_box`), not the analysis window. The
+    arcs drawn, the characteristic points; :func:`view_box`), not the analysis window. The
     tolerance ``tol`` defaults to :data:`PIXEL_FRACTION` of a pixel of that view (the
     longer side :data:`FIGURE_INCHES` at :data:`DPI`); a face too thin for it has its
     arcs refined (:data:`REFINE_FLOOR`). The points are marked if ``mark_points``, or by
@@ -467,8 +468,8 @@ def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
     extremes are its end vertices, or, when the sweep ran turned, the turning points
     relative to the user's axes among the characteristic ``points`` (default: the
     envelope's, in the sweep's frame; all lie on arcs beside the faces drawn, and so in
-    the box): their midpoints give the box, no
-    polyline is needed. A drawing matter: nothing certified depends on it.
+    the box): their midpoints give the box, no polyline is needed. A drawing matter:
+    nothing certified depends on it.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
@@ -517,9 +518,8 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     path, even-odd filled, in the analysis' coordinates inside a ``scale(1,-1)`` group, so
     that it shows upright and reads back as written: :func:`_region_svg`), ``.dxf``
     (closed polylines on the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``;
-    ``internal``
-    polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified Hausdorff
-    distance of the boundary to the exact one) goes into the file's metadata.
+    ``internal`` polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified
+    Hausdorff distance of the boundary to the exact one) goes into the file's metadata.
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
