@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from collections import Counter
@@ -251,7 +252,9 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
-    source = f"glyph {args.glyph}" if args.glyph else f"svg {args.svg}" if args.svg else None
+    # the file's name, not its directories: the title stays one short line
+    source = (f"glyph {os.path.basename(args.glyph)}" if args.glyph
+              else f"svg {os.path.basename(args.svg)}" if args.svg else None)
     first = source or f"({args.a})"
     second = args.a if source else args.b
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,

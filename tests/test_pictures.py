@@ -62,8 +62,8 @@ def font(tmp_path_factory) -> str:
 
 @pytest.fixture
 def figure(monkeypatch) -> dict:
-    """What the plot draws, taken from its figure when it is saved: the axes' limits and
-    the number of point markers."""
+    """What the plot draws, taken from its figure when it is saved: the axes' limits, the
+    number of point markers and the title."""
     import matplotlib.figure
 
     seen: dict = {}
@@ -73,6 +73,7 @@ def figure(monkeypatch) -> dict:
         ax = fig.axes[0]
         seen["xlim"], seen["ylim"] = ax.get_xlim(), ax.get_ylim()
         seen["markers"] = sum(1 for line in ax.get_lines() if line.get_marker() != "None")
+        seen["title"] = ax.get_title()
         return save(fig, *args, **kwargs)
 
     monkeypatch.setattr(matplotlib.figure.Figure, "savefig", spy)
@@ -105,6 +106,7 @@ def test_plot_filled_glyph_at_the_default_tolerance(font, figure, tmp_path, caps
     assert [float(w) for w in analysis.window] == [-2, 2.8, -2.2, 2.8]  # the window stays
     assert len(analysis.characteristic_points()) == 60 > export.MAX_MARKED_POINTS
     assert figure["markers"] == 0
+    assert figure["title"] == f"glyph pictures.ttf:T ⊕ ({PEN})"  # the font's name, no path
 
 
 def test_a_thin_face_has_its_arcs_refined():
