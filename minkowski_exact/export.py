@@ -462,7 +462,8 @@ def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
              ) -> tuple[float, float, float, float]:
     """(xmin, xmax, ymin, ymax) of a picture's view in the user's ``frame``: the bounding
     box of the faces of non-zero degree or in the ``membership``'s region and of the
-    ``arcs`` (default: all), grown by a :data:`MARGIN`; the window when nothing is drawn.
+    ``arcs`` (default: all), grown by a :data:`MARGIN` but not beyond the window (a sum
+    cut by the window fills it); the window when nothing is drawn.
 
     Every half-edge of the framed graph is x- and y-monotone in the sweep's frame, so its
     extremes are its end vertices, or, when the sweep ran turned, the turning points
@@ -486,14 +487,17 @@ def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
              and (faces[face].inside_degree or membership.inside[face]) for v in edge}
     xy = frame.back_floats([(float(vertices[v].x.mid()), float(vertices[v].y.mid()))
                             for v in ends])[0]
-    if xy:
-        xy += [(float(p.x.mid()), float(p.y.mid())) for p in points]
-    else:
-        box = degrees.envelope.window.user_box(frame)
-        return float(box[0]), float(box[1]), float(box[2]), float(box[3])
+    wx0, wx1, wy0, wy1 = (float(w) for w in degrees.envelope.window.user_box(frame))
+    if not xy:
+        return wx0, wx1, wy0, wy1
+    xy += [(float(p.x.mid()), float(p.y.mid())) for p in points]
     xs, ys = [x for x, _ in xy], [y for _, y in xy]
-    pad = MARGIN * max(max(xs) - min(xs), max(ys) - min(ys)) or 1.0
-    return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
+    pad = MARGIN * max(max(xs) - min(xs), max(ys) - min(ys))
+    if not pad:  # a single point: nothing to frame
+        return wx0, wx1, wy0, wy1
+    # nothing is known outside the window: a margin there would look like degree 0
+    return (max(min(xs) - pad, wx0), min(max(xs) + pad, wx1), max(min(ys) - pad, wy0),
+            min(max(ys) + pad, wy1))
 
 
 def _patch(polygon: Any, colour: Any) -> Any:

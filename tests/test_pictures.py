@@ -137,7 +137,8 @@ def test_no_refinement_below_the_floor(monkeypatch):
 
 def test_plot_frames_the_shape_and_marks_few_points(figure, tmp_path, capsys):
     """The annulus of radii 1/2 and 3/2 in the window [-3, 3]²: the view is ±3/2 and its
-    margin; its few points are marked by default, not with --no-points."""
+    margin; its few points are marked by default, not with --no-points. Cut by the window
+    [-1, 1]², it fills it: the view is the window (no margin outside it)."""
     window = ["--window", "-3", "3", "-3", "3"]
     out = str(tmp_path / "annulus.png")
     assert main(["plot", CIRCLE, HALF_CIRCLE, *window, "--out", out]) == 0
@@ -149,6 +150,9 @@ def test_plot_frames_the_shape_and_marks_few_points(figure, tmp_path, capsys):
     assert figure["markers"] == points
     assert main(["plot", CIRCLE, HALF_CIRCLE, *window, "--no-points", "--out", out]) == 0
     assert figure["markers"] == 0
+    assert main(["plot", CIRCLE, HALF_CIRCLE, "--window", "-1", "1", "-1", "1", "--tol",
+                 "1e-3", "--out", out]) == 0
+    assert [*figure["xlim"], *figure["ylim"]] == [-1, 1, -1, 1]
     capsys.readouterr()
 
 
