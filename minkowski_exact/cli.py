@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from collections import Counter
@@ -246,14 +247,18 @@ def _cmd_graph(args: argparse.Namespace) -> int:
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
-    """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
+    """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]
+    [--points | --no-points]``."""
     if not args.out.lower().endswith((".png", ".svg")):
         raise CurveSpecError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
-    source = f"glyph {args.glyph}" if args.glyph else f"svg {args.svg}" if args.svg else None
+    # the file's name, not its directories: the title stays one short line
+    source = (f"glyph {os.path.basename(args.glyph)}" if args.glyph
+              else f"svg {os.path.basename(args.svg)}" if args.svg else None)
     first = source or f"({args.a})"
     second = args.a if source else args.b
     path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
+                         mark_points=args.points,
                          title=f"{first} {analysis.convolution.symbol} ({second})")
     print(f"wrote {path}")
     return 0
@@ -419,14 +424,19 @@ def build_parser() -> argparse.ArgumentParser:
         help="picture of the faces (by degree), boundary, internal arcs and points",
         description="Draw the Minkowski sum in the window: faces filled by covering degree, "
         "the boundary solid, internal envelope arcs dashed (with --internal), and the "
-        "characteristic points marked as in the paper's Fig. 7.",
+        "characteristic points marked as in the paper's Fig. 7 (--points; by default only "
+        "when they are few). The view frames what is drawn, not the window.",
     )
     plot.add_argument("--out", required=True, help="output file, .png or .svg")
     plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                       help="rectangle with rational corners")
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
-    plot.add_argument("--tol", type=float, default=None,
-                      help="approximation tolerance (default: 1e-4 of the window diagonal)")
+    plot.add_argument("--tol", type=_positive("the tolerance"), default=None,
+                      help="approximation tolerance (default: a quarter of a pixel of the "
+                      "picture, which frames the shape drawn)")
+    plot.add_argument("--points", action=argparse.BooleanOptionalAction, default=None,
+                      help="mark the characteristic points (default: only when they are "
+                      "few; export.MAX_MARKED_POINTS)")
 
     region = _add_pair_command(
         sub, computing, "region", _cmd_region,
@@ -441,7 +451,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="rectangle with rational corners")
     region.add_argument("--internal", action="store_true",
                         help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    region.add_argument("--tol", type=float, default=1e-6,
+    region.add_argument("--tol", type=_positive("the tolerance"), default=1e-6,
                         help="approximation tolerance of the boundary (default 1e-6)")
 
     off = sub.add_parser(
@@ -519,7 +529,7 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     p.add_argument("--svg", metavar="FILE[#ID]",
                    help="the first operand: the paths (arcs too), rectangles (rounded too), "
                    "polygons, circles and ellipses of an SVG file (or of its element ID), "
-                   "exactly, y down")
+                   "exactly, upright as a viewer shows them (SVG's y down read as y up)")
     p.add_argument("--product", action="store_true",
                    help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
                    "instead of the sum")
@@ -532,20 +542,30 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     return p
 
 
-def _positive_seconds(text: str) -> float:
-    """``--timeout``: a positive, finite number of seconds.
+def _positive(what: str, unit: str = "") -> Callable[[str], float]:
+    """An argparse type: a positive, finite number (``what`` names it in the errors, in
+    ``unit`` if given).
 
-    >>> _positive_seconds("0.5")
+    >>> _positive("the time limit", "seconds")("0.5")
     0.5
     """
-    try:
-        seconds = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number of seconds: {text.strip()!r}") from None
-    if not (math.isfinite(seconds) and seconds > 0):
-        raise argparse.ArgumentTypeError(
-            f"the time limit must be a positive number of seconds, not {text.strip()!r}")
-    return seconds
+    of = f" of {unit}" if unit else ""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number{of}: {text.strip()!r}") from None
+        if not (math.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(
+                f"{what} must be a positive number{of}, not {text.strip()!r}")
+        return value
+
+    return parse
+
+
+#: ``--timeout``: a positive, finite number of seconds.
+_positive_seconds = _positive("the time limit", "seconds")
 
 
 def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
