@@ -436,10 +436,11 @@ class MinkowskiSumAnalysis:
 
     @_limited
     def write_region(self, out: str | Path, tol: float = 1e-6, *,
-                     internal: bool = False) -> Path:
+                     internal: bool = False, units: str = "unitless") -> Path:
         """Write :meth:`region` to a ``.svg``, ``.dxf`` or ``.geojson`` file (see
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
-        and the certified Hausdorff bound of its boundary polylines in the metadata."""
+        and the certified Hausdorff bound of its boundary polylines in the metadata; a
+        DXF in ``units`` (``"mm"``, ``"in"``, ...; unitless by default)."""
         export = _export()
         boundary = export.boundary_polylines(self.degrees, tol, cache=self.polylines,
                                              membership=self.membership)
@@ -447,7 +448,7 @@ class MinkowskiSumAnalysis:
         lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
             if internal else []
         shape = export.region(self.degrees, tol, self.polylines, self.membership)
-        return export.write_region(shape, out, bound, lines)
+        return export.write_region(shape, out, bound, lines, units=units)
 
     @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:

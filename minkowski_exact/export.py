@@ -40,7 +40,7 @@ from .errors import MissingExtraError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep, left_face_cycles
 
-__all__ = ["PolylineCache", "Profile", "boundary_polylines", "boundary_profiles",
+__all__ = ["DXF_UNITS", "PolylineCache", "Profile", "boundary_polylines", "boundary_profiles",
            "faces_geojson", "plot", "region", "view_box", "write_region"]
 
 _MARKERS = {
@@ -587,14 +587,20 @@ def _patch(polygon: Any, colour: Any) -> Any:
     return PathPatch(MplPath(vertices, codes), facecolor=colour, edgecolor="none", lw=0)
 
 
+#: DXF drawing units by name ($INSUNITS codes): a file is unitless unless units are named.
+DXF_UNITS = {"unitless": 0, "in": 1, "ft": 2, "mm": 4, "cm": 5, "m": 6, "um": 13}
+
+
 def write_region(region_shape: Any, out: str | Path, bound: float,
-                 internal: Sequence[Polyline] = ()) -> Path:
+                 internal: Sequence[Polyline] = (), *, units: str = "unitless") -> Path:
     """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
     path, even-odd filled, in the analysis' coordinates inside a ``scale(1,-1)`` group, so
     that it shows upright and reads back as written: :func:`_region_svg`), ``.dxf``
     (closed polylines on the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``;
     ``internal`` polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified
     Hausdorff distance of the boundary to the exact one) goes into the file's metadata.
+    A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
+    the coordinates are the analysis' numbers, in no unit of their own).
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -603,6 +609,8 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     True
     """
     out = Path(out)
+    if units not in DXF_UNITS:
+        raise ValueError(f"the units are one of {', '.join(DXF_UNITS)}, not {units!r}")
     rings = [list(ring.coords) for polygon in getattr(region_shape, "geoms", [region_shape])
              if not polygon.is_empty for ring in (polygon.exterior, *polygon.interiors)]
     lines = [list(p.points) for p in internal]
@@ -610,7 +618,7 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     if suffix == ".svg":
         out.write_text(_region_svg(region_shape.bounds, rings, lines, bound))
     elif suffix == ".dxf":
-        _region_dxf(out, rings, lines, bound)
+        _region_dxf(out, rings, lines, bound, DXF_UNITS[units])
     elif suffix == ".geojson":
         shapely = _shapely()
         feature = {"type": "Feature", "geometry": shapely.geometry.mapping(region_shape),
@@ -657,12 +665,12 @@ def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tupl
 
 
 def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],
-                bound: float) -> None:
+                bound: float, units: int) -> None:
     try:
         import ezdxf
     except ImportError as exc:  # pragma: no cover - depends on the environment
         raise MissingExtraError("writing DXF needs ezdxf (the 'dxf' extra)") from exc
-    doc = ezdxf.new()
+    doc = ezdxf.new(units=units)  # ezdxf's default is 6, metres
     doc.header.custom_vars.append("HAUSDORFF_BOUND", repr(bound))
     for name in ("REGION", "INTERNAL"):
         doc.layers.add(name)

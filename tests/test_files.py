@@ -147,6 +147,12 @@ def test_region_files_round_trip(font, tmp_path, capsys):
                                                               for p in polygons)
     assert doc.modelspace().query('LWPOLYLINE[layer=="INTERNAL"]')  # the arcs inside
     assert float(doc.header.custom_vars.get("HAUSDORFF_BOUND")) == bound
+    # unitless unless units are named (issue 31: ezdxf's default, 6, said metres)
+    assert doc.header["$INSUNITS"] == 0
+    analysis.write_region(tmp_path / "mm.dxf", 1e-5, units="mm")
+    assert ezdxf.readfile(tmp_path / "mm.dxf").header["$INSUNITS"] == 4
+    with pytest.raises(ValueError, match="units are one of"):
+        analysis.write_region(tmp_path / "x.dxf", 1e-5, units="parsec")
     analysis.write_region(tmp_path / "r.geojson", 1e-5)
     feature = json.loads((tmp_path / "r.geojson").read_text())["features"][0]
     assert shapely.geometry.shape(feature["geometry"]).area == pytest.approx(expected.area)
