@@ -23,6 +23,7 @@ from .envelope import CharacteristicPoint, Envelope
 from .errors import (
     ComplexityLimitError,
     CurveSpecError,
+    InputError,
     MinkowskiError,
     NonGenericError,
     OnEnvelopeError,
@@ -33,6 +34,7 @@ from .errors import (
     WindowError,
 )
 from .limits import time_limit
+from .rationals import exact_number
 
 __all__ = [
     "CharacteristicPoint",
@@ -41,6 +43,7 @@ __all__ = [
     "CurveSpecError",
     "Domain",
     "Envelope",
+    "InputError",
     "MinkowskiError",
     "MinkowskiSumAnalysis",
     "NonGenericError",
@@ -54,6 +57,7 @@ __all__ = [
     "UnsupportedError",
     "WindowError",
     "__version__",
+    "exact_number",
     "minkowski_product",
     "minkowski_sum",
     "offset",

@@ -39,7 +39,8 @@ from typing import Any
 from .errors import MinkowskiError
 from .jobs import Job, read_jobs, run_job
 
-__all__ = ["BatchSummary", "MissingBatchExtraError", "Progress", "run_batch", "run_job_json"]
+__all__ = ["BatchSummary", "MissingBatchExtraError", "Progress", "read_jobs_file", "run_batch",
+           "run_job_json"]
 
 #: Called after each result: (record or None before the first, done, total, running).
 Progress = Callable[[dict[str, Any] | None, int, int, int], None]
@@ -82,6 +83,23 @@ def run_job_json(job: dict[str, Any]) -> dict[str, Any]:
     return run_job(Job.from_json(job))
 
 
+def read_jobs_file(jobs_path: str | Path) -> list[Job]:
+    """Every job of a JSON-lines file, validated (:func:`~minkowski_exact.jobs.read_jobs`;
+    a bad line raises ``JobError`` naming ``file:line``) before anything runs.
+
+    >>> read_jobs_file("/nonexistent.jsonl")
+    Traceback (most recent call last):
+    ...
+    minkowski_exact.errors.MinkowskiError: cannot read the jobs file: ...
+    """
+    jobs_path = Path(jobs_path)
+    try:
+        lines = jobs_path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MinkowskiError(f"cannot read the jobs file: {exc}") from None
+    return read_jobs(lines, jobs_path.name)
+
+
 def run_batch(jobs_path: str | Path, out_path: str | Path, *, workers: int | None = None,
               scheduler: str | None = None, memory_limit: str = "auto",
               resume: bool = False, client: Any = None,
@@ -91,11 +109,7 @@ def run_batch(jobs_path: str | Path, out_path: str | Path, *, workers: int | Non
     cluster (the caller then owns it); ``progress(record, done, total, running)`` is called
     after each result (``record`` None once before the first)."""
     jobs_path, out_path = Path(jobs_path), Path(out_path)
-    try:
-        lines = jobs_path.read_text().splitlines()
-    except OSError as exc:
-        raise MinkowskiError(f"cannot read the jobs file: {exc}") from None
-    jobs = read_jobs(lines, jobs_path.name)
+    jobs = read_jobs_file(jobs_path)
     done = _results_so_far(out_path) if resume else {}
     todo = [job for job in jobs if job.id not in done]
     start = time.perf_counter()

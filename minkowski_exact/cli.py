@@ -314,8 +314,9 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
     from rich.table import Table
 
-    from minkowski_exact.batch import run_batch
+    from minkowski_exact.batch import read_jobs_file, run_batch
 
+    read_jobs_file(args.jobs)  # a bad line: its one-line error, before any progress bar
     failed = [0]
     with Progress(TextColumn("{task.description}"), BarColumn(),
                   TextColumn("{task.completed}/{task.total}"), TimeRemainingColumn(),

@@ -38,6 +38,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
 from minkowski_exact.outlines import ConicPiece, glyph_outline, svg_outline
+from minkowski_exact.rationals import exact_number
 
 # SymPy is imported lazily, by the functions that build from or print SymPy expressions:
 # importing it takes about half a second, and curves parsed from spec strings
@@ -72,47 +73,24 @@ def _is_sympy(value: object) -> bool:
     return module is not None and isinstance(value, module.Basic)
 
 
-def _rational_from_text(text: str) -> Fraction:
-    """The rational ``sympy.Rational(text)`` reads, without SymPy: spaces dropped, at most
-    one ``/``, each side an integer or decimal (``fractions.Fraction`` syntax).
-
-    >>> _rational_from_text("-1/4"), _rational_from_text("1.5e-1 / 3")
-    (Fraction(-1, 4), Fraction(1, 20))
-    """
-    if text.count("/") > 1:
-        raise TypeError(f"invalid input: {text}")
-    num, slash, den = text.replace(" ", "").partition("/")
-    return Fraction(num) / Fraction(den) if slash else Fraction(num)
-
-
 def to_fmpq(value: Any) -> fmpq:
     """Convert an exact number to ``fmpq``; floats are read from their decimal repr.
 
     Accepts ``int``, ``Fraction``, ``fmpq``, ``fmpz``, a SymPy ``Rational`` and strings such
-    as ``"3/10"`` or ``"0.3"``. A float ``0.1`` means the decimal it prints as, ``1/10``.
+    as ``"3/10"`` or ``"0.3"`` (read by :func:`minkowski_exact.rationals.exact_number`, with
+    its limits). A float ``0.1`` means the decimal it prints as, ``1/10``.
 
     >>> to_fmpq("0.3"), to_fmpq(0.1), to_fmpq(Fraction(-2, 4))
     (3/10, 1/10, -1/2)
     """
-    if isinstance(value, bool):
-        raise CurveSpecError(f"{value!r} is not a number")
     if isinstance(value, fmpq):
         return value
-    if isinstance(value, int | fmpz):
+    if isinstance(value, fmpz):
         return fmpq(value)
-    if isinstance(value, Fraction):
-        return fmpq(value.numerator, value.denominator)
-    if isinstance(value, float):
-        return to_fmpq(repr(value))
-    if isinstance(value, str):
-        try:
-            value = _rational_from_text(value.strip())
-        except (TypeError, ValueError, ZeroDivisionError) as exc:
-            raise CurveSpecError(f"{value!r} is not an exact rational number") from exc
-        return fmpq(value.numerator, value.denominator)
     if _is_sympy(value) and value.is_Rational:
         return fmpq(int(value.p), int(value.q))
-    raise CurveSpecError(f"{value!r} is not an exact rational number (give e.g. 3/10 or '0.3')")
+    exact = exact_number(value)  # text, int, Fraction, float; anything else is refused
+    return fmpq(exact.numerator, exact.denominator)
 
 
 @dataclass(frozen=True)

@@ -49,6 +49,22 @@ class CurveSpecError(MinkowskiError, ValueError):
             "parentheses, sin/cos of integer multiples of t")
 
 
+class InputError(CurveSpecError):
+    """Bad input that is not a curve's syntax: a number (a window side, a point, a distance,
+    a number of an SVG file, a font or a job), a file that cannot be read or draws what is
+    not supported, an unknown name or output format.
+
+    A :class:`CurveSpecError` (what these were before it existed, so ``except
+    CurveSpecError`` still catches them), without the curve-syntax hint, which does not fit:
+    the one-line message says what to change.
+
+    >>> InputError("'x' is not an exact rational number").hint
+    ''
+    """
+
+    hint = ""
+
+
 class RegularityError(MinkowskiError, ValueError):
     """A parameterization is not regular: alpha'(t) = 0 somewhere on its domain."""
 

@@ -36,6 +36,7 @@ import json
 import math
 import os
 import socket
+import sys
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -43,8 +44,9 @@ from typing import Any
 
 from .analysis import MinkowskiSumAnalysis, OffsetAnalysis, minkowski_product, minkowski_sum, offset
 from .envelope import parse_window
-from .errors import CurveSpecError, MinkowskiError
+from .errors import CurveSpecError, InputError, MinkowskiError
 from .limits import time_limit
+from .rationals import exact_number
 from .serialize import points_document
 
 __all__ = ["COMPUTE", "OPS", "Job", "JobError", "read_jobs", "run_job"]
@@ -107,8 +109,8 @@ class Job:
             window = tuple(str(w) for w in window)
             try:
                 parse_window(window)
-            except MinkowskiError as exc:
-                raise JobError(f"{where}: {exc}") from None
+            except MinkowskiError as exc:  # a number's own error (no hint) needs none here
+                raise JobError(f"{where}: {exc}", hint=None if exc.hint else "") from None
         compute = obj.get("compute", ["points"])
         if (not isinstance(compute, list) or not compute
                 or any(c not in COMPUTE for c in compute)):
@@ -169,6 +171,11 @@ def read_jobs(lines: Sequence[str], source: str = "jobs") -> list[Job]:
             obj = json.loads(text)
         except json.JSONDecodeError as exc:
             raise JobError(f"{where}: not JSON ({exc.msg})") from None
+        except ValueError:  # json's int() of a literal past Python's digit limit
+            raise JobError(f"{where}: an integer on the line has more than "
+                           f"{sys.get_int_max_str_digits()} digits") from None
+        except RecursionError:
+            raise JobError(f"{where}: the JSON is nested too deeply") from None
         job = Job.from_json(obj, where)
         if job.id in seen:
             raise JobError(f"{where}: id {job.id!r} is used again (first on line "
@@ -256,9 +263,15 @@ def _spec(obj: dict, name: str, where: str) -> str:
 
 
 def _text(obj: dict, name: str, where: str) -> str:
+    """An exact number's text, read once here so that a bad one stops the batch before
+    anything runs."""
     value = obj.get(name)
     if isinstance(value, bool) or not isinstance(value, str | int | float):
         raise JobError(f"{where}: '{name}' must be an exact number (a string like \"1/4\")")
+    try:
+        exact_number(value)
+    except InputError as exc:
+        raise JobError(f"{where}: '{name}': {exc}", hint="") from None
     return str(value)
 
 

@@ -14,7 +14,7 @@ TrueType halves of integers), which are exact floats, so nothing is rounded.
 >>> glyph_outline("/nonexistent.ttf", "o")
 Traceback (most recent call last):
 ...
-minkowski_exact.errors.CurveSpecError: cannot read the font /nonexistent.ttf: ...
+minkowski_exact.errors.InputError: cannot read the font /nonexistent.ttf: ...
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from .errors import CurveSpecError, MissingExtraError
+from .errors import InputError, MissingExtraError
+from .rationals import exact_number
 
 __all__ = ["ConicPiece", "Contour", "Point", "arc_pieces", "glyph_outline", "svg_outline"]
 
@@ -57,24 +58,26 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
     except ImportError as exc:  # pragma: no cover - depends on the environment
         raise MissingExtraError("reading fonts needs fontTools (the 'fonts' extra)") from exc
     if len(char) != 1:
-        raise CurveSpecError(f"a glyph is named by one character, got {char!r}")
+        raise InputError(f"a glyph is named by one character, got {char!r}")
     try:
         font = TTFont(font_path)
         em = font["head"].unitsPerEm
         glyph_set = font.getGlyphSet()
         name = (font.getBestCmap() or {}).get(ord(char))
     except (OSError, TTLibError, KeyError) as exc:
-        raise CurveSpecError(f"cannot read the font {font_path}: {exc}") from None
+        raise InputError(f"cannot read the font {font_path}: {exc}") from None
     except Exception as exc:  # a broken file: fontTools' own checks (struct, assert)
-        raise CurveSpecError(f"cannot read the font {font_path}: {type(exc).__name__}: "
-                             f"{exc}") from None
+        raise InputError(f"cannot read the font {font_path}: {type(exc).__name__}: "
+                         f"{exc}") from None
     if name is None:
-        raise CurveSpecError(f"the font {font_path} has no glyph for {char!r}")
+        raise InputError(f"the font {font_path} has no glyph for {char!r}")
+    if not (isinstance(em, int) and em > 0):  # a broken head table: nothing to scale by
+        raise InputError(f"cannot read the font {font_path}: its units per em are {em!r}")
     pen = DecomposingRecordingPen(glyph_set)
     glyph_set[name].draw(pen)
 
     def point(p: tuple[float, float]) -> Point:
-        return Fraction(p[0]) / em, Fraction(p[1]) / em
+        return exact_number(p[0]) / em, exact_number(p[1]) / em
 
     out: list[Contour] = []
     pieces: Contour = []
@@ -90,8 +93,8 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
             current = following
         elif op == "qCurveTo":
             if args[-1] is None:
-                raise CurveSpecError(f"the glyph of {char!r} has a contour without on-curve "
-                                     "points, which is not supported")
+                raise InputError(f"the glyph of {char!r} has a contour without on-curve "
+                                 "points, which is not supported")
             for off, on in decomposeQuadraticSegment(args):
                 pieces.append([current, point(off), point(on)])
                 current = point(on)
@@ -105,7 +108,7 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
             if pieces:
                 out.append(pieces)
     if not out:
-        raise CurveSpecError(f"the glyph of {char!r} in {font_path} has no contour")
+        raise InputError(f"the glyph of {char!r} in {font_path} has no contour")
     return out
 
 
@@ -145,11 +148,11 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
     try:
         root = ET.fromstring(source) if stripped.startswith("<") else ET.parse(source).getroot()
     except (OSError, ET.ParseError) as exc:
-        raise CurveSpecError(f"cannot read the SVG {source[:60]}: {exc}") from None
+        raise InputError(f"cannot read the SVG {source[:60]!r}: {exc}") from None
     if element_id is not None:
         found = [(e, m) for e, m in _walk(root, _IDENTITY) if e.get("id") == element_id]
         if not found:
-            raise CurveSpecError(f"the SVG has no element with id {element_id!r}")
+            raise InputError(f"the SVG has no element with id {element_id!r}")
         element, matrix = found[0]  # its matrix has its own transform already
         items = list(_walk(element, _IDENTITY, own=matrix))
     else:
@@ -162,10 +165,10 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
         if tag in _DRAWN:
             out += _element_contours(tag, element, matrix)
         elif tag not in _IGNORED:
-            raise CurveSpecError(f"the SVG element <{tag}> is not supported (paths, rect, "
-                                 "circle, ellipse, polygon and polyline are)")
+            raise InputError(f"the SVG element <{tag}> is not supported (paths, rect, "
+                             "circle, ellipse, polygon and polyline are)")
     if not out:
-        raise CurveSpecError("the SVG draws no path, rect, circle, ellipse or polygon")
+        raise InputError("the SVG draws no path, rect, circle, ellipse or polygon")
     return out
 
 
@@ -194,7 +197,7 @@ def _local(element, parent: Affine) -> Affine:
     if _name(element)[1] == "svg" and (element.get("x") or element.get("y")):
         # a nested viewport's origin; its own viewBox would scale: not supported
         if element.get("viewBox"):
-            raise CurveSpecError("a nested <svg> with x, y and a viewBox is not supported")
+            raise InputError("a nested <svg> with x, y and a viewBox is not supported")
         zero, one = Fraction(0), Fraction(1)
         shift = (one, zero, zero, one, _number(element.get("x", "0")),
                  _number(element.get("y", "0")))
@@ -216,9 +219,9 @@ def _number(text: str) -> Fraction:
     """An SVG number (a decimal, optionally in px) as the exact rational it spells."""
     value = text.strip().removesuffix("px")
     if not _SVG_NUMBER.fullmatch(value):
-        raise CurveSpecError(f"not an SVG number (units other than px are not supported): "
-                             f"{text.strip()!r}")
-    return Fraction(value)
+        raise InputError(f"not an SVG number (units other than px are not supported): "
+                         f"{text.strip()[:40]!r}")
+    return exact_number(value)
 
 
 def _transform(text: str) -> Affine:
@@ -243,8 +246,9 @@ def _transform(text: str) -> Affine:
                 step = _compose(_compose((one, zero, zero, one, cx, cy), step),
                                 (one, zero, zero, one, -cx, -cy))
         else:
-            raise CurveSpecError(f"the SVG transform {name}({args.strip()}) is not exact "
-                                 "(matrix, translate, scale and quarter-turn rotate are)")
+            shown = " ".join(args.split())[:40]  # one line, however the file wraps it
+            raise InputError(f"the SVG transform {name}({shown}) is not exact (matrix, "
+                             "translate, scale and quarter-turn rotate are)")
         matrix = _compose(matrix, step)  # type: ignore[arg-type]
     return matrix
 
@@ -259,7 +263,7 @@ def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
     def attribute(name: str, default: str | None = None) -> Fraction:
         value = element.get(name, default)
         if value is None:
-            raise CurveSpecError(f"the SVG <{tag}> has no {name}")
+            raise InputError(f"the SVG <{tag}> has no {name}")
         return _number(value)
 
     if tag == "path":
@@ -268,7 +272,7 @@ def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
         numbers = [_number(v) for v in re.split(r"[\s,]+", element.get("points", "").strip())
                    if v]
         if len(numbers) % 2 or len(numbers) < 4:
-            raise CurveSpecError(f"the SVG <{tag}> needs pairs of coordinates")
+            raise InputError(f"the SVG <{tag}> needs pairs of coordinates")
         points = list(zip(numbers[::2], numbers[1::2], strict=True))
         return [_polyline(points, tag == "polygon", m)]
     if tag == "rect":
@@ -319,11 +323,11 @@ def _path_contours(data: str, m: Affine) -> list[Contour]:
     try:
         _exact_lexer()().parse(builder, data)
         builder.end()  # the lexer does not call it: the last subpath, closed or not
-    except CurveSpecError:
+    except InputError:
         raise
     except (ValueError, TypeError, IndexError) as exc:
-        raise CurveSpecError(f"bad SVG path data {data[:60]!r}: "
-                             f"{str(exc) or 'a command lacks numbers'}") from None
+        raise InputError(f"bad SVG path data {data[:60]!r}: "
+                         f"{str(exc) or 'a command lacks numbers'}") from None
     return builder.contours
 
 
@@ -351,7 +355,7 @@ def _exact_lexer() -> Any:
                     return None
                 self.pos = match.end()
                 if match.lastgroup != "SKIP":
-                    return Fraction(match.group())
+                    return exact_number(match.group())
             return None
 
     return ExactLexer
@@ -364,7 +368,7 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
 
     The centre follows the SVG implementation notes (F.6.5) in exact rationals; it is
     rational only when the square roots there are, and the ellipse's axes only for a
-    rotation by a multiple of 90°: other arcs raise :class:`CurveSpecError` (draw them as
+    rotation by a multiple of 90°: other arcs raise :class:`InputError` (draw them as
     Bézier curves). No SVG library computes the centre exactly, hence this function.
 
     >>> half = arc_pieces((Fraction(1), Fraction(0)), (Fraction(1), Fraction(1)), Fraction(0),
@@ -378,8 +382,8 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
     if rx == 0 or ry == 0:
         return [[start, end]]
     if rotation % 90 != 0:
-        raise CurveSpecError(f"the SVG arc's rotation {rotation}° is not a multiple of 90°: "
-                             "its ellipse is not exactly rational (use Bézier curves)")
+        raise InputError(f"the SVG arc's rotation {rotation}° is not a multiple of 90°: "
+                         "its ellipse is not exactly rational (use Bézier curves)")
     c, s = {0: (1, 0), 1: (0, 1), 2: (-1, 0), 3: (0, -1)}[int(rotation // 90) % 4]
 
     def turned(x: Fraction, y: Fraction, sign: int) -> Point:  # by ±rotation
@@ -391,14 +395,14 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
     if scale > 1:  # F.6.6: radii too small, scaled up to reach: the centre is the midpoint
         root = _rational_sqrt(scale)
         if root is None:
-            raise CurveSpecError("the SVG arc's radii are too small and their scaled value "
-                                 f"sqrt({scale}) is irrational: draw it as Bézier curves")
+            raise InputError("the SVG arc's radii are too small and their scaled value "
+                             f"sqrt({scale}) is irrational: draw it as Bézier curves")
         rx, ry = rx * root, ry * root
     radicand = (rx**2 * ry**2 - rx**2 * y1**2 - ry**2 * x1**2) / (rx**2 * y1**2 + ry**2 * x1**2)
     root = _rational_sqrt(max(radicand, Fraction(0)))
     if root is None:
-        raise CurveSpecError(f"the SVG arc's centre is irrational (sqrt({radicand})): draw it "
-                             "as Bézier curves")
+        raise InputError(f"the SVG arc's centre is irrational (sqrt({radicand})): draw it "
+                         "as Bézier curves")
     if large_arc == sweep:
         root = -root
     cx, cy = root * rx * y1 / ry, -root * ry * x1 / rx

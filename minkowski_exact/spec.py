@@ -44,23 +44,23 @@ from flint import arb, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from minkowski_exact.algebra.precision import precision_ladder
 from minkowski_exact.errors import CurveSpecError
+from minkowski_exact.rationals import exact_number
 
 __all__ = ["ParsedSpec", "PiMultiple", "parse_coordinates", "parse_spec", "split_top_level"]
 
 _ALLOWED = re.compile(r"[\w\s+\-*/^().,\[\];]*")
 _RANGE = re.compile(r"\s*([A-Za-z_]\w*)\s+in\s*\[(.*)\]\s*")
-_EXPONENT = re.compile(r"[eE]([+-]?[\d_]+)$")
 #: Names with a meaning: never a parameter (SymPy's names, as the SymPy reader had them).
 _RESERVED = frozenset({"pi", "E", "I", "sin", "cos", "tan", "sqrt", "exp", "log",
                        "Symbol", "Integer", "Rational", "Float", "Function"})
 #: Sizes that refuse input which would take minutes or gigabytes to expand: the degree of
 #: any intermediate polynomial, the terms of a power in both t and s, the bits of a
-#: power's coefficients, a decimal's exponent. (The analysis takes curves of degree 12 by
-#: default; these bounds only keep the reader itself quick.)
+#: power's coefficients (a decimal's exponent and digits: minkowski_exact.rationals). (The
+#: analysis takes curves of degree 12 by default; these bounds only keep the reader itself
+#: quick.)
 _MAX_DEGREE = 1_000
 _MAX_POWER_TERMS = 100_000
 _MAX_BITS = 1 << 20
-_MAX_DECIMAL_EXPONENT = 100_000
 _HINT_FUNCTIONS = (
     "a coordinate must be a rational function of {t} or a polynomial in sin/cos of integer "
     "multiples of {t}"
@@ -485,11 +485,7 @@ class _Evaluator:
             raise CurveSpecError(f"{self.text} is complex: coordinates must be real")
         if isinstance(value, int):
             return _Value(_Frac.of(fmpq(value)), _ZERO)
-        digits = self._segment(node).replace("_", "")
-        exponent = _EXPONENT.search(digits)
-        if exponent and abs(int(exponent.group(1))) > _MAX_DECIMAL_EXPONENT:
-            raise CurveSpecError(f"the exponent of {digits} is above {_MAX_DECIMAL_EXPONENT}")
-        exact = Fraction(digits)  # the decimal as written, never the float
+        exact = exact_number(self._segment(node))  # the decimal as written, never the float
         return _Value(_Frac.of(fmpq(exact.numerator, exact.denominator)), _ZERO)
 
     def _name(self, node: ast.Name) -> _Value:

@@ -23,7 +23,7 @@ from ..algebra.polys import arb_prec, arb_to_fmpq_interval, outward_floats, to_f
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import Convolution
 from ..curves import Curve, Operand, PiecewiseCurve, Shape, curve_pieces, to_fmpq
-from ..errors import NonGenericError, WindowError
+from ..errors import CurveSpecError, NonGenericError, WindowError
 from ..frame import IDENTITY, Rotation
 
 __all__ = ["SIDES", "SweepWindow", "Window", "curve_box", "default_window", "float_x_range",
@@ -194,10 +194,13 @@ def parse_window(window: Sequence[object] | None) -> Window | None:
         return None
     if len(window) != 4:
         raise WindowError("a window is four numbers XMIN XMAX YMIN YMAX")
-    try:
-        xmin, xmax, ymin, ymax = (to_fmpq(w) for w in window)
-    except Exception as exc:
-        raise WindowError(f"window bounds must be exact rationals: {exc}") from None
+    sides = []
+    for name, side in zip(("XMIN", "XMAX", "YMIN", "YMAX"), window, strict=True):
+        try:
+            sides.append(to_fmpq(side))
+        except CurveSpecError as exc:  # what the number reader says, on one line
+            raise WindowError(f"the window's {name}: {exc}", hint="") from None
+    xmin, xmax, ymin, ymax = sides
     if not (xmin < xmax and ymin < ymax):
         raise WindowError(f"empty window: need XMIN < XMAX and YMIN < YMAX, got {window}")
     return xmin, xmax, ymin, ymax
