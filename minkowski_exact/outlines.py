@@ -29,7 +29,7 @@ from fractions import Fraction
 from typing import Any
 
 from .errors import InputError, MissingExtraError
-from .rationals import exact_number
+from .rationals import MAX_DIGITS, exact_number
 
 __all__ = ["ConicPiece", "Contour", "Point", "arc_pieces", "glyph_outline", "svg_outline"]
 
@@ -173,15 +173,27 @@ def svg_outline(source: str, element_id: str | None = None) -> list[Contour | st
 
 
 def _walk(element, parent: Affine, own: Affine | None = None):
-    """Each element with the product of its and its ancestors' transforms (not what
-    metadata, definitions, titles, styles, hidden elements and other namespaces hold:
-    they draw nothing)."""
-    matrix = own if own is not None else _local(element, parent)
-    yield element, matrix
-    namespace, tag = _name(element)
-    if tag not in _UNDRAWN and namespace in ("", _SVG_NS) and element.get("display") != "none":
-        for child in element:
-            yield from _walk(child, matrix)
+    """Each element with the product of its and its ancestors' transforms, in document
+    order (not what metadata, definitions, titles, styles, hidden elements and other
+    namespaces hold: they draw nothing).
+
+    A stack instead of recursion: a file may nest groups deeper than Python's recursion
+    limit (5000 ``<g>`` raised RecursionError).
+
+    >>> import xml.etree.ElementTree as ET
+    >>> deep = ET.fromstring("<g>" * 5000 + "<path/>" + "</g>" * 5000)
+    >>> [_name(e)[1] for e, _ in _walk(deep, _IDENTITY)][-2:]
+    ['g', 'path']
+    """
+    stack = [(element, parent, own)]
+    while stack:
+        element, parent, own = stack.pop()
+        matrix = own if own is not None else _local(element, parent)
+        yield element, matrix
+        namespace, tag = _name(element)
+        if (tag not in _UNDRAWN and namespace in ("", _SVG_NS)
+                and element.get("display") != "none"):
+            stack.extend((child, matrix, None) for child in reversed(element))
 
 
 def _name(element) -> tuple[str, str]:
@@ -224,10 +236,25 @@ def _number(text: str) -> Fraction:
     return exact_number(value)
 
 
+_TRANSFORM = re.compile(r"([A-Za-z]+)\s*\(([^)]*)\)")
+#: A whole transform list: transforms separated by spaces or one comma.
+_TRANSFORM_LIST = re.compile(r"\s*(?:[A-Za-z]+\s*\([^)]*\)\s*(?:,\s*)?)*")
+
+
 def _transform(text: str) -> Affine:
-    """An SVG transform list, exactly."""
+    """An SVG transform list, exactly.
+
+    >>> [str(v) for v in _transform("translate(1, 2) scale(3)")]
+    ['3', '0', '0', '3', '1', '2']
+    >>> _transform("rotate 30")
+    Traceback (most recent call last):
+    ...
+    minkowski_exact.errors.InputError: cannot read the SVG transform 'rotate 30'
+    """
+    if not _TRANSFORM_LIST.fullmatch(text):  # text outside name(args) was dropped silently
+        raise InputError(f"cannot read the SVG transform {' '.join(text.split())[:40]!r}")
     matrix = _IDENTITY
-    for name, args in re.findall(r"([A-Za-z]+)\s*\(([^)]*)\)", text):
+    for name, args in _TRANSFORM.findall(text):
         values = [_number(v) for v in re.split(r"[\s,]+", args.strip()) if v]
         one = Fraction(1)
         zero = Fraction(0)
@@ -283,10 +310,22 @@ def _element_contours(tag: str, element, m: Affine) -> list[Contour | str]:
     rx = attribute("r") if tag == "circle" else attribute("rx")
     ry = rx if tag == "circle" else attribute("ry")
     a, b, c, d = m[:4]
-    x0, y0 = _apply(m, (cx, cy))
     # (cx + rx cos t, cy + ry sin t) through m: a closed rational curve, exactly
-    return [f"{x0} + ({a * rx})*cos(t) + ({c * ry})*sin(t), "
-            f"{y0} + ({b * rx})*cos(t) + ({d * ry})*sin(t)"]
+    x0, y0 = (_spelled(v) for v in _apply(m, (cx, cy)))
+    xc, xs, yc, ys = (_spelled(v) for v in (a * rx, c * ry, b * rx, d * ry))
+    return [f"{x0} + ({xc})*cos(t) + ({xs})*sin(t), {y0} + ({yc})*cos(t) + ({ys})*sin(t)"]
+
+
+def _spelled(q: Fraction) -> str:
+    """A rational as the text of a spec or a message; one too long for that is refused
+    (Python's str() of an integer stops at 4300 digits, and so does the spec's parser).
+
+    >>> _spelled(Fraction(-3, 4))
+    '-3/4'
+    """
+    if max(abs(q.numerator), q.denominator).bit_length() > MAX_DIGITS * 10 // 3:
+        raise InputError(f"a number of the SVG has more than {MAX_DIGITS} digits")
+    return str(q)
 
 
 def _rounded_rectangle(x: Fraction, y: Fraction, w: Fraction, h: Fraction, rx_text: str | None,
@@ -382,7 +421,7 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
     if rx == 0 or ry == 0:
         return [[start, end]]
     if rotation % 90 != 0:
-        raise InputError(f"the SVG arc's rotation {rotation}° is not a multiple of 90°: "
+        raise InputError(f"the SVG arc's rotation {_spelled(rotation)}° is not a multiple of 90°: "
                          "its ellipse is not exactly rational (use Bézier curves)")
     c, s = {0: (1, 0), 1: (0, 1), 2: (-1, 0), 3: (0, -1)}[int(rotation // 90) % 4]
 
@@ -396,13 +435,13 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
         root = _rational_sqrt(scale)
         if root is None:
             raise InputError("the SVG arc's radii are too small and their scaled value "
-                             f"sqrt({scale}) is irrational: draw it as Bézier curves")
+                             f"sqrt({_spelled(scale)}) is irrational: draw it as Bézier curves")
         rx, ry = rx * root, ry * root
     radicand = (rx**2 * ry**2 - rx**2 * y1**2 - ry**2 * x1**2) / (rx**2 * y1**2 + ry**2 * x1**2)
     root = _rational_sqrt(max(radicand, Fraction(0)))
     if root is None:
-        raise InputError(f"the SVG arc's centre is irrational (sqrt({radicand})): draw it "
-                         "as Bézier curves")
+        raise InputError(f"the SVG arc's centre is irrational (sqrt({_spelled(radicand)})): "
+                         "draw it as Bézier curves")
     if large_arc == sweep:
         root = -root
     cx, cy = root * rx * y1 / ry, -root * ry * x1 / rx

@@ -17,9 +17,12 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from hypothesis import event, given, settings
+from hypothesis import strategies as st
 
 from minkowski_exact import Curve, InputError, MinkowskiError, Shape, WindowError, offset
 from minkowski_exact.batch import read_jobs_file
+from minkowski_exact.cli import main
 from minkowski_exact.envelope import parse_window
 from minkowski_exact.jobs import JobError, read_jobs
 from minkowski_exact.rationals import MAX_DIGITS, MAX_EXPONENT, exact_number
@@ -163,3 +166,148 @@ def test_exact_number_refuses_with_one_short_line(text: object, message: str) ->
     assert time.perf_counter() - start < 1.0
     assert "\n" not in str(caught.value) and len(str(caught.value)) < 120
     assert caught.value.exit_code == 2 and caught.value.hint == ""
+
+
+# -- B. deep, huge and hostile SVG files ----------------------------------------------------
+
+
+def test_regression_deeply_nested_groups_were_a_recursion_error(tmp_path: Path) -> None:
+    """5,000 nested ``<g>`` gave ``internal error: RecursionError`` (exit 1): the tree is
+    walked with a stack, so the square inside is read, every translate applied."""
+    depth = 5000
+    svg = ('<svg xmlns="http://www.w3.org/2000/svg">' + '<g transform="translate(1, 0)">' * depth
+           + '<rect id="deep" width="1" height="2"/>' + "</g>" * depth + "</svg>")
+    start = time.perf_counter()
+    for element in (None, "deep"):
+        (square,) = Shape.from_svg(svg, element).contours
+        assert [p.point(0) for p in square.pieces] == [(depth, 0), (depth + 1, 0),
+                                                       (depth + 1, 2), (depth, 2)]
+    assert time.perf_counter() - start < FAST
+    (tmp_path / "deep.svg").write_text(svg)
+    assert main(["degree", "--svg", str(tmp_path / "deep.svg"), "cos(t)/4, sin(t)/4",
+                 f"{depth + 2}", "1"]) == 0
+
+
+#: Nine levels of ten entities each: 10⁹ "lol"s, 3 GB, if expanded.
+BILLION_LAUGHS = ('<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol0 "lol">'
+                  + "".join(f'<!ENTITY lol{k} "{f"&lol{k - 1};" * 10}">' for k in range(1, 10))
+                  + ']><svg xmlns="http://www.w3.org/2000/svg">'
+                  '<path id="&lol9;" d="M 0 0 h 1 v 1 z"/></svg>')
+
+
+@pytest.mark.parametrize(("svg", "message"), [
+    (BILLION_LAUGHS, "limit on input amplification factor"),  # expat refuses it, fast
+    ('<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY xxe SYSTEM "file:///etc/passwd">]>'
+     '<svg xmlns="http://www.w3.org/2000/svg"><path d="&xxe;"/></svg>', "external entity"),
+    ('<svg><g transform="rotate 30"><circle r="1"/></g></svg>', "cannot read the SVG transform"),
+    ('<svg><g transform="translate(1) skewX(30)"><circle r="1"/></g></svg>',
+     r"skewX\(30\) is not exact"),
+    ('<svg><circle r="1e5000"/></svg>', "more than 4000 digits"),
+    ("<svg>\n<circle r='1'\n", "cannot read the SVG"),
+])
+def test_hostile_svg_is_refused_on_one_line(svg: str, message: str) -> None:
+    """Entity expansion, external entities, transforms that were dropped silently (a
+    transform list is read whole now), a circle too large for the spec it becomes (was a
+    bare ValueError): a one-line InputError, fast."""
+    start = time.perf_counter()
+    with pytest.raises(InputError, match=message) as caught:
+        Shape.from_svg(svg)
+    assert time.perf_counter() - start < FAST
+    assert "\n" not in str(caught.value) and caught.value.hint == ""
+
+
+_GOOD_NUMBERS = st.one_of(
+    st.integers(-20, 20).map(str),
+    st.fractions(min_value=-20, max_value=20, max_denominator=16).map(
+        lambda q: f"{float(q):.3g}"),
+)
+#: Mostly numbers that read, so that shapes come out too; some that must be refused.
+_NUMBERS = st.one_of(
+    *[_GOOD_NUMBERS] * 12,
+    st.sampled_from(["1e99999999", "1e-99999999", "1e400", "-.5", "3.", ".", "-", "1e",
+                     "1.2.3", "nan", "inf", "1px", "2cm", "", "1e5000", "0"]),
+)
+_SEPARATORS = st.sampled_from([" ", ",", "  ", "\n", ""])
+
+
+@st.composite
+def _path_data(draw: st.DrawFn) -> str:
+    """Path data: random commands, each with a random count of random numbers."""
+    parts = []
+    for _ in range(draw(st.integers(0, 6))):
+        parts.append(draw(st.sampled_from("MmLlHhVvCcSsQqTtAaZzX")))
+        parts += [draw(_NUMBERS) + draw(_SEPARATORS) for _ in range(draw(st.integers(0, 7)))]
+    return draw(st.sampled_from(["M 0 0 ", "M1,1", "", "m-1 2"])) + " ".join(parts)
+
+
+_GOOD_TRANSFORMS = st.one_of(
+    st.lists(_GOOD_NUMBERS, min_size=6, max_size=6).map(lambda v: f"matrix({' '.join(v)})"),
+    st.lists(_GOOD_NUMBERS, min_size=1, max_size=2).map(lambda v: f"translate({', '.join(v)})"),
+    st.lists(_GOOD_NUMBERS, min_size=1, max_size=2).map(lambda v: f"scale({' '.join(v)})"),
+    st.sampled_from(["rotate(90)", "rotate(-180 1 2)", "rotate(270, 0.5, 0)"]),
+)
+_TRANSFORMS = st.lists(st.one_of(
+    *[_GOOD_TRANSFORMS] * 8, st.tuples(
+        st.sampled_from(["matrix", "translate", "scale", "rotate", "skewX", "foo"]),
+        st.lists(_NUMBERS, max_size=6)).map(lambda t: f"{t[0]}({' '.join(t[1])})"),
+    st.sampled_from(["rotate 90", ")", "translate(1", ","])),
+    max_size=3).map(" ".join)
+
+
+def _attributes(draw: st.DrawFn, names: list[str], needed: int = 0) -> str:
+    """Random values of the ``needed`` first names (missing one time in ten) and of a
+    random choice of the others."""
+    chosen = [name for name in names[:needed] if draw(st.integers(0, 9))]
+    chosen += draw(st.lists(st.sampled_from(names[needed:]), unique=True,
+                            max_size=len(names) - needed)) if names[needed:] else []
+    return "".join(f' {name}="{draw(_NUMBERS)}"' for name in chosen)
+
+
+@st.composite
+def _element(draw: st.DrawFn, depth: int = 0) -> str:
+    """One element: a drawn one with random attributes, or a group (of random nesting) of
+    such, with random transforms, display and ids."""
+    extra = ""
+    if draw(st.booleans()):
+        extra += f' transform="{draw(_TRANSFORMS)}"'
+    if draw(st.integers(0, 9)) == 0:
+        extra += ' display="none"'
+    extra += draw(st.sampled_from(["", ' id="a"', ' id="b"']))
+    kind = draw(st.sampled_from(["path", "rect", "circle", "ellipse", "polygon", "polyline",
+                                 "g", "svg", "defs", "text"] if depth < 4 else ["path"]))
+    if kind == "path":
+        return f'<path d="{draw(_path_data())}"{extra}/>'
+    if kind in ("polygon", "polyline"):
+        points = " ".join(draw(st.lists(_NUMBERS, min_size=3, max_size=8)))
+        return f'<{kind} points="{points}"{extra}/>'
+    if kind in ("rect", "circle", "ellipse"):
+        names = {"rect": ["width", "height", "x", "y", "rx", "ry"],
+                 "circle": ["r", "cx", "cy"], "ellipse": ["rx", "ry", "cx", "cy"]}[kind]
+        needed = {"rect": 2, "circle": 1, "ellipse": 2}[kind]
+        return f"<{kind}{_attributes(draw, names, needed)}{extra}/>"
+    if kind == "svg":
+        extra += _attributes(draw, ["x", "y"] + ["viewBox"] * draw(st.booleans()))
+    children = "".join(draw(st.lists(_element(depth + 1), max_size=3)))
+    return f"<{kind}{extra}>{children}</{kind}>"
+
+
+@settings(max_examples=4 * settings.default.max_examples, deadline=None)
+@given(st.lists(_element(), min_size=1, max_size=3), st.sampled_from([None, None, None, "a"]),
+       st.integers(0, 30))
+def test_random_svg_gives_a_shape_or_a_one_line_typed_error(elements: list[str],
+                                                            element_id: str | None,
+                                                            nesting: int) -> None:
+    """Random path data, attributes, transforms and nesting (plus some levels of plain
+    groups): Shape.from_svg returns a shape or raises one of the project's errors, exit 2
+    with a one-line message; never another exception."""
+    body = "<g>" * nesting + "".join(elements) + "</g>" * nesting
+    svg = f'<svg xmlns="http://www.w3.org/2000/svg">{body}</svg>'
+    try:
+        shape = Shape.from_svg(svg, element_id)
+    except MinkowskiError as exc:
+        event(f"{type(exc).__name__}: {str(exc)[:25]}")  # --hypothesis-show-statistics
+        assert exc.exit_code == 2, (type(exc).__name__, str(exc))
+        assert str(exc) and "\n" not in str(exc)
+    else:
+        event("a shape")
+        assert shape.contours
