@@ -35,6 +35,7 @@ from .envelope import CharacteristicPoint, Envelope, SweepWindow, Window, parse_
 from .errors import (
     TURN_HINT,
     CurveSpecError,
+    InputError,
     MinkowskiError,
     NonGenericError,
     OnEnvelopeError,
@@ -158,11 +159,11 @@ def offset_circle(d: object) -> Curve:
     >>> offset_circle("-1")
     Traceback (most recent call last):
     ...
-    minkowski_exact.errors.CurveSpecError: the offset distance must be positive, got -1
+    minkowski_exact.errors.InputError: the offset distance must be positive, got -1
     """
     radius = to_fmpq(d)
     if not radius > 0:
-        raise CurveSpecError(f"the offset distance must be positive, got {radius}")
+        raise InputError(f"the offset distance must be positive, got {radius}")
     return Curve.circle(radius)
 
 

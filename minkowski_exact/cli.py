@@ -36,7 +36,7 @@ from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offse
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
-from minkowski_exact.errors import CurveSpecError, MinkowskiError
+from minkowski_exact.errors import InputError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
@@ -152,13 +152,12 @@ def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
     ``--svg FILE[#ID]``) as A and one spec."""
     if args.glyph is None and args.svg is None:
         if args.b is None:
-            raise CurveSpecError("give two curves A and B (or --glyph/--svg and B)")
+            raise InputError("give two curves A and B (or --glyph/--svg and B)")
         return parse_curve(args.a), parse_curve(args.b)
     if args.glyph is not None and args.svg is not None:
-        raise CurveSpecError("give one of --glyph and --svg (the first operand)")
+        raise InputError("give one of --glyph and --svg (the first operand)")
     if args.b is not None:
-        raise CurveSpecError("with --glyph or --svg (the first operand) give only the "
-                             "curve B")
+        raise InputError("with --glyph or --svg (the first operand) give only the curve B")
     if args.svg is not None:
         path, _, element = args.svg.partition("#")
         return Shape.from_svg(path, element or None), parse_curve(args.a)
@@ -166,7 +165,7 @@ def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
     if args.glyph.endswith("::"):  # the colon's own glyph
         font, sep, char = args.glyph[:-2], ":", ":"
     if not sep or not font:
-        raise CurveSpecError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
+        raise InputError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
     return Shape.from_glyph(font, char), parse_curve(args.a)
 
 
@@ -248,7 +247,7 @@ def _cmd_graph(args: argparse.Namespace) -> int:
 def _cmd_plot(args: argparse.Namespace) -> int:
     """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]``."""
     if not args.out.lower().endswith((".png", ".svg")):
-        raise CurveSpecError("--out must name a .png or .svg file")
+        raise InputError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
     source = f"glyph {args.glyph}" if args.glyph else f"svg {args.svg}" if args.svg else None
     first = source or f"({args.a})"
@@ -262,7 +261,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 def _cmd_region(args: argparse.Namespace) -> int:
     """``region A B --out FILE.(svg|dxf|geojson) [--tol T] [--internal] [--filled]``."""
     if not args.out.lower().endswith((".svg", ".dxf", ".geojson")):
-        raise CurveSpecError("--out must name a .svg, .dxf or .geojson file")
+        raise InputError("--out must name a .svg, .dxf or .geojson file")
     analysis = _analysis(*_operands(args), args.window, args)
     path = analysis.write_region(args.out, args.tol, internal=args.internal)
     print(f"wrote {path}")
@@ -293,8 +292,8 @@ def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
     curves = 1 if args.glyph or args.svg else 2
     if len(args.operands) != curves + 2:
-        raise CurveSpecError(f"degree takes {'B' if curves == 1 else 'A B'} X Y, got "
-                             f"{len(args.operands)} values")
+        raise InputError(f"degree takes {'B' if curves == 1 else 'A B'} X Y, got "
+                         f"{len(args.operands)} values")
     *specs, args.x, args.y = args.operands
     args.a, args.b = (*specs, None) if curves == 1 else specs
     a, b = _operands(args)
@@ -356,7 +355,7 @@ def _cmd_example(args: argparse.Namespace) -> int:
     """``example NAME``: run one of the paper's examples and print its table."""
     ex = EXAMPLES.get(args.name)
     if ex is None:
-        raise CurveSpecError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
+        raise InputError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
     analysis = _analysis(*ex.curves(), ex.window, args)  # ex.a, ex.b without parsing
     if not args.json:
         print(f"{ex.title}\n  A = {ex.a}\n  B = {ex.b}")

@@ -889,12 +889,17 @@ class Shape:
         >>> Shape.from_outline([[[(0, 0), (1, 0)], [(1, 0), (0, 1)], [(0, 1), (0, 0)]]]).degree
         1
         """
-        return cls(tuple(
-            Curve.parse(contour) if isinstance(contour, str)
-            else PiecewiseCurve(tuple(
-                Curve.rational_bezier(piece.points, piece.weights)
-                if isinstance(piece, ConicPiece) else Curve.bezier(piece) for piece in contour))
-            for contour in outline))
+        try:
+            return cls(tuple(
+                Curve.parse(contour) if isinstance(contour, str)
+                else PiecewiseCurve(tuple(
+                    Curve.rational_bezier(piece.points, piece.weights)
+                    if isinstance(piece, ConicPiece) else Curve.bezier(piece)
+                    for piece in contour))
+                for contour in outline))
+        except CurveSpecError as exc:  # no spec was written: the spec syntax hint does not fit
+            exc.hint = ""
+            raise
 
     @classmethod
     def from_glyph(cls, font_path: str, char: str) -> Shape:

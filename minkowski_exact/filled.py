@@ -35,7 +35,7 @@ from .convolution import Convolution, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .degree import Degrees, Membership, degree_at
 from .envelope import Envelope
-from .errors import CurveSpecError, InternalConsistencyError, NonGenericError, UnsupportedError
+from .errors import InputError, InternalConsistencyError, NonGenericError, UnsupportedError
 
 __all__ = ["FILL_RULES", "FilledSum", "check_filled", "winding_number"]
 
@@ -107,18 +107,18 @@ def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str) ->
     >>> check_filled(Curve.circle(), Curve.circle(2), MinkowskiSum(), "winding")
     Traceback (most recent call last):
     ...
-    minkowski_exact.errors.CurveSpecError: the fill rule is one of nonzero, evenodd, got 'winding'
+    minkowski_exact.errors.InputError: the fill rule is one of nonzero, evenodd, got 'winding'
     """
     if not isinstance(convolution, MinkowskiSum):
         raise UnsupportedError("filled shapes are summed, not multiplied (Minkowski sums "
                                "only)")
     if rule not in FILL_RULES:
-        raise CurveSpecError(f"the fill rule is one of {', '.join(FILL_RULES)}, got {rule!r}")
+        raise InputError(f"the fill rule is one of {', '.join(FILL_RULES)}, got {rule!r}")
     for name, operand in (("first", a), ("second", b)):
         for k, contour in enumerate(contours(operand)):
             if not _is_closed(contour):
-                raise CurveSpecError(f"contour {k + 1} of the {name} shape is open: a filled "
-                                     "shape is bounded by closed contours")
+                raise InputError(f"contour {k + 1} of the {name} shape is open: a filled "
+                                 "shape is bounded by closed contours")
 
 
 def _is_closed(contour: Curve | PiecewiseCurve) -> bool:

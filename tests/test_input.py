@@ -311,3 +311,51 @@ def test_random_svg_gives_a_shape_or_a_one_line_typed_error(elements: list[str],
     else:
         event("a shape")
         assert shape.contours
+
+
+# -- C. the curve-syntax hint only where a curve's syntax is the matter --------------------
+
+_CURVE_HINT = "hint: a curve is"
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["points", "--svg", "{bad_svg}", "cos(t)/4, sin(t)/4"], "error: cannot read the SVG"),
+    (["points", "--svg", "{unsupported_svg}", "cos(t)/4, sin(t)/4"],
+     "error: the SVG element <text> is not supported"),
+    (["points", "--svg", "{point_svg}", "cos(t)/4, sin(t)/4"],
+     "error: the curve is a single point"),
+    (["region", CIRCLE, HALF_CIRCLE, "--out", "x.txt"],
+     "error: --out must name a .svg, .dxf or .geojson file"),
+    (["plot", CIRCLE, HALF_CIRCLE, "--out", "x.pdf"], "error: --out must name a .png or .svg"),
+    (["example", "moon"], "error: unknown example 'moon'; known: star, circles"),
+    (["degree", CIRCLE, HALF_CIRCLE, "1/2"], "error: degree takes A B X Y, got 3 values"),
+    (["points", CIRCLE], "error: give two curves A and B"),
+    (["offset", CIRCLE, "-1"], "error: the offset distance must be positive, got -1"),
+])
+def test_errors_that_are_not_about_a_curves_syntax_have_no_curve_hint(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str],
+        message: str) -> None:
+    """A bad SVG file (unreadable, an unsupported element, a degenerate path), an unknown
+    --out extension or example name, a wrong count of operands: one line, the message,
+    no hint about how to write "X(t), Y(t)" (every error printed it)."""
+    files = {"bad_svg": "<svg><circle r='1'", "unsupported_svg": "<svg><text>x</text></svg>",
+             "point_svg": '<svg><path d="M 1 1 C 1 1 1 1 1 1 Z"/></svg>'}
+    for name, text in files.items():
+        (tmp_path / f"{name}.svg").write_text(text)
+    argv = [a.format(**{name: str(tmp_path / f"{name}.svg") for name in files}) for a in argv]
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.splitlines() == [captured.err.strip()]  # one line
+    assert captured.err.startswith(message)
+    assert _CURVE_HINT not in captured.err
+
+
+@pytest.mark.parametrize("spec", ["x, y", "t, t +", "sin(t**2), t", f"{HUGE}*t +, t"])
+def test_a_curve_syntax_error_keeps_its_hint(capsys: pytest.CaptureFixture[str],
+                                             spec: str) -> None:
+    """A spec that cannot be read is still told how a curve is written."""
+    assert main(["points", spec, CIRCLE]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and err[0].startswith("error: ")
+    assert err[1].startswith(_CURVE_HINT) and "sin/cos of integer multiples" in err[1]
