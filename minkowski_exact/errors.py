@@ -141,4 +141,4 @@ class TimeLimitError(ComplexityLimitError):
 class MissingExtraError(MinkowskiError):
     """An optional dependency (extra) is not installed."""
 
-    hint = "pip install 'minkowski_exact[geo,plot,fonts,dxf]'"
+    hint = "pip install 'minkowski_exact[all]' (every extra), or the extra named above"

@@ -74,7 +74,11 @@ def glyph_outline(font_path: str, char: str) -> list[Contour]:
     if not (isinstance(em, int) and em > 0):  # a broken head table: nothing to scale by
         raise InputError(f"cannot read the font {font_path}: its units per em are {em!r}")
     pen = DecomposingRecordingPen(glyph_set)
-    glyph_set[name].draw(pen)
+    try:
+        glyph_set[name].draw(pen)  # the glyph's own tables are decoded only here
+    except Exception as exc:  # a broken glyph: fontTools' own checks (struct, assert, ...)
+        raise InputError(f"cannot read the glyph of {char!r} in {font_path}: "
+                         f"{type(exc).__name__}: {exc}") from None
 
     def point(p: tuple[float, float]) -> Point:
         return exact_number(p[0]) / em, exact_number(p[1]) / em

@@ -17,6 +17,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from flint import fmpq
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
@@ -359,3 +360,34 @@ def test_a_curve_syntax_error_keeps_its_hint(capsys: pytest.CaptureFixture[str],
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 2 and err[0].startswith("error: ")
     assert err[1].startswith(_CURVE_HINT) and "sin/cos of integer multiples" in err[1]
+
+
+def test_font_with_zero_units_per_em_is_refused(tmp_path: Path) -> None:
+    """A font whose head table says 0 units per em: a one-line InputError (dividing by it
+    was a bare ZeroDivisionError); its glyph's coordinates go through the number reader."""
+    from fontTools.fontBuilder import FontBuilder
+    from fontTools.pens.ttGlyphPen import TTGlyphPen
+
+    pen = TTGlyphPen(None)
+    pen.moveTo((0, 0))
+    pen.lineTo((0, 500))
+    pen.lineTo((500, 0))
+    pen.closePath()
+    builder = FontBuilder(1000, isTTF=True)
+    builder.setupGlyphOrder([".notdef", "a"])
+    builder.setupCharacterMap({ord("a"): "a"})
+    builder.setupGlyf({".notdef": TTGlyphPen(None).glyph(), "a": pen.glyph()})
+    builder.setupHorizontalMetrics({".notdef": (1000, 0), "a": (1000, 0)})
+    builder.setupHorizontalHeader(ascent=1000, descent=0)
+    builder.setupNameTable({"familyName": "Test", "styleName": "Regular"})
+    builder.setupOS2()
+    builder.setupPost()
+    good, broken = tmp_path / "good.ttf", tmp_path / "broken.ttf"
+    builder.save(str(good))
+    (triangle,) = Shape.from_glyph(str(good), "a").contours
+    assert [p.point(0) for p in triangle.pieces] == [(0, 0), (0, fmpq(1, 2)), (fmpq(1, 2), 0)]
+    builder.font["head"].unitsPerEm = 0
+    builder.save(str(broken))
+    with pytest.raises(InputError, match=r"its units per em are 0$") as caught:
+        Shape.from_glyph(str(broken), "a")
+    assert caught.value.hint == ""
