@@ -12,12 +12,14 @@
   boundary split of §7 step 3) and :func:`check_euler` (Euler's formula for the sweep's
   embedding).
 * :func:`fixed_examples`: hypothesis settings for the tests that fix their own examples.
+* :func:`one_glyph_font`: a TrueType font of one glyph, made with fontTools' FontBuilder.
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from fractions import Fraction
+from typing import Any
 
 import networkx as nx
 import sympy
@@ -210,3 +212,21 @@ def fixed_examples(max_examples: int) -> settings:
         database=None,
         suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
     )
+
+
+def one_glyph_font(glyph: Any) -> Any:
+    """A TrueType font (em 1000) whose character 'a' is ``glyph`` (a fontTools
+    ``TTGlyphPen(None).glyph()``): the FontBuilder, to change or ``save(path)``."""
+    from fontTools.fontBuilder import FontBuilder
+    from fontTools.pens.ttGlyphPen import TTGlyphPen
+
+    builder = FontBuilder(1000, isTTF=True)
+    builder.setupGlyphOrder([".notdef", "a"])
+    builder.setupCharacterMap({ord("a"): "a"})
+    builder.setupGlyf({".notdef": TTGlyphPen(None).glyph(), "a": glyph})
+    builder.setupHorizontalMetrics({".notdef": (1000, 0), "a": (1000, 0)})
+    builder.setupHorizontalHeader(ascent=1000, descent=0)
+    builder.setupNameTable({"familyName": "Test", "styleName": "Regular"})
+    builder.setupOS2()
+    builder.setupPost()
+    return builder

@@ -31,6 +31,7 @@ from minkowski_exact import (
     minkowski_sum,
 )
 from minkowski_exact.cli import main
+from tests.cases import one_glyph_font
 
 HOLE = [((400, 500), (400, 400), (500, 400)), ((500, 400), (600, 400), (600, 500)),
         ((600, 500), (600, 600), (500, 600)), ((500, 600), (400, 600), (400, 500))]
@@ -38,7 +39,6 @@ HOLE = [((400, 500), (400, 400), (500, 400)), ((500, 400), (600, 400), (600, 500
 
 @pytest.fixture(scope="module")
 def font(tmp_path_factory) -> str:
-    from fontTools.fontBuilder import FontBuilder
     from fontTools.pens.ttGlyphPen import TTGlyphPen
 
     pen = TTGlyphPen(None)
@@ -50,17 +50,8 @@ def font(tmp_path_factory) -> str:
     for _, off, on in HOLE:
         pen.qCurveTo(off, on)
     pen.closePath()
-    builder = FontBuilder(1000, isTTF=True)
-    builder.setupGlyphOrder([".notdef", "a"])
-    builder.setupCharacterMap({ord("a"): "a"})
-    builder.setupGlyf({".notdef": TTGlyphPen(None).glyph(), "a": pen.glyph()})
-    builder.setupHorizontalMetrics({".notdef": (1000, 0), "a": (1000, 0)})
-    builder.setupHorizontalHeader(ascent=1000, descent=0)
-    builder.setupNameTable({"familyName": "Test", "styleName": "Regular"})
-    builder.setupOS2()
-    builder.setupPost()
     path = tmp_path_factory.mktemp("font") / "test.ttf"
-    builder.save(str(path))
+    one_glyph_font(pen.glyph()).save(str(path))
     return str(path)
 
 

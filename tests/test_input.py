@@ -27,7 +27,7 @@ from minkowski_exact.cli import main
 from minkowski_exact.envelope import parse_window
 from minkowski_exact.jobs import JobError, read_jobs
 from minkowski_exact.rationals import MAX_DIGITS, MAX_EXPONENT, exact_number
-from tests.cases import CIRCLE, HALF_CIRCLE, STAR_A, STAR_B
+from tests.cases import CIRCLE, HALF_CIRCLE, STAR_A, STAR_B, one_glyph_font
 
 #: Seconds a refusal may take, start-up of the interpreter included (the hangs ran 30-60 s).
 FAST = 5.0
@@ -365,7 +365,6 @@ def test_a_curve_syntax_error_keeps_its_hint(capsys: pytest.CaptureFixture[str],
 def test_font_with_zero_units_per_em_is_refused(tmp_path: Path) -> None:
     """A font whose head table says 0 units per em: a one-line InputError (dividing by it
     was a bare ZeroDivisionError); its glyph's coordinates go through the number reader."""
-    from fontTools.fontBuilder import FontBuilder
     from fontTools.pens.ttGlyphPen import TTGlyphPen
 
     pen = TTGlyphPen(None)
@@ -373,15 +372,7 @@ def test_font_with_zero_units_per_em_is_refused(tmp_path: Path) -> None:
     pen.lineTo((0, 500))
     pen.lineTo((500, 0))
     pen.closePath()
-    builder = FontBuilder(1000, isTTF=True)
-    builder.setupGlyphOrder([".notdef", "a"])
-    builder.setupCharacterMap({ord("a"): "a"})
-    builder.setupGlyf({".notdef": TTGlyphPen(None).glyph(), "a": pen.glyph()})
-    builder.setupHorizontalMetrics({".notdef": (1000, 0), "a": (1000, 0)})
-    builder.setupHorizontalHeader(ascent=1000, descent=0)
-    builder.setupNameTable({"familyName": "Test", "styleName": "Regular"})
-    builder.setupOS2()
-    builder.setupPost()
+    builder = one_glyph_font(pen.glyph())
     good, broken = tmp_path / "good.ttf", tmp_path / "broken.ttf"
     builder.save(str(good))
     (triangle,) = Shape.from_glyph(str(good), "a").contours
