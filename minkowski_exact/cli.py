@@ -41,7 +41,7 @@ from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
-from minkowski_exact.serialize import points_document, side_name
+from minkowski_exact.serialize import MAX_PRINTED_DIGITS, points_document, side_name
 
 # SymPy (about half a second to import) and rich are imported by the commands that use
 # them, so that start-up stays short: `example star` needs rich but not SymPy, `--help`
@@ -425,7 +425,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                       help="rectangle with rational corners")
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
-    plot.add_argument("--tol", type=float, default=None,
+    plot.add_argument("--tol", type=_positive_number("the tolerance"), default=None,
                       help="approximation tolerance (default: 1e-4 of the window diagonal)")
 
     region = _add_pair_command(
@@ -441,7 +441,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="rectangle with rational corners")
     region.add_argument("--internal", action="store_true",
                         help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    region.add_argument("--tol", type=float, default=1e-6,
+    region.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
                         help="approximation tolerance of the boundary (default 1e-6)")
 
     off = sub.add_parser(
@@ -532,32 +532,44 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     return p
 
 
-def _positive_seconds(text: str) -> float:
-    """``--timeout``: a positive, finite number of seconds.
+def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:
+    """An argparse type: a positive, finite float (``--timeout``, ``--tol``); ``what`` and
+    ``unit`` name it in the messages (a NaN, an infinity or 0 reached the computation).
 
-    >>> _positive_seconds("0.5")
+    >>> _positive_number("the time limit", "number of seconds")("0.5")
     0.5
     """
-    try:
-        seconds = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number of seconds: {text.strip()!r}") from None
-    if not (math.isfinite(seconds) and seconds > 0):
-        raise argparse.ArgumentTypeError(
-            f"the time limit must be a positive number of seconds, not {text.strip()!r}")
-    return seconds
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a {unit}: {text.strip()!r}") from None
+        if not (math.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(
+                f"{what} must be a positive {unit}, not {text.strip()!r}")
+        return value
+
+    return parse
 
 
-def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
-    """An argparse type: an integer >= ``minimum``."""
+def _integer_at_least(minimum: int, what: str,
+                      maximum: int | None = None) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum`` (and <= ``maximum`` if given).
+
+    >>> _integer_at_least(0, "the digits", 1000)("12")
+    12
+    """
 
     def parse(text: str) -> int:
         try:
             value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"not an integer: {text.strip()!r}") from None
+        except ValueError:  # also past Python's 4300 digits: not an integer we read
+            raise argparse.ArgumentTypeError(f"not an integer: {text.strip()[:40]!r}") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"{what} must be at least {minimum}, not {value}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"{what} must be at most {maximum}, not {value}")
         return value
 
     return parse
@@ -565,7 +577,8 @@ def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
 
 def _add_limit_options(p: argparse.ArgumentParser, *, default: object) -> None:
     """--timeout, --prec-cap and --max-degree (global, and again on each computing command)."""
-    p.add_argument("--timeout", type=_positive_seconds, default=default, metavar="SECONDS",
+    p.add_argument("--timeout", type=_positive_number("the time limit", "number of seconds"),
+                   default=default, metavar="SECONDS",
                    help="stop with an error (exit 2) once the computation has run this long "
                    "(checked between exact steps; default: no limit)")
     p.add_argument("--prec-cap", type=_integer_at_least(MIN_PREC_CAP, "the precision cap"),
@@ -586,8 +599,9 @@ def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
                        "two closed curves)")
     p.add_argument("--json", action="store_true",
                    help="print the JSON documented in docs/design.md")
-    p.add_argument("--digits", type=int, default=12,
-                   help="width of the printed enclosures: 10^-DIGITS (default 12)")
+    p.add_argument("--digits", type=_integer_at_least(0, "the digits", MAX_PRINTED_DIGITS),
+                   default=12, help="width of the printed enclosures: 10^-DIGITS (default 12, "
+                   f"at most {MAX_PRINTED_DIGITS})")
 
 
 def _run(handler: Handler, args: argparse.Namespace) -> int:

@@ -47,7 +47,7 @@ from .envelope import parse_window
 from .errors import CurveSpecError, InputError, MinkowskiError
 from .limits import time_limit
 from .rationals import exact_number
-from .serialize import points_document
+from .serialize import MAX_PRINTED_DIGITS, points_document
 
 __all__ = ["COMPUTE", "OPS", "Job", "JobError", "read_jobs", "run_job"]
 
@@ -122,7 +122,7 @@ class Job:
             "timeout": _number(obj, "timeout", where, None, positive=True),
             "prec_cap": _integer(obj, "prec_cap", where, 64),
             "max_degree": _integer(obj, "max_degree", where, 1),
-            "digits": _integer(obj, "digits", where, 1) or 12,
+            "digits": _integer(obj, "digits", where, 1, MAX_PRINTED_DIGITS) or 12,
         }
         job_id = obj.get("id")
         if job_id is None:
@@ -286,10 +286,13 @@ def _number(obj: dict, name: str, where: str, default: float | None, *,
     return float(value)
 
 
-def _integer(obj: dict, name: str, where: str, minimum: int) -> int | None:
+def _integer(obj: dict, name: str, where: str, minimum: int,
+             maximum: int | None = None) -> int | None:
     value = obj.get(name)
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
         raise JobError(f"{where}: '{name}' must be an integer >= {minimum}")
+    if maximum is not None and value > maximum:
+        raise JobError(f"{where}: '{name}' must be an integer <= {maximum}")
     return value

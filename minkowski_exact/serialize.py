@@ -31,8 +31,12 @@ from .envelope import CharacteristicPoint, Preimage, Window, distinct_pairs
 from .frame import IDENTITY, Rotation
 from .sweep import Vertex
 
-__all__ = ["ball_strings", "faces_document", "graph_document", "offset_document",
-           "pairs_json", "point_json", "points_document", "side_name"]
+__all__ = ["MAX_PRINTED_DIGITS", "ball_strings", "faces_document", "graph_document",
+           "offset_document", "pairs_json", "point_json", "points_document", "side_name"]
+
+#: The most decimals of a printed enclosure (``--digits``, a job's ``digits``): more would
+#: pass Python's 4300-digit limit on str(int) (10**8 of them ran for minutes).
+MAX_PRINTED_DIGITS = 1000
 
 
 def ball_strings(b: arb, digits: int) -> tuple[str, str]:

@@ -382,3 +382,34 @@ def test_font_with_zero_units_per_em_is_refused(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"its units per em are 0$") as caught:
         Shape.from_glyph(str(broken), "a")
     assert caught.value.hint == ""
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["region", CIRCLE, HALF_CIRCLE, "--out", "r.svg", "--tol", "nan"],
+     "argument --tol: the tolerance must be a positive number, not 'nan'"),
+    (["region", CIRCLE, HALF_CIRCLE, "--out", "r.svg", "--tol", HUGE],
+     f"argument --tol: the tolerance must be a positive number, not '{HUGE}'"),
+    (["plot", CIRCLE, HALF_CIRCLE, "--out", "p.png", "--tol", "0"],
+     "argument --tol: the tolerance must be a positive number, not '0'"),
+    (["example", "circles", "--digits", "-5"], "argument --digits: the digits must be at least 0"),
+    (["example", "circles", "--digits", "100000000"],
+     "argument --digits: the digits must be at most 1000, not 100000000"),
+    (["example", "circles", "--digits", "9" * 5000], "argument --digits: not an integer: '999"),
+])
+def test_regression_float_and_integer_options_reached_the_computation(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str],
+        message: str) -> None:
+    """--tol nan, inf, 0 or -1 was ``internal error: ValueError`` (exit 1), --digits -5 too,
+    --digits 100000000 ran for minutes and 10000 passed Python's digit limit: usage errors
+    (exit 2) now, before anything is computed."""
+    start = time.perf_counter()
+    assert main([a.replace("r.svg", str(tmp_path / "r.svg")) for a in argv]) == 2
+    assert time.perf_counter() - start < FAST
+    err = capsys.readouterr().err
+    assert message in err.splitlines()[-1] and "Traceback" not in err
+    assert not (tmp_path / "r.svg").exists()
+
+
+def test_job_digits_above_the_limit_are_refused() -> None:
+    with pytest.raises(JobError, match=r"^jobs:1: 'digits' must be an integer <= 1000$"):
+        read_jobs([json.dumps({"a": CIRCLE, "b": HALF_CIRCLE, "digits": 100_000_000})])
