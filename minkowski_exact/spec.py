@@ -44,11 +44,13 @@ from flint import arb, ctx, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly
 
 from minkowski_exact.algebra.precision import precision_ladder
 from minkowski_exact.errors import CurveSpecError
-from minkowski_exact.rationals import exact_number
+from minkowski_exact.rationals import MAX_DIGITS, exact_number
 
 __all__ = ["ParsedSpec", "PiMultiple", "parse_coordinates", "parse_spec", "split_top_level"]
 
 _ALLOWED = re.compile(r"[\w\s+\-*/^().,\[\];]*")
+#: More digits in a row than the number reader takes.
+_LONG_NUMERAL = re.compile(rf"[0-9]{{{MAX_DIGITS + 1},}}")
 _RANGE = re.compile(r"\s*([A-Za-z_]\w*)\s+in\s*\[(.*)\]\s*")
 #: Names with a meaning: never a parameter (SymPy's names, as the SymPy reader had them).
 _RESERVED = frozenset({"pi", "E", "I", "sin", "cos", "tan", "sqrt", "exp", "log",
@@ -240,6 +242,9 @@ def _parse_tree(text: str, what: str) -> ast.expr:
     """The syntax tree of one expression (``^`` is ``**``, as in SymPy's reader)."""
     if not text.strip():
         raise CurveSpecError(f'empty {what}: expected "X(t), Y(t)"')
+    numeral = _LONG_NUMERAL.search(text)
+    if numeral:  # refused by the number reader, like a long decimal (Python's parser stops
+        exact_number(numeral.group())  # at 4300 digits with a message quoting all of them)
     try:
         tree = ast.parse(text.strip().replace("^", "**"), mode="eval").body
     except (SyntaxError, ValueError, MemoryError, RecursionError) as exc:

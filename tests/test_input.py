@@ -109,8 +109,18 @@ def test_regression_long_decimal_in_a_spec_was_an_internal_error() -> None:
     """A decimal of 5000 digits in a spec was ``internal error: ValueError`` (Python's
     4300-digit limit on int(str)): now refused by its length, the message cut short."""
     digits = "0." + "1" * 5000
-    with pytest.raises(InputError, match=f"has 5001 digits, more than {MAX_DIGITS}$") as caught:
+    with pytest.raises(InputError, match=f"has 5000 digits, more than {MAX_DIGITS}$") as caught:
         Curve.parse(f"{digits}*t, t")
+    assert len(str(caught.value)) < 120
+
+
+@pytest.mark.parametrize("spec", ["1" * 5000 + "*t, t", "t, t; t in [0, " + "7" * 4100 + "]"])
+def test_regression_long_integer_in_a_spec_quoted_all_its_digits(spec: str) -> None:
+    """An integer of 5000 digits was "cannot parse '111…(all 5000)…*t, t' as an
+    expression" (Python's parser stops at 4300 digits); one of 4100 was read. Both now
+    get the number reader's short message, as a decimal does."""
+    with pytest.raises(InputError, match=r"digits, more than 4000$") as caught:
+        Curve.parse(spec)
     assert len(str(caught.value)) < 120
 
 
