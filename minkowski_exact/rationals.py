@@ -88,7 +88,9 @@ def _decimal(text: str, whole: str) -> Fraction:
     # the exponent's significant digits are counted first: int() of them must stay cheap
     significant = exponent_text.lstrip("+-").lstrip("0") or "0"
     if len(significant) > len(str(MAX_EXPONENT)) or int(significant) > MAX_EXPONENT:
-        raise InputError(f"the exponent of {_quote(text)} is above {MAX_EXPONENT}")
+        bound = f"below -{MAX_EXPONENT}" if exponent_text.startswith("-") else \
+            f"above {MAX_EXPONENT}"
+        raise InputError(f"the exponent of {_quote(text)} is {bound}")
     if len(whole_part) + len(fraction) > MAX_DIGITS:
         raise InputError(f"the number {_quote(text)} has {len(whole_part) + len(fraction)} "
                          f"digits, more than {MAX_DIGITS}")

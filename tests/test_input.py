@@ -157,7 +157,7 @@ def test_exact_number_reads_the_rational_it_spells(text: object, value: Fraction
 
 @pytest.mark.parametrize(("text", "message"), [
     (f"1e{MAX_EXPONENT + 1}", f"the exponent of 1e{MAX_EXPONENT + 1} is above {MAX_EXPONENT}"),
-    (f"1e-{MAX_EXPONENT + 1}", "is above"),
+    (f"1e-{MAX_EXPONENT + 1}", f"^the exponent of 1e-{MAX_EXPONENT + 1} is below -{MAX_EXPONENT}$"),
     ("1e" + "9" * 10_000, r"^the exponent of 1e9{38}\.\.\. \(10002 characters\) is above"),
     ("1/1e99999999", HUGE_MESSAGE),
     ("1" * (MAX_DIGITS + 1), f"has {MAX_DIGITS + 1} digits, more than {MAX_DIGITS}"),
