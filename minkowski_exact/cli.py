@@ -37,12 +37,12 @@ from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offse
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
-from minkowski_exact.errors import CurveSpecError, MinkowskiError
+from minkowski_exact.errors import InputError, MinkowskiError
 from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
-from minkowski_exact.serialize import points_document, side_name
+from minkowski_exact.serialize import MAX_PRINTED_DIGITS, points_document, side_name
 
 # SymPy (about half a second to import) and rich are imported by the commands that use
 # them, so that start-up stays short: `example star` needs rich but not SymPy, `--help`
@@ -153,13 +153,12 @@ def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
     ``--svg FILE[#ID]``) as A and one spec."""
     if args.glyph is None and args.svg is None:
         if args.b is None:
-            raise CurveSpecError("give two curves A and B (or --glyph/--svg and B)")
+            raise InputError("give two curves A and B (or --glyph/--svg and B)")
         return parse_curve(args.a), parse_curve(args.b)
     if args.glyph is not None and args.svg is not None:
-        raise CurveSpecError("give one of --glyph and --svg (the first operand)")
+        raise InputError("give one of --glyph and --svg (the first operand)")
     if args.b is not None:
-        raise CurveSpecError("with --glyph or --svg (the first operand) give only the "
-                             "curve B")
+        raise InputError("with --glyph or --svg (the first operand) give only the curve B")
     if args.svg is not None:
         path, _, element = args.svg.partition("#")
         return Shape.from_svg(path, element or None), parse_curve(args.a)
@@ -167,7 +166,7 @@ def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
     if args.glyph.endswith("::"):  # the colon's own glyph
         font, sep, char = args.glyph[:-2], ":", ":"
     if not sep or not font:
-        raise CurveSpecError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
+        raise InputError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
     return Shape.from_glyph(font, char), parse_curve(args.a)
 
 
@@ -250,7 +249,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]
     [--points | --no-points]``."""
     if not args.out.lower().endswith((".png", ".svg")):
-        raise CurveSpecError("--out must name a .png or .svg file")
+        raise InputError("--out must name a .png or .svg file")
     analysis = _analysis(*_operands(args), args.window, args)
     # the file's name, not its directories: the title stays one short line
     source = (f"glyph {os.path.basename(args.glyph)}" if args.glyph
@@ -267,7 +266,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 def _cmd_region(args: argparse.Namespace) -> int:
     """``region A B --out FILE.(svg|dxf|geojson) [--tol T] [--internal] [--filled]``."""
     if not args.out.lower().endswith((".svg", ".dxf", ".geojson")):
-        raise CurveSpecError("--out must name a .svg, .dxf or .geojson file")
+        raise InputError("--out must name a .svg, .dxf or .geojson file")
     analysis = _analysis(*_operands(args), args.window, args)
     path = analysis.write_region(args.out, args.tol, internal=args.internal)
     print(f"wrote {path}")
@@ -298,8 +297,8 @@ def _cmd_degree(args: argparse.Namespace) -> int:
     """``degree A B X Y [--json]``: the covering degree at a rational point (exit 3 on Γ)."""
     curves = 1 if args.glyph or args.svg else 2
     if len(args.operands) != curves + 2:
-        raise CurveSpecError(f"degree takes {'B' if curves == 1 else 'A B'} X Y, got "
-                             f"{len(args.operands)} values")
+        raise InputError(f"degree takes {'B' if curves == 1 else 'A B'} X Y, got "
+                         f"{len(args.operands)} values")
     *specs, args.x, args.y = args.operands
     args.a, args.b = (*specs, None) if curves == 1 else specs
     a, b = _operands(args)
@@ -319,8 +318,9 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
     from rich.table import Table
 
-    from minkowski_exact.batch import run_batch
+    from minkowski_exact.batch import read_jobs_file, run_batch
 
+    read_jobs_file(args.jobs)  # a bad line: its one-line error, before any progress bar
     failed = [0]
     with Progress(TextColumn("{task.description}"), BarColumn(),
                   TextColumn("{task.completed}/{task.total}"), TimeRemainingColumn(),
@@ -360,7 +360,7 @@ def _cmd_example(args: argparse.Namespace) -> int:
     """``example NAME``: run one of the paper's examples and print its table."""
     ex = EXAMPLES.get(args.name)
     if ex is None:
-        raise CurveSpecError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
+        raise InputError(f"unknown example {args.name!r}; known: {', '.join(EXAMPLES)}")
     analysis = _analysis(*ex.curves(), ex.window, args)  # ex.a, ex.b without parsing
     if not args.json:
         print(f"{ex.title}\n  A = {ex.a}\n  B = {ex.b}")
@@ -431,7 +431,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                       help="rectangle with rational corners")
     plot.add_argument("--internal", action="store_true", help="draw the internal arcs too")
-    plot.add_argument("--tol", type=_positive("the tolerance"), default=None,
+    plot.add_argument("--tol", type=_positive_number("the tolerance"), default=None,
                       help="approximation tolerance (default: a quarter of a pixel of the "
                       "picture, which frames the shape drawn)")
     plot.add_argument("--points", action=argparse.BooleanOptionalAction, default=None,
@@ -451,7 +451,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="rectangle with rational corners")
     region.add_argument("--internal", action="store_true",
                         help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    region.add_argument("--tol", type=_positive("the tolerance"), default=1e-6,
+    region.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
                         help="approximation tolerance of the boundary (default 1e-6)")
 
     off = sub.add_parser(
@@ -542,42 +542,44 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
     return p
 
 
-def _positive(what: str, unit: str = "") -> Callable[[str], float]:
-    """An argparse type: a positive, finite number (``what`` names it in the errors, in
-    ``unit`` if given).
+def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:
+    """An argparse type: a positive, finite float (``--timeout``, ``--tol``); ``what`` and
+    ``unit`` name it in the messages (a NaN, an infinity or 0 reached the computation).
 
-    >>> _positive("the time limit", "seconds")("0.5")
+    >>> _positive_number("the time limit", "number of seconds")("0.5")
     0.5
     """
-    of = f" of {unit}" if unit else ""
 
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"not a number{of}: {text.strip()!r}") from None
+            raise argparse.ArgumentTypeError(f"not a {unit}: {text.strip()!r}") from None
         if not (math.isfinite(value) and value > 0):
             raise argparse.ArgumentTypeError(
-                f"{what} must be a positive number{of}, not {text.strip()!r}")
+                f"{what} must be a positive {unit}, not {text.strip()!r}")
         return value
 
     return parse
 
 
-#: ``--timeout``: a positive, finite number of seconds.
-_positive_seconds = _positive("the time limit", "seconds")
+def _integer_at_least(minimum: int, what: str,
+                      maximum: int | None = None) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``minimum`` (and <= ``maximum`` if given).
 
-
-def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
-    """An argparse type: an integer >= ``minimum``."""
+    >>> _integer_at_least(0, "the digits", 1000)("12")
+    12
+    """
 
     def parse(text: str) -> int:
         try:
             value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"not an integer: {text.strip()!r}") from None
+        except ValueError:  # also past Python's 4300 digits: not an integer we read
+            raise argparse.ArgumentTypeError(f"not an integer: {text.strip()[:40]!r}") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"{what} must be at least {minimum}, not {value}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"{what} must be at most {maximum}, not {value}")
         return value
 
     return parse
@@ -585,7 +587,8 @@ def _integer_at_least(minimum: int, what: str) -> Callable[[str], int]:
 
 def _add_limit_options(p: argparse.ArgumentParser, *, default: object) -> None:
     """--timeout, --prec-cap and --max-degree (global, and again on each computing command)."""
-    p.add_argument("--timeout", type=_positive_seconds, default=default, metavar="SECONDS",
+    p.add_argument("--timeout", type=_positive_number("the time limit", "number of seconds"),
+                   default=default, metavar="SECONDS",
                    help="stop with an error (exit 2) once the computation has run this long "
                    "(checked between exact steps; default: no limit)")
     p.add_argument("--prec-cap", type=_integer_at_least(MIN_PREC_CAP, "the precision cap"),
@@ -606,8 +609,9 @@ def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
                        "two closed curves)")
     p.add_argument("--json", action="store_true",
                    help="print the JSON documented in docs/design.md")
-    p.add_argument("--digits", type=int, default=12,
-                   help="width of the printed enclosures: 10^-DIGITS (default 12)")
+    p.add_argument("--digits", type=_integer_at_least(0, "the digits", MAX_PRINTED_DIGITS),
+                   default=12, help="width of the printed enclosures: 10^-DIGITS (default 12, "
+                   f"at most {MAX_PRINTED_DIGITS})")
 
 
 def _run(handler: Handler, args: argparse.Namespace) -> int:
