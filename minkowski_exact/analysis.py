@@ -398,10 +398,12 @@ class MinkowskiSumAnalysis:
         x, y = (to_fmpq(c) for c in point)
         if self.frame.is_identity:
             return test((x, y))
+        turned = self.frame.turn_point((x, y))
         try:
-            return test(self.frame.turn_point((x, y)))
+            return test(turned)
         except OnEnvelopeError as exc:  # its message has the sweep's coordinates
-            raise OnEnvelopeError(f"the point ({x}, {y}) lies on the envelope") from exc
+            why = str(exc).removeprefix(f"the point ({turned[0]}, {turned[1]}) ")
+            raise OnEnvelopeError(f"the point ({x}, {y}) {why}") from exc
 
     # -- geometry out ------------------------------------------------------------------------
 

@@ -37,7 +37,7 @@ from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offse
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
-from minkowski_exact.errors import InputError, MinkowskiError
+from minkowski_exact.errors import InputError, MinkowskiError, OnEnvelopeError
 from minkowski_exact.examples import EXAMPLES
 from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
@@ -149,7 +149,13 @@ def _analysis(a: Operand | str, b: Operand | str,
 
 
 def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
-    """A and B of a pair command: two specs, or a file's shape (``--glyph FONT:CHAR`` or
+    """A and B of a pair command (B reflected with ``--reflect-b``)."""
+    a, b = _given_operands(args)
+    return a, b.reflected() if getattr(args, "reflect_b", False) else b
+
+
+def _given_operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
+    """A and B as given: two specs, or a file's shape (``--glyph FONT:CHAR`` or
     ``--svg FILE[#ID]``) as A and one spec."""
     if args.glyph is None and args.svg is None:
         if args.b is None:
@@ -303,10 +309,27 @@ def _cmd_degree(args: argparse.Namespace) -> int:
     args.a, args.b = (*specs, None) if curves == 1 else specs
     a, b = _operands(args)
     x, y = (to_fmpq(v) for v in (args.x, args.y))
-    # The count needs no window; one around the point keeps unbounded envelopes legal.
-    window = args.window or (x - 1, x + 1, y - 1, y + 1)
-    degree = _analysis(a, b, window, args, progress=False).degree_at((x, y))
-    print(json.dumps({"degree": degree}) if args.json else f"degree at ({x}, {y}): {degree}")
+    # The count needs no window; one around the point keeps unbounded envelopes legal. A
+    # filled sum (bounded: closed contours) takes its whole one: a point on Γ is placed by
+    # the sweep, which must see the faces on both sides.
+    window = args.window or (None if args.filled else (x - 1, x + 1, y - 1, y + 1))
+    analysis = _analysis(a, b, window, args, progress=False)
+    if not args.filled:
+        count = analysis.degree_at((x, y))
+        print(json.dumps({"degree": count}) if args.json else f"degree at ({x}, {y}): {count}")
+        return 0
+    # The filled sum: in or out is the answer (a face of degree 0 may be inside it); a
+    # point of Γ off the region's boundary has an answer but no degree.
+    inside = analysis.in_region((x, y))
+    try:
+        degree: int | None = analysis.degree_at((x, y))
+    except OnEnvelopeError:
+        degree = None
+    if args.json:
+        print(json.dumps({"degree": degree, "in_region": inside}))
+    else:
+        print(f"({x}, {y}) is {'inside' if inside else 'outside'} the filled sum (degree "
+              f"{'undefined: on the envelope' if degree is None else degree})")
     return 0
 
 
@@ -469,11 +492,13 @@ def build_parser() -> argparse.ArgumentParser:
         sub, computing, "degree", _cmd_degree, point=True,
         help="covering degree at a point (exit 3 on the envelope)",
         description="How many pairs (u, v) have alpha(u) + beta(v) = (X, Y): an exact count. "
-        "Exit status 3 if the point lies on the envelope.",
+        "Exit status 3 if the point lies on the envelope. With --filled: whether the point "
+        "is in the sum of the filled shapes (a collision test), exit 3 only on its boundary.",
     )
     degree.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help=argparse.SUPPRESS)
-    degree.add_argument("--json", action="store_true", help='print {"degree": N}')
+    degree.add_argument("--json", action="store_true",
+                        help='print {"degree": N} ({"degree": N, "in_region": B} with --filled)')
 
     batch = sub.add_parser(
         "batch", parents=[common],
@@ -538,6 +563,9 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
                    "boundary, 'in_region' of the faces); the degrees stay the curves'")
     p.add_argument("--fill-rule", choices=FILL_RULES, default="nonzero",
                    help="how contours bound a region with --filled (default nonzero)")
+    p.add_argument("--reflect-b", action="store_true",
+                   help="use -B, the point reflection of B: a robot's configuration-space "
+                   "obstacle is obstacle ⊕ (-robot) (A the obstacle, B the robot)")
     p.set_defaults(handler=handler)
     return p
 

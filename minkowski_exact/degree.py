@@ -53,7 +53,7 @@ from .errors import (
 from .frame import Rotation
 from .sweep import Arc, Sweep, UnionFind, left_face_cycles
 
-__all__ = ["Cell", "Degrees", "Face", "Membership", "degree_at"]
+__all__ = ["Cell", "Degrees", "Face", "Membership", "VerticalLine", "degree_at"]
 
 
 
@@ -107,27 +107,52 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> bool:
     """Whether a rational point of F = 0 has a real generating pair on J = 0 (on one of
     the chart pairs ``near`` it)."""
-    on_line: list[RealAlgebraic] | None = None  # the real roots of F(x0, y), when needed
+    line = VerticalLine(envelope, x0)
     for ca, cb in near:
         nx, _, den = envelope.map(ca, cb)
         fx = nx * x0.q - den * x0.p
         jac = envelope.convolution.jacobian(ca, cb)
-        for pre in envelope.solve(fx, jac, ca, cb, in_window_only=False):
-            for bits in precision_ladder(envelope.prec_cap):
-                _, yb = envelope.point_ball(pre, bits)
-                if not yb.contains(y0):
-                    break
-                # y(pre) = y0 exactly iff y0 is the root of F(x0, y) inside the ball.
-                if on_line is None:
-                    on_line = real_roots(envelope.implicit.restricted("x", x0))
-                roots = [r for r in on_line if yb.overlaps(r.to_arb(bits + 64))]
-                if len(roots) == 1:
-                    if roots[0] == y0:
-                        return True
-                    break
-            else:
-                raise PrecisionCapError(f"cannot decide whether ({x0}, {y0}) lies on Γ")
+        if any(line.at_height(pre, y0)
+               for pre in envelope.solve(fx, jac, ca, cb, in_window_only=False)):
+            return True
     return False
+
+
+class VerticalLine:
+    """Exact height tests on a rational vertical line x = x0: whether a point of Γ on it
+    (a pair with x = x0) is at a rational height y0. Its y is a root of F(x0, y), so it is
+    y0 exactly when y0 is the root of F(x0, y) that its refined y-ball isolates (the
+    roots are found once per line, when first needed).
+
+    >>> from minkowski_exact.curves import Curve
+    >>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+    >>> line = VerticalLine(env, fmpq(3, 10))  # meets the inner circle at y = ±2/5
+    >>> [line.at_height(p, fmpq(2, 5)) for p in env.points_on_rational_line(fmpq(3, 10))]
+    [False, False, True, False]
+    """
+
+    def __init__(self, envelope: Envelope, x0: fmpq) -> None:
+        self.envelope, self.x0 = envelope, x0
+
+    @cached_property
+    def roots(self) -> list[RealAlgebraic]:
+        """The real roots of F(x0, y)."""
+        return real_roots(self.envelope.implicit.restricted("x", self.x0))
+
+    def at_height(self, pair: Preimage, y0: fmpq) -> bool:
+        """Whether the point of ``pair`` (on this line) has y = y0, exactly."""
+        env = self.envelope
+        for bits in precision_ladder(env.prec_cap):
+            _, yb = env.point_ball(pair, bits)
+            with arb_prec(bits + 64):
+                # arb(y0) is an enclosure of y0: a ball that misses it misses y0 (the
+                # ball's contains(y0) would compare with y0 rounded to the context)
+                if not yb.overlaps(arb(y0)):
+                    return False
+            roots = [r for r in self.roots if yb.overlaps(r.to_arb(bits + 64))]
+            if len(roots) == 1:
+                return roots[0] == y0
+        raise PrecisionCapError(f"cannot decide whether ({self.x0}, {y0}) lies on Γ")
 
 
 @dataclass
@@ -460,42 +485,68 @@ class Degrees:
         does not change) are left out."""
         return self.membership.internal()
 
-    def arc_through(self, z: tuple[fmpq, fmpq]) -> Arc:
-        """The arc of the sweep through a rational point z of Γ (sweep frame) that lies
-        strictly inside a strip: the k-th point of Γ on the line x = z_x from below is on
-        the strip's k-th arc (:meth:`Sweep.points_across`), and z is the one whose y-ball
-        keeps z_y when the others' exclude it (z is known to be on Γ, exactly, and the
-        points of Γ on the line are distinct). On a critical line (a vertex's x) or
-        outside the window it raises :class:`OnEnvelopeError`: the side of such a
-        point is not told here.
+    def faces_at(self, z: tuple[fmpq, fmpq]) -> list[Face]:
+        """The faces whose closure holds a rational point z of Γ (sweep frame): the two
+        beside the arc through z, every face around the vertex at z, or the one face of a
+        point of Γ on no arc (a dropped straight copy: parallel pieces or copies that
+        cancel).
+
+        Inside a strip, the k-th point of Γ on the line x = z_x from below is on the
+        strip's k-th arc (:meth:`Sweep.points_across`); on a critical line the vertices
+        are the points of Γ. Their y-balls are refined until at most one meets z_y, and
+        that one is z's exactly when :meth:`VerticalLine.at_height` says so; else z lies
+        in the cell between two of them. Raises :class:`OnEnvelopeError` outside the
+        window and on a critical line off its vertices, where z is not placed here.
 
         >>> from minkowski_exact.analysis import minkowski_sum
         >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
-        >>> arc = s.degrees.arc_through((fmpq(3, 10), fmpq(2, 5)))  # |z| = 1/2
-        >>> [f.degree for f in s.degrees.arc_faces(arc)]
+        >>> [f.degree for f in s.degrees.faces_at((fmpq(3, 10), fmpq(2, 5)))]  # |z| = 1/2
         [0, 2]
         """
         sw, env = self.sweep, self.envelope
         x0, y0 = z
-        strip = sum(1 for line in sw.lines if line < x0) - 1
-        if strip < 0 or strip >= len(sw.strip_x) or sw.lines[strip + 1] == x0:
-            raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope on a critical "
-                                  "line or outside the window, where its side is not told")
-        arcs = [a for a in sw.arcs if a.strip == strip]
-        pairs = sw.points_across(x0)
-        if len(pairs) != len(arcs):
-            raise InternalConsistencyError(
-                f"{len(arcs)} arcs cross strip {strip}, {len(pairs)} points x = {x0}")
+        lines = sw.lines
+        left = sum(1 for line in lines if line < x0)  # the critical lines left of z
+        on_line = left < len(lines) and lines[left] == x0
+        if left == 0 or (left == len(lines) and not on_line):
+            raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope outside the "
+                                  "window")
+        if on_line:
+            vertices = [v for vid, v in sw.vertices.items() if vid[0] == "p" and vid[1] == left]
+            pairs = [v.preimages[0] for v in vertices]
+        else:
+            arcs = [a for a in sw.arcs if a.strip == left - 1]
+            pairs = sw.points_across(x0)
+            if len(pairs) != len(arcs):
+                raise InternalConsistencyError(
+                    f"{len(arcs)} arcs cross strip {left - 1}, {len(pairs)} points x = {x0}")
+        line = VerticalLine(env, x0)
+        decided: dict[int, bool] = {}  # pair index -> whether it is z, exactly
         for bits in precision_ladder(env.prec_cap):
             with arb_prec(bits + 64):
-                y0_ball = arb(y0)  # the rational's own enclosure: overlapping may hold it
-            holding = [k for k, p in enumerate(pairs)
-                       if env.point_ball(p, bits)[1].overlaps(y0_ball)]
-            if not holding:
-                raise InternalConsistencyError(f"no arc of Γ passes through ({x0}, {y0})")
+                y0_ball = arb(y0)  # an enclosure of y0: a ball that misses it misses y0
+            ys = [env.point_ball(p, bits)[1] for p in pairs]
+            holding = [k for k, y in enumerate(ys) if y.overlaps(y0_ball)]
             if len(holding) == 1:
-                return arcs[holding[0]]
-        raise PrecisionCapError(f"cannot tell which arc of Γ passes through ({x0}, {y0})")
+                k = holding[0]
+                if k not in decided:
+                    decided[k] = line.at_height(pairs[k], y0)
+                if decided[k] and on_line:
+                    vid, ring = vertices[k].id, sw.framed_rotation[1]
+                    return [self.faces[self.half_edge_faces[(vid, w)]] for w in ring[vid]]
+                if decided[k]:
+                    return list(self.arc_faces(arcs[k]))
+            if not holding:
+                if on_line:
+                    break
+                index = sum(1 for y in ys if y < y0_ball)  # the cell above that many arcs
+                cell = next(c for c in self.cells if c.strip == left - 1 and c.index == index)
+                return [next(f for f in self.faces if cell in f.cells)]
+        if on_line:
+            raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope on a "
+                                  "critical line between its vertices, where its side is "
+                                  "not told")
+        raise PrecisionCapError(f"cannot place ({x0}, {y0}) among the arcs of its strip")
 
     def phantom(self, arc: Arc) -> bool:
         """Whether the degree is the same on both sides of an arc: a part of a corner's
@@ -536,15 +587,15 @@ class Membership:
                     self.inside[f.id] for f in self.degrees.arc_faces(a))]
 
     def contains_on_envelope(self, z: tuple[fmpq, fmpq]) -> bool:
-        """Whether a rational point of Γ (sweep frame) is inside the region: on an
-        internal arc (the region on both sides; phantom arcs too) True, on an arc with the
-        region on neither side False; on the region's own boundary, or where
-        :meth:`Degrees.arc_through` cannot place it, :class:`OnEnvelopeError`."""
-        below, above = self.degrees.arc_faces(self.degrees.arc_through(z))
-        if self.inside[below.id] != self.inside[above.id]:
+        """Whether a rational point of Γ (sweep frame) is inside the region: the faces
+        around it (:meth:`Degrees.faces_at`) all in it (an internal arc or vertex, or a
+        dropped straight copy inside) or all outside; :class:`OnEnvelopeError` on the
+        region's own boundary, or where the faces around it are not told."""
+        sides = {self.inside[face.id] for face in self.degrees.faces_at(z)}
+        if len(sides) > 1:
             raise OnEnvelopeError(f"the point ({z[0]}, {z[1]}) lies on the boundary of the "
                                   "region")
-        return self.inside[below.id]
+        return sides.pop()
 
     def regions(self) -> UnionFind[int]:
         """Faces (by id) joined across internal arcs: each set is one connected part of

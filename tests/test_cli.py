@@ -336,3 +336,30 @@ def test_piecewise_spec_on_the_command_line(capsys: pytest.CaptureFixture[str]) 
     assert main(["degree", "t, 0; t in [0, 1] | 1 + t, t; t in [0, 1]", CIRCLE,
                  "0", "1/2", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"degree": 1}
+
+
+def test_degree_filled_says_in_or_out_of_the_reflected_robots_obstacle(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # Issue 31: `degree SQUARE NEGTRI 39/10 39/10 --filled` printed degree 0 for a point
+    # inside the filled sum, which a user read as "no collision". With --filled the answer
+    # is in or out (a point of Γ inside has no degree: null); --reflect-b gives the
+    # obstacle of the robot's reference point, square ⊕ (−robot).
+    from tests.test_shapes import C_ROBOT, C_SQUARE
+
+    expected = {("13/5", "13/5"): {"degree": 2, "in_region": True},
+                ("27/5", "27/5"): {"degree": 0, "in_region": False},
+                ("39/10", "39/10"): {"degree": 0, "in_region": True},
+                ("4", "4"): {"degree": None, "in_region": True}}
+    for (x, y), answer in expected.items():
+        assert main(["degree", C_SQUARE, C_ROBOT, x, y, "--filled", "--reflect-b",
+                     "--json"]) == 0
+        assert json.loads(capsys.readouterr().out) == answer
+    assert main(["degree", C_SQUARE, C_ROBOT, "39/10", "39/10", "--filled",
+                 "--reflect-b"]) == 0
+    assert capsys.readouterr().out == "(39/10, 39/10) is inside the filled sum (degree 0)\n"
+    # the robot itself (not reflected) collides at (27/5, 27/5), and not at (13/5, 13/5)
+    assert main(["degree", C_SQUARE, C_ROBOT, "27/5", "27/5", "--filled", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["in_region"] is True
+    assert main(["degree", C_SQUARE, C_ROBOT, "2", "4", "--filled", "--reflect-b"]) == 3
+    err = capsys.readouterr().err
+    assert err.startswith("error: the point (2, 4) lies on the boundary of the region")

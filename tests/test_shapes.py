@@ -235,3 +235,42 @@ def test_reflected_negates_every_point_and_keeps_the_orientation():
     # a counter-clockwise circle stays counter-clockwise (winding +1 about its centre)
     assert winding_number(mirrored.contours[0], (-2, 0)) == 1
     assert winding_number(Curve.parse("cos(t), sin(t)").reflected(), (0, 0)) == 1
+
+
+#: The square [3, 5]² and the triangle robot (0, 0), (1, 0), (0, 1), as piecewise specs.
+C_SQUARE = ("3 + 2*t, 3; t in [0, 1] | 5, 3 + 2*t; t in [0, 1] | 5 - 2*t, 5; t in [0, 1] | "
+            "3, 5 - 2*t; t in [0, 1]")
+C_ROBOT = "t, 0; t in [0, 1] | 1 - t, t; t in [0, 1] | 0, 1 - t; t in [0, 1]"
+#: Their configuration-space obstacle square ⊕ (−robot), by hand: the hull of the sums of
+#: the vertices.
+C_SPACE = shapely.geometry.Polygon([(3, 2), (5, 2), (5, 5), (2, 5), (2, 3)])
+
+
+@pytest.mark.parametrize("point", [
+    ("4", "4"),      # a vertex of Γ (copies x = 4 and y = 4 of the square's edges cross)
+    ("9/2", "3"),    # the bottom edge ⊕ the robot's parallel edge: a segment of pairs
+    ("3", "4"),      # the left edge's own copy, inside
+    ("39/10", "39/10"),  # a face of degree 0 inside the sum (issue 31)
+    ("13/5", "13/5"), ("27/5", "27/5"), ("11/5", "23/5"), ("1", "1"),
+])
+def test_in_region_of_a_configuration_space_everywhere_off_its_boundary(point):
+    # Issue 28: in_region must answer every point not on the region's own boundary, also
+    # points of Γ (vertices, dropped parallel sums, internal arcs); the reference is the
+    # obstacle polygon by hand, and the points 10⁻⁶ around agree.
+    c_space = minkowski_sum(C_SQUARE, Shape.parse(C_ROBOT).reflected(), filled=True)
+    z = shapely.geometry.Point(*(float(Fraction(c)) for c in point))
+    assert not C_SPACE.boundary.contains(z)
+    assert c_space.in_region(point) is C_SPACE.contains(z)
+    e = Fraction(1, 10**6)
+    x, y = (Fraction(c) for c in point)
+    assert {c_space.in_region((x + dx, y + dy)) for dx, dy in ((e, e), (-e, e), (e, -e),
+                                                               (-e, -e))} == {C_SPACE.contains(z)}
+
+
+@pytest.mark.parametrize("point", [("2", "4"), ("2", "3"), ("5", "4"), ("4", "2")])
+def test_in_region_refuses_the_boundary_of_a_configuration_space(point):
+    c_space = minkowski_sum(C_SQUARE, Shape.parse(C_ROBOT).reflected(), filled=True)
+    assert C_SPACE.boundary.contains(shapely.geometry.Point(*(float(Fraction(c))
+                                                              for c in point)))
+    with pytest.raises(OnEnvelopeError, match=f"the point \\({point[0]}, {point[1]}\\)"):
+        c_space.in_region(point)
