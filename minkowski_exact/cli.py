@@ -254,8 +254,7 @@ def _cmd_graph(args: argparse.Namespace) -> int:
 def _cmd_plot(args: argparse.Namespace) -> int:
     """``plot A B --out FILE.(png|svg) [--window ...] [--internal] [--tol T]
     [--points | --no-points]``."""
-    if not args.out.lower().endswith((".png", ".svg")):
-        raise InputError("--out must name a .png or .svg file")
+    _check_output(args.out, (".png", ".svg"))
     analysis = _analysis(*_operands(args), args.window, args)
     # the file's name, not its directories: the title stays one short line
     source = (f"glyph {os.path.basename(args.glyph)}" if args.glyph
@@ -271,12 +270,38 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 
 def _cmd_region(args: argparse.Namespace) -> int:
     """``region A B --out FILE.(svg|dxf|geojson) [--tol T] [--internal] [--filled]``."""
-    if not args.out.lower().endswith((".svg", ".dxf", ".geojson")):
-        raise InputError("--out must name a .svg, .dxf or .geojson file")
+    from minkowski_exact.export import DXF_UNITS  # (not at start-up: a few ms)
+
+    _check_output(args.out, (".svg", ".dxf", ".geojson"))
+    if args.units not in DXF_UNITS:
+        raise InputError(f"--units is one of {', '.join(DXF_UNITS)}, not {args.units!r}")
+    if args.units != "unitless" and not args.out.lower().endswith(".dxf"):
+        raise InputError("--units is for a .dxf file (SVG and GeoJSON have no drawing units)")
     analysis = _analysis(*_operands(args), args.window, args)
-    path = analysis.write_region(args.out, args.tol, internal=args.internal)
+    path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units)
     print(f"wrote {path}")
     return 0
+
+
+def _check_output(path: str, suffixes: tuple[str, ...] = ()) -> None:
+    """Refuse, before any computation, an output file that cannot be written: a wrong
+    extension (one of ``suffixes``), a missing or unwritable folder, a folder's name.
+
+    >>> _check_output("x.txt", (".svg",))
+    Traceback (most recent call last):
+    ...
+    minkowski_exact.errors.InputError: --out must name a .svg file, not 'x.txt'
+    """
+    if suffixes and not path.lower().endswith(suffixes):
+        names = ", ".join(suffixes[:-1]) + (" or " if len(suffixes) > 1 else "") + suffixes[-1]
+        raise InputError(f"--out must name a {names} file, not {path!r}")
+    folder = os.path.dirname(path) or "."
+    if not os.path.isdir(folder):
+        raise InputError(f"cannot write {path}: the folder {folder} does not exist")
+    if os.path.isdir(path):
+        raise InputError(f"cannot write {path}: it is a folder")
+    if not os.access(folder, os.W_OK) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise InputError(f"cannot write {path}: permission denied")
 
 
 def _cmd_offset(args: argparse.Namespace) -> int:
@@ -344,6 +369,7 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     from minkowski_exact.batch import read_jobs_file, run_batch
 
     read_jobs_file(args.jobs)  # a bad line: its one-line error, before any progress bar
+    _check_output(args.out)
     failed = [0]
     with Progress(TextColumn("{task.description}"), BarColumn(),
                   TextColumn("{task.completed}/{task.total}"), TimeRemainingColumn(),
@@ -470,6 +496,9 @@ def build_parser() -> argparse.ArgumentParser:
         "even-odd fill), DXF (layers REGION and INTERNAL, for CAD) or GeoJSON.",
     )
     region.add_argument("--out", required=True, help="output file, .svg, .dxf or .geojson")
+    region.add_argument("--units", default="unitless",
+                        help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
+                        "(default unitless: the coordinates in no unit of their own)")
     region.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help="rectangle with rational corners")
     region.add_argument("--internal", action="store_true",
@@ -655,6 +684,16 @@ def _run(handler: Handler, args: argparse.Namespace) -> int:
         if exc.hint:
             print(f"hint: {exc.hint}", file=sys.stderr)
         return exc.exit_code
+    except BrokenPipeError:  # the reader of stdout stopped (| head): say nothing more,
+        # and exit 1 as rich does for its tables (Python's recipe for SIGPIPE)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    except OSError as exc:
+        if args.debug or exc.filename is None:
+            raise
+        # a file the user named that cannot be read or written: bad input, not a bug
+        print(f"error: cannot use {exc.filename}: {exc.strerror}", file=sys.stderr)
+        return InputError.exit_code
     except Exception as exc:  # a bug, not a user mistake: say so, keep the trace for --debug
         if args.debug:
             raise

@@ -363,3 +363,57 @@ def test_degree_filled_says_in_or_out_of_the_reflected_robots_obstacle(
     assert main(["degree", C_SQUARE, C_ROBOT, "2", "4", "--filled", "--reflect-b"]) == 3
     err = capsys.readouterr().err
     assert err.startswith("error: the point (2, 4) lies on the boundary of the region")
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["plot", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "{tmp}/no/such/x.png"],
+     "the folder {tmp}/no/such does not exist"),
+    (["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "{tmp}/no/x.svg"],
+     "the folder {tmp}/no does not exist"),
+    (["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "{tmp}/dir.svg"],
+     "{tmp}/dir.svg: it is a folder"),
+    (["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "{tmp}/x.svg", "--units",
+      "mm"], "--units is for a .dxf file"),
+    (["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", "{tmp}/x.dxf", "--units",
+      "parsec"], "--units is one of unitless"),
+])
+def test_regression_unwritable_outputs_are_bad_input(argv, message, tmp_path,
+                                                     capsys: pytest.CaptureFixture[str]):
+    # Issue 31: `plot ... --out docs/star.png` without a docs/ folder was "internal error:
+    # FileNotFoundError" (exit 1), after the whole computation. Now exit 2, one line, at once.
+    (tmp_path / "dir.svg").mkdir()
+    argv = [a.format(tmp=tmp_path) for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and message.format(tmp=tmp_path) in err
+    assert len(err.strip().splitlines()) == 1
+    assert "internal error" not in err and "Traceback" not in err
+
+
+def test_regression_batch_out_in_a_missing_folder_is_bad_input(tmp_path,
+                                                               capsys: pytest.CaptureFixture[str]):
+    jobs = tmp_path / "jobs.jsonl"
+    jobs.write_text('{"a": "cos(t), sin(t)", "b": "cos(t)/2, sin(t)/2"}\n')
+    assert main(["batch", str(jobs), "--out", str(tmp_path / "no" / "r.jsonl")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: cannot write ") and len(err.strip().splitlines()) == 1
+
+
+def test_region_dxf_units_named_on_the_command_line(tmp_path):
+    import ezdxf
+
+    out = tmp_path / "r.dxf"
+    assert main(["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", str(out),
+                 "--units", "mm"]) == 0
+    assert ezdxf.readfile(out).header["$INSUNITS"] == 4
+    assert main(["region", "cos(t), sin(t)", "cos(t)/2, sin(t)/2", "--out", str(out)]) == 0
+    assert ezdxf.readfile(out).header["$INSUNITS"] == 0
+
+
+def test_regression_a_closed_pipe_is_no_internal_error():
+    # `minkowski-exact example star | head -1` printed "internal error: BrokenPipeError".
+    proc = subprocess.run(f"{sys.executable} -m minkowski_exact.cli example star | head -1",
+                          shell=True, capture_output=True, text=True, timeout=120,
+                          cwd=Path(__file__).resolve().parent.parent)
+    assert proc.stdout.startswith("Paper Examples 1 and 3")
+    assert "internal error" not in proc.stderr and "Traceback" not in proc.stderr
