@@ -302,8 +302,11 @@ class Curve:
         >>> Curve.parse("0.3*t, t^2; t in [0, 1]").as_sympy()
         (3*t/10, t**2)
         """
-        from minkowski_exact.spec import parse_spec
+        from minkowski_exact.spec import parse_polygon, parse_spec
 
+        if isinstance(spec, str) and parse_polygon(spec) is not None:
+            raise CurveSpecError("polygon(...) is a piecewise curve of straight pieces: "
+                                 "read it with PiecewiseCurve.parse or parse_curve")
         return cls._from_spec(parse_spec(spec))
 
     @classmethod
@@ -826,11 +829,20 @@ class PiecewiseCurve:
 
     @classmethod
     def parse(cls, spec: str) -> PiecewiseCurve:
-        """Pieces in the curve syntax separated by ``|``, each with its range.
+        """Pieces in the curve syntax separated by ``|``, each with its range, or a
+        polygon: ``polygon(x0 y0, x1 y1, ...)`` (exact vertices, see :meth:`polygon`).
 
         >>> PiecewiseCurve.parse("t, 0; t in [0, 1] | 1 + t, t**2; t in [0, 1]").is_closed
         False
+        >>> PiecewiseCurve.parse("polygon(0 0, 1 0, 0 1)") == PiecewiseCurve.parse(
+        ...     "t, 0; t in [0, 1] | 1 - t, t; t in [0, 1] | 0, 1 - t; t in [0, 1]")
+        True
         """
+        from minkowski_exact.spec import parse_polygon
+
+        vertices = parse_polygon(spec)
+        if vertices is not None:
+            return cls.polygon(vertices)
         return cls(tuple(Curve.parse(piece) for piece in spec.split("|")))
 
     @classmethod
@@ -992,8 +1004,8 @@ Operand: TypeAlias = "Curve | PiecewiseCurve | Shape"
 
 
 def parse_curve(spec: str) -> Operand:
-    """A curve spec, pieces separated by ``|`` (see :class:`PiecewiseCurve`), or contours
-    separated by ``&`` (see :class:`Shape`).
+    """A curve spec, pieces separated by ``|`` or ``polygon(x0 y0, x1 y1, ...)`` (see
+    :class:`PiecewiseCurve`), or contours separated by ``&`` (see :class:`Shape`).
 
     >>> type(parse_curve("t, t**2")).__name__, type(parse_curve("t, 0; t in [0, 1]")).__name__
     ('Curve', 'Curve')
@@ -1004,6 +1016,11 @@ def parse_curve(spec: str) -> Operand:
 
 
 def _parse_contour(spec: str) -> Curve | PiecewiseCurve:
+    from minkowski_exact.spec import parse_polygon
+
+    vertices = parse_polygon(spec) if isinstance(spec, str) else None
+    if vertices is not None:
+        return PiecewiseCurve.polygon(vertices)
     if isinstance(spec, str) and "|" in spec:
         return PiecewiseCurve.parse(spec)
     return Curve.parse(spec)

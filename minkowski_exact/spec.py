@@ -46,7 +46,8 @@ from minkowski_exact.algebra.precision import precision_ladder
 from minkowski_exact.errors import CurveSpecError
 from minkowski_exact.rationals import MAX_DIGITS, exact_number
 
-__all__ = ["ParsedSpec", "PiMultiple", "parse_coordinates", "parse_spec", "split_top_level"]
+__all__ = ["ParsedSpec", "PiMultiple", "parse_coordinates", "parse_polygon", "parse_spec",
+           "split_top_level"]
 
 _ALLOWED = re.compile(r"[\w\s+\-*/^().,\[\];]*")
 #: More digits in a row than the number reader takes.
@@ -164,6 +165,42 @@ def split_top_level(text: str) -> list[str]:
             start = i + 1
     parts.append(text[start:])
     return [p.strip() for p in parts]
+
+
+_POLYGON = re.compile(r"\s*polygon\s*\((?P<vertices>.*)\)\s*", re.IGNORECASE | re.DOTALL)
+
+
+def parse_polygon(spec: str) -> list[tuple[Fraction, Fraction]] | None:
+    """The vertices of a ``polygon(x0 y0, x1 y1, ...)`` spec, or None for another spec:
+    each vertex two exact numbers (:func:`~minkowski_exact.rationals.exact_number`, no
+    spaces inside one), at least three distinct vertices; a last vertex equal to the first
+    closes the list and is dropped.
+
+    >>> parse_polygon("polygon(0 0, 2 0, 1/2 1.5)")
+    [(Fraction(0, 1), Fraction(0, 1)), (Fraction(2, 1), Fraction(0, 1)), \
+(Fraction(1, 2), Fraction(3, 2))]
+    >>> parse_polygon("t, t**2") is None
+    True
+    """
+    match = _POLYGON.fullmatch(spec)
+    if match is None:
+        return None
+    vertices = []
+    for k, item in enumerate(match["vertices"].split(","), 1):
+        numbers = item.split()
+        if len(numbers) != 2:
+            raise CurveSpecError(f"vertex {k} of polygon(...) is two exact numbers 'x y', got "
+                                 f"{item.strip()[:40]!r}")
+        vertices.append((exact_number(numbers[0]), exact_number(numbers[1])))
+    if len(vertices) > 1 and vertices[-1] == vertices[0]:
+        vertices.pop()
+    if len(vertices) < 3:
+        raise CurveSpecError(f"a polygon(...) needs at least three vertices, got {len(vertices)}")
+    for k, (p, q) in enumerate(zip(vertices, vertices[1:] + vertices[:1], strict=True), 1):
+        if p == q:
+            raise CurveSpecError(f"vertices {k} and {k % len(vertices) + 1} of polygon(...) "
+                                 f"are the same point ({p[0]}, {p[1]})")
+    return vertices
 
 
 def parse_spec(spec: str) -> ParsedSpec:

@@ -328,3 +328,14 @@ def test_star_cli_args_are_the_star(eight_results):
     jobs, _, _ = eight_results
     star = next(job for job in jobs if job.id == "star")
     assert [star.a, star.b, "--window", *star.window] == STAR_ARGS
+
+
+def test_polygon_specs_in_jobs_are_the_piecewise_spelling():
+    # Issue 31: polygon(...) specs are read in batch jobs as on the command line.
+    square = ("t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | "
+              "0, 1 - t; t in [0, 1]")
+    pen = "cos(t)/4, sin(t)/4"
+    short, long = (run_job(Job.from_json({"id": "p", "a": a, "b": pen, "compute": ["graph"]}))
+                   for a in ("polygon(0 0, 1 0, 1 1, 0 1)", square))
+    assert short["status"] == long["status"] == "ok"
+    assert short["result"] == long["result"]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 
 import pytest
@@ -300,3 +301,40 @@ def test_curve_is_hashable_and_canonical() -> None:
 def test_rational_strings_with_a_zero_denominator_are_spec_errors(text: str) -> None:
     with pytest.raises(CurveSpecError, match="not an exact rational"):
         to_fmpq(text)
+
+
+def test_polygon_specs_equal_their_piecewise_spelling():
+    # Issue 31: a polygon needed one "|"-joined piece per edge on the command line.
+    from minkowski_exact import PiecewiseCurve, Shape
+    from minkowski_exact.curves import parse_curve
+
+    pieces = ("t, 0; t in [0, 1] | 1, t; t in [0, 1] | 1 - t, 1; t in [0, 1] | "
+              "0, 1 - t; t in [0, 1]")
+    square = PiecewiseCurve.parse(pieces)
+    for spec in ("polygon(0 0, 1 0, 1 1, 0 1)", " POLYGON( 0 0 ,1 0,1 1 ,0 1, 0 0 ) ",
+                 "polygon(0.0 0, 1 0, 1 1, 0/3 1)"):
+        assert PiecewiseCurve.parse(spec) == square
+        assert parse_curve(spec) == square
+        assert Shape.parse(f"{spec} & cos(t)/4 + 1/2, sin(t)/4 + 1/2").contours[0] == square
+    triangle = parse_curve("polygon(-1/4 0, 1.5 0, 0 1e-1)")
+    assert [p.point(0) for p in triangle.pieces] == [(fmpq(-1, 4), 0), (fmpq(3, 2), 0),
+                                                      (0, fmpq(1, 10))]
+
+
+@pytest.mark.parametrize("spec, message", [
+    ("polygon(0 0, 1 0)", "at least three vertices"),
+    ("polygon(0 0, 1, 0 1)", "vertex 2 of polygon(...) is two exact numbers"),
+    ("polygon(0 0, 1 0, 1 0, 0 1)", "vertices 2 and 3 of polygon(...) are the same point"),
+    ("polygon(0 0, 1e99999999 0, 0 1)", "the exponent of 1e99999999 is above 100000"),
+    ("polygon(0 0, x 0, 0 1)", "x"),
+])
+def test_bad_polygon_specs_are_refused(spec, message):
+    from minkowski_exact.curves import parse_curve
+
+    with pytest.raises(CurveSpecError, match=re.escape(message)):
+        parse_curve(spec)
+
+
+def test_curve_parse_points_a_polygon_to_the_piecewise_reader():
+    with pytest.raises(CurveSpecError, match=r"PiecewiseCurve\.parse or parse_curve"):
+        Curve.parse("polygon(0 0, 1 0, 0 1)")
