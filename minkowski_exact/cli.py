@@ -161,19 +161,24 @@ def _given_operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
         if args.b is None:
             raise InputError("give two curves A and B (or --glyph/--svg and B)")
         return parse_curve(args.a), parse_curve(args.b)
-    if args.glyph is not None and args.svg is not None:
-        raise InputError("give one of --glyph and --svg (the first operand)")
     if args.b is not None:
         raise InputError("with --glyph or --svg (the first operand) give only the curve B")
+    return _file_operand(args), parse_curve(args.a)
+
+
+def _file_operand(args: argparse.Namespace) -> Shape:
+    """The shape of ``--glyph FONT:CHAR`` or ``--svg FILE[#ID]`` (one of them is given)."""
+    if args.glyph is not None and args.svg is not None:
+        raise InputError("give one of --glyph and --svg (the first operand)")
     if args.svg is not None:
         path, _, element = args.svg.partition("#")
-        return Shape.from_svg(path, element or None), parse_curve(args.a)
+        return Shape.from_svg(path, element or None)
     font, sep, char = args.glyph.rpartition(":")
     if args.glyph.endswith("::"):  # the colon's own glyph
         font, sep, char = args.glyph[:-2], ":", ":"
     if not sep or not font:
         raise InputError(f"--glyph is FONT:CHAR, e.g. DejaVuSans.ttf:o, got {args.glyph!r}")
-    return Shape.from_glyph(font, char), parse_curve(args.a)
+    return Shape.from_glyph(font, char)
 
 
 def _limit(args: argparse.Namespace, name: str, default: int) -> int:
@@ -261,26 +266,40 @@ def _cmd_plot(args: argparse.Namespace) -> int:
               else f"svg {os.path.basename(args.svg)}" if args.svg else None)
     first = source or f"({args.a})"
     second = args.a if source else args.b
-    path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
-                         mark_points=args.points,
-                         title=f"{first} {analysis.convolution.symbol} ({second})")
-    print(f"wrote {path}")
+    _write_plot(analysis, args, f"{first} {analysis.convolution.symbol} ({second})")
     return 0
+
+
+def _write_plot(analysis: MinkowskiSumAnalysis, args: argparse.Namespace, title: str) -> None:
+    """The picture of ``--out`` (``plot``, ``offset --out X.png``)."""
+    path = analysis.plot(args.out, tol=args.tol, internal=args.internal,
+                         mark_points=getattr(args, "points", None), title=title)
+    print(f"wrote {path}")
 
 
 def _cmd_region(args: argparse.Namespace) -> int:
     """``region A B --out FILE.(svg|dxf|geojson) [--tol T] [--internal] [--filled]``."""
+    _check_region_output(args, (".svg", ".dxf", ".geojson"))
+    analysis = _analysis(*_operands(args), args.window, args)
+    _write_region(analysis, args)
+    return 0
+
+
+def _check_region_output(args: argparse.Namespace, suffixes: tuple[str, ...]) -> None:
+    """:func:`_check_output` of ``--out``, and ``--units`` only for a DXF file."""
     from minkowski_exact.export import DXF_UNITS  # (not at start-up: a few ms)
 
-    _check_output(args.out, (".svg", ".dxf", ".geojson"))
+    _check_output(args.out, suffixes)
     if args.units not in DXF_UNITS:
         raise InputError(f"--units is one of {', '.join(DXF_UNITS)}, not {args.units!r}")
     if args.units != "unitless" and not args.out.lower().endswith(".dxf"):
         raise InputError("--units is for a .dxf file (SVG and GeoJSON have no drawing units)")
-    analysis = _analysis(*_operands(args), args.window, args)
+
+
+def _write_region(analysis: MinkowskiSumAnalysis, args: argparse.Namespace) -> None:
+    """The region file of ``--out`` (``region``, ``offset --out``)."""
     path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units)
     print(f"wrote {path}")
-    return 0
 
 
 def _check_output(path: str, suffixes: tuple[str, ...] = ()) -> None:
@@ -305,13 +324,29 @@ def _check_output(path: str, suffixes: tuple[str, ...] = ()) -> None:
 
 
 def _cmd_offset(args: argparse.Namespace) -> int:
-    """``offset CURVE D [--window ...] [--json]``: the offsets at distance D (curve ⊕ circle)."""
-    analysis = _analysis(args.curve, offset_circle(args.d), args.window, args,
-                         cls=OffsetAnalysis)
+    """``offset CURVE D [--window ...] [--json] [--out FILE]``: the offsets at distance D
+    (curve ⊕ circle); the curve may be ``--glyph``/``--svg`` (then D alone), ``--out``
+    writes the trimmed offset's region (or its picture, ``.png``)."""
+    if (args.glyph is None and args.svg is None) == (args.curve is None):
+        raise InputError("give the curve and D, or --glyph/--svg and D")
+    if args.out is not None:
+        _check_region_output(args, (".svg", ".dxf", ".geojson", ".png"))
+    curve = parse_curve(args.curve) if args.curve is not None else _file_operand(args)
+    analysis = _analysis(curve, offset_circle(args.d), args.window, args, cls=OffsetAnalysis)
     assert isinstance(analysis, OffsetAnalysis)
     if args.json:
         print(json.dumps(analysis.offset_json(args.digits), indent=2))
-        return 0
+    else:
+        _print_offset(analysis, args)
+    if args.out is not None and args.out.lower().endswith(".png"):
+        _write_plot(analysis, args, f"offset at distance {args.d}")
+    elif args.out is not None:
+        _write_region(analysis, args)
+    return 0
+
+
+def _print_offset(analysis: OffsetAnalysis, args: argparse.Namespace) -> None:
+    """The points table and the arcs per side of ``offset``."""
     arcs = [{"id": a.id, "side": side_name(analysis.side(a)),
              "trimmed": analysis.degrees.is_boundary(a)} for a in analysis.edges()]
     _print_points(analysis, args, title=f"offset at distance {args.d}: characteristic points")
@@ -321,7 +356,6 @@ def _cmd_offset(args: argparse.Namespace) -> int:
         total = sum(1 for a in arcs if a["side"] == side)
         if total or side != "neither":
             print(f"{label}: {total} monotone arcs untrimmed, {kept} kept by the trimming")
-    return 0
 
 
 def _cmd_degree(args: argparse.Namespace) -> int:
@@ -495,26 +529,26 @@ def build_parser() -> argparse.ArgumentParser:
         "certified Hausdorff bound, which the file's metadata records; SVG (one path, "
         "even-odd fill), DXF (layers REGION and INTERNAL, for CAD) or GeoJSON.",
     )
-    region.add_argument("--out", required=True, help="output file, .svg, .dxf or .geojson")
-    region.add_argument("--units", default="unitless",
-                        help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
-                        "(default unitless: the coordinates in no unit of their own)")
+    _add_region_file_options(region, required=True, suffixes=".svg, .dxf or .geojson")
     region.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help="rectangle with rational corners")
-    region.add_argument("--internal", action="store_true",
-                        help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    region.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
-                        help="approximation tolerance of the boundary (default 1e-6)")
 
     off = sub.add_parser(
         "offset", parents=computing,
         help="offsets of a curve at distance D (curve ⊕ circle of radius D)",
         description="The untrimmed offsets (envelope of curve ⊕ circle of radius D), their "
-        "sides, characteristic points, and the trimmed offset (the boundary).",
+        "sides, characteristic points, and the trimmed offset (the boundary); --out writes "
+        "the trimmed offset's region (the tube; with --filled the shape grown by D, whose "
+        "boundary is the outer offset) or its picture (.png).",
     )
-    off.add_argument("curve", help='curve, e.g. "t, t^2"')
+    off.add_argument("curve", nargs="?", help='curve, e.g. "t, t^2" or "polygon(0 0, 4 0, '
+                     '4 1, 0 1)" (none with --glyph or --svg)')
     off.add_argument("d", help="offset distance (exact positive rational)")
-    _add_output_options(off, window=True)
+    _add_shape_options(off)
+    _add_region_file_options(off, required=False,
+                             suffixes=".svg, .dxf, .geojson (the region) or .png (a picture)")
+    _add_output_options(off, window=True, window_help="rectangle with rational corners "
+                        "(default: one holding the whole offset of a closed curve)")
     off.set_defaults(handler=_cmd_offset)
 
     degree = _add_pair_command(
@@ -577,6 +611,19 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
                        '"|", the contours of a shape by "&")')
         p.add_argument("b", nargs="?", help='second curve, e.g. "t, t^4" (the only one '
                        "with --glyph or --svg)")
+    _add_shape_options(p)
+    p.add_argument("--product", action="store_true",
+                   help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
+                   "instead of the sum")
+    p.add_argument("--reflect-b", action="store_true",
+                   help="use -B, the point reflection of B: a robot's configuration-space "
+                   "obstacle is obstacle ⊕ (-robot) (A the obstacle, B the robot)")
+    p.set_defaults(handler=handler)
+    return p
+
+
+def _add_shape_options(p: argparse.ArgumentParser) -> None:
+    """The first operand from a file, and the filled shapes (pair commands, ``offset``)."""
     p.add_argument("--glyph", metavar="FONT:CHAR",
                    help="the first operand: the contours of a character in a TrueType or "
                    "OpenType font (em scaled to 1)")
@@ -584,19 +631,24 @@ def _add_pair_command(sub, parents: list[argparse.ArgumentParser], name: str, ha
                    help="the first operand: the paths (arcs too), rectangles (rounded too), "
                    "polygons, circles and ellipses of an SVG file (or of its element ID), "
                    "exactly, upright as a viewer shows them (SVG's y down read as y up)")
-    p.add_argument("--product", action="store_true",
-                   help="the Minkowski product A ⊗ B (complex multiplication, paper §8) "
-                   "instead of the sum")
     p.add_argument("--filled", action="store_true",
                    help="the sum of the regions the contours bound (the region, its "
                    "boundary, 'in_region' of the faces); the degrees stay the curves'")
     p.add_argument("--fill-rule", choices=FILL_RULES, default="nonzero",
                    help="how contours bound a region with --filled (default nonzero)")
-    p.add_argument("--reflect-b", action="store_true",
-                   help="use -B, the point reflection of B: a robot's configuration-space "
-                   "obstacle is obstacle ⊕ (-robot) (A the obstacle, B the robot)")
-    p.set_defaults(handler=handler)
-    return p
+
+
+def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
+                             suffixes: str) -> None:
+    """``--out`` with the region's tolerance, internal arcs and DXF units."""
+    p.add_argument("--out", required=required, help=f"output file, {suffixes}")
+    p.add_argument("--internal", action="store_true",
+                   help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
+    p.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
+                   help="approximation tolerance of the boundary (default 1e-6)")
+    p.add_argument("--units", default="unitless",
+                   help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
+                   "(default unitless: the coordinates in no unit of their own)")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:
@@ -659,11 +711,12 @@ def _add_limit_options(p: argparse.ArgumentParser, *, default: object) -> None:
                    "degrees)")
 
 
-def _add_output_options(p: argparse.ArgumentParser, *, window: bool) -> None:
+def _add_output_options(p: argparse.ArgumentParser, *, window: bool,
+                        window_help: str = "rectangle with rational corners (default: the "
+                        "whole envelope of two closed curves)") -> None:
     if window:
         p.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
-                       help="rectangle with rational corners (default: whole envelope of "
-                       "two closed curves)")
+                       help=window_help)
     p.add_argument("--json", action="store_true",
                    help="print the JSON documented in docs/design.md")
     p.add_argument("--digits", type=_integer_at_least(0, "the digits", MAX_PRINTED_DIGITS),

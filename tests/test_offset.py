@@ -135,3 +135,48 @@ def test_trimmed_profiles_of_a_rectangle_are_two_closed_oriented_rings():
         assert p.bound <= 1e-6 + 1e-12
         assert all(abs(edges.distance(shapely.geometry.Point(q)) - 0.25) <= p.bound + 1e-12
                    for q in p.points)
+
+
+def test_offset_cli_writes_the_grown_profile_to_dxf(tmp_path, capsys):
+    # Issue 31: offset had no --out, --svg or --glyph. A 4 × 1 plate with a 1 × 2 leg
+    # (an L, legs 1 wide, area 6, perimeter 14) grown by r = 1/4 (--filled): the strips
+    # along the edges (r·14), five convex corners' quarter disks (5πr²/4), less the r × r
+    # square where the two strips at the reflex corner overlap; and Clipper's offset of
+    # the integer polygon scaled by 10⁶ within its arc tolerance.
+    import ezdxf
+    import pyclipper
+    import shapely.geometry
+
+    out = tmp_path / "plate.dxf"
+    spec = "polygon(0 0, 4 0, 4 1, 1 1, 1 3, 0 3)"
+    assert main(["offset", spec, "1/4", "--filled", "--out", str(out), "--units", "mm"]) == 0
+    assert f"wrote {out}" in capsys.readouterr().out
+    doc = ezdxf.readfile(out)
+    assert doc.header["$INSUNITS"] == 4
+    (ring,) = [shapely.geometry.Polygon(list(p.vertices()))
+               for p in doc.modelspace().query('LWPOLYLINE[layer=="REGION"]')]
+    scale = 10**6
+    clipper = pyclipper.PyclipperOffset(arc_tolerance=1)  # 10⁻⁶ of the unit
+    clipper.AddPath([(x * scale, y * scale) for x, y in
+                     ((0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3))],
+                    pyclipper.JT_ROUND, pyclipper.ET_CLOSEDPOLYGON)
+    (reference,) = clipper.Execute(scale // 4)
+    expected = shapely.geometry.Polygon(reference).area / scale**2
+    bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
+    # both within their bounds (ours certified, Clipper's arc tolerance 1e-6) of the truth
+    assert abs(ring.area - expected) <= (bound + 2e-6) * ring.length
+    assert abs(ring.area - (6 + 14 / 4 + 5 * math.pi / 64 - 1 / 16)) <= bound * ring.length
+
+
+def test_offset_cli_takes_a_glyph_or_svg_curve(tmp_path, capsys):
+    svg = tmp_path / "square.svg"
+    svg.write_text('<svg xmlns="http://www.w3.org/2000/svg"><rect width="2" height="1"/></svg>')
+    assert main(["offset", "--svg", str(svg), "1/4", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert {e["side"] for e in doc["edges"]} >= {"left", "right", "neither"}
+    assert main(["offset", "1/4"]) == 2
+    assert "give the curve and D, or --glyph/--svg and D" in capsys.readouterr().err
+    assert main(["offset", "t, t^2", "1", "--svg", str(svg)]) == 2
+    capsys.readouterr()
+    assert main(["offset", "t, t^2", "1", "--out", str(tmp_path / "x.txt")]) == 2
+    assert "--out must name a .svg, .dxf, .geojson or .png file" in capsys.readouterr().err
