@@ -65,9 +65,9 @@ def named_pairs_json(pairs: Sequence[Preimage], digits: int) -> list[dict[str, A
     def one(chart: Any, value: RealAlgebraic) -> dict[str, Any]:
         out: dict[str, Any] = {"chart": chart.label, "value": list(value.enclosure(digits))}
         if chart.curve.trig:
-            bits = 4 * digits + 64
-            angle = chart.curve.angle_ball(value.refine_bits(bits).to_arb(bits),
-                                           chart.at_infinity)
+            # the ball of the interval the enclosure left (10^-(digits+3) wide): refining
+            # further would change the number's state, and so later enclosures of it
+            angle = chart.curve.angle_ball(value.to_arb(), chart.at_infinity)
             out["angle"] = list(ball_strings(angle, digits))
         return out
 
