@@ -23,6 +23,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 import time
 from collections import Counter
@@ -112,13 +113,15 @@ def _cmd_curve(args: argparse.Namespace) -> int:
 
 def _progress_printer() -> Callable[[str], None]:
     """Progress lines on stderr once a computation has run for about a second: a new
-    stage is always shown, repeats of one stage at most once a second."""
+    stage is always shown, repeats of one stage at most once a second. A stage is the
+    message before its colon with its numbers blanked ("points of the envelope on 12
+    candidate line(s)" and "... on 7 ..." are one stage: a glyph printed a hundred)."""
     start = time.monotonic()
     last_at, last_stage = [0.0], [""]
 
     def report(message: str) -> None:
         now = time.monotonic()
-        stage = message.split(":")[0]
+        stage = re.sub(r"[0-9]+", "#", message.split(":")[0])
         if now - start >= 1.0 and (stage != last_stage[0] or now - last_at[0] >= 1.0):
             print(f"[{now - start:6.1f} s] {message} ...", file=sys.stderr, flush=True)
             last_at[0], last_stage[0] = now, stage

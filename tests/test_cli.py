@@ -417,3 +417,24 @@ def test_regression_a_closed_pipe_is_no_internal_error():
                           cwd=Path(__file__).resolve().parent.parent)
     assert proc.stdout.startswith("Paper Examples 1 and 3")
     assert "internal error" not in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_regression_progress_repeats_of_a_stage_with_numbers_are_throttled(monkeypatch, capsys):
+    # A glyph sum printed about a hundred "points of the envelope on N candidate line(s)"
+    # lines: each N made a new stage. On a clock that the test moves (no race), repeats
+    # of one stage are shown at most once a second, a new stage at once.
+    from types import SimpleNamespace
+
+    from minkowski_exact import cli
+
+    now = [100.0]
+    monkeypatch.setattr(cli, "time", SimpleNamespace(monotonic=lambda: now[0]))
+    report = cli._progress_printer()
+    now[0] += 2  # past the first second
+    for k in range(50):
+        report(f"points of the envelope on {k} candidate line(s)")
+        now[0] += 0.1
+    report("sweep: points on critical line 1 of 9")
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 6  # at 2.0, 3.0, ..., 6.0 s, and the new stage
+    assert lines[-1].endswith("sweep: points on critical line 1 of 9 ...")
