@@ -37,17 +37,18 @@ from flint import arb, fmpq, fmpq_poly, fmpz
 
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic, real_roots
 from minkowski_exact.errors import CurveSpecError, RegularityError
-from minkowski_exact.outlines import ConicPiece, glyph_outline, svg_outline
 from minkowski_exact.rationals import exact_number
 
 # SymPy is imported lazily, by the functions that build from or print SymPy expressions:
 # importing it takes about half a second, and curves parsed from spec strings
 # (minkowski_exact.spec) or built from exact coefficients (Curve.circle, ...) and
 # everything computed from them never need it. The spec reader is imported by the
-# functions that read strings (a few ms: curves from coefficients do not need it).
+# functions that read strings (a few ms: curves from coefficients do not need it), the
+# readers of fonts and SVG files (outlines) by the constructors that read them.
 if TYPE_CHECKING:
     import sympy
 
+    from minkowski_exact.outlines import ConicPiece
     from minkowski_exact.spec import ParsedSpec, PiMultiple
 
 __all__ = [
@@ -945,6 +946,8 @@ class Shape:
         >>> Shape.from_outline([[[(0, 0), (1, 0)], [(1, 0), (0, 1)], [(0, 1), (0, 0)]]]).degree
         1
         """
+        from minkowski_exact.outlines import ConicPiece
+
         try:
             return cls(tuple(
                 Curve.parse(contour) if isinstance(contour, str)
@@ -961,6 +964,8 @@ class Shape:
     def from_glyph(cls, font_path: str, char: str) -> Shape:
         """The contours of a character's glyph in a TrueType or OpenType font, exactly,
         the em scaled to 1 (fontTools, the ``fonts`` extra)."""
+        from minkowski_exact.outlines import glyph_outline
+
         return cls.from_outline(glyph_outline(font_path, char))
 
     @classmethod
@@ -974,6 +979,8 @@ class Shape:
         >>> Shape.from_svg('<svg><circle cx="1" cy="2" r="0.5"/></svg>').contours[0].point(0)
         (3/2, -2)
         """
+        from minkowski_exact.outlines import svg_outline
+
         return cls.from_outline(svg_outline(source, element_id))
 
     @property
