@@ -4,7 +4,7 @@
 envelope with its characteristic points (:class:`~minkowski_exact.envelope.Envelope`),
 the sweep graph (:class:`~minkowski_exact.sweep.Sweep`), the face degrees
 (:class:`~minkowski_exact.degree.Degrees`) and a cache of certified polylines
-(:class:`~minkowski_exact.export.PolylineCache`), each made the first time it is asked
+(:class:`~minkowski_exact.approximate.PolylineCache`), each made the first time it is asked
 for. The options (``prec_cap``, ``max_degree``, ``progress``, ``timeout``) are keyword
 arguments of :func:`minkowski_sum`, :func:`minkowski_product` and :func:`offset`, passed
 down as one :class:`~minkowski_exact.options.Options`.
@@ -52,8 +52,8 @@ from .sweep import Arc, Sweep
 if TYPE_CHECKING:  # networkx is imported by the sweep when a user asks for graph()
     import networkx as nx
 
-    from .approximate import Polyline
-    from .export import PolylineCache, Profile
+    from .approximate import Polyline, PolylineCache
+    from .paths import CurvePath, Profile
 
 __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum",
            "offset"]
@@ -418,7 +418,7 @@ class MinkowskiSumAnalysis:
     def profiles(self, tol: float = 1e-6) -> list[Profile]:
         """The region's boundary as chained paths, the region on their left (outer
         boundaries counter-clockwise, holes clockwise; open where the window cuts them),
-        each with its certified bound (:func:`~minkowski_exact.export.boundary_profiles`).
+        each with its certified bound (:func:`~minkowski_exact.paths.boundary_profiles`).
 
         >>> o = offset("t, 0; t in [0, 2] | 2, t; t in [0, 1] | 2 - 2*t, 1; t in [0, 1] | "
         ...            "0, 1 - t; t in [0, 1]", "1/4")
@@ -428,8 +428,26 @@ class MinkowskiSumAnalysis:
         >>> [(p.closed, round(area(p), 4)) for p in o.profiles(1e-6)]  # 3.5 + π/16, 3/4
         [(True, 3.6963), (True, -0.75)]
         """
-        return _export().boundary_profiles(self.degrees, tol, cache=self.polylines,
-                                           membership=self.membership)
+        from .paths import boundary_profiles
+
+        return boundary_profiles(self.degrees, tol, cache=self.polylines,
+                                 membership=self.membership)
+
+    @_limited
+    def boundary_curves(self, tol: float = 1e-6) -> list[CurvePath]:
+        """The region's boundary as chained, oriented paths of exact lines and circular
+        arcs where it is exact (an edge ⊕ a point, a round pen's copies at corners) and
+        certified polylines at ``tol`` elsewhere, each segment with its proven bound
+        (:func:`~minkowski_exact.paths.boundary_curves`).
+
+        >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+        >>> [(str(p).split(",")[:2], p.bound < 1e-14) for p in s.boundary_curves()]
+        [(['CurvePath(closed: 4 lines', ' 4 arcs'], True)]
+        """
+        from .paths import boundary_curves
+
+        return boundary_curves(self.degrees, tol, cache=self.polylines,
+                               membership=self.membership, frame=self.frame)
 
     @_limited
     def region(self, tol: float = 1e-6) -> Any:
@@ -439,19 +457,34 @@ class MinkowskiSumAnalysis:
 
     @_limited
     def write_region(self, out: str | Path, tol: float = 1e-6, *,
-                     internal: bool = False, units: str = "unitless") -> Path:
+                     internal: bool = False, units: str = "unitless",
+                     boundary: str | None = None) -> Path:
         """Write :meth:`region` to a ``.svg``, ``.dxf`` or ``.geojson`` file (see
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
-        and the certified Hausdorff bound of its boundary polylines in the metadata; a
-        DXF in ``units`` (``"mm"``, ``"in"``, ...; unitless by default)."""
+        and the certified Hausdorff bound of its boundary in the metadata; a DXF in
+        ``units`` (``"mm"``, ``"in"``, ...; unitless by default). ``boundary`` is
+        ``"curves"`` (:meth:`boundary_curves`: exact lines and arcs where the boundary is
+        exact; DXF LINE and ARC, SVG ``L`` and ``A``) or ``"polyline"``; by default curves
+        in a DXF and polylines in an SVG (an ``A`` between float ends has no exact centre:
+        the polylines read back as written). GeoJSON is polygons."""
+        if boundary not in (None, "curves", "polyline"):
+            raise ValueError(f"boundary is 'curves' or 'polyline', not {boundary!r}")
         export = _export()
-        boundary = export.boundary_polylines(self.degrees, tol, cache=self.polylines,
-                                             membership=self.membership)
-        bound = max((p.bound for p in boundary), default=0.0)
+        suffix = Path(out).suffix.lower()
+        if boundary is None:
+            boundary = "curves" if suffix == ".dxf" else "polyline"
+        curves = self.boundary_curves(tol) if boundary == "curves" and suffix in (
+            ".svg", ".dxf") else None
+        if curves is None:
+            lines_out = export.boundary_polylines(self.degrees, tol, cache=self.polylines,
+                                                  membership=self.membership)
+            bound = max((p.bound for p in lines_out), default=0.0)
+        else:
+            bound = max((c.bound for c in curves), default=0.0)
         lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
             if internal else []
         shape = export.region(self.degrees, tol, self.polylines, self.membership)
-        return export.write_region(shape, out, bound, lines, units=units)
+        return export.write_region(shape, out, bound, lines, units=units, curves=curves)
 
     @_limited
     def faces_geojson(self, tol: float = 1e-6) -> dict:

@@ -34,9 +34,10 @@ from .algebra.real_algebraic import RealAlgebraic
 from .convolution import RING_NAMES, Chart
 from .envelope import Preimage
 from .errors import InternalConsistencyError, PrecisionCapError
+from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
-__all__ = ["Polyline", "approximate_arc", "hausdorff_bound"]
+__all__ = ["Polyline", "PolylineCache", "approximate_arc", "hausdorff_bound", "is_straight"]
 
 # Relative size of float rounding of a knot's midpoint, added to every bound.
 _FLOAT_ROUNDING = 4 * 2.0**-52
@@ -90,7 +91,7 @@ def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
     return float((h + slack + scale * _FLOAT_ROUNDING).upper()) * (1 + 1e-15)
 
 
-def _is_straight(pair: Preimage) -> bool:
+def is_straight(pair: Preimage) -> bool:
     """Whether the arc of Γ through a pair is a straight segment, exactly: on an end copy
     the moving curve is straight (the copy is a translate, or for products a similar copy);
     on a main piece one curve is, so J(u, v) = 0 pins the other curve's parameter
@@ -270,7 +271,7 @@ class _ArcApproximator:
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
         sample = self._normalized(self.knot_at(self.arc.sample_x, self.arc.sample_pair))
         knots = [left, sample, right]
-        if _is_straight(self.arc.sample_pair):
+        if is_straight(self.arc.sample_pair):
             bound = _vertex_bound(knots)
             if bound <= self.tol:
                 points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
@@ -320,3 +321,32 @@ def _rational_midpoint(a: fmpq | RealAlgebraic, b: fmpq | RealAlgebraic) -> fmpq
         if upper_a < lower_b:
             return (upper_a + lower_b) / 2
         bits *= 2
+
+
+class PolylineCache:
+    """Certified polylines of a sweep's arcs, each computed once per tolerance.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> cache = PolylineCache(s.sweep)
+    >>> cache.get(s.edges()[0], 1e-3) is cache.get(s.edges()[0], 1e-3)
+    True
+    """
+
+    def __init__(self, sweep: Sweep, frame: Rotation = IDENTITY) -> None:
+        self.sweep = sweep
+        #: the user's frame: the polylines are mapped back from the sweep's
+        self.frame = frame
+        self._lines: dict[tuple[int, float], Polyline] = {}
+
+    def get(self, arc: Arc, tol: float) -> Polyline:
+        """:func:`~minkowski_exact.approximate.approximate_arc` of ``arc`` at ``tol``, in
+        the user's frame (the rounding of the map back added to the bound)."""
+        key = (arc.id, tol)
+        if key not in self._lines:
+            line = approximate_arc(self.sweep, arc, tol)
+            if not self.frame.is_identity:
+                points, moved = self.frame.back_floats(line.points)
+                line = Polyline(arc, points, line.sample_index, line.bound + moved)
+            self._lines[key] = line
+        return self._lines[key]

@@ -301,7 +301,8 @@ def _check_region_output(args: argparse.Namespace, suffixes: tuple[str, ...]) ->
 
 def _write_region(analysis: MinkowskiSumAnalysis, args: argparse.Namespace) -> None:
     """The region file of ``--out`` (``region``, ``offset --out``)."""
-    path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units)
+    path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units,
+                                 boundary=args.boundary)
     print(f"wrote {path}")
 
 
@@ -652,6 +653,10 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
     p.add_argument("--units", default="unitless",
                    help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
                    "(default unitless: the coordinates in no unit of their own)")
+    p.add_argument("--boundary", choices=("curves", "polyline"), default=None,
+                   help="the boundary as exact lines and circular arcs where it is exact "
+                   "(DXF LINE/ARC, SVG L/A) or as polylines (default: curves in a DXF, "
+                   "polylines in an SVG, which read back exactly)")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

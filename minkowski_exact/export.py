@@ -28,20 +28,20 @@ import itertools
 import json
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from .approximate import Polyline, approximate_arc
+from .approximate import Polyline, PolylineCache
 from .degree import Degrees, Membership
 from .envelope import CharacteristicPoint
 from .errors import MissingExtraError, PrecisionCapError
 from .frame import IDENTITY, Rotation
-from .sweep import Arc, Sweep, left_face_cycles
+from .paths import CurvePath, Segment
+from .sweep import Arc, left_face_cycles
 
-__all__ = ["DXF_UNITS", "PolylineCache", "Profile", "boundary_polylines", "boundary_profiles",
-           "faces_geojson", "plot", "region", "view_box", "write_region"]
+__all__ = ["DXF_UNITS", "PolylineCache", "boundary_polylines", "faces_geojson", "plot",
+           "region", "view_box", "write_region"]
 
 _MARKERS = {
     "turning_horizontal": ("^", "turning point"),
@@ -61,35 +61,6 @@ def _shapely():
     except ImportError as exc:  # pragma: no cover - depends on the environment
         raise MissingExtraError("this needs shapely (the 'geo' extra)") from exc
     return shapely
-
-
-class PolylineCache:
-    """Certified polylines of a sweep's arcs, each computed once per tolerance.
-
-    >>> from minkowski_exact.analysis import minkowski_sum
-    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
-    >>> cache = PolylineCache(s.sweep)
-    >>> cache.get(s.edges()[0], 1e-3) is cache.get(s.edges()[0], 1e-3)
-    True
-    """
-
-    def __init__(self, sweep: Sweep, frame: Rotation = IDENTITY) -> None:
-        self.sweep = sweep
-        #: the user's frame: the polylines are mapped back from the sweep's
-        self.frame = frame
-        self._lines: dict[tuple[int, float], Polyline] = {}
-
-    def get(self, arc: Arc, tol: float) -> Polyline:
-        """:func:`~minkowski_exact.approximate.approximate_arc` of ``arc`` at ``tol``, in
-        the user's frame (the rounding of the map back added to the bound)."""
-        key = (arc.id, tol)
-        if key not in self._lines:
-            line = approximate_arc(self.sweep, arc, tol)
-            if not self.frame.is_identity:
-                points, moved = self.frame.back_floats(line.points)
-                line = Polyline(arc, points, line.sample_index, line.bound + moved)
-            self._lines[key] = line
-        return self._lines[key]
 
 
 def _cache(degrees: Degrees, cache: PolylineCache | None) -> PolylineCache:
@@ -113,76 +84,6 @@ def boundary_polylines(degrees: Degrees, tol: float = 1e-6, *, internal: bool = 
     arcs = ([a for a in degrees.sweep.arcs if not degrees.phantom(a)] if internal
             else (membership or degrees.membership).boundary())
     return [cache.get(arc, tol) for arc in arcs]
-
-
-@dataclass(frozen=True, repr=False)
-class Profile:
-    """One chained path of a region's boundary, oriented with the region on its left (an
-    outer boundary runs counter-clockwise, a hole clockwise), as a CAM tool or a font
-    takes it: ``points`` from start to end (a ``closed`` profile ends where it starts; an
-    open one ends on the window), ``arcs`` the ids of its arcs in order, ``bound`` a proven
-    Hausdorff bound to the exact boundary (its polylines' largest, plus the float gaps
-    between consecutive arcs' end points, which the chain closes).
-    """
-
-    points: list[tuple[float, float]]
-    closed: bool
-    arcs: tuple[int, ...]
-    bound: float
-
-    def __repr__(self) -> str:
-        return (f"Profile({'closed' if self.closed else 'open'}, {len(self.arcs)} arcs, "
-                f"{len(self.points)} points, bound {self.bound:.2g})")
-
-
-def boundary_profiles(degrees: Degrees, tol: float = 1e-6, *,
-                      cache: PolylineCache | None = None,
-                      membership: Membership | None = None) -> list[Profile]:
-    """The boundary arcs of a region (the curve sum's, or another ``membership``'s)
-    chained at their common vertices into :class:`Profile` paths, each arc run so that
-    the region is on its left: an arc runs left to right (x increasing in the sweep's
-    frame) when the region is above it. Open paths (cut by the window) come first.
-
-    >>> from minkowski_exact.analysis import minkowski_sum
-    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
-    >>> [(p.closed, p.points[0] == p.points[-1]) for p in boundary_profiles(s.degrees, 1e-3)]
-    [(True, True), (True, True)]
-    """
-    cache = _cache(degrees, cache)
-    membership = membership or degrees.membership
-    leaving: dict[tuple, list[tuple[Arc, bool]]] = {}  # vertex -> (arc, run forward)
-    for arc in membership.boundary():
-        forward = membership.inside[degrees.arc_faces(arc)[1].id]
-        leaving.setdefault(arc.left if forward else arc.right, []).append((arc, forward))
-    reached = {arc.right if forward else arc.left
-               for steps in leaving.values() for arc, forward in steps}
-    starts = [v for v in leaving if v not in reached] + list(leaving)
-    profiles = []
-    for start in starts:
-        while leaving.get(start):
-            points: list[tuple[float, float]] = []
-            arcs: list[Arc] = []
-            gap = 0.0
-            vertex = start
-            while leaving.get(vertex):
-                arc, forward = leaving[vertex].pop()
-                line = cache.get(arc, tol).points
-                line = line if forward else line[::-1]
-                if points:
-                    gap = max(gap, math.dist(points[-1], line[0]))
-                    line = line[1:]
-                points += line
-                arcs.append(arc)
-                vertex = arc.right if forward else arc.left
-                if vertex == start:
-                    break
-            closed = vertex == start
-            if closed:  # the last arc's end is the first one's start: one point
-                gap = max(gap, math.dist(points[-1], points[0]))
-                points[-1] = points[0]
-            bound = max(cache.get(a, tol).bound for a in arcs) + gap * (1 + 1e-15)
-            profiles.append(Profile(points, closed, tuple(a.id for a in arcs), bound))
-    return profiles
 
 
 #: A face whose orientation its polylines cannot tell (too thin for the tolerance) has its
@@ -592,7 +493,8 @@ DXF_UNITS = {"unitless": 0, "in": 1, "ft": 2, "mm": 4, "cm": 5, "m": 6, "um": 13
 
 
 def write_region(region_shape: Any, out: str | Path, bound: float,
-                 internal: Sequence[Polyline] = (), *, units: str = "unitless") -> Path:
+                 internal: Sequence[Polyline] = (), *, units: str = "unitless",
+                 curves: Sequence[CurvePath] | None = None) -> Path:
     """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
     path, even-odd filled, in the analysis' coordinates inside a ``scale(1,-1)`` group, so
     that it shows upright and reads back as written: :func:`_region_svg`), ``.dxf``
@@ -600,7 +502,10 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     ``internal`` polylines go to a group or layer ``INTERNAL``. ``bound`` (the certified
     Hausdorff distance of the boundary to the exact one) goes into the file's metadata.
     A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
-    the coordinates are the analysis' numbers, in no unit of their own).
+    the coordinates are the analysis' numbers, in no unit of their own). With ``curves``
+    (:func:`~minkowski_exact.paths.boundary_curves` of the region) the SVG path and the
+    DXF entities are its lines, arcs and polylines (SVG ``L`` and ``A``; DXF LINE, ARC,
+    LWPOLYLINE); GeoJSON stays polygons.
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -616,9 +521,12 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     lines = [list(p.points) for p in internal]
     suffix = out.suffix.lower()
     if suffix == ".svg":
-        out.write_text(_region_svg(region_shape.bounds, rings, lines, bound))
+        region_data = (" ".join(_svg_path_data(path) for path in curves) if curves is not None
+                       else " ".join(_svg_polyline_data(r[:-1], True) for r in rings))
+        out.write_text(_region_svg(region_shape.bounds if rings else None, region_data, lines,
+                                   bound))
     elif suffix == ".dxf":
-        _region_dxf(out, rings, lines, bound, DXF_UNITS[units])
+        _region_dxf(out, rings, lines, bound, DXF_UNITS[units], curves)
     elif suffix == ".geojson":
         shapely = _shapely()
         feature = {"type": "Feature", "geometry": shapely.geometry.mapping(region_shape),
@@ -630,7 +538,40 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     return out
 
 
-def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tuple]],
+def _svg_polyline_data(points: Sequence[tuple], close: bool) -> str:
+    """SVG path data through float points (``repr``: the exact floats)."""
+    text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
+    return text + " Z" if close else text
+
+
+def _svg_path_data(path: CurvePath) -> str:
+    """SVG path data of a curve path: ``L`` for lines and polylines, ``A`` for circular
+    arcs (sweep flag 1 for counter-clockwise: the data are y up, positive angles from +x
+    to +y, whatever the group's flip does to the picture).
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+    >>> data = _svg_path_data(s.boundary_curves()[0])
+    >>> data.count(" L "), data.count(" A 0.25 0.25 0 0 1 "), data.endswith(" Z")
+    (4, 4, True)
+    """
+    first = path.segments[0].start
+    parts = [f"M {first[0]!r} {first[1]!r}"]
+    for segment in path.segments:
+        if segment.kind == "arc":
+            assert segment.angles is not None and segment.radius is not None
+            a0, a1 = segment.angles
+            turn = (a1 - a0 if segment.ccw else a0 - a1) % (2 * math.pi)
+            r = segment.radius
+            parts.append(f"A {r!r} {r!r} 0 {int(turn > math.pi)} {int(segment.ccw)} "
+                         f"{segment.end[0]!r} {segment.end[1]!r}")
+        else:
+            points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
+            parts += [f"L {x!r} {y!r}" for x, y in points]
+    return " ".join(parts) + (" Z" if path.closed else "")
+
+
+def _region_svg(bounds: tuple[float, float, float, float] | None, region_data: str,
                 lines: list[list[tuple]], bound: float) -> str:
     """The SVG document of a region: the path data are the analysis' coordinates (y up)
     as they are, in a group ``y-up`` with ``transform="scale(1,-1)"`` (SVG's y axis
@@ -639,22 +580,16 @@ def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tupl
     reads back the coordinates written; the viewBox frames the region, in the flipped
     document's coordinates.
 
-    >>> text = _region_svg((0.0, 1.0, 2.0, 3.0), [[(0.0, 1.0), (2.0, 1.0), (2.0, 3.0),
-    ...                     (0.0, 1.0)]], [], 1e-6)
+    >>> text = _region_svg((0.0, 1.0, 2.0, 3.0), "M 0.0 1.0 L 2.0 1.0 L 2.0 3.0 Z", [], 1e-6)
     >>> 'viewBox="-0.04 -3.04 2.08 2.08"' in text, 'transform="scale(1,-1)"' in text
     (True, True)
     """
-    xmin, ymin, xmax, ymax = bounds if rings else (0.0, 0.0, 1.0, 1.0)
+    xmin, ymin, xmax, ymax = bounds if bounds is not None else (0.0, 0.0, 1.0, 1.0)
     pad = 0.02 * max(xmax - xmin, ymax - ymin)
     view = (f"{xmin - pad!r} {-(ymax + pad)!r} {xmax - xmin + 2 * pad!r} "
             f"{ymax - ymin + 2 * pad!r}")
-
-    def data(points: list[tuple], close: bool) -> str:
-        text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
-        return text + " Z" if close else text
-
-    region_path = " ".join(data(r[:-1], True) for r in rings)
-    internal = "".join(f'<path d="{data(points, False)}"/>' for points in lines)
+    region_path = region_data
+    internal = "".join(f'<path d="{_svg_polyline_data(points, False)}"/>' for points in lines)
     return (f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{view}">'
             f'<metadata><minkowski-exact hausdorff-bound="{bound!r}"/></metadata>'
             f'<g id="y-up" transform="scale(1,-1)">'
@@ -664,8 +599,24 @@ def _region_svg(bounds: tuple[float, float, float, float], rings: list[list[tupl
             f"{internal}</g></g></svg>\n")
 
 
+def _dxf_segments(space: Any, segments: Sequence[Segment], attributes: dict) -> None:
+    """A path's segments as DXF entities: LINE, ARC (counter-clockwise, in degrees: a
+    clockwise arc from its end to its start), LWPOLYLINE."""
+    for segment in segments:
+        if segment.kind == "line":
+            space.add_line(segment.start, segment.end, dxfattribs=attributes)
+        elif segment.kind == "arc":
+            assert segment.center is not None and segment.radius is not None
+            assert segment.angles is not None
+            a0, a1 = (math.degrees(a) for a in segment.angles)
+            space.add_arc(segment.center, segment.radius,
+                          *((a0, a1) if segment.ccw else (a1, a0)), dxfattribs=attributes)
+        else:
+            space.add_lwpolyline(segment.points, dxfattribs=attributes)
+
+
 def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],
-                bound: float, units: int) -> None:
+                bound: float, units: int, curves: Sequence[CurvePath] | None = None) -> None:
     try:
         import ezdxf
     except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -675,8 +626,15 @@ def _region_dxf(out: Path, rings: list[list[tuple]], lines: list[list[tuple]],
     for name in ("REGION", "INTERNAL"):
         doc.layers.add(name)
     space = doc.modelspace()
-    for ring in rings:
-        space.add_lwpolyline(ring[:-1], close=True, dxfattribs={"layer": "REGION"})
+    region = {"layer": "REGION"}
+    for ring in rings if curves is None else ():
+        space.add_lwpolyline(ring[:-1], close=True, dxfattribs=region)
+    for path in curves or ():
+        if len(path.segments) == 1 and path.segments[0].kind == "polyline" and path.closed:
+            # a ring of polylines only (a smooth curve's offset): one closed polyline
+            space.add_lwpolyline(path.segments[0].points[:-1], close=True, dxfattribs=region)
+        else:
+            _dxf_segments(space, path.segments, region)
     for points in lines:
         space.add_lwpolyline(points, dxfattribs={"layer": "INTERNAL"})
     doc.saveas(out)

@@ -13,6 +13,7 @@
   embedding).
 * :func:`fixed_examples`: hypothesis settings for the tests that fix their own examples.
 * :func:`one_glyph_font`: a TrueType font of one glyph, made with fontTools' FontBuilder.
+* :func:`dxf_rings`: the rings of a DXF region file, its lines and arcs flattened by ezdxf.
 """
 
 from __future__ import annotations
@@ -230,3 +231,31 @@ def one_glyph_font(glyph: Any) -> Any:
     builder.setupOS2()
     builder.setupPost()
     return builder
+
+
+def dxf_rings(doc: Any, distance: float = 1e-9) -> list[list[tuple[float, float]]]:
+    """The closed rings of a DXF's REGION layer, its entities (LINE, ARC, LWPOLYLINE) in
+    the file's order joined end to end: an ARC's points exactly on its circle, within
+    ``distance`` of it (ezdxf's ``flattening``; not its paths, whose cubic Béziers are
+    off a circle by about 3·10⁻⁴ of the radius), reversed where the path runs clockwise
+    (DXF arcs run counter-clockwise)."""
+    import math
+
+    def points_of(entity: Any) -> list[tuple[float, float]]:
+        if entity.dxftype() == "LINE":
+            return [(entity.dxf.start.x, entity.dxf.start.y), (entity.dxf.end.x, entity.dxf.end.y)]
+        if entity.dxftype() == "ARC":
+            return [(v.x, v.y) for v in entity.flattening(distance)]
+        return [(x, y) for x, y, *_ in entity.get_points()]
+
+    rings: list[list[tuple[float, float]]] = []
+    ring: list[tuple[float, float]] = []
+    for entity in doc.modelspace().query('*[layer=="REGION"]'):
+        points = points_of(entity)
+        if ring and math.dist(ring[-1], points[0]) > 1e-9 >= math.dist(ring[-1], points[-1]):
+            points.reverse()
+        if ring and math.dist(ring[-1], points[0]) > 1e-9:
+            rings.append(ring)
+            ring = []
+        ring += points[1:] if ring else points
+    return [*rings, ring] if ring else rings

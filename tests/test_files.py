@@ -15,6 +15,7 @@ import json
 import math
 import re
 import xml.etree.ElementTree as ET
+from collections import Counter
 from fractions import Fraction
 
 import ezdxf
@@ -129,7 +130,8 @@ def test_region_files_round_trip(font, tmp_path, capsys):
                     if e.get("hausdorff-bound") is not None)
     bound = float(metadata.get("hausdorff-bound"))
     assert 0 < bound <= 1e-5
-    assert main(["region", *args, "--internal", "--out", str(tmp_path / "r.dxf")]) == 0
+    assert main(["region", *args, "--internal", "--boundary", "polyline", "--out",
+                 str(tmp_path / "r.dxf")]) == 0
     doc = ezdxf.readfile(tmp_path / "r.dxf")
     assert {"REGION", "INTERNAL"} <= {layer.dxf.name for layer in doc.layers}
     loops = [shapely.geometry.Polygon(list(p.vertices()))
@@ -374,3 +376,62 @@ def test_regression_filled_checks_and_user_coordinates():
     assert not s.frame.is_identity
     with pytest.raises(OnEnvelopeError, match=r"\(5/4, 1/3\)"):
         s.in_region(("5/4", "1/3"))  # on the offset line x = 5/4
+
+
+def test_region_dxf_of_a_square_sum_is_four_lines_and_four_arcs(tmp_path):
+    # Issue 30's target: the unit square ⊕ circle of radius 1/4, filled, as a DXF is
+    # exactly 4 LINE and 4 ARC entities (radius 1/4, centres at the corners) outside the
+    # INTERNAL layer, within a proven bound of float rounding; its area 1 + 1 + π/16.
+    from tests.cases import dxf_rings
+
+    out = tmp_path / "square.dxf"
+    assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
+                 "--out", str(out)]) == 0
+    doc = ezdxf.readfile(out)
+    region = [e for e in doc.modelspace() if e.dxf.layer != "INTERNAL"]
+    assert sorted(e.dxftype() for e in region) == ["ARC"] * 4 + ["LINE"] * 4
+    bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
+    assert 0 < bound < 1e-14
+    arcs = [e for e in region if e.dxftype() == "ARC"]
+    assert sorted((round(e.dxf.center.x, 12), round(e.dxf.center.y, 12)) for e in arcs) == [
+        (0, 0), (0, 1), (1, 0), (1, 1)]
+    assert all(abs(e.dxf.radius - 0.25) <= bound for e in arcs)
+    for e in arcs:  # each a quarter turn, outwards of its corner
+        assert (e.dxf.end_angle - e.dxf.start_angle) % 360 == pytest.approx(90, abs=1e-9)
+    exact = [((0, -0.25), (1, -0.25)), ((1.25, 0), (1.25, 1)), ((0, 1.25), (1, 1.25)),
+             ((-0.25, 0), (-0.25, 1))]
+    for e in region:
+        if e.dxftype() == "LINE":  # within the bound of one exact edge offset, either way
+            p, q = (e.dxf.start.x, e.dxf.start.y), (e.dxf.end.x, e.dxf.end.y)
+            assert any(max(math.dist(p, a), math.dist(q, b)) <= bound
+                       for a, b in (*exact, *((b, a) for a, b in exact)))
+    (ring,) = dxf_rings(doc, 1e-9)
+    polygon = shapely.geometry.Polygon(ring)
+    assert abs(polygon.area - (2 + math.pi / 16)) <= (bound + 1e-9) * polygon.length
+    # the polyline form on request: one closed polyline, the same region
+    assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
+                 "--boundary", "polyline", "--out", str(out)]) == 0
+    assert [e.dxftype() for e in ezdxf.readfile(out).modelspace()
+            if e.dxf.layer == "REGION"] == ["LWPOLYLINE"]
+
+
+def test_region_dxf_curves_of_a_glyph_keep_its_area(font, tmp_path):
+    """The test glyph (a square with a curved hole) ⊕ a disk of radius 1/50 as curves:
+    4 lines along the square's edges and 4 arcs at its corners, certified polylines
+    around the hole (offsets of its quadratic pieces); the rings have the region's area
+    within the bounds."""
+    from tests.cases import dxf_rings
+
+    pen = "cos(t)/50, sin(t)/50"
+    analysis = minkowski_sum(Shape.from_glyph(font, "a"), pen, filled=True)
+    expected = analysis.region(1e-5)
+    out = analysis.write_region(tmp_path / "a.dxf", 1e-5)
+    doc = ezdxf.readfile(out)
+    kinds = Counter(e.dxftype() for e in doc.modelspace() if e.dxf.layer == "REGION")
+    assert kinds["LINE"] == kinds["ARC"] == 4 and kinds["LWPOLYLINE"] >= 1
+    bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
+    assert 0 < bound <= 1e-5
+    rings = [shapely.geometry.Polygon(r) for r in dxf_rings(doc, 1e-9)]
+    outer = max(rings, key=lambda p: p.area)
+    area = outer.area - sum(p.area for p in rings if p is not outer)
+    assert abs(area - expected.area) <= 2 * (bound + 1e-9) * expected.length

@@ -14,6 +14,7 @@ from flint import fmpq, fmpz_poly
 from minkowski_exact import CurveSpecError, offset
 from minkowski_exact.algebra.real_algebraic import real_roots
 from minkowski_exact.cli import main
+from tests.cases import dxf_rings
 
 WINDOW = ("-2", "2", "-3/2", "3")
 
@@ -153,8 +154,11 @@ def test_offset_cli_writes_the_grown_profile_to_dxf(tmp_path, capsys):
     assert f"wrote {out}" in capsys.readouterr().out
     doc = ezdxf.readfile(out)
     assert doc.header["$INSUNITS"] == 4
-    (ring,) = [shapely.geometry.Polygon(list(p.vertices()))
-               for p in doc.modelspace().query('LWPOLYLINE[layer=="REGION"]')]
+    # exact lines along the six edges (the two at the reflex corner meet in a point) and
+    # arcs of radius 1/4 at the five convex corners
+    assert sorted(e.dxftype() for e in doc.modelspace().query('*[layer=="REGION"]')) == \
+        ["ARC"] * 5 + ["LINE"] * 6
+    (ring,) = [shapely.geometry.Polygon(r) for r in dxf_rings(doc, 1e-9)]
     scale = 10**6
     clipper = pyclipper.PyclipperOffset(arc_tolerance=1)  # 10⁻⁶ of the unit
     clipper.AddPath([(x * scale, y * scale) for x, y in
@@ -164,8 +168,8 @@ def test_offset_cli_writes_the_grown_profile_to_dxf(tmp_path, capsys):
     expected = shapely.geometry.Polygon(reference).area / scale**2
     bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
     # both within their bounds (ours certified, Clipper's arc tolerance 1e-6) of the truth
-    assert abs(ring.area - expected) <= (bound + 2e-6) * ring.length
-    assert abs(ring.area - (6 + 14 / 4 + 5 * math.pi / 64 - 1 / 16)) <= bound * ring.length
+    assert abs(ring.area - expected) <= (bound + 1e-9 + 2e-6) * ring.length
+    assert abs(ring.area - (6 + 14 / 4 + 5 * math.pi / 64 - 1 / 16)) <= (bound + 1e-9) * ring.length
 
 
 def test_offset_cli_takes_a_glyph_or_svg_curve(tmp_path, capsys):

@@ -1,0 +1,372 @@
+"""The boundary of a region as paths: its arcs chained and oriented, as polylines or as
+exact curves.
+
+A region's boundary arcs (:meth:`~minkowski_exact.degree.Membership.boundary`) meet at
+vertices of the sweep's graph; :func:`boundary_chains` runs each so that the region is on
+its left (left to right in the sweep's frame when the region is above it) and joins them
+into closed rings (outer boundaries counter-clockwise, holes clockwise) or open paths that
+end on the window. :func:`boundary_profiles` gives each chain as one certified polyline
+(:class:`Profile`), :func:`boundary_curves` as the curves a CAD or font tool takes
+(:class:`CurvePath`): where the boundary is exact, exactly —
+
+* a **line** where the arc is a translate of a straight piece (an edge ⊕ a point of the
+  other shape, an end copy of an edge: ``approximate.is_straight``);
+* a **circular arc** where it is an end copy of a circle (a corner's copy of a round pen):
+  the copy of a circle about the fixed point plus the circle's centre, whose curvature is
+  constant (decided exactly on the curve's polynomials);
+
+consecutive arcs of one line or one circle merged into one segment; elsewhere the arcs'
+certified polylines, consecutive ones joined into one. Every segment carries a proven
+Hausdorff bound to the exact boundary: a line's or an arc's is the float rounding of its
+ends, centre, radius and angles, bounded with arb (written here: no library draws
+certified circular arcs).
+
+>>> from minkowski_exact.analysis import minkowski_sum
+>>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+>>> (path,) = boundary_curves(s.degrees, 1e-6, membership=s.membership, frame=s.frame)
+>>> sorted(segment.kind for segment in path.segments), path.closed, path.bound < 1e-14
+(['arc', 'arc', 'arc', 'arc', 'line', 'line', 'line', 'line'], True, True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from flint import arb, fmpq
+
+from .algebra.polys import arb_prec, certified_sign
+from .approximate import PolylineCache, is_straight
+from .convolution import MinkowskiSum
+from .curves import Curve
+from .degree import Degrees, Membership
+from .errors import PrecisionCapError
+from .frame import IDENTITY, Rotation
+from .sweep import Arc
+
+__all__ = ["CurvePath", "Profile", "Segment", "boundary_chains", "boundary_curves",
+           "boundary_profiles"]
+
+#: One chain of boundary arcs: each arc with whether it runs left to right, and whether
+#: the chain closes.
+Chain = tuple[list[tuple[Arc, bool]], bool]
+
+#: Bits of the balls that bound a segment's rounding (far below a float's 53).
+_BITS = 128
+
+
+def boundary_chains(degrees: Degrees, membership: Membership | None = None) -> list[Chain]:
+    """The boundary arcs of a region (the curve sum's, or another ``membership``'s)
+    joined at their common vertices, each run with the region on its left; open chains
+    (cut by the window) first.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> [closed for _, closed in boundary_chains(s.degrees)]
+    [True, True]
+    """
+    membership = membership or degrees.membership
+    leaving: dict[tuple, list[tuple[Arc, bool]]] = {}  # vertex -> (arc, run forward)
+    for arc in membership.boundary():
+        forward = membership.inside[degrees.arc_faces(arc)[1].id]
+        leaving.setdefault(arc.left if forward else arc.right, []).append((arc, forward))
+    reached = {arc.right if forward else arc.left
+               for steps in leaving.values() for arc, forward in steps}
+    starts = [v for v in leaving if v not in reached] + list(leaving)
+    chains: list[Chain] = []
+    for start in starts:
+        while leaving.get(start):
+            steps: list[tuple[Arc, bool]] = []
+            vertex = start
+            while leaving.get(vertex):
+                arc, forward = leaving[vertex].pop()
+                steps.append((arc, forward))
+                vertex = arc.right if forward else arc.left
+                if vertex == start:
+                    break
+            chains.append((steps, vertex == start))
+    return chains
+
+
+@dataclass(frozen=True, repr=False)
+class Profile:
+    """One chained path of a region's boundary, oriented with the region on its left (an
+    outer boundary runs counter-clockwise, a hole clockwise), as a CAM tool or a font
+    takes it: ``points`` from start to end (a ``closed`` profile ends where it starts; an
+    open one ends on the window), ``arcs`` the ids of its arcs in order, ``bound`` a proven
+    Hausdorff bound to the exact boundary (its polylines' largest, plus the float gaps
+    between consecutive arcs' end points, which the chain closes).
+    """
+
+    points: list[tuple[float, float]]
+    closed: bool
+    arcs: tuple[int, ...]
+    bound: float
+
+    def __repr__(self) -> str:
+        return (f"Profile({'closed' if self.closed else 'open'}, {len(self.arcs)} arcs, "
+                f"{len(self.points)} points, bound {self.bound:.2g})")
+
+
+def boundary_profiles(degrees: Degrees, tol: float = 1e-6, *,
+                      cache: PolylineCache | None = None,
+                      membership: Membership | None = None) -> list[Profile]:
+    """Each of :func:`boundary_chains` as one certified polyline.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")
+    >>> [(p.closed, p.points[0] == p.points[-1]) for p in boundary_profiles(s.degrees, 1e-3)]
+    [(True, True), (True, True)]
+    """
+    cache = cache if cache is not None else PolylineCache(degrees.sweep)
+    profiles = []
+    for steps, closed in boundary_chains(degrees, membership):
+        points, bound = _joined(steps, cache, tol, closed)
+        profiles.append(Profile(points, closed, tuple(a.id for a, _ in steps), bound))
+    return profiles
+
+
+def _joined(steps: list[tuple[Arc, bool]], cache: PolylineCache, tol: float,
+            closed: bool = False) -> tuple[list[tuple[float, float]], float]:
+    """The polylines of consecutive arcs joined into one (each run its way), and their
+    bound: the largest polyline's, plus the float gaps closed at the joins (and between
+    the last point and the first, made one, when ``closed``)."""
+    points: list[tuple[float, float]] = []
+    gap = 0.0
+    for arc, forward in steps:
+        line = cache.get(arc, tol).points
+        line = line if forward else line[::-1]
+        if points:
+            gap = max(gap, math.dist(points[-1], line[0]))
+            line = line[1:]
+        points += line
+    if closed:  # the last arc's end is the first one's start: one point
+        gap = max(gap, math.dist(points[-1], points[0]))
+        points[-1] = points[0]
+    return points, max(cache.get(a, tol).bound for a, _ in steps) + gap * (1 + 1e-15)
+
+
+@dataclass(frozen=True, repr=False)
+class Segment:
+    """One piece of a :class:`CurvePath`, from ``start`` to ``end`` (floats, the user's
+    frame): a ``"line"``; an ``"arc"`` of the circle about ``center`` of ``radius``, from
+    angle ``angles[0]`` to ``angles[1]`` (radians, counter-clockwise when ``ccw``); or a
+    ``"polyline"`` through ``points``. ``bound`` is a proven Hausdorff bound between the
+    segment and its part of the exact boundary; ``arcs`` the graph arcs it covers.
+    """
+
+    kind: str
+    start: tuple[float, float]
+    end: tuple[float, float]
+    bound: float
+    arcs: tuple[int, ...]
+    center: tuple[float, float] | None = None
+    radius: float | None = None
+    angles: tuple[float, float] | None = None
+    ccw: bool = True
+    points: tuple[tuple[float, float], ...] = ()
+
+    def __repr__(self) -> str:
+        if self.kind == "arc":
+            assert self.center is not None and self.radius is not None
+            return (f"Segment(arc about ({self.center[0]:.6g}, {self.center[1]:.6g}) of "
+                    f"radius {self.radius:.6g}, bound {self.bound:.2g})")
+        if self.kind == "polyline":
+            return f"Segment(polyline of {len(self.points)} points, bound {self.bound:.2g})"
+        return (f"Segment(line ({self.start[0]:.6g}, {self.start[1]:.6g}) → "
+                f"({self.end[0]:.6g}, {self.end[1]:.6g}), bound {self.bound:.2g})")
+
+
+@dataclass(frozen=True, repr=False)
+class CurvePath:
+    """One chain of a region's boundary (see :func:`boundary_chains`) as segments; its
+    ``bound`` is the largest of theirs."""
+
+    segments: tuple[Segment, ...]
+    closed: bool
+
+    @property
+    def bound(self) -> float:
+        """A proven Hausdorff bound of the whole path to its part of the boundary."""
+        return max(s.bound for s in self.segments)
+
+    def __repr__(self) -> str:
+        kinds = {k: sum(s.kind == k for s in self.segments) for k in ("line", "arc",
+                                                                       "polyline")}
+        told = ", ".join(f"{n} {k}s" for k, n in kinds.items() if n)
+        return (f"CurvePath({'closed' if self.closed else 'open'}: {told}, "
+                f"bound {self.bound:.2g})")
+
+
+@dataclass(frozen=True)
+class _Geometry:
+    """What an arc exactly is: a ``line`` of a ``direction`` (two consecutive arcs of one
+    direction share a vertex, so they are on one line), a ``circle`` about an exact
+    ``center`` (sweep frame) with an exact squared radius, or ``other``."""
+
+    kind: str
+    direction: tuple[fmpq, fmpq] | int | None = None
+    center: tuple[fmpq, fmpq] | None = None
+    radius_squared: fmpq | None = None
+
+
+def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
+                    cache: PolylineCache | None = None,
+                    membership: Membership | None = None,
+                    frame: Rotation = IDENTITY) -> list[CurvePath]:
+    """Each of :func:`boundary_chains` as lines, circular arcs (exactly, where the
+    boundary is one) and certified polylines at ``tol`` elsewhere (module docstring), in
+    the user's ``frame``.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")  # no corners
+    >>> [p.segments[0].kind for p in boundary_curves(s.degrees, 1e-3)]
+    ['polyline', 'polyline']
+    """
+    cache = cache if cache is not None else PolylineCache(degrees.sweep, frame)
+    sums = isinstance(degrees.envelope.convolution, MinkowskiSum)
+    paths = []
+    for steps, closed in boundary_chains(degrees, membership):
+        runs: list[tuple[_Geometry, list[tuple[Arc, bool]]]] = []
+        for arc, forward in steps:
+            geometry = _geometry(arc, sums)
+            if runs and runs[-1][0] == geometry:  # one line, one circle, or polylines
+                runs[-1][1].append((arc, forward))
+            else:
+                runs.append((geometry, [(arc, forward)]))
+        if closed and len(runs) > 1 and runs[0][0] == runs[-1][0]:
+            geometry, last = runs.pop()
+            runs[0] = (geometry, last + runs[0][1])  # the ring starts inside a run
+        if closed and len(runs) == 1 and runs[0][0].kind != "other":
+            # a ring of one line or circle (a whole circle turns past the half turn that
+            # the arcs' orientation test takes): its polylines instead
+            runs = [(_Geometry("other"), runs[0][1])]
+        whole = closed and len(runs) == 1  # one polyline around: it closes on itself
+        segments = [_segment(degrees, geometry, run, cache, tol, frame, whole)
+                    for geometry, run in runs]
+        paths.append(CurvePath(tuple(segments), closed))
+    return paths
+
+
+def _geometry(arc: Arc, sums: bool) -> _Geometry:
+    """Exactly what an arc is (a line, a circle or other), from its sample pair."""
+    pair = arc.sample_pair
+    a, b = pair.chart_a, pair.chart_b
+    if is_straight(pair):
+        if not sums:  # a similar copy turns with the other factor: its own line
+            return _Geometry("line", direction=arc.id)
+        straight = (b if a.end else a) if a.end or b.end else (
+            a if a.curve.has_linear_component() else b)
+        return _Geometry("line", direction=_direction(straight.curve))
+    if not sums or not (a.end or b.end):
+        return _Geometry("other")
+    fixed, moving = (a, b) if a.end else (b, a)
+    circle = _circle(moving.curve)
+    if circle is None:
+        return _Geometry("other")
+    (cx, cy), r2 = circle
+    px, py = fixed.curve.point(fixed.rational_ends()[0])
+    return _Geometry("circle", center=(px + cx, py + cy), radius_squared=r2)
+
+
+def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
+    """The exact direction of a straight piece, scaled to a canonical representative
+    (first non-zero coordinate 1): equal for parallel pieces, either way round."""
+    assert curve.domain is not None  # set by Curve.__post_init__
+    lo, hi = curve.domain.bounds or (fmpq(0), fmpq(0))
+    dx, dy = curve.tangent_at((lo + hi) / 2)
+    return (fmpq(1), dy / dx) if dx != 0 else (fmpq(0), fmpq(1))
+
+
+def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+    """The exact centre and squared radius of a curve of constant curvature (a circle),
+    else None: κ² constant, the centre the circumcentre of three of its points."""
+    num, den = curve.curvature_squared()
+    if not (num.degree() <= 0 and den.degree() <= 0) or num.is_zero():
+        return None
+    assert curve.domain is not None  # set by Curve.__post_init__
+    lo, hi = curve.domain.bounds or (fmpq(-1), fmpq(1))
+    (x1, y1), (x2, y2), (x3, y3) = (curve.point(t) for t in (lo, (lo + hi) / 2, hi))
+    d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
+    s1, s2, s3 = x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3
+    cx = (s1 * (y2 - y3) + s2 * (y3 - y1) + s3 * (y1 - y2)) / d
+    cy = (s1 * (x3 - x2) + s2 * (x1 - x3) + s3 * (x2 - x1)) / d
+    return (cx, cy), (x1 - cx) ** 2 + (y1 - cy) ** 2
+
+
+def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
+             cache: PolylineCache, tol: float, frame: Rotation, whole: bool) -> Segment:
+    """One run of arcs of one geometry as its segment, with its bound (``whole``: the run
+    is a closed path by itself)."""
+    ids = tuple(arc.id for arc, _ in run)
+    if geometry.kind == "other":
+        points, bound = _joined(run, cache, tol, whole)
+        return Segment("polyline", points[0], points[-1], bound, ids, points=tuple(points))
+    sweep = degrees.sweep
+    first, forward = run[0]
+    last, last_forward = run[-1]
+    ends = [sweep.vertices[first.left if forward else first.right],
+            sweep.vertices[last.right if last_forward else last.left]]
+    balls = [frame.back_ball(v.x, v.y) for v in ends]
+    start, end = (_rounded(p) for p in balls)
+    if geometry.kind == "line":
+        bound = max(_distance_bound(start, balls[0]), _distance_bound(end, balls[1]))
+        return Segment("line", start, end, bound, ids)
+    assert geometry.center is not None and geometry.radius_squared is not None
+    center_exact = frame.back_point(geometry.center)
+    center = (float(center_exact[0]), float(center_exact[1]))
+    with arb_prec(_BITS):
+        c_ball = (arb(center_exact[0]), arb(center_exact[1]))
+        r_ball = arb(geometry.radius_squared).sqrt()
+        radius = float(r_ball.mid())
+        angles = (math.atan2(start[1] - center[1], start[0] - center[0]),
+                  math.atan2(end[1] - center[1], end[0] - center[0]))
+        # the exact ends' angles about the exact centre, against the float ones
+        turn = [_angle_gap(angle, p, c_ball) for angle, p in zip(angles, balls, strict=True)]
+        off_center = (arb(center[0]) - c_ball[0]) ** 2 + (arb(center[1]) - c_ball[1]) ** 2
+        # plus the rounding of the angles into any other unit (DXF's degrees)
+        bound = float((off_center.sqrt() + (arb(radius) - r_ball).abs_upper()
+                       + r_ball * (max(turn[0], turn[1]) + arb(2) ** -48)).upper())
+    ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
+    return Segment("arc", start, end, bound * (1 + 1e-12), ids, center=center,
+                   radius=radius, angles=angles, ccw=ccw)
+
+
+def _rounded(point: tuple[arb, arb]) -> tuple[float, float]:
+    return float(point[0].mid()), float(point[1].mid())
+
+
+def _distance_bound(rounded: tuple[float, float], ball: tuple[arb, arb]) -> float:
+    """An upper bound of the distance between a float point and the point a ball pair
+    holds."""
+    with arb_prec(_BITS):
+        dx, dy = ((arb(r) - b).abs_upper() for r, b in zip(rounded, ball, strict=True))
+        return float((dx * dx + dy * dy).sqrt().upper()) * (1 + 1e-15)
+
+
+def _angle_gap(angle: float, point: tuple[arb, arb], center: tuple[arb, arb]) -> arb:
+    """An upper bound of the angle between the direction ``angle`` and the exact
+    direction from ``center`` to ``point``: the atan2 of the point turned back by the
+    angle, near 0 (far from atan2's cut at ±π, wherever the angle is)."""
+    c, s = arb(angle).cos(), arb(angle).sin()
+    dx, dy = point[0] - center[0], point[1] - center[1]
+    return arb.atan2(c * dy - s * dx, c * dx + s * dy).abs_upper()
+
+
+def _counter_clockwise(degrees: Degrees, step: tuple[Arc, bool], start: tuple[arb, arb],
+                       center: tuple[arb, arb], frame: Rotation) -> bool:
+    """Whether the run turns counter-clockwise about the centre: the sign of
+    (start − c) × (sample − c) for its first arc's sample point, certified (a run of one
+    corner's copy turns by less than a half turn)."""
+    arc, _ = step
+    sample = degrees.sweep.vertices[arc.sample]
+
+    def cross(bits: int) -> arb:
+        with arb_prec(bits + 64):
+            sx, sy = frame.back_ball(*degrees.envelope.point_ball(sample.preimages[0], bits))
+            return ((start[0] - center[0]) * (sy - center[1])
+                    - (start[1] - center[1]) * (sx - center[0]))
+
+    return certified_sign(cross, degrees.envelope.prec_cap, PrecisionCapError(
+        "the turn of a circular arc of the boundary cannot be told")) > 0
+

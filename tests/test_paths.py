@@ -1,0 +1,114 @@
+"""The boundary as paths (minkowski_exact.paths): chains oriented with the region on the
+left, and exact lines and circular arcs where the boundary is exact, each within its
+proven bound of the exact boundary, checked against closed forms computed here."""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import pytest
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.cli import main
+
+#: A triangle (counter-clockwise) and an L-hexagon with one reflex corner.
+TRIANGLE = [(0, 0), (3, 0), (1, 2)]
+L_SHAPE = [(0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)]
+R = Fraction(1, 4)
+
+
+def _spec(points) -> str:
+    return "polygon(" + ", ".join(f"{x} {y}" for x, y in points) + ")"
+
+
+def _distance_to_segment(p, a, b) -> float:
+    (px, py), (ax, ay), (bx, by) = p, a, b
+    t = max(0.0, min(1.0, ((px - ax) * (bx - ax) + (py - ay) * (by - ay))
+                     / ((bx - ax) ** 2 + (by - ay) ** 2)))
+    return math.dist(p, (ax + t * (bx - ax), ay + t * (by - ay)))
+
+
+def _distance_to_polygon(p, polygon) -> float:
+    return min(_distance_to_segment(p, a, b)
+               for a, b in zip(polygon, polygon[1:] + polygon[:1], strict=True))
+
+
+@pytest.mark.parametrize("polygon", [TRIANGLE, L_SHAPE], ids=["triangle", "L"])
+def test_offset_curves_are_exact_lines_and_arcs_within_their_bounds(polygon):
+    # The filled polygon ⊕ a disk of radius r: its boundary is exactly the points at
+    # distance r from the polygon outside it; every line's ends and every arc's points lie
+    # at distance r within the segment's bound, every arc is about a convex corner with
+    # radius r, and the ring runs counter-clockwise (the region on its left).
+    s = minkowski_sum(_spec(polygon), f"cos(t)*{R}, sin(t)*{R}", filled=True)
+    (path,) = s.boundary_curves(1e-6)
+    assert path.closed
+    convex = 3 if polygon is TRIANGLE else 5
+    kinds = sorted(segment.kind for segment in path.segments)
+    assert kinds == ["arc"] * convex + ["line"] * len(polygon)
+    for a, b in zip(path.segments, path.segments[1:] + path.segments[:1], strict=True):
+        assert math.dist(a.end, b.start) <= a.bound + b.bound  # a chain
+    area = 0.0
+    for segment in path.segments:
+        assert 0 < segment.bound < 1e-13
+        if segment.kind == "line":
+            for p in (segment.start, segment.end):
+                assert abs(_distance_to_polygon(p, polygon) - float(R)) <= segment.bound
+            (x0, y0), (x1, y1) = segment.start, segment.end
+            area += (x0 * y1 - x1 * y0) / 2
+            continue
+        assert segment.center in [tuple(map(float, v)) for v in polygon]
+        assert abs(segment.radius - float(R)) <= segment.bound
+        a0, a1 = segment.angles
+        turn = (a1 - a0) % (2 * math.pi) if segment.ccw else -((a0 - a1) % (2 * math.pi))
+        assert segment.ccw and 0 < turn < math.pi
+        for k in range(11):
+            angle = a0 + turn * k / 10
+            p = (segment.center[0] + segment.radius * math.cos(angle),
+                 segment.center[1] + segment.radius * math.sin(angle))
+            assert abs(_distance_to_polygon(p, polygon) - float(R)) <= segment.bound + 1e-15
+        cx, cy = segment.center
+        r = segment.radius
+        # ½∮(x dy − y dx) along the arc, in closed form
+        area += (r * r * turn + r * (cx * (math.sin(a1) - math.sin(a0))
+                                     - cy * (math.cos(a1) - math.cos(a0)))) / 2
+    # Steiner with the reflex corner's overlap: A + rP + (convex turns)·r²/2 − r² per
+    # reflex right angle (its two edge strips overlap in an r × r square)
+    shoelace = sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1)
+                   in zip(polygon, polygon[1:] + polygon[:1], strict=True)) / 2
+    perimeter = sum(math.dist(a, b) for a, b in zip(polygon, polygon[1:] + polygon[:1],
+                                                     strict=True))
+    r = float(R)
+    expected = shoelace + r * perimeter + math.pi * r * r
+    if polygon is L_SHAPE:
+        expected += math.pi / 2 * r * r / 2 - r * r  # the extra convex quarter, the overlap
+    assert area == pytest.approx(expected, abs=1e-12)
+
+
+def test_boundary_curves_fall_back_to_polylines_off_the_exact_pieces():
+    # Two circles: the boundary arcs are offsets of a curved piece (no corner, no straight
+    # piece): certified polylines, each ring one closed polyline within the tolerance.
+    s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2")
+    paths = s.boundary_curves(1e-4)
+    assert [(p.closed, [g.kind for g in p.segments]) for p in paths] == [
+        (True, ["polyline"]), (True, ["polyline"])]
+    for path in paths:
+        (segment,) = path.segments
+        assert segment.points[0] == segment.points[-1] and path.bound <= 1e-4 + 1e-12
+        radii = [math.hypot(*p) for p in segment.points]
+        target = 1.5 if radii[0] > 1 else 0.5  # the outer or the inner circle
+        assert all(abs(rr - target) <= path.bound for rr in radii)
+    assert sorted(1.5 if math.hypot(*p.segments[0].start) > 1 else 0.5 for p in paths) == [
+        0.5, 1.5]
+
+
+def test_region_svg_curves_on_request(tmp_path, capsys):
+    out = tmp_path / "square.svg"
+    assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
+                 "--boundary", "curves", "--out", str(out)]) == 0
+    capsys.readouterr()
+    text = out.read_text()
+    data = text[text.index(' d="') + 4:]
+    data = data[:data.index('"')]
+    assert data.count(" A 0.25 0.25 0 0 1 ") == 4 and data.count(" L ") == 4
+    assert data.startswith("M ") and data.endswith(" Z")
