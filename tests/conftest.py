@@ -4,11 +4,16 @@
   examples), no example database, no deadline (certified steps vary a lot in time), and a
   modest ``max_examples``; this is what ``.ci/run`` and a plain ``pytest`` use.
 * ``long``: random examples, ten times as many, for local runs hunting for bugs:
-  ``HYPOTHESIS_PROFILE=long pytest -q tests/test_reliability.py``.
+  ``HYPOTHESIS_PROFILE=long pytest -q tests/test_reliability.py``. The randomized
+  cross-checks of that file then run about 10,000 analyses (its section 8 scales with
+  ``max_examples``, sections 9 and 10 have their own long counts).
 
 An explicit ``@settings(...)`` on a test overrides the profile for the keys it sets (many
 tests fix ``max_examples`` and ``derandomize``); the randomized cross-check suite of
 tests/test_reliability.py scales its example counts with the profile's ``max_examples``.
+
+The randomized cross-checks count their cases, analyses and refusals (tests/tallies.py);
+the hooks below print the counts at the end of the session and write them to a JSON file.
 
 Fixtures: ``star`` and ``circles``, the analyses of the paper's examples (the specs are in
 tests/cases.py), built once per module that uses them (module scope: a module's tests share
@@ -23,6 +28,7 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from minkowski_exact import MinkowskiSumAnalysis, minkowski_sum
+from tests import tallies
 from tests.cases import CIRCLE, HALF_CIRCLE, STAR_A, STAR_B, STAR_WINDOW
 
 settings.register_profile(
@@ -43,6 +49,29 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    """Record the outcome of a randomized test (its call phase) with its counts."""
+    name = tallies.NODES.get(report.nodeid)
+    if name is not None and report.when == "call":
+        tallies.OUTCOMES[name] = report.outcome
+        tallies.flush()
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus: int, config: pytest.Config) -> None:
+    """The counts of the randomized cross-checks run in this session (if any), per test
+    and in total, and the JSON file that holds them."""
+    if not tallies.TALLIES:
+        return
+    path = tallies.flush()
+    write = terminalreporter.write_line
+    terminalreporter.section("randomized cross-checks")
+    for name, stats in tallies.TALLIES.items():
+        outcome = tallies.OUTCOMES.get(name, "not finished")
+        write(f"{name} [{outcome}]: " + ", ".join(f"{k} {v}" for k, v in sorted(stats.items())))
+    write("total: " + ", ".join(f"{k} {v}" for k, v in sorted(tallies.totals().items())))
+    write(f"counts written to {path}")
 
 
 @pytest.fixture(scope="module")

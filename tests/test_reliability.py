@@ -20,7 +20,7 @@ from fractions import Fraction
 import pytest
 import sympy
 from flint import arb, fmpq
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 
 from benchmarks.ngon_scaling import rational_ngon
@@ -38,8 +38,10 @@ from minkowski_exact import (
     time_limit,
 )
 from minkowski_exact.curves import PiecewiseCurve
+from minkowski_exact.envelope.pieces import is_end_copy
 from minkowski_exact.limits import check_deadline
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
+from tests import tallies
 from tests.cases import (
     CIRCLE,
     HALF_CIRCLE,
@@ -54,6 +56,8 @@ from tests.cases import (
     q,
     star_count,
 )
+from tests.random_shapes import clipper_filled_offset, clipper_polygon_sum, polygon_pairs
+from tests.test_axes import GLYPHS, extrema_contours, glyph_pieces, pen_count
 
 #: Every single analysis of this file must finish well inside this (a hang fails the test).
 HANG = 120
@@ -447,9 +451,13 @@ PROFILE_EXAMPLES = settings.default.max_examples
 EXAMPLE_LIMIT = 60
 
 
-def random_settings(per_fifty: int) -> settings:
-    """``per_fifty`` examples under the ci profile, ten times as many under long."""
-    return settings(max_examples=max(1, per_fifty * PROFILE_EXAMPLES // 50), deadline=None,
+def random_settings(per_fifty: int, long: int | None = None) -> settings:
+    """``per_fifty`` examples under the ci profile; under long ten times as many, or
+    ``long`` if given (scaled likewise by any other profile's max_examples)."""
+    examples = per_fifty * PROFILE_EXAMPLES // 50
+    if long is not None and PROFILE_EXAMPLES > 50:
+        examples = long * PROFILE_EXAMPLES // 500
+    return settings(max_examples=max(1, examples), deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
@@ -513,12 +521,12 @@ def report(name: str, stats: Counter[str], started: float) -> None:
 
 
 def check_counts(name: str, stats: Counter[str], started: float, examples: int,
-                 runs_per_case: int = 1) -> None:
+                 runs_per_case: int = 1, long: int | None = None) -> None:
     """Report a randomized test, then check that hypothesis ran its examples and that
     at most half of the cases were refused (``runs_per_case`` analyses per case)."""
     report(name, stats, started)
     refused = sum(v for k, v in stats.items() if k.startswith("refused")) // runs_per_case
-    assert stats["cases"] >= random_settings(examples).max_examples
+    assert stats["cases"] >= random_settings(examples, long).max_examples
     assert 2 * refused <= stats["cases"], stats
 
 
@@ -556,20 +564,24 @@ def match_points(first: list, second: list, dx: fmpq, dy: fmpq, *, swapped: bool
     assert not unmatched
 
 
-def analyse(a: Curve, b: Curve, window, stats: Counter[str], *, graph: bool = True,
-            refusals: tuple[type[Exception], ...] = (NonGenericError,)):
-    """The analysis (points, and the faces if ``graph``), or None if it is refused with
-    one of ``refusals`` (counted by type). Anything else propagates and fails the test."""
+def analyse(a: Curve | PiecewiseCurve, b: Curve | PiecewiseCurve, window,
+            stats: Counter[str], *, graph: bool = True,
+            refusals: tuple[type[Exception], ...] = (NonGenericError,), filled: bool = False):
+    """The analysis (points, and the faces if ``graph``; of the filled shapes if
+    ``filled``), or the exception if it is refused with one of ``refusals`` (counted by
+    type). Anything else propagates and fails the test."""
     stats["analyses"] += 1
     try:
         with time_limit(EXAMPLE_LIMIT):
-            s = minkowski_sum(a, b, window)
+            s = minkowski_sum(a, b, window, filled=filled)
             s.characteristic_points()
             if graph:
                 s.faces()
     except refusals as exc:
         stats[f"refused: {type(exc).__name__}"] += 1
         return exc
+    finally:
+        tallies.flush()
     return s
 
 
@@ -578,7 +590,7 @@ def test_random_ellipse_plus_circle() -> None:
     degrees (the outside 0), each face's degree = the exact count at its sample = the
     independent SymPy count of ellipse_count; refused (NonGenericError) only at the four
     special radii r = a, b, b²/a, a²/b."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("ellipse ⊕ circle")
     started = time.perf_counter()
 
     @random_settings(20)
@@ -604,7 +616,7 @@ def test_random_polynomial_plus_circle_in_a_random_window() -> None:
     """(t, c t² + d t³) ⊕ circle(r) in a random window: Euler's formula, even degrees,
     every face's degree = the exact count = the independent count of real roots of
     |z − α(u)|² = r²."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("polynomial ⊕ circle")
     started = time.perf_counter()
 
     @random_settings(25)
@@ -633,7 +645,7 @@ def test_random_closed_pairs_in_a_random_window() -> None:
     count on every face (Degrees re-checks every cell, check_faces every face); a
     NonGenericError only for a special pair (equal semi-axes or radii of curvature at
     the ends of an axis)."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("ellipse ⊕ ellipse, random window")
     started = time.perf_counter()
 
     @random_settings(15)
@@ -670,7 +682,7 @@ def test_random_translation_keeps_the_characteristic_points() -> None:
     translates Γ: the same refusal, or the same characteristic points — kinds, extra
     kinds, sides — with balls overlapping after the shift, generated by exactly the same
     parameter pairs, and the same face degrees."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("translation (Lemma 1)")
     started = time.perf_counter()
 
     @random_settings(15)
@@ -704,7 +716,7 @@ def test_random_translation_keeps_the_characteristic_points() -> None:
 def test_random_swap_keeps_the_characteristic_points() -> None:
     """α ⊕ β = β ⊕ α: the same refusal, or the same characteristic points (balls
     overlapping, parameters exactly exchanged) and the same face degrees."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("swap")
     started = time.perf_counter()
 
     @random_settings(15)
@@ -735,7 +747,7 @@ def test_random_swap_keeps_the_characteristic_points() -> None:
 def test_random_trigonometric_curve_plus_circle() -> None:
     """(cos t + c cos 2t, sin t + d sin 2t) ⊕ circle(r) (degree 4, several seconds each):
     Euler's formula, even degrees, crossing rule = exact count on every face."""
-    stats: Counter[str] = Counter()
+    stats = tallies.tally("trigonometric ⊕ circle")
     started = time.perf_counter()
 
     @random_settings(4)
@@ -763,3 +775,204 @@ def test_window_side_tangent_to_gamma_is_a_window_error(window):
     is the problem, so the error says to move it (exit 2), not "non-generic"."""
     with pytest.raises(WindowError, match="move the window"):
         minkowski_sum(STAR_A, STAR_B, window).faces()
+
+
+# -- 9. Random filled polygon sums ------------------------------------------------------------
+#
+# Random simple polygons with integer vertices (tests/random_shapes.py), half of the pairs
+# on small grids so that the sums have collinear edges and touching vertices: the filled sum
+# A ⊕ B. Two routes for every face degree (the crossing rule and the exact count of the
+# preimages at the face's sample) and a third, independent one (the pairs of edge points
+# with a + b = z, a 2 x 2 rational system per pair of edges); the filled sum's faces
+# against an exact point-in-polygon test; its area, rings and holes against pyclipper.
+
+#: Long-profile cases of section 9 (one analysis each; about 0.15 s with the checks).
+POLYGON_CASES_LONG = 8000
+#: Long-profile cases of section 10 (one analysis each; 1 to 5 s with the checks).
+CONTOUR_CASES_LONG = 800
+#: The region's tolerance for polygon sums (its arcs are straight: their polylines are the
+#: certified ends and a sample, whatever the tolerance).
+POLYGON_TOL = 1e-9
+
+
+def edge_pair_count(a: list[tuple[int, int]], b: list[tuple[int, int]],
+                    z: tuple[Fraction, Fraction]) -> int:
+    """The pairs of boundary points with a + b = z, exactly: per pair of edges the 2 x 2
+    system a0 + s·da + b0 + t·db = z with s, t in [0, 1) (each vertex once); parallel edges
+    contribute nothing off the line of their sum (z is off Γ)."""
+    count = 0
+    for a0, a1 in zip(a, [*a[1:], a[0]], strict=True):
+        for b0, b1 in zip(b, [*b[1:], b[0]], strict=True):
+            da, db = (a1[0] - a0[0], a1[1] - a0[1]), (b1[0] - b0[0], b1[1] - b0[1])
+            rx, ry = z[0] - a0[0] - b0[0], z[1] - a0[1] - b0[1]
+            det = da[0] * db[1] - da[1] * db[0]
+            if det == 0:
+                continue
+            s = Fraction(rx * db[1] - ry * db[0], det)
+            t = Fraction(da[0] * ry - da[1] * rx, det)
+            count += 0 <= s < 1 and 0 <= t < 1
+    return count
+
+
+def in_polygon(points: list[tuple[int, int]], z: tuple[Fraction, Fraction]) -> bool:
+    """Whether a rational point off the boundary is inside the polygon, exactly (the parity
+    of the crossings of the rightward ray, each edge half-open in y)."""
+    inside = False
+    for (x0, y0), (x1, y1) in zip(points, [*points[1:], points[0]], strict=True):
+        if (y0 > z[1]) != (y1 > z[1]):
+            x = x0 + (z[1] - y0) * Fraction(x1 - x0, y1 - y0)
+            inside ^= x > z[0]
+    return inside
+
+
+def _fraction(c: fmpq) -> Fraction:
+    return Fraction(int(c.p), int(c.q))
+
+
+def region_rings(region) -> tuple[int, int]:
+    """Outer rings and holes of a shapely (Multi)Polygon."""
+    polygons = list(getattr(region, "geoms", [region]))
+    return len(polygons), sum(len(p.interiors) for p in polygons)
+
+
+def check_two_routes(s: MinkowskiSumAnalysis, count, *, lemma5: bool) -> None:
+    """The face degrees two ways (the crossing rule, and degree_at: the exact count of the
+    preimages at the face's sample) and a third, independent ``count``; every cell of a
+    face has its degree; the faces on the two sides of an arc differ, by exactly 2
+    (Lemma 5) if ``lemma5``, else by a non-zero even number (copies of parallel edges
+    overlap on a merged segment: each one adds 2), except on the phantom arcs (the same
+    degree on both sides), which must be parts of a corner's copy of the pen outside its
+    turning fan; the boundary arcs are those between the region and its outside (the
+    filled sum's membership)."""
+    faces = s.faces()
+    assert faces[-1].unbounded and not any(f.unbounded for f in faces[:-1])
+    for f in faces[:-1]:
+        assert f.degree is not None and f.degree >= 0
+        assert s.degree_at(f.sample) == f.degree
+        z = (_fraction(f.sample[0]), _fraction(f.sample[1]))
+        assert count(z) == f.degree, f"face {f.id} at {f.sample}"
+        assert all(cell.degree == f.degree for cell in f.cells)
+    inside = s.membership.inside
+    boundary = {a.id for a in s.boundary()}
+    for arc in s.edges():
+        below, above = s.degrees.arc_faces(arc)
+        gap = abs(below.degree - above.degree)
+        if gap == 0:  # a phantom arc: only a corner's copy of the pen outside its fan
+            pair = arc.sample_pair
+            assert is_end_copy(pair.chart_a, pair.chart_b), f"arc {arc.id} inside {below}"
+        else:
+            assert (gap == 2) if lemma5 else gap % 2 == 0, f"arc {arc.id}: {below} | {above}"
+        assert (arc.id in boundary) == (inside[below.id] != inside[above.id])
+
+
+def test_random_filled_polygon_sums() -> None:
+    """Random simple polygons A, B (integer vertices, either orientation; half of the pairs
+    on small grids: tests/random_shapes.py) ⊕ filled: Euler's formula; every face degree
+    by the crossing rule = the exact count at its sample = the independent count of edge
+    pairs; a face is in the filled
+    sum iff its degree is positive or (degree 0) z − b0 ∈ A or z − a0 ∈ B (exact
+    point-in-polygon; the module docstring of minkowski_exact.filled); the region's area
+    within the bound of Clipper's rounding of its exact sum at scale 10^6, one outer ring
+    (A ⊕ B is connected) and Clipper's holes. Refusals: NonGenericError (counted)."""
+    stats = tallies.tally("filled polygon ⊕ polygon")
+    started = time.perf_counter()
+
+    @random_settings(6, long=POLYGON_CASES_LONG)
+    @given(pair=polygon_pairs())
+    def check(pair: tuple[bool, list[tuple[int, int]], list[tuple[int, int]]]) -> None:
+        on_grid, a, b = pair
+        stats["cases"] += 1
+        stats["small grids"] += on_grid
+        s = analyse(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), None, stats,
+                    filled=True)
+        if isinstance(s, Exception):
+            assume(False)
+        check_euler(s.sweep)
+        check_two_routes(s, lambda z: edge_pair_count(a, b, z), lemma5=False)
+        inside = s.membership.inside
+        for f in s.faces()[:-1]:
+            z = (_fraction(f.sample[0]), _fraction(f.sample[1]))
+            expected = f.degree > 0 or in_polygon(a, (z[0] - b[0][0], z[1] - b[0][1])) \
+                or in_polygon(b, (z[0] - a[0][0], z[1] - a[0][1]))
+            assert inside[f.id] == expected, f"face {f.id} at {f.sample}"
+            stats["degree-0 faces inside"] += f.degree == 0 and expected
+        region = s.region(POLYGON_TOL)
+        area, outer, holes, bound = clipper_polygon_sum(a, b)
+        ours = region.area
+        assert abs(ours - area) <= bound + 2 * POLYGON_TOL * region.length, (ours, area, bound)
+        # A ⊕ B is connected (A and B are); Clipper's strictly simple rings split it where
+        # its boundary touches itself, so only the holes are compared
+        assert region_rings(region) == (1, holes), (region_rings(region), outer, holes)
+        stats["with holes"] += holes > 0
+        tally(stats, s)
+
+    check()
+    check_counts("filled polygon ⊕ polygon", stats, started, 6, long=POLYGON_CASES_LONG)
+
+
+# -- 10. Random glyph-like contours ⊕ round pens --------------------------------------------
+#
+# Closed contours as fonts draw them (lines, quadratic and cubic Béziers): random ones with
+# extrema on the joints (tests/test_axes.py's strategy) and the DejaVu Sans contours of
+# tests/data, ⊕ a circle of random radius. Face degrees by two routes and the independent
+# count of the t with |z − α(t)| = r (SymPy); the filled offset's area against pyclipper's
+# round offset of a dense sampling, within the bound of its sampling, ArcTolerance and
+# rounding (tests/random_shapes.py).
+
+#: The radii of the random contours' pens: denominators 7, 11, 13, 17, which no curvature
+#: radius at a joint of the contours has (those have powers of 2 and 3), so no cusp of Γ
+#: falls on a joint's image (special in every frame, see test_axes).
+CONTOUR_RADII = [Fraction(1, 7), Fraction(2, 11), Fraction(3, 13), Fraction(3, 17),
+                 Fraction(4, 13)]
+#: The glyphs' pens, in em (the glyphs' denominators are powers of 2).
+GLYPH_RADII = [Fraction(k, 97) for k in (1, 2, 3, 4)]
+#: The region's tolerance for the contours' offsets.
+CONTOUR_TOL = 1e-5
+
+
+def glyph_contours() -> list[list[list[tuple[Fraction, Fraction]]]]:
+    """Every contour of the glyphs in tests/data (control points as Fractions)."""
+    return [glyph_pieces(char, k) for char, contours in sorted(GLYPHS["glyphs"].items())
+            for k in range(len(contours))]
+
+
+def test_random_contours_plus_round_pens() -> None:
+    """A glyph-like closed contour (random, extrema on the joints, or a DejaVu Sans contour)
+    ⊕ a circle of random radius r: Euler's formula; every face degree by the crossing rule
+    = the exact count at its sample = the independent count of the t with |z − α(t)| = r,
+    the faces on the two sides of every arc differing by 2; the filled sum (the contour's
+    region ⊕ the disk, its outer offset) with the area of pyclipper's round offset within
+    the bound on that one's error plus the region's tolerance, one outer ring and
+    Clipper's holes. Refusals: NonGenericError (counted)."""
+    stats = tallies.tally("contour ⊕ round pen")
+    started = time.perf_counter()
+    glyphs = glyph_contours()
+    shapes = st.one_of(
+        st.tuples(extrema_contours(), st.sampled_from(CONTOUR_RADII)),
+        st.tuples(st.sampled_from(glyphs), st.sampled_from(GLYPH_RADII)))
+
+    @random_settings(2, long=CONTOUR_CASES_LONG)
+    @given(shape=shapes)
+    @example(shape=(min(glyphs, key=len), GLYPH_RADII[0]))  # a glyph's corners: phantom arcs
+    def check(shape: tuple[list[list[tuple[Fraction, Fraction]]], Fraction]) -> None:
+        pieces, r = shape
+        stats["cases"] += 1
+        stats["DejaVu glyph" if r in GLYPH_RADII else "random contour"] += 1
+        stats["cubic" if any(len(p) == 4 for p in pieces) else "quadratic"] += 1
+        contour = PiecewiseCurve(tuple(
+            Curve.bezier([(q(x), q(y)) for x, y in piece]) for piece in pieces))
+        s = analyse(contour, Curve.circle(q(r)), None, stats, filled=True)
+        if isinstance(s, Exception):
+            assume(False)
+        check_euler(s.sweep)
+        check_two_routes(s, lambda z: pen_count(pieces, r, r, z), lemma5=True)
+        region = s.region(CONTOUR_TOL)
+        area, outer, holes, bound = clipper_filled_offset(pieces, r)
+        assert abs(region.area - area) <= bound + 2 * CONTOUR_TOL * region.length, \
+            (region.area, area, bound)
+        assert region_rings(region) == (1, holes), (region_rings(region), outer, holes)
+        stats["with holes"] += holes > 0
+        tally(stats, s)
+
+    check()
+    check_counts("contour ⊕ round pen", stats, started, 2, long=CONTOUR_CASES_LONG)
