@@ -5,9 +5,11 @@ and 10) and their references.
   :func:`polygon_pairs` (a random point set put in order by 2-opt untangling, or a
   star-shaped polygon), each checked exactly with integer orientation tests by
   :func:`is_simple`.
-* :func:`clipper_polygon_sum`: the area, outer rings and holes of A ⊕ B for filled simple
-  polygons by pyclipper, on coordinates scaled by 10^6, with the bound on the area error
-  of Clipper's rounding of intersection points to integers.
+* :func:`cgal_polygon_sum`: the exact area and the holes of A ⊕ B by CGAL's
+  ``minkowski_sum_2`` (the project's polygon peer, where it is built), else
+  :func:`clipper_polygon_sum`: the area, outer rings and holes by pyclipper, on
+  coordinates scaled by 10^6, with the bound on the area error of Clipper's rounding of
+  intersection points to integers.
 * :func:`clipper_filled_offset`: the area of the filled contour ⊕ disk of radius r by
   pyclipper's round offset of a dense sampling, with the bound on its error (sampling,
   ArcTolerance, rounding).
@@ -19,8 +21,11 @@ function). Nothing here decides a count for the library.
 from __future__ import annotations
 
 import math
+import subprocess
+import tempfile
 from collections.abc import Sequence
 from fractions import Fraction
+from pathlib import Path
 
 import pyclipper
 from hypothesis import strategies as st
@@ -309,6 +314,21 @@ def clipper_polygon_sum(a: Sequence[Point], b: Sequence[Point]) -> tuple[float, 
     delta = math.sqrt(2) / 2
     bound = 2 * delta * length + 2 * math.pi * delta**2 * (outer + holes)
     return area / k**2, outer, holes, bound / k**2
+
+
+def cgal_polygon_sum(binary: Path, a: Sequence[Point],
+                     b: Sequence[Point]) -> tuple[Fraction, int]:
+    """(exact area, holes) of A ⊕ B by CGAL's ``minkowski_sum_2`` through the project's
+    polygon peer (benchmarks/cgal_peer/polygon_sum.cpp, input format of its
+    polygon_input.h; the peer orients the polygons itself)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "pair.txt"
+        path.write_text("\n".join(["A", *(f"{x} {y}" for x, y in a),
+                                    "B", *(f"{x} {y}" for x, y in b)]) + "\n")
+        proc = subprocess.run([str(binary), str(path)], capture_output=True, text=True,
+                              timeout=60, check=True)
+    report = dict(line.split(" ", 1) for line in proc.stdout.splitlines() if " " in line)
+    return Fraction(report["area"].strip()), int(report["holes"].split()[0])
 
 
 def bezier_points(piece: Sequence[tuple[Fraction, Fraction]], samples: int) -> list[

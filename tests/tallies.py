@@ -62,6 +62,6 @@ def flush() -> Path:
     a file)."""
     path = counts_path()
     tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(summary(), indent=1, sort_keys=True) + "\n")
+    tmp.write_text(json.dumps(summary(), indent=1, sort_keys=True, ensure_ascii=False) + "\n")
     tmp.replace(path)
     return path

@@ -13,6 +13,7 @@ counted; any other exception (``InternalConsistencyError`` above all) fails the 
 from __future__ import annotations
 
 import math
+import os
 import time
 from collections import Counter
 from fractions import Fraction
@@ -23,7 +24,9 @@ from flint import arb, fmpq
 from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 
+from benchmarks import peers
 from benchmarks.ngon_scaling import rational_ngon
+from benchmarks.peers import POLYGON_BINARY
 from minkowski_exact import (
     ComplexityLimitError,
     Curve,
@@ -56,7 +59,15 @@ from tests.cases import (
     q,
     star_count,
 )
-from tests.random_shapes import clipper_filled_offset, clipper_polygon_sum, polygon_pairs
+from tests.random_shapes import (
+    POLYGON_SCALE,
+    cgal_polygon_sum,
+    clipper_filled_offset,
+    clipper_polygon_sum,
+    is_simple,
+    make_simple,
+    polygon_pairs,
+)
 from tests.test_axes import GLYPHS, extrema_contours, glyph_pieces, pen_count
 
 #: Every single analysis of this file must finish well inside this (a hang fails the test).
@@ -790,6 +801,8 @@ def test_window_side_tangent_to_gamma_is_a_window_error(window):
 POLYGON_CASES_LONG = 8000
 #: Long-profile cases of section 10 (one analysis each; 1 to 5 s with the checks).
 CONTOUR_CASES_LONG = 800
+#: The directory of the CGAL peer's binaries if they are built (never built here).
+CGAL_PEER = peers.cached()
 #: The region's tolerance for polygon sums (its arcs are straight: their polylines are the
 #: certified ends and a sample, whatever the tolerance).
 POLYGON_TOL = 1e-9
@@ -872,8 +885,10 @@ def test_random_filled_polygon_sums() -> None:
     pairs; a face is in the filled
     sum iff its degree is positive or (degree 0) z − b0 ∈ A or z − a0 ∈ B (exact
     point-in-polygon; the module docstring of minkowski_exact.filled); the region's area
-    within the bound of Clipper's rounding of its exact sum at scale 10^6, one outer ring
-    (A ⊕ B is connected) and Clipper's holes. Refusals: NonGenericError (counted)."""
+    the exact one of CGAL's minkowski_sum_2 where the peer is built (benchmarks/peers.py),
+    else within the bound of Clipper's rounding of its sum at scale 10^6; one outer ring
+    (A ⊕ B is connected) and the reference's holes. Refusals: NonGenericError
+    (counted)."""
     stats = tallies.tally("filled polygon ⊕ polygon")
     started = time.perf_counter()
 
@@ -897,12 +912,18 @@ def test_random_filled_polygon_sums() -> None:
             assert inside[f.id] == expected, f"face {f.id} at {f.sample}"
             stats["degree-0 faces inside"] += f.degree == 0 and expected
         region = s.region(POLYGON_TOL)
-        area, outer, holes, bound = clipper_polygon_sum(a, b)
+        if CGAL_PEER is not None:  # the exact area; only the region's own bound
+            exact, holes = cgal_polygon_sum(CGAL_PEER / POLYGON_BINARY, a, b)
+            area, bound = float(exact), 0.0
+            stats["against CGAL"] += 1
+        else:
+            area, _, holes, bound = clipper_polygon_sum(a, b)
+            stats["against pyclipper"] += 1
         ours = region.area
         assert abs(ours - area) <= bound + 2 * POLYGON_TOL * region.length, (ours, area, bound)
         # A ⊕ B is connected (A and B are); Clipper's strictly simple rings split it where
         # its boundary touches itself, so only the holes are compared
-        assert region_rings(region) == (1, holes), (region_rings(region), outer, holes)
+        assert region_rings(region) == (1, holes), (region_rings(region), holes)
         stats["with holes"] += holes > 0
         tally(stats, s)
 
@@ -976,3 +997,94 @@ def test_random_contours_plus_round_pens() -> None:
 
     check()
     check_counts("contour ⊕ round pen", stats, started, 2, long=CONTOUR_CASES_LONG)
+
+
+# -- 11. The random shapes and their references -------------------------------------------
+
+
+@pytest.mark.parametrize(("points", "simple"), [
+    ([(0, 0), (2, 0), (1, 2)], True),
+    ([(0, 0), (2, 0), (2, 2), (1, 1), (0, 2)], True),  # a reflex vertex
+    ([(0, 0), (2, 2), (2, 0), (0, 2)], False),  # a bow tie
+    ([(0, 0), (4, 0), (4, 2), (2, 0), (0, 2)], False),  # a vertex on another edge
+    ([(0, 0), (2, 0), (4, 0), (2, 2)], False),  # a straight angle
+    ([(0, 0), (3, 0), (1, 0), (1, 2)], False),  # a spike back along an edge
+    ([(0, 0), (4, 0), (4, 4), (2, 4), (2, 0), (0, 4)], False),  # collinear overlap
+    ([(0, 0), (1, 0), (0, 0), (0, 1)], False),  # a repeated vertex
+])
+def test_simple_polygon_check(points, simple):
+    """is_simple decides exactly, on crossing, touching, straight and spike cases; the
+    repair of make_simple returns simple polygons only, the polygon itself if simple."""
+    assert is_simple(points) is simple
+    repaired = make_simple(points)
+    assert repaired is None or is_simple(repaired)
+    if simple:
+        assert repaired == points
+
+
+def test_clipper_polygon_reference_on_closed_forms():
+    """The pyclipper reference: [0, 2] x [0, 1] ⊕ [0, 1]² has area 6; the L of area 6
+    ⊕ the unit square is [0, 5] x [0, 2] ∪ [0, 2] x [0, 4], area 14; a room (walls of
+    width 1 about a 4 x 4 cavity) with a doorway of width 1 ⊕ a 2 x 2 square closes into
+    one hole; each with its error bound
+    below 10^-4 (scale 10^6, perimeters below 40), clockwise input alike."""
+    rectangle, square = [(0, 0), (2, 0), (2, 1), (0, 1)], [(0, 0), (1, 0), (1, 1), (0, 1)]
+    l_shape = [(0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)]
+    for a, b, expected in [(rectangle, square, 6), (l_shape, square, 14),
+                           (l_shape[::-1], square, 14)]:
+        area, outer, holes, bound = clipper_polygon_sum(a, b)
+        assert abs(area - expected) <= bound < 1e-4 and (outer, holes) == (1, 0)
+    room = [(0, 0), (6, 0), (6, 6), (0, 6), (0, 2), (1, 2), (1, 5), (5, 5), (5, 1), (0, 1)]
+    assert is_simple(room)
+    _, outer, holes, _ = clipper_polygon_sum(room, [(0, 0), (2, 0), (2, 2), (0, 2)])
+    assert (outer, holes) == (1, 1)
+    assert POLYGON_SCALE == 10**6
+
+
+def test_clipper_offset_reference_on_closed_forms():
+    """The offset reference: the unit square ⊕ a disk of radius 1/4 has area
+    1 + 4r + πr² (straight pieces are not sampled: only ArcTolerance and rounding); for a
+    contour with a quadratic piece the sampling bound falls as 1/samples² and the areas at
+    64 and 256 samples agree within the sum of their bounds."""
+    r = Fraction(1, 4)
+
+    def piece(*points):
+        return [(Fraction(x), Fraction(y)) for x, y in points]
+
+    square = [piece((0, 0), (1, 0)), piece((1, 0), (1, 1)), piece((1, 1), (0, 1)),
+              piece((0, 1), (0, 0))]
+    area, outer, holes, bound = clipper_filled_offset(square, r)
+    expected = 1 + 4 * float(r) + math.pi * float(r) ** 2
+    assert abs(area - expected) <= bound < 1e-5 and (outer, holes) == (1, 0)
+    bulge = [piece((1, 0), (1, 1), (0, 1)), piece((0, 1), (0, 0)), piece((0, 0), (1, 0))]
+    coarse, fine = (clipper_filled_offset(bulge, r, samples=n) for n in (64, 256))
+    assert fine[3] < coarse[3] / 8
+    assert abs(fine[0] - coarse[0]) <= fine[3] + coarse[3]
+    assert coarse[1:3] == fine[1:3] == (1, 0)
+
+
+def test_counts_are_written_and_summed(tmp_path, monkeypatch):
+    """The counts mechanism: a test's tally is registered under its name and the node id
+    running it, summed over the tests (cases, analyses, refusals only), and written as
+    JSON to $MINKOWSKI_RANDOM_COUNTS with the outcomes (the session's tallies restored)."""
+    import json
+
+    saved = dict(tallies.TALLIES), dict(tallies.OUTCOMES), dict(tallies.NODES)
+    monkeypatch.setenv("MINKOWSKI_RANDOM_COUNTS", str(tmp_path / "counts.json"))
+    try:
+        tallies.TALLIES.clear()
+        one, two = tallies.tally("one"), tallies.tally("two")
+        one.update({"cases": 3, "analyses": 4, "refused: NonGenericError": 1, "faces": 9})
+        two.update({"cases": 2, "analyses": 2})
+        tallies.OUTCOMES["one"] = "passed"
+        assert tallies.NODES[os.environ["PYTEST_CURRENT_TEST"].rsplit(" ", 1)[0]] == "two"
+        written = json.loads(tallies.flush().read_text())
+        assert written["total"] == {"cases": 5, "analyses": 6, "refused: NonGenericError": 1}
+        assert written["tests"]["one"] == {"outcome": "passed", "cases": 3, "analyses": 4,
+                                           "refused: NonGenericError": 1, "faces": 9}
+        assert written["tests"]["two"]["outcome"] == "running" and written["failed"] == []
+    finally:
+        for registry, old in zip((tallies.TALLIES, tallies.OUTCOMES, tallies.NODES), saved,
+                                 strict=True):
+            registry.clear()
+            registry.update(old)
