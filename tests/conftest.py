@@ -5,7 +5,7 @@
   modest ``max_examples``; this is what ``.ci/run`` and a plain ``pytest`` use.
 * ``long``: random examples, ten times as many, for local runs hunting for bugs:
   ``HYPOTHESIS_PROFILE=long pytest -q tests/test_reliability.py``. The randomized
-  cross-checks of that file then run about 10,000 analyses (its section 8 scales with
+  cross-checks of that file then run at least 10,040 analyses (its section 8 scales with
   ``max_examples``, sections 9 and 10 have their own long counts).
 
 An explicit ``@settings(...)`` on a test overrides the profile for the keys it sets (many

@@ -4,10 +4,13 @@ suite checks the paper's invariants on random small curves.
 
 Every degenerate case asserts either the typed error or exact / closed-form values (the
 covering degree at exact rational points, counted independently where a closed form is
-known). The randomized suite (section 8) runs with the hypothesis profile of
-tests/conftest.py: ``ci`` (fixed seed, the default) or ``HYPOTHESIS_PROFILE=long``. Random
+known). The randomized suite (section 8: random curves ⊕ circles and ellipses; section 9:
+filled sums of random simple polygons; section 10: glyph-like contours ⊕ round pens) runs
+with the hypothesis profile of tests/conftest.py: ``ci`` (fixed seed, the default, a few
+examples each) or ``HYPOTHESIS_PROFILE=long`` (at least 10,040 analyses in all). Random
 inputs that the library refuses as non-generic are rejected (``assume(False)``) but
-counted; any other exception (``InternalConsistencyError`` above all) fails the test.
+counted by reason (tests/tallies.py prints and writes the counts); any other exception
+(``InternalConsistencyError`` above all) fails the test.
 """
 
 from __future__ import annotations
