@@ -17,6 +17,7 @@ from .analysis import (
     minkowski_product,
     minkowski_sum,
     offset,
+    stroke,
 )
 from .curves import Curve, Domain, PiecewiseCurve, Shape
 from .envelope import CharacteristicPoint, Envelope
@@ -61,5 +62,6 @@ __all__ = [
     "minkowski_product",
     "minkowski_sum",
     "offset",
+    "stroke",
     "time_limit",
 ]

@@ -56,7 +56,7 @@ if TYPE_CHECKING:  # networkx is imported by the sweep when a user asks for grap
     from .paths import CurvePath, Profile
 
 __all__ = ["MinkowskiSumAnalysis", "OffsetAnalysis", "minkowski_product", "minkowski_sum",
-           "offset"]
+           "offset", "stroke"]
 
 def _export():
     """The geometry-out stage (:mod:`~minkowski_exact.export` with
@@ -104,6 +104,36 @@ def minkowski_sum(
     options = Options(prec_cap, max_degree, progress, timeout)
     return MinkowskiSumAnalysis(_as_curve(a), _as_curve(b), parse_window(window),
                                 options=options, filled=fill_rule if filled else None)
+
+
+def stroke(
+    path: ShapeLike,
+    pen: ShapeLike,
+    window: Sequence[object] | None = None,
+    *,
+    fill_rule: str = "nonzero",
+    prec_cap: int = DEFAULT_PREC_CAP,
+    max_degree: int = MAX_CURVE_DEGREE,
+    progress: Callable[[str], None] | None = None,
+    timeout: float | None = None,
+) -> MinkowskiSumAnalysis:
+    """The stroke of a path with a filled pen: path ⊕ pen, every point a + p with a on
+    the path (open or closed, any contours) and p in the region the pen's closed contours
+    bound (``fill_rule``). A disk gives round joins and caps, an ellipse or a polygon a
+    calligraphic nib. The arrangement is that of path ⊕ ∂pen; a face of degree 0 is in
+    the stroke exactly when the pen placed at a point of each of the path's contours,
+    z − a(t0), holds it (:mod:`minkowski_exact.filled`), so a pen wider than a loop of
+    the path is right too. The analysis has ``region``, ``in_region``, ``write_region``.
+
+    >>> s = stroke("t, 0; t in [0, 1/10]", "cos(t), sin(t)")  # a stadium
+    >>> round(s.region(1e-7).area, 6), round(2 * 0.1 + 3.141592653589793, 6)
+    (3.341593, 3.341593)
+    >>> s.in_region(("1/20", "1/2")), s.in_region(("1/20", "2"))
+    (True, False)
+    """
+    options = Options(prec_cap, max_degree, progress, timeout)
+    return MinkowskiSumAnalysis(_as_curve(path), _as_curve(pen), parse_window(window),
+                                options=options, filled=fill_rule, stroke=True)
 
 
 def minkowski_product(
@@ -203,12 +233,15 @@ class MinkowskiSumAnalysis:
 
     def __init__(self, a: Operand, b: Operand,
                  window: Window | None = None, convolution: Convolution | None = None,
-                 *, options: Options | None = None, filled: str | None = None) -> None:
+                 *, options: Options | None = None, filled: str | None = None,
+                 stroke: bool = False) -> None:
         self.options = options or Options()
         #: the fill rule of a sum of filled shapes (None: the sum of the curves)
         self.filled = filled
+        #: with ``filled``: only b (a pen) is filled, a is a path (:func:`stroke`)
+        self.stroke = stroke
         if filled is not None:
-            check_filled(a, b, convolution or MinkowskiSum(), filled)
+            check_filled(a, b, convolution or MinkowskiSum(), filled, stroke=stroke)
         self._a, self._b, self._window = a, b, window
         self._convolution = convolution or MinkowskiSum()
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
@@ -301,7 +334,7 @@ class MinkowskiSumAnalysis:
         (:class:`~minkowski_exact.filled.FilledSum`) with ``filled``."""
         if self.filled is None:
             return self.degrees.membership
-        return FilledSum(self.envelope, self.filled).membership(self.degrees)
+        return self._filled_sum().membership(self.degrees)
 
     @cached_property
     def polylines(self) -> PolylineCache:
@@ -383,12 +416,17 @@ class MinkowskiSumAnalysis:
         """
         return self._user_point(point, self._in_region)
 
+    def _filled_sum(self) -> FilledSum:
+        """The sum of the filled shapes (or the stroke) in the sweep's frame."""
+        assert self.filled is not None, "a filled sum"
+        return FilledSum(self.envelope, self.filled, stroke=self.stroke)
+
     def _in_region(self, z: tuple[fmpq, fmpq]) -> bool:
         """:meth:`in_region` in the sweep's frame: the exact count (with the filled test)
         off Γ; on Γ, the region's faces on the two sides of the arc through z."""
         try:
             return (degree_at(self.envelope, z) > 0 if self.filled is None
-                    else FilledSum(self.envelope, self.filled).contains(z))
+                    else self._filled_sum().contains(z))
         except OnEnvelopeError:
             return self.membership.contains_on_envelope(z)
 

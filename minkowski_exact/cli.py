@@ -137,9 +137,10 @@ MIN_PREC_CAP = 64
 def _analysis(a: Operand | str, b: Operand | str,
               window: Sequence[object] | None,
               args: argparse.Namespace, *, progress: bool = True,
-              cls: type[MinkowskiSumAnalysis] = MinkowskiSumAnalysis) -> MinkowskiSumAnalysis:
-    """The analysis of A ⊕ B (A ⊗ B with --product) with the limits of the command line
-    (--prec-cap, --max-degree)."""
+              cls: type[MinkowskiSumAnalysis] = MinkowskiSumAnalysis,
+              stroke: bool = False) -> MinkowskiSumAnalysis:
+    """The analysis of A ⊕ B (A ⊗ B with --product; the stroke of path A with pen B
+    with ``stroke``) with the limits of the command line (--prec-cap, --max-degree)."""
     ca = parse_curve(a) if isinstance(a, str) else a
     cb = parse_curve(b) if isinstance(b, str) else b
     convolution = MinkowskiProduct() if getattr(args, "product", False) else None
@@ -147,8 +148,9 @@ def _analysis(a: Operand | str, b: Operand | str,
     options = Options(prec_cap=_limit(args, "prec_cap", DEFAULT_PREC_CAP),
                       max_degree=_limit(args, "max_degree", MAX_CURVE_DEGREE),
                       progress=_progress_printer() if progress else None)
-    filled = args.fill_rule if getattr(args, "filled", False) else None
-    return cls(ca, cb, parse_window(window), convolution, options=options, filled=filled)
+    filled = args.fill_rule if getattr(args, "filled", False) or stroke else None
+    return cls(ca, cb, parse_window(window), convolution, options=options, filled=filled,
+               stroke=stroke)
 
 
 def _operands(args: argparse.Namespace) -> tuple[Operand, Operand]:
@@ -304,6 +306,20 @@ def _write_region(analysis: MinkowskiSumAnalysis, args: argparse.Namespace) -> N
     path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units,
                                  boundary=args.boundary)
     print(f"wrote {path}")
+
+
+def _cmd_stroke(args: argparse.Namespace) -> int:
+    """``stroke PATH PEN --out FILE [--tol T] [--units U] [--boundary B]``: the stroke
+    of a path (open or closed; or --glyph/--svg) with a filled pen, written as a region
+    file (or a picture, ``.png``)."""
+    _check_region_output(args, (".svg", ".dxf", ".geojson", ".png"))
+    path, pen = _operands(args)
+    analysis = _analysis(path, pen, args.window, args, stroke=True)
+    if args.out.lower().endswith(".png"):
+        _write_plot(analysis, args, "stroke")
+    else:
+        _write_region(analysis, args)
+    return 0
 
 
 def _check_output(path: str, suffixes: tuple[str, ...] = ()) -> None:
@@ -536,6 +552,19 @@ def build_parser() -> argparse.ArgumentParser:
     _add_region_file_options(region, required=True, suffixes=".svg, .dxf or .geojson")
     region.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help="rectangle with rational corners")
+
+    stroke = _add_pair_command(
+        sub, computing, "stroke", _cmd_stroke,
+        help="the stroke of a path with a filled pen, as a region file",
+        description="The stroke of PATH (open or closed: pieces joined by '|', an SVG path "
+        "without Z, a glyph) with the filled PEN (a disk gives round joins and caps, an "
+        "ellipse or polygon a calligraphic nib): PATH ⊕ PEN, exactly, its boundary "
+        "written as lines and arcs where it is exact and certified polylines elsewhere.",
+    )
+    _add_region_file_options(stroke, required=True,
+                             suffixes=".svg, .dxf, .geojson (the region) or .png (a picture)")
+    stroke.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+                        help="rectangle with rational corners (default: the whole stroke)")
 
     off = sub.add_parser(
         "offset", parents=computing,

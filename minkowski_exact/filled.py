@@ -100,9 +100,11 @@ def _crossings(piece: Curve, point: tuple[fmpq, fmpq], direction: tuple[int, int
     return total
 
 
-def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str) -> None:
+def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str, *,
+                 stroke: bool = False) -> None:
     """Refuse what a sum of filled shapes cannot be: a product, an unknown fill rule, an
-    open contour (checked before any computation).
+    open contour (checked before any computation; with ``stroke`` only the second shape,
+    the pen, is filled: the first is a path, open or closed).
 
     >>> check_filled(Curve.circle(), Curve.circle(2), MinkowskiSum(), "winding")
     Traceback (most recent call last):
@@ -114,7 +116,7 @@ def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str) ->
                                "only)")
     if rule not in FILL_RULES:
         raise InputError(f"the fill rule is one of {', '.join(FILL_RULES)}, got {rule!r}")
-    for name, operand in (("first", a), ("second", b)):
+    for name, operand in (("first", a), ("second", b))[stroke:]:
         for k, contour in enumerate(contours(operand)):
             if not _is_closed(contour):
                 raise InputError(f"contour {k + 1} of the {name} shape is open: a filled "
@@ -151,9 +153,10 @@ class FilledSum:
     [False, True, True]
     """
 
-    def __init__(self, envelope: Envelope, rule: str = "nonzero") -> None:
-        check_filled(envelope.a, envelope.b, envelope.convolution, rule)
-        self.envelope, self.rule = envelope, rule
+    def __init__(self, envelope: Envelope, rule: str = "nonzero", *,
+                 stroke: bool = False) -> None:
+        check_filled(envelope.a, envelope.b, envelope.convolution, rule, stroke=stroke)
+        self.envelope, self.rule, self.stroke = envelope, rule, stroke
 
     def _inside(self, operand: Operand, point: tuple[fmpq, fmpq]) -> bool:
         winding = winding_number(operand, point)
@@ -166,12 +169,14 @@ class FilledSum:
 
     def _meets(self, z: tuple[fmpq, fmpq]) -> bool:
         """For z of degree 0 (so z − ∂B misses ∂A): whether z − B meets A, decided by
-        one point per contour (module docstring)."""
+        one point per contour (module docstring); for a stroke, whether z − B holds a
+        point of the path (A itself: its contours are connected and miss z − ∂B, so
+        each lies inside z − B or outside it as a whole)."""
         env, (zx, zy) = self.envelope, z
         return (any(self._inside(env.b, (zx - px, zy - py))
                     for px, py in map(_point_on, contours(env.a)))
-                or any(self._inside(env.a, (zx - qx, zy - qy))
-                       for qx, qy in map(_point_on, contours(env.b))))
+                or (not self.stroke and any(self._inside(env.a, (zx - qx, zy - qy))
+                                           for qx, qy in map(_point_on, contours(env.b)))))
 
     def membership(self, degrees: Degrees) -> Membership:
         """The faces of the filled sum among the faces of the envelope's ``degrees`` (the
