@@ -539,6 +539,20 @@ class MinkowskiSumAnalysis:
                               membership=self.membership,
                               points=self.envelope.points_for_axes(self.frame), **options)
 
+    def _repr_svg_(self) -> str | None:
+        """Jupyter shows an analysis as its picture (:meth:`plot` as SVG, computed when it
+        is shown, as shapely shows a geometry); None (the text repr instead) when the
+        picture cannot be had: no matplotlib, or a refused input."""
+        import tempfile
+
+        from .errors import MinkowskiError
+
+        with tempfile.TemporaryDirectory() as folder:
+            try:
+                return Path(self.plot(Path(folder) / "sum.svg")).read_text()
+            except MinkowskiError:
+                return None
+
     @_limited
     def graph_json(self, digits: int = 12) -> dict:
         """The ``graph --json`` document (:func:`~minkowski_exact.serialize.graph_document`)."""

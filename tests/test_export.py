@@ -330,3 +330,13 @@ def test_star_region_against_faces(star, star_geojson):
     assert r.contains(shapely.geometry.Point(0, 0.8))
     assert r.contains(shapely.geometry.Point(0, 0.95))
     assert not r.contains(shapely.geometry.Point(0, 1.2))
+
+
+def test_jupyter_shows_an_analysis_as_its_picture(circles):
+    # Issue 30: in Jupyter an analysis shows its picture (_repr_svg_, as shapely does): the
+    # plot as SVG text; a refused input falls back to the text repr (None).
+    from minkowski_exact import minkowski_sum
+
+    svg = circles._repr_svg_()
+    assert svg is not None and "<svg" in svg and "</svg>" in svg
+    assert minkowski_sum("cos(t), sin(t)", "cos(t), sin(t)")._repr_svg_() is None  # Example 2
