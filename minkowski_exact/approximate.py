@@ -91,16 +91,18 @@ def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
     return float((h + slack + scale * _FLOAT_ROUNDING).upper()) * (1 + 1e-15)
 
 
-def is_straight(pair: Preimage) -> bool:
+def is_straight(pair: Preimage, translates: bool = True) -> bool:
     """Whether the arc of Γ through a pair is a straight segment, exactly: on an end copy
     the moving curve is straight (the copy is a translate, or for products a similar copy);
-    on a main piece one curve is, so J(u, v) = 0 pins the other curve's parameter
-    (J depends on it alone: the tangents must be parallel) and the arc is a translate (or a
-    similar copy) of the straight piece. A straight piece ⊕ a pen makes such arcs."""
+    on a main piece of a sum (``translates``: the convolution translates copies) one curve
+    is, so J(u, v) = 0 pins the other curve's parameter (J depends on it alone: the
+    tangents must be parallel) and the arc is a translate of the straight piece. A product
+    does not pin it (its J involves both parameters): no main piece of a product is
+    called straight. A straight piece ⊕ a pen makes such arcs."""
     a, b = pair.chart_a, pair.chart_b
     if a.end or b.end:
         return (b if a.end else a).curve.has_linear_component()
-    return a.curve.has_linear_component() or b.curve.has_linear_component()
+    return translates and (a.curve.has_linear_component() or b.curve.has_linear_component())
 
 
 def _vertex_bound(knots: list[_Knot]) -> float:
@@ -271,7 +273,7 @@ class _ArcApproximator:
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
         sample = self._normalized(self.knot_at(self.arc.sample_x, self.arc.sample_pair))
         knots = [left, sample, right]
-        if is_straight(self.arc.sample_pair):
+        if is_straight(self.arc.sample_pair, self.env.convolution.translates_copies):
             bound = _vertex_bound(knots)
             if bound <= self.tol:
                 points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]

@@ -683,9 +683,9 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
                    "(default unitless: the coordinates in no unit of their own)")
     p.add_argument("--boundary", choices=("curves", "polyline"), default=None,
-                   help="the boundary as exact lines and circular arcs where it is exact "
-                   "(DXF LINE/ARC, SVG L/A) or as polylines (default: curves in a DXF, "
-                   "polylines in an SVG, which read back exactly)")
+                   help="a DXF's boundary as exact lines and circular arcs where it is "
+                   "exact, certified polylines elsewhere (curves, the default) or as "
+                   "polylines only; an SVG takes polylines")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:
@@ -778,15 +778,14 @@ def _run(handler: Handler, args: argparse.Namespace) -> int:
         # and exit 1 as rich does for its tables (Python's recipe for SIGPIPE)
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
-    except OSError as exc:
-        if args.debug or exc.filename is None:
-            raise
-        # a file the user named that cannot be read or written: bad input, not a bug
-        print(f"error: cannot use {exc.filename}: {exc.strerror}", file=sys.stderr)
-        return InputError.exit_code
-    except Exception as exc:  # a bug, not a user mistake: say so, keep the trace for --debug
+    except Exception as exc:
         if args.debug:
             raise
+        if isinstance(exc, OSError) and exc.filename is not None:
+            # a file the user named that cannot be read or written: bad input, not a bug
+            print(f"error: cannot use {exc.filename}: {exc.strerror}", file=sys.stderr)
+            return InputError.exit_code
+        # a bug, not a user mistake: say so, keep the trace for --debug
         print(f"internal error: {type(exc).__name__}: {exc} (rerun with --debug)", file=sys.stderr)
         return 1
 

@@ -27,6 +27,7 @@ construction, and its other cells are checked through the strips).
 
 from __future__ import annotations
 
+import bisect
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -506,11 +507,15 @@ class Degrees:
         sw, env = self.sweep, self.envelope
         x0, y0 = z
         lines = sw.lines
-        left = sum(1 for line in lines if line < x0)  # the critical lines left of z
+        left = bisect.bisect_left(lines, x0)  # the critical lines left of z (exact order)
         on_line = left < len(lines) and lines[left] == x0
-        if left == 0 or (left == len(lines) and not on_line):
+        inside = 0 < left < len(lines)  # the window's sides are its first and last lines
+        if inside:
+            bottom, top = env.window.section(x0)
+            inside = bottom < y0 < top
+        if not inside or (on_line and left in (0, len(lines) - 1)):
             raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope outside the "
-                                  "window")
+                                  "window's interior, where its side is not told")
         if on_line:
             vertices = [v for vid, v in sw.vertices.items() if vid[0] == "p" and vid[1] == left]
             pairs = [v.preimages[0] for v in vertices]
@@ -533,6 +538,9 @@ class Degrees:
                     decided[k] = line.at_height(pairs[k], y0)
                 if decided[k] and on_line:
                     vid, ring = vertices[k].id, sw.framed_rotation[1]
+                    if not ring[vid]:  # an isolated point of Γ: no face is beside it
+                        raise OnEnvelopeError(f"the point ({x0}, {y0}) is an isolated point "
+                                              "of the envelope")
                     return [self.faces[self.half_edge_faces[(vid, w)]] for w in ring[vid]]
                 if decided[k]:
                     return list(self.arc_faces(arcs[k]))

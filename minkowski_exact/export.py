@@ -503,9 +503,9 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     Hausdorff distance of the boundary to the exact one) goes into the file's metadata.
     A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
     the coordinates are the analysis' numbers, in no unit of their own). With ``curves``
-    (:func:`~minkowski_exact.paths.boundary_curves` of the region) the SVG path and the
-    DXF entities are its lines, arcs and polylines (SVG ``L`` and ``A``; DXF LINE, ARC,
-    LWPOLYLINE); GeoJSON stays polygons.
+    (:func:`~minkowski_exact.paths.boundary_curves` of the region) a DXF's entities are
+    its lines, arcs and polylines (LINE, ARC, LWPOLYLINE); an SVG and GeoJSON take the
+    polylines (an SVG arc is rebuilt from its rounded end points, which no bound covers).
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -521,8 +521,9 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     lines = [list(p.points) for p in internal]
     suffix = out.suffix.lower()
     if suffix == ".svg":
-        region_data = (" ".join(_svg_path_data(path) for path in curves) if curves is not None
-                       else " ".join(_svg_polyline_data(r[:-1], True) for r in rings))
+        if curves is not None:  # an SVG arc is rebuilt from its rounded ends: no bound
+            raise ValueError("the curves go to a DXF; an SVG takes the polylines")
+        region_data = " ".join(_svg_polyline_data(r[:-1], True) for r in rings)
         out.write_text(_region_svg(region_shape.bounds if rings else None, region_data, lines,
                                    bound))
     elif suffix == ".dxf":
@@ -542,33 +543,6 @@ def _svg_polyline_data(points: Sequence[tuple], close: bool) -> str:
     """SVG path data through float points (``repr``: the exact floats)."""
     text = "M " + " L ".join(f"{x!r} {y!r}" for x, y in points)
     return text + " Z" if close else text
-
-
-def _svg_path_data(path: CurvePath) -> str:
-    """SVG path data of a curve path: ``L`` for lines and polylines, ``A`` for circular
-    arcs (sweep flag 1 for counter-clockwise: the data are y up, positive angles from +x
-    to +y, whatever the group's flip does to the picture).
-
-    >>> from minkowski_exact.analysis import minkowski_sum
-    >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
-    >>> data = _svg_path_data(s.boundary_curves()[0])
-    >>> data.count(" L "), data.count(" A 0.25 0.25 0 0 1 "), data.endswith(" Z")
-    (4, 4, True)
-    """
-    first = path.segments[0].start
-    parts = [f"M {first[0]!r} {first[1]!r}"]
-    for segment in path.segments:
-        if segment.kind == "arc":
-            assert segment.angles is not None and segment.radius is not None
-            a0, a1 = segment.angles
-            turn = (a1 - a0 if segment.ccw else a0 - a1) % (2 * math.pi)
-            r = segment.radius
-            parts.append(f"A {r!r} {r!r} 0 {int(turn > math.pi)} {int(segment.ccw)} "
-                         f"{segment.end[0]!r} {segment.end[1]!r}")
-        else:
-            points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
-            parts += [f"L {x!r} {y!r}" for x, y in points]
-    return " ".join(parts) + (" Z" if path.closed else "")
 
 
 def _region_svg(bounds: tuple[float, float, float, float] | None, region_data: str,

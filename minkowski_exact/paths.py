@@ -37,7 +37,6 @@ from flint import arb, fmpq
 
 from .algebra.polys import arb_prec, certified_sign
 from .approximate import PolylineCache, is_straight
-from .convolution import MinkowskiSum
 from .curves import Curve
 from .degree import Degrees, Membership
 from .errors import PrecisionCapError
@@ -224,7 +223,7 @@ def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
     ['polyline', 'polyline']
     """
     cache = cache if cache is not None else PolylineCache(degrees.sweep, frame)
-    sums = isinstance(degrees.envelope.convolution, MinkowskiSum)
+    sums = degrees.envelope.convolution.translates_copies
     paths = []
     for steps, closed in boundary_chains(degrees, membership):
         runs: list[tuple[_Geometry, list[tuple[Arc, bool]]]] = []
@@ -252,7 +251,7 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
     """Exactly what an arc is (a line, a circle or other), from its sample pair."""
     pair = arc.sample_pair
     a, b = pair.chart_a, pair.chart_b
-    if is_straight(pair):
+    if is_straight(pair, sums):
         if not sums:  # a similar copy turns with the other factor: its own line
             return _Geometry("line", direction=arc.id)
         straight = (b if a.end else a) if a.end or b.end else (
@@ -288,6 +287,8 @@ def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     lo, hi = curve.domain.bounds or (fmpq(-1), fmpq(1))
     (x1, y1), (x2, y2), (x3, y3) = (curve.point(t) for t in (lo, (lo + hi) / 2, hi))
     d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
+    if d == 0:  # three equal points (a circle run twice over, e.g. cos(2t), sin(2t))
+        return None
     s1, s2, s3 = x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3
     cx = (s1 * (y2 - y3) + s2 * (y3 - y1) + s3 * (y1 - y2)) / d
     cy = (s1 * (x3 - x2) + s2 * (x1 - x3) + s3 * (x2 - x1)) / d
@@ -323,10 +324,20 @@ def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
                   math.atan2(end[1] - center[1], end[0] - center[0]))
         # the exact ends' angles about the exact centre, against the float ones
         turn = [_angle_gap(angle, p, c_ball) for angle, p in zip(angles, balls, strict=True)]
-        off_center = (arb(center[0]) - c_ball[0]) ** 2 + (arb(center[1]) - c_ball[1]) ** 2
+        # (products, not **: arb's power of a ball reaching below 0 is NaN)
+        ox, oy = arb(center[0]) - c_ball[0], arb(center[1]) - c_ball[1]
+        off_center = ox * ox + oy * oy
         # plus the rounding of the angles into any other unit (DXF's degrees)
         bound = float((off_center.sqrt() + (arb(radius) - r_ball).abs_upper()
                        + r_ball * (max(turn[0], turn[1]) + arb(2) ** -48)).upper())
+        # The exact turn T from the start to the end must keep clear of 0 and a whole
+        # turn by the angles' gaps g, or the float angles could pass each other and draw
+        # the rest of the circle: the chord 2r·sin(T/2) exceeds 2r·sin(g/2).
+        gaps = turn[0] + turn[1]
+        dx, dy = balls[1][0] - balls[0][0], balls[1][1] - balls[0][1]
+        least = 2 * r_ball * (gaps / 2).sin()
+        if not (gaps < arb.pi() and dx * dx + dy * dy > least * least):
+            return _segment(degrees, _Geometry("other"), run, cache, tol, frame, whole)
     ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
     return Segment("arc", start, end, bound * (1 + 1e-12), ids, center=center,
                    radius=radius, angles=angles, ccw=ccw)
@@ -369,4 +380,3 @@ def _counter_clockwise(degrees: Degrees, step: tuple[Arc, bool], start: tuple[ar
 
     return certified_sign(cross, degrees.envelope.prec_cap, PrecisionCapError(
         "the turn of a circular arc of the boundary cannot be told")) > 0
-

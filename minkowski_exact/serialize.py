@@ -25,7 +25,7 @@ from typing import Any
 
 from flint import arb
 
-from .algebra.polys import arb_to_fmpq_interval
+from .algebra.polys import arb_prec, arb_to_fmpq_interval
 from .algebra.real_algebraic import RealAlgebraic
 from .degree import Degrees, Face, Membership
 from .envelope import CharacteristicPoint, Preimage, Window, distinct_pairs
@@ -67,7 +67,8 @@ def named_pairs_json(pairs: Sequence[Preimage], digits: int) -> list[dict[str, A
         if chart.curve.trig:
             # the ball of the interval the enclosure left (10^-(digits+3) wide): refining
             # further would change the number's state, and so later enclosures of it
-            angle = chart.curve.angle_ball(value.to_arb(), chart.at_infinity)
+            with arb_prec(4 * digits + 64):  # π and atan as fine as the digits printed
+                angle = chart.curve.angle_ball(value.to_arb(), chart.at_infinity)
             out["angle"] = list(ball_strings(angle, digits))
         return out
 

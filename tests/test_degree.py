@@ -671,3 +671,16 @@ def test_phantom_and_internal_points_of_a_square_sum():
     with pytest.raises(OnEnvelopeError):
         curves.in_region((q("1/2"), q("3/4")))
 
+
+
+def test_regression_in_region_of_a_point_of_gamma_outside_a_cutting_window():
+    # A point of Γ above or below the window was placed in the strip's top or bottom cell
+    # (points_across holds only the window's points): (9/10, 6/5) on |z| = 3/2 came out
+    # True, (3/10, 2/5) on |z| = 1/2 False. Now refused; inside the window answered.
+    s = minkowski_sum(CIRCLE, HALF_CIRCLE, ("-2", "2", "-1/4", "1/4"))
+    for point in (("9/10", "6/5"), ("3/10", "2/5")):
+        with pytest.raises(OnEnvelopeError, match="outside the window"):
+            s.in_region(point)
+    assert s.in_region(("1", "0")) is True
+    with pytest.raises(OnEnvelopeError, match="boundary of the region"):
+        s.in_region(("1/2", "0"))

@@ -102,13 +102,31 @@ def test_boundary_curves_fall_back_to_polylines_off_the_exact_pieces():
         0.5, 1.5]
 
 
-def test_region_svg_curves_on_request(tmp_path, capsys):
+def test_regression_svg_curves_are_refused_as_unbounded(tmp_path, capsys):
+    # An SVG arc is rebuilt by its reader from its rounded end points and radius: near a
+    # half turn (a cap) its centre moves by about sqrt(ε)·r, which the recorded bound
+    # (~1e-15) did not cover. Curves go to a DXF; an SVG asked for curves is refused.
     out = tmp_path / "square.svg"
     assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
-                 "--boundary", "curves", "--out", str(out)]) == 0
-    capsys.readouterr()
-    text = out.read_text()
-    data = text[text.index(' d="') + 4:]
-    data = data[:data.index('"')]
-    assert data.count(" A 0.25 0.25 0 0 1 ") == 4 and data.count(" L ") == 4
-    assert data.startswith("M ") and data.endswith(" Z")
+                 "--boundary", "curves", "--out", str(out)]) == 2
+    assert "write the curves to a .dxf" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_regression_a_products_curved_arcs_are_no_lines():
+    # Review: a straight piece ⊗ a circle has curved arcs of Γ on its main pair (J
+    # involves both parameters), which were written as LINEs between their ends. Now every
+    # line's arcs pass through their sample points within the line's bound.
+    from minkowski_exact import minkowski_product
+
+    s = minkowski_product("t, 1; t in [0, 1]", "2 + cos(t)/2, sin(t)/2")
+    vertices = s.sweep.vertices
+    for path in s.boundary_curves(1e-4):
+        for segment in path.segments:
+            if segment.kind != "line":
+                continue
+            for arc in (a for a in s.sweep.arcs if a.id in segment.arcs):
+                sample = vertices[arc.sample].mapped_back(s.frame)
+                p = (float(sample.x.mid()), float(sample.y.mid()))
+                assert _distance_to_segment(p, segment.start, segment.end) <= \
+                    segment.bound + 1e-12

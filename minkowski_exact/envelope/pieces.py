@@ -487,7 +487,7 @@ class Pieces:
         u - c = (δ × b)/(a₋ × b) < 0 on the first piece and (δ × b)/(a₊ × b) > 0 on the
         second: one preimage on either side of the copy when a₋ × b and a₊ × b have one
         sign, none on one side and two on the other when their signs differ (the ±2 of
-        :meth:`~minkowski_exact.sweep.Sweep` crossing an end copy at a corner). The signs
+        :meth:`~minkowski_exact.degree.Degrees` crossing an end copy at a corner). The signs
         are exact: a rational vector against the tangent polynomials at the algebraic v.
         """
         ends = [(end, other, other_value)
@@ -498,8 +498,10 @@ class Pieces:
         if len(ends) != 1:
             return bool(ends)  # no end, or an end of each curve: a corner point of both
         end, other, other_value = ends[0]
-        if end.joint is None or other.end:
-            return True  # a free end: one preimage ends there
+        if end.joint is None or other.end or not self.convolution.translates_copies:
+            # a free end: one preimage ends there; a product's copies turn with the other
+            # factor, so the tangents alone do not tell its fan (refused as on Γ)
+            return True
         following, start = end.joint
         dx, dy = other.curve.tangent()
         signs = {other_value.sign_at(ty * dx - tx * dy)  # t × β'(v), up to a common sign
