@@ -256,7 +256,7 @@ def polygon_pairs() -> st.SearchStrategy[tuple[bool, list[Point], list[Point]]]:
     return st.booleans().flatmap(lambda on_grid: grid if on_grid else wide)
 
 
-def _tree_parts(tree) -> tuple[float, int, int, float]:
+def tree_parts(tree) -> tuple[float, int, int, float]:
     """Area, outer rings, holes and total perimeter of a Clipper PolyTree (integer units)."""
     area, outer, holes, length = 0.0, 0, 0, 0.0
     todo = list(tree.Childs)
@@ -310,7 +310,7 @@ def clipper_polygon_sum(a: Sequence[Point], b: Sequence[Point]) -> tuple[float, 
     clipper.StrictlySimple = True  # a hole touching the outer ring at a point stays a hole
     clipper.AddPaths(paths, pyclipper.PT_SUBJECT, True)
     tree = clipper.Execute2(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
-    area, outer, holes, length = _tree_parts(tree)
+    area, outer, holes, length = tree_parts(tree)
     delta = math.sqrt(2) / 2
     bound = 2 * delta * length + 2 * math.pi * delta**2 * (outer + holes)
     return area / k**2, outer, holes, bound / k**2
@@ -383,7 +383,7 @@ def clipper_filled_offset(pieces: Sequence[Sequence[tuple[Fraction, Fraction]]],
     offset = pyclipper.PyclipperOffset(arc_tolerance=arc_tolerance * scale)
     offset.AddPath(path, pyclipper.JT_ROUND, pyclipper.ET_CLOSEDPOLYGON)
     tree = offset.Execute2(float(radius) * scale)
-    area, outer, holes, length = _tree_parts(tree)
+    area, outer, holes, length = tree_parts(tree)
     epsilon = h + arc_tolerance + math.sqrt(2) / scale
     length /= scale
     bound = 2 * epsilon * length + 2 * math.pi * epsilon**2 * (outer + holes)

@@ -27,6 +27,7 @@ from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.envelope.pieces import is_end_copy
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from tests.random_shapes import tree_parts
 from tests.test_shapes import polygon_spec
 
 TOL = 1e-4
@@ -50,14 +51,7 @@ def clipper_sum(a: list[Point], b: list[Point]) -> tuple[float, int, int]:
     clipper.AddPaths(pyclipper.MinkowskiSum(b, a, True), pyclipper.PT_SUBJECT, True)
     clipper.AddPath([(x + b[0][0], y + b[0][1]) for x, y in a], pyclipper.PT_SUBJECT, True)
     tree = clipper.Execute2(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
-    area, outer, holes = 0.0, 0, 0
-    todo = list(tree.Childs)
-    while todo:
-        node = todo.pop()
-        ring = abs(pyclipper.Area(node.Contour))
-        area, outer, holes = ((area - ring, outer, holes + 1) if node.IsHole
-                              else (area + ring, outer + 1, holes))
-        todo += node.Childs
+    area, outer, holes, _ = tree_parts(tree)
     return area, outer, holes
 
 
