@@ -303,7 +303,8 @@ def _check_region_output(args: argparse.Namespace, suffixes: tuple[str, ...]) ->
 
 def _write_region(analysis: MinkowskiSumAnalysis, args: argparse.Namespace) -> None:
     """The region file of ``--out`` (``region``, ``offset --out``)."""
-    path = analysis.write_region(args.out, args.tol, internal=args.internal, units=args.units,
+    tol = 1e-6 if args.tol is None else args.tol
+    path = analysis.write_region(args.out, tol, internal=args.internal, units=args.units,
                                  boundary=args.boundary)
     print(f"wrote {path}")
 
@@ -313,6 +314,8 @@ def _cmd_stroke(args: argparse.Namespace) -> int:
     of a path (open or closed; or --glyph/--svg) with a filled pen, written as a region
     file (or a picture, ``.png``)."""
     _check_region_output(args, (".svg", ".dxf", ".geojson", ".png"))
+    if args.filled:
+        raise InputError("a stroke fills the pen and not the path: leave out --filled")
     path, pen = _operands(args)
     analysis = _analysis(path, pen, args.window, args, stroke=True)
     if args.out.lower().endswith(".png"):
@@ -351,6 +354,8 @@ def _cmd_offset(args: argparse.Namespace) -> int:
         raise InputError("give the curve and D, or --glyph/--svg and D")
     if args.out is not None:
         _check_region_output(args, (".svg", ".dxf", ".geojson", ".png"))
+    elif args.units != "unitless" or args.boundary or args.internal or args.tol:
+        raise InputError("--tol, --units, --boundary and --internal are for the file of --out")
     curve = parse_curve(args.curve) if args.curve is not None else _file_operand(args)
     analysis = _analysis(curve, offset_circle(args.d), args.window, args, cls=OffsetAnalysis)
     assert isinstance(analysis, OffsetAnalysis)
@@ -677,8 +682,9 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
     p.add_argument("--out", required=required, help=f"output file, {suffixes}")
     p.add_argument("--internal", action="store_true",
                    help="write the internal arcs too (SVG group, DXF layer INTERNAL)")
-    p.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
-                   help="approximation tolerance of the boundary (default 1e-6)")
+    p.add_argument("--tol", type=_positive_number("the tolerance"), default=None,
+                   help="approximation tolerance of the boundary (default 1e-6 for a region "
+                   "file, a quarter of a pixel for a picture)")
     p.add_argument("--units", default="unitless",
                    help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
                    "(default unitless: the coordinates in no unit of their own)")

@@ -85,3 +85,10 @@ def test_cli_stroke_writes_lines_and_arcs(tmp_path, capsys):
     kinds = sorted(e.dxftype() for e in doc.modelspace() if e.dxf.layer == "REGION")
     assert kinds == ["ARC"] * 3 + ["LINE"] * 4
     assert main(["stroke", L_PATH, "t, 0; t in [0, 1]", "--out", str(out)]) == 2
+
+
+def test_cli_stroke_and_offset_refuse_options_that_do_nothing(tmp_path, capsys):
+    assert main(["stroke", L_PATH, PEN, "--filled", "--out", str(tmp_path / "x.dxf")]) == 2
+    assert "leave out --filled" in capsys.readouterr().err
+    assert main(["offset", "t, t^2", "1", "--units", "mm"]) == 2
+    assert "are for the file of --out" in capsys.readouterr().err
