@@ -46,10 +46,12 @@ COMB = [(0, 0), (9, 0), (9, 4), (8, 4), (8, 1), (6, 1), (6, 4), (5, 4), (5, 1), 
 
 def clipper_sum(a: list[Point], b: list[Point]) -> tuple[float, int, int]:
     """Area, outer rings and holes of A ⊕ B by pyclipper: B swept along ∂A, united with A
-    translated by a vertex of B."""
+    translated by a vertex of B and B by a vertex of A (either may hold the other's copy:
+    the sweep alone misses the inside)."""
     clipper = pyclipper.Pyclipper()
     clipper.AddPaths(pyclipper.MinkowskiSum(b, a, True), pyclipper.PT_SUBJECT, True)
     clipper.AddPath([(x + b[0][0], y + b[0][1]) for x, y in a], pyclipper.PT_SUBJECT, True)
+    clipper.AddPath([(x + a[0][0], y + a[0][1]) for x, y in b], pyclipper.PT_SUBJECT, True)
     tree = clipper.Execute2(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
     area, outer, holes, _ = tree_parts(tree)
     return area, outer, holes
