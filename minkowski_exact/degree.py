@@ -150,7 +150,9 @@ class VerticalLine:
                 # ball's contains(y0) would compare with y0 rounded to the context)
                 if not yb.overlaps(arb(y0)):
                     return False
-            roots = [r for r in self.roots if yb.overlaps(r.to_arb(bits + 64))]
+            # the roots near the ball, refined with it (they are this line's own numbers)
+            roots = [r for r in self.roots if yb.overlaps(r.to_arb())
+                     and yb.overlaps(r.refine_bits(bits).to_arb(bits + 64))]
             if len(roots) == 1:
                 return roots[0] == y0
         raise PrecisionCapError(f"cannot decide whether ({self.x0}, {y0}) lies on Γ")
