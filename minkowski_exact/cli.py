@@ -325,6 +325,26 @@ def _cmd_stroke(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_font(args: argparse.Namespace) -> int:
+    """``font FONT.ttf --pen SPEC (--filled | --stroke) [--chars ...] --out OUT.ttf``:
+    the glyphs offset or stroked by the pen, written as a new font; a glyph that fails is
+    listed (exit 0 when the font was written)."""
+    from minkowski_exact.fonts import offset_font
+
+    _check_output(args.out, (".ttf",))
+    if not os.path.isfile(args.font):
+        raise InputError(f"cannot read the font {args.font}: no such file")
+    report = offset_font(args.font, args.pen, args.out, list(args.chars),
+                         filled=not args.stroke, tol=args.tol, progress=_progress_printer())
+    for char, bound in report.bounds.items():
+        print(f"{char!r}: within {bound:.3g} em")
+    for char, why in report.failed.items():
+        print(f"{char!r}: not written ({why})")
+    print(f"wrote {report.path}: {len(report.bounds)} glyphs, {len(report.failed)} failed, "
+          f"within {report.bound:.3g} em")
+    return 0
+
+
 def _check_output(path: str, suffixes: tuple[str, ...] = ()) -> None:
     """Refuse, before any computation, an output file that cannot be written: a wrong
     extension (one of ``suffixes``), a missing or unwritable folder, a folder's name.
@@ -570,6 +590,29 @@ def build_parser() -> argparse.ArgumentParser:
                              suffixes=".svg, .dxf, .geojson (the region) or .png (a picture)")
     stroke.add_argument("--window", nargs=4, metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
                         help="rectangle with rational corners (default: the whole stroke)")
+
+    font = sub.add_parser(
+        "font", parents=computing,
+        help="a TrueType font with its glyphs offset or stroked by a pen",
+        description="Every chosen glyph of FONT ⊕ the filled PEN (--filled, the default: a "
+        "bolder face) or its contours stroked with it (--stroke), certified, written as a "
+        "new TrueType font: lines, arcs as quadratics and certified polylines in the font's "
+        "units, advance widths kept, the pen and the bound in the name table.",
+    )
+    font.add_argument("font", help="a TrueType font file (.ttf)")
+    font.add_argument("--pen", required=True,
+                      help='the pen in em units, e.g. "cos(t)/50, sin(t)/50"')
+    kind = font.add_mutually_exclusive_group()
+    kind.add_argument("--filled", action="store_true", help="glyph ⊕ pen (the default)")
+    kind.add_argument("--stroke", action="store_true",
+                      help="the glyph's contours stroked with the pen")
+    font.add_argument("--chars", default="abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                      "0123456789", help="the characters to write (default: letters and "
+                      "digits)")
+    font.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
+                      help="approximation tolerance of curved boundaries, em (default 1e-6)")
+    font.add_argument("--out", required=True, help="the new font, .ttf")
+    font.set_defaults(handler=_cmd_font)
 
     off = sub.add_parser(
         "offset", parents=computing,

@@ -1,0 +1,200 @@
+"""Fonts out: every chosen glyph of a TrueType font offset by a filled pen (glyph ⊕ pen)
+or stroked (its contours as paths ⊕ pen), written back as a new font with fontTools.
+
+Each glyph's region boundary comes as :func:`~minkowski_exact.paths.boundary_curves`
+(exact lines and circular arcs where the boundary is exact, certified polylines
+elsewhere) and is drawn in the font's units with TrueType's pieces: a line as a line, a
+polyline as lines, a circular arc as quadratic Béziers of at most an eighth of a turn,
+each with its control point where the arc's end tangents meet. A glyph's bound (in em)
+is its curves' bound, plus the quadratics' radial deviation from their circle (bounded in
+arb over 64 parameter intervals each: a quadratic in the sector of its arc is within
+that deviation of the arc), plus the rounding of every point to integer font units
+(√2/2 unit). Outer contours run clockwise, as TrueType fills them. Advance widths are
+kept; the pen, the kind of sum and the largest bound go into the name table (ID 10, the
+description). A glyph that fails (a refused input, a time limit) is listed in the report
+and left as it was. Written here: fontTools writes glyphs but knows nothing of offsets.
+
+>>> from flint import arb
+>>> _deviation((1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.0, 0.0), 1.0) < 0.21  # a quarter turn
+True
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from flint import arb
+
+from .algebra.polys import arb_prec
+from .analysis import minkowski_sum, stroke
+from .curves import Shape
+from .errors import InputError, MinkowskiError, MissingExtraError
+from .paths import CurvePath, Segment
+
+__all__ = ["FontReport", "offset_font"]
+
+#: The most an arc's quadratic turns (an eighth of a turn: deviation below r·10⁻³).
+_QUADRATIC_TURN = math.pi / 4
+#: Parameter intervals over which a quadratic's distance to its centre is bounded.
+_PIECES = 64
+
+
+@dataclass
+class FontReport:
+    """What :func:`offset_font` wrote: the bound per glyph (em units) and the glyphs
+    that failed, each with its one-line reason."""
+
+    path: Path
+    bounds: dict[str, float] = field(default_factory=dict)
+    failed: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def bound(self) -> float:
+        """The largest bound of the glyphs written (em units)."""
+        return max(self.bounds.values(), default=0.0)
+
+
+def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequence[str], *,
+                filled: bool = True, tol: float = 1e-6,
+                progress: Callable[[str], None] | None = None) -> FontReport:
+    """Offset (``filled``: glyph ⊕ filled pen) or stroke (``filled=False``: the glyph's
+    contours as paths ⊕ filled pen) the glyphs of ``chars`` and write the font to
+    ``out`` (module docstring). The pen is a spec in em units, e.g. ``"cos(t)/50,
+    sin(t)/50"``."""
+    try:
+        from fontTools.pens.ttGlyphPen import TTGlyphPen
+        from fontTools.ttLib import TTFont
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise MissingExtraError("writing fonts needs fontTools (the 'fonts' extra)") from exc
+    font = TTFont(str(font_path))
+    if "glyf" not in font:
+        raise InputError(f"{font_path} has no TrueType outlines (glyf): only TrueType fonts "
+                         "are written")
+    units = font["head"].unitsPerEm
+    cmap = font.getBestCmap() or {}
+    report = FontReport(Path(out))
+    for k, char in enumerate(chars, 1):
+        if progress is not None:
+            progress(f"font: glyph {k} of {len(chars)} ({char!r})")
+        name = cmap.get(ord(char))
+        if name is None:
+            report.failed[char] = f"the font has no glyph for {char!r}"
+            continue
+        try:
+            shape = Shape.from_glyph(str(font_path), char)
+            analysis = (minkowski_sum(shape, pen, filled=True) if filled
+                        else stroke(shape, pen))
+            paths = analysis.boundary_curves(tol)
+        except MinkowskiError as exc:
+            report.failed[char] = str(exc)
+            continue
+        glyph_pen = TTGlyphPen(None)
+        extra = max((_draw(glyph_pen, path, units, tol) for path in paths), default=0.0)
+        glyph = glyph_pen.glyph()
+        glyph.recalcBounds(font["glyf"])
+        font["glyf"][name] = glyph
+        advance, _ = font["hmtx"][name]
+        font["hmtx"][name] = (advance, getattr(glyph, "xMin", 0))
+        rounding = math.sqrt(2) / 2 / units
+        report.bounds[char] = max(p.bound for p in paths) + extra + rounding if paths \
+            else 0.0
+    kind = "offset" if filled else "stroke"
+    font["name"].setName(f"{kind} by the pen {pen}, certified within {report.bound:.3g} em "
+                         "(minkowski_exact)", 10, 3, 1, 0x409)
+    font.save(str(out))
+    return report
+
+
+def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:
+    """Draw one closed path, clockwise (TrueType's outer direction: the path runs
+    counter-clockwise around the region), in integer font units; the most its arcs'
+    quadratics deviate from their circles, in em."""
+    if not path.closed:
+        raise InputError("an open boundary path cannot be a glyph contour")
+
+    def at(p: tuple[float, float]) -> tuple[int, int]:
+        return round(p[0] * units), round(p[1] * units)
+
+    segments = [_reversed(s) for s in reversed(path.segments)]
+    glyph_pen.moveTo(at(segments[0].start))
+    deviation = 0.0
+    for segment in segments:
+        if segment.kind == "arc":
+            for control, end, off in _quadratics(segment, tol):
+                glyph_pen.qCurveTo(at(control), at(end))
+                deviation = max(deviation, off)
+        elif segment.kind == "polyline":
+            for point in segment.points[1:]:
+                glyph_pen.lineTo(at(point))
+        else:
+            glyph_pen.lineTo(at(segment.end))
+    glyph_pen.closePath()
+    return deviation
+
+
+def _reversed(segment: Segment) -> Segment:
+    """The same segment run the other way."""
+    angles = segment.angles[::-1] if segment.angles is not None else None
+    return Segment(segment.kind, segment.end, segment.start, segment.bound, segment.arcs,
+                   center=segment.center, radius=segment.radius, angles=angles,
+                   ccw=not segment.ccw, points=segment.points[::-1])
+
+
+def _quadratics(arc: Segment, tol: float) -> list[tuple[tuple[float, float],
+                                                       tuple[float, float], float]]:
+    """An arc as quadratic Béziers of at most :data:`_QUADRATIC_TURN` each, and fine
+    enough to deviate by about ``tol``: (control, end, deviation) with the control point
+    where the piece's end tangents meet and a proven bound of the piece's radial
+    deviation from its circle."""
+    assert arc.center is not None and arc.radius is not None and arc.angles is not None
+    (cx, cy), r = arc.center, arc.radius
+    a0, a1 = arc.angles
+    turn = (a1 - a0) % (2 * math.pi) if arc.ccw else -((a0 - a1) % (2 * math.pi))
+    # a piece turning by φ deviates by about r·φ⁴/128: as fine as the tolerance asks
+    finest = (128 * tol / r) ** 0.25
+    n = max(1, math.ceil(abs(turn) / min(_QUADRATIC_TURN, finest)))
+    step = turn / n
+    out = []
+    for k in range(n):
+        t0, t1 = a0 + k * step, a0 + (k + 1) * step
+        p0 = (cx + r * math.cos(t0), cy + r * math.sin(t0))
+        p2 = arc.end if k == n - 1 else (cx + r * math.cos(t1), cy + r * math.sin(t1))
+        reach = r / math.cos(step / 2)
+        control = (cx + reach * math.cos((t0 + t1) / 2), cy + reach * math.sin((t0 + t1) / 2))
+        out.append((control, p2, _deviation(p0, control, p2, arc.center, r)))
+    return out
+
+
+def _deviation(p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float],
+               center: tuple[float, float], r: float) -> float:
+    """A proven bound of | |B(t) − c| − r | over t in [0, 1] for the quadratic B through
+    p0, p1, p2: with B(t) − c = At² + Bt + C and g = |B − c|² − r², the deviation is
+    |g| / (|B − c| + r) ≤ |g| / r, and g on each of :data:`_PIECES` intervals
+    [t0, t0 + h] lies within g(t0) + g'([t0, t0 + h])·[0, h] (the mean value theorem, in
+    arb: a bound of width O(h²))."""
+    with arb_prec(128):
+        c = [arb(p0[i]) - center[i] for i in (0, 1)]
+        b = [2 * (arb(p1[i]) - arb(p0[i])) for i in (0, 1)]
+        a = [arb(p0[i]) - 2 * arb(p1[i]) + arb(p2[i]) for i in (0, 1)]
+        rr = arb(r)
+
+        def g(t: arb) -> arb:
+            x, y = ((a[i] * t + b[i]) * t + c[i] for i in (0, 1))
+            return x * x + y * y - rr * rr
+
+        def dg(t: arb) -> arb:
+            x, y = ((a[i] * t + b[i]) * t + c[i] for i in (0, 1))
+            dx, dy = (2 * a[i] * t + b[i] for i in (0, 1))
+            return 2 * (x * dx + y * dy)
+
+        h = arb(1) / _PIECES
+        worst = arb(0)
+        for k in range(_PIECES):
+            t0 = arb(k) / _PIECES
+            piece = g(t0).abs_upper() + dg(t0 + arb(0).union(h)).abs_upper() * h
+            worst = piece if piece > worst else worst
+        return float((worst / rr).upper()) * (1 + 1e-12)

@@ -1,0 +1,102 @@
+"""Fonts out (minkowski_exact.fonts, ``minkowski-exact font``): glyphs offset or stroked
+by a pen and written back with fontTools; the new glyphs' areas (fontTools' AreaPen)
+against closed forms and the regions' areas, within their bounds."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from fontTools.pens.areaPen import AreaPen
+from fontTools.pens.ttGlyphPen import TTGlyphPen
+from fontTools.ttLib import TTFont
+
+from minkowski_exact import Shape, minkowski_sum
+from minkowski_exact.cli import main
+from minkowski_exact.fonts import offset_font
+from tests.cases import one_glyph_font
+
+W, H, R = 0.5, 0.7, 0.05  # the glyph: a 500 × 700 rectangle at em 1000; the pen's radius
+
+
+@pytest.fixture(scope="module")
+def rectangle_font(tmp_path_factory) -> str:
+    pen = TTGlyphPen(None)
+    pen.moveTo((0, 0))
+    for corner in ((0, 700), (500, 700), (500, 0)):  # clockwise, as TrueType draws
+        pen.lineTo(corner)
+    pen.closePath()
+    path = tmp_path_factory.mktemp("font") / "rect.ttf"
+    one_glyph_font(pen.glyph()).save(path)
+    return str(path)
+
+
+def _glyph(path, name="a"):
+    font = TTFont(path)
+    glyphs = font.getGlyphSet()
+    area = AreaPen(glyphs)
+    glyphs[name].draw(area)
+    return font, area.value / font["head"].unitsPerEm ** 2
+
+
+def test_a_glyph_offset_by_a_round_pen(rectangle_font, tmp_path, capsys):
+    # Issue 30: the font opens in fontTools; the glyph is the rectangle ⊕ disk, area
+    # WH + 2R(W + H) + πR², drawn clockwise (AreaPen's sign: negative) within the bound ×
+    # its perimeter; the advance width is kept; the pen and the bound are in the name table.
+    out = tmp_path / "bold.ttf"
+    assert main(["font", rectangle_font, "--pen", "cos(t)/20, sin(t)/20", "--chars", "ab",
+                 "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "'b': not written (the font has no glyph for 'b')" in text
+    font, area = _glyph(out)
+    bound = float(text.split("'a': within ")[1].split(" em")[0])
+    perimeter = 2 * (W + H) + 2 * math.pi * R
+    assert area < 0
+    assert abs(-area - (W * H + 2 * R * (W + H) + math.pi * R * R)) <= bound * perimeter
+    assert bound < 1e-3  # the rounding to font units dominates (√2/2 of 1/1000)
+    assert font["hmtx"]["a"] == (1000, -50)
+    assert "offset by the pen cos(t)/20, sin(t)/20" in font["name"].getDebugName(10)
+
+
+def test_a_glyph_stroked_by_a_round_pen(rectangle_font, tmp_path):
+    # The rectangle's contour as a path ⊕ the disk: the outer offset less the inner one,
+    # (W + 2R)(H + 2R) − (4 − π)R² − (W − 2R)(H − 2R).
+    out = tmp_path / "stroke.ttf"
+    report = offset_font(rectangle_font, "cos(t)/20, sin(t)/20", out, ["a"], filled=False)
+    _, area = _glyph(out)
+    expected = (W + 2 * R) * (H + 2 * R) - (4 - math.pi) * R * R - (W - 2 * R) * (H - 2 * R)
+    perimeter = 2 * (W + H) + 2 * math.pi * R + 2 * (W + H - 4 * R)
+    assert abs(-area - expected) <= report.bound * perimeter
+
+
+def test_a_curved_glyph_keeps_its_region_area(tmp_path):
+    # A glyph with a curved hole (quadratic pieces): the hole's offset as certified
+    # polylines; the written glyph's area is the filled region's within the bound.
+    from tests.test_files import HOLE
+
+    pen = TTGlyphPen(None)
+    pen.moveTo((0, 0))
+    for corner in ((0, 1000), (1000, 1000), (1000, 0)):
+        pen.lineTo(corner)
+    pen.closePath()
+    pen.moveTo(HOLE[0][0])
+    for _, off, on in HOLE:
+        pen.qCurveTo(off, on)
+    pen.closePath()
+    source = tmp_path / "holed.ttf"
+    one_glyph_font(pen.glyph()).save(source)
+    out = tmp_path / "holed-bold.ttf"
+    report = offset_font(str(source), "cos(t)/50, sin(t)/50", out, ["a"], tol=1e-5)
+    region = minkowski_sum(Shape.from_glyph(str(source), "a"), "cos(t)/50, sin(t)/50",
+                           filled=True).region(1e-5)
+    _, area = _glyph(out)
+    assert abs(-area - region.area) <= (report.bound + 1e-5) * region.length
+
+
+def test_font_refusals(rectangle_font, tmp_path, capsys):
+    assert main(["font", str(tmp_path / "missing.ttf"), "--pen", "cos(t), sin(t)",
+                 "--out", str(tmp_path / "x.ttf")]) == 2
+    assert "no such file" in capsys.readouterr().err
+    assert main(["font", rectangle_font, "--pen", "cos(t), sin(t)", "--out",
+                 str(tmp_path / "x.otf")]) == 2
+    assert "--out must name a .ttf file" in capsys.readouterr().err
