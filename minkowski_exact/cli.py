@@ -86,7 +86,7 @@ def curve_summary(curve: Curve) -> dict[str, Any]:
 
 def _cmd_curve(args: argparse.Namespace) -> int:
     """``curve SPEC [--json]``: the exact rational form of a curve and its properties."""
-    curve = Curve.parse(args.spec)
+    curve = Curve.parse_one(args.spec)
     assert curve.domain is not None
     info = curve_summary(curve)
     if args.json:

@@ -293,8 +293,10 @@ class Curve:
     # -- construction ------------------------------------------------------------------
 
     @classmethod
-    def parse(cls, spec: str) -> Curve:
-        """Parse the CLI syntax ``"X(t), Y(t)"`` or ``"X(t), Y(t); t in [a, b]"``.
+    def parse(cls, spec: str) -> Curve | PiecewiseCurve:
+        """Parse the CLI syntax ``"X(t), Y(t)"`` or ``"X(t), Y(t); t in [a, b]"``, or a
+        polygon ``"polygon(x0 y0, x1 y1, ...)"``, which is a :class:`PiecewiseCurve` of its
+        edges (:meth:`parse_one` reads one curve only).
 
         One parameter of any name, numbers exact (``0.3`` is ``3/10``), ``^`` or ``**``
         for integer powers, sin/cos of integer multiples of the parameter; read exactly,
@@ -302,12 +304,28 @@ class Curve:
 
         >>> Curve.parse("0.3*t, t^2; t in [0, 1]").as_sympy()
         (3*t/10, t**2)
+        >>> len(Curve.parse("polygon(0 0, 1 0, 0 1)").pieces)
+        3
+        """
+        from minkowski_exact.spec import parse_polygon
+
+        vertices = parse_polygon(spec) if isinstance(spec, str) else None
+        if vertices is not None:
+            return PiecewiseCurve.polygon(vertices)
+        return cls.parse_one(spec)
+
+    @classmethod
+    def parse_one(cls, spec: str) -> Curve:
+        """One curve of the CLI syntax (see :meth:`parse`; a polygon is refused).
+
+        >>> Curve.parse_one("cos(t), sin(t)").is_closed
+        True
         """
         from minkowski_exact.spec import parse_polygon, parse_spec
 
         if isinstance(spec, str) and parse_polygon(spec) is not None:
-            raise CurveSpecError("polygon(...) is a piecewise curve of straight pieces: "
-                                 "read it with PiecewiseCurve.parse or parse_curve")
+            raise CurveSpecError("polygon(...) is a piecewise curve of straight pieces, "
+                                 "not one curve")
         return cls._from_spec(parse_spec(spec))
 
     @classmethod
@@ -844,7 +862,7 @@ class PiecewiseCurve:
         vertices = parse_polygon(spec)
         if vertices is not None:
             return cls.polygon(vertices)
-        return cls(tuple(Curve.parse(piece) for piece in spec.split("|")))
+        return cls(tuple(Curve.parse_one(piece) for piece in spec.split("|")))
 
     @classmethod
     def polygon(cls, points: Sequence[tuple[ExactNumber, ExactNumber]]) -> PiecewiseCurve:
@@ -1023,11 +1041,6 @@ def parse_curve(spec: str) -> Operand:
 
 
 def _parse_contour(spec: str) -> Curve | PiecewiseCurve:
-    from minkowski_exact.spec import parse_polygon
-
-    vertices = parse_polygon(spec) if isinstance(spec, str) else None
-    if vertices is not None:
-        return PiecewiseCurve.polygon(vertices)
     if isinstance(spec, str) and "|" in spec:
         return PiecewiseCurve.parse(spec)
     return Curve.parse(spec)

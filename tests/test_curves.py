@@ -335,6 +335,11 @@ def test_bad_polygon_specs_are_refused(spec, message):
         parse_curve(spec)
 
 
-def test_curve_parse_points_a_polygon_to_the_piecewise_reader():
-    with pytest.raises(CurveSpecError, match=r"PiecewiseCurve\.parse or parse_curve"):
-        Curve.parse("polygon(0 0, 1 0, 0 1)")
+def test_curve_parse_reads_a_polygon_as_its_piecewise_curve():
+    from minkowski_exact import PiecewiseCurve
+
+    triangle = PiecewiseCurve.parse("t, 0; t in [0, 1] | 1 - t, t; t in [0, 1] | "
+                                    "0, 1 - t; t in [0, 1]")
+    assert Curve.parse("polygon(0 0, 1 0, 0 1)") == triangle
+    with pytest.raises(CurveSpecError, match="not one curve"):
+        Curve.parse_one("polygon(0 0, 1 0, 0 1)")
