@@ -150,13 +150,13 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
     the medians of ``total_s`` (wall) and ``total_cpu_s`` (CPU of this process), the peak
     RSS, and ``describe(result)`` of the first run (outside the timed span). A library
     error ends it as ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
-    from benchmarks.runner import _clear_caches, _rss_mb
+    from benchmarks.common import clear_caches, rss_mb
     from minkowski_exact.errors import MinkowskiError
 
     runs = []
     info: dict = {}
     for k in range(repeat):
-        _clear_caches()
+        clear_caches()
         start, cpu = time.perf_counter(), time.process_time()
         try:
             result = compute()
@@ -168,8 +168,8 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
                 info = describe(result)
         except MinkowskiError as exc:
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
-                    "peak_rss_mb": _rss_mb()}
-    return {"status": "ok", **info, "runs": len(runs), "peak_rss_mb": _rss_mb(),
+                    "peak_rss_mb": rss_mb()}
+    return {"status": "ok", **info, "runs": len(runs), "peak_rss_mb": rss_mb(),
             "load_average": list(os.getloadavg()),
             **{key: statistics.median(r[key] for r in runs) for key in ("total_s", "total_cpu_s")}}
 

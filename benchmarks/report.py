@@ -77,7 +77,7 @@ def print_report(doc: dict, console: Console | None = None) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     from benchmarks import polygon_sums, shapes
-    from benchmarks.runner import DEFAULT_JSON, POLYGON_JSON, SHAPES_JSON
+    from benchmarks.common import DEFAULT_JSON, POLYGON_JSON, SHAPES_JSON
 
     ap = argparse.ArgumentParser(prog="python -m benchmarks.report",
                                  description="the report of a saved benchmark document")

@@ -27,13 +27,9 @@ reported by name. Peers: see ``peers.py`` (CGAL), ``sympy_pipeline.py``, ``polyg
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
 import os
-import platform
-import resource
 import statistics
-import subprocess
 import sys
 import time
 from fractions import Fraction
@@ -41,18 +37,19 @@ from pathlib import Path
 
 from benchmarks import peers
 from benchmarks.cases import Case, get_cases
+from benchmarks.common import (
+    DEFAULT_JSON,
+    POLYGON_JSON,
+    SHAPES_JSON,
+    clear_caches,
+    machine,
+    rss_mb,
+    spawn,
+)
 
 STAGES = ("elimination_s", "points_s", "sweep_s", "degrees_s", "approx_s")
-DEFAULT_JSON = Path(__file__).parent / "results" / "latest.json"
-POLYGON_JSON = DEFAULT_JSON.with_name("polygons.json")  # the polygon group's default
-SHAPES_JSON = DEFAULT_JSON.with_name("shapes.json")  # the shapes group's default
 #: per group: (runs per case, seconds per case) when --repeat / --timeout are not given
 GROUP_DEFAULTS = {"curves": (5, 120.0), "polygons": (5, 120.0), "shapes": (3, 600.0)}
-
-
-def _rss_mb() -> float:
-    r = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    return r / 1024 if sys.platform != "darwin" else r / 2**20
 
 
 # ----------------------------------------------------------------- workers (in-process)
@@ -77,12 +74,12 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
     from minkowski_exact.approximate import approximate_arc
     from minkowski_exact.errors import MinkowskiError
 
-    base = _rss_mb()
+    base = rss_mb()
     runs: list[dict] = []
     info: dict = {}
     for k in range(repeat):
         r: dict = {}
-        _clear_caches()  # every run is cold: no root isolation or evaluator left from the last
+        clear_caches()  # every run is cold: no root isolation or evaluator left from the last
         t_start = time.perf_counter()
         cpu_start = time.process_time()
         try:
@@ -125,7 +122,7 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
                     signal.signal(signal.SIGALRM, old)
         except MinkowskiError as exc:
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
-                    "after_s": time.perf_counter() - t_start, "runs": runs, "peak_rss_mb": _rss_mb()}
+                    "after_s": time.perf_counter() - t_start, "runs": runs, "peak_rss_mb": rss_mb()}
         runs.append(r)
         if k == 0 and "F_total_degree" not in info:
             inside = [f for f in faces if f.sample is not None and f.degree is not None]
@@ -147,20 +144,9 @@ def run_ours(case: Case, repeat: int, poly_out: str | None = None, emit=None,
         out[key] = statistics.median(vals) if vals else None
     out["load_average"] = list(os.getloadavg())
     out["approx_tol"] = approx_tol if "approx_timeout_s" not in info else None
-    out["peak_rss_mb"] = _rss_mb()
+    out["peak_rss_mb"] = rss_mb()
     out["rss_after_import_mb"] = base
     return out
-
-
-def _clear_caches() -> None:
-    """Empty the library's process-wide caches (root isolations, evaluators), so that
-    repeated runs of a case measure the work of a fresh process, not cache hits."""
-    from minkowski_exact.algebra import polys, real_algebraic
-
-    for module in (polys, real_algebraic):
-        clear = getattr(module, "clear_caches", None)
-        if clear is not None:
-            clear()
 
 
 def _positive_components(s) -> int:
@@ -190,45 +176,11 @@ def _sympy_worker(name: str, repeat: int, emit) -> dict:
     return run_sympy(case, repeat, 60.0, emit)
 
 
-def _spawn(args: list[str], timeout: float) -> tuple[dict | None, list[dict], str]:
-    """Run a worker; (result or None, partial records, note)."""
-    cmd = [sys.executable, "-m", "benchmarks", "--worker", *args]
-    root = str(Path(__file__).resolve().parent.parent)
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=root)
-        out, note = proc.stdout, "" if proc.returncode == 0 else (proc.stderr.strip().splitlines() or ["?"])[-1]
-    except subprocess.TimeoutExpired as exc:
-        out = exc.stdout.decode() if isinstance(exc.stdout, bytes) else (exc.stdout or "")
-        note = f"timeout ({timeout:.0f} s)"
-    partial, result = [], None
-    for line in out.splitlines():
-        if line.startswith("PARTIAL "):
-            partial.append(json.loads(line[8:]))
-        elif line.startswith("RESULT "):
-            result = json.loads(line[7:])
-    return result, partial, note
-
-
 # ----------------------------------------------------------------- orchestration
-def machine() -> dict:
-    import flint
-
-    try:
-        with open("/proc/cpuinfo") as fh:
-            cpu = next((ln.split(":", 1)[1].strip() for ln in fh
-                        if ln.startswith("model name")), platform.processor())
-    except OSError:
-        cpu = platform.processor()
-    return {"platform": platform.platform(), "cpu": cpu, "cpu_count": os.cpu_count(),
-            "python": platform.python_version(), "python_flint": flint.__version__,
-            "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
-            "memory_measure": "resource.getrusage(RUSAGE_SELF).ru_maxrss of the worker process"}
-
-
 def bench_case(case: Case, args, cgal_dir: Path | None, workdir: Path) -> dict:
     rec: dict = {"name": case.name, "a": case.a, "b": case.b, "window": case.window, "note": case.note}
     poly = workdir / f"{case.name}.txt"
-    result, partial, note = _spawn(["ours", case.name, str(args.repeat), str(poly),
+    result, partial, note = spawn(["ours", case.name, str(args.repeat), str(poly),
                                     str(args.approx_tol), str(args.approx_timeout)], args.timeout)
     if result is None:
         partial = list({p["run"]: p for p in partial}.values())  # last record of each run
@@ -247,7 +199,7 @@ def bench_case(case: Case, args, cgal_dir: Path | None, workdir: Path) -> dict:
             rec["cgal"]["ratio_total_vs_ca"] = result["total_s"] / ca
             rec["cgal"]["ratio_points_sweep_vs_ca"] = (result["points_s"] + result["sweep_s"]) / ca
     if case.sympy and not args.no_sympy:
-        res, part, note = _spawn(["sympy", case.name, str(args.repeat)], args.sympy_timeout)
+        res, part, note = spawn(["sympy", case.name, str(args.repeat)], args.sympy_timeout)
         if res is None:
             res = {"status": "timeout" if "timeout" in note else "crash", "error": note}
             if part:
@@ -365,7 +317,7 @@ def _polygons_main(args) -> int:
         args.json = POLYGON_JSON
     for case in cases:
         print(f"... {case.name}", file=sys.stderr, flush=True)
-        result, _, failure = _spawn(["polygon", case.name, str(args.repeat)], args.timeout)
+        result, _, failure = spawn(["polygon", case.name, str(args.repeat)], args.timeout)
         if result is None:
             result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure}
         rec = {"name": case.name, "note": case.note, "vertices": [len(case.a), len(case.b)],

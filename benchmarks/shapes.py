@@ -244,7 +244,7 @@ def glyph_stats(doc: dict) -> dict | None:
 # ----------------------------------------------------------------- the group
 def main(args) -> int:
     """``python -m benchmarks --group shapes``: run the cases, write the JSON, report."""
-    from benchmarks.runner import _spawn, machine
+    from benchmarks.common import machine, spawn
 
     cases = get_shape_cases(args.case, args.large, args.all_glyphs)
     notes = [n for n in [font_note()] if n]
@@ -262,7 +262,7 @@ def main(args) -> int:
                  "region_tol": REGION_TOL, "cgal_eps": EPS, "notes": notes, "shape_cases": []}
     for case in cases:
         print(f"... {case.name}", file=sys.stderr, flush=True)
-        result, partial, failure = _spawn(["shape", case.name, str(args.repeat)], args.timeout)
+        result, partial, failure = spawn(["shape", case.name, str(args.repeat)], args.timeout)
         if result is None:  # the runs that finished still give the timed span
             runs = list({p["run"]: p for p in partial}.values())
             result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure,
