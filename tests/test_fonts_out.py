@@ -100,3 +100,26 @@ def test_font_refusals(rectangle_font, tmp_path, capsys):
     assert main(["font", rectangle_font, "--pen", "cos(t), sin(t)", "--out",
                  str(tmp_path / "x.otf")]) == 2
     assert "--out must name a .ttf file" in capsys.readouterr().err
+
+
+DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+
+
+@pytest.mark.skipif(not __import__("os").path.exists(DEJAVU), reason="no DejaVu Sans")
+def test_dejavu_a_and_o_offset_keep_their_regions_areas(tmp_path, capsys):
+    # Issue 30: `font DejaVuSans.ttf --pen "cos(t)/50, sin(t)/50" --filled --chars ao`: a
+    # font fontTools opens, each glyph's area (AreaPen) the filled region's within its bound
+    # × the perimeter.
+    out = tmp_path / "bold.ttf"
+    assert main(["font", DEJAVU, "--pen", "cos(t)/50, sin(t)/50", "--filled", "--chars",
+                 "ao", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    font = TTFont(out)
+    glyphs, units = font.getGlyphSet(), font["head"].unitsPerEm
+    for char in "ao":
+        bound = float(text.split(f"'{char}': within ")[1].split(" em")[0])
+        area_pen = AreaPen(glyphs)
+        glyphs[font.getBestCmap()[ord(char)]].draw(area_pen)
+        region = minkowski_sum(Shape.from_glyph(DEJAVU, char), "cos(t)/50, sin(t)/50",
+                               filled=True).region(1e-5)
+        assert abs(-area_pen.value / units**2 - region.area) <= (bound + 1e-5) * region.length
