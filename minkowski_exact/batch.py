@@ -39,8 +39,8 @@ from typing import Any
 from .errors import MinkowskiError
 from .jobs import Job, read_jobs, run_job
 
-__all__ = ["BatchSummary", "MissingBatchExtraError", "Progress", "read_jobs_file", "run_batch",
-           "run_job_json"]
+__all__ = ["BatchSummary", "DaskClient", "MissingBatchExtraError", "Progress", "read_jobs_file",
+           "run_batch", "run_job_json"]
 
 #: Called after each result: (record or None before the first, done, total, running).
 Progress = Callable[[dict[str, Any] | None, int, int, int], None]
@@ -116,7 +116,7 @@ def run_batch(jobs_path: str | Path, out_path: str | Path, *, workers: int | Non
     if todo:
         # The cluster first: a missing Dask or an unreachable scheduler leaves an earlier
         # results file as it was.
-        with _DaskClient(client, scheduler, workers, memory_limit) as dask_client:
+        with DaskClient(client, scheduler, workers, memory_limit) as dask_client:
             if not resume:
                 out_path.write_text("")
             _run(dask_client, todo, out_path, done, len(jobs), progress)
@@ -164,7 +164,7 @@ def _failed(job: Job, exc: BaseException) -> dict[str, Any]:
             "timings": {}, "worker": None}
 
 
-class _DaskClient:
+class DaskClient:
     """A context manager for the Dask client: the caller's, or an embedded cluster's."""
 
     def __init__(self, client: Any, scheduler: str | None, workers: int | None,

@@ -335,7 +335,8 @@ def _cmd_font(args: argparse.Namespace) -> int:
     if not os.path.isfile(args.font):
         raise InputError(f"cannot read the font {args.font}: no such file")
     report = offset_font(args.font, args.pen, args.out, list(args.chars),
-                         filled=not args.stroke, tol=args.tol, progress=_progress_printer())
+                         filled=not args.stroke, tol=args.tol, progress=_progress_printer(),
+                         workers=args.workers, scheduler=args.scheduler)
     for char, bound in report.bounds.items():
         print(f"{char!r}: within {bound:.3g} em")
     for char, why in report.failed.items():
@@ -612,6 +613,11 @@ def build_parser() -> argparse.ArgumentParser:
     font.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
                       help="approximation tolerance of curved boundaries, em (default 1e-6)")
     font.add_argument("--out", required=True, help="the new font, .ttf")
+    where = font.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_integer_at_least(1, "the workers"), default=None,
+                       help="compute the glyphs on a local Dask cluster of N processes")
+    where.add_argument("--scheduler", metavar="tcp://HOST:PORT", default=None,
+                       help="compute the glyphs on a running Dask cluster")
     font.set_defaults(handler=_cmd_font)
 
     off = sub.add_parser(

@@ -35,7 +35,7 @@ from .curves import Shape
 from .errors import InputError, MinkowskiError, MissingExtraError
 from .paths import CurvePath, Segment
 
-__all__ = ["FontReport", "offset_font"]
+__all__ = ["FontReport", "glyph_paths", "offset_font"]
 
 #: The most an arc's quadratic turns (an eighth of a turn: deviation below r·10⁻³).
 _QUADRATIC_TURN = math.pi / 4
@@ -58,13 +58,30 @@ class FontReport:
         return max(self.bounds.values(), default=0.0)
 
 
+def glyph_paths(font_path: str, char: str, pen: str, filled: bool,
+                tol: float) -> list[CurvePath] | str:
+    """One glyph's region boundary as curves, or the one-line reason it failed: one task
+    of a font, in this process or on a Dask worker."""
+    try:
+        shape = Shape.from_glyph(font_path, char)
+        analysis = minkowski_sum(shape, pen, filled=True) if filled else stroke(shape, pen)
+        return analysis.boundary_curves(tol)
+    except MinkowskiError as exc:
+        return str(exc)
+
+
 def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequence[str], *,
                 filled: bool = True, tol: float = 1e-6,
-                progress: Callable[[str], None] | None = None) -> FontReport:
+                progress: Callable[[str], None] | None = None,
+                workers: int | None = None, scheduler: str | None = None,
+                client: Any = None) -> FontReport:
     """Offset (``filled``: glyph ⊕ filled pen) or stroke (``filled=False``: the glyph's
     contours as paths ⊕ filled pen) the glyphs of ``chars`` and write the font to
     ``out`` (module docstring). The pen is a spec in em units, e.g. ``"cos(t)/50,
-    sin(t)/50"``."""
+    sin(t)/50"``. With ``workers`` (a local Dask cluster of that many processes),
+    ``scheduler`` (a running one's address) or ``client``, the glyphs are computed as
+    Dask tasks (:class:`~minkowski_exact.batch.DaskClient`); a task that fails (a lost
+    worker) lists its glyph as failed."""
     try:
         from fontTools.pens.ttGlyphPen import TTGlyphPen
         from fontTools.ttLib import TTFont
@@ -77,21 +94,18 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
     units = font["head"].unitsPerEm
     cmap = font.getBestCmap() or {}
     report = FontReport(Path(out))
-    for k, char in enumerate(chars, 1):
-        if progress is not None:
-            progress(f"font: glyph {k} of {len(chars)} ({char!r})")
-        name = cmap.get(ord(char))
-        if name is None:
-            report.failed[char] = f"the font has no glyph for {char!r}"
+    present = [c for c in chars if cmap.get(ord(c)) is not None]
+    report.failed.update({c: f"the font has no glyph for {c!r}" for c in chars
+                          if c not in present})
+    dask = workers is not None or scheduler is not None or client is not None
+    results = (_on_dask(present, str(font_path), pen, filled, tol, progress, client,
+                        scheduler, workers) if dask
+               else _in_process(present, str(font_path), pen, filled, tol, progress))
+    for char, paths in results.items():
+        if isinstance(paths, str):
+            report.failed[char] = paths
             continue
-        try:
-            shape = Shape.from_glyph(str(font_path), char)
-            analysis = (minkowski_sum(shape, pen, filled=True) if filled
-                        else stroke(shape, pen))
-            paths = analysis.boundary_curves(tol)
-        except MinkowskiError as exc:
-            report.failed[char] = str(exc)
-            continue
+        name = cmap[ord(char)]
         glyph_pen = TTGlyphPen(None)
         extra = max((_draw(glyph_pen, path, units, tol) for path in paths), default=0.0)
         glyph = glyph_pen.glyph()
@@ -107,6 +121,40 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
                          "(minkowski_exact)", 10, 3, 1, 0x409)
     font.save(str(out))
     return report
+
+
+def _in_process(chars: Sequence[str], font_path: str, pen: str, filled: bool, tol: float,
+                progress: Callable[[str], None] | None) -> dict[str, list[CurvePath] | str]:
+    """The glyphs one after the other, in this process."""
+    out: dict[str, list[CurvePath] | str] = {}
+    for k, char in enumerate(chars, 1):
+        if progress is not None:
+            progress(f"font: glyph {k} of {len(chars)} ({char!r})")
+        out[char] = glyph_paths(font_path, char, pen, filled, tol)
+    return out
+
+
+def _on_dask(chars: Sequence[str], font_path: str, pen: str, filled: bool, tol: float,
+             progress: Callable[[str], None] | None, client: Any, scheduler: str | None,
+             workers: int | None) -> dict[str, list[CurvePath] | str]:
+    """The glyphs as Dask tasks; the results in the order of ``chars``."""
+    from distributed import as_completed
+
+    from .batch import DaskClient
+
+    out: dict[str, list[CurvePath] | str] = {}
+    with DaskClient(client, scheduler, workers, "auto") as dask_client:
+        futures = {dask_client.submit(glyph_paths, font_path, char, pen, filled, tol,
+                                      pure=False): char for char in chars}
+        for done, future in enumerate(as_completed(futures), 1):
+            char = futures[future]
+            try:
+                out[char] = future.result()
+            except Exception as exc:  # the task itself failed (a lost worker): listed
+                out[char] = f"the glyph's task failed: {exc}"
+            if progress is not None:
+                progress(f"font: glyph {done} of {len(chars)} done ({char!r})")
+    return {char: out[char] for char in chars}
 
 
 def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:

@@ -123,3 +123,17 @@ def test_dejavu_a_and_o_offset_keep_their_regions_areas(tmp_path, capsys):
         region = minkowski_sum(Shape.from_glyph(DEJAVU, char), "cos(t)/50, sin(t)/50",
                                filled=True).region(1e-5)
         assert abs(-area_pen.value / units**2 - region.area) <= (bound + 1e-5) * region.length
+
+
+def test_glyphs_on_a_dask_cluster_are_the_same_font(rectangle_font, tmp_path, capsys):
+    # Issue 30: the glyphs run as Dask tasks (--workers N): the same glyphs and bounds as
+    # in one process; a character without a glyph is listed, not fatal.
+    serial = offset_font(rectangle_font, "cos(t)/20, sin(t)/20", tmp_path / "one.ttf", ["a"])
+    out = tmp_path / "dask.ttf"
+    assert main(["font", rectangle_font, "--pen", "cos(t)/20, sin(t)/20", "--chars", "az",
+                 "--workers", "1", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert f"'a': within {serial.bound:.3g} em" in text
+    assert "'z': not written (the font has no glyph for 'z')" in text
+    assert TTFont(out)["glyf"]["a"].coordinates == TTFont(tmp_path / "one.ttf")["glyf"][
+        "a"].coordinates
