@@ -38,8 +38,8 @@ HOLE = [((400, 500), (400, 400), (500, 400)), ((500, 400), (600, 400), (600, 500
         ((600, 500), (600, 600), (500, 600)), ((500, 600), (400, 600), (400, 500))]
 
 
-@pytest.fixture(scope="module")
-def font(tmp_path_factory) -> str:
+def holed_glyph() -> object:
+    """The unit square (em 1000) with the quadratic hole HOLE: a fontTools glyph."""
     from fontTools.pens.ttGlyphPen import TTGlyphPen
 
     pen = TTGlyphPen(None)
@@ -51,8 +51,13 @@ def font(tmp_path_factory) -> str:
     for _, off, on in HOLE:
         pen.qCurveTo(off, on)
     pen.closePath()
+    return pen.glyph()
+
+
+@pytest.fixture(scope="module")
+def font(tmp_path_factory) -> str:
     path = tmp_path_factory.mktemp("font") / "test.ttf"
-    one_glyph_font(pen.glyph()).save(str(path))
+    one_glyph_font(holed_glyph()).save(str(path))
     return str(path)
 
 

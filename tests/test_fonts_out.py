@@ -72,19 +72,10 @@ def test_a_glyph_stroked_by_a_round_pen(rectangle_font, tmp_path):
 def test_a_curved_glyph_keeps_its_region_area(tmp_path):
     # A glyph with a curved hole (quadratic pieces): the hole's offset as certified
     # polylines; the written glyph's area is the filled region's within the bound.
-    from tests.test_files import HOLE
+    from tests.test_files import holed_glyph
 
-    pen = TTGlyphPen(None)
-    pen.moveTo((0, 0))
-    for corner in ((0, 1000), (1000, 1000), (1000, 0)):
-        pen.lineTo(corner)
-    pen.closePath()
-    pen.moveTo(HOLE[0][0])
-    for _, off, on in HOLE:
-        pen.qCurveTo(off, on)
-    pen.closePath()
     source = tmp_path / "holed.ttf"
-    one_glyph_font(pen.glyph()).save(source)
+    one_glyph_font(holed_glyph()).save(source)
     out = tmp_path / "holed-bold.ttf"
     report = offset_font(str(source), "cos(t)/50, sin(t)/50", out, ["a"], tol=1e-5)
     region = minkowski_sum(Shape.from_glyph(str(source), "a"), "cos(t)/50, sin(t)/50",
