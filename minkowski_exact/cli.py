@@ -424,12 +424,13 @@ def _cmd_degree(args: argparse.Namespace) -> int:
         print(json.dumps({"degree": count}) if args.json else f"degree at ({x}, {y}): {count}")
         return 0
     # The filled sum: in or out is the answer (a face of degree 0 may be inside it); a
-    # point of Γ off the region's boundary has an answer but no degree.
-    inside = analysis.in_region((x, y))
+    # point of Γ off the region's boundary has an answer but no degree. A point with a
+    # preimage is in the sum: only degree 0 or Γ asks the filled test.
     try:
         degree: int | None = analysis.degree_at((x, y))
     except OnEnvelopeError:
         degree = None
+    inside = True if degree else analysis.in_region((x, y))
     if args.json:
         print(json.dumps({"degree": degree, "in_region": inside}))
     else:

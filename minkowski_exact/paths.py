@@ -30,6 +30,7 @@ certified circular arcs).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -277,6 +278,7 @@ def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
     return (fmpq(1), dy / dx) if dx != 0 else (fmpq(0), fmpq(1))
 
 
+@functools.lru_cache(maxsize=256)  # a pen's curve, asked again by every arc it copies
 def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     """The exact centre and squared radius of a curve of constant curvature (a circle),
     else None: κ² constant, the centre the circumcentre of three of its points."""
