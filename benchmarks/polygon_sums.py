@@ -105,6 +105,39 @@ def random_star(n: int, seed: int, radius: int = 100) -> list[Point]:
     return _simplified(points)
 
 
+def random_simple(n: int, seed: int, size: int = 100) -> list[Point]:
+    """A random simple polygon (not star-shaped in general) on n integer points of a
+    size × size grid, no three of them collinear: a random order untangled by 2-opt moves
+    (reverse the chain between two crossing edges, which shortens the tour, until no two
+    edges cross; the approach of CGAL's ``random_polygon_2``), counter-clockwise. Fixed
+    seed: the same polygon every run."""
+    rng = random.Random(seed)
+    points: list[Point] = []
+    while len(points) < n:
+        p = (rng.randrange(size), rng.randrange(size))
+        if p not in points and not any(_cross(q, r, p) == 0 for i, q in enumerate(points)
+                                       for r in points[i + 1:]):
+            points.append(p)
+    rng.shuffle(points)
+    untangled = False
+    while not untangled:
+        untangled = True
+        for i in range(n):
+            for j in range(i + 2, n - (i == 0)):
+                a, b, c, d = points[i], points[i + 1], points[j], points[(j + 1) % n]
+                if (_cross(a, b, c) > 0) != (_cross(a, b, d) > 0) and \
+                        (_cross(c, d, a) > 0) != (_cross(c, d, b) > 0):
+                    points[i + 1:j + 1] = reversed(points[i + 1:j + 1])
+                    untangled = False
+    area2 = sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1]))
+    return points if area2 > 0 else points[::-1]
+
+
+def _cross(a: Point, b: Point, c: Point) -> int:
+    """(b − a) × (c − a): positive when a, b, c turn left."""
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+
 def circle_gon(n: int, radius: int = 10**4) -> list[Point]:
     """A convex n-gon with integer vertices near a circle (rounded, then simplified)."""
     return _simplified([(round(radius * math.cos(2 * math.pi * k / n)),
@@ -124,6 +157,14 @@ def polygon_cases() -> list[PolygonCase]:
         PolygonCase("knife_4", knife(4), [(0, 0), (2, 0), (1, 1)], "knife of 4 blades ⊕ triangle"),
         PolygonCase("rooms_star", ROOMS, STAR_ROBOT, "room plan ⊕ star robot (CGAL's rooms_star layout)"),
         PolygonCase("random_16", random_star(16, 1), random_star(8, 2, 20), "random star 16 ⊕ random star 8"),
+    ]
+    cases += [
+        PolygonCase("random_40_20", random_simple(40, 3), random_simple(20, 4, 40),
+                    "random simple 40 ⊕ 20 (2-opt, integer grid)"),
+        PolygonCase("random_100_50", random_simple(100, 5, 200), random_simple(50, 6, 60),
+                    "random simple 100 ⊕ 50 (2-opt, integer grid)"),
+        PolygonCase("knife_30_12gon", [(100 * x, 100 * y) for x, y in knife(30)], circle_gon(12, 100),
+                    "64-vertex knife ⊕ 12-gon (holes between the blades)"),
     ]
     for n in (8, 16, 32, 64, 128, 256, 400):
         cases.append(PolygonCase(f"ngon_{n}", circle_gon(n), square, f"convex {n}-gon ⊕ unit square (scaling)"))

@@ -265,7 +265,12 @@ class MinkowskiSumAnalysis:
                     a, b = self._convolution.turned(self._a, self._b, self.frame)
                     window = (None if self._window is None
                               else SweepWindow(self._window, self.frame))
-                    self.envelope = Envelope(a, b, window, self._convolution, self.options)
+                    self.envelope = Envelope(a, b, window, self._convolution, self.options,
+                                             self._support)
+                    #: the envelope of the whole Γ, for exact counts: the sweep's own,
+                    #: but for a filled sum whose sweep keeps only its bounding pairs
+                    self.counting = (Envelope(a, b, window, self._convolution, self.options)
+                                     if self.envelope.pieces.reduces else self.envelope)
                     self._stale = False
                 return step()
             except (NonGenericError, WindowError, PrecisionCapError) as exc:
@@ -285,6 +290,13 @@ class MinkowskiSumAnalysis:
                                       "perturb the input slightly")
                     raise first from exc
                 self._turn(ROTATIONS[following])
+
+    @property
+    def _support(self) -> str | None:
+        """The fill rule when the sweep may keep only the pairs that can bound the filled
+        sum (:class:`~minkowski_exact.envelope.Envelope`'s ``support``): filled shapes,
+        not a stroke (its path has no region)."""
+        return None if self.stroke else self.filled
 
     def _turn(self, frame: Rotation) -> None:
         self.options.report(f"special for the axes: the sweep turns by ({frame.c}, {frame.s})")
@@ -325,7 +337,10 @@ class MinkowskiSumAnalysis:
 
     @cached_property
     def degrees(self) -> Degrees:
-        """The face degrees (paper §7)."""
+        """The face degrees (paper §7); for a filled sum whose sweep keeps only its
+        bounding pairs, the faces with the filled test (no degrees)."""
+        if self.envelope.pieces.reduces:
+            return Degrees(self.sweep, self._filled_sum().contains)
         return Degrees(self.sweep)
 
     @cached_property
@@ -388,7 +403,7 @@ class MinkowskiSumAnalysis:
 
         Raises :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ.
         """
-        return self._user_point(point, lambda z: degree_at(self.envelope, z))
+        return self._user_point(point, lambda z: degree_at(self.counting, z))
 
     @_limited
     def boundary(self) -> list[Arc]:
@@ -419,13 +434,13 @@ class MinkowskiSumAnalysis:
     def _filled_sum(self) -> FilledSum:
         """The sum of the filled shapes (or the stroke) in the sweep's frame."""
         assert self.filled is not None, "a filled sum"
-        return FilledSum(self.envelope, self.filled, stroke=self.stroke)
+        return FilledSum(self.counting, self.filled, stroke=self.stroke)
 
     def _in_region(self, z: tuple[fmpq, fmpq]) -> bool:
         """:meth:`in_region` in the sweep's frame: the exact count (with the filled test)
         off Γ; on Γ, the region's faces on the two sides of the arc through z."""
         try:
-            return (degree_at(self.envelope, z) > 0 if self.filled is None
+            return (degree_at(self.counting, z) > 0 if self.filled is None
                     else self._filled_sum().contains(z))
         except OnEnvelopeError:
             return self.membership.contains_on_envelope(z)

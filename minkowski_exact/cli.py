@@ -40,9 +40,9 @@ from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
 from minkowski_exact.errors import InputError, MinkowskiError, OnEnvelopeError
 from minkowski_exact.examples import EXAMPLES
-from minkowski_exact.filled import FILL_RULES
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
+from minkowski_exact.regions import FILL_RULES
 from minkowski_exact.serialize import MAX_PRINTED_DIGITS, points_document, side_name
 
 # SymPy (about half a second to import) and rich are imported by the commands that use

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import bisect
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
@@ -209,11 +209,24 @@ class Face:
 
 
 class Degrees:
-    """Face degrees of a sweep, certified by both routes, and the boundary subgraph."""
+    """Face degrees of a sweep, certified by both routes, and the boundary subgraph.
 
-    def __init__(self, sweep: Sweep):
+    With ``region`` (an exact test of a rational point, raising
+    :class:`OnEnvelopeError` on Γ) the sweep is the arrangement of a filled sum's
+    bounding pairs only (:class:`~minkowski_exact.envelope.Envelope` with ``support``):
+    its faces are the faces of G ∪ ∂R, each wholly inside the filled sum or outside it,
+    and the degree is no longer constant on a face (the dropped pairs run through the
+    faces). The faces then have no degree (None), and :attr:`membership` is the test at
+    each face's sample.
+    """
+
+    def __init__(self, sweep: Sweep,
+                 region: Callable[[tuple[fmpq, fmpq]], bool] | None = None) -> None:
         self.sweep = sweep
         self.envelope = sweep.envelope
+        self.region = region
+        #: the region test of each face (by id), in the region mode
+        self._inside: list[bool] = []
 
     @property
     def cells(self) -> list[Cell]:
@@ -237,7 +250,7 @@ class Degrees:
             for k, (lo, hi) in enumerate(self._gaps(arcs, *self.envelope.window.section(c))):
                 below = arcs[k - 1] if k > 0 else None
                 above = arcs[k] if k < len(arcs) else None
-                if below is not None:
+                if below is not None and self.region is None:
                     rise += self._crossing(below)
                 out.append((Cell(i, k, (c, rational_between(lo, hi)), below, above,
                                  gap=(lo, hi)), rise))
@@ -343,8 +356,11 @@ class Degrees:
         # crossing rule, anchored by the count of the first face.
         counted = {}
         for k, (root, cells) in enumerate(groups.items()):
-            env.progress(f"degrees: face {k + 1} of {len(groups)}")
-            counted[root] = self._count(cells)  # (degree, the face's sample)
+            env.progress(f"{'faces' if self.region else 'degrees'}: face {k + 1} of "
+                         f"{len(groups)}")
+            counted[root] = self._count(cells)  # (degree or region test, the face's sample)
+        if self.region is not None:
+            return self._tested_faces(groups, counted, find, face_of, outer)
         anchor = next(iter(groups))
         degrees = _crossing_degrees(crossing, anchor, counted[anchor][0])
         for root, cells in groups.items():
@@ -385,18 +401,39 @@ class Degrees:
         half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
         return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises]
 
+    def _tested_faces(self, groups: dict[int, list[Cell]], counted: dict,
+                      find: UnionFind[int], face_of: dict[tuple, int], outer: int) -> tuple:
+        """:attr:`_faces` of the region mode: the faces of G ∪ ∂R as they are (every arc
+        can bound the region), no degrees, the region test of each in :attr:`_inside`."""
+        faces: list[Face] = []
+        index: dict[int, int] = {}
+        for root, cells in groups.items():
+            index[root] = len(faces)
+            self._inside.append(bool(counted[root][0]))
+            faces.append(Face(len(faces), None, counted[root][1], False, cells))
+        index[outer] = len(faces)
+        self._inside.append(False)
+        faces.append(Face(len(faces), None, self._outside_sample(), True))
+        arc_faces = {arc.id: (index[find[face_of[(arc.right, arc.sample)]]],
+                              index[find[face_of[(arc.sample, arc.right)]]])
+                     for arc in self.sweep.arcs}
+        half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
+        return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises]
+
     def _count(self, cells: list[Cell]) -> tuple[int, tuple[fmpq, fmpq]]:
-        """The exact count at a sample of a face; the face's first cell takes the first
-        sample that lies on no dropped straight copy that cancels (no arc, but a segment
-        of pairs: no finite count; a dropped part of a corner copy outside its fan is
-        counted, :meth:`Pieces.on_end_copy`): points of the cells' gaps in turn."""
+        """The exact count (or the region test) at a sample of a face; the face's first
+        cell takes the first sample that lies on no dropped straight copy that cancels (no
+        arc, but a segment of pairs: no finite count; a dropped part of a corner copy
+        outside its fan is counted, :meth:`Pieces.on_end_copy`), nor in the region mode on
+        a dropped pair: points of the cells' gaps in turn."""
+        test = self.region or (lambda z: degree_at(self.envelope, z))
         for cell in cells:
             assert cell.gap is not None
             lo, hi = cell.gap
             for z in (cell.sample, *((cell.sample[0], lo + (hi - lo) * fmpq(j, 17))
                                      for j in (8, 5, 11, 3, 13, 7, 10, 2, 15))):
                 try:
-                    return degree_at(self.envelope, z), z
+                    return int(test(z)), z
                 except OnEnvelopeError:
                     continue
         raise InternalConsistencyError("every sample of a face lies on a phantom copy")
@@ -466,7 +503,10 @@ class Degrees:
 
     @cached_property
     def membership(self) -> Membership:
-        """The sum of the curves: the faces of non-zero degree (paper §7 step 3)."""
+        """The sum of the curves: the faces of non-zero degree (paper §7 step 3); in the
+        region mode, the faces whose sample passed the region test."""
+        if self.region is not None:
+            return Membership(self, [self._inside[f.id] for f in self.faces])
         return Membership(self, [bool(f.degree) for f in self.faces])
 
     def is_boundary(self, arc: Arc) -> bool:
@@ -560,7 +600,10 @@ class Degrees:
 
     def phantom(self, arc: Arc) -> bool:
         """Whether the degree is the same on both sides of an arc: a part of a corner's
-        end copy outside the turning fan (not an envelope arc, kept in the graph only)."""
+        end copy outside the turning fan (not an envelope arc, kept in the graph only);
+        none in the region mode."""
+        if self.region is not None:
+            return False
         below, above = self.arc_faces(arc)
         return below.degree == above.degree
 

@@ -11,12 +11,8 @@ outside A. Then A ∩ (z − B) is empty unless one of those contours lies in th
 plane). So one exact test per contour decides the face: z ∈ A ⊕ B iff a point p of a
 contour of A has z − p ∈ B, or a point q of a contour of B has z − q ∈ A.
 
-A point is in a region when the winding number of its contours around it is not zero (the
-``"nonzero"`` rule of fonts and SVG) or odd (``"evenodd"``). The winding number is the
-signed count of the crossings of a ray with the pieces: the crossings are the real roots of
-an exact polynomial (FLINT's isolation), their sides and directions exact signs at those
-roots; a ray through a joint or tangent to a piece is replaced by another one. Written here
-because shapely/GEOS decide point-in-polygon on floats of a sampled outline.
+Whether a point is in a shape is its winding number under the fill rule
+(:mod:`minkowski_exact.regions`).
 
 >>> from minkowski_exact.analysis import minkowski_sum
 >>> s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2", filled=True)
@@ -30,75 +26,14 @@ from collections.abc import Sequence
 
 from flint import fmpq
 
-from .algebra.real_algebraic import real_roots_with_multiplicity
 from .convolution import Convolution, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .degree import Degrees, Membership, degree_at
 from .envelope import Envelope
-from .errors import InputError, InternalConsistencyError, NonGenericError, UnsupportedError
+from .errors import InputError, UnsupportedError
+from .regions import FILL_RULES, is_inside, winding_number
 
-__all__ = ["FILL_RULES", "FilledSum", "check_filled", "winding_number"]
-
-#: How the contours of a shape bound its region.
-FILL_RULES = ("nonzero", "evenodd")
-
-#: Rational ray directions, tried in turn until one misses every joint and tangency.
-_RAYS = ((1, 0), (0, 1), (-1, 0), (0, -1), (3, 4), (-4, 3), (5, -12), (-12, -5), (8, 15))
-
-
-class _SpecialRay(Exception):
-    """The ray passes through a joint or an arc's end, or is tangent to a piece."""
-
-
-def winding_number(operand: Operand, point: Sequence[object]) -> int:
-    """How many times the contours of ``operand`` wind around a rational point that is
-    on none of them (counter-clockwise positive), exactly.
-
-    >>> square = PiecewiseCurve.parse("t, 0; t in [0, 1] | 1, t; t in [0, 1] | "
-    ...                               "1 - t, 1; t in [0, 1] | 0, 1 - t; t in [0, 1]")
-    >>> winding_number(square, ("1/2", "1/2")), winding_number(square, (2, 0))
-    (1, 0)
-    """
-    px, py = (to_fmpq(c) for c in point)
-    for direction in _RAYS:
-        try:
-            return sum(_crossings(piece, (px, py), direction)
-                       for piece in curve_pieces(operand))
-        except _SpecialRay:
-            continue
-    raise NonGenericError(f"every test ray from ({px}, {py}) meets a joint of the contours "
-                          "or touches one of them")
-
-
-def _crossings(piece: Curve, point: tuple[fmpq, fmpq], direction: tuple[int, int]) -> int:
-    """The signed crossings of the ray from ``point`` along ``direction`` with a piece:
-    +1 where the piece crosses it counter-clockwise about the point, -1 clockwise."""
-    (px, py), (dx, dy) = point, direction
-    rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
-    across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
-    along = rx * dx + ry * dy  # W·(d · (α − p)): positive on the ray itself
-    if across.is_zero():
-        raise _SpecialRay  # a straight piece on the ray's line
-    at_infinity = piece.point_at_infinity()
-    if at_infinity is not None and (at_infinity[1] - py) * dx == (at_infinity[0] - px) * dy:
-        raise _SpecialRay
-    assert piece.domain is not None  # set by Curve.__post_init__
-    lo, hi = piece.domain.bounds or (None, None)
-    if lo is not None and hi is not None and (across(lo) == 0 or across(hi) == 0):
-        raise _SpecialRay  # through an end of the piece: a joint of the contour
-    slope = across.derivative()
-    total = 0
-    for root, multiplicity in real_roots_with_multiplicity(across, lo, hi):
-        if multiplicity > 1:
-            raise _SpecialRay  # tangent to the piece
-        weight = root.sign_at(piece.W)  # W has no root on the curve's domain
-        side = root.sign_at(along) * weight
-        if side == 0:
-            raise InternalConsistencyError("the point of a region test lies on a contour")
-        if side > 0:
-            total += root.sign_at(slope) * weight  # the sign of d × α' there
-    return total
-
+__all__ = ["FilledSum", "check_filled"]
 
 def check_filled(a: Operand, b: Operand, convolution: Convolution, rule: str, *,
                  stroke: bool = False) -> None:
@@ -144,7 +79,7 @@ def _point_on(contour: Curve | PiecewiseCurve) -> tuple[fmpq, fmpq]:
 class FilledSum:
     """The sum of the filled shapes of an envelope's two operands: which points and which
     faces of the curve sum's arrangement are in it (see the module docstring); ``rule`` is
-    one of :data:`FILL_RULES` for both shapes.
+    one of :data:`~minkowski_exact.regions.FILL_RULES` for both shapes.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> ring = "cos(t), sin(t) & cos(t)/2, sin(t)/2"  # an annulus, the hole of radius 1/2
@@ -159,8 +94,7 @@ class FilledSum:
         self.envelope, self.rule, self.stroke = envelope, rule, stroke
 
     def _inside(self, operand: Operand, point: tuple[fmpq, fmpq]) -> bool:
-        winding = winding_number(operand, point)
-        return winding != 0 if self.rule == "nonzero" else winding % 2 == 1
+        return is_inside(winding_number(operand, point), self.rule)
 
     def contains(self, z: Sequence[object]) -> bool:
         """Whether a rational point (sweep frame) off Γ is in A ⊕ B."""
@@ -180,7 +114,10 @@ class FilledSum:
 
     def membership(self, degrees: Degrees) -> Membership:
         """The faces of the filled sum among the faces of the envelope's ``degrees`` (the
-        outside of the window is not one of them)."""
+        outside of the window is not one of them); the faces' own test for the faces of
+        a sweep that kept only the bounding pairs (:class:`Degrees` with ``region``)."""
+        if degrees.region is not None:
+            return degrees.membership
         inside = [not face.unbounded and (bool(face.degree) or self._meets(face.inside_sample))
                   for face in degrees.faces]
         return Membership(degrees, inside)

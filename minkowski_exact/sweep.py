@@ -146,10 +146,12 @@ class Sweep:
 
     @cached_property
     def lines(self) -> list[RealAlgebraic]:
-        """Sorted distinct x of the characteristic points and of the window's corners."""
+        """Sorted distinct x of the characteristic points, of the window's corners and of
+        the envelope's :attr:`~minkowski_exact.envelope.Envelope.hidden_lines`."""
         env = self.envelope
         xs = [RealAlgebraic.from_rational(x) for x in env.window.corner_xs]
         xs += [env.exact_x(p) for p in env.characteristic_points()]
+        xs += env.hidden_lines
         xs.sort(key=functools.cmp_to_key(RealAlgebraic.compare))
         return [x for k, x in enumerate(xs) if k == 0 or x != xs[k - 1]]
 

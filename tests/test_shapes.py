@@ -30,7 +30,7 @@ from minkowski_exact import (
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
-from minkowski_exact.filled import winding_number
+from minkowski_exact.regions import winding_number
 from tests.cases import TRIANGLE
 from tests.test_axes import GLYPHS, bezier_point, glyph_curve, glyph_pieces, tube_count
 

@@ -112,7 +112,7 @@ class LocalSearch:
                     if solver.in_window(pre):
                         found.append(FoundPoint("inflection", [pre]))
         found.extend(self._copy_ends())
-        return LocalPoints(found, critical)
+        return LocalPoints(self._bounding(found), critical)
 
     def turning_points(self, axes: Rotation) -> list[FoundPoint]:
         """The turning points in the window relative to the user's axes, seen from a sweep
@@ -142,7 +142,14 @@ class LocalSearch:
                 found += [FoundPoint(kind, [pre])
                           for pre in self._turning_pairs_of(ca, cb, jac, axes.normal(axis))
                           if self.solver.in_window(pre)]
-        return found
+        return self._bounding(found)
+
+    def _bounding(self, found: list[FoundPoint]) -> list[FoundPoint]:
+        """The points whose pairs can bound a filled sum (all of them without region
+        sides; :meth:`LocalGeometry.can_bound_filled_sum`). ``critical`` keeps every
+        pair: the fiber systems need them as known solutions."""
+        keep = self.geometry.can_bound_filled_sum
+        return [f for f in found if all(keep(p) for p in f.preimages)]
 
     def _turning_pairs_of(self, ca: Chart, cb: Chart, jac: fmpz_mpoly,
                           normal: Normal) -> list[Preimage]:

@@ -111,10 +111,14 @@ class Envelope:
         window: Window | SweepWindow | None = None,
         convolution: Convolution | None = None,
         options: Options | None = None,
+        support: str | None = None,
     ) -> None:
         self.options = options or Options()
         self.convolution = convolution or MinkowskiSum()
-        self.pieces = Pieces(a, b, self.convolution, self.options.max_degree)
+        #: the fill rule of a sum of filled shapes whose Γ keeps only the pairs that can
+        #: bound it (Pieces' ``support``), None for the whole Γ
+        self.support = support
+        self.pieces = Pieces(a, b, self.convolution, self.options.max_degree, support)
         self.a, self.b = self.pieces.a, self.pieces.b
         if window is None:
             window = default_window(self.a, self.b, self.convolution)
@@ -282,7 +286,8 @@ class Envelope:
         These are the only points of Γ with a vertical tangent or a tangent reversal; all
         other points on a vertical line are simple solutions of the fiber system.
         """
-        return [c.pair for c in self.search.points.critical if c.vertical]
+        keep = self.geometry.can_bound_filled_sum
+        return [c.pair for c in self.search.points.critical if c.vertical and keep(c.pair)]
 
     def exact_x(self, point: CharacteristicPoint) -> RealAlgebraic:
         """The x-coordinate of a characteristic point as an exact real algebraic number.
@@ -307,13 +312,30 @@ class Envelope:
             candidates = real_roots(self.implicit.restricted("y", side))
         else:
             candidates = real_roots(self._x_polynomial(pre))
+        point.x_exact = self._x_among(pre, candidates)
+        return point.x_exact
+
+    def _x_among(self, pre: Preimage, candidates: list[RealAlgebraic] | SortedRoots
+                 ) -> RealAlgebraic:
+        """The one exact x among ``candidates`` that the point of a pair has."""
         for bits in precision_ladder(self.prec_cap):
             xb, _ = self.point_ball(pre, bits)
             hit = unique_hit(xb, candidates, bits)
             if hit is not None:
-                point.x_exact = hit
                 return hit
         raise PrecisionCapError("cannot identify the exact x of a characteristic point")
+
+    @cached_property
+    def hidden_lines(self) -> list[RealAlgebraic]:
+        """The x of the cusps and vertical turning points in the window of the pairs a
+        filled sum's sweep does not see (:meth:`LocalGeometry.can_bound_filled_sum`):
+        critical lines without points of their own, so that no rational line between
+        two critical lines meets such a pair, where the fiber system has a double
+        solution. None without region sides."""
+        keep = self.geometry.can_bound_filled_sum
+        return [self._x_among(c.pair, self.lines.sorted_line_roots)
+                for c in self.search.points.critical
+                if c.vertical and not keep(c.pair) and self.in_window(c.pair)]
 
     def _x_polynomial(self, pre: Preimage) -> fmpz_poly:
         """An integer polynomial vanishing at x(u0, v0), by resultants with the minimal

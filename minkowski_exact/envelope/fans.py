@@ -46,26 +46,45 @@ from .collinear import is_straight
 __all__ = ["fan_charts"]
 
 
-def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None) -> list[Chart] | None:
+def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None,
+               support: tuple[int, int] = (0, 0)) -> list[Chart] | None:
     """The charts of the moving piece (its main chart, and the one at infinity of a
     closed curve ``closed``) cut to the turning fan of the ``corner`` end chart: new
     charts over the fan intervals (an empty list: the copy is all phantom), or
     None when the copy stays as it is (no corner, a straight or unbounded piece, a fan
-    boundary at t = ∞ or a fan interval through it)."""
+    boundary at t = ∞ or a fan interval through it).
+
+    With ``support`` (the region sides of the corner's shape and of the moving piece, for
+    a sum of filled shapes) only the support fan is kept, where the copy can bound the
+    filled sum: a convex corner of its region, its tangents b₋, b₊ turned to run with the
+    region on the left (σ_c b₋ × b₊ > 0), and the moving tangent σ_m a strictly between
+    them (b₋ × σ_m a > 0 and σ_m a × b₊ > 0). Elsewhere the half-plane of the moving piece
+    plus the corner's sector of its region is a whole neighbourhood: the copy is inside
+    the sum. A straight moving piece is then kept whole or dropped."""
     main = next(c for c in moving if not c.at_infinity)
     curve = main.curve
     assert curve.domain is not None
-    if corner.joint is None or is_straight(curve) or curve.domain.kind == "line":
+    if corner.joint is None or curve.domain.kind == "line":
+        return None
+    straight = is_straight(curve)
+    if straight and not all(support):
         return None
     following, start = corner.joint
     sides = (corner.curve.tangent_at(corner.rational_ends()[0]), following.tangent_at(start))
     dx, dy = curve.tangent()
-    crosses = [dx * t[1] - dy * t[0] for t in sides]
+    crosses = [dx * t[1] - dy * t[0] for t in sides]  # a × b₋, a × b₊
     if any(g.is_zero() for g in crosses):
         return None
+    corner_side, moving_side = support
+    convex = corner_side * (sides[0][0] * sides[1][1] - sides[0][1] * sides[1][0]) > 0
 
     def in_fan(t: fmpq) -> bool:  # the two sides' signs differ: Δ = ±2
+        if corner_side:  # the support fan only
+            return convex and -moving_side * crosses[0](t) > 0 < moving_side * crosses[1](t)
         return (crosses[0](t) > 0) != (crosses[1](t) > 0)
+
+    if straight:  # a segment of degree 1: one tangent direction
+        return None if in_fan(arc_ends(curve)[0]) else []
 
     product = crosses[0] * crosses[1]
     if curve.domain.kind == "arc":

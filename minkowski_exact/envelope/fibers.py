@@ -85,6 +85,9 @@ class Fibers:
         self.lines = lines
         self.coincidence = Coincidence(solver.geometry, solver.window)
         self.progress = progress
+        #: whether a pair is part of Γ: all are, but for a filled sum with region sides
+        #: only those that can bound it (the others are not seen by the sweep)
+        self.bounding = solver.geometry.can_bound_filled_sum
         # Solutions by (line polynomial, identity of the piece's charts): a sweep line's
         # full fiber reuses the pieces its candidate-line search solved.
         self._solutions: dict[tuple[tuple[int, ...], int, int], _LineSolutions] = {}
@@ -146,7 +149,7 @@ class Fibers:
             nx, _, den = self.pieces.map(ca, cb)
             line = nx * c.q - den * c.p
             out += [p for p in self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
-                    if self.solver.in_window(p, exact_side=exact)]
+                    if self.solver.in_window(p, exact_side=exact) and self.bounding(p)]
         return out
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
@@ -171,7 +174,8 @@ class Fibers:
                     found = self.composed(m, roots, all_roots, outside, ca, cb, known)
                 self._solutions[slot] = found
             for k, pre in self._solutions[slot]:
-                fiber.setdefault(k, []).append(pre)
+                if self.bounding(pre):
+                    fiber.setdefault(k, []).append(pre)
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
 

@@ -28,7 +28,7 @@ from ..algebra.precision import DEFAULT_PREC_CAP, START_BITS
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES
 from ..errors import NonGenericError
-from .pieces import Pieces, range_end
+from .pieces import Pieces, is_end_copy, range_end
 from .records import Preimage
 
 __all__ = ["LocalGeometry"]
@@ -88,6 +88,27 @@ class LocalGeometry:
                            - eval_mpoly_arb(num, vals) * dd) / (d * d) for num in (nx, ny))
                 out[var] = (gx, gy)
         return out
+
+    def can_bound_filled_sum(self, pre: Preimage) -> bool:
+        """For pieces with region sides (:meth:`Pieces.sides_of`): whether a pair of a
+        domain piece has the two outward normals pointing the same way, σ_a σ_b α'·β' > 0
+        (a certified sign: on J = 0 it vanishes only where α' or β' does, which the
+        pieces with sides never do). Opposite normals put the pair inside the filled sum:
+        the region near a plus a point of B just inside b covers a neighbourhood of
+        a + b. End copies (cut to their support fans already) and pairs without sides
+        are kept."""
+        side_a, side_b = self.pieces.sides_of(pre.chart_a, pre.chart_b)
+        if not (side_a and side_b) or is_end_copy(pre.chart_a, pre.chart_b):
+            return True
+
+        def dot(bits: int) -> arb:
+            grads = self.map_gradients(pre, bits)
+            with arb_prec(bits + 64):
+                (ux, uy), (vx, vy) = grads["u"], grads["v"]
+                return side_a * side_b * (ux * vx + uy * vy)
+
+        return certified_sign(dot, self.prec_cap, NonGenericError(
+            "a tangent of a shape vanishes at a pair of the envelope")) > 0
 
     def second_derivative(self, pre: Preimage, bits: int = START_BITS) -> arb:
         """Ball of d²y/dx² of the piece's image at a pair (x and y differentiated twice

@@ -21,6 +21,7 @@ from __future__ import annotations
 import bisect
 import math
 from collections.abc import Sequence
+from dataclasses import replace
 from functools import cached_property
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
@@ -35,9 +36,19 @@ from ..algebra.polys import (
 )
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
-from ..curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, contours, curve_pieces
+from ..curves import (
+    Curve,
+    Domain,
+    Operand,
+    PiecewiseCurve,
+    Shape,
+    arc_ends,
+    contours,
+    curve_pieces,
+)
 from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
+from ..regions import RegionSides, region_sides
 from .collinear import Segment, StraightCopies, parallel, straight_copies
 from .fans import fan_charts
 from .records import Joints, Preimage, same_parameters
@@ -78,11 +89,22 @@ class Pieces:
     """
 
     def __init__(self, a: Operand, b: Operand,
-                 convolution: Convolution, max_degree: int = MAX_CURVE_DEGREE) -> None:
+                 convolution: Convolution, max_degree: int = MAX_CURVE_DEGREE,
+                 support: str | None = None) -> None:
         # An arc that closes up (alpha(a) = alpha(b)) is a closed curve with one joint.
         a, b = (_closed_arc_as_piecewise(c) for c in (a, b))
+        #: with ``support`` (the fill rule of a sum of filled shapes): the sides of each
+        #: shape's region (:mod:`minkowski_exact.regions`), and only the pairs that can
+        #: bound the filled sum are pieces (:meth:`sides_of`)
+        self.sides: tuple[RegionSides, RegionSides] | None = None
+        if support is not None:
+            (a, side_a), (b, side_b) = (_conic_halves(c, region_sides(c, support), o)
+                                        for c, o in ((a, b), (b, a)))
+            self.sides = side_a, side_b
         self.a, self.b = a, b
         self.convolution = convolution
+        #: whether pairs are dropped: both shapes have sides
+        self.reduces = self.sides is not None and all(s.by_piece for s in self.sides)
         #: the closed curve of each chart at infinity (by the chart's identity)
         self._closed_curve_of: dict[int, Curve] = {}
         self.charts_a = self._charts(a)
@@ -128,10 +150,32 @@ class Pieces:
             by_piece.setdefault(id(piece), []).append(chart)
         for group in by_piece.values():
             closed = next((self._closed_curve_of[id(c)] for c in group if c.at_infinity), None)
-            cut = (fan_charts(end, group, closed) if self.convolution.translates_copies
-                   else None)
+            cut = (fan_charts(end, group, closed, self._support(end, group[0], end_is_a))
+                   if self.convolution.translates_copies else None)
             out += [(end, c) if end_is_a else (c, end) for c in (group if cut is None else cut)]
         return out
+
+    def _support(self, end: Chart, moving: Chart, end_is_a: bool) -> tuple[int, int]:
+        """For a sum of filled shapes with sides: (side of the corner's region, side of the
+        moving piece's), both non-zero, or (0, 0) when a copy is kept as it is."""
+        if self.sides is None or end.joint is None:
+            return 0, 0
+        corner_sides, moving_sides = self.sides if end_is_a else self.sides[::-1]
+        corner = {corner_sides.of(end.curve), corner_sides.of(end.joint[0])}
+        side = moving_sides.of(self._closed_curve_of.get(id(moving), moving.curve))
+        if len(corner) != 1 or 0 in corner or side == 0:
+            return 0, 0
+        return corner.pop(), side
+
+    def sides_of(self, ca: Chart, cb: Chart) -> tuple[int, int]:
+        """The region sides of the two pieces of a pair (0, 0 without sides): a pair of a
+        domain piece with α' and β' pointing against each other (after the sides turn
+        both pieces to run with their regions on the left) has opposite outward normals
+        and lies inside the filled sum, as does a corner's copy at a reflex corner."""
+        if self.sides is None:
+            return 0, 0
+        pieces = (self._closed_curve_of.get(id(c), c.curve) for c in (ca, cb))
+        return self.sides[0].of(next(pieces)), self.sides[1].of(next(pieces))
 
     # -- the pieces ---------------------------------------------------------------------
 
@@ -612,6 +656,42 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
 def _vanishes_at_an_end(p: fmpz_poly, chart: Chart) -> bool:
     """Whether a polynomial in the chart's parameter vanishes at an end of its range."""
     return any(p(end) == 0 for end in chart.rational_ends())
+
+
+def _conic_halves(operand: Operand, sides: RegionSides,
+                  other: Operand) -> tuple[Operand, RegionSides]:
+    """A closed conic with a side as a closed curve of two arcs of it, t in [c₁, c₂]
+    and s = -1/t in [-1/c₂, -1/c₁] (smooth joints: no copies), so that its corner copies
+    are cut to their support fans on bounded arcs, where no fan boundary or fan runs
+    through t = ∞ (:func:`.fans.fan_charts` keeps a whole copy then). The cuts c₁ < 0 < c₂
+    are small rationals where the conic is parallel to no straight piece of the
+    ``other`` shape (an arc's end tangent to an edge is not supported). The same side
+    for both arcs. Without corners in the other shape the conic stays whole (two conics
+    cut alike would meet parallel at both cuts: a corner of the parameter domain)."""
+    if not isinstance(operand, Curve) or not sides.of(operand) or not end_charts(other):
+        return operand, sides
+    directions = [piece.tangent_at(arc_ends(piece)[0]) for piece in curve_pieces(other)
+                  if piece.domain is not None and piece.domain.kind == "arc"
+                  and piece.has_linear_component()]
+
+    def cut(sign: int) -> fmpq:
+        for c in _CUTS:
+            tx, ty = operand.tangent_at(sign * c)
+            if all(tx * dy != ty * dx for dx, dy in directions):
+                return sign * c
+        raise NonGenericError("a conic pen is parallel to the other shape's edges at every "
+                              "cut tried")
+
+    lo, hi = cut(-1), cut(1)
+    near = replace(operand, domain=Domain.arc(lo, hi))
+    far = replace(operand.chart_at_infinity(), domain=Domain.arc(-1 / hi, -1 / lo), trig=False)
+    side = sides.of(operand)
+    return PiecewiseCurve((near, far)), RegionSides({id(near): side, id(far): side})
+
+
+#: Where a closed conic with a side is cut in two (:func:`_conic_halves`), tried in turn.
+_CUTS = [fmpq(p, q) for p, q in ((1, 1), (2, 1), (1, 2), (3, 1), (1, 3), (3, 2), (2, 3),
+                                 (5, 2), (2, 5), (4, 3), (3, 4), (5, 1), (1, 5))]
 
 
 def _closed_arc_as_piecewise(curve: Operand) -> Operand:

@@ -1,0 +1,254 @@
+"""The regions that closed contours bound, exactly: winding numbers, and on which side of
+each contour piece a shape's region lies (issue 29).
+
+A point is in a region when the winding number of its contours around it is not zero (the
+``"nonzero"`` rule of fonts and SVG) or odd (``"evenodd"``). The winding number is the
+signed count of the crossings of a ray with the pieces: the crossings are the real roots of
+an exact polynomial (FLINT's isolation), their sides and directions exact signs at those
+roots; a ray through a joint or tangent to a piece is replaced by another one. Written here
+because shapely/GEOS decide point-in-polygon on floats of a sampled outline.
+
+The *side* of a piece tells a sum of filled shapes which of its pairs can bound the sum
+(the reduced convolution of Behar and Lien): +1 when the region lies on the left of the
+piece as it runs, −1 on its right. It is certified here for a polygonal shape (straight
+pieces of degree 1, any number of contours) whose edges meet only at their own joints — an
+exact rational test of every pair of edges whose boxes meet — and for a single closed
+conic (an ellipse: its orientation). Then the winding number is constant on either side
+of each contour, and one ray from a point of the contour's first edge tells both values.
+Other shapes get no sides (every pair of them is kept).
+
+>>> from minkowski_exact.curves import Shape
+>>> ring = Shape.parse("polygon(0 0, 4 0, 4 4, 0 4) & polygon(1 1, 1 3, 3 3, 3 1)")
+>>> sides = region_sides(ring, "nonzero")
+>>> [sides.of(c.pieces[0]) for c in ring.contours]  # the hole runs clockwise
+[1, 1]
+>>> sides = region_sides(ring, "evenodd")
+>>> [sides.of(c.pieces[0]) for c in ring.contours]
+[1, 1]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from flint import fmpq
+
+from .algebra.real_algebraic import real_roots_with_multiplicity
+from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
+from .errors import InternalConsistencyError, NonGenericError
+
+__all__ = ["FILL_RULES", "RegionSides", "is_inside", "region_sides", "winding_number"]
+
+#: How the contours of a shape bound its region.
+FILL_RULES = ("nonzero", "evenodd")
+
+#: Rational ray directions, tried in turn until one misses every joint and tangency.
+_RAYS = ((1, 0), (0, 1), (-1, 0), (0, -1), (3, 4), (-4, 3), (5, -12), (-12, -5), (8, 15))
+
+Point = tuple[fmpq, fmpq]
+
+
+class _SpecialRay(Exception):
+    """The ray passes through a joint or an arc's end, or is tangent to a piece."""
+
+
+def is_inside(winding: int, rule: str) -> bool:
+    """Whether a winding number is inside the region under a fill rule.
+
+    >>> is_inside(2, "nonzero"), is_inside(2, "evenodd")
+    (True, False)
+    """
+    return winding != 0 if rule == "nonzero" else winding % 2 == 1
+
+
+def winding_number(operand: Operand, point: Sequence[object]) -> int:
+    """How many times the contours of ``operand`` wind around a rational point that is
+    on none of them (counter-clockwise positive), exactly.
+
+    >>> square = PiecewiseCurve.parse("t, 0; t in [0, 1] | 1, t; t in [0, 1] | "
+    ...                               "1 - t, 1; t in [0, 1] | 0, 1 - t; t in [0, 1]")
+    >>> winding_number(square, ("1/2", "1/2")), winding_number(square, (2, 0))
+    (1, 0)
+    """
+    px, py = (to_fmpq(c) for c in point)
+    pieces = curve_pieces(operand)
+    for direction in _RAYS:
+        try:
+            return _ray_winding(pieces, (px, py), direction)
+        except _SpecialRay:
+            continue
+    raise NonGenericError(f"every test ray from ({px}, {py}) meets a joint of the contours "
+                          "or touches one of them")
+
+
+def _ray_winding(pieces: Sequence[Curve], point: Point, direction: tuple) -> int:
+    return sum(_crossings(piece, point, direction) for piece in pieces)
+
+
+def _crossings(piece: Curve, point: Point, direction: tuple) -> int:
+    """The signed crossings of the ray from ``point`` along ``direction`` with a piece:
+    +1 where the piece crosses it counter-clockwise about the point, -1 clockwise."""
+    (px, py), (dx, dy) = point, direction
+    rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
+    across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
+    along = rx * dx + ry * dy  # W·(d · (α − p)): positive on the ray itself
+    if across.is_zero():
+        raise _SpecialRay  # a straight piece on the ray's line
+    at_infinity = piece.point_at_infinity()
+    if at_infinity is not None and (at_infinity[1] - py) * dx == (at_infinity[0] - px) * dy:
+        raise _SpecialRay
+    assert piece.domain is not None  # set by Curve.__post_init__
+    lo, hi = piece.domain.bounds or (None, None)
+    if lo is not None and hi is not None and (across(lo) == 0 or across(hi) == 0):
+        raise _SpecialRay  # through an end of the piece: a joint of the contour
+    slope = across.derivative()
+    total = 0
+    for root, multiplicity in real_roots_with_multiplicity(across, lo, hi):
+        if multiplicity > 1:
+            raise _SpecialRay  # tangent to the piece
+        weight = root.sign_at(piece.W)  # W has no root on the curve's domain
+        side = root.sign_at(along) * weight
+        if side == 0:
+            raise InternalConsistencyError("the point of a region test lies on a contour")
+        if side > 0:
+            total += root.sign_at(slope) * weight  # the sign of d × α' there
+    return total
+
+
+@dataclass(frozen=True)
+class RegionSides:
+    """The certified side of the region for pieces of a shape (by the pieces' identity):
+    +1 on the left, −1 on the right; :meth:`of` is 0 for a piece without one (a piece
+    with the region on both sides or on neither, or an uncertified shape)."""
+
+    by_piece: dict[int, int]
+
+    def of(self, piece: Curve) -> int:
+        """The side of the region along ``piece`` (0: not known)."""
+        return self.by_piece.get(id(piece), 0)
+
+
+def region_sides(operand: Operand, rule: str) -> RegionSides:
+    """The sides of the region of a filled shape under ``rule`` (module docstring): for
+    a polygonal shape whose edges meet only at their joints, or a single closed conic;
+    no sides for other shapes."""
+    pieces = curve_pieces(operand)
+    if len(pieces) == 1 and _is_closed_conic(pieces[0]):
+        return RegionSides({id(pieces[0]): _orientation(pieces[0])})
+    if not all(_is_segment(p) for p in pieces) or not _edges_meet_at_joints_only(operand):
+        return RegionSides({})
+    sides: dict[int, int] = {}
+    for contour in contours(operand):
+        assert isinstance(contour, PiecewiseCurve)  # a segment is never closed alone
+        side = _contour_side(contour, pieces, rule)
+        sides.update((id(p), side) for p in contour.pieces if side)
+    return RegionSides(sides)
+
+
+def _is_segment(piece: Curve) -> bool:
+    """A straight piece of degree 1 on a bounded range: a segment run once."""
+    assert piece.domain is not None
+    return piece.domain.kind == "arc" and piece.degree == 1
+
+
+def _is_closed_conic(piece: Curve) -> bool:
+    """A closed rational curve of degree 2: an ellipse, which never meets itself."""
+    assert piece.domain is not None
+    return piece.domain.kind == "closed" and piece.degree == 2
+
+
+def _orientation(conic: Curve) -> int:
+    """+1 for an ellipse run counter-clockwise: the sign of α' × α'' at t = 0 (T = X'W −
+    XW' is α' times W² > 0, so T × T' = W⁴ α' × α'')."""
+    dx, dy = conic.tangent()
+    cross = dx(0) * dy.derivative()(0) - dy(0) * dx.derivative()(0)
+    return 1 if cross > 0 else -1
+
+
+def _ends(segment: Curve) -> tuple[Point, Point]:
+    lo, hi = arc_ends(segment)
+    return segment.point(lo), segment.point(hi)
+
+
+def _edges_meet_at_joints_only(operand: Operand) -> bool:
+    """Whether no two edges of a polygonal shape meet but consecutive edges of a contour
+    at their joint (exact rationals; only edges whose boxes meet are compared). Then
+    every contour is a simple polygon and no two contours meet."""
+    edges = [(_ends(p), k) for k, p in enumerate(curve_pieces(operand))]
+    joints = set()
+    for contour in contours(operand):
+        assert isinstance(contour, PiecewiseCurve)
+        for first, second in contour.joints:
+            joints.add((id(first), id(second)))
+    ids = [id(p) for p in curve_pieces(operand)]
+    order = sorted(range(len(edges)), key=lambda k: min(edges[k][0][0][0], edges[k][0][1][0]))
+    active: list[int] = []
+    for k in order:
+        (p, q), _ = edges[k]
+        xmin = min(p[0], q[0])
+        active = [j for j in active if max(edges[j][0][0][0], edges[j][0][1][0]) >= xmin]
+        ylo, yhi = min(p[1], q[1]), max(p[1], q[1])
+        for j in active:
+            (c, d), _ = edges[j]
+            if max(c[1], d[1]) < ylo or min(c[1], d[1]) > yhi:
+                continue
+            joined = (ids[j], ids[k]) in joints or (ids[k], ids[j]) in joints
+            if _segments_meet(edges[j][0], (p, q), joined):
+                return False
+        active.append(k)
+    return True
+
+
+def _cross(o: Point, a: Point, b: Point) -> fmpq:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _segments_meet(s: tuple[Point, Point], t: tuple[Point, Point], joined: bool) -> bool:
+    """Whether two closed segments meet (exactly); for ``joined`` ones (consecutive
+    edges, one's end the other's start), whether they meet anywhere else."""
+    (a, b), (c, d) = s, t
+    if joined:
+        shared = next((p for p in (a, b) if p in (c, d)), None)
+        if shared is None:
+            return True  # a joint of two edges of different contours: cannot happen
+        if _cross(a, b, c) != 0 or _cross(a, b, d) != 0:
+            return False  # not collinear: the joint only
+        # collinear and sharing an end: they overlap when they run back over each other
+        far_s, far_t = (b if a == shared else a), (d if c == shared else c)
+        return ((far_s[0] - shared[0]) * (far_t[0] - shared[0])
+                + (far_s[1] - shared[1]) * (far_t[1] - shared[1])) > 0
+    d1, d2, d3, d4 = _cross(c, d, a), _cross(c, d, b), _cross(a, b, c), _cross(a, b, d)
+    if ((d1 > 0) != (d2 > 0) and d1 != 0 and d2 != 0
+            and (d3 > 0) != (d4 > 0) and d3 != 0 and d4 != 0):
+        return True
+    return any(cr == 0 and _within(p, q, r) for cr, (p, q, r) in
+               ((d1, (c, d, a)), (d2, (c, d, b)), (d3, (a, b, c)), (d4, (a, b, d))))
+
+
+def _within(p: Point, q: Point, r: Point) -> bool:
+    """For r on the line pq: whether it lies on the closed segment pq."""
+    return (min(p[0], q[0]) <= r[0] <= max(p[0], q[0])
+            and min(p[1], q[1]) <= r[1] <= max(p[1], q[1]))
+
+
+def _contour_side(contour: PiecewiseCurve, pieces: Sequence[Curve], rule: str) -> int:
+    """The side of the region along a simple polygonal contour that meets no other: one
+    ray from a point of an edge into its left, the winding number there counted over the
+    other edges (the edge itself meets the ray at its start only); across the edge it is
+    one less (the edge crosses a ray from its right clockwise)."""
+    for edge in contour.pieces:
+        (p, q) = _ends(edge)
+        start = ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2)
+        ex, ey = q[0] - p[0], q[1] - p[1]
+        others = [piece for piece in pieces if piece is not edge]
+        for tilt in (0, 1, -1, 2, -2):
+            direction = (-ey + ex * fmpq(tilt, 8), ex + ey * fmpq(tilt, 8))
+            try:
+                left = _ray_winding(others, start, direction)
+            except _SpecialRay:
+                continue
+            inside_left, inside_right = is_inside(left, rule), is_inside(left - 1, rule)
+            return 0 if inside_left == inside_right else (1 if inside_left else -1)
+    return 0
+
