@@ -327,9 +327,11 @@ def test_cli_svg_with_an_element_id(drawing, capsys):
     assert main(["graph", "--svg", f"{drawing}#disk", "cos(t)/4, sin(t)/4", "--filled",
                  "--json"]) == 0
     faces = json.loads(capsys.readouterr().out)["faces"]
-    # the disk of radius 3/4 ⊕ 1/4: the curve sum's inner disk (degree 0) is filled
+    # the disk of radius 3/4 ⊕ 1/4: two conics with sides, so the sweep keeps only the
+    # pairs that can bound the filled sum (the outer circle of radius 1): the disk inside
+    # it and the rest of the window, no degrees (they are not constant on those faces)
     assert sorted((f["degree"], f["in_region"]) for f in faces if not f["unbounded"]) == [
-        (0, False), (0, True), (2, True)]
+        (None, False), (None, True)]
     assert main(["graph", "--svg", f"{drawing}#nothing", "cos(t)/4, sin(t)/4"]) == 2
     assert "no element with id 'nothing'" in capsys.readouterr().err
 

@@ -74,10 +74,17 @@ class Coincidence:
         """Partition the fiber points of one line into points of the plane (exactly)."""
         groups: list[list[Preimage]] = []
         firsts: list[_YBall] = []
+        # Pairs with rational parameters (straight pieces) have exact points: two of
+        # them at different points are told apart at once, without the pair tests.
+        exact: list[tuple[fmpq, fmpq] | None] = []
         for p in pres:
             y = _YBall(p)
+            point = (self._rational_point(p)
+                     if p.u.is_rational() and p.v.is_rational() else None)
             home = None
-            for group, first in zip(groups, firsts, strict=True):
+            for group, first, at in zip(groups, firsts, exact, strict=True):
+                if point is not None and at is not None and point != at:
+                    continue
                 if self.pieces.same_pair(group[0], p):
                     home = group
                     break
@@ -94,6 +101,7 @@ class Coincidence:
             if home is None:
                 groups.append([p])
                 firsts.append(y)
+                exact.append(point)
             else:
                 home.append(p)
         return groups
@@ -159,11 +167,10 @@ class Coincidence:
 
     def _rational_point(self, pre: Preimage) -> tuple[fmpq, fmpq]:
         """f(u, v) exactly, for rational u and v."""
-        at = {"u1": pre.u.as_rational(), "v1": pre.v.as_rational()}
-        nx, ny, den = (_rename(e, "u1", "v1") for e in self.pieces.map(pre.chart_a,
-                                                                         pre.chart_b))
-        d = _rational_value(den, at)
-        return _rational_value(nx, at) / d, _rational_value(ny, at) / d
+        u, v = pre.u.as_rational(), pre.v.as_rational()
+        assert u is not None and v is not None, "rational parameters only"
+        nx, ny, den = (_value_at(e, u, v) for e in self.pieces.map(pre.chart_a, pre.chart_b))
+        return nx / den, ny / den
 
     def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
                          line: RealAlgebraic, all_roots: SortedRoots,
@@ -223,6 +230,15 @@ def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
         exps[iu], exps[iv] = monom[2], monom[3]
         out[tuple(exps)] = c
     return _PAIR_RING.from_dict(out)
+
+
+def _value_at(p: fmpz_mpoly, u: fmpq, v: fmpq) -> fmpq:
+    """The exact value of a polynomial of the main ring in (u, v) only (a map's Nx, Ny
+    or D) at rational u, v."""
+    total = fmpq(0)
+    for (_, _, i, j), c in p.terms():
+        total += fmpq(c) * u**i * v**j
+    return total
 
 
 def _rational_value(p: fmpz_mpoly, at: dict[str, fmpq | None]) -> fmpq:

@@ -1,0 +1,121 @@
+"""Filled sums whose sweep keeps only the pairs that can bound them (issue 29 item 1, the
+reduced convolution; issue 31 item 3): the region sides of shapes, the pieces dropped,
+and the answers against pyclipper and closed forms."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from shapely.geometry import Polygon
+from shapely.ops import unary_union
+
+from benchmarks.polygon_sums import random_simple
+from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import Curve, PiecewiseCurve, Shape
+from minkowski_exact.errors import OnEnvelopeError
+from minkowski_exact.regions import region_sides
+from tests.test_polygons import L_SHAPE, SQUARE, Point, region_parts
+from tests.test_shapes import polygon_spec
+
+TOL = 1e-6
+L_PROFILE = "polygon(0 0, 4 0, 4 1, 1 1, 1 3, 0 3)"
+
+
+def sides(operand, rule="nonzero"):
+    found = region_sides(operand, rule)
+    return [found.of(piece) for contour in getattr(operand, "contours", [operand])
+            for piece in getattr(contour, "pieces", [contour])]
+
+
+def test_region_sides_of_polygons_and_conics():
+    """The region's side along each piece: left of a counter-clockwise square, right of a
+    clockwise one, left of a hole run clockwise (nonzero) and of one run counter-clockwise
+    under evenodd; a nonzero hole run the same way as its outer contour is filled, so its
+    edges bound nothing (0); crossing or touching contours get no sides at all."""
+    assert sides(PiecewiseCurve.polygon(SQUARE)) == [1] * 4
+    assert sides(PiecewiseCurve.polygon(SQUARE[::-1])) == [-1] * 4
+    ring = Shape.parse("polygon(0 0, 4 0, 4 4, 0 4) & polygon(1 1, 1 3, 3 3, 3 1)")
+    assert sides(ring) == [1] * 8
+    same_way = Shape.parse("polygon(0 0, 4 0, 4 4, 0 4) & polygon(1 1, 3 1, 3 3, 1 3)")
+    assert sides(same_way, "evenodd") == [1] * 4 + [-1] * 4
+    assert sides(same_way, "nonzero") == [1] * 4 + [0] * 4
+    assert sides(Shape.parse("polygon(0 0, 4 0, 0 4, 4 4)")) == [0] * 4  # a bowtie
+    touching = Shape.parse("polygon(0 0, 2 0, 2 2, 0 2) & polygon(2 2, 4 2, 4 4, 2 4)")
+    assert sides(touching) == [0] * 8
+    assert sides(Curve.parse("cos(t)/2, sin(t)/2")) == [1]
+    assert sides(Curve.parse("cos(t)/2, -sin(t)/2")) == [-1]
+    assert sides(Curve.parse("t, t**2; t in [-1, 1]")) == [0]  # not a closed conic
+
+
+def test_reflex_corner_copies_and_opposite_pairs_are_dropped():
+    """Random simple polygons: the copies at reflex corners and the copies of edges
+    outside their corners' support fans are no pieces of the filled sum's sweep."""
+    a, b = random_simple(12, 2, 40), random_simple(6, 102, 12)
+    s = minkowski_sum(polygon_spec(a), polygon_spec(b), filled=True)
+    s.region(TOL)
+    reduced, full = s.envelope, s.counting  # the sweep's and the whole Γ, in one frame
+    assert reduced.pieces.reduces and not full.pieces.reduces
+    assert len(reduced.pieces.end_copies) < len(full.pieces.end_copies)
+
+
+def test_l_profile_plus_disk_of_half_the_slot():
+    """Issue 31 item 3: the L's legs are 1 wide, the disk's radius 1/2, so the inner
+    offsets of a leg meet on its centre line, strictly inside the filled sum — no longer
+    refused. Area: the L (6) + perimeter × r (14/2) + five convex corners' quarter disks
+    (5πr²/4) − the square r² the reflex corner's two strips share."""
+    s = minkowski_sum(L_PROFILE, "cos(t)/2, sin(t)/2", filled=True)
+    region = s.region(TOL)
+    assert region_parts(region) == (1, 0)
+    assert region.area == pytest.approx(6 + 7 + 5 * math.pi / 16 - 1 / 4,
+                                        abs=2 * TOL * region.length)
+    # on the leg's centre line (where the dropped inner offsets meet), inside a corner's
+    # quarter disk, outside it, on either side of the offset's reflex corner (3/2, 3/2)
+    assert s.in_region(("1/2", 2)) and s.in_region(("-3/10", "-3/10"))
+    assert not s.in_region(("-1/2", "-1/2"))
+    assert s.in_region(("7/5", "7/5")) and not s.in_region(("8/5", "8/5"))
+    # the exact count is the curve sum's, on the whole Γ: the circle of radius 1/2 about
+    # (1/4, 2) meets the left edge twice and misses the right one; the centre line is on Γ
+    assert s.degree_at(("1/4", 2)) == 2
+    with pytest.raises(OnEnvelopeError):
+        s.degree_at(("1/2", 2))
+
+
+def parallelogram_union(a: list[Point], b: list[Point]):
+    """A ⊕ B for simple polygons by shapely, independently of the envelope: the union of
+    the parallelograms e ⊕ f of every pair of edges (∂A ⊕ ∂B) with A + b₀ and a₀ + B for
+    vertices a₀, b₀ (a point z of A ⊕ B off ∂A ⊕ ∂B has z − ∂B inside A or z − ∂A inside
+    B as a whole). Integer vertices: only the union's crossings are rounded."""
+    parts = [Polygon([(x + b[0][0], y + b[0][1]) for x, y in a]),
+             Polygon([(x + a[0][0], y + a[0][1]) for x, y in b])]
+    for p, q in zip(a, a[1:] + a[:1], strict=True):
+        for r, t in zip(b, b[1:] + b[:1], strict=True):
+            quad = Polygon([(p[0] + r[0], p[1] + r[1]), (q[0] + r[0], q[1] + r[1]),
+                            (q[0] + t[0], q[1] + t[1]), (p[0] + t[0], p[1] + t[1])])
+            if quad.area > 0:  # parallel edges sweep a segment
+                parts.append(quad)
+    return unary_union(parts)
+
+
+@pytest.mark.parametrize(("n", "m", "seed"), [(10, 5, 1), (12, 6, 2), (14, 4, 3)])
+def test_random_simple_polygon_sums_match_a_parallelogram_union(n, m, seed):
+    """Random simple polygons (not star-shaped, untangled by 2-opt): the reduced sweep's
+    filled sum has the area, rings and holes of the union of parallelograms. (pyclipper's
+    Minkowski sum, :func:`tests.test_polygons.clipper_sum`, is 0.6 to 3.6 off on these.)"""
+    a, b = random_simple(n, seed, 40), random_simple(m, seed + 100, 12)
+    s = minkowski_sum(polygon_spec(a), polygon_spec(b), filled=True)
+    assert s.envelope.pieces.reduces
+    region = s.region(1e-9)
+    reference = parallelogram_union(a, b)
+    assert region_parts(region) == region_parts(reference)
+    assert region.area == pytest.approx(reference.area, abs=1e-7)
+
+
+def test_filled_polygon_faces_have_no_degree_but_counts_stay_exact():
+    """The reduced arrangement's faces carry no degree (it is not constant on them); the
+    region test decides each, and ``degree_at`` still counts on the whole Γ."""
+    s = minkowski_sum(polygon_spec(L_SHAPE), polygon_spec(SQUARE), filled=True)
+    faces = [f for f in s.faces() if not f.unbounded]
+    assert {f.degree for f in faces} == {None}
+    assert sum(s.membership.inside) == 1
+    assert s.degree_at(("1/2", "1/2")) == 2
