@@ -386,14 +386,17 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     tol = tol or PIXEL_FRACTION * side / (FIGURE_INCHES * DPI)
     geometry = _FaceGeometry(degrees, cache, tol, degrees.sweep.arcs)
     polygons = _polygons(geometry, lambda face: face)
-    values = sorted({faces[k].inside_degree for k in polygons})
+    # the faces of a filled sum's sweep of its bounding pairs only have no degree
+    # (Degrees' region mode): they are shaded in or out
+    values = sorted({d for k in polygons if (d := faces[k].degree) is not None})
     cmap = plt.get_cmap("Blues", max(len(values), 2) + 1)
     colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
+    colour[None] = (1.0, 1.0, 1.0, 1.0)
     fig, ax = plt.subplots(figsize=(FIGURE_INCHES * (xmax - xmin) / side,
                                     FIGURE_INCHES * (ymax - ymin) / side))
-    filled_zero = (0.85, 0.85, 0.85, 1.0)  # a face of degree 0 inside a filled sum
+    filled_zero = (0.85, 0.85, 0.85, 1.0)  # a face of degree 0 (or none) in a filled sum
     for key, shape in polygons.items():
-        degree = faces[key].inside_degree
+        degree = faces[key].degree
         shade = filled_zero if membership.inside[key] and not degree else colour[degree]
         # one patch per polygon with its holes cut out (painting the holes white would
         # cover the faces inside them when they are drawn first)
@@ -414,9 +417,10 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     handles, _ = ax.get_legend_handles_labels()
     handles += [Patch(facecolor=colour[d], edgecolor="0.5", label=f"degree {d}")
                 for d in values]
-    if any(membership.inside[k] and not faces[k].inside_degree for k in polygons):
+    if any(membership.inside[k] and not faces[k].degree for k in polygons):
         handles.append(Patch(facecolor=filled_zero, edgecolor="0.5",
-                             label="degree 0, in the filled sum"))
+                             label="in the filled sum" if degrees.region else
+                             "degree 0, in the filled sum"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
     ax.set_xlim(xmin, xmax)
     ax.set_ylim(ymin, ymax)
@@ -456,7 +460,7 @@ def view_box(degrees: Degrees, frame: Rotation = IDENTITY, *,
     outside = len(faces) - 1
     ends = {v for arc in arcs for v in (arc.left, arc.right)}
     ends |= {v for edge, face in degrees.half_edge_faces.items() if face != outside
-             and (faces[face].inside_degree or membership.inside[face]) for v in edge}
+             and (faces[face].degree or membership.inside[face]) for v in edge}
     xy = frame.back_floats([(float(vertices[v].x.mid()), float(vertices[v].y.mid()))
                             for v in ends])[0]
     wx0, wx1, wy0, wy1 = (float(w) for w in degrees.envelope.window.user_box(frame))

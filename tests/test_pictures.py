@@ -94,8 +94,10 @@ def polygon(points: list[tuple[int, int]]) -> Shape:
 def test_plot_filled_glyph_at_the_default_tolerance(font, figure, tmp_path, capsys):
     """`plot --glyph FONT:T PEN --filled` (exit 4 'a face is too thin' before): the view is
     the filled sum's bounding box (the T grown by the pen's radius, exactly: its extreme
-    points are sweep vertices) and its margin, not the analysis window [-2, 14/5]²-ish;
-    its 60 characteristic points are too many to mark by default."""
+    points are sweep vertices) and its margin, not the analysis window [-2, 14/5]²-ish.
+    The curve sum's 60 characteristic points would be too many to mark by default; the
+    filled sum's sweep keeps only the pairs that can bound it (a polygonal glyph and a
+    conic have region sides), whose 21 points are marked."""
     out = tmp_path / "T.png"
     assert main(["plot", "--glyph", f"{font}:T", PEN, "--filled", "--out", str(out)]) == 0
     assert str(out) in capsys.readouterr().out and out.stat().st_size > 0
@@ -104,8 +106,10 @@ def test_plot_filled_glyph_at_the_default_tolerance(font, figure, tmp_path, caps
     assert figure["ylim"] == pytest.approx(ylim, abs=1e-9)
     analysis = minkowski_sum(Shape.from_glyph(font, "T"), PEN, filled=True)
     assert [float(w) for w in analysis.window] == [-2, 2.8, -2.2, 2.8]  # the window stays
-    assert len(analysis.characteristic_points()) == 60 > export.MAX_MARKED_POINTS
-    assert figure["markers"] == 0
+    assert len(analysis.characteristic_points()) == 21 <= export.MAX_MARKED_POINTS
+    assert figure["markers"] == 21
+    curve_sum = minkowski_sum(Shape.from_glyph(font, "T"), PEN)
+    assert len(curve_sum.characteristic_points()) == 60 > export.MAX_MARKED_POINTS
     assert figure["title"] == f"glyph pictures.ttf:T ⊕ ({PEN})"  # the font's name, no path
 
 

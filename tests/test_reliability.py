@@ -885,10 +885,11 @@ def check_two_routes(s: MinkowskiSumAnalysis, count, *, lemma5: bool) -> None:
 
 def test_random_filled_polygon_sums() -> None:
     """Random simple polygons A, B (integer vertices, either orientation; half of the pairs
-    on small grids: tests/random_shapes.py) ⊕ filled: Euler's formula; every face degree
-    by the crossing rule = the exact count at its sample = the independent count of edge
-    pairs; a face is in the filled
-    sum iff its degree is positive or (degree 0) z − b0 ∈ A or z − a0 ∈ B (exact
+    on small grids: tests/random_shapes.py) ⊕ filled: Euler's formula of both sweeps (the
+    filled sum's keeps only the pairs that can bound it: issue 29); every face degree of
+    the curve sum by the crossing rule = the exact count at its sample = the independent
+    count of edge pairs; a face of the filled sum's sweep is in it iff the independent
+    count at its sample is positive or z − b0 ∈ A or z − a0 ∈ B (exact
     point-in-polygon; the module docstring of minkowski_exact.filled); the region's area
     the exact one of CGAL's minkowski_sum_2 where the peer is built (benchmarks/peers.py),
     else within the bound of Clipper's rounding of its sum at scale 10^6; one outer ring
@@ -905,17 +906,22 @@ def test_random_filled_polygon_sums() -> None:
         stats["small grids"] += on_grid
         s = analyse(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), None, stats,
                     filled=True)
-        if isinstance(s, Exception):
+        curves = analyse(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), None, stats)
+        if isinstance(s, Exception) or isinstance(curves, Exception):
             assume(False)
+        assert s.envelope.pieces.reduces  # simple polygons have region sides
+        stats["bounding pairs only"] += 1
         check_euler(s.sweep)
-        check_two_routes(s, lambda z: edge_pair_count(a, b, z), lemma5=False)
+        check_euler(curves.sweep)
+        check_two_routes(curves, lambda z: edge_pair_count(a, b, z), lemma5=False)
         inside = s.membership.inside
         for f in s.faces()[:-1]:
             z = (_fraction(f.sample[0]), _fraction(f.sample[1]))
-            expected = f.degree > 0 or in_polygon(a, (z[0] - b[0][0], z[1] - b[0][1])) \
+            count = edge_pair_count(a, b, z)
+            expected = count > 0 or in_polygon(a, (z[0] - b[0][0], z[1] - b[0][1])) \
                 or in_polygon(b, (z[0] - a[0][0], z[1] - a[0][1]))
             assert inside[f.id] == expected, f"face {f.id} at {f.sample}"
-            stats["degree-0 faces inside"] += f.degree == 0 and expected
+            stats["count-0 faces inside"] += count == 0 and expected
         region = s.region(POLYGON_TOL)
         if CGAL_PEER is not None:  # the exact area; only the region's own bound
             exact, holes = cgal_polygon_sum(CGAL_PEER / POLYGON_BINARY, a, b)
@@ -988,10 +994,14 @@ def test_random_contours_plus_round_pens() -> None:
         contour = PiecewiseCurve(tuple(
             Curve.bezier([(q(x), q(y)) for x, y in piece]) for piece in pieces))
         s = analyse(contour, Curve.circle(q(r)), None, stats, filled=True)
-        if isinstance(s, Exception):
+        # a polygonal contour has region sides: the filled sum's sweep keeps only the
+        # pairs that can bound it (issue 29), and the two routes run on the curve sum
+        curves = (analyse(contour, Curve.circle(q(r)), None, stats)
+                  if not isinstance(s, Exception) and s.envelope.pieces.reduces else s)
+        if isinstance(s, Exception) or isinstance(curves, Exception):
             assume(False)
         check_euler(s.sweep)
-        check_two_routes(s, lambda z: pen_count(pieces, r, r, z), lemma5=True)
+        check_two_routes(curves, lambda z: pen_count(pieces, r, r, z), lemma5=True)
         region = s.region(CONTOUR_TOL)
         area, outer, holes, bound = clipper_filled_offset(pieces, r)
         assert abs(region.area - area) <= bound + 2 * CONTOUR_TOL * region.length, \

@@ -170,6 +170,10 @@ def solve_2d(
         raise ValueError("f and g must belong to the same ring")
     for p in (f, g):
         _check_variables(p, variables)
+    bounds = _rational_bounds(domain or {}, variables)
+    affine = None if known else _solve_affine(f, g, variables, bounds, outside)
+    if affine is not None:
+        return affine
     common = f.gcd(g)
     if (f.is_zero() and g.is_zero()) or not common.is_constant():
         raise NonGenericError(
@@ -177,12 +181,49 @@ def solve_2d(
         )
     if f.is_constant() or g.is_constant():
         return []  # a nonzero constant never vanishes
-    bounds = _rational_bounds(domain or {}, variables)
     if not known:
         triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside)
         if triangular is not None:
             return triangular
     return _solve_by_slots(f, g, variables, bounds, prec_cap, known, outside)
+
+
+def _solve_affine(
+    f: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
+    bounds: Mapping[str, tuple[fmpq | None, ...]], outside: Callable[[arb, arb], bool] | None,
+) -> list[Solution2D] | None:
+    """{f = 0, g = 0} for f and g of degree at most 1 in the two variables together (two
+    segments of polygons, a segment's parameter against a rational line, an end copy's
+    u = end): the one solution by Cramer's rule in exact rationals, kept when it lies in
+    the closed domain and ``outside`` does not drop its point, with the slots (q - 1,
+    q + 1) of :class:`_Slot` as its box (it is the system's only solution); None when
+    the determinant vanishes (parallel or equal lines: left to the general method,
+    which refuses a common factor). No resultant, root isolation or Krawczyk test
+    (issue 29: the fibers of a polygon sum are such systems)."""
+    u, v = variables
+    rows = []
+    for p in (f, g):
+        if p.total_degree() > 1:
+            return None
+        coefficients = {name: fmpz(0) for name in (u, v, "1")}
+        names = p.context().names()
+        for monomial, c in p.terms():
+            used = [name for name, e in zip(names, monomial, strict=True) if e]
+            coefficients[used[0] if used else "1"] += c
+        rows.append(coefficients)
+    (a, b, c), (d, e, k) = ((r[u], r[v], r["1"]) for r in rows)
+    det = a * e - b * d
+    if det == 0:
+        return None
+    su, sv = fmpq(b * k - c * e, det), fmpq(c * d - a * k, det)
+    (ulo, uhi), (vlo, vhi) = bounds[u], bounds[v]
+    if any(lo is not None and x < lo for x, lo in ((su, ulo), (sv, vlo))) or any(
+            hi is not None and x > hi for x, hi in ((su, uhi), (sv, vhi))):
+        return []
+    if outside is not None and outside(arb(su), arb(sv)):
+        return []
+    values = {u: RealAlgebraic.from_rational(su), v: RealAlgebraic.from_rational(sv)}
+    return [Solution2D(values, {u: (su - 1, su + 1), v: (sv - 1, sv + 1)})]
 
 
 def _solve_by_slots(

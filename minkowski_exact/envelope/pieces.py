@@ -665,7 +665,8 @@ def _conic_halves(operand: Operand, sides: RegionSides,
     are cut to their support fans on bounded arcs, where no fan boundary or fan runs
     through t = ∞ (:func:`.fans.fan_charts` keeps a whole copy then). The cuts c₁ < 0 < c₂
     are small rationals where the conic is parallel to no straight piece of the
-    ``other`` shape (an arc's end tangent to an edge is not supported). The same side
+    ``other`` shape (an arc's end tangent to an edge is not supported) nor vertical. The
+    same side
     for both arcs. Without corners in the other shape the conic stays whole (two conics
     cut alike would meet parallel at both cuts: a corner of the parameter domain)."""
     if not isinstance(operand, Curve) or not sides.of(operand) or not end_charts(other):
@@ -674,10 +675,10 @@ def _conic_halves(operand: Operand, sides: RegionSides,
                   if piece.domain is not None and piece.domain.kind == "arc"
                   and piece.has_linear_component()]
 
-    def cut(sign: int) -> fmpq:
+    def cut(sign: int) -> fmpq:  # a vertical tangent at a joint is special for the sweep
         for c in _CUTS:
             tx, ty = operand.tangent_at(sign * c)
-            if all(tx * dy != ty * dx for dx, dy in directions):
+            if tx != 0 and all(tx * dy != ty * dx for dx, dy in directions):
                 return sign * c
         raise NonGenericError("a conic pen is parallel to the other shape's edges at every "
                               "cut tried")
