@@ -35,11 +35,12 @@ from flint import arb
 from minkowski_exact import __version__
 from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP
 from minkowski_exact.analysis import MinkowskiSumAnalysis, OffsetAnalysis, offset_circle
-from minkowski_exact.convolution import MinkowskiProduct
+from minkowski_exact.convolution import MinkowskiProduct, MinkowskiSum
 from minkowski_exact.curves import Curve, Operand, Shape, parse_curve, to_fmpq
 from minkowski_exact.envelope import parse_window
-from minkowski_exact.errors import InputError, MinkowskiError, OnEnvelopeError
+from minkowski_exact.errors import InputError, MinkowskiError, NonGenericError, OnEnvelopeError
 from minkowski_exact.examples import EXAMPLES
+from minkowski_exact.filled import check_filled
 from minkowski_exact.limits import time_limit
 from minkowski_exact.options import MAX_CURVE_DEGREE, Options
 from minkowski_exact.regions import FILL_RULES
@@ -378,10 +379,11 @@ def _cmd_offset(args: argparse.Namespace) -> int:
     elif args.units != "unitless" or args.boundary or args.internal or args.tol:
         raise InputError("--tol, --units, --boundary and --internal are for the file of --out")
     curve = parse_curve(args.curve) if args.curve is not None else _file_operand(args)
-    analysis = _analysis(curve, offset_circle(args.d), args.window, args, cls=OffsetAnalysis)
-    assert isinstance(analysis, OffsetAnalysis)
+    analysis, not_given = _offset_analysis(curve, args)
     if args.json:
-        print(json.dumps(analysis.offset_json(args.digits), indent=2))
+        document = analysis.offset_json(args.digits)
+        print(json.dumps(document if not_given is None else {**document, "not_given": not_given},
+                         indent=2))
     else:
         _print_offset(analysis, args)
     if args.out is not None and args.out.lower().endswith(".png"):
@@ -389,6 +391,36 @@ def _cmd_offset(args: argparse.Namespace) -> int:
     elif args.out is not None:
         _write_region(analysis, args)
     return 0
+
+
+def _offset_analysis(curve: Operand, args: argparse.Namespace
+                     ) -> tuple[OffsetAnalysis, str | None]:
+    """The offsets of ``offset``, computed. When the untrimmed offsets of closed contours
+    are degenerate (the inner offsets of a slot as wide as 2D touch, say) but the filled
+    shape grown by D is not (its sweep keeps only the pairs that can bound it), that
+    one's outer offset, with what could not be given (also on stderr)."""
+    def computed(filled: bool) -> OffsetAnalysis:
+        args.filled = filled
+        analysis = _analysis(curve, offset_circle(args.d), args.window, args, cls=OffsetAnalysis)
+        assert isinstance(analysis, OffsetAnalysis)
+        analysis.characteristic_points()
+        analysis.faces()
+        return analysis
+
+    if args.filled:
+        return computed(True), None
+    try:
+        return computed(False), None
+    except NonGenericError as exc:
+        try:
+            check_filled(curve, Curve.circle(), MinkowskiSum(), args.fill_rule)
+        except InputError:
+            raise exc from None  # an open curve has no filled shape to grow
+        analysis = computed(True)
+        why = (f"the untrimmed offsets cannot be given ({exc}); below is the outer offset, "
+               "the boundary of the filled shape grown by D (--filled)")
+        print(f"note: {why}", file=sys.stderr)
+        return analysis, why
 
 
 def _print_offset(analysis: OffsetAnalysis, args: argparse.Namespace) -> None:

@@ -4,6 +4,7 @@ and the answers against pyclipper and closed forms."""
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -12,6 +13,7 @@ from shapely.ops import unary_union
 
 from benchmarks.polygon_sums import random_simple
 from minkowski_exact import minkowski_sum
+from minkowski_exact.cli import main
 from minkowski_exact.curves import Curve, PiecewiseCurve, Shape
 from minkowski_exact.errors import OnEnvelopeError
 from minkowski_exact.regions import region_sides
@@ -119,3 +121,22 @@ def test_filled_polygon_faces_have_no_degree_but_counts_stay_exact():
     assert {f.degree for f in faces} == {None}
     assert sum(s.membership.inside) == 1
     assert s.degree_at(("1/2", "1/2")) == 2
+
+
+def test_cli_l_profile_offset_gives_the_outer_offset_and_says_what_it_cannot(capsys, tmp_path):
+    """`offset L 1/2`: the untrimmed offsets are degenerate (the inner offsets of a leg
+    touch on its centre line), so the outer offset of the filled profile comes, with a
+    note of what is not given (`not_given` in the JSON); `region ... --filled --out` writes
+    it (exit 0, not 4)."""
+    assert main(["offset", L_PROFILE, "1/2", "--json"]) == 0
+    captured = capsys.readouterr()
+    document = json.loads(captured.out)
+    assert "touch without crossing" in document["not_given"]
+    assert "outer offset" in captured.err
+    assert sum(1 for e in document["edges"] if e["boundary"]) > 0
+    assert all(f["degree"] is None for f in document["faces"])
+    out = tmp_path / "L.geojson"
+    assert main(["region", L_PROFILE, "cos(t)/2, sin(t)/2", "--filled", "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["offset", "t, t**2; t in [-1, 1]", "1/5", "--json"]) == 0  # as before
+    assert "not_given" not in json.loads(capsys.readouterr().out)
