@@ -6,8 +6,9 @@ Cases (:func:`polygon_cases`), integer vertices, modelled on the shapes of CGAL'
 Minkowski_sum_2 test data (generated here, not copied): two rectangles (every edge parallel
 to two others), an L and a C (a hole) with a square, combs with k teeth, a knife (thin
 spikes), a room plan with a star robot (CGAL's ``rooms_star`` example layout), random
-star-shaped polygons, and convex n-gons with vertices on a circle for the scaling (n up to
-400 with ``--case``). For each case, in a fresh subprocess with the runner's time limit:
+star-shaped polygons, random simple polygons (2-opt, :func:`random_simple`: 40 ⊕ 20 by
+default, 100 ⊕ 50 with ``--case random_100_50``), a 64-vertex knife ⊕ a 12-gon, and
+convex n-gons with vertices on a circle for the scaling (n up to 400 with ``--case``). For each case, in a fresh subprocess with the runner's time limit:
 
 * ours: ``minkowski_sum(A, B, filled=True)``, its face degrees, and the region as shapely
   geometry at tolerance 1e-9 (polygon sums have straight arcs only): ``total_s`` (wall,
@@ -172,7 +173,8 @@ def polygon_cases() -> list[PolygonCase]:
 
 
 DEFAULT_CASES = ("rectangles", "l_square", "c_hole", "comb_4", "comb_8", "knife_4",
-                 "rooms_star", "random_16", "ngon_8", "ngon_16", "ngon_32")
+                 "rooms_star", "random_16", "ngon_8", "ngon_16", "ngon_32", "random_40_20",
+                 "knife_30_12gon")
 
 
 def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
