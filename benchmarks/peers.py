@@ -12,8 +12,10 @@ saying which packages are missing instead; this module never installs anything.
 The same build makes ``polygon_sum`` (``cgal_peer/polygon_sum.cpp``: CGAL's exact
 ``minkowski_sum_2`` of two polygons), the peer of the polygon group
 (:mod:`benchmarks.polygon_sums`), and ``polygon_offset`` (``cgal_peer/polygon_offset.cpp``:
-CGAL's ``approximated_offset_2`` / ``approximated_inset_2`` of a polygon by a radius), the
-peer of the shapes group (:mod:`benchmarks.shapes`); both read ``cgal_peer/polygon_input.h``.
+CGAL's ``approximated_offset_2`` / ``approximated_inset_2`` of a polygon by a radius) and
+``polygon_exact_offset`` (``cgal_peer/polygon_exact_offset.cpp``: its exact
+``offset_polygon_2`` / ``inset_polygon_2`` over CORE), the peers of the shapes group
+(:mod:`benchmarks.shapes`); all read ``cgal_peer/polygon_input.h``.
 
 Input format of the curve peer: ``#`` comment lines, then lines ``i j c`` for c·x^i·y^j.
 Its report contains ``TIME compute <seconds> s`` (curve construction -> certified topology,
@@ -32,7 +34,7 @@ from pathlib import Path
 
 PEER_SRC = Path(__file__).resolve().parent / "cgal_peer"
 SOURCES = ("build.sh", "curve_topology.cpp", "polygon_input.h", "polygon_sum.cpp",
-           "polygon_offset.cpp")  # everything the build reads
+           "polygon_offset.cpp", "polygon_exact_offset.cpp")  # everything the build reads
 CACHE = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "minkowski_exact" / "peers"
 INCLUDE = Path("/usr/include")
 HEADERS = {  # Debian package -> a header it installs, relative to /usr/include
@@ -46,7 +48,8 @@ VARIANT = "core"  # CORE::BigInt integers (build.sh also knows "gmp": CGAL::Gmpz
 BINARY = f"curve_topology_{VARIANT}"
 POLYGON_BINARY = "polygon_sum"  # CGAL's minkowski_sum_2: the polygon group's peer
 OFFSET_BINARY = "polygon_offset"  # CGAL's approximated_offset_2: the shapes group's peer
-BINARIES = (BINARY, POLYGON_BINARY, OFFSET_BINARY)
+EXACT_OFFSET_BINARY = "polygon_exact_offset"  # its exact offset_polygon_2 over CORE
+BINARIES = (BINARY, POLYGON_BINARY, OFFSET_BINARY, EXACT_OFFSET_BINARY)
 MODES = ("ca", "arr")
 
 

@@ -130,7 +130,7 @@ def random_simple(n: int, seed: int, size: int = 100) -> list[Point]:
                         (_cross(c, d, a) > 0) != (_cross(c, d, b) > 0):
                     points[i + 1:j + 1] = reversed(points[i + 1:j + 1])
                     untangled = False
-    area2 = sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1]))
+    area2 = sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True))
     return points if area2 > 0 else points[::-1]
 
 

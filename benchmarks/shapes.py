@@ -18,6 +18,10 @@ Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's ti
   over Epeck, ε = 1e-6), ``TIME compute`` = the offset and its area (median over
   ``--peer-repeat`` processes), and ``approximated_inset_2`` beside it (``inset_s``; the
   tube around the boundary, our curve sum's region, is the offset minus the inset).
+  CGAL exact: ``cgal_peer/polygon_exact_offset.cpp`` — ``offset_polygon_2`` and
+  ``inset_polygon_2`` (``Arr_conic_traits_2`` over CORE, as CGAL's example
+  ``exact_offset.cpp``), the exact peer; ``(ours + region)/exact`` is what a user takes
+  away from us (faces and the region at 1e-6) against its exact offset.
 * ``glyph_C_K``: contour K of the glyph of C in DejaVu Sans (:func:`minkowski_exact.outlines.glyph_outline`,
   em = 1, exact) ⊕ the circle of radius 1/50 em, the curve sum to its face degrees (as in
   :mod:`benchmarks.batch_font`, without turning it: the library turns internally where it
@@ -171,21 +175,28 @@ def write_offset_input(case: ShapeCase, path: Path) -> None:
                                f"radius {RADIUS}"]) + "\n")
 
 
-def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
-    """Median offset and inset times and the areas of CGAL's approximated offset."""
-    reports, error = polygon_sums.run_peer([str(binary), str(path), str(EPS)], repeat, timeout)
+def run_cgal(binary: Path, path: Path, repeat: int, timeout: float, *,
+             exact: bool = False) -> dict:
+    """Median offset and inset times and the areas of CGAL's approximated offset (ε =
+    :data:`EPS`), or with ``exact`` of its exact one (``polygon_exact_offset``: no ε)."""
+    command = [str(binary), str(path)] + ([] if exact else [str(EPS)])
+    reports, error = polygon_sums.run_peer(command, repeat, timeout)
     if error:
         return {"error": error}
     last = reports[-1]
     return {"median_s": statistics.median(r["TIME compute"] for r in reports),
             "inset_s": statistics.median(r["TIME inset"] for r in reports),
-            "runs": len(reports), "eps": EPS, "area": float(last["area_double"]),
+            "runs": len(reports), "eps": None if exact else EPS,
+            "area": float(last["area_double"]),
             "holes": int(last["holes"].split()[0]), "curves": int(last["holes"].split()[2]),
             "inset_area": float(last["inset_area_double"].split()[0])}
 
 
-def compare(ours: dict, cgal: dict) -> dict:
+def compare(ours: dict, cgal: dict, exact: dict | None = None) -> dict:
     out: dict = {}
+    if ours.get("status") == "ok" and exact and "median_s" in exact:
+        # what a user takes away (the region at REGION_TOL) against CGAL's exact offset
+        out["ratio_region_exact"] = (ours["total_s"] + ours["region_s"]) / exact["median_s"]
     if ours.get("status") == "ok" and "median_s" in cgal:
         out["ratio_total"] = ours["total_s"] / cgal["median_s"]
         out["area_diff"] = abs(ours["area"] - cgal["area"])
@@ -276,7 +287,10 @@ def main(args) -> int:
             write_offset_input(case, path)
             rec["cgal"] = run_cgal(cgal_dir / peers.OFFSET_BINARY, path,
                                    args.peer_repeat or args.repeat, args.timeout)
-            rec["compare"] = compare(result, rec["cgal"])
+            rec["cgal_exact"] = run_cgal(cgal_dir / peers.EXACT_OFFSET_BINARY, path,
+                                         args.peer_repeat or args.repeat, args.timeout,
+                                         exact=True)
+            rec["compare"] = compare(result, rec["cgal"], rec["cgal_exact"])
         elif case.kind == "ngon":
             rec["compare"] = compare(result, {})
         doc["shape_cases"].append(rec)
@@ -323,20 +337,24 @@ def ngon_rows(doc: dict) -> list[list[str]]:
         if c["kind"] != "ngon":
             continue
         o, g, cmp = c["ours"], c.get("cgal", {}), c.get("compare", {})
+        e = c.get("cgal_exact", {})
         status = "ok" if o["status"] == "ok" else f"{o['status']}: {o.get('error', '')}"
         cgal = _g(g.get("median_s")) if "median_s" in g else g.get("error", "—")
+        exact = _g(e.get("median_s")) if "median_s" in e else e.get("error", "—")
         rows.append([str(c["n"]), status, str(o.get("arcs", "—")), str(o.get("faces", "—")),
                      _g(o.get("total_s")), _g(o.get("total_cpu_s")), _g(o.get("region_s")),
                      cgal, _g(g.get("inset_s")), _g(cmp.get("ratio_total"), 4),
                      polygon_sums._f(o.get("area"), 7), polygon_sums._f(g.get("area"), 7),
                      _g(cmp.get("area_diff"), 2), _g(cmp.get("ours_exact_diff"), 2),
-                     _g(cmp.get("cgal_exact_diff"), 2), polygon_sums._f(o.get("peak_rss_mb"), 0)])
+                     _g(cmp.get("cgal_exact_diff"), 2), exact, _g(e.get("inset_s")),
+                     _g(cmp.get("ratio_region_exact"), 4), polygon_sums._f(o.get("peak_rss_mb"), 0)])
     return rows
 
 
 NGON_COLUMNS = ("n", "status", "arcs", "faces", "ours s", "ours cpu s", "region s", "CGAL s",
                 "CGAL inset s", "ours/CGAL", "area (ours)", "area (CGAL)", "|Δ area|",
-                "|ours − exact|", "|CGAL − exact|", "peak MB")
+                "|ours − exact|", "|CGAL − exact|", "CGAL exact s", "CGAL exact inset s",
+                "(ours + region)/exact", "peak MB")
 GLYPH_COLUMNS = ("contours", "chars", "median s", "p95 s", "max s", "total s", "total cpu s",
                  "failed")
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the CGAL peers of the benchmark runner (this directory): curve_topology.cpp in
 # each variant below, polygon_sum.cpp (CGAL's minkowski_sum_2, the polygon group's
-# peer) -> OUTDIR/polygon_sum, and polygon_offset.cpp (CGAL's approximated_offset_2, the
-# shapes group's peer) -> OUTDIR/polygon_offset; both include polygon_input.h.
+# peer) -> OUTDIR/polygon_sum, polygon_offset.cpp (CGAL's approximated_offset_2, the
+# shapes group's peer) -> OUTDIR/polygon_offset, and polygon_exact_offset.cpp (its exact
+# offset_polygon_2 over CORE) -> OUTDIR/polygon_exact_offset; all include polygon_input.h.
 #
 #   build.sh [OUTDIR] [VARIANT ...]     OUTDIR defaults to the current directory
 #
@@ -38,3 +39,5 @@ echo "+ $CXX ${FLAGS[*]} polygon_sum.cpp -o $OUT/polygon_sum -lmpfr -lgmp"
 "$CXX" "${FLAGS[@]}" "$HERE/polygon_sum.cpp" -o "$OUT/polygon_sum" -lmpfr -lgmp
 echo "+ $CXX ${FLAGS[*]} polygon_offset.cpp -o $OUT/polygon_offset -lmpfr -lgmp"
 "$CXX" "${FLAGS[@]}" "$HERE/polygon_offset.cpp" -o "$OUT/polygon_offset" -lmpfr -lgmp
+echo "+ $CXX ${FLAGS[*]} polygon_exact_offset.cpp -o $OUT/polygon_exact_offset -lmpfr -lgmp"
+"$CXX" "${FLAGS[@]}" "$HERE/polygon_exact_offset.cpp" -o "$OUT/polygon_exact_offset" -lmpfr -lgmp
