@@ -426,7 +426,8 @@ class Degrees:
         arc, but a segment of pairs: no finite count; a dropped part of a corner copy
         outside its fan is counted, :meth:`Pieces.on_end_copy`), nor in the region mode on
         a dropped pair: points of the cells' gaps in turn."""
-        test = self.region or (lambda z: degree_at(self.envelope, z))
+        test: Callable[[tuple[fmpq, fmpq]], int | bool] = (
+            self.region or (lambda z: degree_at(self.envelope, z)))
         for cell in cells:
             assert cell.gap is not None
             lo, hi = cell.gap

@@ -390,7 +390,8 @@ def plot(degrees: Degrees, out: str | Path, *, tol: float | None = None,
     # (Degrees' region mode): they are shaded in or out
     values = sorted({d for k in polygons if (d := faces[k].degree) is not None})
     cmap = plt.get_cmap("Blues", max(len(values), 2) + 1)
-    colour = {d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
+    colour: dict[int | None, tuple] = {
+        d: cmap(i + 1) if d else (1.0, 1.0, 1.0, 1.0) for i, d in enumerate(values)}
     colour[None] = (1.0, 1.0, 1.0, 1.0)
     fig, ax = plt.subplots(figsize=(FIGURE_INCHES * (xmax - xmin) / side,
                                     FIGURE_INCHES * (ymax - ymin) / side))
