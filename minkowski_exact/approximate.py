@@ -22,6 +22,8 @@ True
 
 from __future__ import annotations
 
+import functools
+import itertools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -32,12 +34,14 @@ from .algebra.krawczyk import SquareSystem
 from .algebra.polys import MpolyEvaluator, arb_prec, mpoly_ring
 from .algebra.real_algebraic import RealAlgebraic
 from .convolution import RING_NAMES, Chart
+from .curves import Curve
 from .envelope import Preimage
 from .errors import InternalConsistencyError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
-__all__ = ["Polyline", "PolylineCache", "approximate_arc", "hausdorff_bound", "is_straight"]
+__all__ = ["Polyline", "PolylineCache", "approximate_arc", "circle_copy", "hausdorff_bound",
+           "is_straight"]
 
 # Relative size of float rounding of a knot's midpoint, added to every bound.
 _FLOAT_ROUNDING = 4 * 2.0**-52
@@ -103,6 +107,48 @@ def is_straight(pair: Preimage, translates: bool = True) -> bool:
     if a.end or b.end:
         return (b if a.end else a).curve.has_linear_component()
     return translates and (a.curve.has_linear_component() or b.curve.has_linear_component())
+
+
+@functools.lru_cache(maxsize=256)  # a pen's curve, asked again by every arc it copies
+def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+    """The exact centre and squared radius of a curve of constant curvature (a circle),
+    else None: κ² constant, the centre the circumcentre of three of its points."""
+    num, den = curve.curvature_squared()
+    if not (num.degree() <= 0 and den.degree() <= 0) or num.is_zero():
+        return None
+    assert curve.domain is not None  # set by Curve.__post_init__
+    lo, hi = curve.domain.bounds or (fmpq(-1), fmpq(1))
+    (x1, y1), (x2, y2), (x3, y3) = (curve.point(t) for t in (lo, (lo + hi) / 2, hi))
+    d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
+    if d == 0:  # three equal points (a circle run twice over, e.g. cos(2t), sin(2t))
+        return None
+    s1, s2, s3 = x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3
+    cx = (s1 * (y2 - y3) + s2 * (y3 - y1) + s3 * (y1 - y2)) / d
+    cy = (s1 * (x3 - x2) + s2 * (x1 - x3) + s3 * (x2 - x1)) / d
+    return (cx, cy), (x1 - cx) ** 2 + (y1 - cy) ** 2
+
+
+def circle_copy(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+    """The exact centre and squared radius of the circle an arc of a sum lies on, when
+    its pair is on an end copy of a circle (a corner's copy of a round pen, a translate:
+    the corner plus the pen's centre), else None.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+    >>> sorted({circle_copy(a.sample_pair)[1] for a in s.boundary()
+    ...         if circle_copy(a.sample_pair)})
+    [1/16]
+    """
+    a, b = pair.chart_a, pair.chart_b
+    if not (a.end or b.end):
+        return None
+    fixed, moving = (a, b) if a.end else (b, a)
+    circle = _circle(moving.curve)
+    if circle is None:
+        return None
+    (cx, cy), r2 = circle
+    px, py = fixed.curve.point(fixed.rational_ends()[0])
+    return (px + cx, py + cy), r2
 
 
 def _vertex_bound(knots: list[_Knot]) -> float:
@@ -278,6 +324,11 @@ class _ArcApproximator:
             if bound <= self.tol:
                 points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
                 return Polyline(self.arc, points, 1, bound)
+        if self.env.convolution.translates_copies:
+            circle = circle_copy(self.arc.sample_pair)
+            line = None if circle is None else self._on_circle(left, sample, right, *circle)
+            if line is not None:
+                return line
         bound = 0.0
         k = 0
         while k < len(knots) - 1:
@@ -296,6 +347,51 @@ class _ArcApproximator:
             knots.insert(k + 1, self._normalized(knot))
         index = next(i for i, kn in enumerate(knots) if kn is sample)
         points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
+        return Polyline(self.arc, points, index, bound)
+
+
+    def _on_circle(self, left: _Knot, sample: _Knot, right: _Knot,
+                   center: tuple[fmpq, fmpq], r2: fmpq) -> Polyline | None:
+        """An arc on a known circle (a corner's copy of a round pen, exactly): knots at
+        equal angles between its end vertices and its sample point, computed on the
+        circle in arb, no fiber solved. Two points within ε of the circle, closer than its
+        diameter, are within sagitta(d) = r − sqrt(r² − d²/4) + ε of the minor arc
+        between them (d their distance): the bound of each chord, its enclosures' radii
+        and float rounding included. None when the angles do not run one way (the
+        general method then decides)."""
+        with arb_prec(self.bits + 64):
+            cx, cy, r = arb(center[0]), arb(center[1]), arb(r2).sqrt()
+            angles = [math.atan2(float((kn.y - cy).mid()), float((kn.x - cx).mid()))
+                      for kn in (left, sample, right)]
+            turns = [math.remainder(b - a, 2 * math.pi) for a, b in itertools.pairwise(angles)]
+            if turns[0] * turns[1] <= 0 or abs(turns[0]) + abs(turns[1]) > math.pi:
+                return None
+            r_float = float(r.mid())
+            step = 2 * math.acos(max(0.0, 1 - self.tol / (2 * r_float)))  # sagitta tol/2
+            balls = [(left.x, left.y)]
+            for start, turn, end in ((angles[0], turns[0], sample), (angles[1], turns[1], right)):
+                count = max(1, math.ceil(abs(turn) / step))
+                for j in range(1, count):
+                    phi = arb(start + turn * j / count)
+                    balls.append((cx + r * phi.cos(), cy + r * phi.sin()))
+                balls.append((end.x, end.y))
+                if end is sample:
+                    index = len(balls) - 1
+            bound = 0.0
+            for (px, py), (qx, qy) in itertools.pairwise(balls):
+                half = ((qx - px) ** 2 + (qy - py) ** 2).sqrt() / 2
+                if not half < r:
+                    return None
+                sagitta = r - (r * r - half * half).sqrt()
+                slack = sum((c.rad() for c in (px, py, qx, qy)), arb(0)) * 2
+                scale = max(abs(c).upper() for c in (px, py, qx, qy))
+                value = sagitta + slack + scale * _FLOAT_ROUNDING
+                if not value.is_finite():
+                    return None
+                bound = max(bound, float(value.upper()) * (1 + 1e-15))
+        if bound > self.tol:
+            return None
+        points = [(float(x.mid()), float(y.mid())) for x, y in balls]
         return Polyline(self.arc, points, index, bound)
 
 

@@ -30,14 +30,13 @@ certified circular arcs).
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 
 from flint import arb, fmpq
 
 from .algebra.polys import arb_prec, certified_sign
-from .approximate import PolylineCache, is_straight
+from .approximate import PolylineCache, circle_copy, is_straight
 from .curves import Curve
 from .degree import Degrees, Membership
 from .errors import PrecisionCapError
@@ -258,15 +257,11 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
         straight = (b if a.end else a) if a.end or b.end else (
             a if a.curve.has_linear_component() else b)
         return _Geometry("line", direction=_direction(straight.curve))
-    if not sums or not (a.end or b.end):
-        return _Geometry("other")
-    fixed, moving = (a, b) if a.end else (b, a)
-    circle = _circle(moving.curve)
+    circle = circle_copy(pair) if sums else None
     if circle is None:
         return _Geometry("other")
-    (cx, cy), r2 = circle
-    px, py = fixed.curve.point(fixed.rational_ends()[0])
-    return _Geometry("circle", center=(px + cx, py + cy), radius_squared=r2)
+    center, r2 = circle
+    return _Geometry("circle", center=center, radius_squared=r2)
 
 
 def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
@@ -276,25 +271,6 @@ def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
     lo, hi = curve.domain.bounds or (fmpq(0), fmpq(0))
     dx, dy = curve.tangent_at((lo + hi) / 2)
     return (fmpq(1), dy / dx) if dx != 0 else (fmpq(0), fmpq(1))
-
-
-@functools.lru_cache(maxsize=256)  # a pen's curve, asked again by every arc it copies
-def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
-    """The exact centre and squared radius of a curve of constant curvature (a circle),
-    else None: κ² constant, the centre the circumcentre of three of its points."""
-    num, den = curve.curvature_squared()
-    if not (num.degree() <= 0 and den.degree() <= 0) or num.is_zero():
-        return None
-    assert curve.domain is not None  # set by Curve.__post_init__
-    lo, hi = curve.domain.bounds or (fmpq(-1), fmpq(1))
-    (x1, y1), (x2, y2), (x3, y3) = (curve.point(t) for t in (lo, (lo + hi) / 2, hi))
-    d = 2 * (x1 * (y2 - y3) + x2 * (y3 - y1) + x3 * (y1 - y2))
-    if d == 0:  # three equal points (a circle run twice over, e.g. cos(2t), sin(2t))
-        return None
-    s1, s2, s3 = x1 * x1 + y1 * y1, x2 * x2 + y2 * y2, x3 * x3 + y3 * y3
-    cx = (s1 * (y2 - y3) + s2 * (y3 - y1) + s3 * (y1 - y2)) / d
-    cy = (s1 * (x3 - x2) + s2 * (x1 - x3) + s3 * (x2 - x1)) / d
-    return (cx, cy), (x1 - cx) ** 2 + (y1 - cy) ** 2
 
 
 def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],

@@ -113,19 +113,26 @@ def test_plot_filled_glyph_at_the_default_tolerance(font, figure, tmp_path, caps
     assert figure["title"] == f"glyph pictures.ttf:T ⊕ ({PEN})"  # the font's name, no path
 
 
+#: An elliptic pen, semi-axes 1/20 and 1/19: its corner copies are no circles, so their
+#: polylines come from the general method (a round pen's are chords of the exact circle,
+#: which read the thin face below at once).
+ELLIPSE_PEN = "cos(t)/20, sin(t)/19"
+
+
 def test_a_thin_face_has_its_arcs_refined():
-    """The 'l' stem (184/2048 wide) ⊕ the disk of radius 1/20: its inner offsets overlap in
-    a strip of degree 4, 1/10 − 184/2048 wide. At tolerance 1e-2 no face's orientation can
-    be read from its polylines; its arcs are refined (16 times finer, round after round)
-    and the faces come out with their exact degrees; the strip, straight-sided, has its
-    exact area. With no refinement allowed (floor = the tolerance) it is refused."""
-    s = minkowski_sum(polygon(L_POINTS), PEN)
+    """The 'l' stem (184/2048 wide) ⊕ the ellipse of semi-axes 1/20, 1/19: its inner
+    offsets overlap in a strip of degree 4, 1/10 − 184/2048 wide. At tolerance 1e-2 no
+    face's orientation can be read from its polylines; its arcs are refined (16 times
+    finer, round after round) and the faces come out with their exact degrees; the strip,
+    straight-sided, has its exact area. With no refinement allowed (floor = the
+    tolerance) it is refused."""
+    s = minkowski_sum(polygon(L_POINTS), ELLIPSE_PEN)
     faces = s.faces_geojson(1e-2)["features"]
     degrees = sorted(f["properties"]["degree"] for f in faces)
     assert degrees == [0, 2] + [4] * 9 + [6] * 2
     strips = [shapely.geometry.shape(f["geometry"]).area for f in faces
               if f["properties"]["degree"] == 4]
-    width, height = 2 * R - Fraction(184, EM), Fraction(1556, EM) - 2 * R
+    width, height = 2 * R - Fraction(184, EM), Fraction(1556, EM) - 2 * Fraction(1, 19)
     assert max(strips) == pytest.approx(float(width * height), abs=1e-12)
     tolerances = {tol for _, tol in s.polylines._lines}
     assert 1e-2 / export.REFINE_FACTOR in tolerances  # some arcs were refined
@@ -134,7 +141,7 @@ def test_a_thin_face_has_its_arcs_refined():
 
 def test_no_refinement_below_the_floor(monkeypatch):
     monkeypatch.setattr(export, "REFINE_FLOOR", 1.0)
-    s = minkowski_sum(polygon(L_POINTS), PEN)
+    s = minkowski_sum(polygon(L_POINTS), ELLIPSE_PEN)
     with pytest.raises(PrecisionCapError, match=r"too thin.*refined to 0\.01 \(the floor"):
         s.faces_geojson(1e-2)
 
