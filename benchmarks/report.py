@@ -1,6 +1,6 @@
 # ruff: noqa: E501
 """The rich table of a benchmark document (see :mod:`benchmarks.runner`), and
-``python -m benchmarks.report [curves|polygons|shapes] [--json FILE] [--plot PNG]``: the
+``python -m benchmarks.report [curves|polygons|shapes|strokes] [--json FILE] [--plot PNG]``: the
 report of a saved JSON document again; for shapes the README's markdown tables and the
 plot ``docs/img/shapes_scaling.png`` (see :mod:`benchmarks.shapes`)."""
 
@@ -76,12 +76,12 @@ def print_report(doc: dict, console: Console | None = None) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from benchmarks import polygon_sums, shapes
+    from benchmarks import polygon_sums, shapes, strokes
     from benchmarks.common import DEFAULT_JSON, POLYGON_JSON, SHAPES_JSON
 
     ap = argparse.ArgumentParser(prog="python -m benchmarks.report",
                                  description="the report of a saved benchmark document")
-    ap.add_argument("group", nargs="?", choices=("curves", "polygons", "shapes"),
+    ap.add_argument("group", nargs="?", choices=("curves", "polygons", "shapes", "strokes"),
                     default="shapes")
     ap.add_argument("--json", type=Path, nargs="+", default=None,
                     help="the document (default: the group's default JSON); shapes: several "
@@ -92,13 +92,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-plot", action="store_true")
     args = ap.parse_args(argv)
     paths = args.json or [{"curves": DEFAULT_JSON, "polygons": POLYGON_JSON,
-                           "shapes": SHAPES_JSON}[args.group]]
+                           "shapes": SHAPES_JSON,
+                           "strokes": DEFAULT_JSON.parent / "strokes.json"}[args.group]]
     docs = [json.loads(path.read_text()) for path in paths]
     doc = shapes.merged(docs) if args.group == "shapes" else docs[0]
     if args.group == "curves":
         print_report(doc)
     elif args.group == "polygons":
         polygon_sums.print_polygon_report(doc)
+    elif args.group == "strokes":
+        strokes.print_report(doc)
     else:
         print(shapes.markdown(doc))
         if not args.no_plot:

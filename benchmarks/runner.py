@@ -49,7 +49,8 @@ from benchmarks.common import (
 
 STAGES = ("elimination_s", "points_s", "sweep_s", "degrees_s", "approx_s")
 #: per group: (runs per case, seconds per case) when --repeat / --timeout are not given
-GROUP_DEFAULTS = {"curves": (5, 120.0), "polygons": (5, 120.0), "shapes": (3, 600.0)}
+GROUP_DEFAULTS = {"curves": (5, 120.0), "polygons": (5, 120.0), "shapes": (3, 600.0),
+                  "strokes": (1, 600.0)}
 
 
 # ----------------------------------------------------------------- workers (in-process)
@@ -236,7 +237,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--group", choices=tuple(GROUP_DEFAULTS), default="curves",
                     help="curves (default): curve pairs beside CGAL's curve analysis; polygons: "
                          "filled polygon sums beside CGAL's minkowski_sum_2; shapes: n-gon ⊕ "
-                         "circle beside CGAL's approximated_offset_2, and glyph contours")
+                         "circle beside CGAL's approximated_offset_2, and glyph contours; "
+                         "strokes: glyph tubes beside Skia's stroker")
     ap.add_argument("--case", nargs="+", action="extend", help="case names (default: all)")
     ap.add_argument("--json", type=Path, default=DEFAULT_JSON, help=f"output (default {DEFAULT_JSON})")
     ap.add_argument("--repeat", type=int, default=None,
@@ -257,13 +259,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--large", action="store_true",
                     help="shapes: the n-gons 200 and 400 too (minutes each)")
     ap.add_argument("--all-glyphs", action="store_true",
-                    help="shapes: every contour of the 62 digits and letters (default: o e S 8)")
+                    help="shapes, strokes: every contour (glyph) of the 62 digits and letters "
+                         "(default: o e S 8; strokes o e S 8 a)")
     args = ap.parse_args(argv)
     repeat, timeout = GROUP_DEFAULTS[args.group]
     args.repeat = args.repeat or repeat
     args.timeout = args.timeout or timeout
     if args.group == "polygons":
         return _polygons_main(args)
+    if args.group == "strokes":
+        from benchmarks import strokes
+
+        if args.json == DEFAULT_JSON:
+            args.json = DEFAULT_JSON.parent / "strokes.json"
+        return strokes.main(args)
     if args.group == "shapes":
         from benchmarks import shapes
 
@@ -356,6 +365,10 @@ def _worker_main(argv: list[str]) -> int:
         from benchmarks import shapes
 
         res = shapes.worker(name, repeat, emit)
+    elif kind == "stroke":
+        from benchmarks import strokes
+
+        res = strokes.worker(name)
     else:
         raise SystemExit(f"unknown worker {kind}")
     print("RESULT " + json.dumps(res), flush=True)

@@ -2,6 +2,9 @@
 
 from fractions import Fraction
 
+import numpy as np
+import pytest
+
 from benchmarks import polygon_sums
 from benchmarks.cases import get_cases
 from benchmarks.runner import run_ours
@@ -63,3 +66,20 @@ def test_shapes_group_ngon_glyph_and_peer(tmp_path):
         dot = shapes.get_shape_cases(["glyph_i_1"])[0]
         res = shapes.run_ours(dot, repeat=1)
         assert res["status"] == "ok" and res["faces"] >= 2
+
+
+def test_strokes_distance_to_the_outline_is_exact():
+    """The strokes group's independent measure: the distance of points to Bézier pieces
+    (nearest sample, Newton on the parameter) against closed forms — a segment's, and a
+    parabola's near its vertex (radius of curvature 1 there)."""
+    from benchmarks.strokes import Outline
+
+    F = Fraction
+    square = [[[(F(0), F(0)), (F(1), F(0))], [(F(1), F(0)), (F(1), F(1))],
+               [(F(1), F(1)), (F(0), F(1))], [(F(0), F(1)), (F(0), F(0))]]]
+    d = Outline(square).distance(np.array([[0.5, -0.25], [1.5, 1.5], [0.3, 0.5]]))
+    assert d == pytest.approx([0.25, 2**-0.5, 0.3], abs=1e-15)
+    parabola = [[[(F(0), F(0)), (F(1), F(1)), (F(2), F(0))]]]  # y = x − x²/2, vertex (1, 1/2)
+    delta = 1e-4
+    d = Outline(parabola).distance(np.array([[1.0, 0.5 + delta], [1.0, 0.5 - delta]]))
+    assert d == pytest.approx([delta, delta], abs=1e-13)

@@ -88,8 +88,9 @@ class Fibers:
         #: whether a pair is part of Γ: all are, but for a filled sum with region sides
         #: only those that can bound it (the others are not seen by the sweep)
         self.bounding = solver.geometry.can_bound_filled_sum
-        # Solutions by (line polynomial, identity of the piece's charts): a sweep line's
-        # full fiber reuses the pieces its candidate-line search solved.
+        # Solutions by (line polynomial, identity of the piece's charts), the pairs that
+        # can bound a filled sum only: a sweep line's full fiber reuses the pieces its
+        # candidate-line search solved.
         self._solutions: dict[tuple[tuple[int, ...], int, int], _LineSolutions] = {}
         #: every cusp and vertical-turning pair of a piece (None: not certified everywhere)
         self._tangents: dict[tuple[int, int], list[Preimage] | None] = {}
@@ -172,10 +173,10 @@ class Fibers:
                     found = []
                 if found is None:
                     found = self.composed(m, roots, all_roots, outside, ca, cb, known)
-                self._solutions[slot] = found
+                # only the pairs the sweep sees are kept (each tested once)
+                self._solutions[slot] = [(k, pre) for k, pre in found if self.bounding(pre)]
             for k, pre in self._solutions[slot]:
-                if self.bounding(pre):
-                    fiber.setdefault(k, []).append(pre)
+                fiber.setdefault(k, []).append(pre)
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
 

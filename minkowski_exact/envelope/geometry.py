@@ -108,7 +108,7 @@ class LocalGeometry:
                 return side_a * side_b * (ux * vx + uy * vy)
 
         return certified_sign(dot, self.prec_cap, NonGenericError(
-            "a tangent of a shape vanishes at a pair of the envelope")) > 0
+            "a tangent of a shape vanishes at a pair of the envelope"), start=16) > 0
 
     def second_derivative(self, pre: Preimage, bits: int = START_BITS) -> arb:
         """Ball of d²y/dx² of the piece's image at a pair (x and y differentiated twice
