@@ -516,17 +516,16 @@ class MinkowskiSumAnalysis:
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
         and the certified Hausdorff bound of its boundary in the metadata; a DXF in
         ``units`` (``"mm"``, ``"in"``, ...; unitless by default). ``boundary`` is
-        ``"curves"`` (:meth:`boundary_curves`: exact lines and arcs where the boundary is
-        exact; DXF LINE and ARC) or ``"polyline"``; by default curves in a DXF and
-        polylines in an SVG. An SVG arc (``A``) is rebuilt by its reader from its rounded
-        end points and radius, which moves its centre by up to √ε·r near a half turn: no
-        bound of ours covers that, so SVG curves are refused. GeoJSON is polygons."""
+        ``"curves"`` (:meth:`boundary_curves`, exact lines and arcs where the boundary is
+        exact; DXF LINE and ARC, SVG ``L`` and ``A``: the default for a DXF) or
+        ``"polyline"`` (the default for an SVG: an ``A`` between float ends has an
+        irrational centre in general, which :meth:`Shape.from_svg
+        <minkowski_exact.curves.Shape.from_svg>` does not read back). An SVG arc is rebuilt
+        by its reader from its rounded end points and radius: that reconstruction is in
+        the bound (an arc whose single command is not within it is written as two).
+        GeoJSON is polygons."""
         if boundary not in (None, "curves", "polyline"):
             raise ValueError(f"boundary is 'curves' or 'polyline', not {boundary!r}")
-        if boundary == "curves" and Path(out).suffix.lower() == ".svg":
-            raise InputError("an SVG's arcs are rebuilt from their rounded end points, with "
-                             "no proven bound: write the curves to a .dxf, or the SVG as "
-                             "polylines")
         export = _export()
         suffix = Path(out).suffix.lower()
         if boundary is None:

@@ -771,9 +771,10 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    help="a DXF's drawing units, $INSUNITS: mm, cm, m, um, in or ft "
                    "(default unitless: the coordinates in no unit of their own)")
     p.add_argument("--boundary", choices=("curves", "polyline"), default=None,
-                   help="a DXF's boundary as exact lines and circular arcs where it is "
-                   "exact, certified polylines elsewhere (curves, the default) or as "
-                   "polylines only; an SVG takes polylines")
+                   help="the boundary as exact lines and circular arcs where it is exact, "
+                   "certified polylines elsewhere (curves: a DXF's default; an SVG's L and "
+                   "A) or as polylines only (an SVG's default, which this tool reads back "
+                   "exactly)")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

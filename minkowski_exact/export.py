@@ -509,8 +509,9 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
     the coordinates are the analysis' numbers, in no unit of their own). With ``curves``
     (:func:`~minkowski_exact.paths.boundary_curves` of the region) a DXF's entities are
-    its lines, arcs and polylines (LINE, ARC, LWPOLYLINE); an SVG and GeoJSON take the
-    polylines (an SVG arc is rebuilt from its rounded end points, which no bound covers).
+    its lines, arcs and polylines (LINE, ARC, LWPOLYLINE) and an SVG's path its ``L`` and
+    ``A`` commands (:func:`svg_curves_data`, the reader's reconstruction of each arc in
+    the bound); GeoJSON takes the polygons.
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -526,9 +527,10 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     lines = [list(p.points) for p in internal]
     suffix = out.suffix.lower()
     if suffix == ".svg":
-        if curves is not None:  # an SVG arc is rebuilt from its rounded ends: no bound
-            raise ValueError("the curves go to a DXF; an SVG takes the polylines")
-        region_data = " ".join(_svg_polyline_data(r[:-1], True) for r in rings)
+        if curves is None:
+            region_data = " ".join(_svg_polyline_data(r[:-1], True) for r in rings)
+        else:
+            region_data, bound = svg_curves_data(curves)
         out.write_text(_region_svg(region_shape.bounds if rings else None, region_data, lines,
                                    bound))
     elif suffix == ".dxf":
@@ -542,6 +544,42 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     else:
         raise ValueError("the region is written to a .svg, .dxf or .geojson file")
     return out
+
+
+def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
+    """SVG path data of boundary curves (``L`` for lines and polylines, ``A`` for arcs as
+    :attr:`~minkowski_exact.paths.Segment.svg` gives them, ``Z`` closing a path) and the
+    proven Hausdorff bound of what a reader draws from them. An arc whose commands have
+    no bound within the tolerance asked raises :class:`PrecisionCapError`.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+    >>> data, bound = svg_curves_data(s.boundary_curves(1e-6))
+    >>> data.count(" A "), data.count(" L "), bound < 1e-12
+    (4, 4, True)
+    """
+    parts, bound = [], 0.0
+    for path in curves:
+        first = path.segments[0].start
+        text = [f"M {first[0]!r} {first[1]!r}"]
+        for segment in path.segments:
+            if segment.kind == "arc":
+                if segment.svg is None:
+                    raise PrecisionCapError(
+                        "an arc of the boundary cannot be written as SVG arcs within the "
+                        "tolerance (a reader rebuilds them from rounded ends)",
+                        hint="write the boundary as polylines (--boundary polyline)")
+                through, arc_bound = segment.svg
+                r = segment.radius
+                text += [f"A {r!r} {r!r} 0 0 {int(segment.ccw)} {x!r} {y!r}"
+                         for x, y in through]
+                bound = max(bound, arc_bound)
+                continue
+            points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
+            text += [f"L {x!r} {y!r}" for x, y in points]
+            bound = max(bound, segment.bound)
+        parts.append(" ".join(text) + (" Z" if path.closed else ""))
+    return " ".join(parts), bound
 
 
 def _svg_polyline_data(points: Sequence[tuple], close: bool) -> str:

@@ -30,6 +30,7 @@ certified circular arcs).
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -152,6 +153,13 @@ class Segment:
     angle ``angles[0]`` to ``angles[1]`` (radians, counter-clockwise when ``ccw``); or a
     ``"polyline"`` through ``points``. ``bound`` is a proven Hausdorff bound between the
     segment and its part of the exact boundary; ``arcs`` the graph arcs it covers.
+
+    An arc's ``svg`` is how an SVG writes it: the commands ``A r r 0 0 sweep x y`` from
+    ``start`` through the float points given (its end alone, or a float midpoint first
+    when one command would be ill-conditioned) and their proven bound. A reader rebuilds
+    each command's centre from its float ends and radius (SVG 1.1, F.6.5): that centre is
+    computed here in arb from the same numbers and compared with the exact one
+    (:func:`_svg_arc`). None when no such bound is below the tolerance asked.
     """
 
     kind: str
@@ -164,6 +172,7 @@ class Segment:
     angles: tuple[float, float] | None = None
     ccw: bool = True
     points: tuple[tuple[float, float], ...] = ()
+    svg: tuple[tuple[tuple[float, float], ...], float] | None = None
 
     def __repr__(self) -> str:
         if self.kind == "arc":
@@ -316,9 +325,74 @@ def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
         least = 2 * r_ball * (gaps / 2).sin()
         if not (gaps < arb.pi() and dx * dx + dy * dy > least * least):
             return _segment(degrees, _Geometry("other"), run, cache, tol, frame, whole)
-    ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
+        ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
+        svg = _svg_arc(start, end, balls, radius, ccw, c_ball, r_ball, angles, tol)
     return Segment("arc", start, end, bound * (1 + 1e-12), ids, center=center,
-                   radius=radius, angles=angles, ccw=ccw)
+                   radius=radius, angles=angles, ccw=ccw, svg=svg)
+
+
+def _svg_arc(start: tuple[float, float], end: tuple[float, float],
+             balls: list[tuple[arb, arb]], radius: float, ccw: bool,
+             c_ball: tuple[arb, arb], r_ball: arb, angles: tuple[float, float],
+             tol: float) -> tuple[tuple[tuple[float, float], ...], float] | None:
+    """The SVG commands of an arc (see :class:`Segment`) and their bound: one from start
+    to end, or two through the float point at the middle angle when one is not within
+    ``tol``. For a command from p to q (floats; exact points P, Q of the arc within the
+    balls) a reader's centre c' follows from p, q, r and the flags: with the exact centre
+    c and radius R, each point of one arc is within (1 + π/2)(|c' − c| + |r − R|) +
+    (π/2)·max(|p − P|, |q − Q|) of the other (the arcs agree angle by angle where both
+    run, and an end mismatch of δ radians costs Rδ ≤ (π/2)·chord)."""
+    sweep_angle = ((angles[1] - angles[0]) % (2 * math.pi) if ccw
+                   else -((angles[0] - angles[1]) % (2 * math.pi)))
+    middle_angle = angles[0] + sweep_angle / 2
+    mid = (float(c_ball[0].mid()) + radius * math.cos(middle_angle),
+           float(c_ball[1].mid()) + radius * math.sin(middle_angle))
+    with arb_prec(_BITS):
+        exact_mid = (c_ball[0] + r_ball * arb(middle_angle).cos(),
+                     c_ball[1] + r_ball * arb(middle_angle).sin())
+        for through, exact in (((end,), [balls[1]]), ((mid, end), [exact_mid, balls[1]])):
+            ends = [start, *through]
+            exacts = [balls[0], *exact]
+            bounds = [_svg_command_bound(p, q, exacts[k], exacts[k + 1], radius, ccw,
+                                         c_ball, r_ball)
+                      for k, (p, q) in enumerate(itertools.pairwise(ends))]
+            if all(b is not None for b in bounds):
+                bound = max(b for b in bounds if b is not None)
+                if bound <= tol:
+                    return tuple(through), bound
+    return None
+
+
+def _svg_command_bound(p: tuple[float, float], q: tuple[float, float],
+                       exact_p: tuple[arb, arb], exact_q: tuple[arb, arb], radius: float,
+                       ccw: bool, c_ball: tuple[arb, arb], r_ball: arb) -> float | None:
+    """The bound of one ``A r r 0 0 sweep q`` from p (see :func:`_svg_arc`), None when the
+    reader would have to grow the radius (the ends a diameter apart, or farther)."""
+    x1, y1, x2, y2, r = (arb(v) for v in (*p, *q, radius))
+    hx, hy = (x1 - x2) / 2, (y1 - y2) / 2
+    half2 = hx * hx + hy * hy
+    if not (half2 > 0 and half2 < r * r):
+        return None
+    # SVG F.6.5 with rx = ry = r, no rotation, large-arc 0: the sign is + iff the flags
+    # differ (large-arc 0 against sweep 1 for counter-clockwise)
+    coefficient = ((r * r - half2) / half2).sqrt() * (1 if ccw else -1)
+    cx = coefficient * hy + (x1 + x2) / 2
+    cy = -coefficient * hx + (y1 + y2) / 2
+    off = _length(cx - c_ball[0], cy - c_ball[1]) + (r - r_ball).abs_upper()
+    ends = max((_length(arb(a[0]) - b[0], arb(a[1]) - b[1])
+                for a, b in ((p, exact_p), (q, exact_q))), key=lambda d: float(d.upper()))
+    value = (1 + arb.pi() / 2) * off + arb.pi() / 2 * ends
+    if not value.is_finite():
+        return None
+    scale = max(abs(v) for v in (*p, *q, radius))
+    return float(value.upper()) * (1 + 1e-12) + scale * 2.0**-50  # the reader's rounding
+
+
+def _length(dx: arb, dy: arb) -> arb:
+    """An upper bound of |(dx, dy)| for balls, from their coordinates' upper bounds (a
+    ball about 0 squared reaches below 0, whose root is NaN)."""
+    ux, uy = dx.abs_upper(), dy.abs_upper()
+    return (ux * ux + uy * uy).sqrt()
 
 
 def _rounded(point: tuple[arb, arb]) -> tuple[float, float]:

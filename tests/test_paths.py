@@ -102,15 +102,34 @@ def test_boundary_curves_fall_back_to_polylines_off_the_exact_pieces():
         0.5, 1.5]
 
 
-def test_regression_svg_curves_are_refused_as_unbounded(tmp_path, capsys):
+def test_regression_svg_arcs_carry_the_readers_reconstruction_in_their_bound(tmp_path):
     # An SVG arc is rebuilt by its reader from its rounded end points and radius: near a
     # half turn (a cap) its centre moves by about sqrt(ε)·r, which the recorded bound
-    # (~1e-15) did not cover. Curves go to a DXF; an SVG asked for curves is refused.
-    out = tmp_path / "square.svg"
-    assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
-                 "--boundary", "curves", "--out", str(out)]) == 2
-    assert "write the curves to a .dxf" in capsys.readouterr().err
-    assert not out.exists()
+    # (~1e-15) did not cover, so SVG curves were refused. Now the writer rebuilds each
+    # command's centre in arb and bounds it (a half turn's centre moves by ~1e-9 here,
+    # within the default tolerance 1e-6; beyond it the arc is written as two). Read back
+    # by svgelements (its own reconstruction, in floats), every point of every arc and
+    # line is within the file's bound (plus float noise) of the exact stroke boundary:
+    # at distance 1/10 from the segment from (0, 0) to (1, 1/3).
+    import re
+
+    from svgelements import Arc, Line, Path
+
+    out = tmp_path / "stroke.svg"
+    assert main(["stroke", "t, t/3; t in [0, 1]", "cos(t)/10, sin(t)/10", "--out",
+                 str(out), "--boundary", "curves"]) == 0
+    text = out.read_text()
+    data = re.search(r'id="region"[^>]* d="([^"]+)"', text).group(1)
+    bound = float(re.search(r'hausdorff-bound="([^"]+)"', text).group(1))
+    assert data.count(" A ") == 2 and 1e-12 < bound <= 1e-6  # the caps' reconstruction
+    worst = 0.0
+    for segment in Path(data):
+        if isinstance(segment, (Arc, Line)):
+            for k in range(33):
+                p = segment.point(k / 32)
+                t = min(1.0, max(0.0, (p.x + p.y / 3) / (1 + 1 / 9)))
+                worst = max(worst, abs(math.hypot(p.x - t, p.y - t / 3) - 0.1))
+    assert worst <= bound + 1e-14
 
 
 def test_regression_a_products_curved_arcs_are_no_lines():
