@@ -84,18 +84,15 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 int main(int argc, char** argv) {
   const char* program = "polygon_exact_offset";
   if (argc != 2) return fail(program, "usage: polygon_exact_offset FILE");
-  Input input;
+  PolygonWithHoles polygon;
+  Kernel::FT given_radius;
   std::string error;
-  if (!read_input(argv[1], 1, {"radius"}, input, error)) return fail(program, error);
-  bool simple = true;
-  PolygonWithHoles polygon = oriented(input.outer[0], input.holes[0], simple);
-  if (!simple) return fail(program, "a boundary is not simple");
+  if (!read_offset_input(argv[1], polygon, given_radius, error)) return fail(program, error);
   if (polygon.number_of_holes() != 0) return fail(program, "holes are not supported here");
   RatPolygon outer;
   for (const Point& p : polygon.outer_boundary().container())
     outer.push_back(RatKernel::Point_2(to_rational(p.x()), to_rational(p.y())));
-  Rational radius = to_rational(Kernel::FT(input.parameters["radius"]));
-  if (!(radius > 0)) return fail(program, "the radius must be positive");
+  Rational radius = to_rational(given_radius);
   ConicTraits traits;
 
   auto start = std::chrono::steady_clock::now();
@@ -112,13 +109,8 @@ int main(int argc, char** argv) {
   double inset_area = 0;
   for (const OffsetPolygon& piece : inset) inset_area += std::fabs(twice_area(piece)) / 2;
 
-  std::cout << "method: CGAL::offset_polygon_2 (Arr_conic_traits_2 over CORE), exact\n";
-  std::cout.precision(17);
-  std::cout << "area_double " << twice / 2 << "\n";
-  std::cout << "holes " << offset.number_of_holes() << "  curves "
-            << offset.outer_boundary().size() << "\n";
-  std::cout << "TIME compute " << offset_s << " s\n";
-  std::cout << "inset_area_double " << inset_area << "  inset_polygons " << inset.size() << "\n";
-  std::cout << "TIME inset " << inset_s << " s\n";
+  print_offset_report("CGAL::offset_polygon_2 (Arr_conic_traits_2 over CORE), exact",
+                      twice / 2, offset.number_of_holes(), offset.outer_boundary().size(),
+                      offset_s, inset_area, inset.size(), inset_s);
   return 0;
 }

@@ -115,6 +115,40 @@ inline PolygonWithHoles oriented(Polygon outer, std::vector<Polygon> holes, bool
   return PolygonWithHoles(outer, holes.begin(), holes.end());
 }
 
+// The offset peers' input: block "A" (and its holes) and a line "radius r"; false with
+// `error` set when it is unreadable, a boundary is not simple or r is not positive.
+inline bool read_offset_input(const char* path, PolygonWithHoles& polygon, Kernel::FT& radius,
+                              std::string& error) {
+  Input input;
+  if (!read_input(path, 1, {"radius"}, input, error)) return false;
+  bool simple = true;
+  polygon = oriented(input.outer[0], input.holes[0], simple);
+  if (!simple) {
+    error = "a boundary is not simple";
+    return false;
+  }
+  radius = Kernel::FT(input.parameters["radius"]);
+  if (!(radius > 0)) {
+    error = "the radius must be positive";
+    return false;
+  }
+  return true;
+}
+
+// The offset peers' report (see polygon_offset.cpp and polygon_exact_offset.cpp).
+inline void print_offset_report(const std::string& method, double area, std::size_t holes,
+                                std::size_t curves, double offset_s, double inset_area,
+                                std::size_t inset_polygons, double inset_s) {
+  std::cout << "method: " << method << "\n";
+  std::cout.precision(17);
+  std::cout << "area_double " << area << "\n";
+  std::cout << "holes " << holes << "  curves " << curves << "\n";
+  std::cout << "TIME compute " << offset_s << " s\n";
+  std::cout << "inset_area_double " << inset_area << "  inset_polygons " << inset_polygons
+            << "\n";
+  std::cout << "TIME inset " << inset_s << " s\n";
+}
+
 }  // namespace polygon_input
 
 #endif  // MINKOWSKI_EXACT_POLYGON_INPUT_H

@@ -84,14 +84,10 @@ int main(int argc, char** argv) {
   if (argc != 2 && argc != 3) return fail(program, "usage: polygon_offset FILE [EPS]");
   double eps = argc == 3 ? std::atof(argv[2]) : 1e-6;
   if (!(eps > 0)) return fail(program, "EPS must be positive");
-  Input input;
+  PolygonWithHoles polygon;
+  Kernel::FT radius;
   std::string error;
-  if (!read_input(argv[1], 1, {"radius"}, input, error)) return fail(program, error);
-  bool simple = true;
-  PolygonWithHoles polygon = oriented(input.outer[0], input.holes[0], simple);
-  if (!simple) return fail(program, "a boundary is not simple");
-  Kernel::FT radius(input.parameters["radius"]);
-  if (!(radius > 0)) return fail(program, "the radius must be positive");
+  if (!read_offset_input(argv[1], polygon, radius, error)) return fail(program, error);
 
   auto start = std::chrono::steady_clock::now();
   OffsetPolygonWithHoles offset = polygon.number_of_holes() == 0
@@ -108,14 +104,9 @@ int main(int argc, char** argv) {
     inset_area += std::fabs(twice_area(piece)) / 2;
   double inset_s = seconds_since(start);
 
-  std::cout << "method: CGAL::approximated_offset_2 (Gps_circle_segment_traits_2, Epeck), eps "
-            << eps << "\n";
-  std::cout.precision(17);
-  std::cout << "area_double " << offset_area << "\n";
-  std::cout << "holes " << offset.number_of_holes() << "  curves "
-            << offset.outer_boundary().size() << "\n";
-  std::cout << "TIME compute " << offset_s << " s\n";
-  std::cout << "inset_area_double " << inset_area << "  inset_polygons " << inset.size() << "\n";
-  std::cout << "TIME inset " << inset_s << " s\n";
+  print_offset_report("CGAL::approximated_offset_2 (Gps_circle_segment_traits_2, Epeck), eps " +
+                          std::to_string(eps),
+                      offset_area, offset.number_of_holes(), offset.outer_boundary().size(),
+                      offset_s, inset_area, inset.size(), inset_s);
   return 0;
 }
