@@ -126,8 +126,9 @@ def stroke(
     the path is right too. The analysis has ``region``, ``in_region``, ``write_region``.
 
     >>> s = stroke("t, 0; t in [0, 1/10]", "cos(t), sin(t)")  # a stadium
-    >>> round(s.region(1e-7).area, 6), round(2 * 0.1 + 3.141592653589793, 6)
-    (3.341593, 3.341593)
+    >>> region = s.region(1e-7)  # its boundary within 1e-7 of the exact one
+    >>> abs(region.area - (2 * 0.1 + 3.141592653589793)) <= 1e-7 * region.length
+    True
     >>> s.in_region(("1/20", "1/2")), s.in_region(("1/20", "2"))
     (True, False)
     """
