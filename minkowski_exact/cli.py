@@ -400,8 +400,9 @@ def _offset_analysis(curve: Operand, args: argparse.Namespace
     shape grown by D is not (its sweep keeps only the pairs that can bound it), that
     one's outer offset, with what could not be given (also on stderr)."""
     def computed(filled: bool) -> OffsetAnalysis:
-        args.filled = filled
-        analysis = _analysis(curve, offset_circle(args.d), args.window, args, cls=OffsetAnalysis)
+        options = argparse.Namespace(**{**vars(args), "filled": filled})
+        analysis = _analysis(curve, offset_circle(args.d), args.window, options,
+                             cls=OffsetAnalysis)
         assert isinstance(analysis, OffsetAnalysis)
         analysis.characteristic_points()
         analysis.faces()

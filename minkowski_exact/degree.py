@@ -225,8 +225,6 @@ class Degrees:
         self.sweep = sweep
         self.envelope = sweep.envelope
         self.region = region
-        #: the region test of each face (by id), in the region mode
-        self._inside: list[bool] = []
 
     @property
     def cells(self) -> list[Cell]:
@@ -331,7 +329,9 @@ class Degrees:
 
     @cached_property
     def _faces(self) -> tuple[list[Face], dict[int, tuple[int, int]], dict[tuple, int],
-                              list[Cell]]:
+                              list[Cell], list[bool] | None]:
+        """(faces, the faces below and above each arc, the face of each half-edge, the
+        cells, the region test of each face in the region mode or None)."""
         sw, env = self.sweep, self.envelope
         face_of: dict[tuple, int] = {}
         cycles = left_face_cycles(sw.framed_rotation[1])
@@ -399,26 +399,27 @@ class Degrees:
             above = index[find[face_of[(arc.sample, arc.right)]]]
             arc_faces[arc.id] = (below, above)
         half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
-        return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises]
+        return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises], None
 
     def _tested_faces(self, groups: dict[int, list[Cell]], counted: dict,
                       find: UnionFind[int], face_of: dict[tuple, int], outer: int) -> tuple:
         """:attr:`_faces` of the region mode: the faces of G ∪ ∂R as they are (every arc
-        can bound the region), no degrees, the region test of each in :attr:`_inside`."""
+        can bound the region), no degrees, the region test of each."""
         faces: list[Face] = []
         index: dict[int, int] = {}
+        inside = []
         for root, cells in groups.items():
             index[root] = len(faces)
-            self._inside.append(bool(counted[root][0]))
+            inside.append(bool(counted[root][0]))
             faces.append(Face(len(faces), None, counted[root][1], False, cells))
         index[outer] = len(faces)
-        self._inside.append(False)
+        inside.append(False)
         faces.append(Face(len(faces), None, self._outside_sample(), True))
         arc_faces = {arc.id: (index[find[face_of[(arc.right, arc.sample)]]],
                               index[find[face_of[(arc.sample, arc.right)]]])
                      for arc in self.sweep.arcs}
         half_edge_faces = {he: index[find[k]] for he, k in face_of.items()}
-        return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises]
+        return faces, arc_faces, half_edge_faces, [cell for cell, _ in self._rises], inside
 
     def _count(self, cells: list[Cell]) -> tuple[int, tuple[fmpq, fmpq]]:
         """The exact count (or the region test) at a sample of a face; the face's first
@@ -506,8 +507,9 @@ class Degrees:
     def membership(self) -> Membership:
         """The sum of the curves: the faces of non-zero degree (paper §7 step 3); in the
         region mode, the faces whose sample passed the region test."""
-        if self.region is not None:
-            return Membership(self, [self._inside[f.id] for f in self.faces])
+        inside = self._faces[4]
+        if inside is not None:
+            return Membership(self, inside)
         return Membership(self, [bool(f.degree) for f in self.faces])
 
     def is_boundary(self, arc: Arc) -> bool:

@@ -560,9 +560,13 @@ def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
     """
     parts, bound = [], 0.0
     for path in curves:
-        first = path.segments[0].start
-        text = [f"M {first[0]!r} {first[1]!r}"]
+        current = path.segments[0].start
+        text = [f"M {current[0]!r} {current[1]!r}"]
         for segment in path.segments:
+            # a command starts at the last point written: its gap to the segment's own
+            # start (the rounding of one vertex two ways) moves the command that far
+            gap = math.dist(current, segment.start) * (1 + 1e-15)
+            current = segment.end
             if segment.kind == "arc":
                 if segment.svg is None:
                     raise PrecisionCapError(
@@ -573,11 +577,11 @@ def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
                 r = segment.radius
                 text += [f"A {r!r} {r!r} 0 0 {int(segment.ccw)} {x!r} {y!r}"
                          for x, y in through]
-                bound = max(bound, arc_bound)
+                bound = max(bound, arc_bound + gap)
                 continue
             points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
             text += [f"L {x!r} {y!r}" for x, y in points]
-            bound = max(bound, segment.bound)
+            bound = max(bound, segment.bound + gap)
         parts.append(" ".join(text) + (" Z" if path.closed else ""))
     return " ".join(parts), bound
 

@@ -156,9 +156,10 @@ class Segment:
 
     An arc's ``svg`` is how an SVG writes it: the commands ``A r r 0 0 sweep x y`` from
     ``start`` through the float points given (its end alone, or a float midpoint first
-    when one command would be ill-conditioned) and their proven bound. A reader rebuilds
-    each command's centre from its float ends and radius (SVG 1.1, F.6.5): that centre is
-    computed here in arb from the same numbers and compared with the exact one
+    past about a quarter turn, where one command's centre is ill-conditioned) and their proven
+    bound. A reader rebuilds each command's centre from its float ends and radius (SVG
+    1.1, F.6.5): that centre is computed here in arb from the same numbers (a reader's
+    own rounding allowed for) and compared with the exact one
     (:func:`_svg_arc`). None when no such bound is below the tolerance asked.
     """
 
@@ -336,12 +337,13 @@ def _svg_arc(start: tuple[float, float], end: tuple[float, float],
              c_ball: tuple[arb, arb], r_ball: arb, angles: tuple[float, float],
              tol: float) -> tuple[tuple[tuple[float, float], ...], float] | None:
     """The SVG commands of an arc (see :class:`Segment`) and their bound: one from start
-    to end, or two through the float point at the middle angle when one is not within
-    ``tol``. For a command from p to q (floats; exact points P, Q of the arc within the
-    balls) a reader's centre c' follows from p, q, r and the flags: with the exact centre
-    c and radius R, each point of one arc is within (1 + π/2)(|c' − c| + |r − R|) +
-    (π/2)·max(|p − P|, |q − Q|) of the other (the arcs agree angle by angle where both
-    run, and an end mismatch of δ radians costs Rδ ≤ (π/2)·chord)."""
+    to end up to a little past a quarter turn, else (or when one is not within ``tol``) two through
+    the float point at the middle angle. For a command from p to q (floats; exact
+    points P, Q of the arc within the balls) a reader's centre c' follows from p, q, r
+    and the flags: with the exact centre c and radius R, each point of one arc is within
+    (1 + π/2)(|c' − c| + |r − R|) + (π/2)·max(|p − P|, |q − Q|) of the other (the arcs
+    agree angle by angle where both run, and an end mismatch of δ radians costs
+    Rδ ≤ (π/2)·chord)."""
     sweep_angle = ((angles[1] - angles[0]) % (2 * math.pi) if ccw
                    else -((angles[0] - angles[1]) % (2 * math.pi)))
     middle_angle = angles[0] + sweep_angle / 2
@@ -350,7 +352,14 @@ def _svg_arc(start: tuple[float, float], end: tuple[float, float],
     with arb_prec(_BITS):
         exact_mid = (c_ball[0] + r_ball * arb(middle_angle).cos(),
                      c_ball[1] + r_ball * arb(middle_angle).sin())
-        for through, exact in (((end,), [balls[1]]), ((mid, end), [exact_mid, balls[1]])):
+        # one command up to a little past a quarter turn (a reader's centre is well
+        # conditioned there: see the rounding of _svg_command_bound), else two through
+        # the middle (the runs turn by less than a half turn)
+        options: list[tuple[tuple[tuple[float, float], ...], list[tuple[arb, arb]]]] = [
+            ((mid, end), [exact_mid, balls[1]])]
+        if abs(sweep_angle) <= 0.6 * math.pi:
+            options.insert(0, ((end,), [balls[1]]))
+        for through, exact in options:
             ends = [start, *through]
             exacts = [balls[0], *exact]
             bounds = [_svg_command_bound(p, q, exacts[k], exacts[k + 1], radius, ccw,
@@ -381,11 +390,14 @@ def _svg_command_bound(p: tuple[float, float], q: tuple[float, float],
     off = _length(cx - c_ball[0], cy - c_ball[1]) + (r - r_ball).abs_upper()
     ends = max((_length(arb(a[0]) - b[0], arb(a[1]) - b[1])
                 for a, b in ((p, exact_p), (q, exact_q))), key=lambda d: float(d.upper()))
-    value = (1 + arb.pi() / 2) * off + arb.pi() / 2 * ends
+    # a reader's own float arithmetic: a few roundings of the magnitudes, times the
+    # conditioning of its centre, 1 + h/sqrt(r² − h²) (at most 2 up to a quarter turn)
+    conditioning = 1 + (half2 / (r * r - half2)).sqrt()
+    rounding = 16 * arb(2) ** -52 * (abs(x1) + abs(y1) + abs(x2) + abs(y2) + r) * conditioning
+    value = (1 + arb.pi() / 2) * (off + rounding) + arb.pi() / 2 * ends
     if not value.is_finite():
         return None
-    scale = max(abs(v) for v in (*p, *q, radius))
-    return float(value.upper()) * (1 + 1e-12) + scale * 2.0**-50  # the reader's rounding
+    return float(value.upper()) * (1 + 1e-12)
 
 
 def _length(dx: arb, dy: arb) -> arb:

@@ -106,8 +106,8 @@ def test_regression_svg_arcs_carry_the_readers_reconstruction_in_their_bound(tmp
     # An SVG arc is rebuilt by its reader from its rounded end points and radius: near a
     # half turn (a cap) its centre moves by about sqrt(ε)·r, which the recorded bound
     # (~1e-15) did not cover, so SVG curves were refused. Now the writer rebuilds each
-    # command's centre in arb and bounds it (a half turn's centre moves by ~1e-9 here,
-    # within the default tolerance 1e-6; beyond it the arc is written as two). Read back
+    # command's centre in arb, a reader's own rounding allowed for, and writes an arc
+    # past about a quarter turn as two commands (each well conditioned). Read back
     # by svgelements (its own reconstruction, in floats), every point of every arc and
     # line is within the file's bound (plus float noise) of the exact stroke boundary:
     # at distance 1/10 from the segment from (0, 0) to (1, 1/3).
@@ -121,7 +121,7 @@ def test_regression_svg_arcs_carry_the_readers_reconstruction_in_their_bound(tmp
     text = out.read_text()
     data = re.search(r'id="region"[^>]* d="([^"]+)"', text).group(1)
     bound = float(re.search(r'hausdorff-bound="([^"]+)"', text).group(1))
-    assert data.count(" A ") == 2 and 1e-12 < bound <= 1e-6  # the caps' reconstruction
+    assert data.count(" A ") == 4 and bound < 1e-12  # two caps, each as two halves
     worst = 0.0
     for segment in Path(data):
         if isinstance(segment, (Arc, Line)):

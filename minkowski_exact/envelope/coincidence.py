@@ -169,7 +169,9 @@ class Coincidence:
         """f(u, v) exactly, for rational u and v."""
         u, v = pre.u.as_rational(), pre.v.as_rational()
         assert u is not None and v is not None, "rational parameters only"
-        nx, ny, den = (_value_at(e, u, v) for e in self.pieces.map(pre.chart_a, pre.chart_b))
+        at: dict[str, fmpq | None] = {"u": u, "v": v}
+        nx, ny, den = (_rational_value(e, at) for e in self.pieces.map(pre.chart_a,
+                                                                        pre.chart_b))
         return nx / den, ny / den
 
     def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
@@ -230,15 +232,6 @@ def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
         exps[iu], exps[iv] = monom[2], monom[3]
         out[tuple(exps)] = c
     return _PAIR_RING.from_dict(out)
-
-
-def _value_at(p: fmpz_mpoly, u: fmpq, v: fmpq) -> fmpq:
-    """The exact value of a polynomial of the main ring in (u, v) only (a map's Nx, Ny
-    or D) at rational u, v."""
-    total = fmpq(0)
-    for (_, _, i, j), c in p.terms():
-        total += fmpq(c) * u**i * v**j
-    return total
 
 
 def _rational_value(p: fmpz_mpoly, at: dict[str, fmpq | None]) -> fmpq:

@@ -331,7 +331,7 @@ class Envelope:
         filled sum's sweep does not see (:meth:`LocalGeometry.can_bound_filled_sum`):
         critical lines without points of their own, so that no rational line between
         two critical lines meets such a pair, where the fiber system has a double
-        solution. None without region sides."""
+        solution. Empty without region sides."""
         keep = self.geometry.can_bound_filled_sum
         return [self._x_among(c.pair, self.lines.sorted_line_roots)
                 for c in self.search.points.critical

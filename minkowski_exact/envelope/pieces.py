@@ -98,8 +98,10 @@ class Pieces:
         #: bound the filled sum are pieces (:meth:`sides_of`)
         self.sides: tuple[RegionSides, RegionSides] | None = None
         if support is not None:
-            (a, side_a), (b, side_b) = (_conic_halves(c, region_sides(c, support), o)
-                                        for c, o in ((a, b), (b, a)))
+            side_a, side_b = region_sides(a, support), region_sides(b, support)
+            if side_a.by_piece and side_b.by_piece:  # pairs will be dropped
+                (a, side_a), (b, side_b) = (_conic_halves(c, sides, o) for c, sides, o in
+                                            ((a, side_a, b), (b, side_b, a)))
             self.sides = side_a, side_b
         self.a, self.b = a, b
         self.convolution = convolution
@@ -204,6 +206,10 @@ class Pieces:
         ends += [p for eb in end_charts(self.b) for p in self._copies_of(eb, self.charts_a, False)]
         if not self.convolution.translates_copies:
             return StraightCopies(ends, {}, [])
+        # With sides the copies dropped before are no help either: every point of one is
+        # inside the filled sum, so where the kept copies' changes cancel along a line no
+        # boundary of it can run (there the whole Γ's change is theirs, and a boundary
+        # point changes the degree from 0).
         return straight_copies(ends, self.parallel_pairs)
 
     @cached_property
