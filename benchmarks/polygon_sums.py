@@ -7,7 +7,9 @@ Minkowski_sum_2 test data (generated here, not copied): two rectangles (every ed
 to two others), an L and a C (a hole) with a square, combs with k teeth, a knife (thin
 spikes), a room plan with a star robot (CGAL's ``rooms_star`` example layout), random
 star-shaped polygons, random simple polygons (2-opt, :func:`random_simple`: 40 ⊕ 20 by
-default, 100 ⊕ 50 with ``--case random_100_50``), a 64-vertex knife ⊕ a 12-gon, and
+default, 100 ⊕ 50 with ``--case random_100_50``), a 64-vertex knife ⊕ a 12-gon, a map of
+20 random obstacles ⊕ the star robot (one shape of 20 contours; CGAL sums each obstacle
+alone, its times and areas added: the sums are disjoint), and
 convex n-gons with vertices on a circle for the scaling (n up to 400 with ``--case``). For each case, in a fresh subprocess with the runner's time limit:
 
 * ours: ``minkowski_sum(A, B, filled=True)``, its face degrees, and the region as shapely
@@ -44,6 +46,14 @@ class PolygonCase:
     a: list[Point]
     b: list[Point]
     note: str = ""
+    #: further contours of A, disjoint from it and from each other and far enough apart
+    #: that their sums with B are disjoint too (a map of obstacles): CGAL sums each alone
+    more: tuple[list[Point], ...] = ()
+
+    @property
+    def contours(self) -> list[list[Point]]:
+        """Every contour of A."""
+        return [self.a, *self.more]
 
 
 
@@ -134,6 +144,13 @@ def random_simple(n: int, seed: int, size: int = 100) -> list[Point]:
     return points if area2 > 0 else points[::-1]
 
 
+def obstacle_map() -> list[list[Point]]:
+    """A 5 × 4 grid of random simple obstacles (6 to 9 vertices within 10 × 10, 30 apart:
+    their sums with the star robot, 6 wide, stay apart)."""
+    return [[(x + 30 * (k % 5), y + 30 * (k // 5)) for x, y in
+             random_simple(6 + k % 4, 40 + k, 10)] for k in range(20)]
+
+
 def _cross(a: Point, b: Point, c: Point) -> int:
     """(b − a) × (c − a): positive when a, b, c turn left."""
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
@@ -159,7 +176,11 @@ def polygon_cases() -> list[PolygonCase]:
         PolygonCase("rooms_star", ROOMS, STAR_ROBOT, "room plan ⊕ star robot (CGAL's rooms_star layout)"),
         PolygonCase("random_16", random_star(16, 1), random_star(8, 2, 20), "random star 16 ⊕ random star 8"),
     ]
+    obstacles = obstacle_map()
     cases += [
+        PolygonCase("map_20", obstacles[0], STAR_ROBOT, "a map of 20 random obstacles ⊕ a "
+                    "star robot (CGAL: each obstacle alone, the times added)",
+                    tuple(obstacles[1:])),
         PolygonCase("random_40_20", random_simple(40, 3), random_simple(20, 4, 40),
                     "random simple 40 ⊕ 20 (2-opt, integer grid)"),
         PolygonCase("random_100_50", random_simple(100, 5, 200), random_simple(50, 6, 60),
@@ -174,7 +195,7 @@ def polygon_cases() -> list[PolygonCase]:
 
 DEFAULT_CASES = ("rectangles", "l_square", "c_hole", "comb_4", "comb_8", "knife_4",
                  "rooms_star", "random_16", "ngon_8", "ngon_16", "ngon_32", "random_40_20",
-                 "knife_30_12gon")
+                 "knife_30_12gon", "map_20")
 
 
 def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
@@ -220,11 +241,12 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
 def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
     """Time the filled sum on ``case`` ``repeat`` times (fresh object, caches emptied)."""
     from minkowski_exact import minkowski_sum
-    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.curves import PiecewiseCurve, Shape
+
+    a = Shape(tuple(PiecewiseCurve.polygon(c) for c in case.contours))
 
     def compute():
-        s = minkowski_sum(PiecewiseCurve.polygon(case.a), PiecewiseCurve.polygon(case.b),
-                          filled=True)
+        s = minkowski_sum(a, PiecewiseCurve.polygon(case.b), filled=True)
         return s, s.region(TOL)
 
     def describe(result) -> dict:
@@ -242,8 +264,10 @@ def region_info(region) -> dict:
 
 
 # ----------------------------------------------------------------- CGAL peer
-def write_input(case: PolygonCase, path: Path) -> None:
-    lines = [f"# {case.name}: {case.note}", "A", *(f"{x} {y}" for x, y in case.a),
+def write_input(case: PolygonCase, path: Path, contour: int = 0) -> None:
+    """The peer's input: contour ``contour`` of A, and B."""
+    lines = [f"# {case.name}: {case.note}", "A",
+             *(f"{x} {y}" for x, y in case.contours[contour]),
              "B", *(f"{x} {y}" for x, y in case.b)]
     path.write_text("\n".join(lines) + "\n")
 
@@ -272,15 +296,22 @@ def run_peer(command: list[str], repeat: int, timeout: float) -> tuple[list[dict
     return reports, None
 
 
-def run_cgal(binary: Path, path: Path, repeat: int, timeout: float) -> dict:
-    """Median compute time, exact area and holes of CGAL's sum, one process per run."""
-    reports, error = run_peer([str(binary), str(path)], repeat, timeout)
-    if error:
-        return {"error": error}
-    report = reports[-1]
-    return {"median_s": statistics.median(r["TIME compute"] for r in reports),
-            "runs": len(reports), "area": str(Fraction(report["area"])),
-            "holes": int(report["holes"].split()[0])}
+def run_cgal(binary: Path, case: PolygonCase, workdir: Path, repeat: int,
+             timeout: float) -> dict:
+    """Median compute time, exact area and holes of CGAL's sum, one process per run; for
+    a map of several contours, each contour ⊕ B alone, the times, areas and holes added
+    (the sums are disjoint)."""
+    total: dict = {"median_s": 0.0, "runs": repeat, "area": Fraction(0), "holes": 0}
+    for k in range(len(case.contours)):
+        path = workdir / f"polygon_{case.name}_{k}.txt"
+        write_input(case, path, k)
+        reports, error = run_peer([str(binary), str(path)], repeat, timeout)
+        if error:
+            return {"error": error}
+        total["median_s"] += statistics.median(r["TIME compute"] for r in reports)
+        total["area"] += Fraction(reports[-1]["area"])
+        total["holes"] += int(reports[-1]["holes"].split()[0])
+    return {**total, "area": str(total["area"])}
 
 
 def compare(ours: dict, cgal: dict) -> dict:

@@ -329,12 +329,10 @@ def _polygons_main(args) -> int:
         result, _, failure = spawn(["polygon", case.name, str(args.repeat)], args.timeout)
         if result is None:
             result = {"status": "timeout" if "timeout" in failure else "crash", "error": failure}
-        rec = {"name": case.name, "note": case.note, "vertices": [len(case.a), len(case.b)],
-               "ours": result}
+        rec = {"name": case.name, "note": case.note,
+               "vertices": [sum(map(len, case.contours)), len(case.b)], "ours": result}
         if cgal_dir is not None:
-            path = workdir / f"polygon_{case.name}.txt"
-            polygon_sums.write_input(case, path)
-            rec["cgal"] = polygon_sums.run_cgal(cgal_dir / peers.POLYGON_BINARY, path,
+            rec["cgal"] = polygon_sums.run_cgal(cgal_dir / peers.POLYGON_BINARY, case, workdir,
                                                 args.peer_repeat or args.repeat, args.timeout)
             rec["compare"] = polygon_sums.compare(result, rec["cgal"])
         doc["polygon_cases"].append(rec)
