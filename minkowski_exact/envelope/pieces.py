@@ -670,16 +670,19 @@ def _conic_halves(operand: Operand, sides: RegionSides,
     and s = -1/t in [-1/c₂, -1/c₁] (smooth joints: no copies), so that its corner copies
     are cut to their support fans on bounded arcs, where no fan boundary or fan runs
     through t = ∞ (:func:`.fans.fan_charts` keeps a whole copy then). The cuts c₁ < 0 < c₂
-    are small rationals where the conic is parallel to no straight piece of the
-    ``other`` shape (an arc's end tangent to an edge is not supported) nor vertical. The
-    same side
+    are small rationals where the conic is parallel to no end tangent of the ``other``
+    shape's pieces (an arc's end tangent to an edge is not supported, and two ends
+    parallel make a corner of a parameter domain a pair of Γ) nor vertical. The same side
     for both arcs. Without corners in the other shape the conic stays whole (two conics
     cut alike would meet parallel at both cuts: a corner of the parameter domain)."""
     if not isinstance(operand, Curve) or not sides.of(operand) or not end_charts(other):
         return operand, sides
-    directions = [piece.tangent_at(arc_ends(piece)[0]) for piece in curve_pieces(other)
+    # the other shape's tangents at its pieces' ends: a cut parallel to one would be a
+    # pair of Γ at a corner of a parameter domain (both parameters at an end), and a
+    # straight piece's is its whole direction
+    directions = [piece.tangent_at(end) for piece in curve_pieces(other)
                   if piece.domain is not None and piece.domain.kind == "arc"
-                  and piece.has_linear_component()]
+                  for end in arc_ends(piece)]
 
     def cut(sign: int) -> fmpq:  # a vertical tangent at a joint is special for the sweep
         for c in _CUTS:
