@@ -10,12 +10,15 @@ because shapely/GEOS decide point-in-polygon on floats of a sampled outline.
 
 The *side* of a piece tells a sum of filled shapes which of its pairs can bound the sum
 (the reduced convolution of Behar and Lien): +1 when the region lies on the left of the
-piece as it runs, −1 on its right. It is certified here for a polygonal shape (straight
-pieces of degree 1, any number of contours) whose edges meet only at their own joints — an
-exact rational test of every pair of edges whose boxes meet — and for a single closed
-conic (an ellipse: its orientation). Then the winding number is constant on either side
-of each contour, and one ray from a point of the contour's first edge tells both values.
-Other shapes get no sides (every pair of them is kept).
+piece as it runs, −1 on its right. It is certified here for a shape of closed contours
+whose pieces meet only at their own joints: polygonal ones (straight pieces of degree 1)
+by an exact rational test of every pair of edges whose boxes meet, and ones of
+polynomial pieces of degree at most 2 (lines and quadratic Béziers: TrueType outlines)
+whose tangents vanish nowhere by the certified solutions of α_i(s) = α_j(t) for every pair
+whose exact boxes meet, the joints known; and for a single closed conic (an ellipse: its
+orientation). Then the winding number is constant on either side of each contour, and
+one ray from the middle of a piece tells both values. Other shapes get no sides (every
+pair of them is kept): cubic pieces, rational ones, crossing or touching contours.
 
 >>> from minkowski_exact.curves import Shape
 >>> ring = Shape.parse("polygon(0 0, 4 0, 4 4, 0 4) & polygon(1 1, 1 3, 3 3, 3 1)")
@@ -29,14 +32,17 @@ Other shapes get no sides (every pair of them is kept).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from flint import fmpq
+from flint import fmpq, fmpq_poly, fmpz_mpoly
 
-from .algebra.real_algebraic import real_roots_with_multiplicity
+from .algebra.polys import mpoly_ring, to_fmpz_poly
+from .algebra.real_algebraic import RealAlgebraic, real_roots_with_multiplicity
+from .algebra.systems import solve_2d
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
-from .errors import InternalConsistencyError, NonGenericError
+from .errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
 __all__ = ["FILL_RULES", "RegionSides", "is_inside", "region_sides", "winding_number"]
 
@@ -82,13 +88,19 @@ def winding_number(operand: Operand, point: Sequence[object]) -> int:
                           "or touches one of them")
 
 
-def _ray_winding(pieces: Sequence[Curve], point: Point, direction: tuple) -> int:
-    return sum(_crossings(piece, point, direction) for piece in pieces)
+def _ray_winding(pieces: Sequence[Curve], point: Point, direction: tuple,
+                 start: tuple[Curve, fmpq] | None = None) -> int:
+    """The winding number just beyond ``point`` along the ray (``start``: the piece and
+    parameter the point is on, whose own crossing there is not counted)."""
+    return sum(_crossings(piece, point, direction,
+                          start[1] if start is not None and piece is start[0] else None)
+               for piece in pieces)
 
 
-def _crossings(piece: Curve, point: Point, direction: tuple) -> int:
+def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None = None) -> int:
     """The signed crossings of the ray from ``point`` along ``direction`` with a piece:
-    +1 where the piece crosses it counter-clockwise about the point, -1 clockwise."""
+    +1 where the piece crosses it counter-clockwise about the point, -1 clockwise (the
+    piece's parameter ``skip``, the ray's own start on it, left out)."""
     (px, py), (dx, dy) = point, direction
     rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
     across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
@@ -105,6 +117,8 @@ def _crossings(piece: Curve, point: Point, direction: tuple) -> int:
     slope = across.derivative()
     total = 0
     for root, multiplicity in real_roots_with_multiplicity(across, lo, hi):
+        if skip is not None and root == skip:
+            continue  # the ray's start (it crosses the piece there: the ray is not tangent)
         if multiplicity > 1:
             raise _SpecialRay  # tangent to the piece
         weight = root.sign_at(piece.W)  # W has no root on the curve's domain
@@ -136,7 +150,13 @@ def region_sides(operand: Operand, rule: str) -> RegionSides:
     pieces = curve_pieces(operand)
     if len(pieces) == 1 and _is_closed_conic(pieces[0]):
         return RegionSides({id(pieces[0]): _orientation(pieces[0])})
-    if not all(_is_segment(p) for p in pieces) or not _edges_meet_at_joints_only(operand):
+    if not all(isinstance(c, PiecewiseCurve) and c.is_closed for c in contours(operand)):
+        return RegionSides({})  # an open path bounds no region
+    if all(_is_segment(p) for p in pieces):
+        simple = _edges_meet_at_joints_only(operand)
+    else:
+        simple = all(_is_plain_arc(p) for p in pieces) and _arcs_meet_at_joints_only(operand)
+    if not simple:
         return RegionSides({})
     sides: dict[int, int] = {}
     for contour in contours(operand):
@@ -150,6 +170,85 @@ def _is_segment(piece: Curve) -> bool:
     """A straight piece of degree 1 on a bounded range: a segment run once."""
     assert piece.domain is not None
     return piece.domain.kind == "arc" and piece.degree == 1
+
+
+def _is_plain_arc(piece: Curve) -> bool:
+    """A polynomial piece of degree at most 2 on a bounded range whose tangent vanishes
+    nowhere there (a segment or a parabola's arc: it never meets itself), exactly."""
+    assert piece.domain is not None
+    if piece.domain.kind != "arc" or piece.W.degree() != 0 or piece.degree > 2:
+        return False
+    lo, hi = arc_ends(piece)
+    common = piece.X.derivative().gcd(piece.Y.derivative())
+    return common.degree() < 1 or not real_roots_with_multiplicity(
+        to_fmpz_poly(common), lo, hi)
+
+
+def _arcs_meet_at_joints_only(operand: Operand) -> bool:
+    """Whether no two pieces of a shape of plain arcs meet but consecutive ones at their
+    joint: for every pair whose exact bounding boxes meet, the certified solutions of
+    α_i(s) = α_j(t) on their ranges (:func:`~minkowski_exact.algebra.systems.solve_2d`,
+    the joints given as known solutions: a smooth joint is a multiple one) are the joints
+    only. A system that cannot be decided counts as meeting."""
+    pieces = curve_pieces(operand)
+    joints: dict[tuple[int, int], list[dict[str, RealAlgebraic]]] = {}
+    for contour in contours(operand):
+        assert isinstance(contour, PiecewiseCurve)
+        for first, second in contour.joints:
+            s_end = RealAlgebraic.from_rational(arc_ends(first)[1])
+            t_start = RealAlgebraic.from_rational(arc_ends(second)[0])
+            joints.setdefault((id(first), id(second)), []).append({"s": s_end, "t": t_start})
+            joints.setdefault((id(second), id(first)), []).append({"s": t_start, "t": s_end})
+    boxes = [_box(p) for p in pieces]
+    s_var, t_var = _ARC_RING.gens()
+    for i, first in enumerate(pieces):
+        for j in range(i + 1, len(pieces)):
+            (ax0, ax1, ay0, ay1), (bx0, bx1, by0, by1) = boxes[i], boxes[j]
+            if ax1 < bx0 or bx1 < ax0 or ay1 < by0 or by1 < ay0:
+                continue
+            second = pieces[j]
+            scale = math.lcm(*(int(q.denom()) for q in (first.X, first.Y, second.X,
+                                                         second.Y)))
+            f = _lifted(first.X, s_var, scale) - _lifted(second.X, t_var, scale)
+            g = _lifted(first.Y, s_var, scale) - _lifted(second.Y, t_var, scale)
+            try:
+                found = solve_2d(f, g, ("s", "t"), {"s": arc_ends(first), "t": arc_ends(second)},
+                                 known=joints.get((id(first), id(second)), []))
+            except (NonGenericError, PrecisionCapError):
+                return False
+            if any(sol.multiplicity != 0 for sol in found):
+                return False
+    return True
+
+
+_ARC_RING = mpoly_ring(("s", "t"))
+
+
+def _lifted(p: fmpq_poly, var: fmpz_mpoly, scale: int) -> fmpz_mpoly:
+    """A polynomial coordinate in the variable ``var`` of the pair ring, times ``scale``
+    (a multiple of its denominator, the same for every coordinate of a system)."""
+    out = _ARC_RING.from_dict({})
+    power = _ARC_RING.from_dict({(0, 0): 1})
+    for c in p.coeffs():
+        out += power * int(c * scale)
+        power *= var
+    return out
+
+
+def _box(piece: Curve) -> tuple[fmpq, fmpq, fmpq, fmpq]:
+    """The exact bounding box of a plain arc: its ends and the coordinates' extremes
+    inside (roots of the linear derivatives)."""
+    lo, hi = arc_ends(piece)
+    xs: list[fmpq] = []
+    ys: list[fmpq] = []
+    for values, poly in ((xs, piece.X), (ys, piece.Y)):
+        values += [poly(lo), poly(hi)]
+        d = poly.derivative()
+        if d.degree() == 1:
+            t = -d.coeffs()[0] / d.coeffs()[1]
+            if lo < t < hi:
+                values.append(poly(t))
+    return min(xs), max(xs), min(ys), max(ys)
 
 
 def _is_closed_conic(piece: Curve) -> bool:
@@ -233,19 +332,19 @@ def _within(p: Point, q: Point, r: Point) -> bool:
 
 
 def _contour_side(contour: PiecewiseCurve, pieces: Sequence[Curve], rule: str) -> int:
-    """The side of the region along a simple polygonal contour that meets no other: one
-    ray from a point of an edge into its left, the winding number there counted over the
-    other edges (the edge itself meets the ray at its start only); across the edge it is
-    one less (the edge crosses a ray from its right clockwise)."""
-    for edge in contour.pieces:
-        (p, q) = _ends(edge)
-        start = ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2)
-        ex, ey = q[0] - p[0], q[1] - p[1]
-        others = [piece for piece in pieces if piece is not edge]
+    """The side of the region along a simple contour that meets no other: one ray from
+    the middle of a piece into its left, the winding number there counted over every
+    piece (the ray's own start left out); across the piece it is one less (the piece
+    crosses a ray from its right clockwise)."""
+    for piece in contour.pieces:
+        lo, hi = arc_ends(piece)
+        middle = (lo + hi) / 2
+        start = piece.point(middle)
+        ex, ey = piece.tangent_at(middle)
         for tilt in (0, 1, -1, 2, -2):
             direction = (-ey + ex * fmpq(tilt, 8), ex + ey * fmpq(tilt, 8))
             try:
-                left = _ray_winding(others, start, direction)
+                left = _ray_winding(pieces, start, direction, (piece, middle))
             except _SpecialRay:
                 continue
             inside_left, inside_right = is_inside(left, rule), is_inside(left - 1, rule)

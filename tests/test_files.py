@@ -162,11 +162,15 @@ def test_cli_glyph_graph_marks_the_faces_of_the_filled_sum(font, capsys):
     assert main(["graph", "--glyph", f"{font}:a", "cos(t)/4, sin(t)/4", "--filled",
                  "--json"]) == 0
     faces = json.loads(capsys.readouterr().out)["faces"]
-    inside = [f for f in faces if f["in_region"]]
-    # every face of positive degree is in the filled sum, and the closed hole too
-    assert all(f["in_region"] for f in faces if f["degree"])
-    assert any(f["degree"] == 0 for f in inside)
+    # the glyph's pieces have region sides: the sweep keeps only the pairs that can bound
+    # the filled sum, whose faces have no degree; some are in it, the outside is not
+    assert all(f["degree"] is None for f in faces)
+    assert any(f["in_region"] for f in faces)
     assert not any(f["in_region"] for f in faces if f["unbounded"])
+    # the pen of radius 1/4 closes the counter of the 'a': the filled sum has no hole
+    region = minkowski_sum(Shape.from_glyph(font, "a"), "cos(t)/4, sin(t)/4",
+                           filled=True).region(1e-3)
+    assert region.geom_type == "Polygon" and not region.interiors
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -48,7 +48,30 @@ def test_region_sides_of_polygons_and_conics():
     assert sides(touching) == [0] * 8
     assert sides(Curve.parse("cos(t)/2, sin(t)/2")) == [1]
     assert sides(Curve.parse("cos(t)/2, -sin(t)/2")) == [-1]
-    assert sides(Curve.parse("t, t**2; t in [-1, 1]")) == [0]  # not a closed conic
+    assert sides(Curve.parse("t, t**2; t in [-1, 1]")) == [0]  # an open arc bounds nothing
+
+
+def quadratic_contour(points):
+    """A closed contour of quadratic Bézier pieces through on-curve points and the
+    control points between them (p0, c0, p1, c1, ...)."""
+    ring = points + points[:1]
+    return PiecewiseCurve(tuple(Curve.bezier([ring[k], ring[k + 1], ring[k + 2]])
+                                for k in range(0, len(points), 2)))
+
+
+def test_region_sides_of_quadratic_outlines():
+    """TrueType-like outlines: a rounded square of quadratic pieces run clockwise has the
+    region on its right; with a counter run the other way (a ring) both contours do; a
+    figure of eight (its pieces cross) and a contour touching another get no sides."""
+    rounded = [(1, 0), (2, 0), (2, 1), (2, 2), (1, 2), (0, 2), (0, 1), (0, 0)]
+    outer = quadratic_contour([(x * 4, y * 4) for x, y in rounded[::-1]])  # clockwise
+    counter = quadratic_contour([(3 + x, 3 + y) for x, y in rounded])
+    assert sides(Shape((outer,))) == [-1] * 4
+    assert sides(Shape((outer, counter))) == [-1] * 8
+    bow = quadratic_contour([(0, 0), (4, 4), (4, 0), (0, 4)])  # its two pieces cross
+    assert sides(Shape((bow,))) == [0, 0]
+    touching = quadratic_contour([(4 + x, y) for x, y in rounded])  # (5, 0) on outer's bottom
+    assert sides(Shape((outer, touching))) == [0] * 8
 
 
 def test_reflex_corner_copies_and_opposite_pairs_are_dropped():
