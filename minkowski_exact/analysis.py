@@ -93,7 +93,10 @@ def minkowski_sum(
     or None for a window containing the whole envelope of two bounded shapes. With
     ``filled``, the region (:meth:`~MinkowskiSumAnalysis.region`, the boundary) is the
     sum of the regions the contours bound by ``fill_rule`` ("nonzero" or "evenodd", see
-    :mod:`minkowski_exact.filled`); the faces and their degrees stay the curve sum's.
+    :mod:`minkowski_exact.filled`). Where both shapes have certified region sides
+    (:mod:`minkowski_exact.regions`) the sweep keeps only the pairs that can bound the
+    filled sum and its faces have no degree (None); otherwise the faces and their degrees
+    stay the curve sum's. ``degree_at`` always counts on the whole envelope.
     ``prec_cap`` (bits), ``max_degree``, ``progress`` and ``timeout`` (seconds per call)
     are the :class:`~minkowski_exact.options.Options`.
 

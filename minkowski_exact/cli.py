@@ -754,7 +754,9 @@ def _add_shape_options(p: argparse.ArgumentParser) -> None:
                    "exactly, upright as a viewer shows them (SVG's y down read as y up)")
     p.add_argument("--filled", action="store_true",
                    help="the sum of the regions the contours bound (the region, its "
-                   "boundary, 'in_region' of the faces); the degrees stay the curves'")
+                   "boundary, 'in_region' of the faces); the faces' degrees are the "
+                   "curves', or none where the sweep keeps only the pairs that can bound "
+                   "the filled sum (polygons, quadratic outlines, conic pens)")
     p.add_argument("--fill-rule", choices=FILL_RULES, default="nonzero",
                    help="how contours bound a region with --filled (default nonzero)")
 
