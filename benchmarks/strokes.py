@@ -8,11 +8,13 @@ its region is the set of points within r of the outline, its boundary the points
 distance exactly r). Default characters ``o e S 8 a``; ``--all-glyphs`` takes the 62
 digits and letters.
 
-* Ours, in a fresh worker per case: construction → ``s.region(tol)`` (tol = 1e-6 em), wall
-  and CPU time of one cold run; ``segments`` = the pieces of ``s.boundary_curves(tol)``
-  (a line or an arc one each, a polyline its number of segments); ``bound`` = the largest
-  certified Hausdorff bound of those paths. The deviation is measured on those curves
-  (16 points along a line or an arc; a polyline's vertices and segment midpoints).
+* Ours, in a fresh worker per case: construction → the boundary arcs (``sum_s``) →
+  ``s.boundary_curves(tol)`` (tol = 1e-6 em; ``fit_s``), wall and CPU time of one cold
+  run; ``segments`` = the pieces of those curves (a line, an arc or a cubic Bézier one
+  each, a polyline its number of segments), ``segments_coarse`` the same at 1e-4 em (the
+  tolerance Skia's count is compared at); ``bound`` = the largest certified Hausdorff bound
+  of the paths at 1e-6. The deviation is measured on those curves (16 points along a line,
+  an arc or a cubic; a polyline's vertices and segment midpoints).
 * Skia (skia-python, the fast uncertified peer): ``Paint.getFillPath`` with a stroke of
   width 2r, round caps and joins, on a ``skia.Path`` of the same contours (lines and
   quadratics as the font has them); ``time_s`` = median over 200 calls; ``segments`` = the
@@ -43,6 +45,7 @@ FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 RADIUS = Fraction(1, 50)
 PEN = "cos(t)/50, sin(t)/50"
 TOL = 1e-6
+COARSE_TOL = 1e-4  # the tolerance of Skia's segment count (issue 30)
 DEFAULT_CHARS = "oeS8a"
 ALL_CHARS = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
 SKIA_CALLS = 200
@@ -134,28 +137,38 @@ def run_ours(char: str, font: str = FONT) -> dict:
     start, cpu = time.perf_counter(), time.process_time()
     try:
         s = minkowski_sum(Shape.from_glyph(font, char), PEN)
-        region = s.region(TOL)
+        s.boundary()
+        sum_s = time.perf_counter() - start
         paths = s.boundary_curves(TOL)
+        fit_s = time.perf_counter() - start - sum_s
+        coarse = s.boundary_curves(COARSE_TOL)
     except MinkowskiError as exc:
         return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300]}
-    info = {"status": "ok", "total_s": time.perf_counter() - start,
+    info = {"status": "ok", "total_s": sum_s + fit_s, "sum_s": sum_s, "fit_s": fit_s,
             "total_cpu_s": time.process_time() - cpu}
-    kinds = {"line": 0, "arc": 0, "polyline": 0}
+    kinds, segments = _count(paths)
+    points = [_segment_points(seg) for path in paths for seg in path.segments]
+    info.update(segments=segments, kinds=kinds, bound=max(p.bound for p in paths),
+                segments_coarse=_count(coarse)[1],
+                bound_coarse=max(p.bound for p in coarse),
+                **deviation(Outline(glyph_outline(font, char)), np.concatenate(points)))
+    return info
+
+
+def _count(paths) -> tuple[dict, int]:
+    """Segments of boundary curves by kind, and in all (a polyline counts its lines)."""
+    kinds = {"line": 0, "arc": 0, "bezier": 0, "polyline": 0}
     segments = 0
     for path in paths:
         for seg in path.segments:
             kinds[seg.kind] += 1
             segments += len(seg.points) - 1 if seg.kind == "polyline" else 1
-    points = [_segment_points(seg) for path in paths for seg in path.segments]
-    info.update(segments=segments, kinds=kinds, bound=max(p.bound for p in paths),
-                area=region.area,
-                **deviation(Outline(glyph_outline(font, char)), np.concatenate(points)))
-    return info
+    return kinds, segments
 
 
 def _segment_points(seg) -> np.ndarray:
-    """Points of one delivered segment: 16 along a line or an arc, a polyline's vertices
-    and the midpoints of its segments."""
+    """Points of one delivered segment: 16 along a line, an arc or a cubic, a polyline's
+    vertices and the midpoints of its segments."""
     ts = np.linspace(0.0, 1.0, 16)[:, None]
     if seg.kind == "line":
         start, end = np.array(seg.start), np.array(seg.end)
@@ -166,6 +179,8 @@ def _segment_points(seg) -> np.ndarray:
         phi = a0 + ts[:, 0] * sweep
         return np.column_stack([seg.center[0] + seg.radius * np.cos(phi),
                                 seg.center[1] + seg.radius * np.sin(phi)])
+    if seg.kind == "bezier":
+        return Outline._at(np.asarray(seg.points), ts[:, 0])
     xy = np.asarray(seg.points)
     return np.concatenate([xy, (xy[1:] + xy[:-1]) / 2])
 
@@ -244,7 +259,8 @@ def worker(char: str) -> dict:
 
 
 # ----------------------------------------------------------------- the group
-COLUMNS = ("glyph", "ours s", "ours segments", "lines/arcs/polylines", "ours bound",
+COLUMNS = ("glyph", "ours s", "fit s", "ours segments", "lines/arcs/béziers/polylines",
+           "segments at 1e-4", "ours bound",
            "ours deviation", "ours inside", "Skia µs", "Skia segments", "Skia deviation",
            "Skia inside")
 
@@ -253,10 +269,11 @@ def rows(doc: dict) -> list[list[str]]:
     out = []
     for case in doc["stroke_cases"]:
         o, k = case["ours"], case["skia"]
-        ours = ([f"{o['total_s']:.3g}", str(o["segments"]),
-                 "/".join(str(o["kinds"][n]) for n in ("line", "arc", "polyline")),
-                 f"{o['bound']:.2g}", f"{o['deviation']:.2g}", str(o["inside"])]
-                if o.get("status") == "ok" else [o.get("status", "?") + ": " + o.get("error", "")] + [""] * 5)
+        ours = ([f"{o['total_s']:.3g}", f"{o['fit_s']:.3g}", str(o["segments"]),
+                 "/".join(str(o["kinds"][n]) for n in ("line", "arc", "bezier", "polyline")),
+                 str(o["segments_coarse"]), f"{o['bound']:.2g}", f"{o['deviation']:.2g}",
+                 str(o["inside"])]
+                if o.get("status") == "ok" else [o.get("status", "?") + ": " + o.get("error", "")] + [""] * 7)
         skia = ([f"{k['time_s'] * 1e6:.3g}", str(k["segments"]), f"{k['deviation']:.2g}",
                  str(k["inside"])] if k.get("status") == "ok" else [k.get("error", "—"), "", "", ""])
         out.append([case["char"], *ours, *skia])
@@ -270,7 +287,8 @@ def summary(doc: dict) -> dict:
     if not done:
         return {}
     out: dict = {"glyphs": len(done)}
-    for side, keys in (("ours", ("total_s", "segments", "deviation", "bound")),
+    for side, keys in (("ours", ("total_s", "sum_s", "fit_s", "segments", "segments_coarse",
+                                 "deviation", "bound")),
                        ("skia", ("time_s", "segments", "deviation"))):
         for key in keys:
             values = [c[side][key] for c in done]
@@ -295,8 +313,10 @@ def print_report(doc: dict, console=None) -> None:
     st = doc.get("summary") or summary(doc)
     if st:
         console.print(
-            f"{st['glyphs']} glyphs: ours median {st['ours_total_s_median']:.3g} s, segments "
-            f"median {st['ours_segments_median']:.0f} / max {st['ours_segments_max']}, deviation max "
+            f"{st['glyphs']} glyphs: ours median {st['ours_total_s_median']:.3g} s (fitting "
+            f"{st['ours_fit_s_median']:.3g} s), segments "
+            f"median {st['ours_segments_median']:.0f} / max {st['ours_segments_max']} (at 1e-4: "
+            f"{st['ours_segments_coarse_median']:.0f} / {st['ours_segments_coarse_max']}), deviation max "
             f"{st['ours_deviation_max']:.2g} (bound max {st['ours_bound_max']:.2g}); Skia median "
             f"{st['skia_time_s_median'] * 1e6:.3g} µs, segments median {st['skia_segments_median']:.0f}"
             f" / max {st['skia_segments_max']}, deviation max {st['skia_deviation_max']:.2g}, "

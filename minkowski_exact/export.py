@@ -548,7 +548,8 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
 
 def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
     """SVG path data of boundary curves (``L`` for lines and polylines, ``A`` for arcs as
-    :attr:`~minkowski_exact.paths.Segment.svg` gives them, ``Z`` closing a path) and the
+    :attr:`~minkowski_exact.paths.Segment.svg` gives them, ``C`` for cubic Béziers, ``Z``
+    closing a path) and the
     proven Hausdorff bound of what a reader draws from them. An arc whose commands have
     no bound within the tolerance asked raises :class:`PrecisionCapError`.
 
@@ -579,8 +580,11 @@ def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
                          for x, y in through]
                 bound = max(bound, arc_bound + gap)
                 continue
-            points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
-            text += [f"L {x!r} {y!r}" for x, y in points]
+            if segment.kind == "bezier":  # a reader draws the very cubic proved
+                text.append("C " + " ".join(f"{x!r} {y!r}" for x, y in segment.points[1:]))
+            else:
+                points = segment.points[1:] if segment.kind == "polyline" else (segment.end,)
+                text += [f"L {x!r} {y!r}" for x, y in points]
             bound = max(bound, segment.bound + gap)
         parts.append(" ".join(text) + (" Z" if path.closed else ""))
     return " ".join(parts), bound
@@ -622,7 +626,8 @@ def _region_svg(bounds: tuple[float, float, float, float] | None, region_data: s
 
 def _dxf_segments(space: Any, segments: Sequence[Segment], attributes: dict) -> None:
     """A path's segments as DXF entities: LINE, ARC (counter-clockwise, in degrees: a
-    clockwise arc from its end to its start), LWPOLYLINE."""
+    clockwise arc from its end to its start), SPLINE (a cubic Bézier: degree 3, its four
+    control points, knots 0 0 0 0 1 1 1 1, the very cubic), LWPOLYLINE."""
     for segment in segments:
         if segment.kind == "line":
             space.add_line(segment.start, segment.end, dxfattribs=attributes)
@@ -632,6 +637,8 @@ def _dxf_segments(space: Any, segments: Sequence[Segment], attributes: dict) -> 
             a0, a1 = (math.degrees(a) for a in segment.angles)
             space.add_arc(segment.center, segment.radius,
                           *((a0, a1) if segment.ccw else (a1, a0)), dxfattribs=attributes)
+        elif segment.kind == "bezier":
+            space.add_open_spline(segment.points, degree=3, dxfattribs=attributes)
         else:
             space.add_lwpolyline(segment.points, dxfattribs=attributes)
 

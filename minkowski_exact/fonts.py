@@ -2,13 +2,15 @@
 or stroked (its contours as paths ⊕ pen), written back as a new font with fontTools.
 
 Each glyph's region boundary comes as :func:`~minkowski_exact.paths.boundary_curves`
-(exact lines and circular arcs where the boundary is exact, certified polylines
-elsewhere) and is drawn in the font's units with TrueType's pieces: a line as a line, a
-polyline as lines, a circular arc as quadratic Béziers of at most an eighth of a turn,
-each with its control point where the arc's end tangents meet. A glyph's bound (in em)
-is its curves' bound, plus the quadratics' radial deviation from their circle (bounded in
-arb over 64 parameter intervals each: a quadratic in the sector of its arc is within
-that deviation of the arc), plus the rounding of every point to integer font units
+(exact lines and circular arcs where the boundary is exact, certified cubic Béziers and
+polylines elsewhere) and is drawn in the font's units with TrueType's pieces: a line as a
+line, a polyline as lines, a circular arc as quadratic Béziers of at most an eighth of a
+turn, each with its control point where the arc's end tangents meet, a cubic as the
+quadratic spline of fontTools' cu2qu. A glyph's bound (in em) is its curves' bound, plus
+the quadratics' deviation from their arcs (bounded in arb over 64 parameter intervals
+each: a quadratic in the sector of its arc is within that deviation of the arc) or from
+their cubics (exactly, :func:`_spline_deviation`), plus the rounding of every point to
+integer font units
 (√2/2 unit). Outer contours run clockwise, as TrueType fills them. Advance widths are
 kept; the pen, the kind of sum and the largest bound go into the name table (ID 10, the
 description). A glyph that fails (a refused input, a time limit) is listed in the report
@@ -21,6 +23,7 @@ True
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -175,6 +178,11 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:
             for control, end, off in _quadratics(segment, tol):
                 glyph_pen.qCurveTo(at(control), at(end))
                 deviation = max(deviation, off)
+        elif segment.kind == "bezier":
+            # finer than half a font unit buys nothing: every point is rounded to units
+            *offs, end = _quadratic_spline(segment.points, max(tol, 0.5 / units))
+            glyph_pen.qCurveTo(*(at(p) for p in offs), at(end))
+            deviation = max(deviation, _spline_deviation(segment.points, [*offs, end]))
         elif segment.kind == "polyline":
             for point in segment.points[1:]:
                 glyph_pen.lineTo(at(point))
@@ -215,6 +223,64 @@ def _quadratics(arc: Segment, tol: float) -> list[tuple[tuple[float, float],
         control = (cx + reach * math.cos((t0 + t1) / 2), cy + reach * math.sin((t0 + t1) / 2))
         out.append((control, p2, _deviation(p0, control, p2, arc.center, r)))
     return out
+
+
+def _quadratic_spline(cubic: Sequence[tuple[float, float]], tol: float
+                      ) -> list[tuple[float, float]]:
+    """The off-curve points and the end of a TrueType quadratic spline near a cubic
+    (fontTools' cu2qu at about ``tol``: the cubic cut at n equal parameter steps, one
+    quadratic each, on-curve points implied at the midpoints of the off-curve ones)."""
+    from fontTools.cu2qu import curve_to_quadratic
+
+    return [tuple(p) for p in curve_to_quadratic(list(cubic), tol)[1:]]
+
+
+def _spline_deviation(cubic: Sequence[tuple[float, float]],
+                      spline: Sequence[tuple[float, float]]) -> float:
+    """A proven bound of the distance between a cubic and the quadratic spline that
+    :func:`_quadratic_spline` made of it (its off-curve points and end): the k-th of the n
+    quadratics, raised to degree 3, against the cubic's k-th n-th (de Casteljau, exact
+    rationals), one parameter for both; the difference is a cubic, within the convex hull
+    of its Bernstein coefficients, so its largest coefficient bounds it (cu2qu's own
+    error test is in floats)."""
+    from fractions import Fraction
+
+    *offs, end = [tuple(Fraction(c) for c in p) for p in spline]
+    start = tuple(Fraction(c) for c in cubic[0])
+    n = len(offs)
+    ons = [start, *[_mid(offs[k], offs[k + 1]) for k in range(n - 1)], end]
+    worst = Fraction(0)
+    for k in range(n):
+        piece = _cut([tuple(Fraction(c) for c in p) for p in cubic], Fraction(k, n),
+                     Fraction(k + 1, n))
+        q0, q1, q2 = ons[k], offs[k], ons[k + 1]
+        raised = [q0, tuple((a + 2 * b) / 3 for a, b in zip(q0, q1, strict=True)),
+                  tuple((2 * b + c) / 3 for b, c in zip(q1, q2, strict=True)), q2]
+        for p, q in zip(piece, raised, strict=True):
+            worst = max(worst, (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2)
+    with arb_prec(128):
+        return float(arb(worst.numerator).sqrt().upper() / arb(worst.denominator).sqrt()
+                     .lower()) * (1 + 1e-12) if worst else 0.0
+
+
+def _mid(p: tuple, q: tuple) -> tuple:
+    return tuple((a + b) / 2 for a, b in zip(p, q, strict=True))
+
+
+def _cut(controls: list[tuple], lo: Any, hi: Any) -> list[tuple]:
+    """The control points of a Bézier restricted to [lo, hi] (de Casteljau twice, exact)."""
+    def split(points: list[tuple], t: Any) -> tuple[list[tuple], list[tuple]]:
+        left, right, row = [points[0]], [points[-1]], points
+        while len(row) > 1:
+            row = [tuple(a + t * (b - a) for a, b in zip(p, q, strict=True))
+                   for p, q in itertools.pairwise(row)]
+            left.append(row[0])
+            right.append(row[-1])
+        return left, right[::-1]
+
+    _, tail = split(controls, lo)
+    head, _ = split(tail, (hi - lo) / (1 - lo)) if lo < 1 else (tail, None)
+    return head
 
 
 def _deviation(p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float],

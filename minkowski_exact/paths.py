@@ -36,13 +36,15 @@ from dataclasses import dataclass
 
 from flint import arb, fmpq
 
-from .algebra.polys import arb_prec, certified_sign
-from .approximate import PolylineCache, circle_copy, is_straight
+from .algebra.polys import arb_prec, certified_sign, eval_poly_arb
+from .approximate import PolylineCache, circle_copy, exact_circle, is_straight
+from .beziers import Cubic, ExplicitCurve, fit_cubics
 from .curves import Curve
 from .degree import Degrees, Membership
+from .envelope import Preimage
 from .errors import PrecisionCapError
 from .frame import IDENTITY, Rotation
-from .sweep import Arc
+from .sweep import Arc, Vertex
 
 __all__ = ["CurvePath", "Profile", "Segment", "boundary_chains", "boundary_curves",
            "boundary_profiles"]
@@ -151,6 +153,7 @@ class Segment:
     """One piece of a :class:`CurvePath`, from ``start`` to ``end`` (floats, the user's
     frame): a ``"line"``; an ``"arc"`` of the circle about ``center`` of ``radius``, from
     angle ``angles[0]`` to ``angles[1]`` (radians, counter-clockwise when ``ccw``); or a
+    ``"bezier"``, the cubic of the four ``points`` (start, two handles, end); or a
     ``"polyline"`` through ``points``. ``bound`` is a proven Hausdorff bound between the
     segment and its part of the exact boundary; ``arcs`` the graph arcs it covers.
 
@@ -182,6 +185,9 @@ class Segment:
                     f"radius {self.radius:.6g}, bound {self.bound:.2g})")
         if self.kind == "polyline":
             return f"Segment(polyline of {len(self.points)} points, bound {self.bound:.2g})"
+        if self.kind == "bezier":
+            return (f"Segment(bezier ({self.start[0]:.6g}, {self.start[1]:.6g}) → "
+                    f"({self.end[0]:.6g}, {self.end[1]:.6g}), bound {self.bound:.2g})")
         return (f"Segment(line ({self.start[0]:.6g}, {self.start[1]:.6g}) → "
                 f"({self.end[0]:.6g}, {self.end[1]:.6g}), bound {self.bound:.2g})")
 
@@ -200,8 +206,8 @@ class CurvePath:
         return max(s.bound for s in self.segments)
 
     def __repr__(self) -> str:
-        kinds = {k: sum(s.kind == k for s in self.segments) for k in ("line", "arc",
-                                                                       "polyline")}
+        kinds = {k: sum(s.kind == k for s in self.segments)
+                 for k in ("line", "arc", "bezier", "polyline")}
         told = ", ".join(f"{n} {k}s" for k, n in kinds.items() if n)
         return (f"CurvePath({'closed' if self.closed else 'open'}: {told}, "
                 f"bound {self.bound:.2g})")
@@ -211,12 +217,16 @@ class CurvePath:
 class _Geometry:
     """What an arc exactly is: a ``line`` of a ``direction`` (two consecutive arcs of one
     direction share a vertex, so they are on one line), a ``circle`` about an exact
-    ``center`` (sweep frame) with an exact squared radius, or ``other``."""
+    ``center`` (sweep frame) with an exact squared radius, an ``explicit`` curve of one
+    piece's parameter (a translate or a round pen's copy along it: ``curve``, whose
+    parameter is the pair's ``parameter`` "u" or "v"), or ``other``."""
 
     kind: str
     direction: tuple[fmpq, fmpq] | int | None = None
     center: tuple[fmpq, fmpq] | None = None
     radius_squared: fmpq | None = None
+    curve: ExplicitCurve | None = None
+    parameter: str = "u"
 
 
 def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
@@ -251,8 +261,8 @@ def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
             # the arcs' orientation test takes): its polylines instead
             runs = [(_Geometry("other"), runs[0][1])]
         whole = closed and len(runs) == 1  # one polyline around: it closes on itself
-        segments = [_segment(degrees, geometry, run, cache, tol, frame, whole)
-                    for geometry, run in runs]
+        segments = [segment for geometry, run in runs
+                    for segment in _segments(degrees, geometry, run, cache, tol, frame, whole)]
         paths.append(CurvePath(tuple(segments), closed))
     return paths
 
@@ -268,10 +278,37 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
             a if a.curve.has_linear_component() else b)
         return _Geometry("line", direction=_direction(straight.curve))
     circle = circle_copy(pair) if sums else None
-    if circle is None:
+    if circle is not None:
+        center, r2 = circle
+        return _Geometry("circle", center=center, radius_squared=r2)
+    explicit = _explicit(pair) if sums else None
+    if explicit is None:
         return _Geometry("other")
-    center, r2 = circle
-    return _Geometry("circle", center=center, radius_squared=r2)
+    return _Geometry("explicit", curve=explicit[0], parameter=explicit[1])
+
+
+def _explicit(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
+    """The arc as a curve of one piece's parameter, when it is one (module docstring of
+    :mod:`~minkowski_exact.beziers`): an end copy is a translate of the moving piece; a
+    pair with a circle is that circle's copy along the other piece, on the side the
+    sample pair's point of the circle is (the sign of (b − c)·N, ±r·|N| exactly)."""
+    a, b = pair.chart_a, pair.chart_b
+    if a.end or b.end:
+        fixed, moving, name = (a, b, "v") if a.end else (b, a, "u")
+        return ExplicitCurve(moving.curve, fixed.curve.point(fixed.rational_ends()[0])), name
+    balls = pair.balls(_BITS)
+    for pen, piece, name, other in ((b, a, "u", "v"), (a, b, "v", "u")):
+        circle = exact_circle(pen.curve)
+        if circle is None:
+            continue
+        (cx, cy), r2 = circle
+        with arb_prec(_BITS):
+            px, py = pen.curve.point_arb(balls[other])
+            dx, dy = (eval_poly_arb(p, balls[name]) for p in piece.curve.tangent())
+            side = (px - arb(cx)) * -dy + (py - arb(cy)) * dx
+        if side > 0 or side < 0:
+            return ExplicitCurve(piece.curve, (cx, cy), r2, 1 if side > 0 else -1), name
+    return None
 
 
 def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
@@ -283,20 +320,118 @@ def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
     return (fmpq(1), dy / dx) if dx != 0 else (fmpq(0), fmpq(1))
 
 
+def _segments(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
+              cache: PolylineCache, tol: float, frame: Rotation, whole: bool
+              ) -> list[Segment]:
+    """One run of arcs of one geometry as segments: an explicit curve's cubics (its parts
+    where the piece's parameter runs on without a jump), else one segment."""
+    if geometry.kind != "explicit":
+        return [_segment(degrees, geometry, run, cache, tol, frame, whole)]
+    assert geometry.curve is not None
+    out: list[Segment] = []
+    for part, ends in _continuous_parts(run, geometry.parameter):
+        cubics = None if ends is None else _cubics(degrees, geometry.curve,
+                                                   geometry.parameter, part, ends, tol, frame)
+        out += cubics or [_segment(degrees, _Geometry("other"), part, cache, tol, frame,
+                                   whole and part == run)]
+    return out
+
+
+def _continuous_parts(run: list[tuple[Arc, bool]], parameter: str
+                      ) -> list[tuple[list[tuple[Arc, bool]], tuple[Preimage, Preimage] | None]]:
+    """The run cut where the piece's parameter jumps (a vertex where the boundary leaves
+    the copy for another part of it) or turns back, each part with the pairs at its two
+    ends; None for an arc whose end pairs are not in the sample pair's chart of the
+    piece."""
+    def chart(pair: Preimage):
+        return pair.chart_a if parameter == "u" else pair.chart_b
+
+    def value(pair: Preimage):
+        return pair.u if parameter == "u" else pair.v
+
+    parts: list[tuple[list[tuple[Arc, bool]], tuple[Preimage, Preimage] | None]] = []
+    for arc, forward in run:
+        first, last = (arc.left_pair, arc.right_pair) if forward else (arc.right_pair,
+                                                                       arc.left_pair)
+        if chart(first) != chart(arc.sample_pair) or chart(last) != chart(arc.sample_pair):
+            parts.append(([(arc, forward)], None))
+            continue
+        rising = value(first) < value(last)
+        if parts and (ends := parts[-1][1]) is not None and value(ends[1]) == value(first) \
+                and (value(ends[0]) < value(ends[1])) == rising:
+            parts[-1] = (parts[-1][0] + [(arc, forward)], (ends[0], last))
+        else:
+            parts.append(([(arc, forward)], (first, last)))
+    return parts
+
+
+def _cubics(degrees: Degrees, curve: ExplicitCurve, parameter: str,
+            run: list[tuple[Arc, bool]], pairs: tuple[Preimage, Preimage], tol: float,
+            frame: Rotation) -> list[Segment] | None:
+    """Certified cubic Béziers of a continuous part of an explicit run (see
+    :mod:`~minkowski_exact.beziers`), from and to its end vertices' float points, in the
+    user's frame; None when they cannot be proved within ``tol``.
+
+    The fit runs on float ends of the piece's parameter; the exact run differs from that
+    by the copy of the parameters between each float and its exact value (enclosed: the
+    ``slack``). A rotation back to the user's frame moves each control point by its
+    rounding, the ends onto the user-frame vertex points: a Bézier moves by at most its
+    control points' largest move (its points are convex combinations of them)."""
+    vertices = _end_vertices(degrees, run)
+    exact = [pair.balls(_BITS)[parameter] for pair in pairs]
+    floats = [float(w.mid()) for w in exact]
+    with arb_prec(_BITS):
+        spreads = [curve.spread(w.union(arb(f))) for w, f in zip(exact, floats, strict=True)]
+    if None in spreads:
+        return None
+    slack = max(s for s in spreads if s is not None)
+    if not slack < tol / 4:
+        return None
+    sweep_ends = [_rounded((v.x, v.y)) for v in vertices]
+    user_ends = [_rounded(frame.back_ball(v.x, v.y)) for v in vertices]
+    cubics = fit_cubics(curve, floats[0], floats[1], (tol - slack) * 0.9,
+                        ends=(sweep_ends[0], sweep_ends[1]))
+    if cubics is None:
+        return None
+    ids = tuple(arc.id for arc, _ in run)
+    out = []
+    for k, cubic in enumerate(cubics):
+        controls, moved = _back(cubic, frame, user_ends[0] if k == 0 else None,
+                                user_ends[1] if k == len(cubics) - 1 else None)
+        bound = (cubic.bound + slack + moved) * (1 + 1e-12)
+        if not bound <= tol:
+            return None
+        out.append(Segment("bezier", controls[0], controls[3], bound, ids,
+                           points=tuple(controls)))
+    return out
+
+
+def _back(cubic: Cubic, frame: Rotation, start: tuple[float, float] | None,
+          end: tuple[float, float] | None) -> tuple[list[tuple[float, float]], float]:
+    """A sweep-frame cubic's control points in the user's frame (rounded; the first and
+    last set to ``start`` and ``end`` when given) and the most any of them moved from the
+    exact map of the sweep-frame ones."""
+    points = []
+    moved = 0.0
+    with arb_prec(_BITS):
+        for k, (x, y) in enumerate(cubic.controls):
+            ball = frame.back_ball(arb(x), arb(y))
+            target = start if k == 0 else end if k == 3 else None
+            point = target if target is not None else _rounded(ball)
+            moved = max(moved, _distance_bound(point, ball))
+            points.append(point)
+    return points, moved
+
+
 def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
              cache: PolylineCache, tol: float, frame: Rotation, whole: bool) -> Segment:
-    """One run of arcs of one geometry as its segment, with its bound (``whole``: the run
-    is a closed path by itself)."""
+    """One run of arcs of one geometry (a line, a circle or other) as its segment, with
+    its bound (``whole``: the run is a closed path by itself)."""
     ids = tuple(arc.id for arc, _ in run)
     if geometry.kind == "other":
         points, bound = _joined(run, cache, tol, whole)
         return Segment("polyline", points[0], points[-1], bound, ids, points=tuple(points))
-    sweep = degrees.sweep
-    first, forward = run[0]
-    last, last_forward = run[-1]
-    ends = [sweep.vertices[first.left if forward else first.right],
-            sweep.vertices[last.right if last_forward else last.left]]
-    balls = [frame.back_ball(v.x, v.y) for v in ends]
+    balls = [frame.back_ball(v.x, v.y) for v in _end_vertices(degrees, run)]
     start, end = (_rounded(p) for p in balls)
     if geometry.kind == "line":
         bound = max(_distance_bound(start, balls[0]), _distance_bound(end, balls[1]))
@@ -330,6 +465,14 @@ def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
         svg = _svg_arc(start, end, balls, radius, ccw, c_ball, r_ball, angles, tol)
     return Segment("arc", start, end, bound * (1 + 1e-12), ids, center=center,
                    radius=radius, angles=angles, ccw=ccw, svg=svg)
+
+
+def _end_vertices(degrees: Degrees, run: list[tuple[Arc, bool]]) -> list[Vertex]:
+    """The vertices a run of arcs starts and ends at."""
+    first, forward = run[0]
+    last, last_forward = run[-1]
+    return [degrees.sweep.vertices[first.left if forward else first.right],
+            degrees.sweep.vertices[last.right if last_forward else last.left]]
 
 
 def _svg_arc(start: tuple[float, float], end: tuple[float, float],

@@ -428,9 +428,9 @@ def test_region_dxf_of_a_square_sum_is_four_lines_and_four_arcs(tmp_path):
 
 def test_region_dxf_curves_of_a_glyph_keep_its_area(font, tmp_path):
     """The test glyph (a square with a curved hole) ⊕ a disk of radius 1/50 as curves:
-    4 lines along the square's edges and 4 arcs at its corners, certified polylines
-    around the hole (offsets of its quadratic pieces); the rings have the region's area
-    within the bounds."""
+    4 lines along the square's edges and 4 arcs at its corners, certified cubic Béziers
+    (SPLINE) around the hole (offsets of its quadratic pieces) and no polyline; the rings
+    have the region's area within the bounds."""
     from tests.cases import dxf_rings
 
     pen = "cos(t)/50, sin(t)/50"
@@ -439,7 +439,8 @@ def test_region_dxf_curves_of_a_glyph_keep_its_area(font, tmp_path):
     out = analysis.write_region(tmp_path / "a.dxf", 1e-5)
     doc = ezdxf.readfile(out)
     kinds = Counter(e.dxftype() for e in doc.modelspace() if e.dxf.layer == "REGION")
-    assert kinds["LINE"] == kinds["ARC"] == 4 and kinds["LWPOLYLINE"] >= 1
+    assert kinds["LINE"] == kinds["ARC"] == 4 and kinds["SPLINE"] >= 4
+    assert kinds["LWPOLYLINE"] == 0
     bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
     assert 0 < bound <= 1e-5
     rings = [shapely.geometry.Polygon(r) for r in dxf_rings(doc, 1e-9)]
