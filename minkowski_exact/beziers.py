@@ -24,9 +24,9 @@ the distance between a Bézier and an offset curve, so this is written here.
 >>> from minkowski_exact.curves import Curve
 >>> quarter = Curve.bezier([(1, 0), (1, 1), (0, 1)])
 >>> offset = ExplicitCurve(quarter, (fmpq(0), fmpq(0)), fmpq(1, 2500), 1)
->>> (cubic,) = fit_cubics(offset, 0.0, 1.0, 1e-6)
->>> cubic.bound < 1e-6, [round(c, 4) for c in cubic.controls[0]]
-(True, [1.02, 0.0])
+>>> cubics = fit_cubics(offset, 0.0, 1.0, 1e-6)
+>>> max(c.bound for c in cubics) < 1e-6, cubics[0].controls[0], cubics[-1].controls[3]
+(True, (0.98, 0.0), (0.0, 0.98))
 """
 
 from __future__ import annotations
@@ -49,6 +49,8 @@ Point = tuple[float, float]
 _ORDER = 10
 #: Bits of the balls the proof works in (far below a float's 53 bits of error).
 _BITS = 128
+#: The degree of q in the correspondence σ(t) = t + t(1 − t)·q(t).
+_SIGMA_DEGREE = 6
 #: Samples of a run the fit is made on.
 _SAMPLES = 33
 #: How often a run is halved before its part is left to the polylines.
@@ -140,12 +142,15 @@ class Cubic:
 def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
                ends: tuple[Point, Point] | None = None) -> list[Cubic] | None:
     """Cubic Béziers within ``tol`` of the run P([w0, w1]) of ``curve`` (certified; see
-    the module docstring), as few as halving the run allows, in order from w0; None when
-    some part of it cannot be proved within ``tol`` (a run too bent for :data:`_MAX_DEPTH`
-    halvings, or near a singular point of the piece).
+    the module docstring), in order from w0; None when some part of it cannot be proved
+    within ``tol`` (a run too bent for :data:`_MAX_DEPTH` cuts, or near a singular point
+    of the piece).
 
-    ``ends`` are the float points the first cubic starts and the last ends at (by default
-    the rounded P(w0) and P(w1)): the distance to the exact ends is in the bound.
+    A part whose fit misses cuts into as many equal parameter steps as its estimated
+    error asks (a G1 cubic's error falls as the sixth power of the step), one whose proof
+    misses into halves. ``ends`` are the float points the first cubic starts and the last
+    ends at (by default the rounded P(w0) and P(w1)): the distance to the exact ends is in
+    the bound.
     """
     start, end = ends or (tuple(curve.points(np.array([w0]))[0]),
                           tuple(curve.points(np.array([w1]))[0]))
@@ -153,37 +158,43 @@ def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
     todo = [(w0, w1, start, end, 0)]
     while todo:  # depth first, from w0: the cubics come out in order
         a, b, p, q, depth = todo.pop()
-        cubic = _fitted(curve, a, b, p, q, tol)
+        cubic, estimate = _fitted(curve, a, b, p, q, tol)
         if cubic is not None:
             out.append(cubic)
             continue
-        middle = (a + b) / 2
-        if depth >= _MAX_DEPTH or middle in (a, b):
+        steps = 2
+        if estimate is not None and estimate > tol / 2:
+            steps = min(8, max(2, math.ceil(1.05 * (2 * estimate / tol) ** (1 / 6))))
+        cuts = [a + (b - a) * k / steps for k in range(1, steps)]
+        if depth >= _MAX_DEPTH or any(c in (a, b) for c in cuts):
             return None
-        split = tuple(float(c) for c in curve.points(np.array([middle]))[0])
-        todo += [(middle, b, split, q, depth + 1), (a, middle, p, split, depth + 1)]
+        points = [p, *(tuple(float(c) for c in xy) for xy in curve.points(np.array(cuts))), q]
+        bounds = [a, *cuts, b]
+        todo += [(bounds[k], bounds[k + 1], points[k], points[k + 1], depth + 1)
+                 for k in reversed(range(steps))]
     return out
 
 
 def _fitted(curve: ExplicitCurve, a: float, b: float, start: Point, end: Point,
-            tol: float) -> Cubic | None:
+            tol: float) -> tuple[Cubic | None, float | None]:
     """One cubic from ``start`` to ``end`` for P([a, b]) with its proven bound, or None
-    when the fit (estimated on samples) or its proof is not within ``tol``."""
+    when the fit (estimated on samples) or its proof is not within ``tol``; and the
+    estimate (None when the fit degenerates)."""
     t = np.linspace(0.0, 1.0, _SAMPLES)
     samples = curve.points(a + t * (b - a))
     controls, s = _least_squares(samples, np.array(start), np.array(end),
                                  _end_directions(curve, a, b, samples))
     if controls is None:
-        return None
+        return None, None
     estimate = float(np.max(np.hypot(*(_bezier(controls, s) - samples).T)))
     if not estimate <= tol / 2:
-        return None
+        return None, estimate
     q = _reparameterization(t, s)
     rows = tuple((float(x), float(y)) for x, y in controls)
     bound = _proven_bound(curve, a, b, rows, q, tol)
     if bound is None:
-        return None
-    return Cubic((rows[0], rows[1], rows[2], rows[3]), bound)
+        return None, estimate
+    return Cubic((rows[0], rows[1], rows[2], rows[3]), bound), estimate
 
 
 def _end_directions(curve: ExplicitCurve, a: float, b: float,
@@ -201,31 +212,48 @@ def _least_squares(points: np.ndarray, p0: np.ndarray, p3: np.ndarray,
                    ) -> tuple[np.ndarray | None, np.ndarray]:
     """The cubic p0, p0 + α·d0, p3 − β·d1, p3 nearest to the points, and their foot
     points' parameters; None when the handles come out degenerate. The points start at
-    their run's own parameters (equally spaced: exact for a translated quadratic); each
-    round is a Gauss–Newton step on the distances to the foot points (the residuals along
-    the cubic's normals there, which converges fast where the parametric residuals crawl)."""
+    their run's own parameters (equally spaced: exact for a translated quadratic); then
+    damped Gauss–Newton steps on the distances to the foot points (the residuals along
+    the cubic's normals there), each step halved until the squared distances fall."""
     d0, d1 = directions
     s = np.linspace(0.0, 1.0, len(points))
     b0, b1, b2, b3 = _bernstein(s)
     rest = points - np.outer(b0 + b1, p0) - np.outer(b2 + b3, p3)
     columns = np.stack([(b1[:, None] * d0).ravel(), (-b2[:, None] * d1).ravel()], 1)
-    (alpha, beta), *_ = np.linalg.lstsq(columns, rest.ravel(), rcond=None)
-    for _ in range(8):
-        if not (alpha > 0 and beta > 0):
-            return None, s
-        controls = np.array([p0, p0 + alpha * d0, p3 - beta * d1, p3])
-        s = _foot_points(controls, points, s)
+    handles, *_ = np.linalg.lstsq(columns, rest.ravel(), rcond=None)
+
+    def cubic(h: np.ndarray) -> np.ndarray:
+        return np.array([p0, p0 + h[0] * d0, p3 - h[1] * d1, p3])
+
+    if not np.all(handles > 0):
+        return None, s
+    s = _foot_points(cubic(handles), points, s)
+    error = float(np.sum((_bezier(cubic(handles), s) - points) ** 2))
+    for _ in range(12):
+        controls = cubic(handles)
         tangent = np.stack([(1 - s) ** 2, 2 * (1 - s) * s, s * s], 1) @ np.diff(controls, axis=0)
         normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)
         normal /= np.maximum(np.hypot(*normal.T), 1e-300)[:, None]
         b0, b1, b2, b3 = _bernstein(s)
         rest = points - np.outer(b0 + b1, p0) - np.outer(b2 + b3, p3)
         rows = np.stack([b1 * (normal @ d0), -b2 * (normal @ d1)], 1)
-        (alpha, beta), *_ = np.linalg.lstsq(rows, np.sum(normal * rest, 1), rcond=None)
-    if not (alpha > 0 and beta > 0):
-        return None, s
-    controls = np.array([p0, p0 + alpha * d0, p3 - beta * d1, p3])
-    return controls, _foot_points(controls, points, s)
+        target, *_ = np.linalg.lstsq(rows, np.sum(normal * rest, 1), rcond=None)
+        step = target - handles
+        for _ in range(6):
+            trial = handles + step
+            if np.all(trial > 0):
+                moved = _foot_points(cubic(trial), points, s)
+                trial_error = float(np.sum((_bezier(cubic(trial), moved) - points) ** 2))
+                if trial_error < error:
+                    break
+            step = step / 2
+        else:
+            break  # no step lowers the distances: converged (or stuck)
+        converged = trial_error > error * (1 - 1e-9)
+        handles, s, error = trial, moved, trial_error
+        if converged:
+            break
+    return cubic(handles), s
 
 
 def _bernstein(s: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -254,17 +282,19 @@ def _foot_points(controls: np.ndarray, points: np.ndarray, s: np.ndarray) -> np.
     return s
 
 
-def _reparameterization(t: np.ndarray, s: np.ndarray) -> tuple[float, float, float]:
-    """q with s ≈ t + t(1 − t)·q(t) (a quadratic, least squares on the inner samples)."""
+def _reparameterization(t: np.ndarray, s: np.ndarray) -> tuple[float, ...]:
+    """q with s ≈ t + t(1 − t)·q(t) (degree :data:`_SIGMA_DEGREE`, least squares on the
+    inner samples, in the basis of powers of 2t − 1, which keeps it well conditioned)."""
     inner = slice(1, -1)
     weight = t[inner] * (1 - t[inner])
-    basis = np.stack([weight, weight * t[inner], weight * t[inner] ** 2], 1)
+    x = 2 * t[inner] - 1
+    basis = np.stack([weight * x**k for k in range(_SIGMA_DEGREE + 1)], 1)
     q, *_ = np.linalg.lstsq(basis, s[inner] - t[inner], rcond=None)
-    return float(q[0]), float(q[1]), float(q[2])
+    return tuple(float(c) for c in q)
 
 
 def _proven_bound(curve: ExplicitCurve, a: float, b: float,
-                  controls: tuple[Point, ...], q: tuple[float, float, float],
+                  controls: tuple[Point, ...], q: tuple[float, ...],
                   tol: float) -> float | None:
     """sup_t |C(σ(t)) − P(a + t(b − a))| over [0, 1], proved by Taylor models (module
     docstring) on halvings of [0, 1] until each is within ``tol``; None when they do not
@@ -272,8 +302,9 @@ def _proven_bound(curve: ExplicitCurve, a: float, b: float,
     with arb_prec(_BITS):
         width = arb(b) - arb(a)
         polys = _bezier_polys(controls)
-        sigma = fmpq_poly([0, 1]) + fmpq_poly([0, 1, -1]) * fmpq_poly(
-            [fmpq(*float(c).as_integer_ratio()) for c in q])
+        shifted = fmpq_poly([fmpq(*float(c).as_integer_ratio()) for c in q])(
+            fmpq_poly([-1, 2]))  # q(2t − 1)
+        sigma = fmpq_poly([0, 1]) + fmpq_poly([0, 1, -1]) * shifted
         worst = 0.0
         todo = [(fmpq(0), fmpq(1))]
         pieces = 0
