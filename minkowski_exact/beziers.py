@@ -53,8 +53,16 @@ _BITS = 128
 _SIGMA_DEGREE = 6
 #: Samples of a run the fit is made on.
 _SAMPLES = 33
-#: How often a run is halved before its part is left to the polylines.
-_MAX_DEPTH = 12
+#: The most cubics one run takes before it is left to the polylines.
+_MAX_CUBICS = 256
+#: Fits tried per cubic in the search of its longest part, and the relative precision
+#: at which that search stops.
+_SEARCH = 8
+_PRECISION = 0.03
+#: A fit goes to its proof when its error on the samples is at most _ACCEPT·tol (the
+#: proofs come within about 10 % of that error); the search aims at _TARGET·tol.
+_ACCEPT = 0.85
+_TARGET = 0.75
 #: How often one Taylor model is halved before its cubic counts as too far.
 _MAX_SPLITS = 64
 
@@ -143,36 +151,58 @@ def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
                ends: tuple[Point, Point] | None = None) -> list[Cubic] | None:
     """Cubic Béziers within ``tol`` of the run P([w0, w1]) of ``curve`` (certified; see
     the module docstring), in order from w0; None when some part of it cannot be proved
-    within ``tol`` (a run too bent for :data:`_MAX_DEPTH` cuts, or near a singular point
-    of the piece).
+    within ``tol`` (more than :data:`_MAX_CUBICS`, or near a singular point of the piece).
 
-    A part whose fit misses cuts into as many equal parameter steps as its estimated
-    error asks (a G1 cubic's error falls as the sixth power of the step), one whose proof
-    misses into halves. ``ends`` are the float points the first cubic starts and the last
-    ends at (by default the rounded P(w0) and P(w1)): the distance to the exact ends is in
-    the bound.
+    Greedy, as few as the tolerance allows: each cubic takes the longest part of what is
+    left that it fits within ``tol`` (a cover by longest first parts is the smallest when
+    the error grows with the part), found by a safeguarded search on the part's length
+    (a G1 cubic's error grows about as the sixth power of it). ``ends`` are the float
+    points the first cubic starts and the last ends at (by default the rounded P(w0) and
+    P(w1)): the distance to the exact ends is in the bound.
     """
-    start, end = ends or (tuple(curve.points(np.array([w0]))[0]),
-                          tuple(curve.points(np.array([w1]))[0]))
+    start, end = ends or (_point(curve, w0), _point(curve, w1))
     out: list[Cubic] = []
-    todo = [(w0, w1, start, end, 0)]
-    while todo:  # depth first, from w0: the cubics come out in order
-        a, b, p, q, depth = todo.pop()
-        cubic, estimate = _fitted(curve, a, b, p, q, tol)
+    a, p = w0, start
+    while len(out) < _MAX_CUBICS:
+        cubic, estimate = _fitted(curve, a, w1, p, end, tol)
         if cubic is not None:
             out.append(cubic)
-            continue
-        steps = 2
-        if estimate is not None and estimate > tol / 2:
-            steps = min(8, max(2, math.ceil(1.05 * (2 * estimate / tol) ** (1 / 6))))
-        cuts = [a + (b - a) * k / steps for k in range(1, steps)]
-        if depth >= _MAX_DEPTH or any(c in (a, b) for c in cuts):
+            return out
+        best: tuple[Cubic, float, Point] | None = None
+        lo, hi, f = 0.0, 1.0, _step(1.0, estimate, tol)
+        for _ in range(_SEARCH):
+            b = a + f * (w1 - a)
+            if b in (a, w1):
+                break
+            q = _point(curve, b)
+            cubic, estimate = _fitted(curve, a, b, p, q, tol)
+            if cubic is not None:
+                best, lo = (cubic, b, q), f
+            else:
+                hi = f
+            if hi - lo <= _PRECISION * hi:
+                break
+            f = _step(f, estimate, tol)
+            if not lo + 0.1 * (hi - lo) <= f <= hi - 0.1 * (hi - lo):
+                f = (lo + hi) / 2  # the model's guess is no help: bisect
+        if best is None:
             return None
-        points = [p, *(tuple(float(c) for c in xy) for xy in curve.points(np.array(cuts))), q]
-        bounds = [a, *cuts, b]
-        todo += [(bounds[k], bounds[k + 1], points[k], points[k + 1], depth + 1)
-                 for k in reversed(range(steps))]
-    return out
+        out.append(best[0])
+        a, p = best[1], best[2]
+    return None
+
+
+def _point(curve: ExplicitCurve, w: float) -> Point:
+    x, y = curve.points(np.array([w]))[0]
+    return float(x), float(y)
+
+
+def _step(f: float, estimate: float | None, tol: float) -> float:
+    """The part's length (a fraction f of what is left) that would bring the fit's
+    estimated error to :data:`_TARGET`·tol, by the sixth-power model."""
+    if estimate is None or not estimate > 0:
+        return f / 2
+    return f * (_TARGET * tol / estimate) ** (1 / 6)
 
 
 def _fitted(curve: ExplicitCurve, a: float, b: float, start: Point, end: Point,
@@ -181,16 +211,17 @@ def _fitted(curve: ExplicitCurve, a: float, b: float, start: Point, end: Point,
     when the fit (estimated on samples) or its proof is not within ``tol``; and the
     estimate (None when the fit degenerates)."""
     t = np.linspace(0.0, 1.0, _SAMPLES)
-    samples = curve.points(a + t * (b - a))
-    controls, s = _least_squares(samples, np.array(start), np.array(end),
-                                 _end_directions(curve, a, b, samples))
-    if controls is None:
+    xy = curve.points(a + t * (b - a))
+    samples = xy[:, 0] + 1j * xy[:, 1]
+    fit = _least_squares(samples, complex(*start), complex(*end),
+                         _end_directions(curve, a, b, samples))
+    if fit is None:
         return None, None
-    estimate = float(np.max(np.hypot(*(_bezier(controls, s) - samples).T)))
-    if not estimate <= tol / 2:
+    controls, s, estimate = fit
+    if not estimate <= _ACCEPT * tol:
         return None, estimate
     q = _reparameterization(t, s)
-    rows = tuple((float(x), float(y)) for x, y in controls)
+    rows = tuple((float(c.real), float(c.imag)) for c in controls)
     bound = _proven_bound(curve, a, b, rows, q, tol)
     if bound is None:
         return None, estimate
@@ -198,86 +229,102 @@ def _fitted(curve: ExplicitCurve, a: float, b: float, start: Point, end: Point,
 
 
 def _end_directions(curve: ExplicitCurve, a: float, b: float,
-                    samples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit tangents of the run at its ends, pointing along it (P′ is parallel to the
-    piece's tangent; its sense is read off the neighbouring sample)."""
+                    samples: np.ndarray) -> tuple[complex, complex]:
+    """Unit tangents of the run at its ends (as complex numbers), pointing along it (P′
+    is parallel to the piece's tangent; its sense is read off the neighbouring sample)."""
     ends = curve.tangents(np.array([a, b])) * (1 if b > a else -1)
-    first = ends[0] * np.sign(np.dot(samples[1] - samples[0], ends[0]) or 1.0)
-    last = ends[1] * np.sign(np.dot(samples[-1] - samples[-2], ends[1]) or 1.0)
+    first, last = complex(*ends[0]), complex(*ends[1])
+    first *= -1 if ((samples[1] - samples[0]) * first.conjugate()).real < 0 else 1
+    last *= -1 if ((samples[-1] - samples[-2]) * last.conjugate()).real < 0 else 1
     return first, last
 
 
-def _least_squares(points: np.ndarray, p0: np.ndarray, p3: np.ndarray,
-                   directions: tuple[np.ndarray, np.ndarray]
-                   ) -> tuple[np.ndarray | None, np.ndarray]:
-    """The cubic p0, p0 + α·d0, p3 − β·d1, p3 nearest to the points, and their foot
-    points' parameters; None when the handles come out degenerate. The points start at
-    their run's own parameters (equally spaced: exact for a translated quadratic); then
-    damped Gauss–Newton steps on the distances to the foot points (the residuals along
-    the cubic's normals there), each step halved until the squared distances fall."""
+def _least_squares(points: np.ndarray, p0: complex, p3: complex,
+                   directions: tuple[complex, complex]
+                   ) -> tuple[list[complex], np.ndarray, float] | None:
+    """The cubic p0, p0 + α·d0, p3 − β·d1, p3 nearest to the points (complex numbers),
+    their foot points' parameters and the largest distance to them; None when the
+    handles come out degenerate. The points start at their run's own parameters (equally
+    spaced: exact for a translated quadratic); then damped Gauss–Newton steps on the
+    distances to the foot points (the residuals along the cubic's normals there), each
+    step halved until the squared distances fall."""
     d0, d1 = directions
     s = np.linspace(0.0, 1.0, len(points))
-    b0, b1, b2, b3 = _bernstein(s)
-    rest = points - np.outer(b0 + b1, p0) - np.outer(b2 + b3, p3)
-    columns = np.stack([(b1[:, None] * d0).ravel(), (-b2[:, None] * d1).ravel()], 1)
-    handles, *_ = np.linalg.lstsq(columns, rest.ravel(), rcond=None)
-
-    def cubic(h: np.ndarray) -> np.ndarray:
-        return np.array([p0, p0 + h[0] * d0, p3 - h[1] * d1, p3])
-
-    if not np.all(handles > 0):
-        return None, s
-    s = _foot_points(cubic(handles), points, s)
-    error = float(np.sum((_bezier(cubic(handles), s) - points) ** 2))
+    r = 1 - s
+    b1, b2 = 3 * r * r * s, 3 * r * s * s
+    rest = points - (r**3 + b1) * p0 - (b2 + s**3) * p3
+    # parametric least squares for the start: Σ|b1·α·d0 − b2·β·d1 − rest|² (real 2 × 2)
+    u, v = b1 * d0, -b2 * d1
+    handles = _solve2(u, v, rest)
+    if handles is None or not (handles[0] > 0 and handles[1] > 0):
+        return None
+    s = _foot_points(_power(p0, p3, d0, d1, handles), points, s)
+    error = _squared(_power(p0, p3, d0, d1, handles), points, s)
     for _ in range(12):
-        controls = cubic(handles)
-        tangent = np.stack([(1 - s) ** 2, 2 * (1 - s) * s, s * s], 1) @ np.diff(controls, axis=0)
-        normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)
-        normal /= np.maximum(np.hypot(*normal.T), 1e-300)[:, None]
-        b0, b1, b2, b3 = _bernstein(s)
-        rest = points - np.outer(b0 + b1, p0) - np.outer(b2 + b3, p3)
-        rows = np.stack([b1 * (normal @ d0), -b2 * (normal @ d1)], 1)
-        target, *_ = np.linalg.lstsq(rows, np.sum(normal * rest, 1), rcond=None)
-        step = target - handles
+        k = _power(p0, p3, d0, d1, handles)
+        normal = 1j * ((3 * k[3] * s + 2 * k[2]) * s + k[1])
+        normal /= np.maximum(np.abs(normal), 1e-300)
+        r = 1 - s
+        b1, b2 = 3 * r * r * s, 3 * r * s * s
+        rest = points - (r**3 + b1) * p0 - (b2 + s**3) * p3
+        along = normal.conjugate()
+        target = _solve2((b1 * d0 * along).real, (-b2 * d1 * along).real, (rest * along).real)
+        if target is None:
+            break
+        step = (target[0] - handles[0], target[1] - handles[1])
         for _ in range(6):
-            trial = handles + step
-            if np.all(trial > 0):
-                moved = _foot_points(cubic(trial), points, s)
-                trial_error = float(np.sum((_bezier(cubic(trial), moved) - points) ** 2))
+            trial = (handles[0] + step[0], handles[1] + step[1])
+            if trial[0] > 0 and trial[1] > 0:
+                k = _power(p0, p3, d0, d1, trial)
+                moved = _foot_points(k, points, s)
+                trial_error = _squared(k, points, moved)
                 if trial_error < error:
                     break
-            step = step / 2
+            step = (step[0] / 2, step[1] / 2)
         else:
             break  # no step lowers the distances: converged (or stuck)
         converged = trial_error > error * (1 - 1e-9)
         handles, s, error = trial, moved, trial_error
         if converged:
             break
-    return cubic(handles), s
+    k = _power(p0, p3, d0, d1, handles)
+    largest = float(np.max(np.abs(((k[3] * s + k[2]) * s + k[1]) * s + k[0] - points)))
+    return [p0, p0 + handles[0] * d0, p3 - handles[1] * d1, p3], s, largest
 
 
-def _bernstein(s: np.ndarray) -> tuple[np.ndarray, ...]:
-    r = 1 - s
-    return r**3, 3 * r * r * s, 3 * r * s * s, s**3
+def _solve2(u: np.ndarray, v: np.ndarray, rhs: np.ndarray) -> tuple[float, float] | None:
+    """Least squares of α·u + β·v ≈ rhs (real or complex arrays, the real inner product):
+    the 2 × 2 normal equations, None when they are singular."""
+    uu, vv, uv = np.vdot(u, u).real, np.vdot(v, v).real, np.vdot(u, v).real
+    ur, vr = np.vdot(u, rhs).real, np.vdot(v, rhs).real
+    det = uu * vv - uv * uv
+    if not abs(det) > 1e-300:
+        return None
+    return (ur * vv - vr * uv) / det, (vr * uu - ur * uv) / det
 
 
-def _bezier(controls: np.ndarray, s: np.ndarray) -> np.ndarray:
-    return np.stack(_bernstein(s), 1) @ controls
+def _power(p0: complex, p3: complex, d0: complex, d1: complex,
+           handles: tuple[float, float]) -> tuple[complex, complex, complex, complex]:
+    """The power-basis coefficients k0 + k1·s + k2·s² + k3·s³ of the cubic."""
+    c1, c2 = p0 + handles[0] * d0, p3 - handles[1] * d1
+    return p0, 3 * (c1 - p0), 3 * (c2 - 2 * c1 + p0), p3 - 3 * c2 + 3 * c1 - p0
 
 
-def _foot_points(controls: np.ndarray, points: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """Newton steps of each point's parameter towards its foot point on the cubic (the
-    ends stay at 0 and 1)."""
-    first = 3 * np.diff(controls, axis=0)
-    second = 2 * np.diff(first, axis=0)
+def _squared(k: tuple[complex, ...], points: np.ndarray, s: np.ndarray) -> float:
+    off = ((k[3] * s + k[2]) * s + k[1]) * s + k[0] - points
+    return float(np.vdot(off, off).real)
+
+
+def _foot_points(k: tuple[complex, ...], points: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Newton steps of each point's parameter towards its foot point on the cubic of
+    power-basis coefficients ``k`` (the ends stay at 0 and 1)."""
     for _ in range(3):
-        r = 1 - s
-        off = _bezier(controls, s) - points
-        d1 = np.stack([r * r, 2 * r * s, s * s], 1) @ first
-        d2 = np.stack([r, s], 1) @ second
-        slope = np.sum(d1 * d1, 1) + np.sum(off * d2, 1)
-        step = np.where(slope > 0, np.sum(off * d1, 1) / np.where(slope > 0, slope, 1), 0)
-        s = np.clip(s - step, 0.0, 1.0)
+        off = ((k[3] * s + k[2]) * s + k[1]) * s + k[0] - points
+        d1 = (3 * k[3] * s + 2 * k[2]) * s + k[1]
+        d2 = 6 * k[3] * s + 2 * k[2]
+        slope = (d1 * d1.conjugate()).real + (off * d2.conjugate()).real
+        value = (off * d1.conjugate()).real
+        s = np.clip(s - np.where(slope > 0, value / np.where(slope > 0, slope, 1), 0), 0, 1)
         s[0], s[-1] = 0.0, 1.0
     return s
 

@@ -389,7 +389,7 @@ def _cubics(degrees: Degrees, curve: ExplicitCurve, parameter: str,
         return None
     sweep_ends = [_rounded((v.x, v.y)) for v in vertices]
     user_ends = [_rounded(frame.back_ball(v.x, v.y)) for v in vertices]
-    cubics = fit_cubics(curve, floats[0], floats[1], (tol - slack) * 0.9,
+    cubics = fit_cubics(curve, floats[0], floats[1], (tol - slack) * (1 - 1e-9),
                         ends=(sweep_ends[0], sweep_ends[1]))
     if cubics is None:
         return None
