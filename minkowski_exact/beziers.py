@@ -52,7 +52,7 @@ _BITS = 128
 #: The degree of q in the correspondence σ(t) = t + t(1 − t)·q(t).
 _SIGMA_DEGREE = 6
 #: Samples of a run the fit is made on.
-_SAMPLES = 33
+_SAMPLES = 21
 #: The most cubics one run takes before it is left to the polylines.
 _MAX_CUBICS = 256
 #: Fits tried per cubic in the search of its longest part, and the relative precision
@@ -171,6 +171,8 @@ def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
         best: tuple[Cubic, float, Point] | None = None
         lo, hi, f = 0.0, 1.0, _step(1.0, estimate, tol)
         for _ in range(_SEARCH):
+            if not lo + 0.1 * (hi - lo) <= f <= hi - 0.1 * (hi - lo):
+                f = (lo + hi) / 2  # the model's guess is no help (or leaves the run): bisect
             b = a + f * (w1 - a)
             if b in (a, w1):
                 break
@@ -183,8 +185,6 @@ def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
             if hi - lo <= _PRECISION * hi:
                 break
             f = _step(f, estimate, tol)
-            if not lo + 0.1 * (hi - lo) <= f <= hi - 0.1 * (hi - lo):
-                f = (lo + hi) / 2  # the model's guess is no help: bisect
         if best is None:
             return None
         out.append(best[0])
@@ -214,7 +214,7 @@ def _fitted(curve: ExplicitCurve, a: float, b: float, start: Point, end: Point,
     xy = curve.points(a + t * (b - a))
     samples = xy[:, 0] + 1j * xy[:, 1]
     fit = _least_squares(samples, complex(*start), complex(*end),
-                         _end_directions(curve, a, b, samples))
+                         _end_directions(curve, a, b, samples), _ACCEPT * tol)
     if fit is None:
         return None, None
     controls, s, estimate = fit
@@ -240,27 +240,54 @@ def _end_directions(curve: ExplicitCurve, a: float, b: float,
 
 
 def _least_squares(points: np.ndarray, p0: complex, p3: complex,
-                   directions: tuple[complex, complex]
+                   directions: tuple[complex, complex], accept: float
                    ) -> tuple[list[complex], np.ndarray, float] | None:
     """The cubic p0, p0 + α·d0, p3 − β·d1, p3 nearest to the points (complex numbers),
     their foot points' parameters and the largest distance to them; None when the
-    handles come out degenerate. The points start at their run's own parameters (equally
-    spaced: exact for a translated quadratic); then damped Gauss–Newton steps on the
-    distances to the foot points (the residuals along the cubic's normals there), each
-    step halved until the squared distances fall."""
+    handles come out degenerate. Damped Gauss–Newton steps on the distances to the foot
+    points (the residuals along the cubic's normals there) from the handles of a
+    circular arc with those end tangents (an offset is locally one; the normal residuals
+    alone can settle on a lopsided cubic far from it), and when that one is not within
+    ``accept``, from the parametric least squares at the run's own parameters too (exact
+    for a translated quadratic), the better one kept."""
     d0, d1 = directions
+    arc = _arc_handles(p0, p3, d0, d1)
+    fit = None if arc is None else _gauss_newton(points, p0, p3, d0, d1, arc)
+    if fit is not None and fit[2] <= accept:
+        return fit
     s = np.linspace(0.0, 1.0, len(points))
     r = 1 - s
     b1, b2 = 3 * r * r * s, 3 * r * s * s
-    rest = points - (r**3 + b1) * p0 - (b2 + s**3) * p3
-    # parametric least squares for the start: Σ|b1·α·d0 − b2·β·d1 − rest|² (real 2 × 2)
-    u, v = b1 * d0, -b2 * d1
-    handles = _solve2(u, v, rest)
-    if handles is None or not (handles[0] > 0 and handles[1] > 0):
+    parametric = _solve2(b1 * d0, -b2 * d1, points - (r**3 + b1) * p0 - (b2 + s**3) * p3)
+    if parametric is None or not (parametric[0] > 0 and parametric[1] > 0):
+        return fit
+    other = _gauss_newton(points, p0, p3, d0, d1, parametric)
+    return min((f for f in (fit, other) if f is not None), key=lambda f: f[2], default=None)
+
+
+def _arc_handles(p0: complex, p3: complex, d0: complex, d1: complex
+                 ) -> tuple[float, float] | None:
+    """The handles (4/3)·tan(θ/4)·R of the circular arc through p0 and p3 turning by the
+    angle θ between the end directions (the chord's third when they are parallel)."""
+    turn = abs(np.angle(d1 / d0))
+    chord = abs(p3 - p0)
+    if not chord > 0:
         return None
-    s = _foot_points(_power(p0, p3, d0, d1, handles), points, s)
+    if turn < 1e-9:
+        return chord / 3, chord / 3
+    handle = 4 / 3 * math.tan(turn / 4) * chord / (2 * math.sin(turn / 2))
+    return handle, handle
+
+
+def _gauss_newton(points: np.ndarray, p0: complex, p3: complex, d0: complex, d1: complex,
+                  handles: tuple[float, float]
+                  ) -> tuple[list[complex], np.ndarray, float] | None:
+    """Damped Gauss–Newton from ``handles`` (see :func:`_least_squares`): each step
+    halved until the squared distances to the foot points fall."""
+    s = _foot_points(_power(p0, p3, d0, d1, handles), points,
+                     np.linspace(0.0, 1.0, len(points)))
     error = _squared(_power(p0, p3, d0, d1, handles), points, s)
-    for _ in range(12):
+    for _ in range(8):
         k = _power(p0, p3, d0, d1, handles)
         normal = 1j * ((3 * k[3] * s + 2 * k[2]) * s + k[1])
         normal /= np.maximum(np.abs(normal), 1e-300)
@@ -276,7 +303,7 @@ def _least_squares(points: np.ndarray, p0: complex, p3: complex,
             trial = (handles[0] + step[0], handles[1] + step[1])
             if trial[0] > 0 and trial[1] > 0:
                 k = _power(p0, p3, d0, d1, trial)
-                moved = _foot_points(k, points, s)
+                moved = _foot_points(k, points, s, 2)  # s is near them already
                 trial_error = _squared(k, points, moved)
                 if trial_error < error:
                     break
@@ -315,10 +342,11 @@ def _squared(k: tuple[complex, ...], points: np.ndarray, s: np.ndarray) -> float
     return float(np.vdot(off, off).real)
 
 
-def _foot_points(k: tuple[complex, ...], points: np.ndarray, s: np.ndarray) -> np.ndarray:
+def _foot_points(k: tuple[complex, ...], points: np.ndarray, s: np.ndarray,
+                 steps: int = 3) -> np.ndarray:
     """Newton steps of each point's parameter towards its foot point on the cubic of
     power-basis coefficients ``k`` (the ends stay at 0 and 1)."""
-    for _ in range(3):
+    for _ in range(steps):
         off = ((k[3] * s + k[2]) * s + k[1]) * s + k[0] - points
         d1 = (3 * k[3] * s + 2 * k[2]) * s + k[1]
         d2 = 6 * k[3] * s + 2 * k[2]

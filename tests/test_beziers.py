@@ -1,0 +1,170 @@
+"""Certified cubic Béziers of explicit runs (:mod:`minkowski_exact.beziers`) and the boundary
+curves made of them, checked against independent distances: the exact curve sampled densely
+(shapely's exact point-to-polyline distance, the chords' sagitta bounded from the samples),
+closed forms (a circle's offset is a circle) and degree elevation (a translated quadratic is
+a cubic)."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+import shapely
+from flint import fmpq
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact.analysis import minkowski_sum
+from minkowski_exact.beziers import Cubic, ExplicitCurve, fit_cubics
+from minkowski_exact.curves import Curve, Shape
+
+DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+
+
+def _cubic_points(cubics: list[Cubic], n: int) -> np.ndarray:
+    s = np.linspace(0.0, 1.0, n)[:, None]
+    out = []
+    for cubic in cubics:
+        p0, p1, p2, p3 = (np.array(c) for c in cubic.controls)
+        out.append((1 - s) ** 3 * p0 + 3 * (1 - s) ** 2 * s * p1 + 3 * (1 - s) * s * s * p2
+                   + s**3 * p3)
+    return np.concatenate(out)
+
+
+def _sagitta(points: np.ndarray) -> float:
+    """An estimate of the most a dense polyline's chords stray from the smooth curve
+    through its points: chord² · κ / 8, κ from the turn between consecutive chords."""
+    chords = np.diff(points, axis=0)
+    lengths = np.hypot(*chords.T)
+    cross = chords[:-1, 0] * chords[1:, 1] - chords[:-1, 1] * chords[1:, 0]
+    turn = np.abs(np.arctan2(cross,
+                             np.sum(chords[:-1] * chords[1:], 1)))
+    curvature = turn / np.maximum(lengths[1:], 1e-300)
+    return float(np.max(lengths[1:] ** 2 * curvature / 8, initial=0.0))
+
+
+def _distances(points: np.ndarray, polyline: np.ndarray) -> np.ndarray:
+    """The exact distance of each point to a polyline (shapely's nearest segment in an
+    STRtree of its segments)."""
+    segments = shapely.linestrings(np.stack([polyline[:-1], polyline[1:]], 1))
+    _, distances = shapely.STRtree(segments).query_nearest(shapely.points(points),
+                                                          return_distance=True,
+                                                          all_matches=False)
+    return distances
+
+
+def assert_within(exact: np.ndarray, cubics: list[Cubic], bound: float) -> None:
+    """Every point of either within ``bound`` of the other (the allowance: both
+    polylines' sagittas, each asserted negligible)."""
+    drawn = _cubic_points(cubics, 20_000)
+    allowance = _sagitta(exact) + _sagitta(drawn)
+    assert allowance < 1e-8
+    to_exact = _distances(drawn[::37], exact)
+    to_drawn = _distances(exact[::50], drawn)
+    assert to_exact.max() <= bound + allowance
+    assert to_drawn.max() <= bound + allowance
+    for first, second in itertools.pairwise(cubics):
+        assert first.controls[3] == second.controls[0]
+
+
+def test_translate_of_a_quadratic_is_its_degree_elevation():
+    quadratic = Curve.bezier([(1, 0), (1, 1), (0, 1)])
+    copy = ExplicitCurve(quadratic, (fmpq(3), fmpq(-2)))
+    (cubic,) = fit_cubics(copy, 0.0, 1.0, 1e-9)
+    expected = [(4, -2), (4, -2 + 2 / 3), (3 + 2 / 3, -1), (3, -1)]
+    assert np.allclose(cubic.controls, expected, atol=1e-14, rtol=0)
+    assert cubic.bound < 1e-14
+
+
+@pytest.mark.parametrize("side", [1, -1])
+def test_offset_of_a_quarter_circle_is_a_circle(side):
+    """The unit circle's quarter t ∈ [0, 1] ((1 − t², 2t)/(1 + t²)) offset by r = 1/10
+    along N = (−y′, x′) (inwards for a counter-clockwise circle): the circle of radius
+    1 − side·r, every drawn point within the bound of it, from (R, 0) to (0, R)."""
+    r, tol = 0.1, 1e-6
+    offset = ExplicitCurve(Curve.circle(), (fmpq(0), fmpq(0)), fmpq(1, 100), side)
+    cubics = fit_cubics(offset, 0.0, 1.0, tol)
+    assert cubics is not None and len(cubics) <= 3
+    bound = max(c.bound for c in cubics)
+    assert bound <= tol
+    radius = 1 - side * r
+    drawn = _cubic_points(cubics, 2000)
+    assert np.max(np.abs(np.hypot(*drawn.T) - radius)) <= bound + 1e-15
+    assert np.allclose(cubics[0].controls[0], (radius, 0), atol=1e-15, rtol=0)
+    assert np.allclose(cubics[-1].controls[3], (0, radius), atol=1e-15, rtol=0)
+    phi = np.linspace(0, math.pi / 2, 200_000)
+    assert_within(radius * np.column_stack([np.cos(phi), np.sin(phi)]), cubics, bound)
+
+
+def test_fit_of_a_run_with_decreasing_parameter():
+    """Regression: a run from w0 = 1 down to 0 (the boundary runs a piece backwards) was
+    never cut, its halves' test asked a < middle < b."""
+    offset = ExplicitCurve(Curve.bezier([(1, 0), (1, 1), (0, 1)]), (fmpq(0), fmpq(0)),
+                           fmpq(1, 2500), 1)
+    cubics = fit_cubics(offset, 1.0, 0.0, 1e-7)
+    assert cubics is not None and len(cubics) >= 2
+    assert np.allclose(cubics[0].controls[0], (0, 0.98), atol=1e-15, rtol=0)
+    assert_within(offset.points(np.linspace(1.0, 0.0, 200_000)), cubics,
+                  max(c.bound for c in cubics))
+
+
+_coordinate = st.integers(-40, 40).map(lambda n: fmpq(n, 20))
+
+
+@settings(max_examples=20, deadline=None)
+@given(controls=st.lists(st.tuples(_coordinate, _coordinate), min_size=3, max_size=4),
+       radius=st.integers(1, 20).map(lambda n: fmpq(n, 200)), side=st.sampled_from([1, -1]),
+       tol=st.sampled_from([1e-4, 1e-6]))
+def test_fitted_offsets_are_within_their_bounds(controls, radius, side, tol):
+    """Random quadratic and cubic pieces ⊕ circles, either side: whatever is fitted is
+    within its bound of the exact offset, both ways; where the offset is smooth and
+    regular (the piece's radius of curvature stays above 2r) a fit is found."""
+    assume(len(set(controls)) == len(controls))
+    try:
+        piece = Curve.bezier(controls)
+    except Exception:  # a piece with a vanishing tangent: not a regular curve
+        assume(False)
+    offset = ExplicitCurve(piece, (fmpq(0), fmpq(0)), radius * radius, side)
+    w = np.linspace(0.0, 1.0, 100_000)
+    exact = offset.points(w)
+    bend, speed = (np.polynomial.polynomial.polyval(w, [float(c) for c in p.coeffs()] or [0.0])
+                   for p in (piece.curvature_numerator(), piece.speed_squared()))
+    gentle = np.all(np.abs(bend) / speed**1.5 * 2 * float(radius) < 1)  # κ·2r < 1
+    cubics = fit_cubics(offset, 0.0, 1.0, tol)
+    if gentle:
+        assert cubics is not None
+    if cubics is not None:
+        bound = max(c.bound for c in cubics)
+        assert bound <= tol
+        assume(_sagitta(exact) < 1e-8)  # a piece too bent for the dense check's chords
+        assert_within(exact, cubics, bound)
+
+
+@pytest.mark.skipif(not __import__("os").path.exists(DEJAVU), reason="no DejaVu Sans")
+def test_glyph_tube_is_cubics_at_distance_r_from_the_outline():
+    """The o of DejaVu Sans ⊕ the circle of radius 1/50 em (the tube): its boundary is
+    the points at distance exactly r from the outline; as curves at 1e-6 em it is cubic
+    Béziers only, at most two per offset piece (kurbo's count, 64 at that tolerance, is
+    the anchor: ≤ 2 × 64), every drawn point within the bound of distance r."""
+    from minkowski_exact.outlines import glyph_outline
+
+    s = minkowski_sum(Shape.from_glyph(DEJAVU, "o"), "cos(t)/50, sin(t)/50")
+    paths = s.boundary_curves(1e-6)
+    segments = [seg for path in paths for seg in path.segments]
+    assert {seg.kind for seg in segments} == {"bezier"}
+    assert len(paths) == 4 and len(segments) <= 128
+    bound = max(p.bound for p in paths)
+    assert bound <= 1e-6
+    pieces = []
+    t = np.linspace(0.0, 1.0, 20_000)[:, None]
+    for contour in glyph_outline(DEJAVU, "o"):
+        for p0, p1, p2 in contour:
+            p0, p1, p2 = (np.array([float(c) for c in p]) for p in (p0, p1, p2))
+            pieces.append((1 - t) ** 2 * p0 + 2 * (1 - t) * t * p1 + t * t * p2)
+    allowance = max(_sagitta(p) for p in pieces)
+    assert allowance < 1e-9
+    drawn = _cubic_points([Cubic(tuple(seg.points), seg.bound) for seg in segments], 64)
+    distance = np.min([_distances(drawn, piece) for piece in pieces], axis=0)
+    assert np.max(np.abs(distance - 1 / 50)) <= bound + allowance
