@@ -15,6 +15,9 @@ digits and letters.
   tolerance Skia's count is compared at); ``bound`` = the largest certified Hausdorff bound
   of the paths at 1e-6. The deviation is measured on those curves (16 points along a line,
   an arc or a cubic; a polyline's vertices and segment midpoints).
+* Ours filled (``filled``): the glyph's filled offset (glyph ⊕ disk, the bolder face)
+  the same way, its boundary the outer points at distance r from the outline, measured
+  the same way.
 * Skia (skia-python, the fast uncertified peer): ``Paint.getFillPath`` with a stroke of
   width 2r, round caps and joins, on a ``skia.Path`` of the same contours (lines and
   quadratics as the font has them); ``time_s`` = median over 200 calls; ``segments`` = the
@@ -142,17 +145,32 @@ def run_ours(char: str, font: str = FONT) -> dict:
         paths = s.boundary_curves(TOL)
         fit_s = time.perf_counter() - start - sum_s
         coarse = s.boundary_curves(COARSE_TOL)
+        cpu_s = time.process_time() - cpu
+        filled_start = time.perf_counter()
+        f = minkowski_sum(Shape.from_glyph(font, char), PEN, filled=True)
+        f.boundary()
+        filled_sum_s = time.perf_counter() - filled_start
+        filled_paths = f.boundary_curves(TOL)
+        filled_fit_s = time.perf_counter() - filled_start - filled_sum_s
     except MinkowskiError as exc:
         return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300]}
     info = {"status": "ok", "total_s": sum_s + fit_s, "sum_s": sum_s, "fit_s": fit_s,
-            "total_cpu_s": time.process_time() - cpu}
+            "total_cpu_s": cpu_s}
+    outline = Outline(glyph_outline(font, char))
     kinds, segments = _count(paths)
-    points = [_segment_points(seg) for path in paths for seg in path.segments]
     info.update(segments=segments, kinds=kinds, bound=max(p.bound for p in paths),
                 segments_coarse=_count(coarse)[1],
                 bound_coarse=max(p.bound for p in coarse),
-                **deviation(Outline(glyph_outline(font, char)), np.concatenate(points)))
+                **deviation(outline, _curve_points(paths)))
+    filled = deviation(outline, _curve_points(filled_paths))
+    info["filled"] = {"sum_s": filled_sum_s, "fit_s": filled_fit_s,
+                      "segments": _count(filled_paths)[1],
+                      "bound": max(p.bound for p in filled_paths), **filled}
     return info
+
+
+def _curve_points(paths) -> np.ndarray:
+    return np.concatenate([_segment_points(seg) for path in paths for seg in path.segments])
 
 
 def _count(paths) -> tuple[dict, int]:
@@ -260,7 +278,8 @@ def worker(char: str) -> dict:
 
 # ----------------------------------------------------------------- the group
 COLUMNS = ("glyph", "ours s", "fit s", "ours segments", "lines/arcs/béziers/polylines",
-           "segments at 1e-4", "ours bound",
+           "segments at 1e-4", "ours bound", "filled s", "filled segments", "filled bound",
+           "filled deviation",
            "ours deviation", "ours inside", "Skia µs", "Skia segments", "Skia deviation",
            "Skia inside")
 
@@ -271,9 +290,11 @@ def rows(doc: dict) -> list[list[str]]:
         o, k = case["ours"], case["skia"]
         ours = ([f"{o['total_s']:.3g}", f"{o['fit_s']:.3g}", str(o["segments"]),
                  "/".join(str(o["kinds"][n]) for n in ("line", "arc", "bezier", "polyline")),
-                 str(o["segments_coarse"]), f"{o['bound']:.2g}", f"{o['deviation']:.2g}",
-                 str(o["inside"])]
-                if o.get("status") == "ok" else [o.get("status", "?") + ": " + o.get("error", "")] + [""] * 7)
+                 str(o["segments_coarse"]), f"{o['bound']:.2g}",
+                 f"{o['filled']['sum_s'] + o['filled']['fit_s']:.3g}",
+                 str(o["filled"]["segments"]), f"{o['filled']['bound']:.2g}",
+                 f"{o['filled']['deviation']:.2g}", f"{o['deviation']:.2g}", str(o["inside"])]
+                if o.get("status") == "ok" else [o.get("status", "?") + ": " + o.get("error", "")] + [""] * 11)
         skia = ([f"{k['time_s'] * 1e6:.3g}", str(k["segments"]), f"{k['deviation']:.2g}",
                  str(k["inside"])] if k.get("status") == "ok" else [k.get("error", "—"), "", "", ""])
         out.append([case["char"], *ours, *skia])
@@ -295,6 +316,12 @@ def summary(doc: dict) -> dict:
             out[f"{side}_{key}_median"] = statistics.median(values)
             out[f"{side}_{key}_max"] = max(values)
         out[f"{side}_glyphs_inside"] = sum(1 for c in done if c[side]["inside"] > 0)
+    for key in ("segments", "bound", "deviation", "fit_s", "sum_s"):
+        values = [c["ours"]["filled"][key] for c in done]
+        out[f"filled_{key}_median"] = statistics.median(values)
+        out[f"filled_{key}_max"] = max(values)
+    fits = [c["ours"]["fit_s"] / c["ours"]["sum_s"] for c in done]
+    out["ours_fit_share_median"], out["ours_fit_share_max"] = statistics.median(fits), max(fits)
     return out
 
 
@@ -321,6 +348,11 @@ def print_report(doc: dict, console=None) -> None:
             f"{st['skia_time_s_median'] * 1e6:.3g} µs, segments median {st['skia_segments_median']:.0f}"
             f" / max {st['skia_segments_max']}, deviation max {st['skia_deviation_max']:.2g}, "
             f"{st['skia_glyphs_inside']} glyphs with points inside the true tube")
+        console.print(
+            f"fitting / sum: median {st['ours_fit_share_median']:.0%}, max "
+            f"{st['ours_fit_share_max']:.0%}; filled offsets: segments median "
+            f"{st['filled_segments_median']:.0f} / max {st['filled_segments_max']}, bound max "
+            f"{st['filled_bound_max']:.2g}, deviation max {st['filled_deviation_max']:.2g}")
     for note in doc.get("notes", []):
         console.print(note)
 

@@ -603,7 +603,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     region = _add_pair_command(
         sub, computing, "region", _cmd_region,
-        help="the Minkowski sum as a region file: SVG paths, DXF polylines or GeoJSON",
+        help="the Minkowski sum as a region file: SVG paths, DXF curves or GeoJSON",
         description="The region (the sum of the curves, or of the filled shapes with "
         "--filled) inside the window, its boundary approximated within --tol with a "
         "certified Hausdorff bound, which the file's metadata records; SVG (one path, "
@@ -619,7 +619,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="The stroke of PATH (open or closed: pieces joined by '|', an SVG path "
         "without Z, a glyph) with the filled PEN (a disk gives round joins and caps, an "
         "ellipse or polygon a calligraphic nib): PATH ⊕ PEN, exactly, its boundary "
-        "written as lines and arcs where it is exact and certified polylines elsewhere.",
+        "written as lines and arcs where it is exact, certified cubic Béziers where it is "
+        "a round pen's copy along a curved piece, certified polylines elsewhere.",
     )
     _add_region_file_options(stroke, required=True,
                              suffixes=".svg, .dxf, .geojson (the region) or .png (a picture)")
@@ -631,8 +632,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="a TrueType font with its glyphs offset or stroked by a pen",
         description="Every chosen glyph of FONT ⊕ the filled PEN (--filled, the default: a "
         "bolder face) or its contours stroked with it (--stroke), certified, written as a "
-        "new TrueType font: lines, arcs as quadratics and certified polylines in the font's "
-        "units, advance widths kept, the pen and the bound in the name table.",
+        "new TrueType font: lines, arcs and cubics as quadratics (cu2qu, its error "
+        "bounded) and certified polylines in the font's units, advance widths kept, the "
+        "pen and the bound in the name table.",
     )
     font.add_argument("font", help="a TrueType font file (.ttf)")
     font.add_argument("--pen", required=True,
@@ -775,9 +777,10 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    "(default unitless: the coordinates in no unit of their own)")
     p.add_argument("--boundary", choices=("curves", "polyline"), default=None,
                    help="the boundary as exact lines and circular arcs where it is exact, "
-                   "certified polylines elsewhere (curves: a DXF's default; an SVG's L and "
-                   "A) or as polylines only (an SVG's default, which this tool reads back "
-                   "exactly)")
+                   "certified cubic Béziers along curved pieces (a translate, a round "
+                   "pen's copy), certified polylines elsewhere (curves: a DXF's default, "
+                   "LINE, ARC and SPLINE; an SVG's L, A and C) or as polylines only (an "
+                   "SVG's default, which this tool reads back exactly)")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

@@ -15,6 +15,10 @@ end on the window. :func:`boundary_profiles` gives each chain as one certified p
   the copy of a circle about the fixed point plus the circle's centre, whose curvature is
   constant (decided exactly on the curve's polynomials);
 
+* **cubic Béziers** where a run is an explicit curve of one piece's parameter (a
+  translate of a curved piece, a round pen's copy along it: :mod:`~minkowski_exact.beziers`
+  fits and proves them), cut where that parameter jumps;
+
 consecutive arcs of one line or one circle merged into one segment; elsewhere the arcs'
 certified polylines, consecutive ones joined into one. Every segment carries a proven
 Hausdorff bound to the exact boundary: a line's or an arc's is the float rounding of its
