@@ -179,8 +179,8 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:
                 glyph_pen.qCurveTo(at(control), at(end))
                 deviation = max(deviation, off)
         elif segment.kind == "bezier":
-            # finer than half a font unit buys nothing: every point is rounded to units
-            *offs, end = _quadratic_spline(segment.points, max(tol, 0.5 / units))
+            # much finer than a font unit buys nothing: every point is rounded to units
+            *offs, end = _quadratic_spline(segment.points, max(tol, 0.1 / units))
             glyph_pen.qCurveTo(*(at(p) for p in offs), at(end))
             deviation = max(deviation, _spline_deviation(segment.points, [*offs, end]))
         elif segment.kind == "polyline":

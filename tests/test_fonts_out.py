@@ -70,8 +70,9 @@ def test_a_glyph_stroked_by_a_round_pen(rectangle_font, tmp_path):
 
 
 def test_a_curved_glyph_keeps_its_region_area(tmp_path):
-    # A glyph with a curved hole (quadratic pieces): the hole's offset as certified
-    # polylines; the written glyph's area is the filled region's within the bound.
+    # A glyph with a curved hole (quadratic pieces): the hole's offset as certified cubic
+    # Béziers, written as cu2qu's quadratic splines (a few points each, where polylines
+    # took thousands); the written glyph's area is the filled region's within the bound.
     from tests.test_files import holed_glyph
 
     source = tmp_path / "holed.ttf"
@@ -80,8 +81,11 @@ def test_a_curved_glyph_keeps_its_region_area(tmp_path):
     report = offset_font(str(source), "cos(t)/50, sin(t)/50", out, ["a"], tol=1e-5)
     region = minkowski_sum(Shape.from_glyph(str(source), "a"), "cos(t)/50, sin(t)/50",
                            filled=True).region(1e-5)
-    _, area = _glyph(out)
+    font, area = _glyph(out)
     assert abs(-area - region.area) <= (report.bound + 1e-5) * region.length
+    glyph = font["glyf"]["a"]
+    coordinates, _, flags = glyph.getCoordinates(font["glyf"])
+    assert len(coordinates) <= 80 and not all(f & 1 for f in flags)  # off-curve points
 
 
 def test_font_refusals(rectangle_font, tmp_path, capsys):
