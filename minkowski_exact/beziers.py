@@ -6,7 +6,9 @@ partner, it is a curve of that piece's own parameter (:class:`ExplicitCurve`):
 * a **translate** α(w) + p (an end copy: the other shape's corner p, or a corner's copy of
   a piece);
 * a **round pen's copy** α(w) + c + σ·r·N(w)/|N(w)| along the piece (the circle of centre c
-  and radius r, N = (−y′, x′) the piece's normal, σ = ±1 the side): the true offset.
+  and radius r, N = (−y′, x′) the piece's normal, σ = ±1 the side): the true offset; and
+  an elliptic pen's, α(w) + c + σ·G·N/sqrt(NᵀGN) for the ellipse vᵀ·G⁻¹·v = 1 about c
+  (:func:`pen_ellipse`: the point of the pen whose normal is σ·N).
 
 :func:`fit_cubics` fits cubic Béziers to such a run (floats, end points and end tangents
 from the curve; the inner control points by least squares with foot-point
@@ -23,7 +25,7 @@ the distance between a Bézier and an offset curve, so this is written here.
 
 >>> from minkowski_exact.curves import Curve
 >>> quarter = Curve.bezier([(1, 0), (1, 1), (0, 1)])
->>> offset = ExplicitCurve(quarter, (fmpq(0), fmpq(0)), fmpq(1, 2500), 1)
+>>> offset = ExplicitCurve.round_pen(quarter, (0, 0), fmpq(1, 2500), 1)
 >>> cubics = fit_cubics(offset, 0.0, 1.0, 1e-6)
 >>> max(c.bound for c in cubics) < 1e-6, cubics[0].controls[0], cubics[-1].controls[3]
 (True, (0.98, 0.0), (0.0, 0.98))
@@ -36,12 +38,12 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from flint import arb, arb_series, fmpq, fmpq_poly
+from flint import arb, arb_series, fmpq, fmpq_poly, fmpz_mat
 
 from .algebra.polys import arb_prec, eval_poly_arb
 from .curves import Curve
 
-__all__ = ["Cubic", "ExplicitCurve", "fit_cubics"]
+__all__ = ["Cubic", "ExplicitCurve", "fit_cubics", "pen_ellipse"]
 
 Point = tuple[float, float]
 
@@ -67,48 +69,70 @@ _TARGET = 0.75
 _MAX_SPLITS = 64
 
 
+#: A symmetric 2 × 2 matrix (g11, g12, g22).
+Matrix = tuple[fmpq, fmpq, fmpq]
+
+
 @dataclass(frozen=True)
 class ExplicitCurve:
-    """P(w) = piece(w) + shift + side·r·N(w)/|N(w)| (see the module docstring), with
-    r² = ``radius_squared``; a translate of the piece when ``side`` is 0.
+    """P(w) = piece(w) + shift + side·G·N(w)/sqrt(N(w)ᵀ·G·N(w)) (see the module docstring):
+    the point of the ellipse {shift + v : vᵀ·G⁻¹·v = 1} whose outward normal is side·N(w),
+    added to the piece; G = r²·I for the circle of radius r (:meth:`round_pen`); a
+    translate of the piece by ``shift`` when ``side`` is 0.
 
-    >>> line = ExplicitCurve(Curve.bezier([(0, 0), (1, 0)]), (fmpq(0), fmpq(1)), fmpq(1), -1)
+    >>> line = ExplicitCurve.round_pen(Curve.bezier([(0, 0), (1, 0)]), (0, 1), 1, -1)
     >>> line.points(np.array([0.5])).tolist()
     [[0.5, 0.0]]
     """
 
     piece: Curve
     shift: tuple[fmpq, fmpq]
-    radius_squared: fmpq | int = 0
+    matrix: Matrix | None = None
     side: int = 0
+
+    @classmethod
+    def round_pen(cls, piece: Curve, centre: tuple[int | fmpq, int | fmpq],
+                  radius_squared: int | fmpq, side: int) -> ExplicitCurve:
+        """The copy of the circle about ``centre`` (r² = ``radius_squared``) along the
+        piece, on ``side``."""
+        r2 = fmpq(radius_squared)
+        return cls(piece, (fmpq(centre[0]), fmpq(centre[1])), (r2, fmpq(0), r2), side)
 
     @cached_property
     def _polys(self) -> tuple[fmpq_poly, ...]:
-        """X, Y, W, the normal's (−dY, dX) (a positive multiple of the unit normal) and its
-        squared length, one polynomial (evaluated as one, its balls stay off 0)."""
+        """X, Y, W, the normal's (−dY, dX) (a positive multiple of the unit normal), G·N and
+        NᵀGN, one polynomial each (evaluated as one, their balls stay tight)."""
         dx, dy = self.piece.tangent()
-        return self.piece.X, self.piece.Y, self.piece.W, -dy, dx, self.piece.speed_squared()
+        nx, ny = -dy, dx
+        g11, g12, g22 = self.matrix or (fmpq(1), fmpq(0), fmpq(1))
+        gx, gy = nx * g11 + ny * g12, nx * g12 + ny * g22
+        return self.piece.X, self.piece.Y, self.piece.W, gx, gy, nx * gx + ny * gy
 
     @cached_property
     def _float_polys(self) -> list[np.ndarray]:
         return [np.array([float(c) for c in p.coeffs()] or [0.0]) for p in self._polys]
 
+    def _tangent_floats(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        dx, dy = self.piece.tangent()
+        return tuple(np.polynomial.polynomial.polyval(w, [float(c) for c in p.coeffs()]
+                                                      or [0.0]) for p in (dx, dy))
+
     def points(self, w: np.ndarray) -> np.ndarray:
         """Float points P(w) (for the fit only; the proof is :meth:`series`)."""
-        x, y, den, nx, ny = (np.polynomial.polynomial.polyval(w, c)
-                             for c in self._float_polys[:5])
+        x, y, den, gx, gy, quad = (np.polynomial.polynomial.polyval(w, c)
+                                   for c in self._float_polys)
         out = np.stack([x / den + float(self.shift[0]), y / den + float(self.shift[1])], 1)
         if self.side:
-            scale = self.side * math.sqrt(float(self.radius_squared)) / np.hypot(nx, ny)
-            out += np.stack([nx * scale, ny * scale], 1)
+            scale = self.side / np.sqrt(quad)
+            out += np.stack([gx * scale, gy * scale], 1)
         return out
 
     def tangents(self, w: np.ndarray) -> np.ndarray:
         """Float unit vectors along +w of the piece: P′ is parallel to them (a positive or
-        negative multiple, by the sign of 1 + σ·r·κ)."""
-        nx, ny = (np.polynomial.polynomial.polyval(w, c) for c in self._float_polys[3:5])
-        norm = np.hypot(nx, ny)
-        return np.stack([ny / norm, -nx / norm], 1)
+        negative multiple)."""
+        dx, dy = self._tangent_floats(w)
+        norm = np.hypot(dx, dy)
+        return np.stack([dx / norm, dy / norm], 1)
 
     def spread(self, w: arb) -> float | None:
         """An upper bound of the distance between any two points of P over the ball ``w``
@@ -123,19 +147,54 @@ class ExplicitCurve:
                ) -> tuple[arb_series, arb_series] | None:
         """P(w + scale·h) as power series in h to O(h^length), in balls (``w`` may be a
         ball: then each coefficient encloses its value at every point of it); None when
-        the ball is too wide to keep W or |N| off 0."""
+        the ball is too wide to keep W or NᵀGN off 0."""
         h = arb_series([w, scale], prec=length)
-        x, y, den, nx, ny, speed = (_horner(p, h, length) for p in self._polys)
-        if not (abs(den.coeffs()[0]) > 0 and speed.coeffs()[0] > 0):
+        x, y, den, gx, gy, quad = (_horner(p, h, length) for p in self._polys)
+        if not (abs(den.coeffs()[0]) > 0 and quad.coeffs()[0] > 0):
             return None
         px, py = x / den + arb(self.shift[0]), y / den + arb(self.shift[1])
         if self.side:
-            root = speed.sqrt()  # its constant can widen past 0 (arb's series root)
+            root = quad.sqrt()  # its constant can widen past 0 (arb's series root)
             if not root.coeffs()[0] > 0:
                 return None
-            scale_n = self.side * arb(self.radius_squared).sqrt() / root
-            px, py = px + nx * scale_n, py + ny * scale_n
+            scale_n = self.side / root
+            px, py = px + gx * scale_n, py + gy * scale_n
         return px, py
+
+
+def pen_ellipse(curve: Curve) -> tuple[tuple[fmpq, fmpq], Matrix] | None:
+    """The exact centre c and matrix G of a closed curve that is an ellipse
+    {c + v : vᵀ·G⁻¹·v = 1} (a circle: G = r²·I), else None. A closed rational curve of
+    degree 2 is a conic: its implicit equation through five of its rational points (the
+    null space of their monomials, exact integers), checked on a sixth.
+
+    >>> pen_ellipse(Curve.parse("cos(t)/4, sin(t)/8"))
+    ((0, 0), (1/16, 0, 1/64))
+    """
+    if not (curve.is_closed and curve.degree == 2):
+        return None
+    points = [curve.point(t) for t in (0, 1, -1, 2, -2, fmpq(1, 2))]
+    rows = []
+    for x, y in points:
+        monomials = [x * x, x * y, y * y, x, y, fmpq(1)]
+        scale = math.lcm(*(int(m.q) for m in monomials))
+        rows.append([int(m * scale) for m in monomials])
+    kernel, nullity = fmpz_mat(rows[:5]).nullspace()
+    if nullity != 1:
+        return None
+    a, b, c, d, e, f = (fmpq(kernel[i, 0]) for i in range(6))
+    if any(a * x * x + b * x * y + c * y * y + d * x + e * y + f != 0 for x, y in points):
+        return None
+    det = 4 * a * c - b * b  # of the gradient's system, 4·det(A)
+    if not det > 0:
+        return None  # a parabola or a hyperbola: no pen
+    cx, cy = (b * e - 2 * c * d) / det, (b * d - 2 * a * e) / det
+    level = a * cx * cx + b * cx * cy + c * cy * cy + d * cx + e * cy + f
+    if not level * a < 0:
+        return None
+    # vᵀ·A·v = −level with A = [[a, b/2], [b/2, c]]: G = (A / −level)⁻¹ = −level·adj(A)/det(A)
+    factor = -level * 4 / det
+    return (cx, cy), (factor * c, -factor * b / 2, factor * a)
 
 
 @dataclass(frozen=True)

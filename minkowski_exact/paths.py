@@ -16,7 +16,8 @@ end on the window. :func:`boundary_profiles` gives each chain as one certified p
   constant (decided exactly on the curve's polynomials);
 
 * **cubic Béziers** where a run is an explicit curve of one piece's parameter (a
-  translate of a curved piece, a round pen's copy along it: :mod:`~minkowski_exact.beziers`
+  translate of a curved piece, a round or elliptic pen's copy along it:
+  :mod:`~minkowski_exact.beziers`
   fits and proves them), cut where that parameter jumps;
 
 consecutive arcs of one line or one circle merged into one segment; elsewhere the arcs'
@@ -41,8 +42,8 @@ from dataclasses import dataclass
 from flint import arb, fmpq
 
 from .algebra.polys import arb_prec, certified_sign, eval_poly_arb
-from .approximate import PolylineCache, circle_copy, exact_circle, is_straight
-from .beziers import Cubic, ExplicitCurve, fit_cubics
+from .approximate import PolylineCache, circle_copy, is_straight
+from .beziers import Cubic, ExplicitCurve, fit_cubics, pen_ellipse
 from .curves import Curve
 from .degree import Degrees, Membership
 from .envelope import Preimage
@@ -294,24 +295,25 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
 def _explicit(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
     """The arc as a curve of one piece's parameter, when it is one (module docstring of
     :mod:`~minkowski_exact.beziers`): an end copy is a translate of the moving piece; a
-    pair with a circle is that circle's copy along the other piece, on the side the
-    sample pair's point of the circle is (the sign of (b − c)·N, ±r·|N| exactly)."""
+    pair with an ellipse (a circle, an elliptic nib) is that ellipse's copy along the other
+    piece, on the side the sample pair's point of the ellipse is (the sign of (b − c)·N,
+    ±sqrt(NᵀGN) exactly)."""
     a, b = pair.chart_a, pair.chart_b
     if a.end or b.end:
         fixed, moving, name = (a, b, "v") if a.end else (b, a, "u")
         return ExplicitCurve(moving.curve, fixed.curve.point(fixed.rational_ends()[0])), name
     balls = pair.balls(_BITS)
     for pen, piece, name, other in ((b, a, "u", "v"), (a, b, "v", "u")):
-        circle = exact_circle(pen.curve)
-        if circle is None:
+        ellipse = pen_ellipse(pen.curve)
+        if ellipse is None:
             continue
-        (cx, cy), r2 = circle
+        (cx, cy), matrix = ellipse
         with arb_prec(_BITS):
             px, py = pen.curve.point_arb(balls[other])
             dx, dy = (eval_poly_arb(p, balls[name]) for p in piece.curve.tangent())
             side = (px - arb(cx)) * -dy + (py - arb(cy)) * dx
         if side > 0 or side < 0:
-            return ExplicitCurve(piece.curve, (cx, cy), r2, 1 if side > 0 else -1), name
+            return ExplicitCurve(piece.curve, (cx, cy), matrix, 1 if side > 0 else -1), name
     return None
 
 

@@ -71,7 +71,7 @@ def assert_within(exact: np.ndarray, cubics: list[Cubic], bound: float) -> None:
 
 def test_translate_of_a_quadratic_is_its_degree_elevation():
     quadratic = Curve.bezier([(1, 0), (1, 1), (0, 1)])
-    copy = ExplicitCurve(quadratic, (fmpq(3), fmpq(-2)))
+    copy = ExplicitCurve(quadratic, (fmpq(3), fmpq(-2)))  # a translate
     (cubic,) = fit_cubics(copy, 0.0, 1.0, 1e-9)
     expected = [(4, -2), (4, -2 + 2 / 3), (3 + 2 / 3, -1), (3, -1)]
     assert np.allclose(cubic.controls, expected, atol=1e-14, rtol=0)
@@ -84,7 +84,7 @@ def test_offset_of_a_quarter_circle_is_a_circle(side):
     along N = (−y′, x′) (inwards for a counter-clockwise circle): the circle of radius
     1 − side·r, every drawn point within the bound of it, from (R, 0) to (0, R)."""
     r, tol = 0.1, 1e-6
-    offset = ExplicitCurve(Curve.circle(), (fmpq(0), fmpq(0)), fmpq(1, 100), side)
+    offset = ExplicitCurve.round_pen(Curve.circle(), (0, 0), fmpq(1, 100), side)
     cubics = fit_cubics(offset, 0.0, 1.0, tol)
     assert cubics is not None and len(cubics) <= 3
     bound = max(c.bound for c in cubics)
@@ -101,8 +101,8 @@ def test_offset_of_a_quarter_circle_is_a_circle(side):
 def test_fit_of_a_run_with_decreasing_parameter():
     """Regression: a run from w0 = 1 down to 0 (the boundary runs a piece backwards) was
     never cut, its halves' test asked a < middle < b."""
-    offset = ExplicitCurve(Curve.bezier([(1, 0), (1, 1), (0, 1)]), (fmpq(0), fmpq(0)),
-                           fmpq(1, 2500), 1)
+    offset = ExplicitCurve.round_pen(Curve.bezier([(1, 0), (1, 1), (0, 1)]), (0, 0),
+                                     fmpq(1, 2500), 1)
     cubics = fit_cubics(offset, 1.0, 0.0, 1e-7)
     assert cubics is not None and len(cubics) >= 2
     assert np.allclose(cubics[0].controls[0], (0, 0.98), atol=1e-15, rtol=0)
@@ -126,7 +126,7 @@ def test_fitted_offsets_are_within_their_bounds(controls, radius, side, tol):
         piece = Curve.bezier(controls)
     except Exception:  # a piece with a vanishing tangent: not a regular curve
         assume(False)
-    offset = ExplicitCurve(piece, (fmpq(0), fmpq(0)), radius * radius, side)
+    offset = ExplicitCurve.round_pen(piece, (0, 0), radius * radius, side)
     w = np.linspace(0.0, 1.0, 100_000)
     exact = offset.points(w)
     bend, speed = (np.polynomial.polynomial.polyval(w, [float(c) for c in p.coeffs()] or [0.0])
@@ -168,3 +168,79 @@ def test_glyph_tube_is_cubics_at_distance_r_from_the_outline():
     drawn = _cubic_points([Cubic(tuple(seg.points), seg.bound) for seg in segments], 64)
     distance = np.min([_distances(drawn, piece) for piece in pieces], axis=0)
     assert np.max(np.abs(distance - 1 / 50)) <= bound + allowance
+
+
+def test_elliptic_pen_offset_is_the_affine_image_of_the_round_one():
+    """The pen v = M·(cos t, sin t) (an ellipse turned by M): its point with outward
+    normal n is M·Mᵀn/|Mᵀn| (the unit circle's point in the direction Mᵀn, mapped by M),
+    an independent form of pen_ellipse's G·n/sqrt(nᵀGn); the piece's copies are within
+    their bounds of it."""
+    from minkowski_exact.beziers import pen_ellipse
+
+    pen = Curve.parse("cos(t)/20 + sin(t)/40, cos(t)/20 - sin(t)/40")
+    centre, matrix = pen_ellipse(pen)
+    assert centre == (0, 0) and matrix == (fmpq(5, 1600), fmpq(3, 1600), fmpq(5, 1600))
+    piece = Curve.bezier([(0, 0), (1, 1), (2, 0)])
+    m = np.array([[1 / 20, 1 / 40], [1 / 20, -1 / 40]])
+    w = np.linspace(0.0, 1.0, 200_000)
+    base = np.column_stack([2 * w, 2 * w * (1 - w)])
+    for side in (1, -1):
+        normal = side * np.column_stack([-(2 - 4 * w), np.full_like(w, 2.0)])  # (−y′, x′)
+        image = normal @ m  # rows: (Mᵀn)ᵀ
+        exact = base + (image / np.hypot(*image.T)[:, None]) @ m.T
+        cubics = fit_cubics(ExplicitCurve(piece, centre, matrix, side), 0.0, 1.0, 1e-6)
+        assert cubics is not None
+        bound = max(c.bound for c in cubics)
+        assert bound <= 1e-6
+        assert_within(exact, cubics, bound)
+
+
+def _path_area(path) -> float:
+    """(1/2)∮(x dy − y dx) over a closed boundary path of lines, cubics and polylines (a
+    cubic's part integrated in the power basis)."""
+    from numpy.polynomial import polynomial as poly
+
+    total = 0.0
+    for seg in path.segments:
+        if seg.kind == "bezier":
+            (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg.points
+            x = [x0, 3 * (x1 - x0), 3 * (x2 - 2 * x1 + x0), x3 - 3 * x2 + 3 * x1 - x0]
+            y = [y0, 3 * (y1 - y0), 3 * (y2 - 2 * y1 + y0), y3 - 3 * y2 + 3 * y1 - y0]
+            integrand = poly.polysub(poly.polymul(x, poly.polyder(y)),
+                                     poly.polymul(y, poly.polyder(x)))
+            total += poly.polyval(1.0, poly.polyint(integrand)) / 2
+        else:
+            pts = seg.points if seg.kind == "polyline" else (seg.start, seg.end)
+            total += sum(p[0] * q[1] - q[0] * p[1] for p, q in itertools.pairwise(pts)) / 2
+    return total
+
+
+def test_square_with_an_elliptic_nib_has_the_mixed_area():
+    """The unit square ⊕ the filled ellipse of semi-axes 1/4, 1/8 (a nib): area
+    1 + 2·(1/4) + 2·(1/8) + π/32 (the square, four strips of the ellipse's widths, the
+    ellipse), from the boundary curves by Green's formula; its corners' copies are the
+    ellipse's quarters, as cubics."""
+    s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/8", filled=True)
+    (path,) = s.boundary_curves(1e-6)
+    kinds = [seg.kind for seg in path.segments]
+    assert kinds.count("line") == 4 and set(kinds) == {"line", "bezier"}
+    perimeter = 2 * (1 + 1) + math.pi * (3 * (1 / 4 + 1 / 8) - math.sqrt(
+        (3 / 4 + 1 / 8) * (1 / 4 + 3 / 8)))  # Ramanujan's, well within the slack
+    expected = 1 + 1 / 2 + 1 / 4 + math.pi / 32
+    assert abs(_path_area(path) - expected) <= path.bound * perimeter * 1.01 + 1e-12
+
+
+def test_glyph_with_an_elliptic_nib_is_cubics():
+    """DejaVu's o ⊕ a turned elliptic nib, filled: every boundary run is a copy of the
+    nib along a piece (or a corner's copy of the nib), so cubics only, within 1e-6."""
+    if not __import__("os").path.exists(DEJAVU):
+        pytest.skip("no DejaVu Sans")
+    s = minkowski_sum(Shape.from_glyph(DEJAVU, "o"),
+                      "cos(t)/40 + sin(t)/80, cos(t)/40 - sin(t)/80", filled=True)
+    paths = s.boundary_curves(1e-6)
+    assert len(paths) == 2
+    assert {seg.kind for path in paths for seg in path.segments} == {"bezier"}
+    assert max(p.bound for p in paths) <= 1e-6
+    area = sum(_path_area(p) for p in paths)
+    region = s.region(1e-6)
+    assert abs(area - region.area) <= 2e-6 * region.length
