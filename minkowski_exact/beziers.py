@@ -163,17 +163,22 @@ class ExplicitCurve:
 
 
 def pen_ellipse(curve: Curve) -> tuple[tuple[fmpq, fmpq], Matrix] | None:
-    """The exact centre c and matrix G of a closed curve that is an ellipse
-    {c + v : vᵀ·G⁻¹·v = 1} (a circle: G = r²·I), else None. A closed rational curve of
+    """The exact centre c and matrix G of a curve on an ellipse {c + v : vᵀ·G⁻¹·v = 1}
+    (a circle: G = r²·I; in either chart of a closed pen), else None. A rational curve of
     degree 2 is a conic: its implicit equation through five of its rational points (the
-    null space of their monomials, exact integers), checked on a sixth.
+    null space of their monomials, exact integers), checked on the others.
 
     >>> pen_ellipse(Curve.parse("cos(t)/4, sin(t)/8"))
     ((0, 0), (1/16, 0, 1/64))
     """
-    if not (curve.is_closed and curve.degree == 2):
+    if curve.degree != 2 or curve.W.degree() != 2:  # a conic (a polynomial one: a parabola)
         return None
-    points = [curve.point(t) for t in (0, 1, -1, 2, -2, fmpq(1, 2))]
+    # the conic's points, wherever the curve's domain (half of a split pen) ends
+    points = [(curve.X(t) / curve.W(t), curve.Y(t) / curve.W(t))
+              for t in (fmpq(k) for k in (0, 1, -1, 2, -2, 3, -3, fmpq(1, 2)))
+              if curve.W(t) != 0]
+    if len(points) < 6:
+        return None
     rows = []
     for x, y in points:
         monomials = [x * x, x * y, y * y, x, y, fmpq(1)]

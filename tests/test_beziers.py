@@ -244,3 +244,18 @@ def test_glyph_with_an_elliptic_nib_is_cubics():
     area = sum(_path_area(p) for p in paths)
     region = s.region(1e-6)
     assert abs(area - region.area) <= 2e-6 * region.length
+
+
+def test_pen_ellipse_of_half_a_split_pen():
+    """Regression: a filled sum cuts a conic pen into two arcs (t in [−2, 1/2] and the
+    rest); pen_ellipse took its points inside the domain only, found too few on that half
+    and left the glyph's offsets as polylines."""
+    from minkowski_exact.beziers import pen_ellipse
+    from minkowski_exact.curves import Domain
+
+    pen = Curve.parse("cos(t)/50, sin(t)/50")
+    half = Curve(pen.X, pen.Y, pen.W, pen.param, Domain.arc(-2, fmpq(1, 2)))
+    assert pen_ellipse(half) == pen_ellipse(pen) == ((0, 0), (fmpq(1, 2500), 0, fmpq(1, 2500)))
+    assert pen_ellipse(Curve.parse("t, t^2")) is None  # a parabola
+    assert pen_ellipse(Curve.parse("(1 + t^2)/(1 - t^2), 2*t/(1 - t^2); t in [-1/2, 1/2]")) \
+        is None  # a hyperbola's arc
