@@ -781,6 +781,8 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    "pen's copy), certified polylines elsewhere (curves: a DXF's default, "
                    "LINE, ARC and SPLINE; an SVG's L, A and C) or as polylines only (an "
                    "SVG's default, which this tool reads back exactly)")
+    p.add_argument("--polyline", dest="boundary", action="store_const", const="polyline",
+                   help="the same as --boundary polyline")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

@@ -424,6 +424,10 @@ def test_region_dxf_of_a_square_sum_is_four_lines_and_four_arcs(tmp_path):
                  "--boundary", "polyline", "--out", str(out)]) == 0
     assert [e.dxftype() for e in ezdxf.readfile(out).modelspace()
             if e.dxf.layer == "REGION"] == ["LWPOLYLINE"]
+    assert main(["region", "polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", "--filled",
+                 "--polyline", "--out", str(out)]) == 0  # the spelling of it
+    assert [e.dxftype() for e in ezdxf.readfile(out).modelspace()
+            if e.dxf.layer == "REGION"] == ["LWPOLYLINE"]
 
 
 def test_region_dxf_curves_of_a_glyph_keep_its_area(font, tmp_path):
