@@ -40,8 +40,8 @@ from .errors import InternalConsistencyError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
-__all__ = ["Polyline", "PolylineCache", "approximate_arc", "circle_copy", "exact_circle",
-           "hausdorff_bound", "is_straight"]
+__all__ = ["Polyline", "PolylineCache", "approximate_arc", "circle_copy", "hausdorff_bound",
+           "is_straight"]
 
 # Relative size of float rounding of a knot's midpoint, added to every bound.
 _FLOAT_ROUNDING = 4 * 2.0**-52
@@ -110,13 +110,9 @@ def is_straight(pair: Preimage, translates: bool = True) -> bool:
 
 
 @functools.lru_cache(maxsize=256)  # a pen's curve, asked again by every arc it copies
-def exact_circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     """The exact centre and squared radius of a curve of constant curvature (a circle),
-    else None: κ² constant, the centre the circumcentre of three of its points.
-
-    >>> exact_circle(Curve.circle(2, (1, 0)))
-    ((1, 0), 4)
-    """
+    else None: κ² constant, the centre the circumcentre of three of its points."""
     num, den = curve.curvature_squared()
     if not (num.degree() <= 0 and den.degree() <= 0) or num.is_zero():
         return None
@@ -147,7 +143,7 @@ def circle_copy(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     if not (a.end or b.end):
         return None
     fixed, moving = (a, b) if a.end else (b, a)
-    circle = exact_circle(moving.curve)
+    circle = _circle(moving.curve)
     if circle is None:
         return None
     (cx, cy), r2 = circle

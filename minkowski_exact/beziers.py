@@ -34,14 +34,18 @@ the distance between a Bézier and an offset curve, so this is written here.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
+import flint
 import numpy as np
 from flint import arb, arb_series, fmpq, fmpq_poly, fmpz_mat
 
 from .algebra.polys import arb_prec, eval_poly_arb
 from .curves import Curve
+from .errors import InternalConsistencyError
 
 __all__ = ["Cubic", "ExplicitCurve", "fit_cubics", "pen_ellipse"]
 
@@ -65,7 +69,7 @@ _PRECISION = 0.03
 #: proofs come within about 10 % of that error); the search aims at _TARGET·tol.
 _ACCEPT = 0.85
 _TARGET = 0.75
-#: How often one Taylor model is halved before its cubic counts as too far.
+#: How many halvings the Taylor models of one cubic may take before it counts as too far.
 _MAX_SPLITS = 64
 
 
@@ -162,6 +166,7 @@ class ExplicitCurve:
         return px, py
 
 
+@lru_cache(maxsize=256)  # a pen's chart, asked again by every arc it copies
 def pen_ellipse(curve: Curve) -> tuple[tuple[fmpq, fmpq], Matrix] | None:
     """The exact centre c and matrix G of a curve on an ellipse {c + v : vᵀ·G⁻¹·v = 1}
     (a circle: G = r²·I; in either chart of a closed pen), else None. A rational curve of
@@ -432,13 +437,26 @@ def _reparameterization(t: np.ndarray, s: np.ndarray) -> tuple[float, ...]:
     return tuple(float(c) for c in q)
 
 
+@contextmanager
+def _series_length(length: int) -> Iterator[None]:
+    """python-flint cuts every ``arb_series`` result to ``flint.ctx.cap`` terms (10 by
+    default), whatever the operands' ``prec``: lift the cap for the Taylor models, and
+    restore it."""
+    old = flint.ctx.cap
+    flint.ctx.cap = max(old, length)
+    try:
+        yield
+    finally:
+        flint.ctx.cap = old
+
+
 def _proven_bound(curve: ExplicitCurve, a: float, b: float,
                   controls: tuple[Point, ...], q: tuple[float, ...],
                   tol: float) -> float | None:
     """sup_t |C(σ(t)) − P(a + t(b − a))| over [0, 1], proved by Taylor models (module
     docstring) on halvings of [0, 1] until each is within ``tol``; None when they do not
     get there, or when σ leaves [0, 1] (σ′ ≤ 0 somewhere)."""
-    with arb_prec(_BITS):
+    with arb_prec(_BITS), _series_length(_ORDER + 1):
         width = arb(b) - arb(a)
         polys = _bezier_polys(controls)
         shifted = fmpq_poly([fmpq(*float(c).as_integer_ratio()) for c in q])(
@@ -479,8 +497,11 @@ def _taylor_bound(curve: ExplicitCurve, polys: tuple[fmpq_poly, fmpq_poly],
             return None
     total = []
     for centre, whole in zip(bounds[0], bounds[1], strict=True):
+        if not (centre.prec >= _ORDER and whole.prec > _ORDER):
+            raise InternalConsistencyError(
+                f"a Taylor model was cut to {whole.prec} terms (python-flint's series cap)")
         coeffs = centre.coeffs()
-        last = whole.coeffs()
+        last = whole.coeffs()  # trailing zero coefficients are left out
         value = sum((abs(c) * rho_ball**k for k, c in enumerate(coeffs)), arb(0))
         value += abs(last[_ORDER] if len(last) > _ORDER else arb(0)) * rho_ball**_ORDER
         total.append(value)

@@ -620,7 +620,7 @@ def build_parser() -> argparse.ArgumentParser:
         "without Z, a glyph) with the filled PEN (a disk gives round joins and caps, an "
         "ellipse or polygon a calligraphic nib): PATH ⊕ PEN, exactly, its boundary "
         "written as lines and arcs where it is exact, certified cubic Béziers where it is "
-        "a round pen's copy along a curved piece, certified polylines elsewhere.",
+        "a pen's copy along a curved piece, certified polylines elsewhere.",
     )
     _add_region_file_options(stroke, required=True,
                              suffixes=".svg, .dxf, .geojson (the region) or .png (a picture)")

@@ -35,7 +35,7 @@ from flint import arb
 from .algebra.polys import arb_prec
 from .analysis import minkowski_sum, stroke
 from .curves import Shape
-from .errors import InputError, MinkowskiError, MissingExtraError
+from .errors import InputError, MinkowskiError, MissingExtraError, PrecisionCapError
 from .paths import CurvePath, Segment
 
 __all__ = ["FontReport", "glyph_paths", "offset_font"]
@@ -110,7 +110,11 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
             continue
         name = cmap[ord(char)]
         glyph_pen = TTGlyphPen(None)
-        extra = max((_draw(glyph_pen, path, units, tol) for path in paths), default=0.0)
+        try:
+            extra = max((_draw(glyph_pen, path, units, tol) for path in paths), default=0.0)
+        except PrecisionCapError as exc:  # listed, like a glyph whose sum failed
+            report.failed[char] = str(exc)
+            continue
         glyph = glyph_pen.glyph()
         glyph.recalcBounds(font["glyf"])
         font["glyf"][name] = glyph
@@ -231,8 +235,13 @@ def _quadratic_spline(cubic: Sequence[tuple[float, float]], tol: float
     (fontTools' cu2qu at about ``tol``: the cubic cut at n equal parameter steps, one
     quadratic each, on-curve points implied at the midpoints of the off-curve ones)."""
     from fontTools.cu2qu import curve_to_quadratic
+    from fontTools.cu2qu.errors import ApproxNotFoundError
 
-    return [tuple(p) for p in curve_to_quadratic(list(cubic), tol)[1:]]
+    try:
+        return [tuple(p) for p in curve_to_quadratic(list(cubic), tol)[1:]]
+    except ApproxNotFoundError as exc:  # more than cu2qu's 100 quadratics
+        raise PrecisionCapError("a cubic of the glyph's boundary needs more quadratics than "
+                                "cu2qu makes at the font's precision") from exc
 
 
 def _spline_deviation(cubic: Sequence[tuple[float, float]],

@@ -223,7 +223,7 @@ class _Geometry:
     """What an arc exactly is: a ``line`` of a ``direction`` (two consecutive arcs of one
     direction share a vertex, so they are on one line), a ``circle`` about an exact
     ``center`` (sweep frame) with an exact squared radius, an ``explicit`` curve of one
-    piece's parameter (a translate or a round pen's copy along it: ``curve``, whose
+    piece's parameter (a translate, or a round or elliptic pen's copy along it: ``curve``, whose
     parameter is the pair's ``parameter`` "u" or "v"), or ``other``."""
 
     kind: str
@@ -261,7 +261,7 @@ def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
         if closed and len(runs) > 1 and runs[0][0] == runs[-1][0]:
             geometry, last = runs.pop()
             runs[0] = (geometry, last + runs[0][1])  # the ring starts inside a run
-        if closed and len(runs) == 1 and runs[0][0].kind != "other":
+        if closed and len(runs) == 1 and runs[0][0].kind in ("line", "circle"):
             # a ring of one line or circle (a whole circle turns past the half turn that
             # the arcs' orientation test takes): its polylines instead
             runs = [(_Geometry("other"), runs[0][1])]

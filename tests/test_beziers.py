@@ -98,6 +98,24 @@ def test_offset_of_a_quarter_circle_is_a_circle(side):
     assert_within(radius * np.column_stack([np.cos(phi), np.sin(phi)]), cubics, bound)
 
 
+def test_taylor_remainder_is_not_cut_by_the_series_cap():
+    """Regression: python-flint cuts every arb_series result to flint.ctx.cap terms (10),
+    so the order-10 remainder came back missing and counted as 0: the line cubic from
+    (−1, 0) to (1, 0) against the translate of t ↦ (t, t¹⁰/1000) was "proved" within
+    3e-17 of it, where the true distance is 1/1000 (at t = ±1)."""
+    import flint
+
+    from minkowski_exact.beziers import _proven_bound
+
+    piece = Curve.parse("t, t^10/1000")
+    line = ((-1.0, 0.0), (-1 / 3, 0.0), (1 / 3, 0.0), (1.0, 0.0))
+    cap = flint.ctx.cap
+    bound = _proven_bound(ExplicitCurve(piece, (fmpq(0), fmpq(0))), -1.0, 1.0, line,
+                          (0.0,) * 7, 1.0)
+    assert bound is not None and 1e-3 <= bound <= 1.001e-3
+    assert flint.ctx.cap == cap  # restored
+
+
 def test_fit_of_a_run_with_decreasing_parameter():
     """Regression: a run from w0 = 1 down to 0 (the boundary runs a piece backwards) was
     never cut, its halves' test asked a < middle < b."""

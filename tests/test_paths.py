@@ -4,6 +4,7 @@ proven bound of the exact boundary, checked against closed forms computed here."
 
 from __future__ import annotations
 
+import itertools
 import math
 from fractions import Fraction
 
@@ -85,21 +86,38 @@ def test_offset_curves_are_exact_lines_and_arcs_within_their_bounds(polygon):
     assert area == pytest.approx(expected, abs=1e-12)
 
 
-def test_boundary_curves_fall_back_to_polylines_off_the_exact_pieces():
-    # Two circles: the boundary arcs are offsets of a curved piece (no corner, no straight
-    # piece): certified polylines, each ring one closed polyline within the tolerance.
+def test_boundary_curves_of_two_circles_are_cubics_and_polylines():
+    # Two circles: the boundary arcs are copies of one circle along the other (no corner,
+    # no straight piece): certified cubics where a run stays in one parameter chart, the
+    # arcs through a chart's point at infinity as certified polylines; every drawn point
+    # on the circle of radius 3/2 or 1/2 within the bound, each path closing on itself.
     s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2")
     paths = s.boundary_curves(1e-4)
-    assert [(p.closed, [g.kind for g in p.segments]) for p in paths] == [
-        (True, ["polyline"]), (True, ["polyline"])]
+    assert len(paths) == 2 and all(p.closed for p in paths)
+    targets = []
     for path in paths:
-        (segment,) = path.segments
-        assert segment.points[0] == segment.points[-1] and path.bound <= 1e-4 + 1e-12
-        radii = [math.hypot(*p) for p in segment.points]
+        kinds = {g.kind for g in path.segments}
+        assert "bezier" in kinds and kinds <= {"bezier", "polyline"}
+        assert path.bound <= 1e-4 + 1e-12
+        # joins: the same vertex rounded by the polyline's map back and the cubic's (an ulp)
+        for first, second in itertools.pairwise([*path.segments, path.segments[0]]):
+            assert math.dist(first.end, second.start) <= 1e-15
+        points = []
+        for g in path.segments:
+            if g.kind == "polyline":
+                points += g.points
+            else:
+                p0, p1, p2, p3 = g.points
+                for k in range(33):
+                    u = k / 32
+                    points.append(tuple((1 - u) ** 3 * a + 3 * (1 - u) ** 2 * u * b
+                                        + 3 * (1 - u) * u * u * c + u**3 * d
+                                        for a, b, c, d in zip(p0, p1, p2, p3, strict=True)))
+        radii = [math.hypot(*p) for p in points]
         target = 1.5 if radii[0] > 1 else 0.5  # the outer or the inner circle
-        assert all(abs(rr - target) <= path.bound for rr in radii)
-    assert sorted(1.5 if math.hypot(*p.segments[0].start) > 1 else 0.5 for p in paths) == [
-        0.5, 1.5]
+        targets.append(target)
+        assert all(abs(rr - target) <= path.bound + 1e-15 for rr in radii)
+    assert sorted(targets) == [0.5, 1.5]
 
 
 def test_regression_svg_arcs_carry_the_readers_reconstruction_in_their_bound(tmp_path):
