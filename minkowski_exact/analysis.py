@@ -491,11 +491,14 @@ class MinkowskiSumAnalysis:
                                  membership=self.membership)
 
     @_limited
-    def boundary_curves(self, tol: float = 1e-6) -> list[CurvePath]:
+    def boundary_curves(self, tol: float = 1e-6, internal: bool = False) -> list[CurvePath]:
         """The region's boundary as chained, oriented paths of exact lines and circular
-        arcs where it is exact (an edge ⊕ a point, a round pen's copies at corners) and
-        certified polylines at ``tol`` elsewhere, each segment with its proven bound
-        (:func:`~minkowski_exact.paths.boundary_curves`).
+        arcs where it is exact (an edge ⊕ a point, a round pen's copies at corners),
+        certified cubic Béziers along curved pieces (their translates, a round or
+        elliptic pen's copies along them) and certified polylines at ``tol`` elsewhere,
+        each segment with its proven bound (:func:`~minkowski_exact.paths.
+        boundary_curves`); with ``internal``, the envelope's arcs inside the region too,
+        as open chains (or loops) after the boundary.
 
         >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
         >>> [(str(p).split(",")[:2], p.bound < 1e-14) for p in s.boundary_curves()]
@@ -504,7 +507,8 @@ class MinkowskiSumAnalysis:
         from .paths import boundary_curves
 
         return boundary_curves(self.degrees, tol, cache=self.polylines,
-                               membership=self.membership, frame=self.frame)
+                               membership=self.membership, frame=self.frame,
+                               internal=internal)
 
     @_limited
     def region(self, tol: float = 1e-6) -> Any:

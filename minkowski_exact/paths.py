@@ -52,7 +52,7 @@ from .frame import IDENTITY, Rotation
 from .sweep import Arc, Vertex
 
 __all__ = ["CurvePath", "Profile", "Segment", "boundary_chains", "boundary_curves",
-           "boundary_profiles"]
+           "boundary_profiles", "internal_chains"]
 
 #: One chain of boundary arcs: each arc with whether it runs left to right, and whether
 #: the chain closes.
@@ -237,39 +237,86 @@ class _Geometry:
 def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
                     cache: PolylineCache | None = None,
                     membership: Membership | None = None,
-                    frame: Rotation = IDENTITY) -> list[CurvePath]:
+                    frame: Rotation = IDENTITY, internal: bool = False) -> list[CurvePath]:
     """Each of :func:`boundary_chains` as lines, circular arcs (exactly, where the
-    boundary is one) and certified polylines at ``tol`` elsewhere (module docstring), in
-    the user's ``frame``.
+    boundary is one), certified cubic Béziers and certified polylines at ``tol`` elsewhere
+    (module docstring), in the user's ``frame``; with ``internal``, the envelope's arcs
+    inside the region too, after the boundary (:func:`internal_chains`).
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")  # no corners
-    >>> [p.segments[0].kind for p in boundary_curves(s.degrees, 1e-3)]
-    ['polyline', 'polyline']
+    >>> sorted({g.kind for p in boundary_curves(s.degrees, 1e-3) for g in p.segments})
+    ['bezier', 'polyline']
     """
     cache = cache if cache is not None else PolylineCache(degrees.sweep, frame)
+    chains = boundary_chains(degrees, membership)
+    if internal:
+        chains += internal_chains(degrees, membership)
+    return [_curve_path(degrees, steps, closed, cache, tol, frame) for steps, closed in chains]
+
+
+def internal_chains(degrees: Degrees, membership: Membership | None = None) -> list[Chain]:
+    """The envelope's arcs that are not on the region's boundary (nor phantoms: parts of
+    corner copies with the same degree on both sides), joined through the vertices where
+    exactly two of them meet; open chains first, then loops. They have no side of the
+    region to run by: each chain starts at its left end.
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2")  # the curve sum: an annulus
+    >>> internal_chains(s.degrees)
+    []
+    """
+    membership = membership or degrees.membership
+    arcs = [a for a in degrees.sweep.arcs
+            if not degrees.phantom(a) and not membership.is_boundary(a)]
+    at: dict[tuple, list[Arc]] = {}
+    for arc in arcs:
+        at.setdefault(arc.left, []).append(arc)
+        at.setdefault(arc.right, []).append(arc)
+    ends = [v for v, incident in at.items() if len(incident) != 2]
+    done: set[int] = set()
+    chains: list[Chain] = []
+    starts = [(v, a) for v in ends for a in at[v]] + [(a.left, a) for a in arcs]
+    for start, first in starts:
+        if first.id in done:
+            continue
+        steps: list[tuple[Arc, bool]] = []
+        vertex, arc = start, first
+        while arc.id not in done:
+            done.add(arc.id)
+            forward = arc.left == vertex
+            steps.append((arc, forward))
+            vertex = arc.right if forward else arc.left
+            if len(at[vertex]) != 2:
+                break
+            arc = next(a for a in at[vertex] if a is not arc)
+        chains.append((steps, vertex == start and len(at[start]) == 2))
+    return chains
+
+
+def _curve_path(degrees: Degrees, steps: list[tuple[Arc, bool]], closed: bool,
+                cache: PolylineCache, tol: float, frame: Rotation) -> CurvePath:
+    """One chain of arcs as a :class:`CurvePath`: runs of one geometry, each as its
+    segments."""
     sums = degrees.envelope.convolution.translates_copies
-    paths = []
-    for steps, closed in boundary_chains(degrees, membership):
-        runs: list[tuple[_Geometry, list[tuple[Arc, bool]]]] = []
-        for arc, forward in steps:
-            geometry = _geometry(arc, sums)
-            if runs and runs[-1][0] == geometry:  # one line, one circle, or polylines
-                runs[-1][1].append((arc, forward))
-            else:
-                runs.append((geometry, [(arc, forward)]))
-        if closed and len(runs) > 1 and runs[0][0] == runs[-1][0]:
-            geometry, last = runs.pop()
-            runs[0] = (geometry, last + runs[0][1])  # the ring starts inside a run
-        if closed and len(runs) == 1 and runs[0][0].kind in ("line", "circle"):
-            # a ring of one line or circle (a whole circle turns past the half turn that
-            # the arcs' orientation test takes): its polylines instead
-            runs = [(_Geometry("other"), runs[0][1])]
-        whole = closed and len(runs) == 1  # one polyline around: it closes on itself
-        segments = [segment for geometry, run in runs
-                    for segment in _segments(degrees, geometry, run, cache, tol, frame, whole)]
-        paths.append(CurvePath(tuple(segments), closed))
-    return paths
+    runs: list[tuple[_Geometry, list[tuple[Arc, bool]]]] = []
+    for arc, forward in steps:
+        geometry = _geometry(arc, sums)
+        if runs and runs[-1][0] == geometry:  # one line, one circle, or polylines
+            runs[-1][1].append((arc, forward))
+        else:
+            runs.append((geometry, [(arc, forward)]))
+    if closed and len(runs) > 1 and runs[0][0] == runs[-1][0]:
+        geometry, last = runs.pop()
+        runs[0] = (geometry, last + runs[0][1])  # the ring starts inside a run
+    if closed and len(runs) == 1 and runs[0][0].kind in ("line", "circle"):
+        # a ring of one line or circle (a whole circle turns past the half turn that
+        # the arcs' orientation test takes): its polylines instead
+        runs = [(_Geometry("other"), runs[0][1])]
+    whole = closed and len(runs) == 1  # one polyline around: it closes on itself
+    segments = [segment for geometry, run in runs
+                for segment in _segments(degrees, geometry, run, cache, tol, frame, whole)]
+    return CurvePath(tuple(segments), closed)
 
 
 def _geometry(arc: Arc, sums: bool) -> _Geometry:

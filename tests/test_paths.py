@@ -9,6 +9,7 @@ import math
 from fractions import Fraction
 
 import pytest
+import shapely
 
 from minkowski_exact import minkowski_sum
 from minkowski_exact.cli import main
@@ -167,3 +168,24 @@ def test_regression_a_products_curved_arcs_are_no_lines():
                 p = (float(sample.x.mid()), float(sample.y.mid()))
                 assert _distance_to_segment(p, segment.start, segment.end) <= \
                     segment.bound + 1e-12
+
+
+def test_internal_curves_cover_the_envelope_inside_the_region():
+    # The unit square's tube (square ⊕ circle of radius 1/4, the curve sum): with
+    # internal=True the inside of the envelope comes too, after the boundary: every arc of
+    # Γ (phantoms aside) in exactly one path, the internal ones inside the region, and as
+    # curves (the corner circles' inner parts are arcs, the edges' inner copies lines).
+    s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4")
+    outline = s.boundary_curves(1e-6)
+    paths = s.boundary_curves(1e-6, internal=True)
+    assert paths[:len(outline)] == outline
+    ids = [i for path in paths for seg in path.segments for i in seg.arcs]
+    degrees = s.degrees
+    assert sorted(ids) == sorted(a.id for a in degrees.sweep.arcs if not degrees.phantom(a))
+    inner = paths[len(outline):]
+    assert inner and {seg.kind for p in inner for seg in p.segments} == {"line", "arc"}
+    region = s.region(1e-6).buffer(1e-9)
+    for path in inner:
+        for seg in path.segments:
+            assert region.contains(shapely.geometry.Point(seg.start))
+            assert region.contains(shapely.geometry.Point(seg.end))
