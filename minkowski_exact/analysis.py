@@ -524,21 +524,19 @@ class MinkowskiSumAnalysis:
         :func:`~minkowski_exact.export.write_region`), with the internal arcs if asked
         and the certified Hausdorff bound of its boundary in the metadata; a DXF in
         ``units`` (``"mm"``, ``"in"``, ...; unitless by default). ``boundary`` is
-        ``"curves"`` (:meth:`boundary_curves`, exact lines and arcs where the boundary is
-        exact; DXF LINE and ARC, SVG ``L`` and ``A``: the default for a DXF) or
-        ``"polyline"`` (the default for an SVG: an ``A`` between float ends has an
-        irrational centre in general, which :meth:`Shape.from_svg
-        <minkowski_exact.curves.Shape.from_svg>` does not read back). An SVG arc is rebuilt
-        by its reader from its rounded end points and radius: that reconstruction is in
-        the bound (an arc whose single command is not within it is written as two).
-        GeoJSON is polygons."""
+        ``"curves"`` (the default: :meth:`boundary_curves`, exact lines and arcs where the
+        boundary is exact and certified cubics along curved pieces; DXF LINE, ARC and
+        SPLINE, SVG ``L``, ``A`` and ``C``) or ``"polyline"`` (certified polylines only:
+        what :meth:`Shape.from_svg <minkowski_exact.curves.Shape.from_svg>` reads back
+        exactly, where an ``A`` between float ends has an irrational centre in general).
+        An SVG arc is rebuilt by its reader from its rounded end points and radius: that
+        reconstruction is in the bound (an arc whose single command is not within it is
+        written as two). GeoJSON is polygons."""
         if boundary not in (None, "curves", "polyline"):
             raise ValueError(f"boundary is 'curves' or 'polyline', not {boundary!r}")
         export = _export()
         suffix = Path(out).suffix.lower()
-        if boundary is None:
-            boundary = "curves" if suffix == ".dxf" else "polyline"
-        curves = self.boundary_curves(tol) if boundary == "curves" and suffix in (
+        curves = self.boundary_curves(tol) if boundary != "polyline" and suffix in (
             ".svg", ".dxf") else None
         if curves is None:
             lines_out = export.boundary_polylines(self.degrees, tol, cache=self.polylines,
@@ -548,7 +546,9 @@ class MinkowskiSumAnalysis:
             bound = max((c.bound for c in curves), default=0.0)
         lines = [self.polylines.get(a, tol) for a in self.membership.internal()] \
             if internal else []
-        shape = export.region(self.degrees, tol, self.polylines, self.membership)
+        # the polygons only where they are written (their polylines cost the curves' time)
+        shape = None if curves is not None else export.region(
+            self.degrees, tol, self.polylines, self.membership)
         return export.write_region(shape, out, bound, lines, units=units, curves=curves)
 
     @_limited

@@ -327,12 +327,12 @@ def _cmd_stroke(args: argparse.Namespace) -> int:
 
 
 def _cmd_font(args: argparse.Namespace) -> int:
-    """``font FONT.ttf --pen SPEC (--filled | --stroke) [--chars ...] --out OUT.ttf``:
+    """``font FONT.ttf --pen SPEC (--filled | --stroke) [--chars ...] --out OUT.(ttf|otf)``:
     the glyphs offset or stroked by the pen, written as a new font; a glyph that fails is
     listed (exit 0 when the font was written)."""
     from minkowski_exact.fonts import offset_font
 
-    _check_output(args.out, (".ttf",))
+    _check_output(args.out, (".ttf", ".otf"))
     if not os.path.isfile(args.font):
         raise InputError(f"cannot read the font {args.font}: no such file")
     report = offset_font(args.font, args.pen, args.out, list(args.chars),
@@ -603,7 +603,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     region = _add_pair_command(
         sub, computing, "region", _cmd_region,
-        help="the Minkowski sum as a region file: SVG paths, DXF curves or GeoJSON",
+        help="the Minkowski sum as a region file: SVG or DXF curves, or GeoJSON",
         description="The region (the sum of the curves, or of the filled shapes with "
         "--filled) inside the window, its boundary approximated within --tol with a "
         "certified Hausdorff bound, which the file's metadata records; SVG (one path, "
@@ -632,9 +632,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="a TrueType font with its glyphs offset or stroked by a pen",
         description="Every chosen glyph of FONT ⊕ the filled PEN (--filled, the default: a "
         "bolder face) or its contours stroked with it (--stroke), certified, written as a "
-        "new TrueType font: lines, arcs and cubics as quadratics (cu2qu, its error "
-        "bounded) and certified polylines in the font's units, advance widths kept, the "
-        "pen and the bound in the name table.",
+        "new TrueType font (.ttf: lines, arcs and cubics as quadratics, cu2qu's error "
+        "bounded) or OpenType CFF font (.otf: the cubics as they are), certified polylines "
+        "as lines, in the font's units, advance widths kept, the pen and the bound in the "
+        "name table.",
     )
     font.add_argument("font", help="a TrueType font file (.ttf)")
     font.add_argument("--pen", required=True,
@@ -648,7 +649,8 @@ def build_parser() -> argparse.ArgumentParser:
                       "digits)")
     font.add_argument("--tol", type=_positive_number("the tolerance"), default=1e-6,
                       help="approximation tolerance of curved boundaries, em (default 1e-6)")
-    font.add_argument("--out", required=True, help="the new font, .ttf")
+    font.add_argument("--out", required=True,
+                      help="the new font: .ttf (TrueType quadratics) or .otf (CFF cubics)")
     where = font.add_mutually_exclusive_group()
     where.add_argument("--workers", type=_integer_at_least(1, "the workers"), default=None,
                        help="compute the glyphs on a local Dask cluster of N processes")
@@ -777,12 +779,13 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    "(default unitless: the coordinates in no unit of their own)")
     p.add_argument("--boundary", choices=("curves", "polyline"), default=None,
                    help="the boundary as exact lines and circular arcs where it is exact, "
-                   "certified cubic Béziers along curved pieces (a translate, a round "
-                   "pen's copy), certified polylines elsewhere (curves: a DXF's default, "
-                   "LINE, ARC and SPLINE; an SVG's L, A and C) or as polylines only (an "
-                   "SVG's default, which this tool reads back exactly)")
+                   "certified cubic Béziers along curved pieces (a translate, a pen's "
+                   "copy), certified polylines elsewhere (curves, the default: DXF LINE, "
+                   "ARC and SPLINE; SVG L, A and C) or as certified polylines only (what "
+                   "this tool reads back exactly: an SVG arc between rounded ends has an "
+                   "irrational centre)")
     p.add_argument("--polyline", dest="boundary", action="store_const", const="polyline",
-                   help="the same as --boundary polyline")
+                   help="the same as --boundary polyline: today's dense polylines")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

@@ -497,10 +497,11 @@ def _patch(polygon: Any, colour: Any) -> Any:
 DXF_UNITS = {"unitless": 0, "in": 1, "ft": 2, "mm": 4, "cm": 5, "m": 6, "um": 13}
 
 
-def write_region(region_shape: Any, out: str | Path, bound: float,
+def write_region(region_shape: Any | None, out: str | Path, bound: float,
                  internal: Sequence[Polyline] = (), *, units: str = "unitless",
                  curves: Sequence[CurvePath] | None = None) -> Path:
-    """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s) to ``.svg`` (one
+    """Write a region (a shapely (Multi)Polygon, e.g. :func:`region`'s, or None when its
+    ``curves`` are written to an SVG or a DXF) to ``.svg`` (one
     path, even-odd filled, in the analysis' coordinates inside a ``scale(1,-1)`` group, so
     that it shows upright and reads back as written: :func:`_region_svg`), ``.dxf``
     (closed polylines on the layer ``REGION``, ezdxf: the ``dxf`` extra) or ``.geojson``;
@@ -509,9 +510,9 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
     the coordinates are the analysis' numbers, in no unit of their own). With ``curves``
     (:func:`~minkowski_exact.paths.boundary_curves` of the region) a DXF's entities are
-    its lines, arcs and polylines (LINE, ARC, LWPOLYLINE) and an SVG's path its ``L`` and
-    ``A`` commands (:func:`svg_curves_data`, the reader's reconstruction of each arc in
-    the bound); GeoJSON takes the polygons.
+    its lines, arcs, cubics and polylines (LINE, ARC, SPLINE, LWPOLYLINE) and an SVG's path
+    its ``L``, ``A`` and ``C`` commands (:func:`svg_curves_data`, the reader's
+    reconstruction of each arc in the bound); GeoJSON takes the polygons.
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -522,17 +523,22 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     out = Path(out)
     if units not in DXF_UNITS:
         raise ValueError(f"the units are one of {', '.join(DXF_UNITS)}, not {units!r}")
-    rings = [list(ring.coords) for polygon in getattr(region_shape, "geoms", [region_shape])
-             if not polygon.is_empty for ring in (polygon.exterior, *polygon.interiors)]
+    if region_shape is None and (curves is None or out.suffix.lower() == ".geojson"):
+        raise ValueError("a region without its polygons is written from its curves, to "
+                         "an SVG or a DXF")
+    rings = [] if region_shape is None else [
+        list(ring.coords) for polygon in getattr(region_shape, "geoms", [region_shape])
+        if not polygon.is_empty for ring in (polygon.exterior, *polygon.interiors)]
     lines = [list(p.points) for p in internal]
     suffix = out.suffix.lower()
     if suffix == ".svg":
         if curves is None:
             region_data = " ".join(_svg_polyline_data(r[:-1], True) for r in rings)
+            box = region_shape.bounds if rings and region_shape is not None else None
         else:
             region_data, bound = svg_curves_data(curves)
-        out.write_text(_region_svg(region_shape.bounds if rings else None, region_data, lines,
-                                   bound))
+            box = _curves_box(curves)
+        out.write_text(_region_svg(box, region_data, lines, bound))
     elif suffix == ".dxf":
         _region_dxf(out, rings, lines, bound, DXF_UNITS[units], curves)
     elif suffix == ".geojson":
@@ -544,6 +550,23 @@ def write_region(region_shape: Any, out: str | Path, bound: float,
     else:
         raise ValueError("the region is written to a .svg, .dxf or .geojson file")
     return out
+
+
+def _curves_box(curves: Sequence[CurvePath]) -> tuple[float, float, float, float] | None:
+    """A box (xmin, ymin, xmax, ymax) holding boundary curves, for a picture's frame: the
+    points of lines and polylines, a cubic's control points (its convex hull holds it), an
+    arc's whole circle."""
+    points = []
+    for path in curves:
+        for s in path.segments:
+            points += [s.start, s.end, *s.points]
+            if s.kind == "arc" and s.center is not None and s.radius is not None:
+                (cx, cy), r = s.center, s.radius
+                points += [(cx - r, cy - r), (cx + r, cy + r)]
+    if not points:
+        return None
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    return min(xs), min(ys), max(xs), max(ys)
 
 
 def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:

@@ -14,7 +14,10 @@ integer font units
 (√2/2 unit). Outer contours run clockwise, as TrueType fills them. Advance widths are
 kept; the pen, the kind of sum and the largest bound go into the name table (ID 10, the
 description). A glyph that fails (a refused input, a time limit) is listed in the report
-and left as it was. Written here: fontTools writes glyphs but knows nothing of offsets.
+and left as it was. An ``.otf`` output is CFF-flavoured OpenType instead: the cubics go in
+as they are (no spline, no cu2qu error), the arcs' quadratics as the cubics they are, the
+other glyphs' quadratics likewise; each control point rounded to units once.
+Written here: fontTools writes glyphs but knows nothing of offsets.
 
 >>> from flint import arb
 >>> _deviation((1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.0, 0.0), 1.0) < 0.21  # a quarter turn
@@ -86,6 +89,7 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
     Dask tasks (:class:`~minkowski_exact.batch.DaskClient`); a task that fails (a lost
     worker) lists its glyph as failed."""
     try:
+        from fontTools.pens.t2CharStringPen import T2CharStringPen
         from fontTools.pens.ttGlyphPen import TTGlyphPen
         from fontTools.ttLib import TTFont
     except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -93,7 +97,8 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
     font = TTFont(str(font_path))
     if "glyf" not in font:
         raise InputError(f"{font_path} has no TrueType outlines (glyf): only TrueType fonts "
-                         "are written")
+                         "are read")
+    cubic = Path(out).suffix.lower() == ".otf"
     units = font["head"].unitsPerEm
     cmap = font.getBestCmap() or {}
     report = FontReport(Path(out))
@@ -104,30 +109,73 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
     results = (_on_dask(present, str(font_path), pen, filled, tol, progress, client,
                         scheduler, workers) if dask
                else _in_process(present, str(font_path), pen, filled, tol, progress))
+    glyph_set = font.getGlyphSet()
+    drawn: dict[str, Any] = {}  # glyph name -> a TrueType glyph or a CFF charstring
     for char, paths in results.items():
         if isinstance(paths, str):
             report.failed[char] = paths
             continue
         name = cmap[ord(char)]
-        glyph_pen = TTGlyphPen(None)
+        advance, _ = font["hmtx"][name]
+        glyph_pen = T2CharStringPen(advance, None) if cubic else TTGlyphPen(None)
         try:
-            extra = max((_draw(glyph_pen, path, units, tol) for path in paths), default=0.0)
+            extra = max((_draw(glyph_pen, path, units, tol, cubic) for path in paths),
+                        default=0.0)
         except PrecisionCapError as exc:  # listed, like a glyph whose sum failed
             report.failed[char] = str(exc)
             continue
-        glyph = glyph_pen.glyph()
-        glyph.recalcBounds(font["glyf"])
-        font["glyf"][name] = glyph
-        advance, _ = font["hmtx"][name]
-        font["hmtx"][name] = (advance, getattr(glyph, "xMin", 0))
+        drawn[name] = glyph_pen.getCharString() if cubic else glyph_pen.glyph()
         rounding = math.sqrt(2) / 2 / units
         report.bounds[char] = max(p.bound for p in paths) + extra + rounding if paths \
             else 0.0
     kind = "offset" if filled else "stroke"
-    font["name"].setName(f"{kind} by the pen {pen}, certified within {report.bound:.3g} em "
-                         "(minkowski_exact)", 10, 3, 1, 0x409)
+    description = (f"{kind} by the pen {pen}, certified within {report.bound:.3g} em "
+                   "(minkowski_exact)")
+    if cubic:
+        _as_cff(font, drawn, glyph_set)
+    else:
+        for name, glyph in drawn.items():
+            glyph.recalcBounds(font["glyf"])
+            font["glyf"][name] = glyph
+            font["hmtx"][name] = (font["hmtx"][name][0], getattr(glyph, "xMin", 0))
+    font["name"].setName(description, 10, 3, 1, 0x409)
     font.save(str(out))
     return report
+
+
+def _as_cff(font: Any, drawn: dict[str, Any], glyph_set: Any) -> None:
+    """Turn a TrueType font into a CFF-flavoured OpenType one in place (fontTools'
+    FontBuilder): the ``drawn`` glyphs' charstrings, every other glyph's quadratics drawn
+    as the cubics they exactly are (rounded to units as TrueType's points are), hinting
+    tables dropped, every contour turned to CFF's direction, the left side bearings those
+    of the new outlines."""
+    from fontTools.fontBuilder import FontBuilder
+    from fontTools.pens.reverseContourPen import ReverseContourPen
+    from fontTools.pens.t2CharStringPen import T2CharStringPen
+
+    charstrings = {}
+    for name in font.getGlyphOrder():
+        if name in drawn:
+            charstrings[name] = drawn[name]
+            continue
+        pen = T2CharStringPen(font["hmtx"][name][0], glyph_set)
+        glyph_set[name].draw(ReverseContourPen(pen))  # CFF's outer contours turn left
+        charstrings[name] = pen.getCharString()
+    for tag in ("glyf", "loca", "fpgm", "prep", "cvt ", "gasp", "hdmx", "LTSH", "VDMX"):
+        if tag in font:
+            del font[tag]
+    builder = FontBuilder(font=font)
+    names = font["name"]
+    ps_name = names.getDebugName(6) or "minkowski-exact"
+    builder.setupCFF(ps_name, {"FullName": names.getDebugName(4) or ps_name,
+                               "FamilyName": names.getDebugName(1) or ps_name},
+                     charstrings, {})
+    builder.setupMaxp()
+    cff = font["CFF "].cff
+    top = cff.topDictIndex[0]
+    for name in drawn:
+        bounds = top.CharStrings[name].calcBounds(top.CharStrings)
+        font["hmtx"][name] = (font["hmtx"][name][0], round(bounds[0]) if bounds else 0)
 
 
 def _in_process(chars: Sequence[str], font_path: str, pen: str, filled: bool, tol: float,
@@ -164,24 +212,33 @@ def _on_dask(chars: Sequence[str], font_path: str, pen: str, filled: bool, tol: 
     return {char: out[char] for char in chars}
 
 
-def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:
-    """Draw one closed path, clockwise (TrueType's outer direction: the path runs
-    counter-clockwise around the region), in integer font units; the most its arcs'
-    quadratics deviate from their circles, in em."""
+def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float,
+          cubic: bool = False) -> float:
+    """Draw one closed path in integer font units: clockwise for TrueType (its outer
+    direction: the path runs counter-clockwise around the region), as it runs for CFF
+    (``cubic``: counter-clockwise outer contours, cubics as they are); the most its
+    arcs' quadratics (or a TrueType glyph's splines of its cubics) deviate, in em."""
     if not path.closed:
         raise InputError("an open boundary path cannot be a glyph contour")
 
     def at(p: tuple[float, float]) -> tuple[int, int]:
         return round(p[0] * units), round(p[1] * units)
 
-    segments = [_reversed(s) for s in reversed(path.segments)]
+    segments = list(path.segments) if cubic else [_reversed(s) for s in reversed(path.segments)]
     glyph_pen.moveTo(at(segments[0].start))
     deviation = 0.0
     for segment in segments:
         if segment.kind == "arc":
+            start = segment.start
             for control, end, off in _quadratics(segment, tol):
-                glyph_pen.qCurveTo(at(control), at(end))
+                if cubic:  # the quadratic as the cubic it is, rounded once
+                    glyph_pen.curveTo(*(at(p) for p in _raised(start, control, end)))
+                else:
+                    glyph_pen.qCurveTo(at(control), at(end))
+                start = end
                 deviation = max(deviation, off)
+        elif segment.kind == "bezier" and cubic:
+            glyph_pen.curveTo(*(at(p) for p in segment.points[1:]))
         elif segment.kind == "bezier":
             # much finer than a font unit buys nothing: every point is rounded to units
             *offs, end = _quadratic_spline(segment.points, max(tol, 0.1 / units))
@@ -194,6 +251,13 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float) -> float:
             glyph_pen.lineTo(at(segment.end))
     glyph_pen.closePath()
     return deviation
+
+
+def _raised(p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float]
+            ) -> tuple[tuple[float, float], ...]:
+    """The handles and end of the cubic that is the quadratic p0, p1, p2."""
+    return ((p0[0] + 2 * (p1[0] - p0[0]) / 3, p0[1] + 2 * (p1[1] - p0[1]) / 3),
+            (p2[0] + 2 * (p1[0] - p2[0]) / 3, p2[1] + 2 * (p1[1] - p2[1]) / 3), p2)
 
 
 def _reversed(segment: Segment) -> Segment:

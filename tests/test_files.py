@@ -118,13 +118,13 @@ def svg_rings(path) -> list[list[tuple[float, float]]]:
 
 
 def test_region_files_round_trip(font, tmp_path, capsys):
-    """The CLI on the glyph ⊕ a disk of radius 1/4, filled: the SVG path and the DXF
-    polylines are the region's ring (the same area), the bound is in both files."""
+    """The CLI on the glyph ⊕ a disk of radius 1/4, filled, as polylines: the SVG path and
+    the DXF polylines are the region's ring (the same area), the bound is in both files."""
     pen = "cos(t)/4, sin(t)/4"
     args = ["--glyph", f"{font}:a", pen, "--filled", "--tol", "1e-5"]
     analysis = minkowski_sum(Shape.from_glyph(font, "a"), pen, filled=True)
     expected = analysis.region(1e-5)
-    assert main(["region", *args, "--out", str(tmp_path / "r.svg")]) == 0
+    assert main(["region", *args, "--polyline", "--out", str(tmp_path / "r.svg")]) == 0
     rings = svg_rings(tmp_path / "r.svg")
     assert len(rings) == 1  # the disk closes the hole
     polygons = [shapely.geometry.Polygon(r) for r in rings]
@@ -147,7 +147,7 @@ def test_region_files_round_trip(font, tmp_path, capsys):
     assert float(doc.header.custom_vars.get("HAUSDORFF_BOUND")) == bound
     # unitless unless units are named (issue 31: ezdxf's default, 6, said metres)
     assert doc.header["$INSUNITS"] == 0
-    analysis.write_region(tmp_path / "mm.dxf", 1e-5, units="mm")
+    analysis.write_region(tmp_path / "mm.dxf", 1e-5, units="mm", boundary="polyline")
     assert ezdxf.readfile(tmp_path / "mm.dxf").header["$INSUNITS"] == 4
     with pytest.raises(ValueError, match="units are one of"):
         analysis.write_region(tmp_path / "x.dxf", 1e-5, units="parsec")
@@ -256,11 +256,21 @@ def test_svg_region_round_trip(drawing, tmp_path):
     s = minkowski_sum(shape, "cos(t)/4, sin(t)/4", filled=True)
     region = s.region(1e-4)
     assert abs(region.area - math.pi) <= 4e-4 * region.length  # radius 3/4 + 1/4
-    s.write_region(tmp_path / "out.svg", 1e-4)
+    s.write_region(tmp_path / "out.svg", 1e-4, boundary="polyline")
     back = Shape.from_svg(str(tmp_path / "out.svg"), "region").contours
     assert len(back) == 1
     vertices = [tuple(float(c) for c in p.point(0)) for p in back[0].pieces]
     assert vertices == [tuple(c) for c in region.exterior.coords[:-1]]
+    # as curves (the default): the pen's copies along the disk's conic pieces are cubics
+    # (C, no A: no corner; polylines where a run passes a chart's point at infinity),
+    # which the parser reads back exactly, cubic for cubic
+    s.write_region(tmp_path / "curves.svg", 1e-4)
+    (path,) = s.boundary_curves(1e-4)
+    (contour,) = Shape.from_svg(str(tmp_path / "curves.svg"), "region").contours
+    kinds = [seg.kind for seg in path.segments]
+    assert "bezier" in kinds and set(kinds) <= {"bezier", "polyline"}
+    lines = sum(len(seg.points) - 1 for seg in path.segments if seg.kind == "polyline")
+    assert sorted(p.degree for p in contour.pieces) == [1] * lines + [3] * kinds.count("bezier")
 
 
 @pytest.mark.parametrize("svg, message", [

@@ -93,8 +93,8 @@ def test_font_refusals(rectangle_font, tmp_path, capsys):
                  "--out", str(tmp_path / "x.ttf")]) == 2
     assert "no such file" in capsys.readouterr().err
     assert main(["font", rectangle_font, "--pen", "cos(t), sin(t)", "--out",
-                 str(tmp_path / "x.otf")]) == 2
-    assert "--out must name a .ttf file" in capsys.readouterr().err
+                 str(tmp_path / "x.woff")]) == 2
+    assert "--out must name a .ttf or .otf file" in capsys.readouterr().err
 
 
 DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
@@ -132,3 +132,39 @@ def test_glyphs_on_a_dask_cluster_are_the_same_font(rectangle_font, tmp_path, ca
     assert "'z': not written (the font has no glyph for 'z')" in text
     assert TTFont(out)["glyf"]["a"].coordinates == TTFont(tmp_path / "one.ttf")["glyf"][
         "a"].coordinates
+
+
+@pytest.mark.skipif(not __import__("os").path.exists(DEJAVU), reason="no DejaVu Sans")
+def test_dejavu_a_and_o_offset_as_cff_cubics(tmp_path, capsys):
+    # Issue 30: `--out x.otf` is OpenType with CFF outlines: the offset glyphs' cubics go
+    # in as they are (curveTo, no cu2qu), the other glyphs' quadratics as exact cubics; the
+    # areas are the filled regions' within the bound × the perimeter, the outer contours
+    # counter-clockwise (CFF's direction: positive areas), advance widths kept.
+    out = tmp_path / "bold.otf"
+    assert main(["font", DEJAVU, "--pen", "cos(t)/50, sin(t)/50", "--filled", "--chars",
+                 "ao", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    font, source = TTFont(out), TTFont(DEJAVU)
+    assert font.sfntVersion == "OTTO" and "CFF " in font and "glyf" not in font
+    glyphs, units = font.getGlyphSet(), font["head"].unitsPerEm
+    cmap = font.getBestCmap()
+    for char in "ao":
+        bound = float(text.split(f"'{char}': within ")[1].split(" em")[0])
+        assert bound < 4e-4  # rounding to units (√2/2 unit) and the curves' 1e-6
+        area_pen = AreaPen(glyphs)
+        glyphs[cmap[ord(char)]].draw(area_pen)
+        region = minkowski_sum(Shape.from_glyph(DEJAVU, char), "cos(t)/50, sin(t)/50",
+                               filled=True).region(1e-5)
+        assert abs(area_pen.value / units**2 - region.area) <= (bound + 1e-5) * region.length
+        assert font["hmtx"][cmap[ord(char)]][0] == source["hmtx"][cmap[ord(char)]][0]
+    charstring = font["CFF "].cff.topDictIndex[0].CharStrings[cmap[ord("o")]]
+    charstring.decompile()
+    operators = {op for op in charstring.program if isinstance(op, str)}
+    assert any(op.endswith("curveto") for op in operators) and "rlineto" not in operators
+    # a glyph not asked for: its quadratics as cubics, the handles rounded to units, its
+    # contours turned to CFF's direction (the area's sign)
+    untouched = AreaPen(glyphs)
+    glyphs[cmap[ord("b")]].draw(untouched)
+    expected = AreaPen(source.getGlyphSet())
+    source.getGlyphSet()[cmap[ord("b")]].draw(expected)
+    assert untouched.value == pytest.approx(-expected.value, rel=2e-3)

@@ -179,11 +179,20 @@ def test_region_svg_is_upright_and_reads_back(font, tmp_path, capsys):
     """`region --glyph FONT:l PEN --filled --out x.svg`: the path data are y up inside a
     group scale(1,-1) (so the viewer shows y up), the viewBox frames the region in the
     flipped document (its top edge at −(ymax + pad)); Shape.from_svg reads the region
-    back with the coordinates written, vertex for vertex."""
+    back with the coordinates written, vertex for vertex (as polylines: an arc between
+    rounded ends has an irrational centre). As curves (the default) it is upright too,
+    its viewBox around the region, its corners A commands."""
+    curves = tmp_path / "l-curves.svg"
+    assert main(["region", "--glyph", f"{font}:l", PEN, "--filled", "--tol", "1e-3",
+                 "--out", str(curves)]) == 0
     out = tmp_path / "l.svg"
     assert main(["region", "--glyph", f"{font}:l", PEN, "--filled", "--tol", "1e-3",
-                 "--out", str(out)]) == 0
+                 "--polyline", "--out", str(out)]) == 0
     capsys.readouterr()
+    curved = ET.parse(curves).getroot()
+    assert curved.find(f"{SVG_NS}g").get("transform") == "scale(1,-1)"
+    data = curved.find(f"{SVG_NS}g").find(f"{SVG_NS}path").get("d")
+    assert " A " in data and " L " in data
     region = minkowski_sum(polygon(L_POINTS), PEN, filled=True).region(1e-3)
     xmin, ymin, xmax, ymax = region.bounds
     assert (ymin, ymax) == pytest.approx((-1 / 20, 1556 / EM + 1 / 20), abs=1e-3)
@@ -192,6 +201,8 @@ def test_region_svg_is_upright_and_reads_back(font, tmp_path, capsys):
     view = [float(v) for v in root.get("viewBox").split()]
     assert view == pytest.approx([xmin - pad, -(ymax + pad), xmax - xmin + 2 * pad,
                                   ymax - ymin + 2 * pad], abs=1e-15)
+    cx, cy, cw, ch = (float(v) for v in curved.get("viewBox").split())
+    assert cx <= xmin and cy <= -ymax and cx + cw >= xmax and cy + ch >= -ymin
     group = root.find(f"{SVG_NS}g")
     assert group is not None and group.get("transform") == "scale(1,-1)"
     assert group.find(f"{SVG_NS}path").get("id") == "region"
