@@ -175,7 +175,7 @@ def _curve_points(paths) -> np.ndarray:
 
 def _count(paths) -> tuple[dict, int]:
     """Segments of boundary curves by kind, and in all (a polyline counts its lines)."""
-    kinds = {"line": 0, "arc": 0, "bezier": 0, "polyline": 0}
+    kinds = {"line": 0, "arc": 0, "ellipse": 0, "bezier": 0, "polyline": 0}
     segments = 0
     for path in paths:
         for seg in path.segments:
@@ -199,6 +199,8 @@ def _segment_points(seg) -> np.ndarray:
                                 seg.center[1] + seg.radius * np.sin(phi)])
     if seg.kind == "bezier":
         return Outline._at(np.asarray(seg.points), ts[:, 0])
+    if seg.kind == "ellipse":
+        return np.concatenate([_segment_points(c) for c in seg.cubics])
     xy = np.asarray(seg.points)
     return np.concatenate([xy, (xy[1:] + xy[:-1]) / 2])
 

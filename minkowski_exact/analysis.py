@@ -493,8 +493,9 @@ class MinkowskiSumAnalysis:
     @_limited
     def boundary_curves(self, tol: float = 1e-6, internal: bool = False) -> list[CurvePath]:
         """The region's boundary as chained, oriented paths of exact lines and circular
-        arcs where it is exact (an edge ⊕ a point, a round pen's copies at corners),
-        certified cubic Béziers along curved pieces (their translates, a round or
+        arcs where it is exact (an edge ⊕ a point, a round pen's copies at corners; an
+        elliptic nib's: elliptic arcs), certified cubic Béziers along curved pieces
+        (their translates, a round or
         elliptic pen's copies along them) and certified polylines at ``tol`` elsewhere,
         each segment with its proven bound (:func:`~minkowski_exact.paths.
         boundary_curves`); with ``internal``, the envelope's arcs inside the region too,

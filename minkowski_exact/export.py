@@ -510,9 +510,10 @@ def write_region(region_shape: Any | None, out: str | Path, bound: float,
     A DXF's ``$INSUNITS`` is ``units`` (a key of :data:`DXF_UNITS`; unitless by default:
     the coordinates are the analysis' numbers, in no unit of their own). With ``curves``
     (:func:`~minkowski_exact.paths.boundary_curves` of the region) a DXF's entities are
-    its lines, arcs, cubics and polylines (LINE, ARC, SPLINE, LWPOLYLINE) and an SVG's path
-    its ``L``, ``A`` and ``C`` commands (:func:`svg_curves_data`, the reader's
-    reconstruction of each arc in the bound); GeoJSON takes the polygons.
+    its lines, arcs, elliptic arcs, cubics and polylines (LINE, ARC, ELLIPSE, SPLINE,
+    LWPOLYLINE) and an SVG's path its ``L``, ``A`` and ``C`` commands (:func:`svg_curves_data`,
+    the reader's reconstruction of each arc in the bound; an elliptic arc as its cubics);
+    GeoJSON takes the polygons.
 
     >>> import shapely.geometry, tempfile, pathlib
     >>> square = shapely.geometry.box(0, 0, 1, 1)
@@ -586,7 +587,9 @@ def svg_curves_data(curves: Sequence[CurvePath]) -> tuple[str, float]:
     for path in curves:
         current = path.segments[0].start
         text = [f"M {current[0]!r} {current[1]!r}"]
-        for segment in path.segments:
+        # an elliptic arc as its certified cubics (SVG's A of an ellipse is rebuilt by the
+        # reader from rounded ends, a bound not computed here)
+        for segment in (c for s in path.segments for c in (s.cubics or (s,))):
             # a command starts at the last point written: its gap to the segment's own
             # start (the rounding of one vertex two ways) moves the command that far
             gap = math.dist(current, segment.start) * (1 + 1e-15)
@@ -649,7 +652,8 @@ def _region_svg(bounds: tuple[float, float, float, float] | None, region_data: s
 
 def _dxf_segments(space: Any, segments: Sequence[Segment], attributes: dict) -> None:
     """A path's segments as DXF entities: LINE, ARC (counter-clockwise, in degrees: a
-    clockwise arc from its end to its start), SPLINE (a cubic Bézier: degree 3, its four
+    clockwise arc from its end to its start), ELLIPSE (centre, major axis, ratio and end
+    parameters, counter-clockwise likewise), SPLINE (a cubic Bézier: degree 3, its four
     control points, knots 0 0 0 0 1 1 1 1, the very cubic), LWPOLYLINE."""
     for segment in segments:
         if segment.kind == "line":
@@ -660,6 +664,13 @@ def _dxf_segments(space: Any, segments: Sequence[Segment], attributes: dict) -> 
             a0, a1 = (math.degrees(a) for a in segment.angles)
             space.add_arc(segment.center, segment.radius,
                           *((a0, a1) if segment.ccw else (a1, a0)), dxfattribs=attributes)
+        elif segment.kind == "ellipse":
+            assert segment.center is not None and segment.axes is not None
+            assert segment.angles is not None
+            (mx, my), ratio = segment.axes
+            a0, a1 = segment.angles
+            space.add_ellipse(segment.center, (mx, my, 0), ratio,
+                              *((a0, a1) if segment.ccw else (a1, a0)), dxfattribs=attributes)
         elif segment.kind == "bezier":
             space.add_open_spline(segment.points, degree=3, dxfattribs=attributes)
         else:

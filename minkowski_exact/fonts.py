@@ -126,8 +126,9 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
             continue
         drawn[name] = glyph_pen.getCharString() if cubic else glyph_pen.glyph()
         rounding = math.sqrt(2) / 2 / units
-        report.bounds[char] = max(p.bound for p in paths) + extra + rounding if paths \
-            else 0.0
+        drawn_bound = max((c.bound for p in paths for s in p.segments
+                           for c in (s.cubics or (s,))), default=0.0)  # as drawn
+        report.bounds[char] = drawn_bound + extra + rounding if paths else 0.0
     kind = "offset" if filled else "stroke"
     description = (f"{kind} by the pen {pen}, certified within {report.bound:.3g} em "
                    "(minkowski_exact)")
@@ -224,7 +225,9 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float,
     def at(p: tuple[float, float]) -> tuple[int, int]:
         return round(p[0] * units), round(p[1] * units)
 
-    segments = list(path.segments) if cubic else [_reversed(s) for s in reversed(path.segments)]
+    # an elliptic arc as the certified cubics of its copies
+    flat = [c for s in path.segments for c in (s.cubics or (s,))]
+    segments = flat if cubic else [_reversed(s) for s in reversed(flat)]
     glyph_pen.moveTo(at(segments[0].start))
     deviation = 0.0
     for segment in segments:

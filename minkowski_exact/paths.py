@@ -14,6 +14,9 @@ end on the window. :func:`boundary_profiles` gives each chain as one certified p
 * a **circular arc** where it is an end copy of a circle (a corner's copy of a round pen):
   the copy of a circle about the fixed point plus the circle's centre, whose curvature is
   constant (decided exactly on the curve's polynomials);
+* an **elliptic arc** where it is an end copy of an ellipse (a corner's copy of an elliptic
+  nib: :func:`~minkowski_exact.beziers.pen_ellipse`), carrying the certified cubics of
+  the same run for writers without elliptic arcs (SVG, fonts);
 
 * **cubic Béziers** where a run is an explicit curve of one piece's parameter (a
   translate of a curved piece, a round or elliptic pen's copy along it:
@@ -37,7 +40,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from flint import arb, fmpq
 
@@ -158,6 +161,7 @@ class Segment:
     """One piece of a :class:`CurvePath`, from ``start`` to ``end`` (floats, the user's
     frame): a ``"line"``; an ``"arc"`` of the circle about ``center`` of ``radius``, from
     angle ``angles[0]`` to ``angles[1]`` (radians, counter-clockwise when ``ccw``); or a
+    an ``"ellipse"``'s arc (``center``, ``axes``, ``angles``: see :attr:`axes`);
     ``"bezier"``, the cubic of the four ``points`` (start, two handles, end); or a
     ``"polyline"`` through ``points``. ``bound`` is a proven Hausdorff bound between the
     segment and its part of the exact boundary; ``arcs`` the graph arcs it covers.
@@ -182,6 +186,12 @@ class Segment:
     ccw: bool = True
     points: tuple[tuple[float, float], ...] = ()
     svg: tuple[tuple[tuple[float, float], ...], float] | None = None
+    #: an ``"ellipse"``'s major semi-axis vector and the ratio of its axes (DXF's
+    #: ELLIPSE: the point at parameter θ is centre + cos θ·major + sin θ·ratio·(−major_y,
+    #: major_x); ``angles`` are its end parameters), and the same run as certified cubics
+    #: (or polylines) for a writer without elliptic arcs
+    axes: tuple[tuple[float, float], float] | None = None
+    cubics: tuple[Segment, ...] = ()
 
     def __repr__(self) -> str:
         if self.kind == "arc":
@@ -190,6 +200,10 @@ class Segment:
                     f"radius {self.radius:.6g}, bound {self.bound:.2g})")
         if self.kind == "polyline":
             return f"Segment(polyline of {len(self.points)} points, bound {self.bound:.2g})"
+        if self.kind == "ellipse":
+            assert self.center is not None and self.axes is not None
+            return (f"Segment(elliptic arc about ({self.center[0]:.6g}, {self.center[1]:.6g})"
+                    f", axes ratio {self.axes[1]:.6g}, bound {self.bound:.2g})")
         if self.kind == "bezier":
             return (f"Segment(bezier ({self.start[0]:.6g}, {self.start[1]:.6g}) → "
                     f"({self.end[0]:.6g}, {self.end[1]:.6g}), bound {self.bound:.2g})")
@@ -212,7 +226,7 @@ class CurvePath:
 
     def __repr__(self) -> str:
         kinds = {k: sum(s.kind == k for s in self.segments)
-                 for k in ("line", "arc", "bezier", "polyline")}
+                 for k in ("line", "arc", "ellipse", "bezier", "polyline")}
         told = ", ".join(f"{n} {k}s" for k, n in kinds.items() if n)
         return (f"CurvePath({'closed' if self.closed else 'open'}: {told}, "
                 f"bound {self.bound:.2g})")
@@ -224,7 +238,9 @@ class _Geometry:
     direction share a vertex, so they are on one line), a ``circle`` about an exact
     ``center`` (sweep frame) with an exact squared radius, an ``explicit`` curve of one
     piece's parameter (a translate, or a round or elliptic pen's copy along it: ``curve``, whose
-    parameter is the pair's ``parameter`` "u" or "v"), or ``other``."""
+    parameter is the pair's ``parameter`` "u" or "v"), an ``ellipse`` (an end copy of an
+    elliptic pen: exact ``center`` and ``matrix`` G of {c + v : vᵀ·G⁻¹·v = 1}, its
+    ``curve`` the translate), or ``other``."""
 
     kind: str
     direction: tuple[fmpq, fmpq] | int | None = None
@@ -232,6 +248,7 @@ class _Geometry:
     radius_squared: fmpq | None = None
     curve: ExplicitCurve | None = None
     parameter: str = "u"
+    matrix: tuple[fmpq, fmpq, fmpq] | None = None
 
 
 def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
@@ -336,7 +353,14 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
     explicit = _explicit(pair) if sums else None
     if explicit is None:
         return _Geometry("other")
-    return _Geometry("explicit", curve=explicit[0], parameter=explicit[1])
+    curve, name = explicit
+    if curve.side == 0 and (ellipse := pen_ellipse(curve.piece)) is not None:
+        # an end copy of an elliptic pen (a circle's is caught above): an elliptic arc,
+        # whichever piece of the pen (a filled sum cuts it in two) its arcs copy
+        (cx, cy), matrix = ellipse
+        return _Geometry("ellipse", center=(cx + curve.shift[0], cy + curve.shift[1]),
+                         matrix=matrix)
+    return _Geometry("explicit", curve=curve, parameter=name)
 
 
 def _explicit(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
@@ -377,7 +401,15 @@ def _segments(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]]
               cache: PolylineCache, tol: float, frame: Rotation, whole: bool
               ) -> list[Segment]:
     """One run of arcs of one geometry as segments: an explicit curve's cubics (its parts
-    where the piece's parameter runs on without a jump), else one segment."""
+    where the piece's parameter runs on without a jump), an elliptic arc (with the cubics
+    of its copies), else one segment."""
+    if geometry.kind == "ellipse":  # its arcs' copies as cubics, for writers without it
+        copies = [segment for group, (curve, name) in _by_copy(run)
+                  for segment in _segments(degrees, _Geometry("explicit", curve=curve,
+                                                              parameter=name),
+                                           group, cache, tol, frame, False)]
+        arc = _elliptic_arc(degrees, geometry, run, frame, tol)
+        return copies if arc is None else [replace(arc, cubics=tuple(copies))]
     if geometry.kind != "explicit":
         return [_segment(degrees, geometry, run, cache, tol, frame, whole)]
     assert geometry.curve is not None
@@ -388,6 +420,21 @@ def _segments(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]]
         out += cubics or [_segment(degrees, _Geometry("other"), part, cache, tol, frame,
                                    whole and part == run)]
     return out
+
+
+def _by_copy(run: list[tuple[Arc, bool]]
+             ) -> list[tuple[list[tuple[Arc, bool]], tuple[ExplicitCurve, str]]]:
+    """An elliptic run cut where its arcs pass from one piece of the pen to the other:
+    runs of one explicit translate each, with it."""
+    groups: list[tuple[list[tuple[Arc, bool]], tuple[ExplicitCurve, str]]] = []
+    for step in run:
+        explicit = _explicit(step[0].sample_pair)
+        assert explicit is not None  # an end copy
+        if groups and groups[-1][1] == explicit:
+            groups[-1][0].append(step)
+        else:
+            groups.append(([step], explicit))
+    return groups
 
 
 def _continuous_parts(run: list[tuple[Arc, bool]], parameter: str
@@ -474,6 +521,75 @@ def _back(cubic: Cubic, frame: Rotation, start: tuple[float, float] | None,
             moved = max(moved, _distance_bound(point, ball))
             points.append(point)
     return points, moved
+
+
+def _elliptic_arc(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],
+                  frame: Rotation, tol: float) -> Segment | None:
+    """A run on an end copy of an elliptic pen as one elliptic arc (DXF ELLIPSE), with its
+    bound, None when it is not within ``tol`` or its turn cannot be told.
+
+    The ellipse is c + A·(cos θ, sin θ), A = R(φ)·diag(a, b) from the eigenvalues a² ≥ b²
+    of G (in the user's frame: Rᵀ·G·R, exact) and φ its major axis' angle, in arb. The
+    file holds the float centre c′, major axis m′ and ratio ρ′, so a reader draws
+    c′ + A′·(cos θ, sin θ) with A′ = [m′, ρ′·(−m′_y, m′_x)]; with the float end
+    parameters θ′ within g of the exact ones (the angles of A⁻¹·(P − c) for the exact end
+    points P), every point of either arc is within |c − c′| + ‖A − A′‖_F + a·g (+ a
+    reader's rounding of ρ′·m′) of the other. The exact turn must keep clear of 0 and a
+    whole turn by the gaps, as for a circle's arc (:func:`_segment`)."""
+    assert geometry.center is not None and geometry.matrix is not None
+    g11, g12, g22 = geometry.matrix
+    c, s = frame.c, frame.s  # G in the user's frame: Rᵀ·G·R, R = [[c, −s], [s, c]]
+    u11 = c * (c * g11 + s * g12) + s * (c * g12 + s * g22)
+    u12 = c * (-s * g11 + c * g12) + s * (-s * g12 + c * g22)
+    u22 = -s * (-s * g11 + c * g12) + c * (-s * g12 + c * g22)
+    center_exact = frame.back_point(geometry.center)
+    center = (float(center_exact[0]), float(center_exact[1]))
+    balls = [frame.back_ball(v.x, v.y) for v in _end_vertices(degrees, run)]
+    start, end = (_rounded(b) for b in balls)
+    with arb_prec(_BITS):
+        half = (arb(u11) - arb(u22)) / 2
+        spread = (half * half + arb(u12) * arb(u12)).sqrt()
+        middle = (arb(u11) + arb(u22)) / 2
+        a, b = (middle + spread).sqrt(), (middle - spread).sqrt()
+        phi = arb.atan2(arb(u12), half) / 2
+        axes = [[a * phi.cos(), -b * phi.sin()], [a * phi.sin(), b * phi.cos()]]
+        det = a * b
+        inverse = [[axes[1][1] / det, -axes[0][1] / det], [-axes[1][0] / det, axes[0][0] / det]]
+        c_ball = (arb(center_exact[0]), arb(center_exact[1]))
+
+        def unit(point: tuple[arb, arb]) -> tuple[arb, arb]:
+            dx, dy = point[0] - c_ball[0], point[1] - c_ball[1]
+            return (inverse[0][0] * dx + inverse[0][1] * dy,
+                    inverse[1][0] * dx + inverse[1][1] * dy)
+
+        units = [unit(ball) for ball in balls]
+        angles = tuple(math.atan2(float(uy.mid()), float(ux.mid())) for ux, uy in units)
+        origin = (arb(0), arb(0))
+        turn = [_angle_gap(angle, u, origin) for angle, u in zip(angles, units, strict=True)]
+        gaps = turn[0] + turn[1]
+        dx, dy = units[1][0] - units[0][0], units[1][1] - units[0][1]
+        least = 2 * (gaps / 2).sin()
+        if not (gaps < arb.pi() and dx * dx + dy * dy > least * least):
+            return None
+        major = (float((axes[0][0]).mid()), float((axes[1][0]).mid()))
+        ratio = float((b / a).mid())
+        written = [[arb(major[0]), -arb(ratio) * arb(major[1])],
+                   [arb(major[1]), arb(ratio) * arb(major[0])]]
+        frobenius = sum(((x - y) * (x - y) for row, other in zip(axes, written, strict=True)
+                         for x, y in zip(row, other, strict=True)), arb(0))
+        moved = _length(arb(center[0]) - c_ball[0], arb(center[1]) - c_ball[1])
+        reader = 8 * arb(2) ** -52 * (abs(arb(major[0])) + abs(arb(major[1])))
+        value = moved + frobenius.abs_upper().sqrt() + a * (max(turn[0], turn[1])
+                                                            + arb(2) ** -48) + reader
+        if not value.is_finite():
+            return None
+        bound = float(value.upper()) * (1 + 1e-12)
+        ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
+    if not bound <= tol:
+        return None
+    return Segment("ellipse", start, end, bound, tuple(arc.id for arc, _ in run),
+                   center=center, angles=(angles[0], angles[1]), ccw=ccw,
+                   axes=(major, ratio))
 
 
 def _segment(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]],

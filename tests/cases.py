@@ -234,8 +234,8 @@ def one_glyph_font(glyph: Any) -> Any:
 
 
 def dxf_rings(doc: Any, distance: float = 1e-9) -> list[list[tuple[float, float]]]:
-    """The closed rings of a DXF's REGION layer, its entities (LINE, ARC, SPLINE,
-    LWPOLYLINE) in the file's order joined end to end: an ARC's or a SPLINE's points on it, within
+    """The closed rings of a DXF's REGION layer, its entities (LINE, ARC, ELLIPSE, SPLINE,
+    LWPOLYLINE) in the file's order joined end to end: a curve's points on it, within
     ``distance`` of it (ezdxf's ``flattening``; not its paths, whose cubic Béziers are
     off a circle by about 3·10⁻⁴ of the radius), reversed where the path runs clockwise
     (DXF arcs run counter-clockwise)."""
@@ -244,7 +244,7 @@ def dxf_rings(doc: Any, distance: float = 1e-9) -> list[list[tuple[float, float]
     def points_of(entity: Any) -> list[tuple[float, float]]:
         if entity.dxftype() == "LINE":
             return [(entity.dxf.start.x, entity.dxf.start.y), (entity.dxf.end.x, entity.dxf.end.y)]
-        if entity.dxftype() in ("ARC", "SPLINE"):
+        if entity.dxftype() in ("ARC", "ELLIPSE", "SPLINE"):
             return [(v.x, v.y) for v in entity.flattening(distance)]
         return [(x, y) for x, y, *_ in entity.get_points()]
 

@@ -12,6 +12,7 @@ import math
 import numpy as np
 import pytest
 import shapely
+import shapely.geometry
 from flint import fmpq
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -219,7 +220,7 @@ def _path_area(path) -> float:
     from numpy.polynomial import polynomial as poly
 
     total = 0.0
-    for seg in path.segments:
+    for seg in (c for s in path.segments for c in (s.cubics or (s,))):  # an ellipse's cubics
         if seg.kind == "bezier":
             (x0, y0), (x1, y1), (x2, y2), (x3, y3) = seg.points
             x = [x0, 3 * (x1 - x0), 3 * (x2 - 2 * x1 + x0), x3 - 3 * x2 + 3 * x1 - x0]
@@ -236,16 +237,19 @@ def _path_area(path) -> float:
 def test_square_with_an_elliptic_nib_has_the_mixed_area():
     """The unit square ⊕ the filled ellipse of semi-axes 1/4, 1/8 (a nib): area
     1 + 2·(1/4) + 2·(1/8) + π/32 (the square, four strips of the ellipse's widths, the
-    ellipse), from the boundary curves by Green's formula; its corners' copies are the
-    ellipse's quarters, as cubics."""
+    ellipse), from the boundary curves by Green's formula (on the elliptic arcs' certified
+    cubics); its corners' copies are the ellipse's quarters, exactly."""
     s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/8", filled=True)
     (path,) = s.boundary_curves(1e-6)
     kinds = [seg.kind for seg in path.segments]
-    assert kinds.count("line") == 4 and set(kinds) == {"line", "bezier"}
+    assert kinds.count("line") == kinds.count("ellipse") == 4 and len(kinds) == 8
+    assert all({c.kind for c in seg.cubics} == {"bezier"} for seg in path.segments
+               if seg.kind == "ellipse")
     perimeter = 2 * (1 + 1) + math.pi * (3 * (1 / 4 + 1 / 8) - math.sqrt(
         (3 / 4 + 1 / 8) * (1 / 4 + 3 / 8)))  # Ramanujan's, well within the slack
     expected = 1 + 1 / 2 + 1 / 4 + math.pi / 32
-    assert abs(_path_area(path) - expected) <= path.bound * perimeter * 1.01 + 1e-12
+    cubics = max(c.bound for seg in path.segments for c in seg.cubics)
+    assert abs(_path_area(path) - expected) <= cubics * perimeter * 1.01 + 1e-12
 
 
 def test_glyph_with_an_elliptic_nib_is_cubics():
@@ -277,3 +281,35 @@ def test_pen_ellipse_of_half_a_split_pen():
     assert pen_ellipse(Curve.parse("t, t^2")) is None  # a parabola
     assert pen_ellipse(Curve.parse("(1 + t^2)/(1 - t^2), 2*t/(1 - t^2); t in [-1/2, 1/2]")) \
         is None  # a hyperbola's arc
+
+
+def test_square_with_an_elliptic_nib_in_dxf_is_lines_and_ellipses(tmp_path):
+    """The unit square ⊕ the filled ellipse of semi-axes 1/4, 1/8 as a DXF: exactly 4
+    LINE and 4 ELLIPSE entities (centres at the corners, major axis (1/4, 0), ratio 1/2,
+    a quarter turn each), their area the mixed area within the bound; an SVG writes the
+    elliptic arcs as their certified cubics."""
+    import ezdxf
+
+    from tests.cases import dxf_rings
+
+    s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/8", filled=True)
+    out = s.write_region(tmp_path / "nib.dxf", 1e-6)
+    doc = ezdxf.readfile(out)
+    region = [e for e in doc.modelspace() if e.dxf.layer == "REGION"]
+    assert sorted(e.dxftype() for e in region) == ["ELLIPSE"] * 4 + ["LINE"] * 4
+    bound = float(doc.header.custom_vars.get("HAUSDORFF_BOUND"))
+    assert 0 < bound < 1e-13
+    ellipses = [e for e in region if e.dxftype() == "ELLIPSE"]
+    assert sorted((round(e.dxf.center.x, 12), round(e.dxf.center.y, 12)) for e in ellipses) \
+        == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    for e in ellipses:
+        assert abs(e.dxf.major_axis.x - 0.25) <= bound and abs(e.dxf.major_axis.y) <= bound
+        assert abs(e.dxf.ratio - 0.5) <= 1e-15
+        turn = (e.dxf.end_param - e.dxf.start_param) % (2 * math.pi)
+        assert turn == pytest.approx(math.pi / 2, abs=1e-12)
+    (ring,) = dxf_rings(doc, 1e-9)
+    polygon = shapely.geometry.Polygon(ring)
+    expected = 1 + 1 / 2 + 1 / 4 + math.pi / 32
+    assert abs(polygon.area - expected) <= (bound + 1e-9) * polygon.length
+    data = s.write_region(tmp_path / "nib.svg", 1e-6).read_text()
+    assert " C " in data and " A " not in data
