@@ -100,24 +100,34 @@ def test_font_refusals(rectangle_font, tmp_path, capsys):
 DEJAVU = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 
 
-@pytest.mark.skipif(not __import__("os").path.exists(DEJAVU), reason="no DejaVu Sans")
-def test_dejavu_a_and_o_offset_keep_their_regions_areas(tmp_path, capsys):
-    # Issue 30: `font DejaVuSans.ttf --pen "cos(t)/50, sin(t)/50" --filled --chars ao`: a
-    # font fontTools opens, each glyph's area (AreaPen) the filled region's within its bound
-    # × the perimeter.
-    out = tmp_path / "bold.ttf"
+def _bold_dejavu(out, capsys, sign: int) -> tuple[TTFont, dict[str, float]]:
+    """`font DejaVuSans.ttf --pen "cos(t)/50, sin(t)/50" --filled --chars ao --out OUT`:
+    the font written and each glyph's bound, asserting each glyph's area (AreaPen, its
+    sign that of the format's outer direction) the filled region's within its bound × the
+    perimeter."""
     assert main(["font", DEJAVU, "--pen", "cos(t)/50, sin(t)/50", "--filled", "--chars",
                  "ao", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     font = TTFont(out)
     glyphs, units = font.getGlyphSet(), font["head"].unitsPerEm
+    bounds = {}
     for char in "ao":
-        bound = float(text.split(f"'{char}': within ")[1].split(" em")[0])
+        bounds[char] = float(text.split(f"'{char}': within ")[1].split(" em")[0])
         area_pen = AreaPen(glyphs)
         glyphs[font.getBestCmap()[ord(char)]].draw(area_pen)
         region = minkowski_sum(Shape.from_glyph(DEJAVU, char), "cos(t)/50, sin(t)/50",
                                filled=True).region(1e-5)
-        assert abs(-area_pen.value / units**2 - region.area) <= (bound + 1e-5) * region.length
+        assert abs(sign * area_pen.value / units**2 - region.area) <= (
+            bounds[char] + 1e-5) * region.length
+    return font, bounds
+
+
+@pytest.mark.skipif(not __import__("os").path.exists(DEJAVU), reason="no DejaVu Sans")
+def test_dejavu_a_and_o_offset_keep_their_regions_areas(tmp_path, capsys):
+    # Issue 30: `font ... --filled --chars ao --out x.ttf`: a font fontTools opens, each
+    # glyph's area the filled region's within its bound × the perimeter (TrueType's outer
+    # contours clockwise: negative areas).
+    _bold_dejavu(tmp_path / "bold.ttf", capsys, -1)
 
 
 def test_glyphs_on_a_dask_cluster_are_the_same_font(rectangle_font, tmp_path, capsys):
@@ -140,22 +150,12 @@ def test_dejavu_a_and_o_offset_as_cff_cubics(tmp_path, capsys):
     # in as they are (curveTo, no cu2qu), the other glyphs' quadratics as exact cubics; the
     # areas are the filled regions' within the bound × the perimeter, the outer contours
     # counter-clockwise (CFF's direction: positive areas), advance widths kept.
-    out = tmp_path / "bold.otf"
-    assert main(["font", DEJAVU, "--pen", "cos(t)/50, sin(t)/50", "--filled", "--chars",
-                 "ao", "--out", str(out)]) == 0
-    text = capsys.readouterr().out
-    font, source = TTFont(out), TTFont(DEJAVU)
+    font, bounds = _bold_dejavu(tmp_path / "bold.otf", capsys, 1)
+    source = TTFont(DEJAVU)
     assert font.sfntVersion == "OTTO" and "CFF " in font and "glyf" not in font
-    glyphs, units = font.getGlyphSet(), font["head"].unitsPerEm
-    cmap = font.getBestCmap()
+    glyphs, cmap = font.getGlyphSet(), font.getBestCmap()
     for char in "ao":
-        bound = float(text.split(f"'{char}': within ")[1].split(" em")[0])
-        assert bound < 4e-4  # rounding to units (√2/2 unit) and the curves' 1e-6
-        area_pen = AreaPen(glyphs)
-        glyphs[cmap[ord(char)]].draw(area_pen)
-        region = minkowski_sum(Shape.from_glyph(DEJAVU, char), "cos(t)/50, sin(t)/50",
-                               filled=True).region(1e-5)
-        assert abs(area_pen.value / units**2 - region.area) <= (bound + 1e-5) * region.length
+        assert bounds[char] < 4e-4  # rounding to units (√2/2 unit) and the curves' 1e-6
         assert font["hmtx"][cmap[ord(char)]][0] == source["hmtx"][cmap[ord(char)]][0]
     charstring = font["CFF "].cff.topDictIndex[0].CharStrings[cmap[ord("o")]]
     charstring.decompile()
