@@ -158,15 +158,19 @@ def run_ours(char: str, font: str = FONT) -> dict:
             "total_cpu_s": cpu_s}
     outline = Outline(glyph_outline(font, char))
     kinds, segments = _count(paths)
-    info.update(segments=segments, kinds=kinds, bound=max(p.bound for p in paths),
-                segments_coarse=_count(coarse)[1],
-                bound_coarse=max(p.bound for p in coarse),
+    info.update(segments=segments, kinds=kinds, bound=_drawn_bound(paths),
+                segments_coarse=_count(coarse)[1], bound_coarse=_drawn_bound(coarse),
                 **deviation(outline, _curve_points(paths)))
     filled = deviation(outline, _curve_points(filled_paths))
     info["filled"] = {"sum_s": filled_sum_s, "fit_s": filled_fit_s,
                       "segments": _count(filled_paths)[1],
-                      "bound": max(p.bound for p in filled_paths), **filled}
+                      "bound": _drawn_bound(filled_paths), **filled}
     return info
+
+
+def _drawn_bound(paths) -> float:
+    """The bound of the curves as measured: an elliptic arc's certified cubics'."""
+    return max(c.bound for p in paths for s in p.segments for c in (s.cubics or (s,)))
 
 
 def _curve_points(paths) -> np.ndarray:
@@ -279,7 +283,7 @@ def worker(char: str) -> dict:
 
 
 # ----------------------------------------------------------------- the group
-COLUMNS = ("glyph", "ours s", "fit s", "ours segments", "lines/arcs/béziers/polylines",
+COLUMNS = ("glyph", "ours s", "fit s", "ours segments", "lines/arcs/ellipses/béziers/polylines",
            "segments at 1e-4", "ours bound", "filled s", "filled segments", "filled bound",
            "filled deviation",
            "ours deviation", "ours inside", "Skia µs", "Skia segments", "Skia deviation",
@@ -291,7 +295,8 @@ def rows(doc: dict) -> list[list[str]]:
     for case in doc["stroke_cases"]:
         o, k = case["ours"], case["skia"]
         ours = ([f"{o['total_s']:.3g}", f"{o['fit_s']:.3g}", str(o["segments"]),
-                 "/".join(str(o["kinds"][n]) for n in ("line", "arc", "bezier", "polyline")),
+                 "/".join(str(o["kinds"].get(n, 0))
+                          for n in ("line", "arc", "ellipse", "bezier", "polyline")),
                  str(o["segments_coarse"]), f"{o['bound']:.2g}",
                  f"{o['filled']['sum_s'] + o['filled']['fit_s']:.3g}",
                  str(o["filled"]["segments"]), f"{o['filled']['bound']:.2g}",

@@ -785,7 +785,7 @@ def _add_region_file_options(p: argparse.ArgumentParser, *, required: bool,
                    "this tool reads back exactly: an SVG arc between rounded ends has an "
                    "irrational centre)")
     p.add_argument("--polyline", dest="boundary", action="store_const", const="polyline",
-                   help="the same as --boundary polyline: today's dense polylines")
+                   help="the same as --boundary polyline: dense certified polylines")
 
 
 def _positive_number(what: str, unit: str = "number") -> Callable[[str], float]:

@@ -556,7 +556,8 @@ def write_region(region_shape: Any | None, out: str | Path, bound: float,
 def _curves_box(curves: Sequence[CurvePath]) -> tuple[float, float, float, float] | None:
     """A box (xmin, ymin, xmax, ymax) holding boundary curves, for a picture's frame: the
     points of lines and polylines, a cubic's control points (its convex hull holds it), an
-    arc's whole circle."""
+    arc's whole circle, an elliptic arc's whole ellipse (half-widths sqrt(mx² + ρ²my²) and
+    sqrt(my² + ρ²mx²) for the major axis m and the ratio ρ)."""
     points = []
     for path in curves:
         for s in path.segments:
@@ -564,6 +565,10 @@ def _curves_box(curves: Sequence[CurvePath]) -> tuple[float, float, float, float
             if s.kind == "arc" and s.center is not None and s.radius is not None:
                 (cx, cy), r = s.center, s.radius
                 points += [(cx - r, cy - r), (cx + r, cy + r)]
+            if s.kind == "ellipse" and s.center is not None and s.axes is not None:
+                (cx, cy), ((mx, my), ratio) = s.center, s.axes
+                w, h = math.hypot(mx, ratio * my), math.hypot(my, ratio * mx)
+                points += [(cx - w, cy - h), (cx + w, cy + h)]
     if not points:
         return None
     xs, ys = [p[0] for p in points], [p[1] for p in points]

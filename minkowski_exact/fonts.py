@@ -3,10 +3,11 @@ or stroked (its contours as paths ⊕ pen), written back as a new font with font
 
 Each glyph's region boundary comes as :func:`~minkowski_exact.paths.boundary_curves`
 (exact lines and circular arcs where the boundary is exact, certified cubic Béziers and
-polylines elsewhere) and is drawn in the font's units with TrueType's pieces: a line as a
-line, a polyline as lines, a circular arc as quadratic Béziers of at most an eighth of a
-turn, each with its control point where the arc's end tangents meet, a cubic as the
-quadratic spline of fontTools' cu2qu. A glyph's bound (in em) is its curves' bound, plus
+polylines elsewhere; an elliptic arc as its certified cubics) and is drawn in the font's
+units with TrueType's pieces: a line as a line, a polyline as lines, a circular arc as
+quadratic Béziers of at most an eighth of a turn, each with its control point where the
+arc's end tangents meet, a cubic as the quadratic spline of fontTools' cu2qu. A glyph's
+bound (in em) is its drawn curves' bound, plus
 the quadratics' deviation from their arcs (bounded in arb over 64 parameter intervals
 each: a quadratic in the sector of its arc is within that deviation of the arc) or from
 their cubics (exactly, :func:`_spline_deviation`), plus the rounding of every point to
@@ -16,7 +17,8 @@ kept; the pen, the kind of sum and the largest bound go into the name table (ID 
 description). A glyph that fails (a refused input, a time limit) is listed in the report
 and left as it was. An ``.otf`` output is CFF-flavoured OpenType instead: the cubics go in
 as they are (no spline, no cu2qu error), the arcs' quadratics as the cubics they are, the
-other glyphs' quadratics likewise; each control point rounded to units once.
+other glyphs' quadratics likewise (composites decomposed through the offset glyphs);
+each control point rounded to units once.
 Written here: fontTools writes glyphs but knows nothing of offsets.
 
 >>> from flint import arb
@@ -89,7 +91,7 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
     Dask tasks (:class:`~minkowski_exact.batch.DaskClient`); a task that fails (a lost
     worker) lists its glyph as failed."""
     try:
-        from fontTools.pens.t2CharStringPen import T2CharStringPen
+        from fontTools.pens.recordingPen import RecordingPen
         from fontTools.pens.ttGlyphPen import TTGlyphPen
         from fontTools.ttLib import TTFont
     except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -99,6 +101,9 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
         raise InputError(f"{font_path} has no TrueType outlines (glyf): only TrueType fonts "
                          "are read")
     cubic = Path(out).suffix.lower() == ".otf"
+    if cubic and "fvar" in font:
+        raise InputError(f"{font_path} is a variable font: its variations (gvar) need its "
+                         "TrueType outlines, write a .ttf")
     units = font["head"].unitsPerEm
     cmap = font.getBestCmap() or {}
     report = FontReport(Path(out))
@@ -116,16 +121,16 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
             report.failed[char] = paths
             continue
         name = cmap[ord(char)]
-        advance, _ = font["hmtx"][name]
-        glyph_pen = T2CharStringPen(advance, None) if cubic else TTGlyphPen(None)
+        glyph_pen = RecordingPen() if cubic else TTGlyphPen(None)
         try:
             extra = max((_draw(glyph_pen, path, units, tol, cubic) for path in paths),
                         default=0.0)
         except PrecisionCapError as exc:  # listed, like a glyph whose sum failed
             report.failed[char] = str(exc)
             continue
-        drawn[name] = glyph_pen.getCharString() if cubic else glyph_pen.glyph()
-        rounding = math.sqrt(2) / 2 / units
+        drawn[name] = glyph_pen if cubic else glyph_pen.glyph()
+        # half a unit each way, the products p·units and the raised handles in floats
+        rounding = math.sqrt(2) / 2 / units * (1 + 1e-9) + 1e-15
         drawn_bound = max((c.bound for p in paths for s in p.segments
                            for c in (s.cubics or (s,))), default=0.0)  # as drawn
         report.bounds[char] = drawn_bound + extra + rounding if paths else 0.0
@@ -146,21 +151,24 @@ def offset_font(font_path: str | Path, pen: str, out: str | Path, chars: Sequenc
 
 def _as_cff(font: Any, drawn: dict[str, Any], glyph_set: Any) -> None:
     """Turn a TrueType font into a CFF-flavoured OpenType one in place (fontTools'
-    FontBuilder): the ``drawn`` glyphs' charstrings, every other glyph's quadratics drawn
-    as the cubics they exactly are (rounded to units as TrueType's points are), hinting
-    tables dropped, every contour turned to CFF's direction, the left side bearings those
-    of the new outlines."""
+    FontBuilder): the ``drawn`` glyphs (recordings of their outlines, TrueType's
+    direction) as charstrings, every other glyph's quadratics as the cubics they exactly
+    are (rounded to units as TrueType's points are), composites decomposed through the
+    drawn glyphs (an accented letter follows its offset base), every contour turned to
+    CFF's direction, hinting tables dropped, the left side bearings those of the new
+    outlines."""
     from fontTools.fontBuilder import FontBuilder
+    from fontTools.pens.recordingPen import DecomposingRecordingPen
     from fontTools.pens.reverseContourPen import ReverseContourPen
     from fontTools.pens.t2CharStringPen import T2CharStringPen
 
+    overlay = {name: drawn.get(name, glyph_set[name]) for name in font.getGlyphOrder()}
     charstrings = {}
     for name in font.getGlyphOrder():
-        if name in drawn:
-            charstrings[name] = drawn[name]
-            continue
-        pen = T2CharStringPen(font["hmtx"][name][0], glyph_set)
-        glyph_set[name].draw(ReverseContourPen(pen))  # CFF's outer contours turn left
+        recording = DecomposingRecordingPen(overlay)
+        overlay[name].draw(recording)
+        pen = T2CharStringPen(font["hmtx"][name][0], None)
+        recording.replay(ReverseContourPen(pen))  # CFF's outer contours turn left
         charstrings[name] = pen.getCharString()
     for tag in ("glyf", "loca", "fpgm", "prep", "cvt ", "gasp", "hdmx", "LTSH", "VDMX"):
         if tag in font:
@@ -172,10 +180,9 @@ def _as_cff(font: Any, drawn: dict[str, Any], glyph_set: Any) -> None:
                                "FamilyName": names.getDebugName(1) or ps_name},
                      charstrings, {})
     builder.setupMaxp()
-    cff = font["CFF "].cff
-    top = cff.topDictIndex[0]
-    for name in drawn:
-        bounds = top.CharStrings[name].calcBounds(top.CharStrings)
+    strings = font["CFF "].cff.topDictIndex[0].CharStrings
+    for name in font.getGlyphOrder():
+        bounds = strings[name].calcBounds(strings)
         font["hmtx"][name] = (font["hmtx"][name][0], round(bounds[0]) if bounds else 0)
 
 
@@ -215,10 +222,11 @@ def _on_dask(chars: Sequence[str], font_path: str, pen: str, filled: bool, tol: 
 
 def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float,
           cubic: bool = False) -> float:
-    """Draw one closed path in integer font units: clockwise for TrueType (its outer
-    direction: the path runs counter-clockwise around the region), as it runs for CFF
-    (``cubic``: counter-clockwise outer contours, cubics as they are); the most its
-    arcs' quadratics (or a TrueType glyph's splines of its cubics) deviate, in em."""
+    """Draw one closed path in integer font units, clockwise (TrueType's outer direction:
+    the path runs counter-clockwise around the region; a CFF font's glyphs are turned
+    back as a whole, composites with them, in :func:`_as_cff`), cubics as they are when
+    ``cubic`` (for CFF) or as quadratic splines; the most its arcs' quadratics (or the
+    splines of its cubics) deviate, in em."""
     if not path.closed:
         raise InputError("an open boundary path cannot be a glyph contour")
 
@@ -227,7 +235,7 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float,
 
     # an elliptic arc as the certified cubics of its copies
     flat = [c for s in path.segments for c in (s.cubics or (s,))]
-    segments = flat if cubic else [_reversed(s) for s in reversed(flat)]
+    segments = [_reversed(s) for s in reversed(flat)]
     glyph_pen.moveTo(at(segments[0].start))
     deviation = 0.0
     for segment in segments:
@@ -288,7 +296,8 @@ def _quadratics(arc: Segment, tol: float) -> list[tuple[tuple[float, float],
     out = []
     for k in range(n):
         t0, t1 = a0 + k * step, a0 + (k + 1) * step
-        p0 = (cx + r * math.cos(t0), cy + r * math.sin(t0))
+        # the first starts where the arc does, as drawn (its deviation proved for it)
+        p0 = arc.start if k == 0 else (cx + r * math.cos(t0), cy + r * math.sin(t0))
         p2 = arc.end if k == n - 1 else (cx + r * math.cos(t1), cy + r * math.sin(t1))
         reach = r / math.cos(step / 2)
         control = (cx + reach * math.cos((t0 + t1) / 2), cy + reach * math.sin((t0 + t1) / 2))

@@ -449,7 +449,8 @@ def arc_pieces(start: Point, radii: tuple[Fraction, Fraction], rotation: Fractio
     root = _rational_sqrt(max(radicand, Fraction(0)))
     if root is None:
         raise InputError(f"the SVG arc's centre is irrational (sqrt({_spelled(radicand)})): "
-                         "draw it as Bézier curves")
+                         "draw it as Bézier curves (a region written by minkowski-exact: "
+                         "write it with --polyline to read it back)")
     if large_arc == sweep:
         root = -root
     cx, cy = root * rx * y1 / ry, -root * ry * x1 / rx

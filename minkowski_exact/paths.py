@@ -161,7 +161,7 @@ class Segment:
     """One piece of a :class:`CurvePath`, from ``start`` to ``end`` (floats, the user's
     frame): a ``"line"``; an ``"arc"`` of the circle about ``center`` of ``radius``, from
     angle ``angles[0]`` to ``angles[1]`` (radians, counter-clockwise when ``ccw``); or a
-    an ``"ellipse"``'s arc (``center``, ``axes``, ``angles``: see :attr:`axes`);
+    an elliptic arc, ``"ellipse"`` (``center``, ``axes``, ``angles``: see :attr:`axes`);
     ``"bezier"``, the cubic of the four ``points`` (start, two handles, end); or a
     ``"polyline"`` through ``points``. ``bound`` is a proven Hausdorff bound between the
     segment and its part of the exact boundary; ``arcs`` the graph arcs it covers.
@@ -239,8 +239,8 @@ class _Geometry:
     ``center`` (sweep frame) with an exact squared radius, an ``explicit`` curve of one
     piece's parameter (a translate, or a round or elliptic pen's copy along it: ``curve``, whose
     parameter is the pair's ``parameter`` "u" or "v"), an ``ellipse`` (an end copy of an
-    elliptic pen: exact ``center`` and ``matrix`` G of {c + v : vᵀ·G⁻¹·v = 1}, its
-    ``curve`` the translate), or ``other``."""
+    elliptic pen: exact ``center`` and ``matrix`` G of {c + v : vᵀ·G⁻¹·v = 1}), or
+    ``other``."""
 
     kind: str
     direction: tuple[fmpq, fmpq] | int | None = None
@@ -584,9 +584,12 @@ def _elliptic_arc(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bo
         if not value.is_finite():
             return None
         bound = float(value.upper()) * (1 + 1e-12)
-        ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
-    if not bound <= tol:
-        return None
+        if not bound <= tol:
+            return None
+        try:
+            ccw = _counter_clockwise(degrees, run[0], balls[0], c_ball, frame)
+        except PrecisionCapError:
+            return None  # its turn cannot be told: the cubics instead
     return Segment("ellipse", start, end, bound, tuple(arc.id for arc, _ in run),
                    center=center, angles=(angles[0], angles[1]), ccw=ccw,
                    axes=(major, ratio))

@@ -313,3 +313,16 @@ def test_square_with_an_elliptic_nib_in_dxf_is_lines_and_ellipses(tmp_path):
     assert abs(polygon.area - expected) <= (bound + 1e-9) * polygon.length
     data = s.write_region(tmp_path / "nib.svg", 1e-6).read_text()
     assert " C " in data and " A " not in data
+
+
+def test_svg_frame_holds_the_elliptic_arcs_bulge(tmp_path):
+    """Regression: the SVG viewBox of curves took an elliptic arc's ends only, and cut off
+    its bulge: the triangle (0 0, 1 0, 0 1) ⊕ the nib of semi-axes 1/4, 1/8 reaches
+    y = 1 + 1/8 on the arc at its top corner."""
+    import xml.etree.ElementTree as ET
+
+    s = minkowski_sum("polygon(0 0, 1 0, 0 1)", "cos(t)/4, sin(t)/8", filled=True)
+    x, y, w, h = (float(v) for v in ET.parse(s.write_region(tmp_path / "t.svg", 1e-6))
+                  .getroot().get("viewBox").split())
+    # the flipped document: y runs from −(ymax + pad) down to −(ymin − pad)
+    assert y <= -1.125 and y + h >= 0.125 and x <= -0.25 and x + w >= 1.25

@@ -157,6 +157,12 @@ def test_dejavu_a_and_o_offset_as_cff_cubics(tmp_path, capsys):
     for char in "ao":
         assert bounds[char] < 4e-4  # rounding to units (√2/2 unit) and the curves' 1e-6
         assert font["hmtx"][cmap[ord(char)]][0] == source["hmtx"][cmap[ord(char)]][0]
+    # a composite follows its offset base: á is a + the accent, its foot the offset a's
+    strings = font["CFF "].cff.topDictIndex[0].CharStrings
+    a_box = strings[cmap[ord("a")]].calcBounds(strings)
+    accented = strings[cmap[ord("á")]].calcBounds(strings)
+    assert accented[1] == a_box[1] < 0 and accented[0] == a_box[0]
+    assert font["hmtx"][cmap[ord("á")]][1] == accented[0]  # its side bearing, the outline's
     charstring = font["CFF "].cff.topDictIndex[0].CharStrings[cmap[ord("o")]]
     charstring.decompile()
     operators = {op for op in charstring.program if isinstance(op, str)}
