@@ -62,9 +62,10 @@ _SAMPLES = 21
 #: The most cubics one run takes before it is left to the polylines.
 _MAX_CUBICS = 256
 #: Fits tried per cubic in the search of its longest part, and the relative precision
-#: at which that search stops.
-_SEARCH = 8
-_PRECISION = 0.03
+#: at which that search stops (8 tries and 3 % gave the same counts on DejaVu's glyphs,
+#: 20 % slower).
+_SEARCH = 5
+_PRECISION = 0.08
 #: A fit goes to its proof when its error on the samples is at most _ACCEPT·tol (the
 #: proofs come within about 10 % of that error); the search aims at _TARGET·tol.
 _ACCEPT = 0.85
