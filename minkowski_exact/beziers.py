@@ -66,6 +66,8 @@ _MAX_CUBICS = 256
 #: 20 % slower).
 _SEARCH = 5
 _PRECISION = 0.08
+#: Fits tried per cubic before its part is given up (halving then every time).
+_MAX_TRIES = 60
 #: A fit goes to its proof when its error on the samples is at most _ACCEPT·tol (the
 #: proofs come within about 10 % of that error); the search aims at _TARGET·tol.
 _ACCEPT = 0.85
@@ -240,7 +242,10 @@ def fit_cubics(curve: ExplicitCurve, w0: float, w1: float, tol: float, *,
             return out
         best: tuple[Cubic, float, Point] | None = None
         lo, hi, f = 0.0, 1.0, _step(1.0, estimate, tol)
-        for _ in range(_SEARCH):
+        tries = 0
+        # _SEARCH tries once a part fits; until then on (the model misjudges long parts)
+        while tries < _SEARCH or (best is None and tries < _MAX_TRIES):
+            tries += 1
             if not lo + 0.1 * (hi - lo) <= f <= hi - 0.1 * (hi - lo):
                 f = (lo + hi) / 2  # the model's guess is no help (or leaves the run): bisect
             b = a + f * (w1 - a)

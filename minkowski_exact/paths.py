@@ -415,11 +415,60 @@ def _segments(degrees: Degrees, geometry: _Geometry, run: list[tuple[Arc, bool]]
     assert geometry.curve is not None
     out: list[Segment] = []
     for part, ends in _continuous_parts(run, geometry.parameter):
-        cubics = None if ends is None else _cubics(degrees, geometry.curve,
-                                                   geometry.parameter, part, ends, tol, frame)
+        found: tuple[list[arb], ExplicitCurve] | None = (
+            ([p.balls(_BITS)[geometry.parameter] for p in ends], geometry.curve)
+            if ends is not None
+            else _other_chart(part[0], geometry.parameter))  # through the piece's infinity
+        cubics = None if found is None else _cubics(degrees, found[1], part, found[0], tol,
+                                                    frame)
         out += cubics or [_segment(degrees, _Geometry("other"), part, cache, tol, frame,
                                    whole and part == run)]
     return out
+
+
+def _other_chart(step: tuple[Arc, bool], parameter: str
+                 ) -> tuple[list[arb], ExplicitCurve] | None:
+    """An arc of a closed piece whose end pairs are (one or both) in the piece's other
+    chart (s = −1/t: the arc runs through the sample chart's point at infinity) as a curve
+    of that chart's parameter: the parameters of its ends there (balls; t ↦ −1/t for an end
+    in the sample's chart) and the copy in that chart (:func:`_explicit` of such an end's
+    pair, the same branch). None when the charts are not one curve's two, or the sample's
+    parameter is not certified strictly between the ends' (the arc would pass that chart's
+    own infinity)."""
+    arc, forward = step
+    def chart(pair: Preimage):
+        return pair.chart_a if parameter == "u" else pair.chart_b
+
+    def ball(pair: Preimage) -> arb:
+        return pair.balls(_BITS)[parameter]
+
+    first, last = (arc.left_pair, arc.right_pair) if forward else (arc.right_pair,
+                                                                   arc.left_pair)
+    mine = chart(arc.sample_pair)
+    other = next((chart(p) for p in (first, last) if chart(p) != mine), None)
+    if other is None or any(chart(p) not in (mine, other) for p in (first, last)):
+        return None
+    main, infinity = (mine, other) if other.at_infinity else (other, mine)
+    if not (infinity.at_infinity and not main.at_infinity and main.curve.is_closed
+            and main.curve.chart_at_infinity() == infinity.curve):
+        return None
+    with arb_prec(_BITS):
+        def there(pair: Preimage) -> arb | None:
+            value = ball(pair)
+            if chart(pair) == other:
+                return value
+            return -1 / value if value > 0 or value < 0 else None
+
+        ends, sample = [there(first), there(last)], there(arc.sample_pair)
+        if any(v is None for v in (*ends, sample)):
+            return None
+        lo, hi = sorted(ends, key=lambda v: float(v.mid()))  # type: ignore[union-attr]
+        if not (lo < sample and sample < hi):  # type: ignore[operator]
+            return None
+    explicit = _explicit(first if chart(first) == other else last)
+    if explicit is None:
+        return None
+    return [e for e in ends if e is not None], explicit[0]
 
 
 def _by_copy(run: list[tuple[Arc, bool]]
@@ -465,12 +514,12 @@ def _continuous_parts(run: list[tuple[Arc, bool]], parameter: str
     return parts
 
 
-def _cubics(degrees: Degrees, curve: ExplicitCurve, parameter: str,
-            run: list[tuple[Arc, bool]], pairs: tuple[Preimage, Preimage], tol: float,
-            frame: Rotation) -> list[Segment] | None:
+def _cubics(degrees: Degrees, curve: ExplicitCurve, run: list[tuple[Arc, bool]],
+            exact: list[arb], tol: float, frame: Rotation) -> list[Segment] | None:
     """Certified cubic Béziers of a continuous part of an explicit run (see
     :mod:`~minkowski_exact.beziers`), from and to its end vertices' float points, in the
-    user's frame; None when they cannot be proved within ``tol``.
+    user's frame; None when they cannot be proved within ``tol``. ``exact`` are balls
+    of the piece's parameter at the part's two ends.
 
     The fit runs on float ends of the piece's parameter; the exact run differs from that
     by the copy of the parameters between each float and its exact value (enclosed: the
@@ -478,7 +527,6 @@ def _cubics(degrees: Degrees, curve: ExplicitCurve, parameter: str,
     rounding, the ends onto the user-frame vertex points: a Bézier moves by at most its
     control points' largest move (its points are convex combinations of them)."""
     vertices = _end_vertices(degrees, run)
-    exact = [pair.balls(_BITS)[parameter] for pair in pairs]
     floats = [float(w.mid()) for w in exact]
     with arb_prec(_BITS):
         spreads = [curve.spread(w.union(arb(f))) for w, f in zip(exact, floats, strict=True)]

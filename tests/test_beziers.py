@@ -326,3 +326,23 @@ def test_svg_frame_holds_the_elliptic_arcs_bulge(tmp_path):
                   .getroot().get("viewBox").split())
     # the flipped document: y runs from −(ymax + pad) down to −(ymin − pad)
     assert y <= -1.125 and y + h >= 0.125 and x <= -0.25 and x + w >= 1.25
+
+
+def test_ellipse_offset_is_cubics_at_distance_r():
+    """Regression: a long run of the ellipse (2 cos t, sin t) ⊕ the circle of radius 1/10
+    (t from −4.68 to 4.68) found no first part in the length search's five tries and was
+    left as polylines; the search now goes on halving until a part fits. Every drawn point
+    of both offsets is at distance 1/10 from the ellipse, within the bound."""
+    s = minkowski_sum("2*cos(t), sin(t)", "cos(t)/10, sin(t)/10")
+    paths = s.boundary_curves(1e-6)
+    assert len(paths) == 2
+    assert {seg.kind for p in paths for seg in p.segments} == {"bezier"}
+    bound = max(p.bound for p in paths)
+    assert bound <= 1e-6
+    phi = np.linspace(0, 2 * math.pi, 400_001)
+    ellipse = np.column_stack([2 * np.cos(phi), np.sin(phi)])
+    drawn = _cubic_points([Cubic(tuple(seg.points), seg.bound) for p in paths
+                           for seg in p.segments], 200)
+    allowance = _sagitta(ellipse)
+    assert allowance < 1e-9
+    assert np.max(np.abs(_distances(drawn, ellipse) - 0.1)) <= bound + allowance

@@ -261,16 +261,15 @@ def test_svg_region_round_trip(drawing, tmp_path):
     assert len(back) == 1
     vertices = [tuple(float(c) for c in p.point(0)) for p in back[0].pieces]
     assert vertices == [tuple(c) for c in region.exterior.coords[:-1]]
-    # as curves (the default): the pen's copies along the disk's conic pieces are cubics
-    # (C, no A: no corner; polylines where a run passes a chart's point at infinity),
-    # which the parser reads back exactly, cubic for cubic
+    # as curves (the default): the pen's copies along the disk are cubics (C, no A: no
+    # corner), which the parser reads back exactly, cubic for cubic
     s.write_region(tmp_path / "curves.svg", 1e-4)
     (path,) = s.boundary_curves(1e-4)
     (contour,) = Shape.from_svg(str(tmp_path / "curves.svg"), "region").contours
-    kinds = [seg.kind for seg in path.segments]
-    assert "bezier" in kinds and set(kinds) <= {"bezier", "polyline"}
-    lines = sum(len(seg.points) - 1 for seg in path.segments if seg.kind == "polyline")
-    assert sorted(p.degree for p in contour.pieces) == [1] * lines + [3] * kinds.count("bezier")
+    assert {seg.kind for seg in path.segments} == {"bezier"}
+    assert [p.degree for p in contour.pieces] == [3] * len(path.segments)
+    assert [tuple(float(c) for c in p.point(0)) for p in contour.pieces] == [
+        seg.start for seg in path.segments]
 
 
 @pytest.mark.parametrize("svg, message", [

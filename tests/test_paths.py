@@ -87,18 +87,17 @@ def test_offset_curves_are_exact_lines_and_arcs_within_their_bounds(polygon):
     assert area == pytest.approx(expected, abs=1e-12)
 
 
-def test_boundary_curves_of_two_circles_are_cubics_and_polylines():
+def test_boundary_curves_of_two_circles_are_cubics():
     # Two circles: the boundary arcs are copies of one circle along the other (no corner,
-    # no straight piece): certified cubics where a run stays in one parameter chart, the
-    # arcs through a chart's point at infinity as certified polylines; every drawn point
-    # on the circle of radius 3/2 or 1/2 within the bound, each path closing on itself.
+    # no straight piece): certified cubics, the arcs through a chart's point at infinity
+    # fitted in the other chart; every drawn point on the circle of radius 3/2 or 1/2
+    # within the bound, each path closing on itself.
     s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2")
     paths = s.boundary_curves(1e-4)
     assert len(paths) == 2 and all(p.closed for p in paths)
     targets = []
     for path in paths:
-        kinds = {g.kind for g in path.segments}
-        assert "bezier" in kinds and kinds <= {"bezier", "polyline"}
+        assert {g.kind for g in path.segments} == {"bezier"}
         assert path.bound <= 1e-4 + 1e-12
         # joins: the same vertex rounded by the polyline's map back and the cubic's (an ulp)
         for first, second in itertools.pairwise([*path.segments, path.segments[0]]):
