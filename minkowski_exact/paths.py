@@ -263,7 +263,7 @@ def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")  # no corners
     >>> sorted({g.kind for p in boundary_curves(s.degrees, 1e-3) for g in p.segments})
-    ['bezier', 'polyline']
+    ['bezier']
     """
     cache = cache if cache is not None else PolylineCache(degrees.sweep, frame)
     chains = boundary_chains(degrees, membership)
