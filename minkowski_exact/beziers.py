@@ -119,10 +119,13 @@ class ExplicitCurve:
     def _float_polys(self) -> list[np.ndarray]:
         return [np.array([float(c) for c in p.coeffs()] or [0.0]) for p in self._polys]
 
+    @cached_property
+    def _tangent_coefficients(self) -> list[list[float]]:
+        return [[float(c) for c in p.coeffs()] or [0.0] for p in self.piece.tangent()]
+
     def _tangent_floats(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        dx, dy = self.piece.tangent()
-        return tuple(np.polynomial.polynomial.polyval(w, [float(c) for c in p.coeffs()]
-                                                      or [0.0]) for p in (dx, dy))
+        dx, dy = (np.polynomial.polynomial.polyval(w, c) for c in self._tangent_coefficients)
+        return dx, dy
 
     def points(self, w: np.ndarray) -> np.ndarray:
         """Float points P(w) (for the fit only; the proof is :meth:`series`)."""

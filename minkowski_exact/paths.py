@@ -47,6 +47,7 @@ from flint import arb, fmpq
 from .algebra.polys import arb_prec, certified_sign, eval_poly_arb
 from .approximate import PolylineCache, circle_copy, is_straight
 from .beziers import Cubic, ExplicitCurve, fit_cubics, pen_ellipse
+from .convolution import Chart
 from .curves import Curve
 from .degree import Degrees, Membership
 from .envelope import Preimage
@@ -436,8 +437,9 @@ def _other_chart(step: tuple[Arc, bool], parameter: str
     parameter is not certified strictly between the ends' (the arc would pass that chart's
     own infinity)."""
     arc, forward = step
-    def chart(pair: Preimage):
-        return pair.chart_a if parameter == "u" else pair.chart_b
+
+    def chart(pair: Preimage) -> Chart:
+        return _piece_chart(pair, parameter)
 
     def ball(pair: Preimage) -> arb:
         return pair.balls(_BITS)[parameter]
@@ -486,14 +488,19 @@ def _by_copy(run: list[tuple[Arc, bool]]
     return groups
 
 
+def _piece_chart(pair: Preimage, parameter: str) -> Chart:
+    """The chart of the piece whose parameter is ``parameter`` ("u": the pair's first)."""
+    return pair.chart_a if parameter == "u" else pair.chart_b
+
+
 def _continuous_parts(run: list[tuple[Arc, bool]], parameter: str
                       ) -> list[tuple[list[tuple[Arc, bool]], tuple[Preimage, Preimage] | None]]:
     """The run cut where the piece's parameter jumps (a vertex where the boundary leaves
     the copy for another part of it) or turns back, each part with the pairs at its two
     ends; None for an arc whose end pairs are not in the sample pair's chart of the
     piece."""
-    def chart(pair: Preimage):
-        return pair.chart_a if parameter == "u" else pair.chart_b
+    def chart(pair: Preimage) -> Chart:
+        return _piece_chart(pair, parameter)
 
     def value(pair: Preimage):
         return pair.u if parameter == "u" else pair.v
