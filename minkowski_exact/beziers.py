@@ -471,13 +471,14 @@ def _proven_bound(curve: ExplicitCurve, a: float, b: float,
         shifted = fmpq_poly([fmpq(*float(c).as_integer_ratio()) for c in q])(
             fmpq_poly([-1, 2]))  # q(2t − 1)
         sigma = fmpq_poly([0, 1]) + fmpq_poly([0, 1, -1]) * shifted
+        slope = sigma.derivative()
         worst = 0.0
         todo = [(fmpq(0), fmpq(1))]
         pieces = 0
         while todo:
             lo, hi = todo.pop()
             m, rho = (lo + hi) / 2, (hi - lo) / 2
-            value = _taylor_bound(curve, polys, sigma, arb(a), width, m, rho)
+            value = _taylor_bound(curve, polys, sigma, slope, arb(a), width, m, rho)
             if value is not None and value <= tol:
                 worst = max(worst, value)
                 continue
@@ -489,9 +490,10 @@ def _proven_bound(curve: ExplicitCurve, a: float, b: float,
 
 
 def _taylor_bound(curve: ExplicitCurve, polys: tuple[fmpq_poly, fmpq_poly],
-                  sigma: fmpq_poly, a: arb, width: arb, m: fmpq, rho: fmpq) -> float | None:
-    """A bound of |C(σ(t)) − P(a + t·width)| for t within rho of m, None when σ′ is not
-    positive there (or the enclosures blow up)."""
+                  sigma: fmpq_poly, slope: fmpq_poly, a: arb, width: arb, m: fmpq,
+                  rho: fmpq) -> float | None:
+    """A bound of |C(σ(t)) − P(a + t·width)| for t within rho of m, None when σ′
+    (``slope``) is not positive there (or the enclosures blow up)."""
     rho_ball = arb(rho)
     bounds = []
     for t, length in ((arb(m), _ORDER), (arb(m, rho), _ORDER + 1)):
@@ -502,7 +504,7 @@ def _taylor_bound(curve: ExplicitCurve, polys: tuple[fmpq_poly, fmpq_poly],
             return None
         diffs = [_horner(c, s, length) - p for c, p in zip(polys, exact, strict=True)]
         bounds.append(diffs)
-        if length == _ORDER + 1 and not eval_poly_arb(sigma.derivative(), t) > 0:
+        if length == _ORDER + 1 and not eval_poly_arb(slope, t) > 0:
             return None
     total = []
     for centre, whole in zip(bounds[0], bounds[1], strict=True):

@@ -264,11 +264,13 @@ def _draw(glyph_pen: Any, path: CurvePath, units: int, tol: float,
     return deviation
 
 
-def _raised(p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float]
-            ) -> tuple[tuple[float, float], ...]:
-    """The handles and end of the cubic that is the quadratic p0, p1, p2."""
+def _raised(p0: Sequence[Any], p1: Sequence[Any], p2: Sequence[Any]
+            ) -> tuple[tuple[Any, Any], ...]:
+    """The handles and end of the cubic that is the quadratic p0, p1, p2 (floats, or
+    exact rationals)."""
     return ((p0[0] + 2 * (p1[0] - p0[0]) / 3, p0[1] + 2 * (p1[1] - p0[1]) / 3),
-            (p2[0] + 2 * (p1[0] - p2[0]) / 3, p2[1] + 2 * (p1[1] - p2[1]) / 3), p2)
+            (p2[0] + 2 * (p1[0] - p2[0]) / 3, p2[1] + 2 * (p1[1] - p2[1]) / 3),
+            (p2[0], p2[1]))
 
 
 def _reversed(segment: Segment) -> Segment:
@@ -339,8 +341,7 @@ def _spline_deviation(cubic: Sequence[tuple[float, float]],
         piece = _cut([tuple(Fraction(c) for c in p) for p in cubic], Fraction(k, n),
                      Fraction(k + 1, n))
         q0, q1, q2 = ons[k], offs[k], ons[k + 1]
-        raised = [q0, tuple((a + 2 * b) / 3 for a, b in zip(q0, q1, strict=True)),
-                  tuple((2 * b + c) / 3 for b, c in zip(q1, q2, strict=True)), q2]
+        raised = [q0, *_raised(q0, q1, q2)]
         for p, q in zip(piece, raised, strict=True):
             worst = max(worst, (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2)
     with arb_prec(128):
