@@ -216,8 +216,7 @@ class Sweep:
         border = [q for p in self._records_on.get(i, []) if p.side is not None
                   for q in p.preimages if q.side is not None]
         groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact, border)]
-        return sorted_by_balls(groups, lambda g, bits: self._point_ball(g[0], bits)[1],
-                               env.prec_cap)
+        return self._sorted_by_y(groups, lambda g: g[0])
 
     def _in_window(self, group: list[Preimage], exact: str | None,
                    border: list[Preimage]) -> bool:
@@ -334,9 +333,23 @@ class Sweep:
     def points_across(self, c: fmpq) -> list[Preimage]:
         """The pairs of the points of Γ ∩ R on x = c inside a strip, bottom to top (the
         k-th is on the strip's k-th arc)."""
+        return self._sorted_by_y(self.envelope.points_on_rational_line(c), lambda p: p)
+
+    def _sorted_by_y(self, items: list[_Item], pair_of: Callable[[_Item], Preimage]
+                     ) -> list[_Item]:
+        """Items on one vertical line sorted by the y of their pairs' points (distinct):
+        exactly when every point is exact (straight pieces on a rational line), else by
+        certified balls (:func:`sorted_by_balls`)."""
         env = self.envelope
-        return sorted_by_balls(env.points_on_rational_line(c),
-                               lambda p, bits: self._point_ball(p, bits)[1], env.prec_cap)
+        exact = [env.exact_point(pair_of(item)) for item in items]
+        if all(p is not None for p in exact):
+            ys = [p[1] for p in exact if p is not None]
+            if len(set(ys)) < len(ys):
+                raise NonGenericError("two points of the envelope cannot be ordered")
+            order = sorted(range(len(items)), key=ys.__getitem__)
+            return [items[k] for k in order]
+        return sorted_by_balls(items, lambda item, bits: self._point_ball(pair_of(item), bits)[1],
+                               env.prec_cap)
 
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
                        vertices: dict[tuple, Vertex]) -> list[Arc]:
@@ -361,6 +374,9 @@ class Sweep:
         """The sign of y(sample) - y(start) for an arc's left end and its sample: the arc
         is strictly y-monotone in its open strip and continuous at its end, so this is its
         ``y_direction`` (decided on the balls the sorts computed; no slope needed)."""
+        exact = [self.envelope.exact_point(pair) for pair in (sample, start)]
+        if exact[0] is not None and exact[1] is not None and exact[0][1] != exact[1][1]:
+            return 1 if exact[0][1] > exact[1][1] else -1
         return certified_sign(
             lambda bits: self._point_ball(sample, bits)[1] - self._point_ball(start, bits)[1],
             self.envelope.prec_cap,

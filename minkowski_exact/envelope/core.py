@@ -386,6 +386,10 @@ class Envelope:
         """Balls containing f(u, v), refined to about ``bits`` bits."""
         return self.geometry.point_ball(pre, bits)
 
+    def exact_point(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
+        """f(u, v) exactly on a straight piece at a rational parameter, else None."""
+        return self.geometry.exact_point(pre)
+
     def flow_derivatives(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls of (dx/ds, dy/ds) along J = 0 (see :class:`LocalGeometry`)."""
         return self.geometry.flow_derivatives(pre, bits)

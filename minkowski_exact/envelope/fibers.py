@@ -29,7 +29,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-from flint import fmpq, fmpz_mpoly
+from flint import arb, fmpq, fmpz_mpoly
 
 from ..algebra.parametric import solve_on_lines
 from ..algebra.polys import (
@@ -147,11 +147,34 @@ class Fibers:
         # c is inside the x-range: with the user's axes, the point's x needs no test
         exact = None if self.solver.window.turned else "x"
         for ca, cb in self.pieces.over_lines(self.pieces.pieces, [c]):
-            nx, _, den = self.pieces.map(ca, cb)
-            line = nx * c.q - den * c.p
-            out += [p for p in self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
+            found = self.straight_on_line(ca, cb, c)
+            if found is None:
+                nx, _, den = self.pieces.map(ca, cb)
+                line = nx * c.q - den * c.p
+                found = self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
+            out += [p for p in found
                     if self.solver.in_window(p, exact_side=exact) and self.bounding(p)]
         return out
+
+    def straight_on_line(self, ca: Chart, cb: Chart, c: fmpq) -> list[Preimage] | None:
+        """The pair of a straight piece (:mod:`.segments`) on the rational line x = c in
+        closed form: one exact parameter, kept when in the piece's range and its point
+        is not certainly outside the window (as the solvers' pruning); None for other
+        pieces (solved in general)."""
+        piece = self.solver.geometry.straight(ca, cb)
+        w = None if piece is None else piece.parameter_at_x(c)
+        if piece is None or w is None:
+            return None
+        moving = RealAlgebraic.from_rational(w)
+        if not in_range(moving, ca if piece.moving == "u" else cb):
+            return []
+        if self.solver.window.ball_outside(*(arb(z) for z in piece.point(w))):
+            return []
+        fixed = RealAlgebraic.from_rational(piece.fixed)
+        u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
+        box = {name: (value - 1, value + 1) for name, value in
+               ((piece.moving, w), ("v" if piece.moving == "u" else "u", piece.fixed))}
+        return [Preimage(ca, cb, u, v, box)]
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
@@ -168,7 +191,9 @@ class Fibers:
                                         roots):
             slot = (key, id(ca), id(cb))
             if slot not in self._solutions:
-                found = self.line_by_line(m, roots, all_roots, outside, ca, cb, known)
+                found = self.straight_on_lines(m, roots, ca, cb)
+                if found is None:
+                    found = self.line_by_line(m, roots, all_roots, outside, ca, cb, known)
                 if found is None and self.empty_at_infinity(m, ca, cb):
                     found = []
                 if found is None:
@@ -179,6 +204,17 @@ class Fibers:
                 fiber.setdefault(k, []).append(pre)
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
+
+    def straight_on_lines(self, m: fmpz_mpoly, roots: list[RealAlgebraic], ca: Chart,
+                          cb: Chart) -> _LineSolutions | None:
+        """:meth:`straight_on_line` on the lines of a factor m of degree 1 (one rational
+        line: every solution of {m(x) = 0, J = 0} is on it); None for other factors or
+        pieces."""
+        if len(roots) != 1 or to_fmpz_poly(m).degree() != 1:
+            return None
+        c = roots[0].as_rational()
+        found = None if c is None else self.straight_on_line(ca, cb, c)
+        return None if found is None else [(0, pre) for pre in found]
 
     def critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
         """The cusp and vertical-turning pairs whose x is a root of the factor m of D.

@@ -1,6 +1,8 @@
 """Local geometry of Γ at a generating pair, in arb balls: the point, its derivatives
 along the piece's curve, and the certified signs the sweep needs (which side of a
-vertical line a fold lies on, which way a piece leaves a range end).
+vertical line a fold lies on, which way a piece leaves a range end). On a straight
+piece (:mod:`.segments`) at rational parameters the point is exact and the signs come
+from its closed form.
 
 Every quantity is a ball evaluated at the pair's parameters refined to about ``bits``
 bits; a sign is certified by :func:`~minkowski_exact.algebra.polys.certified_sign` up to
@@ -21,15 +23,16 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from flint import arb, fmpz_mpoly
+from flint import arb, fmpq, fmpz_mpoly
 
 from ..algebra.polys import arb_prec, certified_sign, derivative, eval_mpoly_arb, mpoly_ring
 from ..algebra.precision import DEFAULT_PREC_CAP, START_BITS
 from ..algebra.real_algebraic import RealAlgebraic
-from ..convolution import RING_NAMES
+from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError
 from .pieces import Pieces, is_end_copy, range_end
 from .records import Preimage
+from .segments import StraightPiece, straight_piece
 
 __all__ = ["LocalGeometry"]
 
@@ -42,12 +45,35 @@ class LocalGeometry:
     def __init__(self, pieces: Pieces, prec_cap: int = DEFAULT_PREC_CAP) -> None:
         self.pieces = pieces
         self.prec_cap = prec_cap
+        self._straight: dict[tuple[int, int], StraightPiece | None] = {}
+
+    def straight(self, ca: Chart, cb: Chart) -> StraightPiece | None:
+        """The closed form of a straight piece (:func:`.segments.straight_piece`), None
+        for other pieces; cached by the charts' identity."""
+        key = (id(ca), id(cb))
+        if key not in self._straight:
+            self._straight[key] = straight_piece(*self.pieces.map(ca, cb), ca, cb)
+        return self._straight[key]
+
+    def exact_point(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
+        """f(u, v) exactly for a pair of a straight piece at a rational parameter, None
+        otherwise."""
+        piece = self.straight(pre.chart_a, pre.chart_b)
+        if piece is None:
+            return None
+        w = (pre.u if piece.moving == "u" else pre.v).as_rational()
+        return None if w is None else piece.point(w)
 
     def point_ball(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls containing f(u, v) for a preimage, refined to about ``bits`` bits.
 
-        The parameters are refined first, then f is evaluated in arb.
+        The parameters are refined first, then f is evaluated in arb (an exact point is
+        rounded at that precision).
         """
+        exact = self.exact_point(pre)
+        if exact is not None:
+            with arb_prec(bits + 64):
+                return arb(exact[0]), arb(exact[1])
         nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
         with arb_prec(bits + 64):
             vals = pre.balls(bits)
@@ -154,6 +180,10 @@ class LocalGeometry:
             raise NonGenericError("the envelope passes through a corner of the parameter "
                                   "domain (both parameters at an end)")
         var, inward = ends[0]
+        straight = self.straight(pre.chart_a, pre.chart_b)
+        if straight is not None and straight.slope is not None:
+            # x moves with the piece's parameter at the rate direction[0] ≠ 0
+            return inward if straight.direction[0] > 0 else -inward
         jac = self.pieces.jacobian(pre.chart_a, pre.chart_b)
         # Along the flow V = (J_v, -J_u) the moving parameter has du/ds = J_v, dv/ds = -J_u.
         speed = jac.derivative("v") if var == "u" else -jac.derivative("u")

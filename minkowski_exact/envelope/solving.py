@@ -111,6 +111,9 @@ class PieceSolver:
         "y" of the window's box frame) is known to be on a side or inside and is not
         tested. Raises WindowError if it sits on a side."""
         xmin, xmax, ymin, ymax = self.window.box
+        exact = None if self.window.turned else self.geometry.exact_point(pre)
+        if exact is not None:
+            return self._exact_in_window(exact, exact_side)
         for bits in precision_ladder(self.prec_cap):
             xb, yb = self.window.user_balls(*self.geometry.point_ball(pre, bits))
             decided = []
@@ -124,10 +127,26 @@ class PieceSolver:
                 decided.append(lo < b_lo and b_hi < hi)
             if all(decided):
                 return True
-        raise WindowError(
-            "a characteristic point of the envelope lies on a side of the window; "
-            "move the window slightly"
-        )
+        raise _on_side()
+
+    def _exact_in_window(self, point: tuple[fmpq, fmpq], exact_side: str | None) -> bool:
+        """:meth:`in_window` for an exact point of an unturned window."""
+        xmin, xmax, ymin, ymax = self.window.box
+        inside = True
+        for name, value, lo, hi in (("x", point[0], xmin, xmax), ("y", point[1], ymin, ymax)):
+            if name == exact_side:
+                continue
+            if value < lo or value > hi:
+                return False
+            inside = inside and lo < value < hi
+        if not inside:
+            raise _on_side()
+        return True
+
+
+def _on_side() -> WindowError:
+    return WindowError("a characteristic point of the envelope lies on a side of the "
+                       "window; move the window slightly")
 
 
 class SortedRoots:
