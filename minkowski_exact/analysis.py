@@ -344,7 +344,7 @@ class MinkowskiSumAnalysis:
         """The face degrees (paper §7); for a filled sum whose sweep keeps only its
         bounding pairs, the faces with the filled test (no degrees)."""
         if self.envelope.pieces.reduces:
-            return Degrees(self.sweep, self._filled_sum().contains)
+            return Degrees(self.sweep, self._filled_sum().contains_sample)
         return Degrees(self.sweep)
 
     @cached_property

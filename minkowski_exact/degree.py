@@ -43,6 +43,7 @@ from .algebra.polys import (
 )
 from .algebra.precision import precision_ladder
 from .algebra.real_algebraic import RealAlgebraic, rational_between, real_roots
+from .convolution import Chart
 from .curves import to_fmpq
 from .envelope import Envelope, Preimage, distinct_pairs, is_bounded, is_end_copy
 from .errors import (
@@ -54,7 +55,8 @@ from .errors import (
 from .frame import Rotation
 from .sweep import Arc, Sweep, UnionFind, left_face_cycles
 
-__all__ = ["Cell", "Degrees", "Face", "Membership", "VerticalLine", "degree_at"]
+__all__ = ["Cell", "Degrees", "Face", "Membership", "VerticalLine", "degree_at",
+           "is_covered"]
 
 
 
@@ -82,11 +84,8 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     found: list[Preimage] = []
     near = envelope.pairs_near((x0, y0))
     for ca, cb in near:
-        nx, ny, den = envelope.map(ca, cb)
-        fx = nx * x0.q - den * x0.p
-        fy = ny * y0.q - den * y0.p
         try:
-            pairs = envelope.solve(fx, fy, ca, cb, in_window_only=False)
+            pairs = _pairs_at(envelope, ca, cb, x0, y0)
         except NonGenericError as exc:
             # Off Γ the map f is a local diffeomorphism at every preimage, so the system
             # has simple solutions only; a multiple one means z is a singular value.
@@ -103,6 +102,51 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     # A joint of a piecewise curve is the end of one piece and the start of the next: one
     # curve point, counted once.
     return len(distinct_pairs(found, envelope.joints))
+
+
+def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
+    """Whether some pair (u, v) in the domains has f(u, v) = z for a rational point z
+    (then z is in the sum of the filled shapes: it is a sum of two boundary points):
+    :func:`degree_at` > 0 off Γ, decided at the first chart pair with a solution (a
+    point inside a filled sum has many; the count needs them all). On Γ the pairs of z
+    are multiple solutions, which the solvers refuse; z is covered if another chart pair
+    has a simple one.
+
+    Raises :class:`OnEnvelopeError` when no pair is found and a chart pair's system has a
+    multiple solution at z (a singular value: another sample is needed).
+
+    >>> from minkowski_exact.curves import Curve
+    >>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
+    >>> [is_covered(env, z) for z in ((0, 0), (fmpq(3, 4), 0), (2, 0))]
+    [False, True, False]
+    >>> is_covered(env, (fmpq(3, 2), 0))  # on the outer circle of Γ
+    Traceback (most recent call last):
+    ...
+    minkowski_exact.errors.OnEnvelopeError: the point (3/2, 0) is a singular value of the sum map
+    """
+    x0, y0 = (to_fmpq(c) for c in point)
+    if envelope.on_parallel_sum((x0, y0)):
+        return True  # the sum of two parallel pieces: pairs all along it
+    undecided: NonGenericError | None = None
+    for ca, cb in envelope.pairs_near((x0, y0)):
+        try:
+            if _pairs_at(envelope, ca, cb, x0, y0):
+                return True
+        except NonGenericError as exc:
+            undecided = exc
+    if undecided is not None:
+        raise OnEnvelopeError(f"the point ({x0}, {y0}) is a singular value of the sum "
+                              "map") from undecided
+    return False
+
+
+def _pairs_at(envelope: Envelope, ca: Chart, cb: Chart, x0: fmpq, y0: fmpq
+              ) -> list[Preimage]:
+    """The pairs of one chart pair mapped to the rational point (x0, y0), certified."""
+    nx, ny, den = envelope.map(ca, cb)
+    fx = nx * x0.q - den * x0.p
+    fy = ny * y0.q - den * y0.p
+    return envelope.solve(fx, fy, ca, cb, in_window_only=False)
 
 
 def _on_envelope(envelope: Envelope, x0: fmpq, y0: fmpq, near: list[tuple]) -> bool:

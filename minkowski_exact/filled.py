@@ -28,7 +28,7 @@ from flint import fmpq
 
 from .convolution import Convolution, MinkowskiSum
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
-from .degree import Degrees, Membership, degree_at
+from .degree import Degrees, Membership, degree_at, is_covered
 from .envelope import Envelope
 from .errors import InputError, UnsupportedError
 from .regions import FILL_RULES, is_inside, winding_number
@@ -97,9 +97,20 @@ class FilledSum:
         return is_inside(winding_number(operand, point), self.rule)
 
     def contains(self, z: Sequence[object]) -> bool:
-        """Whether a rational point (sweep frame) off Γ is in A ⊕ B."""
+        """Whether a rational point (sweep frame) off Γ is in A ⊕ B (raises
+        :class:`~minkowski_exact.errors.OnEnvelopeError` on Γ)."""
         zx, zy = (to_fmpq(c) for c in z)
         return degree_at(self.envelope, (zx, zy)) > 0 or self._meets((zx, zy))
+
+    def contains_sample(self, z: Sequence[object]) -> bool:
+        """Whether a rational point (sweep frame) is in A ⊕ B, for the sample of a face
+        of the bounding pairs' arrangement (the face is in A ⊕ B or out of it as a
+        whole): the image of a pair of ∂A × ∂B, found by the first chart pair that has
+        one (:func:`~minkowski_exact.degree.is_covered`; a point of Γ of the dropped
+        pairs is one too), or the test of :meth:`_meets`. Faster than :meth:`contains`
+        inside the sum, where the count would solve every pair near z."""
+        zx, zy = (to_fmpq(c) for c in z)
+        return is_covered(self.envelope, (zx, zy)) or self._meets((zx, zy))
 
     def _meets(self, z: tuple[fmpq, fmpq]) -> bool:
         """For z of degree 0 (so z − ∂B misses ∂A): whether z − B meets A, decided by

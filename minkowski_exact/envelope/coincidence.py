@@ -166,7 +166,11 @@ class Coincidence:
         )
 
     def _rational_point(self, pre: Preimage) -> tuple[fmpq, fmpq]:
-        """f(u, v) exactly, for rational u and v."""
+        """f(u, v) exactly, for rational u and v (a straight piece's from its closed
+        form)."""
+        exact = self.geometry.exact_point(pre)
+        if exact is not None:
+            return exact
         u, v = pre.u.as_rational(), pre.v.as_rational()
         assert u is not None and v is not None, "rational parameters only"
         at: dict[str, fmpq | None] = {"u": u, "v": v}
