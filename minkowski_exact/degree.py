@@ -209,12 +209,19 @@ class Cell:
 
     strip: int
     index: int
-    sample: tuple[fmpq, fmpq]
+    #: the strip's sample line x = ``x``
+    x: fmpq
     below: Arc | None
     above: Arc | None
-    degree: int = 0
     #: the open y-interval of the sample line between ``below`` and ``above``
-    gap: tuple[fmpq, fmpq] | None = None
+    gap: tuple[fmpq, fmpq]
+    degree: int = 0
+
+    @cached_property
+    def sample(self) -> tuple[fmpq, fmpq]:
+        """A rational point of the cell: the simplest rational of its gap on the sample
+        line (made when asked: a face's tests take its first cell's)."""
+        return self.x, rational_between(*self.gap)
 
 
 @dataclass
@@ -294,8 +301,7 @@ class Degrees:
                 above = arcs[k] if k < len(arcs) else None
                 if below is not None and self.region is None:
                     rise += self._crossing(below)
-                out.append((Cell(i, k, (c, rational_between(lo, hi)), below, above,
-                                 gap=(lo, hi)), rise))
+                out.append((Cell(i, k, c, below, above, (lo, hi)), rise))
         return out
 
     def _gaps(self, arcs: list[Arc], ymin: fmpq, ymax: fmpq) -> list[tuple[fmpq, fmpq]]:
@@ -474,7 +480,6 @@ class Degrees:
         test: Callable[[tuple[fmpq, fmpq]], int | bool] = (
             self.region or (lambda z: degree_at(self.envelope, z)))
         for cell in cells:
-            assert cell.gap is not None
             lo, hi = cell.gap
             for z in (cell.sample, *((cell.sample[0], lo + (hi - lo) * fmpq(j, 17))
                                      for j in (8, 5, 11, 3, 13, 7, 10, 2, 15))):

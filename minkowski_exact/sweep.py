@@ -382,43 +382,43 @@ class Sweep:
             self.envelope.prec_cap,
             InternalConsistencyError("an arc's sample has the y of its left end"))
 
-    def _rotation_system(self, vertices: dict[tuple, Vertex], arcs: list[Arc],
-                         frame: bool = False) -> Ring:
-        """The rotation system of G (and of the window's frame when ``frame``), checked by
-        :func:`check_planar`.
+    @staticmethod
+    def _rotation_system(vertices: dict[tuple, Vertex], arcs: list[Arc]) -> Ring:
+        """The rotation system of G (not checked here: :attr:`framed_rotation` checks G
+        with the window's frame, which certifies G too).
 
         Around a vertex, counter-clockwise from straight down: right-going arcs bottom to
-        top, then left-going arcs top to bottom, with the frame's edges at their angles
-        (down -90°, right 0°, up 90°, left 180° for an unturned window). Arcs leave a
-        point of a side at angle φ on the upper chain downwards (angles in (-90°, φ) and
-        (180° + φ, 270°)), and one on the lower chain upwards.
+        top, then left-going arcs top to bottom (on a side of the window too: the arcs
+        enter the window, all on one side of the side's line; see
+        :meth:`_framed_ring`). A sample vertex has its right end at 0°, its left at 180°.
         """
-        angles: dict[tuple, list[tuple[float, tuple]]] = {vid: [] for vid in vertices}
         starts: dict[tuple, list[tuple]] = {}
         ends: dict[tuple, list[tuple]] = {}
+        rings: dict[tuple, list[tuple]] = {}
         for arc in arcs:  # strip order within a strip is bottom to top
             starts.setdefault(arc.left, []).append(arc.sample)
             ends.setdefault(arc.right, []).append(arc.sample)
-            angles[arc.sample] = [(0.0, arc.right), (180.0, arc.left)]
-        frame_edges = self._frame_edges(vertices) if frame else {}
-        for vid, vertex in vertices.items():
-            if vid[0] != "p":
-                continue
-            (lo_r, hi_r), (lo_l, hi_l) = self._arc_angles(vertex.point)
-            right = starts.get(vid, [])
-            left = list(reversed(ends.get(vid, [])))
-            # Placeholder angles that only encode the certified orders within each range.
-            angles[vid] += [(lo_r + (hi_r - lo_r) * (k + 1) / (len(right) + 1), w)
-                            for k, w in enumerate(right)]
-            angles[vid] += [(lo_l + (hi_l - lo_l) * (k + 1) / (len(left) + 1), w)
-                            for k, w in enumerate(left)]
-        for vid, ring in frame_edges.items():
-            angles.setdefault(vid, []).extend(ring)
-        # Counter-clockwise from straight down (the placeholder angles are in [-90, 270)).
-        system = {vid: [w for _, w in sorted(angles[vid], key=lambda aw: (aw[0] + 90.0) % 360.0)]
-                  for vid in vertices}
-        check_planar(system)
-        return system
+            rings[arc.sample] = [arc.right, arc.left]
+        for vid in vertices:
+            if vid[0] == "p":
+                rings[vid] = starts.get(vid, []) + list(reversed(ends.get(vid, [])))
+        return {vid: rings.get(vid, []) for vid in vertices}
+
+    def _framed_ring(self, vid: tuple, ring: list[tuple], point: CharacteristicPoint | None,
+                     frame: list[tuple[float, tuple]]) -> list[tuple]:
+        """A vertex's ring in G with the window's frame edges at their angles (down -90°,
+        right 0°, up 90°, left 180° for an unturned window): the arcs at placeholder
+        angles that keep their certified orders. Arcs leave a point of a side at angle φ
+        on the upper chain downwards (angles in (-90°, φ) and (180° + φ, 270°)), and one
+        on the lower chain upwards."""
+        right = [w for w in ring if w[1] == vid[1]]  # the samples of the strip to the right
+        left = [w for w in ring if w[1] != vid[1]]
+        (lo_r, hi_r), (lo_l, hi_l) = self._arc_angles(point)
+        angles = [(lo_r + (hi_r - lo_r) * (k + 1) / (len(right) + 1), w)
+                  for k, w in enumerate(right)]
+        angles += [(lo_l + (hi_l - lo_l) * (k + 1) / (len(left) + 1), w)
+                   for k, w in enumerate(left)]
+        return _counter_clockwise(angles + frame)
 
     def _arc_angles(self, point: CharacteristicPoint | None
                     ) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -491,7 +491,10 @@ class Sweep:
     @property
     def rotation_system(self) -> Ring:
         """The rotation system of G: each vertex's neighbours counter-clockwise (vertices
-        in the order of :attr:`vertices`), certified planar by :func:`check_planar`."""
+        in the order of :attr:`vertices`), certified planar: :func:`check_planar` checks
+        it with the window's frame (:attr:`framed_rotation`), and a rotation system that
+        is planar stays planar when edges and vertices are removed."""
+        self.framed_rotation  # noqa: B018 (certifies the rotation system)
         return self._built[2]
 
     def graph(self) -> nx.PlanarEmbedding:
@@ -509,7 +512,14 @@ class Sweep:
         faces inside R carry a covering degree. Returns (vertices, rotation system); the
         window's boundary is then in :attr:`frame_chains`."""
         vertices = dict(self.vertices)
-        return vertices, self._rotation_system(vertices, self.arcs, frame=True)
+        system = dict(self._built[2])
+        frame = self._frame_edges(vertices)  # adds the corners to the vertices
+        for vid, edges in frame.items():
+            vertex = vertices[vid]
+            system[vid] = self._framed_ring(vid, system.get(vid, []), vertex.point, edges)
+        system = {vid: system[vid] for vid in vertices}  # in the order of the vertices
+        check_planar(system)
+        return vertices, system
 
     @cached_property
     def framed(self) -> tuple[dict[tuple, Vertex], nx.PlanarEmbedding]:
@@ -539,6 +549,12 @@ class Sweep:
         if len(self.faces) - (c - isolated) + 1 != f:
             raise InternalConsistencyError("Euler's formula fails on the sweep graph")
         return f
+
+
+def _counter_clockwise(angles: list[tuple[float, tuple]]) -> list[tuple]:
+    """Neighbours at (placeholder) angles in [-90°, 270°), counter-clockwise from
+    straight down."""
+    return [w for _, w in sorted(angles, key=lambda aw: (aw[0] + 90.0) % 360.0)]
 
 
 def sorted_by_balls(items: list[_Item], key: Callable[[_Item, int], arb],

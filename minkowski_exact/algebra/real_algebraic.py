@@ -237,7 +237,10 @@ class RealAlgebraic:
         value = _as_fmpq(q)
         if value is None:
             raise TypeError(f"{q!r} is not a rational number")
-        return cls.isolated(fmpz_poly([-value.p, value.q]), value, value, minimal=True)
+        self = object.__new__(cls)  # what isolated() would set, without its checks
+        self._implicit = None
+        self._make_rational(value)
+        return self
 
     def _set(self, poly: fmpz_poly, lo: fmpq, hi: fmpq, *, minimal: bool) -> None:
         self._poly, self._lo, self._hi, self._minimal = poly, lo, hi, minimal

@@ -75,16 +75,20 @@ class Coincidence:
         groups: list[list[Preimage]] = []
         firsts: list[_YBall] = []
         # Pairs with rational parameters (straight pieces) have exact points: two of
-        # them at different points are told apart at once, without the pair tests.
-        exact: list[tuple[fmpq, fmpq] | None] = []
+        # them at different points are told apart at once, without the pair tests (an
+        # exact point is only compared with the groups of its own point and those
+        # without one).
+        inexact: list[int] = []
+        at_point: dict[tuple[fmpq, fmpq], list[int]] = {}
         for p in pres:
             y = _YBall(p)
             point = (self._rational_point(p)
                      if p.u.is_rational() and p.v.is_rational() else None)
             home = None
-            for group, first, at in zip(groups, firsts, exact, strict=True):
-                if point is not None and at is not None and point != at:
-                    continue
+            candidates = (range(len(groups)) if point is None
+                          else sorted([*inexact, *at_point.get(point, [])]))
+            for k in candidates:
+                group, first = groups[k], firsts[k]
                 if self.pieces.same_pair(group[0], p):
                     home = group
                     break
@@ -99,9 +103,10 @@ class Coincidence:
                     home = group
                     break
             if home is None:
+                (inexact if point is None else at_point.setdefault(point, [])).append(
+                    len(groups))
                 groups.append([p])
                 firsts.append(y)
-                exact.append(point)
             else:
                 home.append(p)
         return groups

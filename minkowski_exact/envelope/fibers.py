@@ -98,6 +98,9 @@ class Fibers:
         self._full: dict[int, dict[int, list[list[Preimage]]]] = {}
         #: fibers of other lines, by the coefficients of their minimal polynomial
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
+        #: the pinned ends of straight pieces as numbers (a rational one never changes:
+        #: its pairs share it)
+        self._fixed: dict[fmpq, RealAlgebraic] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -165,16 +168,17 @@ class Fibers:
         w = None if piece is None else piece.parameter_at_x(c)
         if piece is None or w is None:
             return None
+        if not in_range(w, ca if piece.moving == "u" else cb):
+            return []
+        point = piece.point(w)
+        if self.solver.window.ball_outside(arb(point[0]), arb(point[1])):
+            return []
         moving = RealAlgebraic.from_rational(w)
-        if not in_range(moving, ca if piece.moving == "u" else cb):
-            return []
-        if self.solver.window.ball_outside(*(arb(z) for z in piece.point(w))):
-            return []
-        fixed = RealAlgebraic.from_rational(piece.fixed)
+        fixed = self._fixed.setdefault(piece.fixed, RealAlgebraic.from_rational(piece.fixed))
         u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
         box = {name: (value - 1, value + 1) for name, value in
                ((piece.moving, w), ("v" if piece.moving == "u" else "u", piece.fixed))}
-        return [Preimage(ca, cb, u, v, box)]
+        return [Preimage(ca, cb, u, v, box, exact=point)]
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:

@@ -58,11 +58,11 @@ class LocalGeometry:
     def exact_point(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
         """f(u, v) exactly for a pair of a straight piece at a rational parameter, None
         otherwise."""
-        piece = self.straight(pre.chart_a, pre.chart_b)
-        if piece is None:
-            return None
-        w = (pre.u if piece.moving == "u" else pre.v).as_rational()
-        return None if w is None else piece.point(w)
+        if pre.exact is None:
+            piece = self.straight(pre.chart_a, pre.chart_b)
+            w = None if piece is None else (pre.u if piece.moving == "u" else pre.v).as_rational()
+            pre.exact = () if piece is None or w is None else piece.point(w)
+        return pre.exact or None
 
     def point_ball(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls containing f(u, v) for a preimage, refined to about ``bits`` bits.
@@ -123,8 +123,10 @@ class LocalGeometry:
         the region near a plus a point of B just inside b covers a neighbourhood of
         a + b. End copies (cut to their support fans already) and pairs without sides
         are kept."""
+        if is_end_copy(pre.chart_a, pre.chart_b):
+            return True
         side_a, side_b = self.pieces.sides_of(pre.chart_a, pre.chart_b)
-        if not (side_a and side_b) or is_end_copy(pre.chart_a, pre.chart_b):
+        if not (side_a and side_b):
             return True
 
         def dot(bits: int) -> arb:

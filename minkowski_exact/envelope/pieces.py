@@ -293,6 +293,8 @@ class Pieces:
         rational test then decides, so the answer is the exact one."""
         index = self._x_index
         hits: set[int] = set()
+        # rational lines as rationals: the exact box tests are then fmpq comparisons
+        xs = [_rational_or_self(x) for x in xs]
         for x in xs:
             hits |= index.candidates(*outward_floats(*(
                 arb_to_fmpq_interval(x.to_arb()) if isinstance(x, RealAlgebraic) else (x, x))))
@@ -621,10 +623,11 @@ def outside_range(ball: arb, chart: Chart) -> bool:
     return bool(ball < arb(lo) or ball > arb(hi))
 
 
-def in_range(value: RealAlgebraic, chart: Chart) -> bool:
+def in_range(value: RealAlgebraic | fmpq, chart: Chart) -> bool:
     """Exact test of lo <= value <= hi for a bounded chart (always true otherwise)."""
     if not has_bounded_range(chart):
         return True
+    assert chart.lo is not None and chart.hi is not None, "a bounded range"
     return chart.lo <= value <= chart.hi
 
 
@@ -769,6 +772,12 @@ class _XIndex:
 
 #: A range over more cells than this is tested at every query (not put in its cells).
 _WIDE = 64
+
+
+def _rational_or_self(x: RealAlgebraic | fmpq) -> RealAlgebraic | fmpq:
+    """A rational real algebraic number as an fmpq (others as they are)."""
+    q = x.as_rational() if isinstance(x, RealAlgebraic) else None
+    return x if q is None else q
 
 
 def _holds(boxes: list[Window] | None, x: fmpq, y: fmpq) -> bool:

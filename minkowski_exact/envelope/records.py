@@ -70,6 +70,9 @@ class Preimage:
     box: dict[str, tuple[fmpq, fmpq]]
     #: for a border point: the window side it solves exactly ("left", "right", ...)
     side: str | None = None
+    #: the exact point f(u, v) once known (a straight piece at a rational parameter), ()
+    #: once known not to be (:meth:`LocalGeometry.exact_point` fills it in)
+    exact: tuple[fmpq, fmpq] | tuple[()] | None = field(default=None, compare=False)
 
     def __repr__(self) -> str:
         # short: the charts hold whole curves; the parameters as the points table shows them
