@@ -53,7 +53,7 @@ from .errors import (
     PrecisionCapError,
 )
 from .frame import Rotation
-from .sweep import Arc, Sweep, UnionFind, left_face_cycles
+from .sweep import Arc, Sweep, UnionFind
 
 __all__ = ["Cell", "Degrees", "Face", "Membership", "VerticalLine", "degree_at",
            "is_covered"]
@@ -384,7 +384,7 @@ class Degrees:
         cells, the region test of each face in the region mode or None)."""
         sw, env = self.sweep, self.envelope
         face_of: dict[tuple, int] = {}
-        cycles = left_face_cycles(sw.framed_rotation[1])
+        cycles = sw.framed_face_cycles
         for k, cycle in enumerate(cycles):
             for half_edge in cycle:
                 face_of[half_edge] = k

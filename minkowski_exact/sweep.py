@@ -494,7 +494,7 @@ class Sweep:
         in the order of :attr:`vertices`), certified planar: :func:`check_planar` checks
         it with the window's frame (:attr:`framed_rotation`), and a rotation system that
         is planar stays planar when edges and vertices are removed."""
-        self.framed_rotation  # noqa: B018 (certifies the rotation system)
+        self._framed  # noqa: B018 (certifies the rotation system)
         return self._built[2]
 
     def graph(self) -> nx.PlanarEmbedding:
@@ -506,11 +506,21 @@ class Sweep:
     def _graph(self) -> nx.PlanarEmbedding:
         return _planar_embedding(self.vertices, self.rotation_system)
 
-    @cached_property
+    @property
     def framed_rotation(self) -> tuple[dict[tuple, Vertex], Ring]:
         """G plus the window's frame (corners and side segments): the arrangement whose
         faces inside R carry a covering degree. Returns (vertices, rotation system); the
         window's boundary is then in :attr:`frame_chains`."""
+        return self._framed[0], self._framed[1]
+
+    @property
+    def framed_face_cycles(self) -> list[list[tuple]]:
+        """The face cycles of :attr:`framed_rotation` (:func:`left_face_cycles`), as its
+        planarity check counted them."""
+        return self._framed[2]
+
+    @cached_property
+    def _framed(self) -> tuple[dict[tuple, Vertex], Ring, list[list[tuple]]]:
         vertices = dict(self.vertices)
         system = dict(self._built[2])
         frame = self._frame_edges(vertices)  # adds the corners to the vertices
@@ -518,8 +528,7 @@ class Sweep:
             vertex = vertices[vid]
             system[vid] = self._framed_ring(vid, system.get(vid, []), vertex.point, edges)
         system = {vid: system[vid] for vid in vertices}  # in the order of the vertices
-        check_planar(system)
-        return vertices, system
+        return vertices, system, check_planar(system)
 
     @cached_property
     def framed(self) -> tuple[dict[tuple, Vertex], nx.PlanarEmbedding]:
@@ -641,14 +650,16 @@ def _components(system: Ring) -> UnionFind[tuple]:
     return find
 
 
-def check_planar(system: Ring) -> None:
+def check_planar(system: Ring) -> list[list[tuple]]:
     """Certify a rotation system as a planar embedding, exactly (what networkx's
     ``PlanarEmbedding.check_structure`` checks, written here as the sweep needs no other
     part of networkx): no neighbour twice around a vertex, every half-edge with its twin,
     and Euler's formula V − E + F = 2 for the face cycles of every connected component with
-    edges (a rotation system of genus 0). Raises :class:`InternalConsistencyError`.
+    edges (a rotation system of genus 0). Returns the face cycles it counted
+    (:func:`left_face_cycles`); raises :class:`InternalConsistencyError`.
 
-    >>> check_planar({0: [1, 3], 1: [2, 0], 2: [3, 1], 3: [0, 2]})
+    >>> len(check_planar({0: [1, 3], 1: [2, 0], 2: [3, 1], 3: [0, 2]}))
+    2
     >>> try:
     ...     check_planar({0: [1], 1: []})
     ... except InternalConsistencyError as exc:
@@ -671,10 +682,12 @@ def check_planar(system: Ring) -> None:
         if ws:
             root = find[v]
             twice[root] = twice.get(root, 0) + 2 - len(ws)  # a vertex, half its half-edges
-    for cycle in left_face_cycles(system):
+    cycles = left_face_cycles(system)
+    for cycle in cycles:
         twice[find[cycle[0][0]]] += 2
     if any(count != 4 for count in twice.values()):
         raise fail("Euler's formula fails on a component")
+    return cycles
 
 
 def left_face_cycles(ring: Ring, right: bool = False) -> list[list[tuple]]:
