@@ -82,7 +82,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     on_implicit = any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
                       for f in envelope.factors_near((x0, y0)))
     found: list[Preimage] = []
-    near = envelope.pairs_near((x0, y0))
+    near = list(envelope.pairs_near((x0, y0)))
     for ca, cb in near:
         try:
             pairs = _pairs_at(envelope, ca, cb, x0, y0)
@@ -308,8 +308,16 @@ class Degrees:
         """Rational open intervals of the sample line between consecutive arcs (and the
         window's bottom and top): the samples' y-enclosures are refined until they are
         pairwise disjoint and inside (ymin, ymax), which terminates as the points are
-        distinct and strictly inside the window."""
+        distinct and strictly inside the window. Exact points (straight pieces) bound the
+        gaps themselves."""
         env = self.envelope
+        exact = [env.exact_point(arc.sample_pair) for arc in arcs]
+        if all(p is not None for p in exact):
+            ys = [ymin, *(p[1] for p in exact if p is not None), ymax]
+            if any(a >= b for a, b in itertools.pairwise(ys)):
+                raise InternalConsistencyError("the arcs of a strip are not in order on its "
+                                               "sample line")
+            return list(itertools.pairwise(ys))
         for bits in precision_ladder(env.prec_cap):
             ends = [ymin]
             for arc in arcs:

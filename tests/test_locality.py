@@ -161,9 +161,9 @@ def test_pairs_holding_a_point_are_the_exact_image_box_test(case, request):
         for x, y in points:
             exact = [pc for pc in pairs if (b := pieces.image_box(*pc)) is None
                      or (b[0] <= x <= b[1] and b[2] <= y <= b[3])]
-            assert pieces.holding(pairs, (x, y)) == exact
+            assert list(pieces.holding(pairs, (x, y))) == exact
     if case == "square_env":  # a corner's pieces hold its point, the far ones do not
-        assert 0 < len(pieces.holding(pieces.pieces, SQUARE[0])) < len(pieces.pieces)
+        assert 0 < len(list(pieces.holding(pieces.pieces, SQUARE[0]))) < len(pieces.pieces)
 
 
 def test_restricted_f_has_the_roots_of_f_restricted(square_env):

@@ -517,6 +517,8 @@ class RealAlgebraic:
         >>> sqrt2.compare(fmpq(141421, 100000)), sqrt2.compare(sqrt2)
         (1, 0)
         """
+        if self._q is not None and type(other) is fmpq:  # two rationals, the usual case
+            return (self._q > other) - (self._q < other)
         q = _as_fmpq(other)
         if q is not None:
             return self._cmp_rational(q)
@@ -556,7 +558,8 @@ class RealAlgebraic:
         return -1 if self._hi < other._lo else 1
 
     def _cmp_or_not_implemented(self, other: object) -> int | None:
-        if isinstance(other, RealAlgebraic) or _as_fmpq(other) is not None:
+        if type(other) is fmpq or isinstance(other, RealAlgebraic) or _as_fmpq(
+                other) is not None:
             return self.compare(other)
         return None
 

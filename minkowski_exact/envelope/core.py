@@ -32,7 +32,7 @@ of :class:`Envelope` listed in its docstring.
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Sequence
+from collections.abc import Hashable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -429,9 +429,10 @@ class Envelope:
         (see :mod:`.collinear`)."""
         return self.pieces.straight_crossing(pre.chart_a, pre.chart_b)
 
-    def pairs_near(self, point: tuple[fmpq, fmpq]) -> list[ChartPair]:
+    def pairs_near(self, point: tuple[fmpq, fmpq]) -> Iterator[ChartPair]:
         """The chart pairs of the domain whose image box contains a rational point: the
-        only ones that can have a pair mapped to it (locality for exact counts)."""
+        only ones that can have a pair mapped to it (locality for exact counts), one by
+        one."""
         return self.pieces.holding(self.chart_pairs, point)
 
     def factors_near(self, point: tuple[fmpq, fmpq]) -> list[fmpz_mpoly]:

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import replace
 from functools import cached_property
 
@@ -309,11 +309,12 @@ class Pieces:
         return out
 
     def holding(self, pairs: Sequence[ChartPair],
-                point: tuple[fmpq, fmpq]) -> list[ChartPair]:
+                point: tuple[fmpq, fmpq]) -> Iterator[ChartPair]:
         """The pairs (of ``pairs``, in their order: :attr:`chart_pairs` or :attr:`pieces`)
         whose :meth:`image_box` holds a rational point: the only ones that can have a pair
         mapped to it. A grid of the boxes' x-ranges picks the candidates, the exact test
-        decides (a face sample of a shape of many pieces is near a few of them)."""
+        decides (a face sample of a shape of many pieces is near a few of them), one by
+        one (a search that stops at the first pair found tests no more)."""
         key = id(pairs)
         if key not in self._image_indexes:
             boxes = [self.image_box(ca, cb) for ca, cb in pairs]
@@ -322,8 +323,8 @@ class Pieces:
                 for box, (ca, cb) in zip(boxes, pairs, strict=True)]))
         index = self._image_indexes[key][1]
         x, y = point
-        return [pairs[k] for k in sorted(index.candidates(*outward_floats(x, x)))
-                if _holds(index.boxes[k], x, y)]
+        return (pairs[k] for k in sorted(index.candidates(*outward_floats(x, x)))
+                if _holds(index.boxes[k], x, y))
 
     @cached_property
     def _x_index(self) -> _XIndex:
