@@ -321,6 +321,8 @@ class Sweep:
     def _point_ball(self, pair: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """``Envelope.point_ball``, cached: the sorts and the vertices ask for the same
         balls (a ball stays a valid enclosure when its pair is refined later)."""
+        if pair.exact:  # an exact point: rounding it is cheaper than a cache entry
+            return self.envelope.point_ball(pair, bits)
         return self._cached("point", pair, bits,
                             lambda: self.envelope.point_ball(pair, bits))
 
@@ -344,9 +346,9 @@ class Sweep:
         exact = [env.exact_point(pair_of(item)) for item in items]
         if all(p is not None for p in exact):
             ys = [p[1] for p in exact if p is not None]
-            if len(set(ys)) < len(ys):
-                raise NonGenericError("two points of the envelope cannot be ordered")
             order = sorted(range(len(items)), key=ys.__getitem__)
+            if any(ys[a] == ys[b] for a, b in itertools.pairwise(order)):
+                raise NonGenericError("two points of the envelope cannot be ordered")
             return [items[k] for k in order]
         return sorted_by_balls(items, lambda item, bits: self._point_ball(pair_of(item), bits)[1],
                                env.prec_cap)

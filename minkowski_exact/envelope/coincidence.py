@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from flint import arb, fmpq, fmpq_mat, fmpz_mpoly
+from flint import arb, fmpq, fmpq_mat, fmpz, fmpz_mpoly
 
 from ..algebra.krawczyk import box_to_arb, krawczyk_unique
 from ..algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, substitute
@@ -79,14 +79,16 @@ class Coincidence:
         # exact point is only compared with the groups of its own point and those
         # without one).
         inexact: list[int] = []
-        at_point: dict[tuple[fmpq, fmpq], list[int]] = {}
+        at_point: dict[tuple[fmpz, fmpz, fmpz, fmpz], list[int]] = {}
         for p in pres:
             y = _YBall(p)
             point = (self._rational_point(p)
                      if p.u.is_rational() and p.v.is_rational() else None)
             home = None
-            candidates = (range(len(groups)) if point is None
-                          else sorted([*inexact, *at_point.get(point, [])]))
+            # keyed by numerators and denominators (an fmpq hashes as a Fraction: slow)
+            where = None if point is None else (point[0].p, point[0].q, point[1].p, point[1].q)
+            candidates = (range(len(groups)) if where is None
+                          else sorted([*inexact, *at_point.get(where, [])]))
             for k in candidates:
                 group, first = groups[k], firsts[k]
                 if self.pieces.same_pair(group[0], p):
@@ -103,7 +105,7 @@ class Coincidence:
                     home = group
                     break
             if home is None:
-                (inexact if point is None else at_point.setdefault(point, [])).append(
+                (inexact if where is None else at_point.setdefault(where, [])).append(
                     len(groups))
                 groups.append([p])
                 firsts.append(y)

@@ -54,6 +54,7 @@ from .pieces import (
     solving_domain,
 )
 from .records import Preimage
+from .segments import StraightPiece
 from .solving import PieceSolver, SortedRoots
 
 __all__ = ["Fiber", "Fibers", "compose_x"]
@@ -98,9 +99,9 @@ class Fibers:
         self._full: dict[int, dict[int, list[list[Preimage]]]] = {}
         #: fibers of other lines, by the coefficients of their minimal polynomial
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
-        #: the pinned ends of straight pieces as numbers (a rational one never changes:
-        #: its pairs share it)
-        self._fixed: dict[fmpq, RealAlgebraic] = {}
+        #: per straight piece (by identity; the entry keeps it alive): its pinned
+        #: parameter as a number, and that parameter's box
+        self._fixed: dict[int, tuple[StraightPiece, RealAlgebraic, tuple[fmpq, fmpq]]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -174,11 +175,20 @@ class Fibers:
         if self.solver.window.ball_outside(arb(point[0]), arb(point[1])):
             return []
         moving = RealAlgebraic.from_rational(w)
-        fixed = self._fixed.setdefault(piece.fixed, RealAlgebraic.from_rational(piece.fixed))
+        fixed, fixed_box = self._fixed_end(piece)
         u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
-        box = {name: (value - 1, value + 1) for name, value in
-               ((piece.moving, w), ("v" if piece.moving == "u" else "u", piece.fixed))}
+        box = {piece.moving: (w - 1, w + 1), "v" if piece.moving == "u" else "u": fixed_box}
         return [Preimage(ca, cb, u, v, box, exact=point)]
+
+    def _fixed_end(self, piece: StraightPiece) -> tuple[RealAlgebraic, tuple[fmpq, fmpq]]:
+        """A straight piece's pinned parameter as a number and its box (made once: a
+        rational number never changes, so the piece's pairs share it)."""
+        key = id(piece)
+        if key not in self._fixed:
+            self._fixed[key] = (piece, RealAlgebraic.from_rational(piece.fixed),
+                                (piece.fixed - 1, piece.fixed + 1))
+        _, number, box = self._fixed[key]
+        return number, box
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
@@ -191,11 +201,15 @@ class Fibers:
         known = self.critical_pairs_on(m)
         outside = self.lines.roots_outside(m)
         key = tuple(_coefficients(m))
+        # One rational line (m of degree 1): every solution of {m(x) = 0, J = 0} is on it,
+        # and a straight piece's is its closed form.
+        rational = roots[0].as_rational() if len(roots) == 1 and len(key) == 2 else None
         for ca, cb in self.pieces.over_lines(self.pieces.pieces if pieces is None else pieces,
                                         roots):
             slot = (key, id(ca), id(cb))
             if slot not in self._solutions:
-                found = self.straight_on_lines(m, roots, ca, cb)
+                straight = None if rational is None else self.straight_on_line(ca, cb, rational)
+                found = None if straight is None else [(0, pre) for pre in straight]
                 if found is None:
                     found = self.line_by_line(m, roots, all_roots, outside, ca, cb, known)
                 if found is None and self.empty_at_infinity(m, ca, cb):
@@ -208,17 +222,6 @@ class Fibers:
                 fiber.setdefault(k, []).append(pre)
         return {k: self.coincidence.groups(pres, roots[k], all_roots)
                 for k, pres in fiber.items()}
-
-    def straight_on_lines(self, m: fmpz_mpoly, roots: list[RealAlgebraic], ca: Chart,
-                          cb: Chart) -> _LineSolutions | None:
-        """:meth:`straight_on_line` on the lines of a factor m of degree 1 (one rational
-        line: every solution of {m(x) = 0, J = 0} is on it); None for other factors or
-        pieces."""
-        if len(roots) != 1 or to_fmpz_poly(m).degree() != 1:
-            return None
-        c = roots[0].as_rational()
-        found = None if c is None else self.straight_on_line(ca, cb, c)
-        return None if found is None else [(0, pre) for pre in found]
 
     def critical_pairs_on(self, m: fmpz_mpoly) -> list[Preimage]:
         """The cusp and vertical-turning pairs whose x is a root of the factor m of D.
