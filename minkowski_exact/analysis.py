@@ -44,7 +44,7 @@ from .errors import (
 )
 from .filled import FilledSum, check_filled
 from .frame import IDENTITY, ROTATIONS, Rotation
-from .limits import time_limit
+from .limits import gc_paused, time_limit
 from .options import MAX_CURVE_DEGREE, Options
 from .serialize import faces_document, graph_document, offset_document
 from .sweep import Arc, Sweep
@@ -203,12 +203,15 @@ def offset_circle(d: object) -> Curve:
 
 def _limited(method: Callable[_P, _R]) -> Callable[_P, _R]:
     """Run a public method under the analysis' time limit (``Options.timeout``), in a
-    frame where the configuration is generic (:meth:`MinkowskiSumAnalysis.generic`)."""
+    frame where the configuration is generic (:meth:`MinkowskiSumAnalysis.generic`),
+    with the cyclic garbage collector paused (:func:`~minkowski_exact.limits.gc_paused`:
+    the pipeline's structures all stay alive, and full collections walked them again
+    and again)."""
     @functools.wraps(method)
     def run(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         analysis = args[0]
         assert isinstance(analysis, MinkowskiSumAnalysis)
-        with time_limit(analysis.options.timeout):
+        with time_limit(analysis.options.timeout), gc_paused():
             return analysis.generic(lambda: method(*args, **kwargs))
 
     return run

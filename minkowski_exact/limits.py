@@ -1,4 +1,5 @@
-"""A cooperative time limit for long certified computations.
+"""A cooperative time limit for long certified computations, and a pause of the cyclic
+garbage collector while they build large structures.
 
 The pipeline calls :func:`check_deadline` between exact steps (each system solve, each
 sweep line, each face); a single FLINT call is never interrupted, so a limit is honoured
@@ -12,6 +13,8 @@ to within the length of the longest such call.
 
 from __future__ import annotations
 
+import gc
+import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -19,7 +22,7 @@ from contextvars import ContextVar
 
 from .errors import TimeLimitError
 
-__all__ = ["check_deadline", "time_limit"]
+__all__ = ["check_deadline", "gc_paused", "time_limit"]
 
 #: The innermost effective limit: (deadline on the time.monotonic() clock, its length in s).
 _DEADLINE: ContextVar[tuple[float, float] | None] = ContextVar(
@@ -60,3 +63,43 @@ def check_deadline() -> None:
         raise TimeLimitError(
             f"the time limit of {deadline[1]:g} s was reached before the computation finished"
         )
+
+
+class _Pause:
+    """The open :func:`gc_paused` blocks of the process, and whether the collector was on
+    when the first one opened."""
+
+    lock = threading.Lock()
+    depth = 0
+    was_enabled = False
+
+
+@contextmanager
+def gc_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector inside the block. A sweep of 10⁵ arcs
+    allocates millions of objects that all stay alive, and each full collection walks
+    every one of them: a fifth of a 100 ⊕ 50 polygon sum's time went there. Objects
+    are still freed by reference counting; only reference cycles wait for the collector,
+    which is on again (if it was) when the outermost block ends. Re-entrant and
+    thread-safe: the process counts its open blocks.
+
+    >>> import gc
+    >>> enabled = gc.isenabled()
+    >>> with gc_paused():
+    ...     gc.isenabled()
+    False
+    >>> gc.isenabled() == enabled
+    True
+    """
+    with _Pause.lock:
+        if _Pause.depth == 0:
+            _Pause.was_enabled = gc.isenabled()
+            gc.disable()
+        _Pause.depth += 1
+    try:
+        yield
+    finally:
+        with _Pause.lock:
+            _Pause.depth -= 1
+            if _Pause.depth == 0 and _Pause.was_enabled:
+                gc.enable()

@@ -46,6 +46,7 @@ from .algebra.real_algebraic import RealAlgebraic, rational_between
 from .envelope import SIDES, CharacteristicPoint, Envelope, Preimage
 from .errors import TURN_HINT, InternalConsistencyError, NonGenericError, WindowError
 from .frame import Rotation
+from .limits import gc_paused
 
 # networkx (about 0.2 s to import) is imported only where a user asks for a networkx
 # graph (Sweep.graph, Sweep.framed): the sweep, the degrees and the regions run on the
@@ -174,6 +175,10 @@ class Sweep:
 
     @cached_property
     def _built(self) -> tuple[dict[tuple, Vertex], list[Arc], Ring]:
+        with gc_paused():  # it makes millions of objects that all stay
+            return self._build()
+
+    def _build(self) -> tuple[dict[tuple, Vertex], list[Arc], Ring]:
         env = self.envelope
         vertices: dict[tuple, Vertex] = {}
         right_of: list[list[_Branch]] = []
