@@ -1,0 +1,139 @@
+"""The exact fast paths of polygon sums (issue 29, items 2 and 3): straight pieces in
+closed form (envelope/segments.py), the face test that stops at the first pair
+(degree.is_covered), and the collector's pause (limits.gc_paused). Each against the
+general certified path or an independent count."""
+
+from __future__ import annotations
+
+import contextlib
+import gc
+import threading
+
+from flint import fmpq
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import PiecewiseCurve
+from minkowski_exact.degree import degree_at, is_covered
+from minkowski_exact.errors import OnEnvelopeError
+from minkowski_exact.limits import gc_paused
+from tests.random_shapes import polygon_pairs
+from tests.test_polygons import pair_count
+
+
+def _filled(a, b):
+    return minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), filled=True)
+
+
+def _lines(env, count: int) -> list[fmpq]:
+    """Rational vertical lines through the window, some through the pieces' ends."""
+    x0, x1 = env.window.x_range
+    return [x0 + (x1 - x0) * fmpq(k, count + 1) for k in range(1, count + 1)]
+
+
+@settings(max_examples=15, deadline=None)
+@given(polygon_pairs())
+def test_straight_pieces_on_rational_lines_are_the_general_solvers_points(pair):
+    """On rational lines, a straight piece's closed form gives the very pairs the
+    certified solver finds for the piece's system {x(u, v) = c, J = 0}: the same
+    parameters, and exact points equal to the map at them."""
+    _, a, b = pair
+    env = _filled(a, b).envelope
+    fibers, pieces = env.fibers, env.pieces
+    straight = [(ca, cb) for ca, cb in pieces.pieces if env.geometry.straight(ca, cb)]
+    assert straight, "a polygon sum's pieces are straight"
+    for c in _lines(env, 7):
+        for ca, cb in straight:
+            nx, ny, den = pieces.map(ca, cb)
+            general = env.solver.solve(nx * c.q - den * c.p, pieces.jacobian(ca, cb), ca, cb)
+            fast = fibers.straight_on_line(ca, cb, c)
+            assert fast is not None
+            assert [(p.u, p.v) for p in fast] == [(p.u, p.v) for p in general]
+            for p in fast:
+                u, v = p.u.as_rational(), p.v.as_rational()
+                x, y, d = (_value(e, u, v) for e in (nx, ny, den))
+                assert env.exact_point(p) == (x / d, y / d)
+
+
+def _value(p, u: fmpq, v: fmpq) -> fmpq:
+    """A polynomial of the ring (x, y, u, v) free of x and y at rational u and v."""
+    total = fmpq(0)
+    for (ex, ey, eu, ev), c in zip(p.monoms(), p.coeffs(), strict=True):
+        assert ex == ey == 0
+        total += fmpq(int(c)) * u**eu * v**ev
+    return total
+
+
+def test_the_exact_sweep_of_a_polygon_sum_has_the_general_ones_arcs():
+    """With the closed forms and the exact orders, the sweep of a random simple pair
+    puts on each rational sample line its pieces' points in increasing y: as many arcs
+    as the general solver finds points of the kept pieces there, at the same heights."""
+    from benchmarks.polygon_sums import random_simple
+
+    s = _filled(random_simple(12, 7, 40), random_simple(6, 8, 20))
+    sw, env = s.sweep, s.sweep.envelope
+    for i, c in enumerate(sw.strip_x):
+        ys = [env.exact_point(a.sample_pair)[1] for a in sw.arcs if a.strip == i]
+        general = []
+        for ca, cb in env.pieces.pieces:
+            nx, ny, den = env.pieces.map(ca, cb)
+            for p in env.solver.solve(nx * c.q - den * c.p, env.pieces.jacobian(ca, cb),
+                                      ca, cb):
+                if env.in_window(p, "x") and env.geometry.can_bound_filled_sum(p):
+                    u, v = p.u.as_rational(), p.v.as_rational()
+                    general.append(_value(ny, u, v) / _value(den, u, v))
+        assert ys == sorted(general) and len(set(ys)) == len(ys)
+
+
+@settings(max_examples=10, deadline=None)
+@given(polygon_pairs(), st.lists(st.tuples(st.fractions(-40, 40, max_denominator=7),
+                                           st.fractions(-40, 40, max_denominator=7)),
+                                 min_size=4, max_size=8))
+def test_is_covered_is_an_exact_pair_count_above_zero(pair, points):
+    """is_covered(z) (the first chart pair with a pair mapped to z) agrees with an
+    independent count of the edge pairs a + b = z (test_polygons.pair_count) and with
+    degree_at > 0 wherever that is defined."""
+    _, a, b = pair
+    s = _filled(a, b)
+    env = s.counting  # in the sweep's frame (turned for axis-parallel edges)
+    for z in points:
+        count = pair_count(a, b, z)
+        turned = s.frame.turn_point((fmpq(z[0].numerator, z[0].denominator),
+                                     fmpq(z[1].numerator, z[1].denominator)))
+        try:
+            covered = is_covered(env, turned)
+        except OnEnvelopeError:
+            continue
+        assert covered == (count > 0)
+        with contextlib.suppress(OnEnvelopeError):  # on Γ no count, a covering
+            assert covered == (degree_at(env, turned) > 0)
+
+
+def test_gc_paused_nests_and_restores_the_collector_across_threads():
+    enabled = gc.isenabled()
+    gc.enable()
+    try:
+        entered, leave = threading.Event(), threading.Event()
+
+        def worker():
+            with gc_paused():
+                entered.set()
+                leave.wait(timeout=60)
+
+        thread = threading.Thread(target=worker)
+        with gc_paused():
+            thread.start()
+            assert entered.wait(timeout=60)
+            with gc_paused():
+                assert not gc.isenabled()
+        assert not gc.isenabled()  # the worker's block is still open
+        leave.set()
+        thread.join(timeout=60)
+        assert gc.isenabled()
+        gc.disable()
+        with gc_paused():
+            pass
+        assert not gc.isenabled()  # a collector the caller turned off stays off
+    finally:
+        (gc.enable if enabled else gc.disable)()
