@@ -22,7 +22,7 @@ from contextvars import ContextVar
 
 from .errors import TimeLimitError
 
-__all__ = ["check_deadline", "gc_paused", "time_limit"]
+__all__ = ["MAX_PAUSE_S", "check_deadline", "gc_paused", "time_limit"]
 
 #: The innermost effective limit: (deadline on the time.monotonic() clock, its length in s).
 _DEADLINE: ContextVar[tuple[float, float] | None] = ContextVar(
@@ -66,12 +66,19 @@ def check_deadline() -> None:
 
 
 class _Pause:
-    """The open :func:`gc_paused` blocks of the process, and whether the collector was on
-    when the first one opened."""
+    """The open :func:`gc_paused` blocks of the process, whether the collector was on
+    when the first one opened, and when it last collected (time.monotonic())."""
 
     lock = threading.Lock()
     depth = 0
     was_enabled = False
+    collected = 0.0
+
+
+#: The longest pause without a collection, in seconds: blocks of several threads that
+#: overlap one another (a batch of analyses) would otherwise keep the collector off for
+#: good, and reference cycles would pile up.
+MAX_PAUSE_S = 60.0
 
 
 @contextmanager
@@ -81,7 +88,8 @@ def gc_paused() -> Iterator[None]:
     every one of them: a fifth of a 100 ⊕ 50 polygon sum's time went there. Objects
     are still freed by reference counting; only reference cycles wait for the collector,
     which is on again (if it was) when the outermost block ends. Re-entrant and
-    thread-safe: the process counts its open blocks.
+    thread-safe: the process counts its open blocks; when blocks of several threads
+    overlap for long, one collection runs at a block's end every :data:`MAX_PAUSE_S`.
 
     >>> import gc
     >>> enabled = gc.isenabled()
@@ -94,6 +102,7 @@ def gc_paused() -> Iterator[None]:
     with _Pause.lock:
         if _Pause.depth == 0:
             _Pause.was_enabled = gc.isenabled()
+            _Pause.collected = time.monotonic()
             gc.disable()
         _Pause.depth += 1
     try:
@@ -101,5 +110,9 @@ def gc_paused() -> Iterator[None]:
     finally:
         with _Pause.lock:
             _Pause.depth -= 1
-            if _Pause.depth == 0 and _Pause.was_enabled:
-                gc.enable()
+            if _Pause.depth == 0:
+                if _Pause.was_enabled:
+                    gc.enable()
+            elif _Pause.was_enabled and time.monotonic() - _Pause.collected > MAX_PAUSE_S:
+                gc.collect()
+                _Pause.collected = time.monotonic()

@@ -137,3 +137,24 @@ def test_gc_paused_nests_and_restores_the_collector_across_threads():
         assert not gc.isenabled()  # a collector the caller turned off stays off
     finally:
         (gc.enable if enabled else gc.disable)()
+
+
+def test_gc_paused_collects_at_an_inner_end_once_the_pause_lasted_max_pause_s(monkeypatch):
+    """Overlapping blocks (of a batch's threads) may keep the collector off for good: an
+    inner block's end collects once the pause has lasted MAX_PAUSE_S (here 0: at once),
+    and the outermost end turns the collector on again."""
+    import minkowski_exact.limits as limits
+
+    monkeypatch.setattr(limits, "MAX_PAUSE_S", 0.0)
+    collections = []
+    monkeypatch.setattr(gc, "collect", lambda *args: collections.append(args) or 0)
+    enabled = gc.isenabled()
+    gc.enable()
+    try:
+        with gc_paused():
+            with gc_paused():
+                pass
+            assert collections and not gc.isenabled()
+        assert gc.isenabled()
+    finally:
+        (gc.enable if enabled else gc.disable)()
