@@ -44,7 +44,7 @@ from .errors import (
 )
 from .filled import FilledSum, check_filled
 from .frame import IDENTITY, ROTATIONS, Rotation
-from .limits import gc_paused, time_limit
+from .limits import collect_abandoned, gc_paused, time_limit
 from .options import MAX_CURVE_DEGREE, Options
 from .serialize import faces_document, graph_document, offset_document
 from .sweep import Arc, Sweep
@@ -310,6 +310,10 @@ class MinkowskiSumAnalysis:
         self.frame, self._stale = frame, True
         for stage in ("sweep", "degrees", "polylines", "membership"):
             self.__dict__.pop(stage, None)
+        # the envelope of the abandoned frame has reference cycles: freed at once if
+        # large, not at the end of the collector's pause (a peak of two envelopes)
+        self.envelope = self.counting = None  # type: ignore[assignment]
+        collect_abandoned()
 
     # -- what the analysis is of -----------------------------------------------------------
 

@@ -77,10 +77,7 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
     if envelope.on_parallel_sum((x0, y0)):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the sum of two parallel "
                               "straight pieces (a segment of pairs: no finite degree)")
-    # Whether z is on the curve F = 0 near Γ: a factor of a piece whose box holds z
-    # vanishes there (F itself, the product of all, is large for shapes of many pieces)
-    on_implicit = any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
-                      for f in envelope.factors_near((x0, y0)))
+    on_implicit = _on_implicit(envelope, x0, y0)
     found: list[Preimage] = []
     near = list(envelope.pairs_near((x0, y0)))
     for ca, cb in near:
@@ -112,8 +109,9 @@ def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
     are multiple solutions, which the solvers refuse; z is covered if another chart pair
     has a simple one.
 
-    Raises :class:`OnEnvelopeError` when no pair is found and a chart pair's system has a
-    multiple solution at z (a singular value: another sample is needed).
+    When no pair is found and a chart pair's system could not be solved, raises
+    :class:`OnEnvelopeError` if z is on the curve F = 0 (another sample is needed), and
+    the solver's :class:`NonGenericError` otherwise (as :func:`degree_at`).
 
     >>> from minkowski_exact.curves import Curve
     >>> env = Envelope(Curve.circle(1), Curve.circle(fmpq(1, 2)))
@@ -122,7 +120,7 @@ def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
     >>> is_covered(env, (fmpq(3, 2), 0))  # on the outer circle of Γ
     Traceback (most recent call last):
     ...
-    minkowski_exact.errors.OnEnvelopeError: the point (3/2, 0) is a singular value of the sum map
+    minkowski_exact.errors.OnEnvelopeError: the point (3/2, 0) lies on the envelope
     """
     x0, y0 = (to_fmpq(c) for c in point)
     if envelope.on_parallel_sum((x0, y0)):
@@ -134,10 +132,19 @@ def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
                 return True
         except NonGenericError as exc:
             undecided = exc
-    if undecided is not None:
-        raise OnEnvelopeError(f"the point ({x0}, {y0}) is a singular value of the sum "
-                              "map") from undecided
-    return False
+    if undecided is None:
+        return False
+    if _on_implicit(envelope, x0, y0):
+        raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from undecided
+    raise undecided
+
+
+def _on_implicit(envelope: Envelope, x0: fmpq, y0: fmpq) -> bool:
+    """Whether a rational point is on the curve F = 0 near Γ: a factor of a piece whose
+    box holds it vanishes there (F itself, the product of all, is large for shapes of
+    many pieces)."""
+    return any(substitute(substitute(f, "x", x0), "y", y0).is_zero()
+               for f in envelope.factors_near((x0, y0)))
 
 
 def _pairs_at(envelope: Envelope, ca: Chart, cb: Chart, x0: fmpq, y0: fmpq

@@ -22,7 +22,8 @@ from contextvars import ContextVar
 
 from .errors import TimeLimitError
 
-__all__ = ["MAX_PAUSE_S", "check_deadline", "gc_paused", "time_limit"]
+__all__ = ["ABANDONED_ALLOCATIONS", "MAX_PAUSE_S", "check_deadline", "collect_abandoned",
+           "gc_paused", "time_limit"]
 
 #: The innermost effective limit: (deadline on the time.monotonic() clock, its length in s).
 _DEADLINE: ContextVar[tuple[float, float] | None] = ContextVar(
@@ -90,6 +91,9 @@ def gc_paused() -> Iterator[None]:
     which is on again (if it was) when the outermost block ends. Re-entrant and
     thread-safe: the process counts its open blocks; when blocks of several threads
     overlap for long, one collection runs at a block's end every :data:`MAX_PAUSE_S`.
+    The pause is the whole process's (Python has one collector): other threads run
+    without automatic collections meanwhile, and a ``gc.disable()`` inside a block is
+    undone when the outermost block ends with the collector on before it.
 
     >>> import gc
     >>> enabled = gc.isenabled()
@@ -99,20 +103,44 @@ def gc_paused() -> Iterator[None]:
     >>> gc.isenabled() == enabled
     True
     """
-    with _Pause.lock:
-        if _Pause.depth == 0:
-            _Pause.was_enabled = gc.isenabled()
-            _Pause.collected = time.monotonic()
-            gc.disable()
-        _Pause.depth += 1
+    entered = False
     try:
+        with _Pause.lock:
+            if _Pause.depth == 0:
+                _Pause.was_enabled = gc.isenabled()
+                _Pause.collected = time.monotonic()
+                gc.disable()
+            _Pause.depth += 1
+            entered = True
         yield
     finally:
+        collect = False
         with _Pause.lock:
-            _Pause.depth -= 1
-            if _Pause.depth == 0:
-                if _Pause.was_enabled:
-                    gc.enable()
-            elif _Pause.was_enabled and time.monotonic() - _Pause.collected > MAX_PAUSE_S:
-                gc.collect()
-                _Pause.collected = time.monotonic()
+            if entered:
+                _Pause.depth -= 1
+                if _Pause.depth == 0:
+                    if _Pause.was_enabled:
+                        gc.enable()
+                elif (_Pause.was_enabled
+                      and time.monotonic() - _Pause.collected > MAX_PAUSE_S):
+                    collect = True
+                    _Pause.collected = time.monotonic()
+        if collect:  # outside the lock: the other threads go on meanwhile
+            gc.collect()
+
+
+#: Net allocations since the last collection above which :func:`collect_abandoned` runs
+#: one (a small analysis abandons little: a collection would cost more than it frees).
+ABANDONED_ALLOCATIONS = 100_000
+
+
+def collect_abandoned() -> None:
+    """Collect now if the collector is paused and much was allocated since it last ran:
+    for a caller that has just dropped large structures with reference cycles (an
+    analysis that starts again in a turned frame), which the pause would keep until its
+    end.
+
+    >>> collect_abandoned()  # nothing paused: nothing to do
+    """
+    if _Pause.depth and gc.get_count()[0] > ABANDONED_ALLOCATIONS:
+        gc.collect()

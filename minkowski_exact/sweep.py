@@ -175,7 +175,7 @@ class Sweep:
 
     @cached_property
     def _built(self) -> tuple[dict[tuple, Vertex], list[Arc], Ring]:
-        with gc_paused():  # it makes millions of objects that all stay
+        with gc_paused():  # it makes millions of objects, and they all stay alive
             return self._build()
 
     def _build(self) -> tuple[dict[tuple, Vertex], list[Arc], Ring]:
@@ -382,7 +382,9 @@ class Sweep:
         is strictly y-monotone in its open strip and continuous at its end, so this is its
         ``y_direction`` (decided on the balls the sorts computed; no slope needed)."""
         exact = [self.envelope.exact_point(pair) for pair in (sample, start)]
-        if exact[0] is not None and exact[1] is not None and exact[0][1] != exact[1][1]:
+        if exact[0] is not None and exact[1] is not None:
+            if exact[0][1] == exact[1][1]:
+                raise InternalConsistencyError("an arc's sample has the y of its left end")
             return 1 if exact[0][1] > exact[1][1] else -1
         return certified_sign(
             lambda bits: self._point_ball(sample, bits)[1] - self._point_ball(start, bits)[1],
@@ -411,15 +413,14 @@ class Sweep:
                 rings[vid] = starts.get(vid, []) + list(reversed(ends.get(vid, [])))
         return {vid: rings.get(vid, []) for vid in vertices}
 
-    def _framed_ring(self, vid: tuple, ring: list[tuple], point: CharacteristicPoint | None,
-                     frame: list[tuple[float, tuple]]) -> list[tuple]:
+    def _framed_ring(self, point: CharacteristicPoint | None, right: list[tuple],
+                     left: list[tuple], frame: list[tuple[float, tuple]]) -> list[tuple]:
         """A vertex's ring in G with the window's frame edges at their angles (down -90°,
-        right 0°, up 90°, left 180° for an unturned window): the arcs at placeholder
-        angles that keep their certified orders. Arcs leave a point of a side at angle φ
-        on the upper chain downwards (angles in (-90°, φ) and (180° + φ, 270°)), and one
-        on the lower chain upwards."""
-        right = [w for w in ring if w[1] == vid[1]]  # the samples of the strip to the right
-        left = [w for w in ring if w[1] != vid[1]]
+        right 0°, up 90°, left 180° for an unturned window): the ``right``-going arcs
+        (bottom to top) and the ``left``-going ones (top to bottom) at placeholder angles
+        that keep their certified orders. Arcs leave a point of a side at angle φ on the
+        upper chain downwards (angles in (-90°, φ) and (180° + φ, 270°)), and one on the
+        lower chain upwards."""
         (lo_r, hi_r), (lo_l, hi_l) = self._arc_angles(point)
         angles = [(lo_r + (hi_r - lo_r) * (k + 1) / (len(right) + 1), w)
                   for k, w in enumerate(right)]
@@ -431,7 +432,7 @@ class Sweep:
                     ) -> tuple[tuple[float, float], tuple[float, float]]:
         """The placeholder angle ranges of the right- and left-going arcs at a point: all
         of either half-plane, or for a point on a side at angle φ (in (-90°, 90°]) the
-        parts inside the window (see :meth:`_embedding`)."""
+        parts inside the window (see :meth:`_framed_ring`)."""
         window = self.envelope.window
         side = point.side if point is not None else None
         chain = window.chain_of(side) if side is not None else None
@@ -487,12 +488,15 @@ class Sweep:
 
     @property
     def vertices(self) -> dict[tuple, Vertex]:
-        """All vertices by id."""
+        """All vertices by id (of the graph :attr:`rotation_system` certifies)."""
+        self._framed  # noqa: B018 (certifies the graph)
         return self._built[0]
 
     @property
     def arcs(self) -> list[Arc]:
-        """The monotone arcs (each is two graph edges through its sample vertex)."""
+        """The monotone arcs (each is two graph edges through its sample vertex; of the
+        graph :attr:`rotation_system` certifies)."""
+        self._framed  # noqa: B018 (certifies the graph)
         return self._built[1]
 
     @property
@@ -528,12 +532,25 @@ class Sweep:
 
     @cached_property
     def _framed(self) -> tuple[dict[tuple, Vertex], Ring, list[list[tuple]]]:
-        vertices = dict(self.vertices)
-        system = dict(self._built[2])
+        built, arcs, rings = self._built
+        vertices = dict(built)
         frame = self._frame_edges(vertices)  # adds the corners to the vertices
+        right: dict[tuple, list[tuple]] = {vid: [] for vid in frame}
+        left: dict[tuple, list[tuple]] = {vid: [] for vid in frame}
+        for arc in arcs:  # bottom to top in each strip
+            if arc.left in right:
+                right[arc.left].append(arc.sample)
+            if arc.right in left:
+                left[arc.right].append(arc.sample)
+        system = dict(rings)
         for vid, edges in frame.items():
-            vertex = vertices[vid]
-            system[vid] = self._framed_ring(vid, system.get(vid, []), vertex.point, edges)
+            ring = self._framed_ring(vertices[vid].point, right[vid], left[vid][::-1], edges)
+            # Without its frame edges the ring is G's: the check of the framed system
+            # then certifies G's too (removing edges keeps a rotation system planar).
+            if [w for w in ring if w[0] == "s"] != rings.get(vid, []):
+                raise InternalConsistencyError("the window's frame reorders the arcs at a "
+                                               "point of its side")
+            system[vid] = ring
         system = {vid: system[vid] for vid in vertices}  # in the order of the vertices
         return vertices, system, check_planar(system)
 

@@ -54,7 +54,6 @@ from .pieces import (
     solving_domain,
 )
 from .records import Preimage
-from .segments import StraightPiece
 from .solving import PieceSolver, SortedRoots
 
 __all__ = ["Fiber", "Fibers", "compose_x"]
@@ -99,9 +98,6 @@ class Fibers:
         self._full: dict[int, dict[int, list[list[Preimage]]]] = {}
         #: fibers of other lines, by the coefficients of their minimal polynomial
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
-        #: per straight piece (by identity; the entry keeps it alive): its pinned
-        #: parameter as a number, and that parameter's box
-        self._fixed: dict[int, tuple[StraightPiece, RealAlgebraic, tuple[fmpq, fmpq]]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -174,21 +170,11 @@ class Fibers:
         point = piece.point(w)
         if self.solver.window.ball_outside(arb(point[0]), arb(point[1])):
             return []
-        moving = RealAlgebraic.from_rational(w)
-        fixed, fixed_box = self._fixed_end(piece)
+        moving, fixed = RealAlgebraic.from_rational(w), piece.fixed_number
         u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
-        box = {piece.moving: (w - 1, w + 1), "v" if piece.moving == "u" else "u": fixed_box}
+        box = {piece.moving: (w - 1, w + 1),
+               "v" if piece.moving == "u" else "u": piece.fixed_box}
         return [Preimage(ca, cb, u, v, box, exact=point)]
-
-    def _fixed_end(self, piece: StraightPiece) -> tuple[RealAlgebraic, tuple[fmpq, fmpq]]:
-        """A straight piece's pinned parameter as a number and its box (made once: a
-        rational number never changes, so the piece's pairs share it)."""
-        key = id(piece)
-        if key not in self._fixed:
-            self._fixed[key] = (piece, RealAlgebraic.from_rational(piece.fixed),
-                                (piece.fixed - 1, piece.fixed + 1))
-        _, number, box = self._fixed[key]
-        return number, box
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:

@@ -183,7 +183,7 @@ class LocalGeometry:
                                   "domain (both parameters at an end)")
         var, inward = ends[0]
         straight = self.straight(pre.chart_a, pre.chart_b)
-        if straight is not None and straight.slope is not None:
+        if straight is not None and straight.direction[0] != 0:
             # x moves with the piece's parameter at the rate direction[0] ≠ 0
             return inward if straight.direction[0] > 0 else -inward
         jac = self.pieces.jacobian(pre.chart_a, pre.chart_b)

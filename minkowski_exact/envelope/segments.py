@@ -1,8 +1,8 @@
 """Straight pieces of Γ in closed form: the sweep's exact fast path (issue 29, item 2).
 
-An end copy of a straight piece with rational data — an edge of one polygon translated
-to a corner of the other, α(u) + β(e) with β's parameter pinned to the end e — is a
-segment of the plane, affine in its one moving parameter w:
+An end copy of a straight piece with rational data — an edge of one shape translated to
+a corner (or an end) of the other, α(u) + β(e) with β's parameter pinned to the end e,
+whatever β's piece — is a segment of the plane, affine in its one moving parameter w:
 
     f(w) = origin + w · direction    (rational origin and direction).
 
@@ -35,9 +35,11 @@ envelope's own ring, and what is needed is the closed form of one of them.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from flint import fmpq, fmpz_mpoly
 
+from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart
 
 __all__ = ["StraightPiece", "straight_piece"]
@@ -66,42 +68,43 @@ class StraightPiece:
         dx = self.direction[0]
         return None if dx == 0 else (c - self.origin[0]) / dx
 
-    @property
-    def slope(self) -> fmpq | None:
-        """dy/dx, exact (None when vertical)."""
-        dx, dy = self.direction
-        return None if dx == 0 else dy / dx
+    @cached_property
+    def fixed_number(self) -> RealAlgebraic:
+        """The pinned parameter as a number (made once: a rational one never changes, so
+        the piece's pairs share it)."""
+        return RealAlgebraic.from_rational(self.fixed)
+
+    @cached_property
+    def fixed_box(self) -> tuple[fmpq, fmpq]:
+        """An isolating interval of the pinned parameter (the solvers' (q − 1, q + 1) of
+        a rational solution)."""
+        return self.fixed - 1, self.fixed + 1
 
 
 def straight_piece(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
                    ca: Chart, cb: Chart) -> StraightPiece | None:
     """The closed form of a piece with map (nx/den, ny/den) in the ring (x, y, u, v) when
-    it is an end copy of a straight piece: one chart pinned to a rational end, the other a
-    main chart (not at infinity), den a constant and nx, ny of degree at most 1; None for
-    any other piece."""
+    it is an end copy of a straight piece: one chart pinned to a rational end (of any
+    piece: a corner between a curve and a segment too), the other a main chart (not at
+    infinity), and with the pinned value put in, den a non-zero constant and nx, ny of
+    degree at most 1 in the moving parameter; None for any other piece."""
     if ca.end == cb.end or ca.at_infinity or cb.at_infinity:
         return None
     end, moving = (ca, "v") if ca.end else (cb, "u")
     fixed = end.lo
-    if not isinstance(fixed, fmpq) or not den.is_constant() or den.is_zero():
+    if not isinstance(fixed, fmpq):
         return None
-    if any(p.total_degree() > 1 for p in (nx, ny)):
-        return None
-    scale = fmpq(int(den.leading_coefficient()))
     w, pinned = RING_NAMES.index(moving), RING_NAMES.index("v" if moving == "u" else "u")
-    origin: list[fmpq] = []
-    direction: list[fmpq] = []
-    for p in (nx, ny):
-        constant, slope = fmpq(0), fmpq(0)
+    # Each polynomial at the pinned value, as its coefficients of w^0 and w^1.
+    rows: list[list[fmpq]] = []
+    for p in (nx, ny, den):
+        row = [fmpq(0), fmpq(0)]
         for monomial, c in p.terms():
-            if monomial[w]:
-                slope += c
-            elif monomial[pinned]:
-                constant += c * fixed
-            elif any(monomial):
-                return None  # x or y in the map: not a parametric piece
-            else:
-                constant += c
-        origin.append(constant / scale)
-        direction.append(slope / scale)
-    return StraightPiece(moving, fixed, (origin[0], origin[1]), (direction[0], direction[1]))
+            if monomial[w] > 1 or any(e for k, e in enumerate(monomial) if k not in (w, pinned)):
+                return None  # curved in w, or x or y in the map: not a parametric segment
+            row[monomial[w]] += c * fixed ** monomial[pinned]
+        rows.append(row)
+    (x0, dx), (y0, dy), (scale, den_w) = rows
+    if den_w != 0 or scale == 0:
+        return None
+    return StraightPiece(moving, fixed, (x0 / scale, y0 / scale), (dx / scale, dy / scale))
