@@ -532,6 +532,10 @@ class Sweep:
 
     @cached_property
     def _framed(self) -> tuple[dict[tuple, Vertex], Ring, list[list[tuple]]]:
+        with gc_paused():  # a copy of G's millions of entries
+            return self._with_frame()
+
+    def _with_frame(self) -> tuple[dict[tuple, Vertex], Ring, list[list[tuple]]]:
         built, arcs, rings = self._built
         vertices = dict(built)
         frame = self._frame_edges(vertices)  # adds the corners to the vertices
