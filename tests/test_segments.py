@@ -141,11 +141,12 @@ def test_gc_paused_nests_and_restores_the_collector_across_threads():
 
 def test_gc_paused_collects_at_an_inner_end_once_the_pause_lasted_max_pause_s(monkeypatch):
     """Overlapping blocks (of a batch's threads) may keep the collector off for good: an
-    inner block's end collects once the pause has lasted MAX_PAUSE_S (here 0: at once),
-    and the outermost end turns the collector on again."""
+    inner block's end collects once the pause has lasted MAX_PAUSE_S (here −1 s: at
+    once, whatever the clock's resolution), and the outermost end turns the collector on
+    again."""
     import minkowski_exact.limits as limits
 
-    monkeypatch.setattr(limits, "MAX_PAUSE_S", 0.0)
+    monkeypatch.setattr(limits, "MAX_PAUSE_S", -1.0)
     collections = []
     monkeypatch.setattr(gc, "collect", lambda *args: collections.append(args) or 0)
     enabled = gc.isenabled()
