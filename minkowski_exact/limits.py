@@ -86,7 +86,8 @@ MAX_PAUSE_S = 60.0
 def gc_paused() -> Iterator[None]:
     """Pause Python's cyclic garbage collector inside the block. A sweep of 10⁵ arcs
     allocates millions of objects that all stay alive, and each full collection walks
-    every one of them: a fifth of a 100 ⊕ 50 polygon sum's time went there. Objects
+    every one of them: a third of a 100 ⊕ 50 polygon sum's time went there (9.8 of
+    31.6 s). Objects
     are still freed by reference counting; only reference cycles wait for the collector,
     which is on again (if it was) when the outermost block ends. Re-entrant and
     thread-safe: the process counts its open blocks; when blocks of several threads

@@ -326,7 +326,7 @@ class Sweep:
     def _point_ball(self, pair: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """``Envelope.point_ball``, cached: the sorts and the vertices ask for the same
         balls (a ball stays a valid enclosure when its pair is refined later)."""
-        if pair.exact:  # an exact point: rounding it is cheaper than a cache entry
+        if self.envelope.exact_point(pair) is not None:  # cheaper than a cache entry
             return self.envelope.point_ball(pair, bits)
         return self._cached("point", pair, bits,
                             lambda: self.envelope.point_ball(pair, bits))
