@@ -22,6 +22,14 @@ Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's ti
   ``inset_polygon_2`` (``Arr_conic_traits_2`` over CORE, as CGAL's example
   ``exact_offset.cpp``), the exact peer; ``(ours + region)/exact`` is what a user takes
   away from us (faces and the region at 1e-6) against its exact offset.
+* ``tube_N``: the same N-gon's *curve* sum with the circle (``filled=False``): the tube
+  of points within 1/5 of the polygon's boundary, every face degree (``s.faces()``, the
+  timed span), then ``s.region(1e-6)`` as for ``ngon_N`` (the faces of degree ≥ 1: one
+  ring with one hole). ``exact_area`` is the offset's Steiner area minus the inset's
+  (:func:`inset_area`: the polygon clipped by its edges' lines moved in by 1/5, in
+  floats). The peer is CGAL's exact ``offset_polygon_2`` + ``inset_polygon_2`` (the tube
+  is the offset minus the inset; both are timed), and ``(ours + region)/exact`` is against
+  their sum. N = 12, 24, 48, 96 by default (``--case tubes``); 200 and 400 with ``--large``.
 * ``glyph_C_K``: contour K of the glyph of C in DejaVu Sans (:func:`minkowski_exact.outlines.glyph_outline`,
   em = 1, exact) ⊕ the circle of radius 1/50 em, the curve sum to its face degrees (as in
   :mod:`benchmarks.batch_font`, without turning it: the library turns internally where it
@@ -78,6 +86,11 @@ def ngon_case(n: int) -> ShapeCase:
     return ShapeCase(f"ngon_{n}", "ngon", n, note=f"convex {n}-gon ⊕ circle r = 1/5, filled")
 
 
+def tube_case(n: int) -> ShapeCase:
+    return ShapeCase(f"tube_{n}", "tube", n,
+                     note=f"convex {n}-gon's boundary ⊕ circle r = 1/5 (curve sum: the tube)")
+
+
 def glyph_cases(chars: str, font: str = FONT) -> list[ShapeCase]:
     from minkowski_exact.outlines import glyph_outline
 
@@ -95,20 +108,22 @@ def font_note(font: str = FONT) -> str | None:
 
 def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bool = False,
                     font: str = FONT) -> list[ShapeCase]:
-    """The named cases (``ngon_N``, ``glyph_C`` for every contour of C, ``glyph_C_K``;
-    ``ngons`` / ``glyphs`` for those of the set), or the set: n-gons 12 … 96 (to 400 with
-    ``large``) and the contours of o e S 8 (of all 62 characters with ``all_glyphs``)."""
+    """The named cases (``ngon_N``, ``tube_N``, ``glyph_C`` for every contour of C,
+    ``glyph_C_K``; ``ngons`` / ``tubes`` / ``glyphs`` for those of the set), or the set:
+    n-gons and tubes 12 … 96 (to 400 with ``large``) and the contours of o e S 8 (of all
+    62 characters with ``all_glyphs``)."""
     glyphs = font_note(font) is None
-    names = names or ["ngons", "glyphs"]
+    names = names or ["ngons", "tubes", "glyphs"]
     cases = []
     for name in names:
         kind, _, rest = name.partition("_")
-        if name == "ngons":
-            cases += [ngon_case(n) for n in (NGON_NS if large else DEFAULT_NS)]
+        if name in ("ngons", "tubes"):
+            make = ngon_case if name == "ngons" else tube_case
+            cases += [make(n) for n in (NGON_NS if large else DEFAULT_NS)]
         elif name == "glyphs":
             cases += glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font) if glyphs else []
-        elif kind == "ngon" and rest.isdigit() and int(rest) >= 3:
-            cases.append(ngon_case(int(rest)))
+        elif kind in ("ngon", "tube") and rest.isdigit() and int(rest) >= 3:
+            cases.append((ngon_case if kind == "ngon" else tube_case)(int(rest)))
         elif kind == "glyph" and glyphs and rest[:1] in ALL_GLYPHS and rest[1:2] in ("", "_"):
             found = [c for c in glyph_cases(rest[0], font)
                      if c.name == name or len(rest) == 1]
@@ -117,8 +132,9 @@ def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bo
                                  f"0 … {len(glyph_cases(rest[0], font)) - 1}")
             cases += found
         else:
-            raise SystemExit(f"unknown shape case {name}: ngons, glyphs, ngon_N (N ≥ 3; the table's "
-                             f"{', '.join(map(str, NGON_NS))}), glyph_C or glyph_C_K"
+            raise SystemExit(f"unknown shape case {name}: ngons, tubes, glyphs, ngon_N or tube_N "
+                             f"(N ≥ 3; the table's {', '.join(map(str, NGON_NS))}), glyph_C or "
+                             f"glyph_C_K"
                              + ("" if glyphs else f" ({font_note(font)})"))
     return cases
 
@@ -132,19 +148,47 @@ def steiner_area(points: list[tuple[Fraction, Fraction]], r: Fraction) -> float:
     return float(area) + float(r) * perimeter + math.pi * float(r) ** 2
 
 
+def inset_area(points: list[tuple[Fraction, Fraction]], r: Fraction) -> float:
+    """Area of the inset of the convex counter-clockwise polygon by r (the points at
+    distance ≥ r from its outside): the polygon clipped by each edge's line moved in by
+    r (Sutherland–Hodgman, floats; an independent reference, not CGAL's)."""
+    ring = [(float(x), float(y)) for x, y in points]
+    for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True):
+        dx, dy = float(x1 - x0), float(y1 - y0)
+        length = math.hypot(dx, dy)
+
+        def side(p: tuple[float, float], x0=float(x0), y0=float(y0), dx=dx, dy=dy,
+                 length=length) -> float:  # signed distance inside the moved line
+            return (dx * (p[1] - y0) - dy * (p[0] - x0)) / length - float(r)
+
+        clipped = []
+        for p, q in zip(ring, ring[1:] + ring[:1], strict=True):
+            sp, sq = side(p), side(q)
+            if sp >= 0:
+                clipped.append(p)
+            if sp * sq < 0:
+                t = sp / (sp - sq)
+                clipped.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+        ring = clipped
+        if not ring:
+            return 0.0
+    pairs = zip(ring, ring[1:] + ring[:1], strict=True)
+    return abs(math.fsum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in pairs)) / 2
+
+
 def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
              region_tol: float = REGION_TOL) -> dict:
     """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs); for an
-    n-gon, then its region at ``region_tol`` (``region_s``, not in the total)."""
+    n-gon or a tube, then its region at ``region_tol`` (``region_s``, not in the total)."""
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
-    if case.kind == "ngon":
+    if case.kind in ("ngon", "tube"):
         points = rational_ngon(case.n)
         polygon = PiecewiseCurve.polygon(points)
 
         def compute():
-            s = minkowski_sum(polygon, CIRCLE, filled=True)
+            s = minkowski_sum(polygon, CIRCLE, filled=case.kind == "ngon")
             s.faces()
             return s
     else:
@@ -157,12 +201,15 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
     def describe(s) -> dict:
         info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
-        if case.kind == "ngon":
+        if case.kind in ("ngon", "tube"):
             start = time.perf_counter()
             region = s.region(region_tol)
             info["region_s"] = time.perf_counter() - start
+            exact = steiner_area(points, RADIUS)
+            if case.kind == "tube":
+                exact -= inset_area(points, RADIUS)
             info.update(polygon_sums.region_info(region), region_tol=region_tol,
-                        exact_area=steiner_area(points, RADIUS))
+                        exact_area=exact)
         return info
 
     return polygon_sums.timed_runs(compute, repeat, emit, describe)
@@ -192,15 +239,23 @@ def run_cgal(binary: Path, path: Path, repeat: int, timeout: float, *,
             "inset_area": float(last["inset_area_double"].split()[0])}
 
 
-def compare(ours: dict, cgal: dict, exact: dict | None = None) -> dict:
+def compare(ours: dict, cgal: dict, exact: dict | None = None, tube: bool = False) -> dict:
+    """Our times and areas against CGAL's approximated (``cgal``) and exact offset; for a
+    ``tube`` against the offset minus the inset, timed as the two together."""
+    def peer_s(peer: dict) -> float:
+        return peer["median_s"] + (peer["inset_s"] if tube else 0.0)
+
+    def peer_area(peer: dict) -> float:
+        return peer["area"] - (peer["inset_area"] if tube else 0.0)
+
     out: dict = {}
     if ours.get("status") == "ok" and exact and "median_s" in exact:
         # what a user takes away (the region at REGION_TOL) against CGAL's exact offset
-        out["ratio_region_exact"] = (ours["total_s"] + ours["region_s"]) / exact["median_s"]
+        out["ratio_region_exact"] = (ours["total_s"] + ours["region_s"]) / peer_s(exact)
     if ours.get("status") == "ok" and "median_s" in cgal:
-        out["ratio_total"] = ours["total_s"] / cgal["median_s"]
-        out["area_diff"] = abs(ours["area"] - cgal["area"])
-        out["cgal_exact_diff"] = abs(cgal["area"] - ours["exact_area"])
+        out["ratio_total"] = ours["total_s"] / peer_s(cgal)
+        out["area_diff"] = abs(ours["area"] - peer_area(cgal))
+        out["cgal_exact_diff"] = abs(peer_area(cgal) - ours["exact_area"])
     if ours.get("status") == "ok" and "exact_area" in ours:
         out["ours_exact_diff"] = abs(ours["area"] - ours["exact_area"])
     return out
@@ -282,7 +337,7 @@ def main(args) -> int:
                            for key in ("total_s", "total_cpu_s") if runs})
         rec = {"name": case.name, "kind": case.kind, "n": case.n, "char": case.char,
                "contour": case.contour, "note": case.note, "ours": result}
-        if cgal_dir is not None and case.kind == "ngon":
+        if cgal_dir is not None and case.kind in ("ngon", "tube"):
             path = workdir / f"offset_{case.name}.txt"
             write_offset_input(case, path)
             rec["cgal"] = run_cgal(cgal_dir / peers.OFFSET_BINARY, path,
@@ -290,8 +345,9 @@ def main(args) -> int:
             rec["cgal_exact"] = run_cgal(cgal_dir / peers.EXACT_OFFSET_BINARY, path,
                                          args.peer_repeat or args.repeat, args.timeout,
                                          exact=True)
-            rec["compare"] = compare(result, rec["cgal"], rec["cgal_exact"])
-        elif case.kind == "ngon":
+            rec["compare"] = compare(result, rec["cgal"], rec["cgal_exact"],
+                                     tube=case.kind == "tube")
+        elif case.kind in ("ngon", "tube"):
             rec["compare"] = compare(result, {})
         doc["shape_cases"].append(rec)
         doc["growth"], doc["glyphs"] = growth(doc), glyph_stats(doc)
@@ -309,8 +365,10 @@ def merged(docs: list[dict]) -> dict:
     by_name: dict = {}
     for doc in docs:
         by_name.update({c["name"]: c for c in doc["shape_cases"]})
-    cases = sorted(by_name.values(), key=lambda c: (c["n"], 0, 0) if c["kind"] == "ngon"
-                   else (math.inf, ALL_GLYPHS.find(c["char"]), c["contour"]))
+    order = {"ngon": 0, "tube": 1, "glyph": 2}
+    cases = sorted(by_name.values(), key=lambda c: (order[c["kind"]], c["n"], 0)
+                   if c["kind"] != "glyph"
+                   else (order["glyph"], ALL_GLYPHS.find(c["char"]), c["contour"]))
     out = {**docs[0], "shape_cases": cases}
     if len(docs) > 1:
         out["notes"] = [n for doc in docs for n in doc.get("notes", [])]
@@ -331,10 +389,11 @@ def _g(v, digits=3) -> str:
     return f"{v:.0f}" if abs(v) >= 10**digits else f"{v:.{digits}g}"
 
 
-def ngon_rows(doc: dict) -> list[list[str]]:
+def ngon_rows(doc: dict, kind: str = "ngon") -> list[list[str]]:
+    """The table rows of the n-gon (``kind`` "ngon") or tube ("tube") cases."""
     rows = []
     for c in doc["shape_cases"]:
-        if c["kind"] != "ngon":
+        if c["kind"] != kind:
             continue
         o, g, cmp = c["ours"], c.get("cgal", {}), c.get("compare", {})
         e = c.get("cgal_exact", {})
@@ -386,6 +445,14 @@ def print_report(doc: dict, console=None) -> None:
         t.add_row(*row)
     console.print(t)
     console.print(_growth_line(doc))
+    if ngon_rows(doc, "tube"):
+        t = Table(title="tube: n-gon's boundary ⊕ circle r = 1/5, the curve sum (CGAL: offset "
+                        "and inset, their sum in the ratios; areas: offset − inset)")
+        for col in NGON_COLUMNS:
+            t.add_column(col, justify="left" if col == "status" else "right")
+        for row in ngon_rows(doc, "tube"):
+            t.add_row(*row)
+        console.print(t)
     glyphs = [c for c in doc["shape_cases"] if c["kind"] == "glyph"]
     if glyphs:
         g = Table(title="glyph contours ⊕ circle r = 1/50 em (DejaVu Sans), to face degrees")
@@ -418,6 +485,9 @@ def markdown(doc: dict) -> str:
 
     lines = table(NGON_COLUMNS, ngon_rows(doc))
     lines += ["", _growth_line(doc)]
+    if ngon_rows(doc, "tube"):
+        lines += ["", "The tube (curve sum; CGAL: offset + inset, areas offset − inset):", "",
+                  *table(NGON_COLUMNS, ngon_rows(doc, "tube"))]
     st = doc.get("glyphs") or glyph_stats(doc)
     if st:
         lines += ["", *table(GLYPH_COLUMNS, [_glyph_row(st)])]
