@@ -104,7 +104,7 @@ def main(argv: list[str] | None = None) -> int:
         strokes.print_report(doc)
     else:
         print(shapes.markdown(doc))
-        if not args.no_plot:
+        if not args.no_plot and shapes.ngon_rows(doc):
             print(f"plot written to {shapes.plot(doc, args.plot)}")
     return 0
 

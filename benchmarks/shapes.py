@@ -400,10 +400,12 @@ def ngon_rows(doc: dict, kind: str = "ngon") -> list[list[str]]:
         status = "ok" if o["status"] == "ok" else f"{o['status']}: {o.get('error', '')}"
         cgal = _g(g.get("median_s")) if "median_s" in g else g.get("error", "—")
         exact = _g(e.get("median_s")) if "median_s" in e else e.get("error", "—")
+        # a tube's area is the offset's minus the inset's
+        cgal_area = g.get("area") if "area" not in g or kind == "ngon" else g["area"] - g["inset_area"]
         rows.append([str(c["n"]), status, str(o.get("arcs", "—")), str(o.get("faces", "—")),
                      _g(o.get("total_s")), _g(o.get("total_cpu_s")), _g(o.get("region_s")),
                      cgal, _g(g.get("inset_s")), _g(cmp.get("ratio_total"), 4),
-                     polygon_sums._f(o.get("area"), 7), polygon_sums._f(g.get("area"), 7),
+                     polygon_sums._f(o.get("area"), 7), polygon_sums._f(cgal_area, 7),
                      _g(cmp.get("area_diff"), 2), _g(cmp.get("ours_exact_diff"), 2),
                      _g(cmp.get("cgal_exact_diff"), 2), exact, _g(e.get("inset_s")),
                      _g(cmp.get("ratio_region_exact"), 4), polygon_sums._f(o.get("peak_rss_mb"), 0)])
@@ -443,8 +445,9 @@ def print_report(doc: dict, console=None) -> None:
         t.add_column(col, justify="left" if col == "status" else "right")
     for row in ngon_rows(doc):
         t.add_row(*row)
-    console.print(t)
-    console.print(_growth_line(doc))
+    if ngon_rows(doc):
+        console.print(t)
+        console.print(_growth_line(doc))
     if ngon_rows(doc, "tube"):
         t = Table(title="tube: n-gon's boundary ⊕ circle r = 1/5, the curve sum (CGAL: offset "
                         "and inset, their sum in the ratios; areas: offset − inset)")
@@ -483,8 +486,7 @@ def markdown(doc: dict) -> str:
 
         return [line(columns), "|" + "---|" * len(columns), *map(line, rows)]
 
-    lines = table(NGON_COLUMNS, ngon_rows(doc))
-    lines += ["", _growth_line(doc)]
+    lines = [*table(NGON_COLUMNS, ngon_rows(doc)), "", _growth_line(doc)] if ngon_rows(doc) else []
     if ngon_rows(doc, "tube"):
         lines += ["", "The tube (curve sum; CGAL: offset + inset, areas offset − inset):", "",
                   *table(NGON_COLUMNS, ngon_rows(doc, "tube"))]

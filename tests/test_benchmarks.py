@@ -68,6 +68,33 @@ def test_shapes_group_ngon_glyph_and_peer(tmp_path):
         assert res["status"] == "ok" and res["faces"] >= 2
 
 
+def test_shapes_group_tube_area_is_offset_minus_inset():
+    """The tube case: a pentagon's curve sum with the circle is one ring with one hole,
+    of area Steiner's offset minus the inset; the inset of a square by r is the square
+    of side 2 − 2r, and the ratio is taken against CGAL's offset + inset."""
+    from benchmarks import shapes
+
+    F = Fraction
+    square = [(F(0), F(0)), (F(2), F(0)), (F(2), F(2)), (F(0), F(2))]
+    assert abs(shapes.inset_area(square, F(1, 5)) - F(8, 5) ** 2) < 1e-12
+    assert shapes.inset_area(square, F(3, 2)) == 0.0
+    case = shapes.get_shape_cases(["tube_5"])[0]
+    assert case.kind == "tube"
+    res = shapes.run_ours(case, repeat=1, region_tol=1e-3)
+    assert (res["status"], res["holes"], res["rings"]) == ("ok", 1, 1)
+    assert abs(res["area"] - res["exact_area"]) < 1e-2
+    points = shapes.rational_ngon(5)
+    assert res["exact_area"] < shapes.steiner_area(points, shapes.RADIUS) - 0.5
+    peer = {"median_s": 1.0, "inset_s": 3.0, "area": res["exact_area"] + 2.0, "inset_area": 2.0}
+    cmp = shapes.compare(res, peer, peer, tube=True)
+    assert cmp["ratio_region_exact"] == (res["total_s"] + res["region_s"]) / 4.0
+    assert abs(cmp["cgal_exact_diff"]) < 1e-12
+    doc = {"shape_cases": [{"kind": "tube", "n": 5, "ours": res, "cgal": peer,
+                            "cgal_exact": peer, "compare": cmp}]}
+    md = shapes.markdown(doc)  # no n-gon table without n-gon cases
+    assert md.lstrip().startswith("The tube") and "| 5 | ok |" in md
+
+
 def test_strokes_distance_to_the_outline_is_exact():
     """The strokes group's independent measure: the distance of points to Bézier pieces
     (nearest sample, Newton on the parameter) against closed forms — a segment's, and a
