@@ -609,6 +609,12 @@ class Curve:
         >>> Curve.parse("t, t^4").derivative()
         (1, 4*x^3, 1)
         """
+        return self._derivative
+
+    @cached_property
+    def _derivative(self) -> tuple[fmpq_poly, fmpq_poly, fmpq_poly]:
+        # Computed once: tangents are asked for at every pair of the sweep, and the
+        # products of rational polynomials are the bulk of a small polygon sum's time.
         X, Y, W = self.X, self.Y, self.W
         dW = W.derivative()
         return X.derivative() * W - X * dW, Y.derivative() * W - Y * dW, W * W
