@@ -127,6 +127,11 @@ def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
         return True  # the sum of two parallel pieces: pairs all along it
     undecided: NonGenericError | None = None
     for ca, cb in envelope.pairs_near((x0, y0)):
+        exact = envelope.maps_to(ca, cb, (x0, y0))  # two segments: Cramer's rule
+        if exact is not None:
+            if exact:
+                return True
+            continue
         try:
             if _pairs_at(envelope, ca, cb, x0, y0):
                 return True

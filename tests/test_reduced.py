@@ -185,3 +185,52 @@ def test_circle_copies_are_chords_of_the_exact_circle():
         x, y = line.points[len(line.points) // 2]
         cx, cy = min(corners, key=lambda c: math.hypot(x - c[0], y - c[1]))
         assert all(abs(math.hypot(px - cx, py - cy) - 1 / 4) <= 1e-12 for px, py in line.points)
+
+
+@pytest.mark.parametrize("polygon", [[(0, 0), (3, 0), (1, 2)],
+                                     [(0, 0), (4, 0), (4, 1), (1, 1), (1, 3), (0, 3)]])
+def test_pairs_that_cannot_bound_are_pruned_not_lost(polygon):
+    """The solvers' pruning of pairs with opposite normals (``bounding_only``) drops
+    exactly what the filled sum's bounding test drops afterwards: on rational lines
+    through a polygon ⊕ disk, the pruned solve gives the unpruned pairs that can bound,
+    the same parameters; and it does prune (the other half of the main pairs)."""
+    from flint import fmpq
+
+    s = minkowski_sum(PiecewiseCurve.polygon(polygon), "cos(t)/3, sin(t)/3", filled=True)
+    env = s.envelope
+    solver, pieces, keep = env.solver, env.pieces, env.geometry.can_bound_filled_sum
+    main = [(ca, cb) for ca, cb in pieces.pieces
+            if env.geometry.cannot_bound_test(ca, cb) is not None]
+    assert main, "the edges ⊕ the circle have region sides"
+    x0, x1 = env.window.x_range
+    dropped = 0
+    for c in (x0 + (x1 - x0) * fmpq(k, 12) for k in range(1, 12)):
+        for ca, cb in main:
+            nx, _, den = pieces.map(ca, cb)
+            system = (nx * c.q - den * c.p, pieces.jacobian(ca, cb), ca, cb)
+            every = solver.solve(*system)
+            pruned = solver.solve(*system, bounding_only=True)
+            kept = [(p.u, p.v) for p in every if keep(p)]
+            assert [(p.u, p.v) for p in pruned if keep(p)] == kept
+            dropped += len(every) - len(pruned)
+    assert dropped > 0
+
+
+def test_can_bound_filled_sum_agrees_with_the_map_gradients():
+    """The bounding test on the gradients' numerators (one evaluation of four
+    polynomials) gives the sign of σ_a σ_b ∂f/∂u·∂f/∂v from the map's gradients."""
+    s = minkowski_sum(PiecewiseCurve.polygon(L_SHAPE), "cos(t)/3, sin(t)/3", filled=True)
+    env = s.envelope
+    seen = set()
+    for point in s.characteristic_points():
+        for pre in point.preimages:
+            agreement = env.geometry._normals_agree(pre.chart_a, pre.chart_b)
+            if agreement is None:
+                continue
+            g = env.geometry.map_gradients(pre, 128)
+            (ux, uy), (vx, vy) = g["u"], g["v"]
+            dot = agreement[0] * (ux * vx + uy * vy)
+            assert dot > 0 or dot < 0
+            assert env.geometry.can_bound_filled_sum(pre) == bool(dot > 0)
+            seen.add(bool(dot > 0))
+    assert True in seen

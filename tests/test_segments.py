@@ -110,6 +110,38 @@ def test_is_covered_is_an_exact_pair_count_above_zero(pair, points):
             assert covered == (degree_at(env, turned) > 0)
 
 
+@settings(max_examples=10, deadline=None)
+@given(polygon_pairs(), st.lists(st.tuples(st.fractions(-40, 40, max_denominator=5),
+                                           st.fractions(-40, 40, max_denominator=5)),
+                                 min_size=4, max_size=8))
+def test_two_segments_map_to_a_point_by_cramers_rule_as_the_solver_finds(pair, points):
+    """Envelope.maps_to (a chart pair of two edges: the one (u, v) with a(u) + b(v) = z,
+    exactly, in closed ranges) against the certified solver's pairs of the same chart
+    pair, at random points and at the parallelograms' corners (both ranges' ends)."""
+    from minkowski_exact.degree import _pairs_at
+    from minkowski_exact.errors import NonGenericError
+
+    _, a, b = pair
+    env = _filled(a, b).counting
+    decided = 0
+    for ca, cb in env.chart_pairs:
+        affine = env.geometry.affine(ca, cb)
+        assert affine is not None, "two edges sum to a parallelogram"
+        corner = tuple(o + du for o, du in zip(affine.origin, affine.du, strict=True))
+        for z in [corner, *((fmpq(x.numerator, x.denominator), fmpq(y.numerator, y.denominator))
+                            for x, y in points)]:
+            exact = env.maps_to(ca, cb, z)
+            if exact is None:  # parallel edges: a segment, the solver's (or refused)
+                continue
+            try:
+                general = bool(_pairs_at(env, ca, cb, *z))
+            except NonGenericError:
+                continue
+            assert exact == general
+            decided += exact
+    assert decided > 0
+
+
 def test_gc_paused_nests_and_restores_the_collector_across_threads():
     enabled = gc.isenabled()
     gc.enable()

@@ -118,6 +118,12 @@ class _Slot:
     def ball(self) -> arb:
         return arb(self.lo).union(arb(self.hi))
 
+    def tight(self) -> tuple[fmpq, fmpq]:
+        """The narrowest known interval of the root: a rational root's point (its slot
+        is widened to an interval about it), else the slot."""
+        q = self.root.as_rational()
+        return (q, q) if q is not None else (self.lo, self.hi)
+
 
 def _slots(eliminant: fmpz_poly, lo: fmpq | None, hi: fmpq | None) -> list[_Slot]:
     """Slots of all real roots, made pairwise disjoint, then restricted to [lo, hi]."""
@@ -382,7 +388,8 @@ def _solve_over_roots(
                 return None
         for zs in z_slots:
             box = {w: (ws.lo, ws.hi), z: (zs.lo, zs.hi)}
-            if not _pruned(outside, variables, box):
+            # the pruning asks about the solution itself: the narrowest intervals
+            if not _pruned(outside, variables, {w: ws.tight(), z: zs.tight()}):
                 out.append(Solution2D({w: ws.root, z: zs.root}, box))
     return _sorted_by_values(out, variables)
 
@@ -485,11 +492,19 @@ def solve_linear_on_lines(
     (b_, a_), (e_, c_) = (_padded(coefficients_in(p, w, z)) for p in (num, den))
     ring = num.context()
     x = ring.gens()[names.index(parameter)]
-    on_lines = resultant(num - x * den, _in_variable(m, x), parameter)
+    on_lines = None  # made at the first root of g not pruned (often there is none)
     out: list[list[Solution2D]] = [[] for _ in roots]
+    z_lo, z_hi = domain[z]
     for ws in _slots(to_fmpz_poly(g), *domain[w]):
         if ws.mult > 1:
             return None
+        if z_lo is not None and z_hi is not None:
+            # The whole line above s pruned (e.g. mapped outside the window): no lines to solve.
+            ws.shrink(fmpq(1, 2**16))
+            if _pruned(outside, variables, {w: ws.tight(), z: (fmpq(z_lo), fmpq(z_hi))}):
+                continue
+        if on_lines is None:
+            on_lines = resultant(num - x * den, _in_variable(m, x), parameter)
         h = to_fmpz_poly(resultant(on_lines, _in_variable(ws.root.minimal_polynomial(),
                                                           ring.gens()[names.index(w)]), w))
         if h.is_zero():
@@ -515,7 +530,7 @@ def solve_linear_on_lines(
                 return None
             if not _in_bounds(root, domain[z]):
                 continue
-            if _pruned(outside, variables, {w: (ws.lo, ws.hi), z: (root.lo, root.hi)}):
+            if _pruned(outside, variables, {w: ws.tight(), z: (root.lo, root.hi)}):
                 continue
             # Above s on the line, num - r·den has one zero: any interval about it is a
             # box (a rational root's own interval is a point: widened, as slots are).

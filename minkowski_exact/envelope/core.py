@@ -52,7 +52,7 @@ from .fibers import Fiber, Fibers
 from .geometry import LocalGeometry
 from .implicit import ImplicitEquation, implicit_equation
 from .lines import CandidateLines
-from .pieces import ChartPair, Pieces
+from .pieces import ChartPair, Pieces, in_range
 from .records import (
     KIND_ORDER,
     CharacteristicPoint,
@@ -428,6 +428,14 @@ class Envelope:
         """The exact degree change crossing a merged straight copy upwards, None off one
         (see :mod:`.collinear`)."""
         return self.pieces.straight_crossing(pre.chart_a, pre.chart_b)
+
+    def maps_to(self, ca: Chart, cb: Chart, point: tuple[fmpq, fmpq]) -> bool | None:
+        """Whether a pair of a chart pair of two segments (an affine map) is mapped to the
+        rational point, decided exactly (its one (u, v) in the charts' closed ranges);
+        None for other chart pairs and parallel segments (the solvers decide)."""
+        affine = self.geometry.affine(ca, cb)
+        at = None if affine is None else affine.parameters_at(point)
+        return None if at is None else in_range(at[0], ca) and in_range(at[1], cb)
 
     def pairs_near(self, point: tuple[fmpq, fmpq]) -> Iterator[ChartPair]:
         """The chart pairs of the domain whose image box contains a rational point: the

@@ -151,7 +151,8 @@ class Fibers:
             if found is None:
                 nx, _, den = self.pieces.map(ca, cb)
                 line = nx * c.q - den * c.p
-                found = self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb)
+                found = self.solver.solve(line, self.pieces.jacobian(ca, cb), ca, cb,
+                                          bounding_only=True)
             out += [p for p in found
                     if self.solver.in_window(p, exact_side=exact) and self.bounding(p)]
         return out
@@ -268,9 +269,11 @@ class Fibers:
         jac, line = self.pieces.jacobian(ca, cb), to_fmpz_poly(m)
         domain, prune = solving_domain(ca, cb), self.solver.outside_test(ca, cb)
         cap = self.solver.prec_cap
-        # A straight piece's line of J = 0 (no tangent solutions): solved directly.
+        # A straight piece's line of J = 0 (no tangent solutions): solved directly, its
+        # lines of pairs that cannot bound a filled sum skipped (dropped below anyway).
         found = (None if any(tangent) else solve_linear_on_lines(
-            nx, den, jac, ("u", "v"), "x", line, roots, domain, prec_cap=cap, outside=prune))
+            nx, den, jac, ("u", "v"), "x", line, roots, domain, prec_cap=cap,
+            outside=self.solver.outside_test(ca, cb, bounding_only=True)))
         if found is None:
             found = solve_on_lines(nx, den, jac, ("u", "v"), "x", line, roots, domain,
                                    prec_cap=cap, outside=prune, tangent=tangent)

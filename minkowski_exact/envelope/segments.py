@@ -42,7 +42,7 @@ from flint import fmpq, fmpz_mpoly
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart
 
-__all__ = ["StraightPiece", "straight_piece"]
+__all__ = ["AffinePair", "StraightPiece", "affine_pair", "straight_piece"]
 
 Point = tuple[fmpq, fmpq]
 
@@ -108,3 +108,59 @@ def straight_piece(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
     if den_w != 0 or scale == 0:
         return None
     return StraightPiece(moving, fixed, (x0 / scale, y0 / scale), (dx / scale, dy / scale))
+
+
+@dataclass(frozen=True)
+class AffinePair:
+    """A chart pair whose map is affine in both parameters (two segments summed):
+    f(u, v) = ``origin`` + u · ``du`` + v · ``dv``, its image a parallelogram."""
+
+    origin: Point
+    du: Point
+    dv: Point
+
+    def parameters_at(self, point: Point) -> tuple[fmpq, fmpq] | None:
+        """The one (u, v) with f(u, v) = ``point`` (Cramer's rule, exactly); None when
+        du and dv are parallel (the image is a segment: left to the general path)."""
+        det = self.du[0] * self.dv[1] - self.du[1] * self.dv[0]
+        if det == 0:
+            return None
+        rx, ry = point[0] - self.origin[0], point[1] - self.origin[1]
+        return ((rx * self.dv[1] - ry * self.dv[0]) / det,
+                (self.du[0] * ry - self.du[1] * rx) / det)
+
+
+def affine_pair(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
+                ca: Chart, cb: Chart) -> AffinePair | None:
+    """The closed form of a chart pair of two main charts (neither an end nor at
+    infinity) whose map (nx/den, ny/den) is affine: den a non-zero constant, nx and ny of
+    degree at most 1 in u and in v with no uv term; None for any other pair.
+
+    >>> from minkowski_exact.curves import PiecewiseCurve
+    >>> from minkowski_exact.envelope.pieces import Pieces
+    >>> from minkowski_exact.convolution import MinkowskiSum
+    >>> a = PiecewiseCurve.polygon([(0, 0), (3, 1), (1, 2)])
+    >>> b = PiecewiseCurve.polygon([(0, 0), (2, -1), (1, 3)])
+    >>> pieces = Pieces(a, b, MinkowskiSum())
+    >>> ca, cb = pieces.chart_pairs[0]  # (3u, u) + (2v, -v), u and v in [0, 1]
+    >>> pair = affine_pair(*pieces.map(ca, cb), ca, cb)
+    >>> pair.du, pair.dv, pair.parameters_at((fmpq(2), fmpq(0)))
+    ((3, 1), (2, -1), (2/5, 2/5))
+    """
+    if ca.end or cb.end or ca.at_infinity or cb.at_infinity:
+        return None
+    u, v = RING_NAMES.index("u"), RING_NAMES.index("v")
+    rows: list[list[fmpq]] = []
+    for p in (nx, ny, den):
+        row = [fmpq(0), fmpq(0), fmpq(0)]  # constant, u and v coefficients
+        for monomial, c in p.terms():
+            degree = sum(monomial)
+            if degree > 1 or (degree == 1 and monomial[u] + monomial[v] != 1):
+                return None  # curved, a uv term, or x or y in the map
+            row[0 if degree == 0 else 1 if monomial[u] else 2] += c
+        rows.append(row)
+    (x0, xu, xv), (y0, yu, yv), (scale, den_u, den_v) = rows
+    if den_u != 0 or den_v != 0 or scale == 0:
+        return None
+    return AffinePair((x0 / scale, y0 / scale), (xu / scale, yu / scale),
+                      (xv / scale, yv / scale))

@@ -55,15 +55,18 @@ class PieceSolver:
         known: Sequence[Preimage] = (),
         *,
         in_window_only: bool = True,
+        bounding_only: bool = False,
     ) -> list[Preimage]:
         """Certified real solutions (u, v) of {f = 0, g = 0} in the charts' domains (and
         with their image in the window, unless ``in_window_only`` is False); ``known``
-        solutions are accepted as they are (e.g. double ones certified otherwise)."""
+        solutions are accepted as they are (e.g. double ones certified otherwise). With
+        ``bounding_only`` (for callers that keep only the pairs that can bound a filled
+        sum), solutions that certainly cannot may be left out."""
         check_deadline()
         domain = solving_domain(ca, cb)
         known_values = [{"u": p.u, "v": p.v} for p in known
                         if p.chart_a == ca and p.chart_b == cb]
-        outside = self.outside_test(ca, cb, in_window_only)
+        outside = self.outside_test(ca, cb, in_window_only, bounding_only=bounding_only)
         # At-infinity charts count only at s = 0 (elsewhere they repeat the main chart):
         # solved on that line, not in the plane.
         fixed: dict[str, fmpq | int] = {name: 0 for name in parameters_at_infinity(ca, cb)}
@@ -88,15 +91,20 @@ class PieceSolver:
         u_in, v_in = (degrees[RING_NAMES.index(name)] > 0 for name in ("u", "v"))
         return "u" if v_in and not u_in else "v" if u_in and not v_in else None
 
-    def outside_test(self, ca: Chart, cb: Chart,
-                     in_window_only: bool = True) -> Callable[[arb, arb], bool]:
+    def outside_test(self, ca: Chart, cb: Chart, in_window_only: bool = True, *,
+                     bounding_only: bool = False) -> Callable[[arb, arb], bool]:
         """For the solvers: whether a box of (u, v) balls certainly holds nothing to report
-        (outside the charts' ranges or, if ``in_window_only``, mapped outside the window)."""
+        (outside the charts' ranges or, if ``in_window_only``, mapped outside the window;
+        with ``bounding_only``, or holding no pair that can bound a filled sum:
+        :meth:`LocalGeometry.cannot_bound_test`)."""
         nx, ny, den = self.pieces.map(ca, cb)
         ball_outside = self.window.ball_outside
+        hopeless = self.geometry.cannot_bound_test(ca, cb) if bounding_only else None
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
+                return True
+            if hopeless is not None and hopeless(ub, vb):
                 return True
             if not in_window_only:
                 return False
