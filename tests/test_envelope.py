@@ -521,3 +521,33 @@ def test_fibers_at_infinity_skipped_only_when_empty(a, b):
             else:
                 kept += 1
     assert skipped > 0 and kept > 0
+
+
+@pytest.mark.parametrize("a, b, window, skips", [
+    (STAR_A, STAR_B, STAR_WINDOW, False),  # through the star: unbounded pieces, no boxes
+    ("polygon(0 0, 3 0, 1 2)", "cos(t)/3, sin(t)/3", None, True),  # the default window
+    ("polygon(0 0, 3 0, 1 2)", "cos(t)/3, sin(t)/3", ("-1", "1", "-1", "1"), True),
+])
+def test_sides_clear_of_a_piece_are_not_solved_and_lose_no_border_point(
+        monkeypatch, a, b, window, skips):
+    """A window side whose half-plane holds a piece's envelope boxes strictly is not
+    solved for the piece's border points (SweepWindow.clear_of_side): the points are
+    those of solving every side, with a window through the sum as with the default
+    one, and sides are skipped where the pieces have boxes."""
+    from minkowski_exact.envelope.window import SweepWindow
+
+    def points(skip: bool):
+        if not skip:
+            monkeypatch.setattr(SweepWindow, "clear_of_side", lambda self, side, box: False)
+        s = minkowski_sum(a, b, window=parse_window(window) if window else None)
+        found = [(p.kind, str(p.x), str(p.y)) for p in s.characteristic_points()]
+        monkeypatch.undo()
+        return sorted(found), s.envelope
+
+    skipped, env = points(skip=True)
+    assert skipped == points(skip=False)[0]
+    sides = [(side, box) for ca, cb in env.pieces.pieces
+             for side in ("left", "right", "bottom", "top")
+             for box in (env.pieces.envelope_boxes(ca, cb) or [])]
+    assert any(env.window.clear_of_side(side, box) for side, box in sides) == skips
+    assert any(p[0] == "border" for p in skipped) == (window is not None)

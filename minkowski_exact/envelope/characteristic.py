@@ -254,10 +254,15 @@ class LocalSearch:
                         yield FoundPoint("endpoint", [pre])
 
     def _border_points(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
-        """Where Γ meets a side of the window (a transversal crossing, or WindowError)."""
+        """Where Γ meets a side of the window (a transversal crossing, or WindowError).
+        A side whose half-plane holds the piece's envelope boxes strictly has none (the
+        default window holds every bounded sum with a margin): not solved."""
         nx, ny, den = self.pieces.map(ca, cb)
+        window, boxes = self.solver.window, self.pieces.envelope_boxes(ca, cb)
         for side in SIDES:
-            eq = self.solver.window.side_equation(side, nx, ny, den)
+            if boxes is not None and all(window.clear_of_side(side, b) for b in boxes):
+                continue
+            eq = window.side_equation(side, nx, ny, den)
             try:
                 pres = self.solver.solve(eq, jac, ca, cb)
             except NonGenericError as exc:

@@ -114,6 +114,20 @@ class SweepWindow:
         a, b, _ = self.form(side)
         return (a, b) if side in ("left", "bottom") else (-a, -b)
 
+    def clear_of_side(self, side: str, box: Window) -> bool:
+        """Whether a rational box of the sweep's frame lies strictly inside the side's
+        half-plane (exactly, at its four corners): then nothing in it is on the side's
+        line.
+
+        >>> w = SweepWindow((fmpq(0), fmpq(4), fmpq(0), fmpq(4)))
+        >>> box = (fmpq(1), fmpq(2), fmpq(0), fmpq(3))
+        >>> [w.clear_of_side(side, box) for side in ("left", "bottom", "right", "top")]
+        [True, False, True, True]
+        """
+        a, b, value = self.form(side)
+        forms = [a * x + b * y for x in box[:2] for y in box[2:]]
+        return min(forms) > value if side in ("left", "bottom") else max(forms) < value
+
     def chain_of(self, side: str) -> str | None:
         """"lower" if the window lies above the side, "upper" if below, None for a
         vertical side (the left and right sides of an unturned box)."""
