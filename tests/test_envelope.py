@@ -551,3 +551,37 @@ def test_sides_clear_of_a_piece_are_not_solved_and_lose_no_border_point(
              for box in (env.pieces.envelope_boxes(ca, cb) or [])]
     assert any(env.window.clear_of_side(side, box) for side, box in sides) == skips
     assert any(p[0] == "border" for p in skipped) == (window is not None)
+
+
+def _points_and_lines(monkeypatch, a, b, filled: bool, window, every_root: bool):
+    """The characteristic points (kind, x, y), the faces' sizes and the number of
+    candidate lines of a sum, with the candidate roots that no piece reaches left out or
+    (``every_root``) kept as before."""
+    from minkowski_exact.envelope.lines import CandidateLines
+
+    if every_root:
+        monkeypatch.setattr(CandidateLines, "_reached", lambda self, root, factor: True)
+    s = minkowski_sum(a, b, filled=filled, window=parse_window(window) if window else None)
+    found = sorted((p.kind, str(p.x), str(p.y)) for p in s.characteristic_points())
+    faces = sorted(len(f) for f in s.sweep.faces)
+    monkeypatch.undo()
+    return found, faces, len(s.envelope.lines.line_roots)
+
+
+@pytest.mark.parametrize("a, b, filled, window, fewer", [
+    ("polygon(0 0, 4 0, 4 1, 1 1, 1 3, 0 3)", "cos(t)/2, sin(t)/2", True, None, True),
+    ("polygon(0 0, 5 1, 2 2, 4 5, 0 3)", "polygon(0 0, 2 1, 1 2)", True, None, False),
+    ("polygon(0 0, 5 1, 2 2, 4 5, 0 3)", "cos(t)/3, sin(t)/3", False, None, True),
+    (STAR_A, STAR_B, False, STAR_WINDOW, False),  # unbounded pieces: every root kept
+    ("2*cos(t), sin(t)", "cos(t)/2, sin(t)/3", False, None, False),
+])
+def test_candidate_roots_no_piece_reaches_are_left_out_and_nothing_is_lost(
+        monkeypatch, a, b, filled, window, fewer):
+    """A root of D is a candidate line only where the pieces of one of its parts (the
+    factor's discriminant, or the resultant of two factors) all have a box over it
+    (CandidateLines._reached): the characteristic points and the faces are those with
+    every root a candidate, and sums of many pieces have fewer lines."""
+    lean = _points_and_lines(monkeypatch, a, b, filled, window, every_root=False)
+    every = _points_and_lines(monkeypatch, a, b, filled, window, every_root=True)
+    assert lean[:2] == every[:2]
+    assert lean[2] < every[2] if fewer else lean[2] == every[2]

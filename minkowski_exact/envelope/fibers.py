@@ -186,7 +186,7 @@ class Fibers:
         # Cusps and vertical turning points on these lines are double solutions of the
         # fiber system; they are certified already, so they are passed as known solutions.
         known = self.critical_pairs_on(m)
-        outside = self.lines.roots_outside(m)
+        outside = self.lines.roots_outside(m, roots)
         key = tuple(_coefficients(m))
         # One rational line (m of degree 1): every solution of {m(x) = 0, J = 0} is on it,
         # and a straight piece's is its closed form.

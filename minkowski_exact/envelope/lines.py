@@ -23,7 +23,7 @@ discriminant of the product. Each factor m of D remembers the factors of F it co
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 from flint import fmpz_mpoly
@@ -83,11 +83,13 @@ def _boxes_meet(first: list[Window] | None, second: list[Window] | None) -> bool
 @dataclass
 class LineFactor:
     """An irreducible factor m(x) of D with real roots, and the indices of the factors
-    of F whose discriminant or pairwise resultant it divides."""
+    of F whose discriminant or pairwise resultant it divides: each such part's own
+    (``origins``: {i} or {i, j}) and their union (``sources``)."""
 
     polynomial: fmpz_mpoly
     roots: list[RealAlgebraic]
     sources: set[int]
+    origins: list[frozenset[int]]
 
 
 class CandidateLines:
@@ -119,15 +121,11 @@ class CandidateLines:
                  for i, f in enumerate(factors)]
         # Locality: two factors can only meet on Γ where pieces of both have points, so
         # a pair whose owners' envelope boxes are apart needs no resultant.
-        by_key: dict[tuple, list[list[Window] | None]] = {}
-        for piece in self.pieces.pieces:
-            by_key.setdefault(self.pieces.piece_key(*piece), []).append(
-                self.pieces.envelope_boxes(*piece))
-        boxes = [_union_of(by_key, owners) for owners in self.implicit.owners]
+        boxes = self._owner_boxes
         parts += [({i, j}, resultant(factors[i], factors[j], "y"))
                   for i, j in _pairs_that_may_meet(boxes)]
         out: list[fmpz_mpoly] = []
-        sources: list[set[int]] = []
+        origins: list[list[frozenset[int]]] = []
         seen = PolynomialIndex()
         for origin, part in parts:
             for m, _ in irreducible_factors(part):
@@ -135,21 +133,45 @@ class CandidateLines:
                 if k is None:
                     k = seen.add(m)
                     out.append(m)
-                    sources.append(set())
-                sources[k] |= origin
-        return [LineFactor(m, real_roots(to_fmpz_poly(m)), s) for m, s in zip(out, sources,
-                                                                              strict=True)]
+                    origins.append([])
+                origins[k].append(frozenset(origin))
+        return [LineFactor(m, real_roots(to_fmpz_poly(m)), set().union(*o), o)
+                for m, o in zip(out, origins, strict=True)]
+
+    @cached_property
+    def _owner_boxes(self) -> list[list[Window] | None]:
+        """Per factor of F, the envelope boxes of the pieces that own it (None: one is
+        unbounded): every point of Γ on the factor is in one of them."""
+        by_key: dict[tuple, list[list[Window] | None]] = {}
+        for piece in self.pieces.pieces:
+            by_key.setdefault(self.pieces.piece_key(*piece), []).append(
+                self.pieces.envelope_boxes(*piece))
+        return [_union_of(by_key, owners) for owners in self.implicit.owners]
+
+    def _reached(self, root: RealAlgebraic, factor: LineFactor) -> bool:
+        """Whether the line x = root can carry a singular point of Γ or a vertical
+        tangent that puts the root in D: for one part of D the root divides, the owners
+        of each of its factors of F have a box over that x (a singular point of f is a
+        point of f's pieces, a crossing of f and g a point of both; exact comparisons)."""
+        def over(i: int) -> bool:
+            boxes = self._owner_boxes[i]
+            return boxes is None or any(b[0] <= root <= b[1] for b in boxes)
+
+        return any(all(over(i) for i in origin) for origin in factor.origins)
 
     @cached_property
     def candidates(self) -> list[LineFactor]:
-        """The factors with real roots in the window's x-range, with those roots only:
-        the vertical lines that can carry singular points."""
+        """The factors with real roots in the window's x-range that a piece of their
+        origin reaches (:meth:`_reached`), with those roots only: the vertical lines that
+        can carry singular points. The roots left out stay to be told apart
+        (:meth:`roots_outside`)."""
         xmin, xmax = self.window.x_range
         out = []
         for factor in self.factors:
-            inside = [r for r in factor.roots if xmin <= r <= xmax]
+            inside = [r for r in factor.roots
+                      if xmin <= r <= xmax and self._reached(r, factor)]
             if inside:
-                out.append(LineFactor(factor.polynomial, inside, factor.sources))
+                out.append(replace(factor, roots=inside))
         return out
 
     @cached_property
@@ -249,8 +271,10 @@ class CandidateLines:
                 return next((i for i, r in enumerate(roots) if r is hit), None)
         raise NonGenericError("cannot separate two candidate vertical lines")
 
-    def roots_outside(self, m: fmpz_mpoly) -> list[RealAlgebraic]:
-        """The real roots of m outside the window's x-range."""
-        return [r for r in real_roots(to_fmpz_poly(m))
-                if r < self.window.x_range[0] or r > self.window.x_range[1]]
+    def roots_outside(self, m: fmpz_mpoly, roots: list[RealAlgebraic]) -> list[RealAlgebraic]:
+        """The real roots of m other than ``roots`` (those of its lines in question):
+        outside the window's x-range, or not reached by a piece of m's origin."""
+        k = self.index_of(m)
+        every = self.factors[k].roots if k is not None else real_roots(to_fmpz_poly(m))
+        return [r for r in every if not any(r is q or r == q for q in roots)]
 
