@@ -30,6 +30,14 @@ envelope's own ring, and what is needed is the closed form of one of them.
 ('u', (4, 4), (-2, 1))
 >>> piece.point(piece.parameter_at_x(fmpq(3)))
 (3, 9/2)
+
+Two edges summed, a chart pair of the face test, are an affine map of (u, v): a point
+of their parallelogram has one pair, by Cramer's rule.
+
+>>> ca, cb = pieces.chart_pairs[0]  # (3u, u) + (2v, -v), u and v in [0, 1]
+>>> pair = affine_pair(*pieces.map(ca, cb), ca, cb)
+>>> pair.du, pair.dv, pair.parameters_at((fmpq(2), fmpq(0)))
+((3, 1), (2, -1), (2/5, 2/5))
 """
 
 from __future__ import annotations
@@ -134,19 +142,8 @@ def affine_pair(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
                 ca: Chart, cb: Chart) -> AffinePair | None:
     """The closed form of a chart pair of two main charts (neither an end nor at
     infinity) whose map (nx/den, ny/den) is affine: den a non-zero constant, nx and ny of
-    degree at most 1 in u and in v with no uv term; None for any other pair.
-
-    >>> from minkowski_exact.curves import PiecewiseCurve
-    >>> from minkowski_exact.envelope.pieces import Pieces
-    >>> from minkowski_exact.convolution import MinkowskiSum
-    >>> a = PiecewiseCurve.polygon([(0, 0), (3, 1), (1, 2)])
-    >>> b = PiecewiseCurve.polygon([(0, 0), (2, -1), (1, 3)])
-    >>> pieces = Pieces(a, b, MinkowskiSum())
-    >>> ca, cb = pieces.chart_pairs[0]  # (3u, u) + (2v, -v), u and v in [0, 1]
-    >>> pair = affine_pair(*pieces.map(ca, cb), ca, cb)
-    >>> pair.du, pair.dv, pair.parameters_at((fmpq(2), fmpq(0)))
-    ((3, 1), (2, -1), (2/5, 2/5))
-    """
+    degree at most 1 in u and in v with no uv term; None for any other pair (the
+    module's example)."""
     if ca.end or cb.end or ca.at_infinity or cb.at_infinity:
         return None
     u, v = RING_NAMES.index("u"), RING_NAMES.index("v")
