@@ -78,10 +78,14 @@ class Rotation:
         c, s = Fraction(int(self.c.p), int(self.c.q)), Fraction(int(self.s.p), int(self.s.q))
         out = []
         moved = 0.0
+        identity = self.is_identity
         for px, py in points:
-            fx, fy = Fraction(px), Fraction(py)
-            x, y = c * fx + s * fy, c * fy - s * fx
-            rx, ry = float(x), float(y)
+            if identity:  # the points as they are (Fractions would cost 10 µs each)
+                rx, ry = px, py
+            else:
+                fx, fy = Fraction(px), Fraction(py)
+                x, y = c * fx + s * fy, c * fy - s * fx
+                rx, ry = float(x), float(y)
             out.append((rx, ry))
             # each rounding is within half an ulp; the hypot of two ulps bounds the move
             moved = max(moved, math.hypot(math.ulp(rx), math.ulp(ry)))
