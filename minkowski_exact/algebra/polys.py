@@ -656,7 +656,10 @@ def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb
 #: Data derived from recently used polynomials (evaluators, derivatives), by id:
 #: (the polynomial, a copy, the data).
 _EVALUATORS: OrderedDict[int, tuple[fmpz_mpoly, fmpz_mpoly, dict]] = OrderedDict()
-_EVALUATORS_SIZE = 512
+# A shape of a hundred pieces uses a few thousand polynomials again and again (maps,
+# Jacobians, their derivatives): 512 entries missed half the evaluators of a 96-gon ⊕
+# disk (11,820 made against 6,048 with 4,096 entries; 5% of its time).
+_EVALUATORS_SIZE = 4096
 
 
 def _derived(p: fmpz_mpoly) -> dict:
