@@ -585,3 +585,24 @@ def test_candidate_roots_no_piece_reaches_are_left_out_and_nothing_is_lost(
     every = _points_and_lines(monkeypatch, a, b, filled, window, every_root=True)
     assert lean[:2] == every[:2]
     assert lean[2] < every[2] if fewer else lean[2] == every[2]
+
+
+def test_regression_sweep_line_on_an_unreached_root_of_a_candidate_factor():
+    """A sweep line (here the x of a joint) that is a root of a candidate factor of D no
+    piece of its origin reaches takes the fibers of every root of that factor in the
+    window: its solutions were once read from the candidate factor's, indexed among
+    its reached roots only (strip 10: 5 arcs leave the left line, 2 reach the right
+    one). The filled hexagon ⊕ disk has pyclipper's area within its error bound."""
+    from fractions import Fraction
+
+    from tests.random_shapes import clipper_filled_offset
+    from tests.test_shapes import polygon_spec
+
+    hexagon = [(4, 6), (6, 8), (0, 9), (5, 2), (4, 1), (11, 3)]
+    s = minkowski_sum(polygon_spec(hexagon), "1/2*cos(t), 1/2*sin(t)", filled=True)
+    region = s.region(1e-7)
+    edges = [[(Fraction(x0), Fraction(y0)), (Fraction(x1), Fraction(y1))]
+             for (x0, y0), (x1, y1) in zip(hexagon, hexagon[1:] + hexagon[:1], strict=True)]
+    area, outer, holes, bound = clipper_filled_offset(edges, Fraction(1, 2))
+    assert abs(region.area - area) <= bound + 1e-5
+    assert (outer, holes) == (1, len(region.interiors))

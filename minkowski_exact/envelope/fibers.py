@@ -88,10 +88,14 @@ class Fibers:
         #: whether a pair is part of Γ: all are, but for a filled sum with region sides
         #: only those that can bound it (the others are not seen by the sweep)
         self.bounding = solver.geometry.can_bound_filled_sum
-        # Solutions by (line polynomial, identity of the piece's charts), the pairs that
-        # can bound a filled sum only: a sweep line's full fiber reuses the pieces its
-        # candidate-line search solved.
-        self._solutions: dict[tuple[tuple[int, ...], int, int], _LineSolutions] = {}
+        # Solutions by (line polynomial, identity of its roots in question, identity of
+        # the piece's charts), the pairs that can bound a filled sum only: a sweep line's
+        # full fiber reuses the pieces its candidate-line search solved. The roots are in
+        # the key because a solution's index is its root's among them, and one
+        # polynomial comes with two lists: a candidate factor's reached roots, and every
+        # root in the window when a sweep line is one of the others.
+        self._solutions: dict[tuple[tuple[int, ...], tuple[int, ...], int, int],
+                              _LineSolutions] = {}
         #: every cusp and vertical-turning pair of a piece (None: not certified everywhere)
         self._tangents: dict[tuple[int, int], list[Preimage] | None] = {}
         #: complete fibers (every piece) of the candidate factors, by factor index
@@ -188,12 +192,13 @@ class Fibers:
         known = self.critical_pairs_on(m)
         outside = self.lines.roots_outside(m, roots)
         key = tuple(_coefficients(m))
+        lines = tuple(id(r) for r in roots)  # alive: the factors and _other hold them
         # One rational line (m of degree 1): every solution of {m(x) = 0, J = 0} is on it,
         # and a straight piece's is its closed form.
         rational = roots[0].as_rational() if len(roots) == 1 and len(key) == 2 else None
         for ca, cb in self.pieces.over_lines(self.pieces.pieces if pieces is None else pieces,
                                         roots):
-            slot = (key, id(ca), id(cb))
+            slot = (key, lines, id(ca), id(cb))
             if slot not in self._solutions:
                 straight = None if rational is None else self.straight_on_line(ca, cb, rational)
                 found = None if straight is None else [(0, pre) for pre in straight]
