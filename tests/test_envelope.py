@@ -555,8 +555,8 @@ def test_sides_clear_of_a_piece_are_not_solved_and_lose_no_border_point(
 
 def _points_and_lines(monkeypatch, a, b, filled: bool, window, every_root: bool):
     """The characteristic points (kind, x, y), the faces' sizes and the number of
-    candidate lines of a sum, with the candidate roots that no piece reaches left out or
-    (``every_root``) kept as before."""
+    candidate lines searched for self-intersections, with the candidate roots that no
+    piece reaches left out or (``every_root``) searched as before."""
     from minkowski_exact.envelope.lines import CandidateLines
 
     if every_root:
@@ -565,7 +565,8 @@ def _points_and_lines(monkeypatch, a, b, filled: bool, window, every_root: bool)
     found = sorted((p.kind, str(p.x), str(p.y)) for p in s.characteristic_points())
     faces = sorted(len(f) for f in s.sweep.faces)
     monkeypatch.undo()
-    return found, faces, len(s.envelope.lines.line_roots)
+    lines = s.envelope.lines
+    return found, faces, sum(len(lines.reached_roots(f)) for f in range(len(lines.candidates)))
 
 
 @pytest.mark.parametrize("a, b, filled, window, fewer", [
@@ -577,32 +578,42 @@ def _points_and_lines(monkeypatch, a, b, filled: bool, window, every_root: bool)
 ])
 def test_candidate_roots_no_piece_reaches_are_left_out_and_nothing_is_lost(
         monkeypatch, a, b, filled, window, fewer):
-    """A root of D is a candidate line only where the pieces of one of its parts (the
-    factor's discriminant, or the resultant of two factors) all have a box over it
-    (CandidateLines._reached): the characteristic points and the faces are those with
-    every root a candidate, and sums of many pieces have fewer lines."""
+    """A root of D is searched for self-intersections only where the pieces of one of
+    its parts (the factor's discriminant, or the resultant of two factors) all have a
+    box over it (CandidateLines.reached_roots): the characteristic points and the faces
+    are those of searching every root, and sums of many pieces search fewer lines."""
     lean = _points_and_lines(monkeypatch, a, b, filled, window, every_root=False)
     every = _points_and_lines(monkeypatch, a, b, filled, window, every_root=True)
     assert lean[:2] == every[:2]
     assert lean[2] < every[2] if fewer else lean[2] == every[2]
 
 
-def test_regression_sweep_line_on_an_unreached_root_of_a_candidate_factor():
-    """A sweep line (here the x of a joint) that is a root of a candidate factor of D no
-    piece of its origin reaches takes the fibers of every root of that factor in the
-    window: its solutions were once read from the candidate factor's, indexed among
-    its reached roots only (strip 10: 5 arcs leave the left line, 2 reach the right
-    one). The filled hexagon ⊕ disk has pyclipper's area within its error bound."""
+@pytest.mark.parametrize("polygon, radius", [
+    ([(4, 6), (6, 8), (0, 9), (5, 2), (4, 1), (11, 3)], "1/2"),
+    ([(0, 0), (1, 1), (8, 0), (3, 4), (1, 2)], "1/2"),
+    ([(3, 1), (8, 6), (4, 8), (3, 4), (1, 2)], "1/2"),
+])
+def test_regression_sweep_line_on_an_unreached_root_of_a_candidate_factor(polygon, radius):
+    """A sweep line (the x of a joint) on a root of a candidate factor of D that no
+    piece of the factor's origin reaches: once read the factor's solutions indexed among
+    its reached roots (InternalConsistencyError "strip 10: 5 arcs leave the left line,
+    2 reach the right one", or an IndexError), and a fresh fiber there could not tell
+    the root from its twin (NonGenericError, a turned frame). Now the filled polygon ⊕
+    disk stays in the user's frame, every critical line's fiber is found again, and the
+    area is pyclipper's within its error bound."""
     from fractions import Fraction
 
     from tests.random_shapes import clipper_filled_offset
     from tests.test_shapes import polygon_spec
 
-    hexagon = [(4, 6), (6, 8), (0, 9), (5, 2), (4, 1), (11, 3)]
-    s = minkowski_sum(polygon_spec(hexagon), "1/2*cos(t), 1/2*sin(t)", filled=True)
+    s = minkowski_sum(polygon_spec(polygon), f"{radius}*cos(t), {radius}*sin(t)",
+                      filled=True)
     region = s.region(1e-7)
+    assert s.frame.is_identity
+    for line in s.sweep.lines:
+        s.envelope.fiber_at(line)
     edges = [[(Fraction(x0), Fraction(y0)), (Fraction(x1), Fraction(y1))]
-             for (x0, y0), (x1, y1) in zip(hexagon, hexagon[1:] + hexagon[:1], strict=True)]
-    area, outer, holes, bound = clipper_filled_offset(edges, Fraction(1, 2))
+             for (x0, y0), (x1, y1) in zip(polygon, polygon[1:] + polygon[:1], strict=True)]
+    area, outer, holes, bound = clipper_filled_offset(edges, Fraction(radius))
     assert abs(region.area - area) <= bound + 1e-5
     assert (outer, holes) == (1, len(region.interiors))

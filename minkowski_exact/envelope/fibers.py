@@ -98,25 +98,30 @@ class Fibers:
                               _LineSolutions] = {}
         #: every cusp and vertical-turning pair of a piece (None: not certified everywhere)
         self._tangents: dict[tuple[int, int], list[Preimage] | None] = {}
-        #: complete fibers (every piece) of the candidate factors, by factor index
-        self._full: dict[int, dict[int, list[list[Preimage]]]] = {}
+        #: complete fibers (every piece) on candidate lines, by factor index and the
+        #: first of the roots solved together (its reached roots, or one alone)
+        self._full: dict[tuple[int, int], dict[int, list[list[Preimage]]]] = {}
         #: fibers of other lines, by the coefficients of their minimal polynomial
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
-        """The points of Γ in the window on each candidate line (keyed by its index in
+        """The points of Γ in the window on each candidate line where a self-intersection
+        can be (:meth:`CandidateLines.reached_roots`; keyed by its index in
         ``lines.line_roots``), as groups of preimages: one group per point of the plane.
         Only the pieces that can meet on a factor's lines are solved."""
         out: dict[int, list[list[Preimage]]] = {}
         offset = 0
-        for factor in self.lines.candidates:
-            m, roots = factor.polynomial, factor.roots
-            self.progress(f"points of the envelope on {len(roots)} candidate line(s)")
-            groups = self.groups(m, roots, self.lines.sorted_line_roots,
-                                 self.lines.pieces_meeting_on(m))
-            out.update({offset + k: g for k, g in groups.items()})
-            offset += len(roots)
+        for f, factor in enumerate(self.lines.candidates):
+            m, roots = factor.polynomial, self.lines.reached_roots(f)
+            if roots:
+                self.progress(f"points of the envelope on {len(roots)} candidate line(s)")
+                groups = self.groups(m, roots, self.lines.sorted_line_roots,
+                                     self.lines.pieces_meeting_on(m))
+                # by the index among every candidate line (lines.line_roots)
+                place = {id(r): k for k, r in enumerate(factor.roots)}
+                out.update({offset + place[id(roots[k])]: g for k, g in groups.items()})
+            offset += len(factor.roots)
         return out
 
     def fiber_at(self, line: RealAlgebraic) -> Fiber:
@@ -124,11 +129,18 @@ class Fibers:
         place = self.lines.candidate_place(line)
         if place is not None:
             f, k = place
-            if f not in self._full:
-                factor = self.lines.candidates[f]
-                self._full[f] = self.groups(factor.polynomial, factor.roots,
-                                            self.lines.sorted_line_roots)
-            return Fiber(line, self._full[f].get(k, []))
+            factor = self.lines.candidates[f]
+            root = factor.roots[k]
+            # With the other reached roots (whose pieces the self-intersection search
+            # solved already), or alone.
+            reached = self.lines.reached_roots(f)
+            roots = reached if any(r is root for r in reached) else [root]
+            solved = (f, id(roots[0]))
+            if solved not in self._full:
+                self._full[solved] = self.groups(factor.polynomial, roots,
+                                                 self.lines.sorted_line_roots)
+            j = next(i for i, r in enumerate(roots) if r is root)
+            return Fiber(line, self._full[solved].get(j, []))
         minimal = line.minimal_polynomial()
         key = tuple(int(c) for c in minimal.coeffs())
         if key not in self._other:
@@ -190,7 +202,7 @@ class Fibers:
         # Cusps and vertical turning points on these lines are double solutions of the
         # fiber system; they are certified already, so they are passed as known solutions.
         known = self.critical_pairs_on(m)
-        outside = self.lines.roots_outside(m, roots)
+        outside = self.lines.roots_outside(m)
         key = tuple(_coefficients(m))
         lines = tuple(id(r) for r in roots)  # alive: the factors and _other hold them
         # One rational line (m of degree 1): every solution of {m(x) = 0, J = 0} is on it,

@@ -107,6 +107,7 @@ class CandidateLines:
         # factor_of per pair (by identity; the entry keeps its pair alive): the fibers ask
         # it for every cusp and vertical tangent once per factor of D.
         self._factor_of: dict[int, tuple[Preimage, int]] = {}
+        self._reached_roots: dict[int, list[RealAlgebraic]] = {}
 
     @cached_property
     def factors(self) -> list[LineFactor]:
@@ -149,10 +150,10 @@ class CandidateLines:
         return [_union_of(by_key, owners) for owners in self.implicit.owners]
 
     def _reached(self, root: RealAlgebraic, factor: LineFactor) -> bool:
-        """Whether the line x = root can carry a singular point of Γ or a vertical
-        tangent that puts the root in D: for one part of D the root divides, the owners
-        of each of its factors of F have a box over that x (a singular point of f is a
-        point of f's pieces, a crossing of f and g a point of both; exact comparisons)."""
+        """Whether the line x = root can carry a self-intersection of Γ: for one part of
+        D the root divides, the owners of each of its factors of F have a box over that
+        x (two pairs of one point of Γ lie on pieces of f, or of f and g; exact
+        comparisons)."""
         def over(i: int) -> bool:
             boxes = self._owner_boxes[i]
             return boxes is None or any(b[0] <= root <= b[1] for b in boxes)
@@ -161,18 +162,26 @@ class CandidateLines:
 
     @cached_property
     def candidates(self) -> list[LineFactor]:
-        """The factors with real roots in the window's x-range that a piece of their
-        origin reaches (:meth:`_reached`), with those roots only: the vertical lines that
-        can carry singular points. The roots left out stay to be told apart
-        (:meth:`roots_outside`)."""
+        """The factors with real roots in the window's x-range, with those roots only:
+        the vertical lines that can carry singular points (and that a point's x is told
+        apart from)."""
         xmin, xmax = self.window.x_range
         out = []
         for factor in self.factors:
-            inside = [r for r in factor.roots
-                      if xmin <= r <= xmax and self._reached(r, factor)]
+            inside = [r for r in factor.roots if xmin <= r <= xmax]
             if inside:
                 out.append(replace(factor, roots=inside))
         return out
+
+    def reached_roots(self, f: int) -> list[RealAlgebraic]:
+        """The roots of the candidate factor ``f`` (its index in :attr:`candidates`)
+        where a self-intersection of Γ can be: those that the pieces of one of its parts
+        reach (:meth:`_reached`); one list per factor, made once. A 96-gon ⊕ disk has
+        292 of its 829 candidate lines reached."""
+        if f not in self._reached_roots:
+            factor = self.candidates[f]
+            self._reached_roots[f] = [r for r in factor.roots if self._reached(r, factor)]
+        return self._reached_roots[f]
 
     @cached_property
     def line_roots(self) -> list[RealAlgebraic]:
@@ -271,10 +280,8 @@ class CandidateLines:
                 return next((i for i, r in enumerate(roots) if r is hit), None)
         raise NonGenericError("cannot separate two candidate vertical lines")
 
-    def roots_outside(self, m: fmpz_mpoly, roots: list[RealAlgebraic]) -> list[RealAlgebraic]:
-        """The real roots of m other than ``roots`` (those of its lines in question):
-        outside the window's x-range, or not reached by a piece of m's origin."""
-        k = self.index_of(m)
-        every = self.factors[k].roots if k is not None else real_roots(to_fmpz_poly(m))
-        return [r for r in every if not any(r is q or r == q for q in roots)]
+    def roots_outside(self, m: fmpz_mpoly) -> list[RealAlgebraic]:
+        """The real roots of m outside the window's x-range."""
+        return [r for r in real_roots(to_fmpz_poly(m))
+                if r < self.window.x_range[0] or r > self.window.x_range[1]]
 
