@@ -224,7 +224,7 @@ def test_can_bound_filled_sum_agrees_with_the_map_gradients():
     seen = set()
     for point in s.characteristic_points():
         for pre in point.preimages:
-            agreement = env.geometry._normals_agree(pre.chart_a, pre.chart_b)
+            agreement = env.geometry._agreement_numerators(pre.chart_a, pre.chart_b)
             if agreement is None:
                 continue
             g = env.geometry.map_gradients(pre, 128)

@@ -92,8 +92,9 @@ class Fibers:
         # the piece's charts), the pairs that can bound a filled sum only: a sweep line's
         # full fiber reuses the pieces its candidate-line search solved. The roots are in
         # the key because a solution's index is its root's among them, and one
-        # polynomial comes with two lists: a candidate factor's reached roots, and every
-        # root in the window when a sweep line is one of the others.
+        # polynomial comes with several lists: a candidate factor's reached roots, one of
+        # its other roots alone (a sweep line there), or every root in the window of a
+        # line's minimal polynomial.
         self._solutions: dict[tuple[tuple[int, ...], tuple[int, ...], int, int],
                               _LineSolutions] = {}
         #: every cusp and vertical-turning pair of a piece (None: not certified everywhere)

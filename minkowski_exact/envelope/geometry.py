@@ -125,7 +125,8 @@ class LocalGeometry:
                 out[var] = (gx, gy)
         return out
 
-    def _normals_agree(self, ca: Chart, cb: Chart) -> tuple[int, tuple[fmpz_mpoly, ...]] | None:
+    def _agreement_numerators(self, ca: Chart, cb: Chart
+                              ) -> tuple[int, tuple[fmpz_mpoly, ...]] | None:
         """σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of the map's partial
         derivatives, ∂f/∂w = G_w / D² (G_w = N_w D − N D_w): σ_a σ_b α'·β' has the sign of
         σ_a σ_b G_u·G_v (D⁴ > 0). None for pieces whose pairs are all kept (no region
@@ -156,7 +157,7 @@ class LocalGeometry:
         normals). None for the pieces whose pairs are all kept (no region sides, end
         copies). The callers drop those pairs after solving anyway; this saves the solving
         (half the pairs of a filled polygon ⊕ disk have opposite normals)."""
-        agreement = self._normals_agree(ca, cb)
+        agreement = self._agreement_numerators(ca, cb)
         if agreement is None:
             return None
 
@@ -174,7 +175,7 @@ class LocalGeometry:
         the region near a plus a point of B just inside b covers a neighbourhood of
         a + b. End copies (cut to their support fans already) and pairs without sides
         are kept."""
-        agreement = self._normals_agree(pre.chart_a, pre.chart_b)
+        agreement = self._agreement_numerators(pre.chart_a, pre.chart_b)
         if agreement is None:
             return True
 

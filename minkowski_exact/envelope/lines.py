@@ -84,12 +84,16 @@ def _boxes_meet(first: list[Window] | None, second: list[Window] | None) -> bool
 class LineFactor:
     """An irreducible factor m(x) of D with real roots, and the indices of the factors
     of F whose discriminant or pairwise resultant it divides: each such part's own
-    (``origins``: {i} or {i, j}) and their union (``sources``)."""
+    (``origins``: {i} or {i, j}) and their union (:attr:`sources`)."""
 
     polynomial: fmpz_mpoly
     roots: list[RealAlgebraic]
-    sources: set[int]
     origins: list[frozenset[int]]
+
+    @property
+    def sources(self) -> set[int]:
+        """Every factor of F that m comes from."""
+        return set().union(*self.origins)
 
 
 class CandidateLines:
@@ -136,7 +140,7 @@ class CandidateLines:
                     out.append(m)
                     origins.append([])
                 origins[k].append(frozenset(origin))
-        return [LineFactor(m, real_roots(to_fmpz_poly(m)), set().union(*o), o)
+        return [LineFactor(m, real_roots(to_fmpz_poly(m)), o)
                 for m, o in zip(out, origins, strict=True)]
 
     @cached_property
