@@ -250,6 +250,12 @@ class Sweep:
                 if side is not None and env.window.chain_of(side) is not None:
                     raise NonGenericError("a cusp or vertical tangent lies on the window side",
                                           hint=WindowError.hint)
+                if env.fold_at_cut_end(pair):
+                    # The fold sends both arcs to one side, but the piece stops here: the
+                    # other arc is the end copy's, which a filled sum's fan may have cut.
+                    raise NonGenericError(
+                        "a cusp or vertical tangent of the envelope lies at the end of a "
+                        f"piece (x ≈ {float(line):.6g})", hint=TURN_HINT)
                 to = right if env.fold_side(pair, line) > 0 else left
                 to += [_Branch(vid, pair), _Branch(vid, pair)]
             else:

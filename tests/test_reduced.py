@@ -234,3 +234,72 @@ def test_can_bound_filled_sum_agrees_with_the_map_gradients():
             assert env.geometry.can_bound_filled_sum(pre) == bool(dot > 0)
             seen.add(bool(dot > 0))
     assert True in seen
+
+
+def _diagonal_polygons(count: int, seed: int) -> list[list[Point]]:
+    """Simple counter-clockwise 4- to 6-gons on a 9 × 9 grid with two vertices on one
+    vertical line, each at an edge of slope ±1: the roots of D in Q(√2) there come in
+    pairs of which the pieces reach one (the review's generator, seeded)."""
+    import random
+
+    from tests.random_shapes import counter_clockwise, make_simple
+
+    def diagonal_at_one_x(ring: list[Point]) -> bool:
+        xs: dict[int, set[int]] = {}
+        for i, (x, y) in enumerate(ring):
+            for nx, ny in (ring[i - 1], ring[(i + 1) % len(ring)]):
+                if abs(nx - x) == abs(ny - y):
+                    xs.setdefault(x, set()).add(i)
+        return any(len(ids) >= 2 for ids in xs.values())
+
+    rng, out = random.Random(seed), []
+    while len(out) < count:
+        points = list({(rng.randrange(9), rng.randrange(9)) for _ in range(rng.choice([4, 5, 6]))})
+        ring = make_simple(points)
+        if ring is not None and len(ring) >= 4 and diagonal_at_one_x(ring):
+            out.append(counter_clockwise(ring))
+    return out
+
+
+@pytest.mark.parametrize("polygon", _diagonal_polygons(12, seed=3))
+def test_regression_filled_polygons_with_diagonals_at_one_x_match_pyclipper(polygon):
+    """Filled polygon ⊕ disk of radius 1/2 where a sweep line falls on a candidate root no
+    piece reaches (9 of 250 such polygons once failed with InternalConsistencyError or
+    IndexError): the region's area is pyclipper's round offset's within its error bound,
+    with the same rings and holes."""
+    from fractions import Fraction
+
+    from tests.random_shapes import clipper_filled_offset
+
+    s = minkowski_sum(polygon_spec(polygon), "cos(t)/2, sin(t)/2", filled=True)
+    region = s.region(TOL)
+    edges = [[(Fraction(x0), Fraction(y0)), (Fraction(x1), Fraction(y1))]
+             for (x0, y0), (x1, y1) in zip(polygon, polygon[1:] + polygon[:1], strict=True)]
+    area, outer, holes, bound = clipper_filled_offset(edges, Fraction(1, 2))
+    assert abs(region.area - area) <= bound + 2 * TOL * region.length
+    assert region_parts(region) == (outer, holes)
+
+
+@pytest.mark.parametrize("points", [
+    [(6, 12), (2, 2), (10, 0), (16, 0), (16, 4), (18, 8)],
+    [(12, 14), (2, 16), (0, 4), (10, 4), (10, 10), (18, 8)],
+])
+def test_regression_vertical_tangent_at_a_pieces_end_turns_the_frame(points):
+    """A quadratic contour whose piece ends with a vertical tangent (at (16, 4): the
+    pen's point (1/2, 0) puts a vertical tangent of Γ at the piece's end): the sweep's
+    fold sent two arcs to one side where the piece stops, and the filled sum's fan had
+    cut the end copy's (InternalConsistencyError "strip 13: 3 arcs leave the left line,
+    4 reach the right line"). Such a point is special for the axes: the analysis turns
+    its frame, and the filled sum has pyclipper's area within its error bound."""
+    from fractions import Fraction
+
+    from tests.random_shapes import clipper_filled_offset
+
+    s = minkowski_sum(quadratic_contour(points), "cos(t)/2, sin(t)/2", filled=True)
+    region = s.region(TOL)
+    assert not s.frame.is_identity
+    ring = [(Fraction(x), Fraction(y)) for x, y in points + points[:1]]
+    pieces = [ring[k:k + 3] for k in range(0, len(points), 2)]
+    area, outer, holes, bound = clipper_filled_offset(pieces, Fraction(1, 2))
+    assert abs(region.area - area) <= bound + 2 * TOL * region.length
+    assert region_parts(region) == (outer, holes)

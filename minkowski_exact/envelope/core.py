@@ -52,7 +52,7 @@ from .fibers import Fiber, Fibers
 from .geometry import LocalGeometry
 from .implicit import ImplicitEquation, implicit_equation
 from .lines import CandidateLines
-from .pieces import ChartPair, Pieces, in_range
+from .pieces import ChartPair, Pieces, in_range, range_end
 from .records import (
     KIND_ORDER,
     CharacteristicPoint,
@@ -406,6 +406,17 @@ class Envelope:
     def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
         """+1 if Γ near a cusp or vertical turning pair lies right of its line, else -1."""
         return self.geometry.fold_side(pre, line)
+
+    def fold_at_cut_end(self, pre: Preimage) -> bool:
+        """For a cusp or vertical-turning pair: whether it sits at a range end of a main
+        chart that has an end copy (a corner or a free end) in a sweep whose end copies
+        are cut to their support fans (a filled sum's). The fold's second arc is then the
+        end copy's, which the cut may have dropped."""
+        if not self.pieces.reduces:
+            return False
+        return any(range_end(chart, value) != 0 and value.is_rational()
+                   and (id(chart.curve), value.as_rational()) in self.pieces.copy_at
+                   for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v)))
 
     def range_end_side(self, pre: Preimage) -> int | None:
         """Which side of its vertical line a piece goes on from a range end (or None)."""
