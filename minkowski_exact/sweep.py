@@ -585,7 +585,7 @@ class Sweep:
         included)."""
         system = self.rotation_system
         v, e = len(system), sum(len(ws) for ws in system.values()) // 2
-        c = len(set(map(_components(system).__getitem__, system)))
+        c = len(set(_HalfEdges.of(system).components()))
         f = 1 + c - v + e
         isolated = sum(1 for ws in system.values() if not ws)
         # Per component with edges, the traversal finds E_i - V_i + 2 faces, one outer each.
@@ -675,13 +675,76 @@ class UnionFind(Generic[_Key]):
         self._size[ra] += self._size[rb]
 
 
-def _components(system: Ring) -> UnionFind[tuple]:
-    """The connected components of a rotation system's graph."""
-    find = UnionFind(system)
-    for v, ws in system.items():
-        for w in ws:
-            find.union(v, w)
-    return find
+@dataclass(frozen=True)
+class _HalfEdges:
+    """A rotation system's half-edges numbered vertex by vertex (the k-th neighbour of the
+    i-th vertex is half-edge ``start[i] + k``), with each one's head and twin: the face
+    walks and the twin check run on integers, not on the vertices' tuple ids (a sweep
+    graph has millions of half-edges)."""
+
+    vertices: list[tuple]
+    start: list[int]
+    head: list[int]
+    twin: list[int]
+
+    @classmethod
+    def of(cls, ring: Ring) -> _HalfEdges:
+        """Raises KeyError for a neighbour that is not a vertex and ValueError for a
+        half-edge without its twin (:func:`check_planar` names them)."""
+        vertices = list(ring)
+        number = {v: i for i, v in enumerate(vertices)}
+        start, head = [], []
+        for ws in ring.values():
+            start.append(len(head))
+            head += [number[w] for w in ws]
+        start.append(len(head))
+        neighbours = [head[start[i]:start[i + 1]] for i in range(len(vertices))]
+        twin = [start[b] + neighbours[b].index(a)
+                for a in range(len(vertices)) for b in neighbours[a]]
+        return cls(vertices, start, head, twin)
+
+    def tail(self, h: int) -> int:
+        return self.head[self.twin[h]]
+
+    def pair(self, h: int) -> tuple[tuple, tuple]:
+        """Half-edge h as (tail, head) vertex ids."""
+        return self.vertices[self.tail(h)], self.vertices[self.head[h]]
+
+    def components(self) -> list[int]:
+        """Each vertex's connected component, as the number of its first vertex."""
+        start, head = self.start, self.head
+        label = [-1] * len(self.vertices)
+        for first in range(len(label)):
+            if label[first] >= 0:
+                continue
+            label[first], stack = first, [first]
+            while stack:
+                a = stack.pop()
+                for b in head[start[a]:start[a + 1]]:
+                    if label[b] < 0:
+                        label[b] = first
+                        stack.append(b)
+        return label
+
+    def face_cycles(self, right: bool = False) -> list[list[int]]:
+        """The face cycles as half-edge numbers (see :func:`left_face_cycles`)."""
+        step = 1 if right else -1
+        start, head, twin = self.start, self.head, self.twin
+        seen = bytearray(len(head))
+        cycles = []
+        for first in range(len(head)):
+            if seen[first]:
+                continue
+            cycle = []
+            h = first
+            while not seen[h]:
+                seen[h] = 1
+                cycle.append(h)
+                b = head[h]
+                lo, degree = start[b], start[b + 1] - start[b]
+                h = lo + (twin[h] - lo + step) % degree
+            cycles.append(cycle)
+        return cycles
 
 
 def check_planar(system: Ring) -> list[list[tuple]]:
@@ -707,21 +770,23 @@ def check_planar(system: Ring) -> list[list[tuple]]:
     for v, ws in system.items():
         if len(set(ws)) != len(ws):
             raise fail(f"a neighbour appears twice around {v}")
-        for w in ws:
-            if v not in system.get(w, ()):
-                raise fail(f"the half-edge {(v, w)} has no twin")
-    find = _components(system)
-    twice: dict[tuple, int] = {}  # 2(V - E + F) per component with edges
-    for v, ws in system.items():
-        if ws:
-            root = find[v]
-            twice[root] = twice.get(root, 0) + 2 - len(ws)  # a vertex, half its half-edges
-    cycles = left_face_cycles(system)
-    for cycle in cycles:
-        twice[find[cycle[0][0]]] += 2
+    try:
+        edges = _HalfEdges.of(system)
+    except (KeyError, ValueError):
+        v, w = next((v, w) for v, ws in system.items() for w in ws
+                    if v not in system.get(w, ()))
+        raise fail(f"the half-edge {(v, w)} has no twin") from None
+    component, start = edges.components(), edges.start
+    twice: dict[int, int] = {}  # 2(V - E + F) per component with edges
+    for v in range(len(edges.vertices)):
+        if start[v + 1] > start[v]:  # a vertex, half its half-edges
+            twice[component[v]] = twice.get(component[v], 0) + 2 - (start[v + 1] - start[v])
+    faces = edges.face_cycles()
+    for cycle in faces:
+        twice[component[edges.head[cycle[0]]]] += 2
     if any(count != 4 for count in twice.values()):
         raise fail("Euler's formula fails on a component")
-    return cycles
+    return [[edges.pair(h) for h in cycle] for cycle in faces]
 
 
 def left_face_cycles(ring: Ring, right: bool = False) -> list[list[tuple]]:
@@ -734,20 +799,5 @@ def left_face_cycles(ring: Ring, right: bool = False) -> list[list[tuple]]:
     >>> sorted(len(c) for c in left_face_cycles(square))
     [4, 4]
     """
-    step = 1 if right else -1
-    position = {v: {w: i for i, w in enumerate(ws)} for v, ws in ring.items()}
-    seen: set[tuple] = set()
-    cycles = []
-    for v, ws in ring.items():
-        for w in ws:
-            if (v, w) in seen:
-                continue
-            cycle = []
-            a, b = v, w
-            while (a, b) not in seen:
-                seen.add((a, b))
-                cycle.append((a, b))
-                around = ring[b]
-                a, b = b, around[(position[b][a] + step) % len(around)]
-            cycles.append(cycle)
-    return cycles
+    edges = _HalfEdges.of(ring)
+    return [[edges.pair(h) for h in cycle] for cycle in edges.face_cycles(right)]
