@@ -295,6 +295,8 @@ class Sweep:
         end copy through it, or the two sides of a smooth joint) are tangent; there the
         smaller d²y/dx² is lower on both sides."""
         env = self.envelope
+        if len(branches) < 2:  # most points of a sweep line: one branch each way
+            return branches
 
         def cmp(a: _Branch, b: _Branch) -> int:
             if env.tangent_pair(a.pair, b.pair):
@@ -767,15 +769,17 @@ def check_planar(system: Ring) -> list[list[tuple]]:
     def fail(why: str) -> InternalConsistencyError:
         return InternalConsistencyError(f"the sweep's rotation system is not planar: {why}")
 
-    for v, ws in system.items():
-        if len(set(ws)) != len(ws):
-            raise fail(f"a neighbour appears twice around {v}")
     try:
         edges = _HalfEdges.of(system)
     except (KeyError, ValueError):
         v, w = next((v, w) for v, ws in system.items() for w in ws
                     if v not in system.get(w, ()))
         raise fail(f"the half-edge {(v, w)} has no twin") from None
+    start, head = edges.start, edges.head
+    for v in range(len(edges.vertices)):
+        around = head[start[v]:start[v + 1]]
+        if len(set(around)) != len(around):
+            raise fail(f"a neighbour appears twice around {edges.vertices[v]}")
     component, start = edges.components(), edges.start
     twice: dict[int, int] = {}  # 2(V - E + F) per component with edges
     for v in range(len(edges.vertices)):

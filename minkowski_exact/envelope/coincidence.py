@@ -72,6 +72,24 @@ class Coincidence:
     def groups(self, pres: list[Preimage], line: RealAlgebraic,
                all_roots: SortedRoots) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
+        if not all(p.u.is_rational() and p.v.is_rational() for p in pres):
+            return self._partition(pres, line, all_roots)
+        # Every point exact (straight pieces on a rational line, the whole fiber of a
+        # polygon sum): only pairs at one point of the plane can be one point, so each
+        # such bucket is partitioned alone, as the general loop would (it compares an
+        # exact point only with the groups at its own point).
+        at_point: dict[tuple[fmpz, fmpz, fmpz, fmpz], list[Preimage]] = {}
+        for p in pres:
+            x, y = self._rational_point(p)
+            at_point.setdefault((x.p, x.q, y.p, y.q), []).append(p)
+        return [group for bucket in at_point.values()
+                for group in (self._partition(bucket, line, all_roots)
+                              if len(bucket) > 1 else [bucket])]
+
+    def _partition(self, pres: list[Preimage], line: RealAlgebraic,
+                   all_roots: SortedRoots) -> list[list[Preimage]]:
+        """The partition, pair by pair: each joins the first group it is proved to share
+        a point with, or starts one."""
         groups: list[list[Preimage]] = []
         firsts: list[_YBall] = []
         # Pairs with rational parameters (straight pieces) have exact points: two of

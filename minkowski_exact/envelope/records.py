@@ -87,9 +87,10 @@ class Preimage:
 
     def same_as(self, other: Preimage) -> bool:
         """Exact equality of the parameter pairs (same charts, equal algebraic numbers)."""
+        # identity first: a chart is compared field by field otherwise (its curve too)
         return (
-            self.chart_a == other.chart_a
-            and self.chart_b == other.chart_b
+            (self.chart_a is other.chart_a or self.chart_a == other.chart_a)
+            and (self.chart_b is other.chart_b or self.chart_b == other.chart_b)
             and self.u == other.u
             and self.v == other.v
         )
