@@ -177,18 +177,29 @@ class Coincidence:
         rational root's isolating interval (a single point) could not give."""
         if self._rational_point(p) != self._rational_point(q):
             return False
+        if self._regular_at(p, q):
+            return True
+        raise NonGenericError(
+            "two branches of the envelope touch without crossing (tangential self-contact) "
+            f"near x ≈ {float(line):.6g}"
+        )
+
+    def _regular_at(self, p: Preimage, q: Preimage) -> bool:
+        """Whether the pair system of two pairs with rational parameters at one point is
+        regular there (its Jacobian, exactly). For two straight pieces o + w·d (end
+        copies, with constant denominators) the system is o₁ + w₁·d₁ = o₂ + w₂·d₂, whose
+        Jacobian is (d₁, −d₂) up to a non-zero factor: regular iff d₁ × d₂ ≠ 0."""
+        first, second = (self.geometry.straight(pre.chart_a, pre.chart_b) for pre in (p, q))
+        if first is not None and second is not None:
+            (ax, ay), (bx, by) = first.direction, second.direction
+            return ax * by - ay * bx != 0
         system, fixed = self._pair_system(p, q)
         values = {"u1": p.u, "v1": p.v, "u2": q.u, "v2": q.v}
         at = {name: value.as_rational() for name, value in values.items()}
         unknowns = [name for name in values if name not in fixed]
         jacobian = fmpq_mat([[_rational_value(e.derivative(name), at) for name in unknowns]
                              for e in system])
-        if jacobian.det() != 0:
-            return True
-        raise NonGenericError(
-            "two branches of the envelope touch without crossing (tangential self-contact) "
-            f"near x ≈ {float(line):.6g}"
-        )
+        return jacobian.det() != 0
 
     def _rational_point(self, pre: Preimage) -> tuple[fmpq, fmpq]:
         """f(u, v) exactly, for rational u and v (a straight piece's from its closed

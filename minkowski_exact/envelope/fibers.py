@@ -29,7 +29,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-from flint import arb, fmpq, fmpz_mpoly
+from flint import fmpq, fmpz_mpoly
 
 from ..algebra.parametric import solve_on_lines
 from ..algebra.polys import (
@@ -177,8 +177,8 @@ class Fibers:
     def straight_on_line(self, ca: Chart, cb: Chart, c: fmpq) -> list[Preimage] | None:
         """The pair of a straight piece (:mod:`.segments`) on the rational line x = c in
         closed form: one exact parameter, kept when in the piece's range and its point
-        is not certainly outside the window (as the solvers' pruning); None for other
-        pieces (solved in general)."""
+        is not outside the closed window (exactly; the solvers prune what their balls
+        put outside); None for other pieces (solved in general)."""
         piece = self.solver.geometry.straight(ca, cb)
         w = None if piece is None else piece.parameter_at_x(c)
         if piece is None or w is None:
@@ -186,7 +186,7 @@ class Fibers:
         if not in_range(w, ca if piece.moving == "u" else cb):
             return []
         point = piece.point(w)
-        if self.solver.window.ball_outside(arb(point[0]), arb(point[1])):
+        if self.solver.window.point_outside(point):
             return []
         moving, fixed = RealAlgebraic.from_rational(w), piece.fixed_number
         u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)

@@ -186,6 +186,17 @@ class SweepWindow:
 
         return outside
 
+    def point_outside(self, point: tuple[fmpq, fmpq]) -> bool:
+        """Whether an exact sweep-frame point is outside the closed window, exactly (the
+        test :attr:`ball_outside` makes on balls).
+
+        >>> SweepWindow((fmpq(0), fmpq(1), fmpq(0), fmpq(1))).point_outside((fmpq(1), fmpq(2)))
+        True
+        """
+        xmin, xmax, ymin, ymax = self.box
+        x, y = self.frame.back_point(point) if self.turned else point
+        return x < xmin or x > xmax or y < ymin or y > ymax
+
     def contains_box(self, box: Window) -> bool:
         """Whether the window strictly contains a sweep-frame box (exactly)."""
         xmin, xmax, ymin, ymax = self.box
