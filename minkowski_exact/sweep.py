@@ -695,7 +695,8 @@ class _HalfEdges:
         half-edge without its twin (:func:`check_planar` names them)."""
         vertices = list(ring)
         number = {v: i for i, v in enumerate(vertices)}
-        start, head = [], []
+        start: list[int] = []
+        head: list[int] = []
         for ws in ring.values():
             start.append(len(head))
             head += [number[w] for w in ws]
@@ -775,16 +776,14 @@ def check_planar(system: Ring) -> list[list[tuple]]:
         v, w = next((v, w) for v, ws in system.items() for w in ws
                     if v not in system.get(w, ()))
         raise fail(f"the half-edge {(v, w)} has no twin") from None
-    start, head = edges.start, edges.head
-    for v in range(len(edges.vertices)):
-        around = head[start[v]:start[v + 1]]
-        if len(set(around)) != len(around):
-            raise fail(f"a neighbour appears twice around {edges.vertices[v]}")
-    component, start = edges.components(), edges.start
+    start, head, component = edges.start, edges.head, edges.components()
     twice: dict[int, int] = {}  # 2(V - E + F) per component with edges
-    for v in range(len(edges.vertices)):
-        if start[v + 1] > start[v]:  # a vertex, half its half-edges
-            twice[component[v]] = twice.get(component[v], 0) + 2 - (start[v + 1] - start[v])
+    for i in range(len(edges.vertices)):
+        around = head[start[i]:start[i + 1]]
+        if len(set(around)) != len(around):
+            raise fail(f"a neighbour appears twice around {edges.vertices[i]}")
+        if around:  # a vertex, half its half-edges
+            twice[component[i]] = twice.get(component[i], 0) + 2 - len(around)
     faces = edges.face_cycles()
     for cycle in faces:
         twice[component[edges.head[cycle[0]]]] += 2

@@ -180,10 +180,14 @@ class Fibers:
         is not outside the closed window (exactly; the solvers prune what their balls
         put outside); None for other pieces (solved in general)."""
         piece = self.solver.geometry.straight(ca, cb)
-        w = None if piece is None else piece.parameter_at_x(c)
-        if piece is None or w is None:
+        if piece is None or piece.direction[0] == 0:
             return None
-        if not in_range(w, ca if piece.moving == "u" else cb):
+        span = piece.x_span  # the parameter is monotone in x: its range is an x-range
+        if span is not None and not span[0] <= c <= span[1]:
+            return []
+        w = piece.parameter_at_x(c)
+        assert w is not None, "not vertical"
+        if span is None and not in_range(w, ca if piece.moving == "u" else cb):
             return []
         point = piece.point(w)
         if self.solver.window.point_outside(point):

@@ -64,6 +64,9 @@ class StraightPiece:
     fixed: fmpq
     origin: Point
     direction: Point
+    #: the moving parameter's range when it is rational (None: unbounded, or a turning
+    #: fan's part between algebraic ends)
+    span: tuple[fmpq, fmpq] | None = None
 
     def point(self, w: fmpq) -> Point:
         """The exact point at parameter w."""
@@ -75,6 +78,15 @@ class StraightPiece:
         segment, which meets its line in a whole segment: left to the general path)."""
         dx = self.direction[0]
         return None if dx == 0 else (c - self.origin[0]) / dx
+
+    @cached_property
+    def x_span(self) -> tuple[fmpq, fmpq] | None:
+        """The least and greatest x of the piece (a non-vertical one with a rational
+        :attr:`span`; None otherwise): the lines x = c it meets are those with c in it."""
+        if self.span is None or self.direction[0] == 0:
+            return None
+        ends = [self.origin[0] + w * self.direction[0] for w in self.span]
+        return min(ends), max(ends)
 
     @cached_property
     def fixed_number(self) -> RealAlgebraic:
@@ -115,7 +127,11 @@ def straight_piece(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
     (x0, dx), (y0, dy), (scale, den_w) = rows
     if den_w != 0 or scale == 0:
         return None
-    return StraightPiece(moving, fixed, (x0 / scale, y0 / scale), (dx / scale, dy / scale))
+    chart = cb if moving == "v" else ca
+    span = ((chart.lo, chart.hi) if isinstance(chart.lo, fmpq) and isinstance(chart.hi, fmpq)
+            else None)
+    return StraightPiece(moving, fixed, (x0 / scale, y0 / scale), (dx / scale, dy / scale),
+                         span)
 
 
 @dataclass(frozen=True)

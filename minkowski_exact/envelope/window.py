@@ -72,7 +72,7 @@ class SweepWindow:
     box: Window
     frame: Rotation = IDENTITY
 
-    @property
+    @cached_property
     def turned(self) -> bool:
         """Whether the box is turned (its sides are not axis-parallel in the sweep)."""
         return not self.frame.is_identity
