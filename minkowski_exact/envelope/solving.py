@@ -140,13 +140,15 @@ class PieceSolver:
     def _exact_in_window(self, point: tuple[fmpq, fmpq], exact_side: str | None) -> bool:
         """:meth:`in_window` for an exact point of an unturned window."""
         xmin, xmax, ymin, ymax = self.window.box
-        inside = True
-        for name, value, lo, hi in (("x", point[0], xmin, xmax), ("y", point[1], ymin, ymax)):
-            if name == exact_side:
-                continue
-            if value < lo or value > hi:
+        (x, y), inside = point, True
+        if exact_side != "x":
+            if x < xmin or x > xmax:
                 return False
-            inside = inside and lo < value < hi
+            inside = x != xmin and x != xmax
+        if exact_side != "y":
+            if y < ymin or y > ymax:
+                return False
+            inside = inside and y != ymin and y != ymax
         if not inside:
             raise _on_side()
         return True
