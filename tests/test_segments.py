@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import itertools
 import threading
 
 from flint import fmpq
@@ -16,6 +17,7 @@ from hypothesis import strategies as st
 from minkowski_exact import minkowski_sum
 from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.degree import degree_at, is_covered
+from minkowski_exact.envelope.coincidence import Coincidence
 from minkowski_exact.errors import OnEnvelopeError
 from minkowski_exact.limits import gc_paused
 from tests.random_shapes import polygon_pairs
@@ -84,6 +86,44 @@ def test_the_exact_sweep_of_a_polygon_sum_has_the_general_ones_arcs():
                     u, v = p.u.as_rational(), p.v.as_rational()
                     general.append(_value(ny, u, v) / _value(den, u, v))
         assert ys == sorted(general) and len(set(ys)) == len(ys)
+
+
+@settings(max_examples=10, deadline=None)
+@given(polygon_pairs())
+def test_two_segments_at_one_point_cross_as_the_pair_systems_jacobian_says(pair):
+    """The closed form of the coincidence test (two segments at one exact point are a
+    regular pair iff their directions cross) decides as the pair system's exact
+    Jacobian does, on every pair of pairs at one point of a critical line (joints of
+    consecutive pieces, self-intersections), and the partition of an all-exact fiber
+    point by point is the general one's."""
+    _, a, b = pair
+    s = _filled(a, b)
+    env = s.sweep.envelope
+    proof = env.fibers.coincidence
+    at_points = [(line, group) for line in s.sweep.lines
+                 for group in env.fiber_at(line).points if len(group) > 1]
+    general = Coincidence(_NoClosedForms(env.geometry), env.window)
+    for line, group in at_points:
+        for p, q in itertools.combinations(group, 2):
+            assert proof._regular_at(p, q) == general._regular_at(p, q)
+    for line in s.sweep.lines:
+        pres = [pre for group in env.fiber_at(line).points for pre in group]
+        roots = env.lines.sorted_line_roots
+        assert ([[id(p) for p in g] for g in proof.groups(pres, line, roots)]
+                == [[id(p) for p in g] for g in proof._partition(pres, line, roots)])
+
+
+class _NoClosedForms:
+    """A geometry whose pieces are none of them straight: the general path."""
+
+    def __init__(self, geometry):
+        self._geometry = geometry
+
+    def straight(self, ca, cb):
+        return None
+
+    def __getattr__(self, name):
+        return getattr(self._geometry, name)
 
 
 @settings(max_examples=10, deadline=None)
