@@ -100,10 +100,11 @@ def test_two_segments_at_one_point_cross_as_the_pair_systems_jacobian_says(pair)
     s = _filled(a, b)
     env = s.sweep.envelope
     proof = env.fibers.coincidence
-    at_points = [(line, group) for line in s.sweep.lines
+    at_points = [group for line in s.sweep.lines
                  for group in env.fiber_at(line).points if len(group) > 1]
+    assert at_points, "a polygon sum's pieces meet end to end"
     general = Coincidence(_NoClosedForms(env.geometry), env.window)
-    for line, group in at_points:
+    for group in at_points:
         for p, q in itertools.combinations(group, 2):
             assert proof._regular_at(p, q) == general._regular_at(p, q)
     for line in s.sweep.lines:
