@@ -192,8 +192,7 @@ class Sweep:
             lefts: list[_Branch] = []
             for k, group in enumerate(groups):
                 vid = ("p", i, k)
-                point = next((r for r in self._records_on.get(i, [])
-                              if any(p.same_as(q) for p in group for q in r.preimages)), None)
+                point = self._record_of(i, group)
                 x, y = self._point_ball(group[0])
                 kind = point.kind if point is not None else "regular"
                 vertices[vid] = Vertex(vid, kind, x, y, group, point,
@@ -211,6 +210,20 @@ class Sweep:
         for k, arc in enumerate(arcs):
             arc.id = k  # strips number their arcs from 0; ids are global
         return vertices, arcs, self._rotation_system(vertices, arcs)
+
+    def _record_of(self, i: int, group: list[Preimage]) -> CharacteristicPoint | None:
+        """The characteristic point of the i-th line that a group of pairs is (one pair
+        in common), None for a regular crossing. Two exact points that differ are not
+        one record (a common pair has one image), which spares the pairs' comparison."""
+        env = self.envelope
+        here = env.exact_point(group[0])
+        for record in self._records_on.get(i, []):
+            there = env.exact_point(record.preimages[0])
+            if here is not None and there is not None and here != there:
+                continue
+            if any(p.same_as(q) for p in group for q in record.preimages):
+                return record
+        return None
 
     def _points_on_line(self, i: int, line: RealAlgebraic) -> list[list[Preimage]]:
         """Groups (points of the plane) of Γ ∩ R on the i-th line, sorted by y exactly."""
