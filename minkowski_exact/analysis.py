@@ -43,7 +43,7 @@ from .errors import (
     WindowError,
 )
 from .filled import FilledSum, check_filled
-from .frame import IDENTITY, ROTATIONS, Rotation
+from .frame import FRAMES, IDENTITY, ROTATIONS, Rotation
 from .limits import collect_abandoned, gc_paused, time_limit
 from .options import MAX_CURVE_DEGREE, Options
 from .serialize import faces_document, graph_document, offset_document
@@ -266,6 +266,7 @@ class MinkowskiSumAnalysis:
         (a window side touching Γ, say): then that one."""
         first: MinkowskiError | None = None
         other: MinkowskiError | None = None  # the first failure of another kind, turned
+        tried = 1  # frames the analysis ran in
         while True:
             try:
                 if self._stale:
@@ -288,15 +289,32 @@ class MinkowskiSumAnalysis:
                         raise  # in the first frame tried, this is the answer
                     other = other or exc
                 first = first or exc
-                following = ROTATIONS.index(self.frame) + 1
-                if following == len(ROTATIONS):
+                following = self._next_frame() if tried < len(ROTATIONS) else None
+                if following is None:
                     if first.hint == TURN_HINT and other is not None:
                         raise other from exc
                     if first.hint == TURN_HINT:
-                        first.hint = (f"the sweep also tried {following - 1} rotations: "
+                        first.hint = (f"the sweep also tried {tried - 1} rotations: "
                                       "perturb the input slightly")
                     raise first from exc
-                self._turn(ROTATIONS[following])
+                tried += 1
+                self._turn(following)
+
+    def _next_frame(self) -> Rotation | None:
+        """The frame of :data:`~minkowski_exact.frame.FRAMES` after the current one in
+        which the convolution's own check of the turned curves does not refuse a straight
+        piece on an axis (a refusal at once, before any solving: such frames are passed
+        over, so that an input with edges along the axes of several frames, a 3-4-5
+        triangle on a grid say, still gets its tries); None when there is none."""
+        for frame in FRAMES[FRAMES.index(self.frame) + 1:]:
+            try:
+                self._convolution.check_curves(*self._convolution.turned(self._a, self._b,
+                                                                         frame))
+            except NonGenericError as exc:
+                if exc.hint == TURN_HINT:
+                    continue
+            return frame
+        return None
 
     @property
     def _support(self) -> str | None:

@@ -33,7 +33,7 @@ from flint import arb, fmpq, fmpz_mpoly
 from .algebra.polys import primitive_part
 from .curves import Curve, Operand, PiecewiseCurve, Shape
 
-__all__ = ["IDENTITY", "ROTATIONS", "Rotation"]
+__all__ = ["FRAMES", "IDENTITY", "ROTATIONS", "Rotation"]
 
 
 @dataclass(frozen=True)
@@ -161,3 +161,41 @@ ROTATIONS = (
     Rotation(fmpq(12, 13), fmpq(5, 13)),
     Rotation(fmpq(15, 17), fmpq(-8, 17)),
 )
+
+
+def _axes(rotation: Rotation) -> tuple[fmpq, fmpq]:
+    """The pair of axes a rotation sweeps along, as one of the four rotations that differ
+    from it by quarter turns (they have the same axes): the one with c > 0, s ≥ 0."""
+    c, s = rotation.c, rotation.s
+    while not (c > 0 and s >= 0):
+        c, s = -s, c
+    return c, s
+
+
+def _pythagorean(count: int) -> list[Rotation]:
+    """``count`` rotations ((m² − n²) + 2mn·i)/(m² + n²) and (2mn + (m² − n²)·i)/(m² + n²)
+    (m > n ≥ 1 coprime, of opposite parity: every primitive Pythagorean triple) by
+    increasing denominator, each with axes of its own and not those of
+    :data:`ROTATIONS`.
+
+    >>> [(r.c, r.s) for r in _pythagorean(3)]
+    [(4/5, 3/5), (5/13, 12/13), (15/17, 8/17)]
+    """
+    seen = {_axes(r) for r in ROTATIONS}
+    triples = sorted((m * m + n * n, m, n) for m in range(2, 4 * count + 4)
+                     for n in range(1, m) if (m - n) % 2 and math.gcd(m, n) == 1)
+    out: list[Rotation] = []
+    for r, m, n in triples:
+        for c, s in ((m * m - n * n, 2 * m * n), (2 * m * n, m * m - n * n)):
+            rotation = Rotation(fmpq(c, r), fmpq(s, r))
+            if _axes(rotation) not in seen and len(out) < count:
+                seen.add(_axes(rotation))
+                out.append(rotation)
+    return out
+
+
+#: The frames a configuration special for the axes may be tried in: :data:`ROTATIONS`,
+#: then more of them. Only frames that put no straight piece on an axis are tried (an
+#: input's straight pieces rule out one frame each per direction), at most
+#: ``len(ROTATIONS)`` of them in all (a degenerate input is refused after as many).
+FRAMES = ROTATIONS + tuple(_pythagorean(28))

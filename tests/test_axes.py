@@ -464,3 +464,21 @@ def test_straight_arcs_are_one_segment_on_the_exact_offset_line():
         on_x = [c for c in lines if all(abs(x - c) <= line.bound for x, _ in line.points)]
         on_y = [c for c in lines if all(abs(y - c) <= line.bound for _, y in line.points)]
         assert len(on_x) + len(on_y) == 1, line.points
+
+
+@pytest.mark.parametrize(("a", "b", "area"), [
+    # edges along (1, 0), (4, 3)·(3, −4) and (12, −5)·(5, 12): reflex corners in both
+    ([(0, 0), (4, 0), (4, 2), (8, 5), (0, 5)], [(0, 0), (12, -5), (4, 10), (3, 3)], 267),
+    ([(0, 0), (20, 15), (-16, 30)], [(0, 0), (1, 0), (0, 1)], Fraction(943, 2)),
+    ([(7, 0), (-8, -8), (-3, 4), (0, 0)], [(0, 0), (3, 1), (1, 3)], Fraction(215, 2)),
+], ids=["both-reflex", "two-triangles", "one-quad"])
+def test_regression_edges_along_the_axes_of_every_fixed_frame(a, b, area):
+    """Edges along an axis of each frame of ROTATIONS (the user's, (3/5, 4/5), (12/13,
+    5/13), (15/17, −8/17)) put a straight piece on an axis in every one of them: the sum
+    was refused (NonGenericError, "perturb the input slightly"). Such frames are passed
+    over for the next of frame.FRAMES; the areas are CGAL's exact minkowski_sum_2."""
+    s = minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), filled=True)
+    assert s.frame not in ROTATIONS
+    region = s.region(1e-9)
+    assert region.geom_type == "Polygon" and not region.interiors
+    assert region.area == pytest.approx(float(area), rel=1e-12)
