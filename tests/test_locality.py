@@ -23,7 +23,7 @@ from minkowski_exact.convolution import charts
 from minkowski_exact.curves import Curve, PiecewiseCurve
 from minkowski_exact.degree import degree_at
 from minkowski_exact.envelope.lines import _boxes_meet, _pairs_that_may_meet
-from minkowski_exact.envelope.pieces import _XIndex
+from minkowski_exact.envelope.pieces import _PointGrid, _XIndex
 from minkowski_exact.envelope.records import (
     KIND_ORDER,
     Joints,
@@ -164,6 +164,47 @@ def test_pairs_holding_a_point_are_the_exact_image_box_test(case, request):
             assert list(pieces.holding(pairs, (x, y))) == exact
     if case == "square_env":  # a corner's pieces hold its point, the far ones do not
         assert 0 < len(list(pieces.holding(pieces.pieces, SQUARE[0]))) < len(pieces.pieces)
+
+
+def test_pairs_holding_a_point_of_a_polygon_sum_are_the_exact_image_box_test():
+    """The same on a filled polygon sum, whose chart pairs' images are wide
+    parallelograms (most of them over a quarter of any x-index's cells): the face
+    samples and a grid of points, against a scan of all."""
+    from benchmarks.polygon_sums import random_simple
+
+    a, b = random_simple(12, 7, 40), random_simple(6, 8, 20)
+    s = minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), filled=True)
+    pieces = s.counting.pieces
+    points = [face.inside_sample for face in s.faces() if not face.unbounded]
+    points += [(fmpq(i, 3), fmpq(j, 2)) for i in range(-30, 200, 11) for j in range(-20, 90, 7)]
+    for pairs in (pieces.chart_pairs, pieces.pieces):
+        for x, y in points:
+            exact = [pc for pc in pairs if (b := pieces.image_box(*pc)) is None
+                     or (b[0] <= x <= b[1] and b[2] <= y <= b[3])]
+            assert list(pieces.holding(pairs, (x, y))) == exact
+
+
+_COORD = st.fractions(-50, 50, max_denominator=9).map(lambda q: fmpq(q.numerator,
+                                                                     q.denominator))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.one_of(st.none(), st.tuples(_COORD, _COORD, _COORD, _COORD)), max_size=40),
+       st.lists(st.tuples(_COORD, _COORD), min_size=1, max_size=10))
+def test_point_grid_candidates_hold_every_box_that_holds_the_point(corners, points):
+    """_PointGrid's candidates are increasing and a superset of the boxes that hold the
+    point (exactly), unbounded ones included; huge boxes past the float range too."""
+    boxes = [None if c is None else (min(c[0], c[1]), max(c[0], c[1]),
+                                     min(c[2], c[3]), max(c[2], c[3])) for c in corners]
+    huge = fmpq(17 * 10**307)
+    boxes += [(-huge, fmpq(0), fmpq(0), fmpq(1)), (fmpq(0), fmpq(1), -huge, huge)]
+    grid = _PointGrid(boxes)
+    for x, y in points:
+        found = grid.candidates(x, y)
+        assert found == sorted(set(found))
+        holding = {k for k, b in enumerate(boxes)
+                   if b is None or (b[0] <= x <= b[1] and b[2] <= y <= b[3])}
+        assert holding <= set(found)
 
 
 def test_restricted_f_has_the_roots_of_f_restricted(square_env):

@@ -131,7 +131,7 @@ class Pieces:
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._curve_boxes: dict[tuple, Window] = {}
         #: image-box indexes of lists of pairs (by identity; each entry keeps its list)
-        self._image_indexes: dict[int, tuple[Sequence[ChartPair], _XIndex]] = {}
+        self._image_indexes: dict[int, tuple[Sequence[ChartPair], _PointGrid]] = {}
 
     def _charts(self, operand: Operand) -> list[Chart]:
         out = []
@@ -312,19 +312,16 @@ class Pieces:
                 point: tuple[fmpq, fmpq]) -> Iterator[ChartPair]:
         """The pairs (of ``pairs``, in their order: :attr:`chart_pairs` or :attr:`pieces`)
         whose :meth:`image_box` holds a rational point: the only ones that can have a pair
-        mapped to it. A grid of the boxes' x-ranges picks the candidates, the exact test
-        decides (a face sample of a shape of many pieces is near a few of them), one by
-        one (a search that stops at the first pair found tests no more)."""
+        mapped to it. A grid of the boxes (:class:`_PointGrid`) picks the candidates, the
+        exact test decides (a face sample of a shape of many pieces is near a few of
+        them), one by one (a search that stops at the first pair found tests no more)."""
         key = id(pairs)
         if key not in self._image_indexes:
-            boxes = [self.image_box(ca, cb) for ca, cb in pairs]
-            self._image_indexes[key] = (pairs, _XIndex([
-                (None if box is None else [box], (id(ca), id(cb)))
-                for box, (ca, cb) in zip(boxes, pairs, strict=True)]))
+            grid = _PointGrid([self.image_box(ca, cb) for ca, cb in pairs])
+            self._image_indexes[key] = (pairs, grid)
         index = self._image_indexes[key][1]
         x, y = point
-        return (pairs[k] for k in sorted(index.candidates(*outward_floats(x, x)))
-                if _holds(index.boxes[k], x, y))
+        return (pairs[k] for k in index.candidates(x, y) if _holds(index.boxes[k], x, y))
 
     @cached_property
     def _x_index(self) -> _XIndex:
@@ -773,6 +770,67 @@ class _XIndex:
 
 #: A range over more cells than this is tested at every query (not put in its cells).
 _WIDE = 64
+
+
+class _PointGrid:
+    """The image boxes of chart pairs, for the point queries of :meth:`Pieces.holding`:
+    a grid of about as many cells as boxes (√n × √n) over their floats rounded outward,
+    each box registered in every cell it meets, unless it meets more than a quarter of
+    them (then it is tested at every query, as an unbounded one is). The cell of a float
+    is found by bisection in the cells' left (bottom) ends, so it is monotone in it and a
+    box holding a point shares a cell with it; the exact test then decides. (The x-ranges
+    alone, :class:`_XIndex`, leave most image boxes of a polygon sum to every query: its
+    parallelograms are wide.)
+
+    >>> unit = [(fmpq(x), fmpq(x + 1), fmpq(y), fmpq(y + 1)) for x in (0, 2) for y in (0, 2)]
+    >>> grid = _PointGrid([*unit, None])  # four unit squares in 2 × 2 cells, the plane
+    >>> grid.candidates(fmpq(1, 2), fmpq(1, 2)), grid.candidates(fmpq(5, 2), fmpq(1, 2))
+    ([0, 4], [2, 4])
+    """
+
+    def __init__(self, boxes: list[Window | None]) -> None:
+        self.boxes: list[list[Window] | None] = [None if b is None else [b] for b in boxes]
+        floats = {k: (*outward_floats(b[0], b[1]), *outward_floats(b[2], b[3]))
+                  for k, b in enumerate(boxes) if b is not None}
+        floats = {k: f for k, f in floats.items() if all(map(math.isfinite, f))}
+        side = max(1, math.isqrt(len(floats)))
+        self.xs, self.ys = (_lefts([f[i] for f in floats.values()],
+                                   [f[i + 1] for f in floats.values()], side) for i in (0, 2))
+        self.cells: list[list[int]] = [[] for _ in range(side * side)]
+        everywhere = [k for k in range(len(boxes)) if k not in floats]
+        for k, (x0, x1, y0, y1) in floats.items():
+            (cx0, cx1), (cy0, cy1) = ((self._cell(ends, a), self._cell(ends, b))
+                                      for ends, a, b in ((self.xs, x0, x1), (self.ys, y0, y1)))
+            if (cx1 - cx0 + 1) * (cy1 - cy0 + 1) > max(side * side // 4, 1):
+                everywhere.append(k)
+                continue
+            for cx in range(cx0, cx1 + 1):
+                for cy in range(cy0, cy1 + 1):
+                    self.cells[cx * side + cy].append(k)
+        self.everywhere = sorted(everywhere)
+        self.side = side
+
+    @staticmethod
+    def _cell(ends: list[float], value: float) -> int:
+        return max(bisect.bisect_right(ends, value) - 1, 0)
+
+    def candidates(self, x: fmpq, y: fmpq) -> list[int]:
+        """The boxes (by position, increasing) that may hold the point (x, y): a superset
+        of those that do."""
+        (x0, x1), (y0, y1) = outward_floats(x, x), outward_floats(y, y)
+        out = set(self.everywhere)
+        for cx in range(self._cell(self.xs, x0), self._cell(self.xs, x1) + 1):
+            for cy in range(self._cell(self.ys, y0), self._cell(self.ys, y1) + 1):
+                out.update(self.cells[cx * self.side + cy])
+        return sorted(out)
+
+
+def _lefts(lows: list[float], highs: list[float], count: int) -> list[float]:
+    """The left ends of ``count`` equal cells over [min(lows), max(highs)], non-decreasing
+    whatever the rounding (an overflow of the span gives inf, never a smaller end)."""
+    start = min(lows, default=0.0)
+    span = max(highs, default=1.0) - start
+    return [start, *(start + span * c / count for c in range(1, count))]
 
 
 def _rational_or_self(x: RealAlgebraic | fmpq) -> RealAlgebraic | fmpq:
