@@ -9,6 +9,7 @@ import contextlib
 import gc
 import itertools
 import threading
+from unittest import mock
 
 from flint import fmpq
 from hypothesis import given, settings
@@ -112,6 +113,24 @@ def test_two_segments_at_one_point_cross_as_the_pair_systems_jacobian_says(pair)
         roots = env.lines.sorted_line_roots
         assert ([[id(p) for p in g] for g in proof.groups(pres, line, roots)]
                 == [[id(p) for p in g] for g in proof._partition(pres, line, roots)])
+
+
+@settings(max_examples=10, deadline=None)
+@given(polygon_pairs())
+def test_the_side_a_straight_piece_leaves_its_end_is_the_flows(pair):
+    """Where a straight piece's pair is at an end of its range (x at an end of the
+    piece's x-span), the side it goes on is the one the general path finds from the
+    flow along J = 0 and the moving parameter's direction, on every pair of every
+    critical line; inside the range both say None."""
+    _, a, b = pair
+    s = _filled(a, b)
+    env = s.sweep.envelope
+    pres = [p for line in s.sweep.lines for g in env.fiber_at(line).points for p in g]
+    geometry = env.geometry
+    fast = [geometry.range_end_side(p) for p in pres]
+    assert any(side is not None for side in fast), "pieces end on critical lines"
+    with mock.patch.object(geometry, "straight", lambda ca, cb: None):
+        assert [geometry.range_end_side(p) for p in pres] == fast
 
 
 class _NoClosedForms:

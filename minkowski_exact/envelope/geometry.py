@@ -221,6 +221,13 @@ class LocalGeometry:
         """For a pair at the end of its piece's parameter range (an arc of J = 0 reaching
         an arc's end, or an end copy reaching its own end): +1 if the piece goes on to
         the right of the pair's vertical line, -1 to the left; None inside the range."""
+        piece = self.straight(pre.chart_a, pre.chart_b)
+        span = None if piece is None else piece.x_span
+        exact = None if span is None else self.exact_point(pre)
+        if span is not None and exact is not None:
+            # The moving parameter is monotone in x: at an end of its range iff x is at an
+            # end of the piece's x-span, and the piece goes on inwards from there.
+            return 1 if exact[0] == span[0] else -1 if exact[0] == span[1] else None
         ends = [(var, inward) for var, chart, value in (("u", pre.chart_a, pre.u),
                                                         ("v", pre.chart_b, pre.v))
                 if not chart.end and (inward := range_end(chart, value)) != 0]
@@ -230,10 +237,9 @@ class LocalGeometry:
             raise NonGenericError("the envelope passes through a corner of the parameter "
                                   "domain (both parameters at an end)")
         var, inward = ends[0]
-        straight = self.straight(pre.chart_a, pre.chart_b)
-        if straight is not None and straight.direction[0] != 0:
+        if piece is not None and piece.direction[0] != 0:
             # x moves with the piece's parameter at the rate direction[0] ≠ 0
-            return inward if straight.direction[0] > 0 else -inward
+            return inward if piece.direction[0] > 0 else -inward
         jac = self.pieces.jacobian(pre.chart_a, pre.chart_b)
         # Along the flow V = (J_v, -J_u) the moving parameter has du/ds = J_v, dv/ds = -J_u.
         speed = jac.derivative("v") if var == "u" else -jac.derivative("u")
