@@ -254,6 +254,8 @@ class MinkowskiSumAnalysis:
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
         self.frame = IDENTITY
         self._stale = True  # the envelope is to be made in self.frame
+        #: the frames this analysis has run in, over all its calls (at most len(ROTATIONS))
+        self._frames_run = 1
         with time_limit(self.options.timeout):
             self.generic(lambda: None)
 
@@ -266,7 +268,6 @@ class MinkowskiSumAnalysis:
         (a window side touching Γ, say): then that one."""
         first: MinkowskiError | None = None
         other: MinkowskiError | None = None  # the first failure of another kind, turned
-        tried = 1  # frames the analysis ran in
         while True:
             try:
                 if self._stale:
@@ -289,15 +290,16 @@ class MinkowskiSumAnalysis:
                         raise  # in the first frame tried, this is the answer
                     other = other or exc
                 first = first or exc
-                following = self._next_frame() if tried < len(ROTATIONS) else None
+                following = (self._next_frame() if self._frames_run < len(ROTATIONS)
+                             else None)
                 if following is None:
                     if first.hint == TURN_HINT and other is not None:
                         raise other from exc
                     if first.hint == TURN_HINT:
-                        first.hint = (f"the sweep also tried {tried - 1} rotations: "
-                                      "perturb the input slightly")
+                        first.hint = (f"the sweep also tried {self._frames_run - 1} "
+                                      "rotations: perturb the input slightly")
                     raise first from exc
-                tried += 1
+                self._frames_run += 1
                 self._turn(following)
 
     def _next_frame(self) -> Rotation | None:

@@ -482,3 +482,21 @@ def test_regression_edges_along_the_axes_of_every_fixed_frame(a, b, area):
     region = s.region(1e-9)
     assert region.geom_type == "Polygon" and not region.interiors
     assert region.area == pytest.approx(float(area), rel=1e-12)
+
+
+def test_regression_an_analysis_runs_in_at_most_four_frames_over_all_its_calls():
+    """A configuration special in every frame: each later call of the analysis ran it in
+    up to three more frames of frame.FRAMES (the count was per call), and one object
+    could raise on one call and answer on another. The count is the analysis's: later
+    calls stay in the last of ROTATIONS and raise as the first did."""
+    from minkowski_exact.errors import NonGenericError
+
+    s = minkowski_sum("t, t**3", "t, -t**3", ("-1", "1", "-1", "1"))
+    frames, messages = [], []
+    for _ in range(3):
+        with pytest.raises(NonGenericError) as caught:
+            s.faces()
+        frames.append(s.frame)
+        messages.append(str(caught.value))
+    assert frames == [ROTATIONS[-1]] * 3
+    assert len(set(messages)) == 1

@@ -193,11 +193,14 @@ _COORD = st.fractions(-50, 50, max_denominator=9).map(lambda q: fmpq(q.numerator
        st.lists(st.tuples(_COORD, _COORD), min_size=1, max_size=10))
 def test_point_grid_candidates_hold_every_box_that_holds_the_point(corners, points):
     """_PointGrid's candidates are increasing and a superset of the boxes that hold the
-    point (exactly), unbounded ones included; huge boxes past the float range too."""
+    point (exactly), unbounded ones included, a box whose span overflows a float and
+    one whose ends are past the float range (infinite floats)."""
     boxes = [None if c is None else (min(c[0], c[1]), max(c[0], c[1]),
                                      min(c[2], c[3]), max(c[2], c[3])) for c in corners]
     huge = fmpq(17 * 10**307)
-    boxes += [(-huge, fmpq(0), fmpq(0), fmpq(1)), (fmpq(0), fmpq(1), -huge, huge)]
+    past = fmpq(10) ** 400
+    boxes += [(-huge, fmpq(0), fmpq(0), fmpq(1)), (fmpq(0), fmpq(1), -huge, huge),
+              (-past, past, fmpq(-1), fmpq(1))]
     grid = _PointGrid(boxes)
     for x, y in points:
         found = grid.candidates(x, y)

@@ -120,7 +120,7 @@ def test_two_segments_at_one_point_cross_as_the_pair_systems_jacobian_says(pair)
 def test_the_side_a_straight_piece_leaves_its_end_is_the_flows(pair):
     """Where a straight piece's pair is at an end of its range (x at an end of the
     piece's x-span), the side it goes on is the one the general path finds from the
-    flow along J = 0 and the moving parameter's direction, on every pair of every
+    flow along J = 0 (no closed form of the piece at all), on every pair of every
     critical line; inside the range both say None."""
     _, a, b = pair
     s = _filled(a, b)
