@@ -741,29 +741,21 @@ class _XIndex:
         self.wide = {k for k, (lo, hi) in enumerate(self.ranges)
                      if lo <= hi and k not in bounded}
         self.cells: list[list[int]] = [[] for _ in range(max(len(finite), 1))]
-        start = min((self.ranges[k][0] for k in finite), default=0.0)
-        span = max((self.ranges[k][1] for k in finite), default=1.0) - start
-        # The cells' left ends, non-decreasing whatever the rounding (an overflow of the
-        # span gives inf, never a smaller end)
-        self.lefts = [start, *(start + span * c / len(self.cells)
-                               for c in range(1, len(self.cells)))]
+        self.lefts = _lefts([self.ranges[k][0] for k in finite],
+                            [self.ranges[k][1] for k in finite], len(self.cells))
         for k in finite:
-            first, last = (self._cell(x) for x in self.ranges[k])
+            first, last = (_cell(self.lefts, x) for x in self.ranges[k])
             if last - first > _WIDE:
                 self.wide.add(k)
             else:
                 for c in range(first, last + 1):
                     self.cells[c].append(k)
 
-    def _cell(self, x: float) -> int:
-        """The cell of x: a bisection in the left ends, so monotone in x (±inf included)."""
-        return max(bisect.bisect_right(self.lefts, x) - 1, 0)
-
     def candidates(self, lo: float, hi: float) -> set[int]:
         """The pieces whose float range may meet [lo, hi] (a superset of those that do)."""
         ranges = self.ranges
         out = {k for k in self.wide if ranges[k][0] <= hi and lo <= ranges[k][1]}
-        for c in range(self._cell(lo), self._cell(hi) + 1):
+        for c in range(_cell(self.lefts, lo), _cell(self.lefts, hi) + 1):
             out.update(k for k in self.cells[c] if ranges[k][0] <= hi and lo <= ranges[k][1])
         return out
 
@@ -799,7 +791,7 @@ class _PointGrid:
         self.cells: list[list[int]] = [[] for _ in range(side * side)]
         everywhere = [k for k in range(len(boxes)) if k not in floats]
         for k, (x0, x1, y0, y1) in floats.items():
-            (cx0, cx1), (cy0, cy1) = ((self._cell(ends, a), self._cell(ends, b))
+            (cx0, cx1), (cy0, cy1) = ((_cell(ends, a), _cell(ends, b))
                                       for ends, a, b in ((self.xs, x0, x1), (self.ys, y0, y1)))
             if (cx1 - cx0 + 1) * (cy1 - cy0 + 1) > max(side * side // 4, 1):
                 everywhere.append(k)
@@ -810,19 +802,21 @@ class _PointGrid:
         self.everywhere = sorted(everywhere)
         self.side = side
 
-    @staticmethod
-    def _cell(ends: list[float], value: float) -> int:
-        return max(bisect.bisect_right(ends, value) - 1, 0)
-
     def candidates(self, x: fmpq, y: fmpq) -> list[int]:
         """The boxes (by position, increasing) that may hold the point (x, y): a superset
         of those that do."""
         (x0, x1), (y0, y1) = outward_floats(x, x), outward_floats(y, y)
         out = set(self.everywhere)
-        for cx in range(self._cell(self.xs, x0), self._cell(self.xs, x1) + 1):
-            for cy in range(self._cell(self.ys, y0), self._cell(self.ys, y1) + 1):
+        for cx in range(_cell(self.xs, x0), _cell(self.xs, x1) + 1):
+            for cy in range(_cell(self.ys, y0), _cell(self.ys, y1) + 1):
                 out.update(self.cells[cx * self.side + cy])
         return sorted(out)
+
+
+def _cell(lefts: list[float], value: float) -> int:
+    """The cell of a float: a bisection in the cells' left ends, so monotone in it (±inf
+    included)."""
+    return max(bisect.bisect_right(lefts, value) - 1, 0)
 
 
 def _lefts(lows: list[float], highs: list[float], count: int) -> list[float]:
