@@ -306,7 +306,9 @@ class Sweep:
         to top: to the right a smaller slope is lower, to the left a larger one. Two
         branches with the same pair of curve points (the end of an arc of J = 0 and the
         end copy through it, or the two sides of a smooth joint) are tangent; there the
-        smaller d²y/dx² is lower on both sides."""
+        smaller d²y/dx² is lower on both sides. Branches of two pairs with rational
+        parameters whose slope balls overlap are compared exactly, by the same rules (a
+        segment touching an arc, two offsets of collinear edges meeting end to end)."""
         env = self.envelope
         if len(branches) < 2:  # most points of a sweep line: one branch each way
             return branches
@@ -324,6 +326,9 @@ class Sweep:
                     return -direction
                 if sa > sb:
                     return direction
+                jets = env.exact_jet(a.pair), env.exact_jet(b.pair)
+                if jets[0] is not None and jets[1] is not None:
+                    return _exact_order(jets[0], jets[1], direction)
             raise NonGenericError("two branches of the envelope leave a point with the same "
                                   "tangent")
 
@@ -613,6 +618,17 @@ def _counter_clockwise(angles: list[tuple[float, tuple]]) -> list[tuple]:
     """Neighbours at (placeholder) angles in [-90°, 270°), counter-clockwise from
     straight down."""
     return [w for _, w in sorted(angles, key=lambda aw: (aw[0] + 90.0) % 360.0)]
+
+
+def _exact_order(a: tuple[fmpq, fmpq], b: tuple[fmpq, fmpq], direction: int) -> int:
+    """The order of two branches leaving one point to the right (``direction`` 1) or
+    left (-1) from their exact (slope, d²y/dx²): see :meth:`Sweep._ordered`."""
+    if a[0] != b[0]:
+        return -direction if a[0] < b[0] else direction
+    if a[1] != b[1]:
+        return -1 if a[1] < b[1] else 1
+    raise NonGenericError("two branches of the envelope leave a point with the same tangent "
+                          "and curvature")
 
 
 def sorted_by_balls(items: list[_Item], key: Callable[[_Item, int], arb],

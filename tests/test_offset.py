@@ -11,9 +11,10 @@ from fractions import Fraction
 import pytest
 from flint import fmpq, fmpz_poly
 
-from minkowski_exact import CurveSpecError, offset
+from minkowski_exact import CurveSpecError, minkowski_sum, offset
 from minkowski_exact.algebra.real_algebraic import real_roots
 from minkowski_exact.cli import main
+from minkowski_exact.curves import PiecewiseCurve, Shape
 from tests.cases import dxf_rings
 
 WINDOW = ("-2", "2", "-3/2", "3")
@@ -184,3 +185,80 @@ def test_offset_cli_takes_a_glyph_or_svg_curve(tmp_path, capsys):
     capsys.readouterr()
     assert main(["offset", "t, t^2", "1", "--out", str(tmp_path / "x.txt")]) == 2
     assert "--out must name a .svg, .dxf, .geojson or .png file" in capsys.readouterr().err
+
+
+def _rectangle(x0: int, y0: int, x1: int, y1: int) -> PiecewiseCurve:
+    return PiecewiseCurve.polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+
+
+def _distance2_to_box(p: tuple[Fraction, Fraction], box: tuple[int, int, int, int]) -> Fraction:
+    """The squared distance of a point to a closed axis-parallel box, exactly."""
+    (x, y), (x0, y0, x1, y1) = p, box
+    dx = max(x0 - x, Fraction(0), x - x1)
+    dy = max(y0 - y, Fraction(0), y - y1)
+    return dx * dx + dy * dy
+
+
+def _arcs_stay_on_their_pieces(s) -> bool:
+    """Whether every arc of the sweep has its end pairs on its sample's piece: the
+    branches leaving each point were ordered as the arcs of the next strip are (a branch
+    is its own pair's piece)."""
+    pieces = s.sweep.envelope.pieces
+
+    def key(pair):
+        return pieces.piece_key(pair.chart_a, pair.chart_b)
+
+    return all(key(a.left_pair) == key(a.sample_pair) == key(a.right_pair)
+               for a in s.sweep.arcs)
+
+
+def test_regression_offsets_touching_where_edges_end_are_one_point():
+    """Two rectangles whose offsets by 1/2 touch at one point, (2, 3/2): the offset of
+    one's top edge ends where the offset of the other's bottom edge starts, on one line,
+    and the two corner copies there are tangent to both. The sweep refused it
+    ("tangential self-contact"): the two pairs' system is singular. A piece ends there,
+    and the branches leaving the point are ordered exactly by slope and curvature. The
+    region is two Steiner areas touching at the point, and membership near it is the
+    exact distance test."""
+    boxes = [(0, 0, 2, 1), (2, 2, 4, 3)]
+    s = minkowski_sum(Shape(tuple(_rectangle(*b) for b in boxes)), "cos(t)/2, sin(t)/2",
+                      filled=True)
+    region = s.region(1e-9)
+    assert _arcs_stay_on_their_pieces(s)
+    assert [str(p).split(",")[:2] for p in s.boundary_curves()] == \
+        [["CurvePath(closed: 4 lines", " 4 arcs"]] * 2
+    assert region.geom_type == "MultiPolygon" and len(region.geoms) == 2
+    steiner = 2 * (2 + 6 / 2 + math.pi / 4)  # area + perimeter·r + πr², twice
+    assert abs(region.area - steiner) <= 1e-9 * region.length + 1e-12
+    quarter = Fraction(1, 4)
+    for i, j in itertools.product(range(-5, 6), repeat=2):
+        z = (2 + Fraction(i, 20), Fraction(3, 2) + Fraction(j, 20))
+        distance2 = min(_distance2_to_box(z, b) for b in boxes)
+        if distance2 != quarter:  # off the boundary
+            assert s.in_region(tuple(str(c) for c in z)) == (distance2 < quarter), z
+
+
+def test_regression_evenodd_offsets_of_parallel_edges_meeting_end_to_end():
+    """Two overlapping quadrilaterals under the even-odd rule ⊕ a disk of radius 1/2
+    (from the offsets hunt): the offsets of two parallel edges 1 apart meet end to end
+    at (8, -3/2), and an edge's offset ends on a corner's copy, tangent to it, at
+    (6, -1/2). Refused as a tangential self-contact before; the area is Clipper's
+    offset of the even-odd region, within both bounds."""
+    import pyclipper
+
+    a = [(8, -2), (6, 0), (8, 1), (10, -2)]
+    b = [(6, -1), (7, 2), (9, 3), (10, 1), (8, -1)]
+    s = minkowski_sum(Shape((PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b))),
+                      "cos(t)/2, sin(t)/2", filled=True, fill_rule="evenodd")
+    region = s.region(1e-9)
+    assert _arcs_stay_on_their_pieces(s)
+    scale = 10**6
+    union = pyclipper.Pyclipper()
+    union.AddPaths([[(x * scale, y * scale) for x, y in ring] for ring in (a, b)],
+                   pyclipper.PT_SUBJECT, True)
+    evenodd = union.Execute(pyclipper.CT_UNION, pyclipper.PFT_EVENODD, pyclipper.PFT_EVENODD)
+    clipper = pyclipper.PyclipperOffset(arc_tolerance=1)  # 10⁻⁶ of the unit
+    clipper.AddPaths(evenodd, pyclipper.JT_ROUND, pyclipper.ET_CLOSEDPOLYGON)
+    expected = sum(pyclipper.Area(ring) for ring in clipper.Execute(scale // 2)) / scale**2
+    # ours within 1e-9 of the truth, Clipper's arcs within 1e-6 inside it
+    assert abs(region.area - expected) <= (1e-9 + 2e-6) * region.length

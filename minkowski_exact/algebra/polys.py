@@ -42,6 +42,7 @@ __all__ = [
     "clear_caches",
     "derivative",
     "eval_mpoly_arb",
+    "eval_mpoly_rational",
     "eval_poly_arb",
     "evaluator",
     "fmpq_poly_to_sympy",
@@ -651,6 +652,26 @@ def eval_mpoly_arb(p: fmpz_mpoly, values: dict[str, arb] | Sequence[arb]) -> arb
             raise ValueError(f"expected {len(names)} values, got {len(seq)}")
         values = dict(zip(names, seq, strict=True))
     return evaluator(p)(values)
+
+
+def eval_mpoly_rational(p: fmpz_mpoly, values: Mapping[str, fmpq]) -> fmpq:
+    """The exact value of ``p`` at rational values of its variables (by name; every
+    variable occurring in ``p`` needs one). Written term by term: python-flint's
+    ``fmpz_mpoly`` is called with integers only.
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> eval_mpoly_rational(x * y + 1, {"x": fmpq(1, 2), "y": fmpq(3)})
+    5/2
+    """
+    names = p.context().names()
+    total = fmpq(0)
+    for monomial, c in p.terms():
+        term = fmpq(c)
+        for name, e in zip(names, monomial, strict=True):
+            if e:
+                term *= values[name] ** e
+        total += term
+    return total
 
 
 #: Data derived from recently used polynomials (evaluators, derivatives), by id:

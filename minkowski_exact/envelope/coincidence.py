@@ -22,7 +22,13 @@ from dataclasses import dataclass
 from flint import arb, fmpq, fmpq_mat, fmpz, fmpz_mpoly
 
 from ..algebra.krawczyk import box_to_arb, krawczyk_unique
-from ..algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, substitute
+from ..algebra.polys import (
+    arb_prec,
+    eval_mpoly_arb,
+    eval_mpoly_rational,
+    mpoly_ring,
+    substitute,
+)
 from ..algebra.precision import START_BITS, precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic
 from ..errors import NonGenericError
@@ -172,17 +178,30 @@ class Coincidence:
     def _same_rational_point(self, p: Preimage, q: Preimage, line: RealAlgebraic) -> bool:
         """Two fiber points whose parameters are all rational (straight pieces with
         rational directions give them): their points compared exactly, and a common
-        point accepted only if the pair system is regular there, exactly (the branches
-        cross), as the Krawczyk test would demand. Exact points need no box, which a
-        rational root's isolating interval (a single point) could not give."""
+        point accepted if the pair system is regular there, exactly (the branches
+        cross), as the Krawczyk test would demand, or if a piece ends there
+        (:meth:`_a_piece_ends`). Exact points need no box, which a rational root's
+        isolating interval (a single point) could not give."""
         if self._rational_point(p) != self._rational_point(q):
             return False
-        if self._regular_at(p, q):
+        if self._regular_at(p, q) or self._a_piece_ends(p, q):
             return True
         raise NonGenericError(
             "two branches of the envelope touch without crossing (tangential self-contact) "
             f"near x ≈ {float(line):.6g}"
         )
+
+    def _a_piece_ends(self, p: Preimage, q: Preimage) -> bool:
+        """Whether one of two pairs at one exact point is the end of its piece's range.
+
+        Such a point is an end event of Γ (a piece ends there, on an end copy or
+        another piece), not the tangential self-contact of two branches through it that
+        the paper's genericity excludes; the branches meeting there may share a tangent
+        (offsets of two parallel edges 2r apart meeting end to end, an edge's offset
+        ending on a corner's copy). Every pair there has an exact point, and the sweep
+        orders the branches leaving it to one side exactly, by slope and then curvature
+        (:meth:`LocalGeometry.exact_jet`), refusing two that share both (an overlap)."""
+        return any(self.geometry.range_end_side(pre) is not None for pre in (p, q))
 
     def _regular_at(self, p: Preimage, q: Preimage) -> bool:
         """Whether the pair system of two pairs with rational parameters at one point is
@@ -195,9 +214,9 @@ class Coincidence:
             return ax * by - ay * bx != 0
         system, fixed = self._pair_system(p, q)
         values = {"u1": p.u, "v1": p.v, "u2": q.u, "v2": q.v}
-        at = {name: value.as_rational() for name, value in values.items()}
+        at = {name: _rational(value) for name, value in values.items()}
         unknowns = [name for name in values if name not in fixed]
-        jacobian = fmpq_mat([[_rational_value(e.derivative(name), at) for name in unknowns]
+        jacobian = fmpq_mat([[eval_mpoly_rational(e.derivative(name), at) for name in unknowns]
                              for e in system])
         return jacobian.det() != 0
 
@@ -207,11 +226,9 @@ class Coincidence:
         exact = self.geometry.exact_point(pre)
         if exact is not None:
             return exact
-        u, v = pre.u.as_rational(), pre.v.as_rational()
-        assert u is not None and v is not None, "rational parameters only"
-        at: dict[str, fmpq | None] = {"u": u, "v": v}
-        nx, ny, den = (_rational_value(e, at) for e in self.pieces.map(pre.chart_a,
-                                                                        pre.chart_b))
+        at = {"u": _rational(pre.u), "v": _rational(pre.v)}
+        nx, ny, den = (eval_mpoly_rational(e, at) for e in self.pieces.map(pre.chart_a,
+                                                                            pre.chart_b))
         return nx / den, ny / den
 
     def _x_stays_on_line(self, p: Preimage, box: dict[str, tuple[fmpq, fmpq]],
@@ -274,20 +291,11 @@ def _rename(p: fmpz_mpoly, u_name: str, v_name: str) -> fmpz_mpoly:
     return _PAIR_RING.from_dict(out)
 
 
-def _rational_value(p: fmpz_mpoly, at: dict[str, fmpq | None]) -> fmpq:
-    """The exact value of a polynomial of the pair ring (or of (u, v) renamed into it)
-    at rational values of its variables."""
-    names = p.context().names()
-    total = fmpq(0)
-    for monom, c in p.terms():
-        term = fmpq(c)
-        for name, e in zip(names, monom, strict=True):
-            if e:
-                value = at[name]
-                assert value is not None, "rational parameters only"
-                term *= value**e
-        total += term
-    return total
+def _rational(value: RealAlgebraic) -> fmpq:
+    """A number known to be rational, as an fmpq."""
+    q = value.as_rational()
+    assert q is not None, "rational parameters only"
+    return q
 
 
 def _interval(value: RealAlgebraic, isolating: tuple[fmpq, fmpq],

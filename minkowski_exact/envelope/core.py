@@ -403,6 +403,10 @@ class Envelope:
         """Ball of d²y/dx² of the piece's image at a pair."""
         return self.geometry.second_derivative(pre, bits)
 
+    def exact_jet(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
+        """Exact dy/dx and d²y/dx² at a pair with rational parameters (or None)."""
+        return self.geometry.exact_jet(pre)
+
     def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
         """+1 if Γ near a cusp or vertical turning pair lies right of its line, else -1."""
         return self.geometry.fold_side(pre, line)

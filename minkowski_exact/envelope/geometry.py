@@ -22,10 +22,18 @@ the analysis' ``prec_cap``.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 from flint import arb, fmpq, fmpz_mpoly
 
-from ..algebra.polys import arb_prec, certified_sign, derivative, eval_mpoly_arb, mpoly_ring
+from ..algebra.polys import (
+    arb_prec,
+    certified_sign,
+    derivative,
+    eval_mpoly_arb,
+    eval_mpoly_rational,
+    mpoly_ring,
+)
 from ..algebra.precision import DEFAULT_PREC_CAP, START_BITS
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart
@@ -189,26 +197,54 @@ class LocalGeometry:
     def second_derivative(self, pre: Preimage, bits: int = START_BITS) -> arb:
         """Ball of d²y/dx² of the piece's image at a pair (x and y differentiated twice
         along the flow V = (J_v, -J_u); used to order two tangent branches)."""
-        nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
-        flow = self._flow(pre)
         with arb_prec(bits + 64):
             vals = pre.balls(bits)
-
-            def ev(p: fmpz_mpoly) -> arb:
-                return eval_mpoly_arb(p, vals)
-
-            d, ld, lld = ev(den), ev(flow(den)), ev(flow(flow(den)))
-
-            def derivatives(num: fmpz_mpoly) -> tuple[arb, arb]:
-                # (n/d)' = a/d² with a = n'd - nd', and (n/d)'' = (a'd - 2ad')/d³.
-                n0, ln, lln = ev(num), ev(flow(num)), ev(flow(flow(num)))
-                a = ln * d - n0 * ld
-                da = lln * d - n0 * lld
-                return a / (d * d), (da * d - 2 * a * ld) / (d * d * d)
-
-            x1, x2 = derivatives(nx)
-            y1, y2 = derivatives(ny)
+            x1, y1, x2, y2 = self._flow_jet(pre, lambda p: eval_mpoly_arb(p, vals))
             return (x1 * y2 - y1 * x2) / (x1 * x1 * x1)
+
+    def exact_jet(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
+        """The slope dy/dx and d²y/dx² of the piece's image at a pair with rational
+        parameters, exactly: the sweep orders two branches leaving one exact point with
+        the same tangent by them. None for other pairs and at a vertical tangent.
+
+        >>> from minkowski_exact.curves import Curve, PiecewiseCurve
+        >>> from minkowski_exact.convolution import MinkowskiSum
+        >>> triangle = PiecewiseCurve.polygon([(0, 0), (2, 1), (1, 3)])
+        >>> g = LocalGeometry(Pieces(triangle, Curve.circle(1), MinkowskiSum()))
+        >>> ca, cb = g.pieces.end_copies[0]  # a corner of the triangle ⊕ the unit circle
+        >>> one = RealAlgebraic.from_rational(fmpq(1))
+        >>> g.exact_jet(Preimage(ca, cb, one, one, {}))  # the top of a copy of the circle
+        (0, -1)
+        """
+        u, v = pre.u.as_rational(), pre.v.as_rational()
+        if u is None or v is None:
+            return None
+        piece = self.straight(pre.chart_a, pre.chart_b)
+        if piece is not None:
+            dx, dy = piece.direction
+            return None if dx == 0 else (dy / dx, fmpq(0))
+        at = {"u": u, "v": v}
+        x1, y1, x2, y2 = self._flow_jet(pre, lambda p: eval_mpoly_rational(p, at))
+        if x1 == 0:
+            return None
+        return y1 / x1, (x1 * y2 - y1 * x2) / x1**3
+
+    def _flow_jet(self, pre: Preimage, value: Callable[[fmpz_mpoly], Any]) -> tuple:
+        """(x', y', x'', y'') along the flow at a pair, with ``value`` evaluating a
+        polynomial there (balls or exact rationals: the same arithmetic)."""
+        nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
+        flow = self._flow(pre)
+        d, ld, lld = value(den), value(flow(den)), value(flow(flow(den)))
+
+        def derivatives(num: fmpz_mpoly) -> tuple:
+            # (n/d)' = a/d² with a = n'd - nd', and (n/d)'' = (a'd - 2ad')/d³.
+            n0, ln, lln = value(num), value(flow(num)), value(flow(flow(num)))
+            a = ln * d - n0 * ld
+            da = lln * d - n0 * lld
+            return a / (d * d), (da * d - 2 * a * ld) / (d * d * d)
+
+        (x1, x2), (y1, y2) = derivatives(nx), derivatives(ny)
+        return x1, y1, x2, y2
 
     def _flow(self, pre: Preimage) -> Callable[[fmpz_mpoly], fmpz_mpoly]:
         """The derivative along the flow V = (J_v, -J_u) of the piece's curve J = 0:
