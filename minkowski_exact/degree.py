@@ -374,18 +374,24 @@ class Degrees:
         """
         env = self.envelope
         end_is_u, lower = env.copied_end(pair)
-        change = lower * self._one_side_change(pair, end_is_u)
+        change = self._one_side_change(pair, end_is_u, lower)
         other = env.corner_twin(pair)
         if other is not None:
             # A corner: this piece's upper end and the next piece's lower end (the same
             # point), Δ = sign(f_v × n)(sign(f_v × f_u') − sign(f_v × f_u)): ±2 over the
             # turning fan, 0 elsewhere (there the copy is no envelope: a phantom arc).
-            change += self._one_side_change(other, end_is_u)
+            change += self._one_side_change(other, end_is_u, 1)
         return change
 
-    def _one_side_change(self, pair: Preimage, end_is_u: bool) -> int:
-        """sign(f_m × n)·sign(f_m × f_fixed) at a pair, for n = (0, 1) (see above)."""
+    def _one_side_change(self, pair: Preimage, end_is_u: bool, lower: int) -> int:
+        """lower·sign(f_m × n)·sign(f_m × f_fixed) at a pair, for n = (0, 1) (see above),
+        the pair's copied piece having its ``lower`` end there; where that piece leaves
+        tangent to a straight moving piece, the exact change of its bend
+        (:meth:`Envelope.tangent_end_change`: half a fold, one preimage)."""
         env = self.envelope
+        tangent = env.tangent_end_change(pair, end_is_u, lower)
+        if tangent is not None:
+            return tangent
         fixed, moving = ("u", "v") if end_is_u else ("v", "u")
 
         def term(bits: int) -> arb:
@@ -394,7 +400,7 @@ class Degrees:
                 fm, ff = grads[moving], grads[fixed]
                 return fm[0] * (fm[0] * ff[1] - fm[1] * ff[0])
 
-        return certified_sign(term, env.prec_cap, NonGenericError(
+        return lower * certified_sign(term, env.prec_cap, NonGenericError(
             "an end copy of the envelope is vertical or tangent to Γ at a sample point"))
 
     @cached_property

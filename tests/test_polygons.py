@@ -26,7 +26,7 @@ from minkowski_exact import minkowski_sum
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.envelope.pieces import is_end_copy
-from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from minkowski_exact.errors import OnEnvelopeError
 from tests.random_shapes import tree_parts
 from tests.test_shapes import polygon_spec
 
@@ -122,17 +122,6 @@ def test_polygon_sums_match_pyclipper(a, b, parts):
     assert (outer, holes) == parts
     assert region_parts(region) == parts
     assert region.area == pytest.approx(area, abs=1e-9)
-
-
-def test_parallel_sum_next_to_a_smooth_joint_is_refused():
-    """A stadium (straight sides joined smoothly to half circles) ⊕ a square: the half
-    circles end tangent to the square's sides (not supported yet: a clear error, not a
-    wrong degree)."""
-    stadium = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); "
-               "t in [-1, 1] | 2 - 2*t, 1; t in [0, 1] | -(1 - t**2)/(1 + t**2), "
-               "-2*t/(1 + t**2); t in [-1, 1]")
-    with pytest.raises(UnsupportedError, match="ends tangent"):
-        minkowski_sum(stadium, polygon_spec(SQUARE), filled=True).region(TOL)
 
 
 @st.composite

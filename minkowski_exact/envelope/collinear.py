@@ -21,8 +21,10 @@ The degree change of one straight copy P + β(v) (P an end of a piece of the oth
 piece that ends there, and at a corner the one that starts there), lower·sign(m × N)·
 sign(m × t) with t the side's tangent at P and lower = +1 if P is the start of its range,
 -1 its end. A side parallel to m adds nothing when it is straight: its pairs with β are a
-parallel pair, mapped onto the line. A curved side tangent to the line there would add a
-half fold along the line (an arc of J = 0 on the end of a range): refused.
+parallel pair, mapped onto the line. A curved side tangent to the line there adds half a
+fold along the line (J = 0 on the end of its range): ±1 to the side it bends to
+(:func:`side_near_end`); such a point may be a smooth joint, whose copy is then made for
+the straight pieces parallel to it only (:attr:`Pieces.tangent_joints`).
 
 No library does this (CGAL's ``minkowski_sum_2`` merges parallel edges of the convolution
 cycle by slope, for polygons only); the data here are exact rationals throughout.
@@ -55,7 +57,8 @@ from ..convolution import Chart
 from ..curves import Curve, arc_ends
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
-__all__ = ["Line", "Segment", "StraightCopies", "is_straight", "parallel", "straight_copies"]
+__all__ = ["Line", "Segment", "StraightCopies", "is_straight", "parallel", "side_near_end",
+           "straight_copies"]
 
 #: A piece of the augmented envelope: the chart of the first curve and of the second.
 ChartPair = tuple[Chart, Chart]
@@ -267,21 +270,45 @@ def _straight_copy(piece: ChartPair) -> _Copy | None:
 
 
 def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
-    """Σ lower·sign(m × t) over the sides of the copied point (see the module docstring)."""
+    """Σ over the sides of the copied point of the side of the line each lies on near it
+    (:func:`side_near_end`: lower·sign(m × t), or the bend of a side tangent to m)."""
     pinned = fixed.rational_ends()[0]  # an end chart pins its parameter
     sides = [(fixed.curve, pinned, 1 if pinned == arc_ends(fixed.curve)[0] else -1)]
     if fixed.joint is not None:
         sides.append((*fixed.joint, 1))
-    total = 0
-    for curve, t, lower in sides:
-        side = curve.tangent_at(t)
-        cross = tangent[0] * side[1] - tangent[1] * side[0]
-        if cross == 0 and not is_straight(curve):
-            raise UnsupportedError(
-                "a curved piece ends tangent to a straight piece of the other shape (its "
-                "copy runs along the straight copies there): not supported yet")
-        total += lower * (1 if cross > 0 else -1 if cross < 0 else 0)
-    return total
+    return sum(side_near_end(curve, t, lower, tangent) for curve, t, lower in sides)
+
+
+def side_near_end(curve: Curve, t: fmpq, lower: int, direction: tuple[fmpq, fmpq]) -> int:
+    """The side of the line along ``direction`` through α(t) that a piece lies on near
+    its range end t (``lower`` +1 if t is its start, -1 its end): sign(m × (α(u) − α(t)))
+    for u in the range near t, exactly. It is lower·sign(m × α'(t)) where the tangent
+    crosses m; where the piece leaves tangent to m it is sign(m × α''(t)), as
+    α(u) − α(t) = α'(t)(u − t) + α''(t)(u − t)²/2 + … with the square positive at either
+    end (the piece bends to that side: its pairs with a straight piece along m are half a
+    fold on the copy, one preimage); 0 for a straight piece along m (a parallel pair,
+    mapped onto the line).
+
+    >>> parabola = Curve.parse("t, t^2; t in [0, 1]")
+    >>> side_near_end(parabola, fmpq(0), 1, (fmpq(1), fmpq(0)))  # tangent, bends up
+    1
+    >>> side_near_end(parabola, fmpq(1), -1, (fmpq(1), fmpq(0)))  # arrives from below
+    -1
+    """
+    mx, my = direction
+    tx, ty = curve.tangent_at(t)
+    cross = mx * ty - my * tx
+    if cross != 0:
+        return lower * (1 if cross > 0 else -1)
+    if is_straight(curve):
+        return 0
+    ddx, ddy, w3 = curve.second_derivative()  # α'' = (ddX, ddY)/W³
+    bend = (mx * fmpq(ddy(t)) - my * fmpq(ddx(t))) * fmpq(w3(t))
+    if bend == 0:
+        raise UnsupportedError(
+            "a curved piece ends tangent to a straight piece of the other shape with no "
+            "curvature there (a flat point): not supported")
+    return 1 if bend > 0 else -1
 
 
 def _parallel_sum(a: Curve, b: Curve) -> Segment:

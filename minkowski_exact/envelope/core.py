@@ -435,6 +435,11 @@ class Envelope:
         """Which end an end copy copies (see :meth:`Pieces.copied_end`)."""
         return self.pieces.copied_end(pre)
 
+    def tangent_end_change(self, pre: Preimage, end_is_u: bool, lower: int) -> int | None:
+        """The exact change of a copied side tangent to a straight copy (or None; see
+        :meth:`Pieces.tangent_end_change`)."""
+        return self.pieces.tangent_end_change(pre, end_is_u, lower)
+
     def corner_twin(self, pre: Preimage) -> Preimage | None:
         """The pair on the next piece at a corner (see :meth:`Pieces.corner_twin`)."""
         return self.pieces.corner_twin(pre)

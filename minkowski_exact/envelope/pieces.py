@@ -49,7 +49,14 @@ from ..curves import (
 from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
 from ..regions import RegionSides, region_sides
-from .collinear import Segment, StraightCopies, parallel, straight_copies
+from .collinear import (
+    Segment,
+    StraightCopies,
+    is_straight,
+    parallel,
+    side_near_end,
+    straight_copies,
+)
 from .fans import fan_charts
 from .records import Joints, Preimage, same_parameters
 from .window import Window, float_x_range, range_box
@@ -206,6 +213,8 @@ class Pieces:
         ends += [p for eb in end_charts(self.b) for p in self._copies_of(eb, self.charts_a, False)]
         if not self.convolution.translates_copies:
             return StraightCopies(ends, {}, [])
+        for joint, moving, of_a in self.tangent_joints:
+            ends += [(joint, c) if of_a else (c, joint) for c in moving]
         # With sides the copies dropped before are no help either: every point of one is
         # inside the filled sum, so where the kept copies' changes cancel along a line no
         # boundary of it can run (there the whole Γ's change is theirs, and a boundary
@@ -374,10 +383,11 @@ class Pieces:
     def copy_at(self) -> dict[tuple[int, fmpq], Chart]:
         """The end chart whose copy passes through each (piece, range end) that has one:
         free ends of arcs, and both sides of a corner (the end of one piece and the start
-        of the next); joints with a continuous tangent have none. Keyed by the identity
-        of the piece's curve."""
+        of the next); joints with a continuous tangent have none, but those of
+        :attr:`tangent_joints`. Keyed by the identity of the piece's curve."""
         out = {}
-        for chart in [*end_charts(self.a), *end_charts(self.b)]:
+        joints = [joint for joint, _, _ in self.tangent_joints]
+        for chart in [*end_charts(self.a), *end_charts(self.b), *joints]:
             out[(id(chart.curve), end_value(chart))] = chart
             if chart.joint is not None:
                 following, start = chart.joint
@@ -385,10 +395,61 @@ class Pieces:
         return out
 
     @cached_property
+    def tangent_joints(self) -> list[tuple[Chart, list[Chart], bool]]:
+        """The smooth joints with a curved side whose tangent is parallel to straight
+        pieces of the other shape (sums only), each as an end chart (the first piece's end,
+        with the joint), those pieces' charts and whether the joint is the first shape's.
+
+        A joint with a continuous tangent has no end copy: its two sides' changes cancel
+        (:mod:`.collinear`). Along a straight piece parallel to the tangent they do not:
+        a curved side adds half a fold, ±1 to the side it bends to, and a straight one
+        nothing (a parallel pair). The joint's copy over those pieces is then a piece of Γ
+        (a rounded corner next to an edge parallel to one of the other shape's, a
+        glyph's stem running into a bowl ⊕ a square pen).
+
+        >>> from minkowski_exact.convolution import MinkowskiSum
+        >>> ramp = PiecewiseCurve.parse("t, t; t in [-1, 0] | t, t + t^2; t in [0, 1]")
+        >>> triangle = PiecewiseCurve.polygon([(0, 0), (2, 1), (-1, 3)])
+        >>> Pieces(ramp, triangle, MinkowskiSum()).tangent_joints  # no edge along (1, 1)
+        []
+        >>> triangle = PiecewiseCurve.polygon([(0, 0), (2, 2), (-1, 3)])
+        >>> [(joint.lo, len(moving)) for joint, moving, _ in
+        ...  Pieces(ramp, triangle, MinkowskiSum()).tangent_joints]
+        [(0, 1)]
+        """
+        if not self.convolution.translates_copies:
+            return []
+        out = []
+        for operand, others, of_a in ((self.a, self.charts_b, True),
+                                      (self.b, self.charts_a, False)):
+            straight = [c for c in others if has_bounded_range(c) and is_straight(c.curve)]
+            for contour in contours(operand):
+                if not isinstance(contour, PiecewiseCurve):
+                    continue
+                for piece, following in contour.joints:
+                    if (PiecewiseCurve.is_corner(piece, following)
+                            or (is_straight(piece) and is_straight(following))):
+                        continue
+                    end = arc_ends(piece)[1]
+                    tangent = piece.tangent_at(end)
+                    parallel_to = [c for c in straight if _cross(
+                        tangent, c.curve.tangent_at(arc_ends(c.curve)[0])) == 0]
+                    if parallel_to:
+                        joint = Chart(piece, end, end, end=True,
+                                      joint=(following, arc_ends(following)[0]))
+                        out.append((joint, parallel_to, of_a))
+        return out
+
+    @cached_property
     def smooth_joints(self) -> Joints:
         """The joints where the tangent is continuous (no corner)."""
         return Joints(j for j in self.joints
                       if not PiecewiseCurve.is_corner(j[0][0], j[1][0]))
+
+    def _has_copy_at(self, line: fmpz_poly, chart: Chart) -> bool:
+        """Whether an end of the chart's range where ``line`` vanishes has an end copy."""
+        return any(line(end) == 0 and (id(chart.curve), end) in self.copy_at
+                   for end in chart.rational_ends())
 
     def piece_key(self, ca: Chart, cb: Chart) -> tuple:
         """Which curve pieces (or end copy) a chart pair parameterizes: the main chart and
@@ -416,9 +477,11 @@ class Pieces:
         """The piece's curve of the parameter plane: u - end (or v - end) for an end copy;
         J(u, v) otherwise, without its factors in one parameter alone that have no real
         zero in the domain (e.g. the 1 + s² of a trigonometric curve's half-angle form):
-        they carry no envelope point but would be shared with other conditions. A factor
-        in one parameter with a real zero is a line of J = 0: kept if the convolution
-        allows such lines (products), refused otherwise."""
+        they carry no envelope point but would be shared with other conditions, and for
+        sums those vanishing at an end of a range that has an end copy (a curved piece
+        ending tangent to a straight piece: the line is the copy). A factor in one
+        parameter with a real zero inside is a line of J = 0: kept if the convolution
+        allows such lines (sums and products), refused otherwise."""
         key = (id(ca), id(cb))
         if key not in self._jacobians and (ca.end or cb.end):
             gen, value = (_U, end_value(ca)) if ca.end else (_V, end_value(cb))
@@ -442,13 +505,16 @@ class Pieces:
                     if not real_roots(line, chart.lo, chart.hi):
                         jac = jac / factor**mult
                     elif has_bounded_range(chart) and _vanishes_at_an_end(line, chart):
-                        # Half a fold along the boundary of the domain, which the
-                        # crossing rule's ±2 does not describe.
-                        raise UnsupportedError(
-                            "a curved piece ends tangent to a straight piece of the other "
-                            "curve (e.g. a rounded corner next to an edge parallel to one of "
-                            "the other shape's): its copy runs along the boundary of the "
-                            "parameter domain; not supported yet")
+                        # Half a fold along the boundary of the domain (a curved piece
+                        # ends tangent to the other, straight, piece): the line is that
+                        # end's copy, a piece of its own with its ±1 (collinear.
+                        # side_near_end), not a part of this pair's J = 0.
+                        if not (self.convolution.translates_copies
+                                and self._has_copy_at(line, chart)):
+                            raise UnsupportedError(
+                                "a curved piece ends tangent to a straight piece of the "
+                                "other curve where it has no end copy: not supported")
+                        jac = jac / factor**mult
                     elif not self.convolution.allows_parameter_lines:
                         raise NonGenericError(
                             f"the parallel-tangent condition holds on a whole line {name} = "
@@ -509,6 +575,30 @@ class Pieces:
         end_is_u = pre.chart_a.end
         chart = pre.chart_a if end_is_u else pre.chart_b
         return end_is_u, 1 if end_value(chart) == arc_ends(chart.curve)[0] else -1
+
+    def tangent_end_change(self, pre: Preimage, end_is_u: bool, lower: int) -> int | None:
+        """For a pair on an end copy of a sum over a straight piece, where the copied
+        piece (the end chart's, or a corner's next piece: the ``lower`` end of its range)
+        leaves its end tangent to that piece: the degree change that side makes crossing
+        the copy upwards, exactly — the side it bends to (:func:`.collinear.
+        side_near_end`) times the sign of the copy's x-direction, where a transversal side
+        gives lower·sign(f_m × n)·sign(f_m × f_fixed)
+        (:meth:`~minkowski_exact.degree.Degrees._end_copy_crossing`). None for any other
+        pair."""
+        fixed, value, moving = ((pre.chart_a, pre.u, pre.chart_b) if end_is_u
+                                else (pre.chart_b, pre.v, pre.chart_a))
+        t = value.as_rational()
+        if (not self.convolution.translates_copies or t is None or moving.end
+                or moving.at_infinity or not is_straight(moving.curve)
+                or not has_bounded_range(moving)):
+            return None
+        direction = moving.curve.tangent_at(arc_ends(moving.curve)[0])  # one direction
+        if _cross(fixed.curve.tangent_at(t), direction) != 0:
+            return None
+        if direction[0] == 0:
+            raise NonGenericError("an end copy of the envelope is vertical")
+        side = side_near_end(fixed.curve, t, lower, direction)
+        return side if direction[0] > 0 else -side
 
     def corner_twin(self, pre: Preimage) -> Preimage | None:
         """For a pair on the end copy of a corner of a piecewise curve (the end of one
@@ -658,6 +748,10 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
     d = p.degrees()[index]
     terms = {m: c for m, c in p.to_dict().items() if m[index] == d}
     return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
+
+
+def _cross(a: tuple[fmpq, fmpq], b: tuple[fmpq, fmpq]) -> fmpq:
+    return a[0] * b[1] - a[1] * b[0]
 
 
 def _vanishes_at_an_end(p: fmpz_poly, chart: Chart) -> bool:

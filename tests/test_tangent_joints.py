@@ -1,0 +1,176 @@
+"""Curved pieces ending tangent to a straight piece of the other shape.
+
+A rounded rectangle ⊕ a square, a stadium ⊕ a rectangle, a glyph's stem running into a
+bowl ⊕ a square pen: a curved piece ends (at a smooth joint, a corner or a free end) with
+its tangent along an edge of the other shape. J of that pair vanishes on the end of the
+parameter range, half a fold: the end's copy over the edge is a piece of Γ of its own,
+with the degree change ±1 to the side the piece bends to (``collinear.side_near_end``),
+and a smooth joint gets such a copy (``Pieces.tangent_joints``). These were refused with
+``UnsupportedError``; the references are closed forms, convex hulls of dense samplings
+and the exact preimage count (``degree_at``).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import pytest
+import shapely.geometry
+from flint import fmpq
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import PiecewiseCurve
+from minkowski_exact.errors import UnsupportedError
+
+STADIUM = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); t in [-1, 1] | "
+           "2 - 2*t, 1; t in [0, 1] | -(1 - t**2)/(1 + t**2), -2*t/(1 + t**2); t in [-1, 1]")
+
+
+def rounded_rectangle(w: Fraction, h: Fraction, r: Fraction) -> PiecewiseCurve:
+    """The rectangle [-w, w] × [-h, h] with corners rounded to radius r < min(w, h),
+    counter-clockwise: four sides joined smoothly to four quarter circles."""
+    a, b = w - r, h - r
+    return PiecewiseCurve.parse(
+        f"{w}, {-b} + {2 * b}*t; t in [0, 1] | "
+        f"{a} + {r}*cos(t), {b} + {r}*sin(t); t in [0, pi/2] | "
+        f"{a} - {2 * a}*t, {h}; t in [0, 1] | "
+        f"{-a} + {r}*cos(t), {b} + {r}*sin(t); t in [pi/2, pi] | "
+        f"{-w}, {b} - {2 * b}*t; t in [0, 1] | "
+        f"{-a} + {r}*cos(t), {-b} + {r}*sin(t); t in [pi, 3*pi/2] | "
+        f"{-a} + {2 * a}*t, {-h}; t in [0, 1] | "
+        f"{a} + {r}*cos(t), {-b} + {r}*sin(t); t in [-pi/2, 0]")
+
+
+def rectangle(a: Fraction, b: Fraction) -> PiecewiseCurve:
+    return PiecewiseCurve.polygon([(0, 0), (a, 0), (a, b), (0, b)])
+
+
+def degrees_are_the_preimage_counts(s) -> bool:
+    """Every bounded face's degree is the exact count of preimages at its sample."""
+    return all(f.degree == s.degree_at(tuple(str(c) for c in f.sample))
+               for f in s.faces() if not f.unbounded)
+
+
+def hull_area(points_a, points_b) -> float:
+    """The area of the convex hull of the pairwise sums (the sum of two convex shapes
+    sampled by these points)."""
+    return shapely.geometry.MultiPoint(
+        [(p[0] + q[0], p[1] + q[1]) for p in points_a for q in points_b]).convex_hull.area
+
+
+def rounded_rectangle_points(w: float, h: float, r: float, n: int) -> list[tuple[float, float]]:
+    """n + 1 points on each quarter circle of :func:`rounded_rectangle` (inscribed: the
+    hull of a sum with them is short of the truth by at most r(1 − cos(π/4n)) times the
+    perimeter)."""
+    a, b = w - r, h - r
+    angles = [math.pi / 2 * k / n for k in range(n + 1)]
+    return [(cx + r * math.cos(t0 + t), cy + r * math.sin(t0 + t))
+            for cx, cy, t0 in ((a, b, 0), (-a, b, math.pi / 2), (-a, -b, math.pi),
+                               (a, -b, 3 * math.pi / 2))
+            for t in angles]
+
+
+def test_regression_stadium_plus_square_was_refused():
+    """A stadium (its sides joined smoothly to half circles) ⊕ the unit square: the half
+    circles end tangent to the square's sides. Refused before; the filled sum's area is
+    A + B + 2V(A, B) = (4 + π) + 1 + (4 + 2) (V: half the square's sides times the
+    stadium's widths), and the curve sum's degrees are the exact preimage counts."""
+    filled = minkowski_sum(STADIUM, rectangle(1, 1), filled=True)
+    region = filled.region(1e-9)
+    assert abs(region.area - (11 + math.pi)) <= 1e-9 * region.length
+    assert degrees_are_the_preimage_counts(minkowski_sum(STADIUM, rectangle(1, 1)))
+
+
+def test_rounded_rectangle_plus_square_is_a_rounded_rectangle():
+    """The rounded rectangle 4 × 2 of radius 1/2 ⊕ the unit square: the rounded rectangle
+    5 × 3 of radius 1/2 (area 15 − (4 − π)/4), bounded by exact lines and four exact
+    arcs; the curve sum's region is that less the hole of the rectangle eroded by the
+    square, a rounded rectangle 3 × 1 of radius 1/2: exactly 12."""
+    rr = rounded_rectangle(Fraction(2), Fraction(1), Fraction(1, 2))
+    filled = minkowski_sum(rr, rectangle(1, 1), filled=True)
+    region = filled.region(1e-9)
+    assert abs(region.area - (15 - (4 - math.pi) / 4)) <= 1e-9 * region.length
+    (path,) = filled.boundary_curves()
+    assert str(path).split(", ")[1] == "4 arcs" and path.bound < 1e-12
+    curves = minkowski_sum(rr, rectangle(1, 1))
+    hollow = curves.region(1e-7)
+    assert abs(hollow.area - 12) <= 1e-7 * hollow.length
+    assert degrees_are_the_preimage_counts(curves)
+
+
+def test_quartered_ellipse_plus_square_counts_half_folds_at_its_joints():
+    """An ellipse (2 cos t, sin t) given as four quarter arcs ⊕ the unit square: each
+    joint's tangent is along two sides of the square, and no straight piece of the
+    ellipse is parallel to them, so the joints' copies are lone straight copies whose
+    changes are the two curved sides' bends (``Pieces.tangent_end_change``). The filled
+    sum's area is πab + 1 + 2V = 2π + 1 + (4 + 2); the curve sum's degrees are the
+    exact preimage counts."""
+    quarters = " | ".join(f"2*cos(t), sin(t); t in [{lo}, {hi}]" for lo, hi in
+                          (("0", "pi/2"), ("pi/2", "pi"), ("pi", "3*pi/2"), ("-pi/2", "0")))
+    ellipse = PiecewiseCurve.parse(quarters)
+    s = minkowski_sum(ellipse, rectangle(1, 1), filled=True)
+    assert len(s.envelope.pieces.tangent_joints) == 4
+    region = s.region(1e-6)
+    assert abs(region.area - (7 + 2 * math.pi)) <= 1e-6 * region.length
+    curves = minkowski_sum(ellipse, rectangle(1, 1))
+    assert sorted(f.degree for f in curves.faces()) == [0, 0, 0, 2, 4, 4, 4, 4]
+    assert degrees_are_the_preimage_counts(curves)
+
+
+@pytest.mark.parametrize("pen_first", [False, True], ids=["shape ⊕ pen", "pen ⊕ shape"])
+def test_rounded_rectangle_and_a_triangle_with_a_parallel_edge(pen_first):
+    """A triangle with a horizontal edge and the rounded rectangle 2 × 1 of radius 1/4,
+    in both orders (the tangent joints are the first shape's or the second's): the
+    filled sum is the convex hull of the sampled sum, within the sampling's bound."""
+    triangle = [(0, 0), (3, 0), (1, 2)]
+    rr = rounded_rectangle(Fraction(1), Fraction(1, 2), Fraction(1, 4))
+    a, b = (rr, PiecewiseCurve.polygon(triangle)) if pen_first else (
+        PiecewiseCurve.polygon(triangle), rr)
+    s = minkowski_sum(a, b, filled=True)
+    region = s.region(1e-9)
+    n = 2000
+    expected = hull_area(triangle, rounded_rectangle_points(1, 0.5, 0.25, n))
+    sagitta = 0.25 * (1 - math.cos(math.pi / (4 * n)))
+    assert expected - 1e-9 <= region.area <= expected + (sagitta + 1e-9) * region.length
+    assert degrees_are_the_preimage_counts(minkowski_sum(a, b))
+
+
+@settings(max_examples=4, deadline=None)
+@given(st.integers(2, 6), st.integers(2, 6), st.integers(1, 3), st.integers(1, 6),
+       st.integers(1, 6))
+def test_rounded_rectangle_plus_rectangle_is_the_closed_form(w4, h4, r4, a4, b4):
+    """Rounded rectangle (2w × 2h, radius r) ⊕ rectangle a × b, both axis-parallel: the
+    rounded rectangle (2w + a) × (2h + b) of radius r, area (2w + a)(2h + b) − (4 − π)r²
+    (quarters of units: every side of one is parallel to two of the other)."""
+    w, h, r = Fraction(w4, 4), Fraction(h4, 4), Fraction(min(r4, w4 - 1, h4 - 1), 4)
+    a, b = Fraction(a4, 4), Fraction(b4, 4)
+    s = minkowski_sum(rounded_rectangle(w, h, r), rectangle(a, b), filled=True)
+    region = s.region(1e-9)
+    expected = float((2 * w + a) * (2 * h + b)) - (4 - math.pi) * float(r) ** 2
+    assert abs(region.area - expected) <= 1e-9 * region.length
+
+
+def test_a_flat_point_tangent_to_an_edge_is_refused():
+    """A piece ending tangent to an edge of the other shape with no curvature there (an
+    inflection of (t, t³) at t = 0, joined to a segment along the same line) stays a
+    clear ``UnsupportedError``: the side it lies on needs a third derivative."""
+    curve = "t, 0; t in [-1, 0] | t, t**3; t in [0, 1]"
+    with pytest.raises(UnsupportedError, match="flat point"):
+        minkowski_sum(curve, "t, 0; t in [0, 1]").faces()
+
+
+def test_side_near_end_is_the_side_of_nearby_points():
+    """The exact side a piece lies on near its end against points of it close by."""
+    from minkowski_exact.curves import Curve
+    from minkowski_exact.envelope.collinear import side_near_end
+
+    cubic = Curve.parse("t, t**2 - t**3; t in [-1, 1]")
+    for t, lower in ((fmpq(-1), 1), (fmpq(1), -1), (fmpq(0), 1), (fmpq(0), -1)):
+        for direction in ((fmpq(1), fmpq(0)), (fmpq(1), fmpq(2)), (fmpq(-3), fmpq(1))):
+            near = t + lower * fmpq(1, 10**6)
+            (x0, y0), (x1, y1) = cubic.point(t), cubic.point(near)
+            cross = direction[0] * (y1 - y0) - direction[1] * (x1 - x0)
+            assert side_near_end(cubic, t, lower, direction) == (1 if cross > 0 else -1)
