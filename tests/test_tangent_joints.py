@@ -22,7 +22,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
-from minkowski_exact.curves import PiecewiseCurve
+from minkowski_exact.curves import PiecewiseCurve, Shape
 from minkowski_exact.errors import UnsupportedError
 
 STADIUM = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); t in [-1, 1] | "
@@ -174,3 +174,49 @@ def test_side_near_end_is_the_side_of_nearby_points():
             (x0, y0), (x1, y1) = cubic.point(t), cubic.point(near)
             cross = direction[0] * (y1 - y0) - direction[1] * (x1 - x0)
             assert side_near_end(cubic, t, lower, direction) == (1 if cross > 0 else -1)
+
+
+def test_glyph_with_stems_plus_square_pen_is_clippers_sum():
+    """DejaVu Sans 'B' (stems joined smoothly to bowls, two counters) ⊕ a square pen of
+    side 1/20 em: the filled sum's area is Clipper's Minkowski sum of the outline sampled
+    at 400 points a piece, within the sampling's chord bound and ours, with the same two
+    holes."""
+    import pyclipper
+
+    from tests.test_axes import GLYPHS, glyph_curve
+
+    contours = GLYPHS["glyphs"]["B"]
+    shape = Shape(tuple(glyph_curve("B", k) for k in range(len(contours))))
+    side = Fraction(1, 20)
+    pen = [(0, 0), (side, 0), (side, side), (0, side)]
+    region = minkowski_sum(shape, PiecewiseCurve.polygon(pen), filled=True).region(1e-6)
+    n, scale = 400, 10**12
+    rings, chord = [], 0.0
+    for contour in contours:
+        ring = []
+        for piece in contour:
+            points = [(Fraction(x), Fraction(y)) for x, y in piece]
+            if len(points) == 3:  # a quadratic: chords within |P0 − 2P1 + P2|/(4n²)
+                (x0, y0), (x1, y1), (x2, y2) = points
+                chord = max(chord, math.hypot(x0 - 2 * x1 + x2, y0 - 2 * y1 + y2) / (4 * n * n))
+            for k in range(n if len(points) == 3 else 1):
+                t = Fraction(k, n)
+                x, y = (sum(math.comb(len(points) - 1, i) * (1 - t) ** (len(points) - 1 - i)
+                            * t**i * p[c] for i, p in enumerate(points)) for c in (0, 1))
+                ring.append((round(x * scale), round(y * scale)))
+        rings.append(ring)
+    union = pyclipper.Pyclipper()
+    union.AddPaths(rings, pyclipper.PT_SUBJECT, True)
+    glyph = union.Execute(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
+    square = [(round(x * scale), round(y * scale)) for x, y in pen]
+    total = pyclipper.Pyclipper()
+    total.AddPaths(glyph, pyclipper.PT_SUBJECT, True)  # the glyph + the pen's corner (0, 0)
+    for ring in glyph:
+        total.AddPaths(pyclipper.MinkowskiSum(square, ring, True), pyclipper.PT_SUBJECT, True)
+    tree = total.Execute2(pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
+    (outer,) = tree.Childs
+    expected = (abs(pyclipper.Area(outer.Contour))
+                - sum(abs(pyclipper.Area(h.Contour)) for h in outer.Childs)) / scale**2
+    assert len(outer.Childs) == 2 and all(not h.Childs for h in outer.Childs)
+    assert [len(p.interiors) for p in getattr(region, "geoms", [region])] == [2]
+    assert abs(region.area - expected) <= (1e-6 + chord + 1e-9) * region.length
