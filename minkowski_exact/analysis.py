@@ -46,6 +46,7 @@ from .filled import FilledSum, check_filled
 from .frame import FRAMES, IDENTITY, ROTATIONS, Rotation
 from .limits import collect_abandoned, gc_paused, time_limit
 from .options import MAX_CURVE_DEGREE, Options
+from .overlaps import resolved_contours
 from .serialize import faces_document, graph_document, offset_document
 from .sweep import Arc, Sweep
 
@@ -249,6 +250,9 @@ class MinkowskiSumAnalysis:
         self.stroke = stroke
         if filled is not None:
             check_filled(a, b, convolution or MinkowskiSum(), filled, stroke=stroke)
+            # edges drawn over each other: the boundary of each filled region instead
+            a = a if stroke else resolved_contours(a, filled)
+            b = resolved_contours(b, filled)
         self._a, self._b, self._window = a, b, window
         self._convolution = convolution or MinkowskiSum()
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)

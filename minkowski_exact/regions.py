@@ -33,7 +33,7 @@ pair of them is kept): cubic pieces, rational ones, crossing or touching contour
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from flint import fmpq, fmpq_poly, fmpz_mpoly
@@ -44,7 +44,8 @@ from .algebra.systems import solve_2d
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
-__all__ = ["FILL_RULES", "RegionSides", "is_inside", "region_sides", "winding_number"]
+__all__ = ["FILL_RULES", "RegionSides", "is_inside", "is_segment", "region_sides",
+           "winding_beside", "winding_number"]
 
 #: How the contours of a shape bound its region.
 FILL_RULES = ("nonzero", "evenodd")
@@ -89,12 +90,35 @@ def winding_number(operand: Operand, point: Sequence[object]) -> int:
 
 
 def _ray_winding(pieces: Sequence[Curve], point: Point, direction: tuple,
-                 start: tuple[Curve, fmpq] | None = None) -> int:
-    """The winding number just beyond ``point`` along the ray (``start``: the piece and
-    parameter the point is on, whose own crossing there is not counted)."""
-    return sum(_crossings(piece, point, direction,
-                          start[1] if start is not None and piece is start[0] else None)
-               for piece in pieces)
+                 on: Mapping[int, fmpq] | None = None) -> int:
+    """The winding number just beyond ``point`` along the ray (``on``: the parameters of
+    the pieces the point is on, by the pieces' identity, whose own crossings there are
+    not counted)."""
+    on = on or {}
+    return sum(_crossings(piece, point, direction, on.get(id(piece))) for piece in pieces)
+
+
+def winding_beside(pieces: Sequence[Curve], point: Point, normal: tuple[fmpq, fmpq],
+                   on: Mapping[int, fmpq]) -> int | None:
+    """The winding number of ``pieces`` just beside a point that lies on some of them
+    (``on``: their parameters there, by identity), on the side ``normal`` points to: a
+    ray from the point that way, tilted a little when it meets a joint or touches a
+    piece, the crossings at its start left out. None when every tilt is special.
+
+    >>> square = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+    >>> bottom = square.pieces[0]
+    >>> on = {id(bottom): fmpq(1, 2)}
+    >>> [winding_beside(square.pieces, (fmpq(1, 2), fmpq(0)), n, on) for n in ((0, 1), (0, -1))]
+    [1, 0]
+    """
+    (nx, ny), tangent = normal, (normal[1], -normal[0])
+    for tilt in (0, 1, -1, 2, -2):
+        direction = (nx + tangent[0] * fmpq(tilt, 8), ny + tangent[1] * fmpq(tilt, 8))
+        try:
+            return _ray_winding(pieces, point, direction, on)
+        except _SpecialRay:
+            continue
+    return None
 
 
 def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None = None) -> int:
@@ -152,7 +176,7 @@ def region_sides(operand: Operand, rule: str) -> RegionSides:
         return RegionSides({id(pieces[0]): _orientation(pieces[0])})
     if not all(isinstance(c, PiecewiseCurve) and c.is_closed for c in contours(operand)):
         return RegionSides({})  # an open path bounds no region
-    if all(_is_segment(p) for p in pieces):
+    if all(is_segment(p) for p in pieces):
         simple = _edges_meet_at_joints_only(operand)
     else:
         simple = all(_is_plain_arc(p) for p in pieces) and _arcs_meet_at_joints_only(operand)
@@ -166,7 +190,7 @@ def region_sides(operand: Operand, rule: str) -> RegionSides:
     return RegionSides(sides)
 
 
-def _is_segment(piece: Curve) -> bool:
+def is_segment(piece: Curve) -> bool:
     """A straight piece of degree 1 on a bounded range: a segment run once."""
     assert piece.domain is not None
     return piece.domain.kind == "arc" and piece.degree == 1
@@ -332,22 +356,28 @@ def _within(p: Point, q: Point, r: Point) -> bool:
 
 
 def _contour_side(contour: PiecewiseCurve, pieces: Sequence[Curve], rule: str) -> int:
-    """The side of the region along a simple contour that meets no other: one ray from
-    the middle of a piece into its left, the winding number there counted over every
-    piece (the ray's own start left out); across the piece it is one less (the piece
-    crosses a ray from its right clockwise)."""
+    """The side of the region along a simple contour that meets no other: the winding
+    number just left of the middle of a piece, counted over every piece
+    (:func:`winding_beside`); across the piece it is one less (the piece crosses a ray
+    from its right clockwise)."""
     for piece in contour.pieces:
-        lo, hi = arc_ends(piece)
-        middle = (lo + hi) / 2
-        start = piece.point(middle)
-        ex, ey = piece.tangent_at(middle)
-        for tilt in (0, 1, -1, 2, -2):
-            direction = (-ey + ex * fmpq(tilt, 8), ex + ey * fmpq(tilt, 8))
-            try:
-                left = _ray_winding(pieces, start, direction, (piece, middle))
-            except _SpecialRay:
-                continue
-            inside_left, inside_right = is_inside(left, rule), is_inside(left - 1, rule)
-            return 0 if inside_left == inside_right else (1 if inside_left else -1)
+        side = _piece_side(piece, pieces, rule)
+        if side is not None:
+            return side
     return 0
 
+
+def _piece_side(piece: Curve, pieces: Sequence[Curve], rule: str) -> int | None:
+    """+1 when the region of ``pieces`` under ``rule`` lies just left of the middle of a
+    piece that meets no other piece there, −1 when it lies right, 0 on both sides or
+    neither; None when no ray from there decides.
+
+    """
+    lo, hi = arc_ends(piece)
+    middle = (lo + hi) / 2
+    ex, ey = piece.tangent_at(middle)
+    left = winding_beside(pieces, piece.point(middle), (-ey, ex), {id(piece): middle})
+    if left is None:
+        return None
+    inside_left, inside_right = is_inside(left, rule), is_inside(left - 1, rule)
+    return 0 if inside_left == inside_right else (1 if inside_left else -1)

@@ -120,6 +120,25 @@ def test_quartered_ellipse_plus_square_counts_half_folds_at_its_joints():
     assert degrees_are_the_preimage_counts(curves)
 
 
+def test_rounded_rectangle_plus_rounded_rectangle_is_a_rounded_rectangle():
+    """Two rounded rectangles (4 × 2 of radius 1/2, 2 × 1 of radius 1/4): their quarter
+    circles span the same angles, so J = 0 of two of them runs from corner to corner of
+    their parameter domain (both pieces end at once), and two others' only touches a
+    corner (no branch). Refused before ("a corner of the parameter domain"); the filled
+    sum is the rounded rectangle 6 × 3 of radius 3/4, and the curve sum's hole the
+    rounded rectangle 2 × 1 of radius 1/4 (the first eroded by the second)."""
+    a = rounded_rectangle(Fraction(2), Fraction(1), Fraction(1, 2))
+    b = rounded_rectangle(Fraction(1), Fraction(1, 2), Fraction(1, 4))
+    region = minkowski_sum(a, b, filled=True).region(1e-6)
+    outer = 18 - (4 - math.pi) * (3 / 4) ** 2
+    assert abs(region.area - outer) <= 1e-6 * region.length
+    curves = minkowski_sum(a, b)
+    assert sorted(f.degree for f in curves.faces()) == [0, 0, 0, 2]  # out, window, hole
+    assert degrees_are_the_preimage_counts(curves)
+    hollow = curves.region(1e-6)
+    assert abs(hollow.area - (outer - (2 - (4 - math.pi) / 16))) <= 1e-6 * hollow.length
+
+
 @pytest.mark.parametrize("pen_first", [False, True], ids=["shape ⊕ pen", "pen ⊕ shape"])
 def test_rounded_rectangle_and_a_triangle_with_a_parallel_edge(pen_first):
     """A triangle with a horizontal edge and the rounded rectangle 2 × 1 of radius 1/4,

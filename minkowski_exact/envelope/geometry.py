@@ -256,7 +256,8 @@ class LocalGeometry:
     def range_end_side(self, pre: Preimage) -> int | None:
         """For a pair at the end of its piece's parameter range (an arc of J = 0 reaching
         an arc's end, or an end copy reaching its own end): +1 if the piece goes on to
-        the right of the pair's vertical line, -1 to the left; None inside the range."""
+        the right of the pair's vertical line, -1 to the left, 0 if it sends no branch (a
+        corner of the domain that J = 0 only touches); None inside the range."""
         piece = self.straight(pre.chart_a, pre.chart_b)
         span = None if piece is None else piece.x_span
         exact = None if span is None else self.exact_point(pre)
@@ -270,8 +271,7 @@ class LocalGeometry:
         if not ends:
             return None
         if len(ends) > 1:
-            raise NonGenericError("the envelope passes through a corner of the parameter "
-                                  "domain (both parameters at an end)")
+            return self._corner_side(pre, ends)
         var, inward = ends[0]
         if piece is not None and piece.direction[0] != 0:
             # x moves with the piece's parameter at the rate direction[0] ≠ 0
@@ -287,6 +287,33 @@ class LocalGeometry:
 
         return certified_sign(value_at, self.prec_cap, NonGenericError(
             "the envelope has a vertical tangent at the end of a parameter range"))
+
+    def _corner_side(self, pre: Preimage, ends: list[tuple[str, int]]) -> int:
+        """:meth:`range_end_side` for a pair at a corner of the parameter domain (both
+        parameters at an end of their ranges: two pieces ending at once, as two quarter
+        circles over the same angles summed). The branch of J = 0 entering the domain
+        goes along the flow V = (J_v, -J_u) or against it, as both parameters must go
+        inwards (certified signs); 0 when J = 0 only touches the corner (either way one
+        parameter leaves its range: the piece sends no branch), refused when it runs along
+        a side of the domain there."""
+        jac = self.pieces.jacobian(pre.chart_a, pre.chart_b)
+        speeds = {"u": jac.derivative("v"), "v": -jac.derivative("u")}
+
+        def sign_of(value_at: Callable[[int], arb]) -> int:
+            return certified_sign(value_at, self.prec_cap, NonGenericError(
+                "the envelope meets a corner of the parameter domain tangent to a side of "
+                "it, or with a vertical tangent"))
+
+        def inwards(var: str, inward: int) -> int:
+            def value_at(bits: int) -> arb:
+                with arb_prec(bits + 64):
+                    return eval_mpoly_arb(speeds[var], pre.balls(bits)) * inward
+            return sign_of(value_at)
+
+        directions = {inwards(var, inward) for var, inward in ends}
+        if len(directions) != 1:
+            return 0  # J = 0 meets the closed domain at the corner only: no branch
+        return directions.pop() * sign_of(lambda bits: self.flow_derivatives(pre, bits)[0])
 
     def fold_side(self, pre: Preimage, line: RealAlgebraic) -> int:
         """+1 if Γ near a critical pair (cusp or vertical turning point on x = ``line``)

@@ -1,0 +1,126 @@
+"""Filled shapes whose contours overlap along edges (:mod:`minkowski_exact.overlaps`).
+
+A hole sharing an edge with its outer contour, two contours with an edge in common, the
+same square twice: the sum was too large where the shared edges cancel (a point of them
+is in neither region) and refused with an ``InternalConsistencyError`` where they do not
+(found by a hunt against an exact decomposition and CGAL). The reference here is
+independent: the region of rectangles on the integer grid is a set of unit cells, each
+decided by its exact winding number, and the sum is the union of the cells' sums with
+the pen (convex hulls).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+import shapely.geometry
+import shapely.ops
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import PiecewiseCurve, Shape
+from minkowski_exact.errors import InputError
+from minkowski_exact.overlaps import resolved_contours
+from minkowski_exact.regions import is_inside
+
+TRIANGLE = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
+SQUARE = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+
+
+def filled(a, b, rule="nonzero"):
+    return minkowski_sum(a, b, filled=True, fill_rule=rule).region(1e-9)
+
+
+def holes(region) -> list[int]:
+    return [len(p.interiors) for p in getattr(region, "geoms", [region])]
+
+
+@pytest.mark.parametrize("rule", ["nonzero", "evenodd"])
+def test_regression_a_hole_along_two_edges_of_its_outer_contour(rule):
+    """The triangle (0,0), (2,0), (0,2) less the triangle (0,0), (1,0), (0,1) drawn
+    clockwise (nonzero) or either way (evenodd): the region 1 ≤ x + y ≤ 2 in the first
+    quadrant, its sum with the unit triangle the hull of (1,0), (3,0), (0,3), (0,1), area
+    4. The shared edges cancel; the whole big triangle's sum, 4.5, came before."""
+    small = [(0, 1), (1, 0), (0, 0)] if rule == "nonzero" else [(0, 0), (1, 0), (0, 1)]
+    shape = Shape((PiecewiseCurve.polygon([(0, 0), (2, 0), (0, 2)]),
+                   PiecewiseCurve.polygon(small)))
+    region = filled(shape, TRIANGLE, rule)
+    assert region.area == pytest.approx(4, abs=1e-12) and holes(region) == [0]
+    s = minkowski_sum(shape, TRIANGLE, filled=True, fill_rule=rule)
+    assert not s.in_region(("1/4", "1/4"))  # z − triangle misses the region
+
+
+def test_regression_a_contour_cancelling_another_over_a_square():
+    """[0, 2]² counter-clockwise and [0, 3] × [0, 2] clockwise: the region is [2, 3] ×
+    [0, 2], its sum with the unit square [2, 4] × [0, 3] (area 6, no hole; 11 with a
+    hole came before)."""
+    shape = Shape((PiecewiseCurve.polygon([(0, 0), (2, 0), (2, 2), (0, 2)]),
+                   PiecewiseCurve.polygon([(0, 2), (3, 2), (3, 0), (0, 0)])))
+    region = filled(shape, SQUARE)
+    assert region.area == pytest.approx(6, abs=1e-12) and holes(region) == [0]
+    assert region.bounds == pytest.approx((2, 0, 4, 3), abs=1e-12)
+
+
+def test_regression_contours_drawn_twice_were_refused():
+    """The same square twice one way, and a triangle inside another sharing two edges,
+    both counter-clockwise (nonzero: the larger one): the sums with the unit triangle
+    were an ``InternalConsistencyError``; they are the larger shape's, area 3.5."""
+    for shape in (Shape((SQUARE, SQUARE)),
+                  Shape((TRIANGLE, PiecewiseCurve.polygon([(0, 0), (2, 0), (0, 1)])))):
+        region = filled(shape, TRIANGLE)
+        assert region.area == pytest.approx(3.5, abs=1e-12) and holes(region) == [0]
+
+
+def test_contours_that_cancel_everywhere_are_an_empty_region():
+    """The unit square twice with opposite orientations bounds nothing: a clear error,
+    not the square's sum (which came before)."""
+    shape = Shape((SQUARE, PiecewiseCurve.polygon([(0, 0), (0, 1), (1, 1), (1, 0)])))
+    with pytest.raises(InputError, match="region is empty"):
+        filled(shape, SQUARE)
+
+
+def test_shapes_without_overlapping_edges_are_kept_as_they_are():
+    ring = Shape((PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)]),
+                  PiecewiseCurve.polygon([(1, 1), (1, 3), (3, 3), (3, 1)])))
+    assert resolved_contours(ring, "nonzero") is ring
+
+
+def _cells(rectangles: list[tuple[int, int, int, int, int]], rule: str) -> list[tuple[int, int]]:
+    """The unit cells of the grid inside the region of oriented rectangles (x0, y0, x1,
+    y1, orientation ±1): a cell's winding number is the sum of the orientations of the
+    rectangles holding it."""
+    return [(x, y) for x, y in itertools.product(range(6), repeat=2)
+            if is_inside(sum(o for x0, y0, x1, y1, o in rectangles
+                             if x0 <= x < x1 and y0 <= y < y1), rule)]
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3), st.integers(1, 3),
+                          st.integers(1, 3), st.sampled_from([1, -1])), min_size=2, max_size=3),
+       st.sampled_from(["nonzero", "evenodd"]),
+       st.sampled_from([[(0, 0), (1, 0), (0, 1)], [(0, 0), (2, 1), (1, 2)],
+                        [(0, 0), (1, 0), (1, 1), (0, 1)]]))
+def test_filled_sums_of_rectangles_on_a_grid_are_the_cells_sums(boxes, rule, pen):
+    """Two or three rectangles on a grid, each either way round (their edges overlap
+    often), under either fill rule, ⊕ a small polygon: the area and holes of the union of
+    the region's unit cells each summed with the pen (exact hulls, shapely's union)."""
+    rectangles = [(x, y, x + w, y + h, o) for x, y, w, h, o in boxes]
+    cells = _cells(rectangles, rule)
+    contours = []
+    for x0, y0, x1, y1, o in rectangles:
+        ring = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+        contours.append(PiecewiseCurve.polygon(ring if o > 0 else ring[::-1]))
+    shape = Shape(tuple(contours))
+    if not cells:
+        with pytest.raises(InputError):
+            filled(shape, PiecewiseCurve.polygon(pen), rule)
+        return
+    reference = shapely.ops.unary_union([
+        shapely.geometry.MultiPoint([(x + dx + px, y + dy + py) for dx, dy in
+                                     ((0, 0), (1, 0), (1, 1), (0, 1)) for px, py in pen]
+                                    ).convex_hull for x, y in cells])
+    region = filled(shape, PiecewiseCurve.polygon(pen), rule)
+    assert region.area == pytest.approx(reference.area, abs=1e-9)
+    assert sorted(holes(region)) == sorted(holes(reference))
