@@ -587,10 +587,11 @@ class Pieces:
         pair."""
         fixed, value, moving = ((pre.chart_a, pre.u, pre.chart_b) if end_is_u
                                 else (pre.chart_b, pre.v, pre.chart_a))
+        if (moving.end or not has_bounded_range(moving) or not self.convolution.translates_copies
+                or not is_straight(moving.curve)):
+            return None
         t = value.as_rational()
-        if (not self.convolution.translates_copies or t is None or moving.end
-                or moving.at_infinity or not is_straight(moving.curve)
-                or not has_bounded_range(moving)):
+        if t is None:
             return None
         direction = moving.curve.tangent_at(arc_ends(moving.curve)[0])  # one direction
         if _cross(fixed.curve.tangent_at(t), direction) != 0:
