@@ -188,7 +188,7 @@ class Coincidence:
             return True
         raise NonGenericError(
             "two branches of the envelope touch without crossing (tangential self-contact) "
-            f"near x ≈ {float(line):.6g}"
+            f"or run over each other near x ≈ {float(line):.6g}"
         )
 
     def _a_piece_ends(self, p: Preimage, q: Preimage) -> bool:
