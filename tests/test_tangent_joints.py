@@ -239,3 +239,32 @@ def test_glyph_with_stems_plus_square_pen_is_clippers_sum():
     assert len(outer.Childs) == 2 and all(not h.Childs for h in outer.Childs)
     assert [len(p.interiors) for p in getattr(region, "geoms", [region])] == [2]
     assert abs(region.area - expected) <= (1e-6 + chord + 1e-9) * region.length
+
+
+def test_stroke_of_a_path_with_smooth_joints_and_a_square_pen():
+    """An open path (a segment, a quarter circle, a segment, joined smoothly) stroked with
+    a square pen whose sides are along the segments: the joints' copies are half folds.
+    Refused before; the area is Clipper's sum of the sampled path with the square."""
+    import pyclipper
+
+    from minkowski_exact import stroke
+
+    path = PiecewiseCurve.parse("t, 0; t in [0, 1] | 1 + sin(t), 1 - cos(t); t in [0, pi/2] "
+                                "| 2, 1 + t; t in [0, 1]")
+    q = Fraction(1, 4)
+    region = stroke(path, PiecewiseCurve.polygon([(-q, -q), (q, -q), (q, q), (-q, q)])
+                    ).region(1e-6)
+    n, scale = 4000, 10**9
+    points = ([(k / 1000, 0) for k in range(1000)]
+              + [(1 + math.sin(math.pi / 2 * k / n), 1 - math.cos(math.pi / 2 * k / n))
+                 for k in range(n)] + [(2, 1 + k / 1000) for k in range(1001)])
+    square = [(-scale // 4, -scale // 4), (scale // 4, -scale // 4), (scale // 4, scale // 4),
+              (-scale // 4, scale // 4)]
+    union = pyclipper.Pyclipper()
+    union.AddPaths(pyclipper.MinkowskiSum(
+        square, [(round(x * scale), round(y * scale)) for x, y in points], False),
+        pyclipper.PT_SUBJECT, True)
+    expected = sum(pyclipper.Area(ring) for ring in union.Execute(
+        pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)) / scale**2
+    sagitta = 1 - math.cos(math.pi / (4 * n))  # the quarter circle's chords
+    assert abs(region.area - expected) <= (1e-6 + sagitta + 1e-9) * region.length
