@@ -85,8 +85,9 @@ def degree_at(envelope: Envelope, point: Sequence[object]) -> int:
             pairs = _pairs_at(envelope, ca, cb, x0, y0)
         except NonGenericError as exc:
             # Off Γ the map f is a local diffeomorphism at every preimage, so the system
-            # has simple solutions only; a multiple one means z is a singular value.
-            if on_implicit:
+            # has simple solutions only; a multiple one means z is a singular value (on
+            # F = 0, or on half folds that cancel: no arc of Γ, but a fold of a pair).
+            if on_implicit or envelope.on_half_fold((x0, y0)):
                 raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from exc
             raise
         # A pair at a corner off its turning fan (a phantom arc) is one preimage, counted
@@ -139,7 +140,7 @@ def is_covered(envelope: Envelope, point: Sequence[object]) -> bool:
             undecided = exc
     if undecided is None:
         return False
-    if _on_implicit(envelope, x0, y0):
+    if _on_implicit(envelope, x0, y0) or envelope.on_half_fold((x0, y0)):
         raise OnEnvelopeError(f"the point ({x0}, {y0}) lies on the envelope") from undecided
     raise undecided
 

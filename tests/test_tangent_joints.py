@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
 from minkowski_exact.curves import PiecewiseCurve, Shape
-from minkowski_exact.errors import UnsupportedError
+from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
 
 STADIUM = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); t in [-1, 1] | "
            "2 - 2*t, 1; t in [0, 1] | -(1 - t**2)/(1 + t**2), -2*t/(1 + t**2); t in [-1, 1]")
@@ -268,3 +268,21 @@ def test_stroke_of_a_path_with_smooth_joints_and_a_square_pen():
         pyclipper.CT_UNION, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)) / scale**2
     sagitta = 1 - math.cos(math.pi / (4 * n))  # the quarter circle's chords
     assert abs(region.area - expected) <= (1e-6 + sagitta + 1e-9) * region.length
+
+
+def test_regression_cancelling_half_folds_under_a_face_sample():
+    """The unit circle as four quarter arcs ⊕ the rectangle 2 × 1/2 (from the tangent
+    joints' hunt): the joints (±1, 0) copied over the rectangle's vertical sides give two
+    half folds on the line x = 1 that cancel (no arc), and a face sample there was a
+    multiple solution of the arcs' pairs, refused as ``NonGenericError``. A point on
+    them is on the envelope now (``Envelope.on_half_fold``), so another sample is taken:
+    the filled sum's area is π + 1 + 2·2 + (1/2)·2."""
+    quarters = " | ".join(f"cos(t), sin(t); t in [{lo}, {hi}]" for lo, hi in
+                          (("0", "pi/2"), ("pi/2", "pi"), ("pi", "3*pi/2"), ("-pi/2", "0")))
+    circle = PiecewiseCurve.parse(quarters)
+    thin = rectangle(2, Fraction(1, 2))
+    region = minkowski_sum(circle, thin, filled=True).region(1e-6)
+    assert abs(region.area - (math.pi + 6)) <= 1e-6 * region.length
+    assert degrees_are_the_preimage_counts(minkowski_sum(circle, thin))
+    with pytest.raises(OnEnvelopeError):
+        minkowski_sum(circle, rectangle(2, 1)).degree_at(("1", "1/2"))

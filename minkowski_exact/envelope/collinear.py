@@ -57,8 +57,8 @@ from ..convolution import Chart
 from ..curves import Curve, arc_ends
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
-__all__ = ["Line", "Segment", "StraightCopies", "is_straight", "parallel", "side_near_end",
-           "straight_copies"]
+__all__ = ["Line", "Segment", "StraightCopies", "cross", "is_straight", "parallel",
+           "side_near_end", "straight_copies"]
 
 #: A piece of the augmented envelope: the chart of the first curve and of the second.
 ChartPair = tuple[Chart, Chart]
@@ -115,11 +115,13 @@ class Segment:
 
 @dataclass(frozen=True)
 class _Copy:
-    """One straight end copy: its piece, its segment and its degree change along N."""
+    """One straight end copy: its piece, its segment, its degree change along N, and
+    whether a curved side of the copied point is tangent to it (half a fold)."""
 
     piece: ChartPair
     segment: Segment
     change: int
+    half_fold: bool
 
 
 @dataclass
@@ -129,12 +131,15 @@ class StraightCopies:
     ``pieces`` are the end copies (the untouched ones, then the merged ones); ``merged``
     gives, by the charts' identities, the line and the exact degree change crossing
     upwards (along N: the lines are not vertical) of each merged copy; ``parallel_sums``
-    are the segments of the parallel pairs.
+    are the segments of the parallel pairs; ``half_folds`` the segments of the copies
+    that a curved side is tangent to, kept or not (where such copies cancel there is no
+    arc, but a point there is a multiple solution of that side's pair).
     """
 
     pieces: list[ChartPair]
     merged: dict[tuple[int, int], tuple[Line, int]]
     parallel_sums: list[Segment]
+    half_folds: list[Segment]
 
 
 def is_straight(curve: Curve) -> bool:
@@ -158,12 +163,15 @@ def straight_copies(end_copies: Sequence[ChartPair],
     end is a smooth joint) or a curved piece is tangent to a straight copy at its end."""
     by_line: dict[Line, list[_Copy]] = {}
     kept: list[ChartPair] = []
+    half_folds: list[Segment] = []
     for piece in end_copies:
         copy = _straight_copy(piece)
         if copy is None:
             kept.append(piece)
         else:
             by_line.setdefault(copy.segment.line, []).append(copy)
+            if copy.half_fold:
+                half_folds.append(copy.segment)
     sums = [_parallel_sum(ca.curve, cb.curve) for ca, cb in parallel_pairs]
     sums_on: dict[Line, list[Segment]] = {}
     for segment in sums:
@@ -182,7 +190,7 @@ def straight_copies(end_copies: Sequence[ChartPair],
             # N = (-d_y, d_x) points upwards (d_x > 0): crossing along N is crossing up.
             merged[(id(piece[0]), id(piece[1]))] = (line, change)
             out.append(piece)
-    return StraightCopies(kept + out, merged, sums)
+    return StraightCopies(kept + out, merged, sums, half_folds)
 
 
 @dataclass
@@ -265,18 +273,28 @@ def _straight_copy(piece: ChartPair) -> _Copy | None:
     ends = [_plus(point, moving.curve.point(t)) for t in (lo, hi)]
     line = Line.through(ends[0], tangent)
     s0, s1 = sorted(line.coordinate(e) for e in ends)
-    return _Copy(piece, Segment(line, s0, s1), line.along(tangent) * _sides_change(
-        fixed, tangent))
+    sides = _sides(fixed)
+    change = sum(side_near_end(curve, t, lower, tangent) for curve, t, lower in sides)
+    half_fold = any(not is_straight(curve) and cross(tangent, curve.tangent_at(t)) == 0
+                    for curve, t, _ in sides)
+    return _Copy(piece, Segment(line, s0, s1), line.along(tangent) * change, half_fold)
 
 
-def _sides_change(fixed: Chart, tangent: tuple[fmpq, fmpq]) -> int:
-    """Σ over the sides of the copied point of the side of the line each lies on near it
+def _sides(fixed: Chart) -> list[tuple[Curve, fmpq, int]]:
+    """The sides of the point an end chart copies, each (piece, its parameter there,
+    lower: +1 if that is its start, -1 its end): its own piece, and at a joint the next
+    one; the copy's change is Σ of the sides they lie on near the point
     (:func:`side_near_end`: lower·sign(m × t), or the bend of a side tangent to m)."""
     pinned = fixed.rational_ends()[0]  # an end chart pins its parameter
     sides = [(fixed.curve, pinned, 1 if pinned == arc_ends(fixed.curve)[0] else -1)]
     if fixed.joint is not None:
         sides.append((*fixed.joint, 1))
-    return sum(side_near_end(curve, t, lower, tangent) for curve, t, lower in sides)
+    return sides
+
+
+def cross(a: tuple[fmpq, fmpq], b: tuple[fmpq, fmpq]) -> fmpq:
+    """a × b, exactly (zero: parallel)."""
+    return a[0] * b[1] - a[1] * b[0]
 
 
 def side_near_end(curve: Curve, t: fmpq, lower: int, direction: tuple[fmpq, fmpq]) -> int:
@@ -295,15 +313,13 @@ def side_near_end(curve: Curve, t: fmpq, lower: int, direction: tuple[fmpq, fmpq
     >>> side_near_end(parabola, fmpq(1), -1, (fmpq(1), fmpq(0)))  # arrives from below
     -1
     """
-    mx, my = direction
-    tx, ty = curve.tangent_at(t)
-    cross = mx * ty - my * tx
-    if cross != 0:
-        return lower * (1 if cross > 0 else -1)
+    turn = cross(direction, curve.tangent_at(t))
+    if turn != 0:
+        return lower * (1 if turn > 0 else -1)
     if is_straight(curve):
         return 0
     ddx, ddy, w3 = curve.second_derivative()  # α'' = (ddX, ddY)/W³
-    bend = (mx * fmpq(ddy(t)) - my * fmpq(ddx(t))) * fmpq(w3(t))
+    bend = cross(direction, (fmpq(ddx(t)), fmpq(ddy(t)))) * fmpq(w3(t))
     if bend == 0:
         raise UnsupportedError(
             "a curved piece ends tangent to a straight piece of the other shape with no "

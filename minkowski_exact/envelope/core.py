@@ -97,10 +97,11 @@ class Envelope:
       :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`, :meth:`solve`,
       :meth:`in_window`;
     * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
-      :meth:`map_gradients`, :meth:`second_derivative`, :meth:`fold_side`,
-      :meth:`range_end_side`, :meth:`on_end_copy`, :meth:`same_pair`,
+      :meth:`map_gradients`, :meth:`second_derivative`, :meth:`exact_jet`,
+      :meth:`fold_side`, :meth:`range_end_side`, :meth:`on_end_copy`, :meth:`same_pair`,
       :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`,
-      :meth:`straight_crossing`; :meth:`on_parallel_sum`, :meth:`pairs_near` for a point;
+      :meth:`tangent_end_change`, :meth:`straight_crossing`; :meth:`on_parallel_sum`,
+      :meth:`on_half_fold`, :meth:`pairs_near` for a point;
     * :meth:`progress`: report a step (and check the time limit).
     """
 
@@ -475,6 +476,12 @@ class Envelope:
     def on_parallel_sum(self, point: tuple[fmpq, fmpq]) -> bool:
         """Whether a rational point lies on the sum of two parallel straight pieces."""
         return any(segment.contains(point) for segment in self.pieces.parallel_sums)
+
+    def on_half_fold(self, point: tuple[fmpq, fmpq]) -> bool:
+        """Whether a rational point lies on the copy of an end that a curved piece
+        reaches tangent to it (:attr:`Pieces.half_folds`): a multiple solution of that
+        piece's pair there, even where such copies cancel."""
+        return any(segment.contains(point) for segment in self.pieces.half_folds)
 
     def same_pair(self, p: Preimage, q: Preimage) -> bool:
         """Whether two preimages are the same pair of curve points (exactly)."""

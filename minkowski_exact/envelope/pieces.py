@@ -52,6 +52,7 @@ from ..regions import RegionSides, region_sides
 from .collinear import (
     Segment,
     StraightCopies,
+    cross,
     is_straight,
     parallel,
     side_near_end,
@@ -212,7 +213,7 @@ class Pieces:
         ends = [p for ea in end_charts(self.a) for p in self._copies_of(ea, self.charts_b, True)]
         ends += [p for eb in end_charts(self.b) for p in self._copies_of(eb, self.charts_a, False)]
         if not self.convolution.translates_copies:
-            return StraightCopies(ends, {}, [])
+            return StraightCopies(ends, {}, [], [])
         for joint, moving, of_a in self.tangent_joints:
             ends += [(joint, c) if of_a else (c, joint) for c in moving]
         # With sides the copies dropped before are no help either: every point of one is
@@ -232,6 +233,12 @@ class Pieces:
     def parallel_sums(self) -> list[Segment]:
         """The segments swept by the parallel pairs."""
         return self._straight.parallel_sums
+
+    @property
+    def half_folds(self) -> list[Segment]:
+        """The straight copies that a curved side ending on them is tangent to, whether
+        arcs of Γ or cancelled (:class:`.collinear.StraightCopies`)."""
+        return self._straight.half_folds
 
     def straight_crossing(self, ca: Chart, cb: Chart) -> int | None:
         """The degree change crossing a merged straight copy upwards (the sum over the
@@ -432,7 +439,7 @@ class Pieces:
                         continue
                     end = arc_ends(piece)[1]
                     tangent = piece.tangent_at(end)
-                    parallel_to = [c for c in straight if _cross(
+                    parallel_to = [c for c in straight if cross(
                         tangent, c.curve.tangent_at(arc_ends(c.curve)[0])) == 0]
                     if parallel_to:
                         joint = Chart(piece, end, end, end=True,
@@ -594,7 +601,7 @@ class Pieces:
         if t is None:
             return None
         direction = moving.curve.tangent_at(arc_ends(moving.curve)[0])  # one direction
-        if _cross(fixed.curve.tangent_at(t), direction) != 0:
+        if cross(fixed.curve.tangent_at(t), direction) != 0:
             return None
         if direction[0] == 0:
             raise NonGenericError("an end copy of the envelope is vertical")
@@ -749,10 +756,6 @@ def leading_coefficient(p: fmpz_mpoly, index: int) -> fmpz_mpoly:
     d = p.degrees()[index]
     terms = {m: c for m, c in p.to_dict().items() if m[index] == d}
     return _RING.from_dict({(*m[:index], 0, *m[index + 1:]): c for m, c in terms.items()})
-
-
-def _cross(a: tuple[fmpq, fmpq], b: tuple[fmpq, fmpq]) -> fmpq:
-    return a[0] * b[1] - a[1] * b[0]
 
 
 def _vanishes_at_an_end(p: fmpz_poly, chart: Chart) -> bool:
