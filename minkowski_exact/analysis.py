@@ -250,9 +250,6 @@ class MinkowskiSumAnalysis:
         self.stroke = stroke
         if filled is not None:
             check_filled(a, b, convolution or MinkowskiSum(), filled, stroke=stroke)
-            # edges drawn over each other: the boundary of each filled region instead
-            a = a if stroke else resolved_contours(a, filled)
-            b = resolved_contours(b, filled)
         self._a, self._b, self._window = a, b, window
         self._convolution = convolution or MinkowskiSum()
         #: the rotation from the user's frame to the sweep's (IDENTITY: the user's axes)
@@ -261,6 +258,10 @@ class MinkowskiSumAnalysis:
         #: the frames this analysis has run in, over all its calls (at most len(ROTATIONS))
         self._frames_run = 1
         with time_limit(self.options.timeout):
+            if filled is not None:
+                # edges drawn over each other: the boundary of each filled region instead
+                self._a = a if stroke else resolved_contours(a, filled)
+                self._b = resolved_contours(b, filled)
             self.generic(lambda: None)
 
     def generic(self, step: Callable[[], _R]) -> _R:

@@ -37,6 +37,7 @@ from flint import fmpq
 from .curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, curve_pieces
 from .envelope.collinear import Line
 from .errors import InputError, NonGenericError, UnsupportedError
+from .limits import check_deadline
 from .regions import is_inside, is_segment, winding_beside
 
 __all__ = ["resolved_contours"]
@@ -114,6 +115,7 @@ def _boundary_on(line: Line, segments: list[Curve], pieces: Sequence[Curve],
     cuts = sorted({c for _, span in spans for c in span} | crossings)
     out = []
     for lo, hi in itertools.pairwise(cuts):
+        check_deadline()  # a winding number per elementary piece: quadratic in the edges
         covering = [s for s, (a, b) in spans if a <= lo and hi <= b]
         if not covering:
             continue

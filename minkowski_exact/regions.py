@@ -370,9 +370,7 @@ def _contour_side(contour: PiecewiseCurve, pieces: Sequence[Curve], rule: str) -
 def _piece_side(piece: Curve, pieces: Sequence[Curve], rule: str) -> int | None:
     """+1 when the region of ``pieces`` under ``rule`` lies just left of the middle of a
     piece that meets no other piece there, −1 when it lies right, 0 on both sides or
-    neither; None when no ray from there decides.
-
-    """
+    neither; None when no ray from there decides."""
     lo, hi = arc_ends(piece)
     middle = (lo + hi) / 2
     ex, ey = piece.tangent_at(middle)

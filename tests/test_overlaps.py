@@ -124,3 +124,19 @@ def test_filled_sums_of_rectangles_on_a_grid_are_the_cells_sums(boxes, rule, pen
     region = filled(shape, PiecewiseCurve.polygon(pen), rule)
     assert region.area == pytest.approx(reference.area, abs=1e-9)
     assert sorted(holes(region)) == sorted(holes(reference))
+
+
+def test_the_time_limit_covers_the_resolution_of_overlapping_edges():
+    """A comb of 150 teeth and a clockwise triangle sharing its bottom edge: the
+    resolution takes a winding number per elementary piece (seconds here), so a time
+    limit far below that stops it with ``TimeLimitError`` in the constructor (it ran
+    before the limit began, whatever the limit)."""
+    from minkowski_exact.errors import TimeLimitError
+
+    n = 150
+    comb = [(0, 0), (2 * n, 0)] + [p for k in reversed(range(n)) for p in
+                                   ((2 * k + 2, 2), (2 * k + 1, 2), (2 * k + 1, 1), (2 * k, 1))]
+    shape = Shape((PiecewiseCurve.polygon(comb),
+                   PiecewiseCurve.polygon([(0, 0), (1, 1), (2 * n, 0)])))
+    with pytest.raises(TimeLimitError):
+        minkowski_sum(shape, TRIANGLE, filled=True, timeout=0.01)
