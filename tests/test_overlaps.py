@@ -126,17 +126,24 @@ def test_filled_sums_of_rectangles_on_a_grid_are_the_cells_sums(boxes, rule, pen
     assert sorted(holes(region)) == sorted(holes(reference))
 
 
-def test_the_time_limit_covers_the_resolution_of_overlapping_edges():
-    """A comb of 150 teeth and a clockwise triangle sharing its bottom edge: the
-    resolution takes a winding number per elementary piece (seconds here), so a time
-    limit far below that stops it with ``TimeLimitError`` in the constructor (it ran
-    before the limit began, whatever the limit)."""
+def test_the_time_limit_covers_the_resolution_of_overlapping_edges(monkeypatch):
+    """The resolution takes a winding number per elementary piece (quadratic in the
+    edges: 7.8 s for a comb of 150 teeth sharing its base with a triangle) and ran in
+    the constructor before the time limit began. It checks the deadline per piece, inside
+    the limit: the check is made with the caller's deadline set, and its
+    ``TimeLimitError`` ends the constructor (the check is the event; no clock raced)."""
+    from minkowski_exact import limits, overlaps
     from minkowski_exact.errors import TimeLimitError
 
-    n = 150
-    comb = [(0, 0), (2 * n, 0)] + [p for k in reversed(range(n)) for p in
-                                   ((2 * k + 2, 2), (2 * k + 1, 2), (2 * k + 1, 1), (2 * k, 1))]
-    shape = Shape((PiecewiseCurve.polygon(comb),
-                   PiecewiseCurve.polygon([(0, 0), (1, 1), (2 * n, 0)])))
+    seen = []
+
+    def deadline_reached() -> None:
+        seen.append(limits._DEADLINE.get())
+        raise TimeLimitError("the time limit was reached")
+
+    monkeypatch.setattr(overlaps, "check_deadline", deadline_reached)
+    shape = Shape((PiecewiseCurve.polygon([(0, 0), (2, 0), (0, 2)]),
+                   PiecewiseCurve.polygon([(0, 1), (1, 0), (0, 0)])))
     with pytest.raises(TimeLimitError):
-        minkowski_sum(shape, TRIANGLE, filled=True, timeout=0.01)
+        minkowski_sum(shape, TRIANGLE, filled=True, timeout=60)
+    assert seen and seen[0] is not None
