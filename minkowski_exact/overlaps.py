@@ -95,7 +95,7 @@ def _overlap(line: Line, segments: list[Curve]) -> bool:
     return False
 
 
-#: Where an elementary piece is sampled, in turn, until no other edge passes there.
+#: Where an elementary piece is sampled, in turn, until a ray from there decides.
 _FRACTIONS = (fmpq(1, 2), fmpq(1, 3), fmpq(2, 3), fmpq(1, 5), fmpq(4, 5), fmpq(3, 7))
 
 
@@ -131,14 +131,11 @@ def _boundary_on(line: Line, segments: list[Curve], pieces: Sequence[Curve],
 def _winding_left(line: Line, lo: fmpq, hi: fmpq, covering: list[Curve],
                   pieces: Sequence[Curve], normal: Point) -> int:
     """The winding number just left of the elementary piece lo <= s <= hi of a line,
-    from a point of it that no other edge passes through."""
-    others = [p for p in pieces if all(p is not c for c in covering)]
+    from a point inside it (no other edge passes there: the pieces are cut wherever one
+    meets the line), moved along it when every ray from there is special."""
     for fraction in _FRACTIONS:
         s = lo + (hi - lo) * fraction
-        point = _point(line, s)
-        if any(_on_segment(point, p) for p in others):
-            continue
-        left = winding_beside(pieces, point, normal,
+        left = winding_beside(pieces, _point(line, s), normal,
                               {id(c): _parameter(line, c, s) for c in covering})
         if left is not None:
             return left
@@ -159,14 +156,6 @@ def _meeting(segment: Curve, other: Curve) -> Point | None:
     if not (0 <= t <= 1 and 0 <= u <= 1):
         return None
     return a[0] + t * r[0], a[1] + t * r[1]
-
-
-def _on_segment(point: Point, segment: Curve) -> bool:
-    """Whether a point lies on a segment (exactly)."""
-    (ax, ay), (bx, by) = _ends(segment)
-    x, y = point
-    return ((bx - ax) * (y - ay) == (by - ay) * (x - ax)
-            and min(ax, bx) <= x <= max(ax, bx) and min(ay, by) <= y <= max(ay, by))
 
 
 def _point(line: Line, s: fmpq) -> Point:
