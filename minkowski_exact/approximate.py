@@ -40,12 +40,14 @@ from .errors import InternalConsistencyError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
-__all__ = ["Polyline", "PolylineCache", "approximate_arc", "circle_copy", "hausdorff_bound",
+__all__ = ["Polyline", "PolylineCache", "approximate_arc", "exact_circle", "hausdorff_bound",
            "is_straight"]
 
 # Relative size of float rounding of a knot's midpoint, added to every bound.
 _FLOAT_ROUNDING = 4 * 2.0**-52
 _MAX_KNOTS = 200_000
+# Precision of the sign that tells a circle ⊕ circle arc's radius (|r ± s|).
+_SIGN_BITS = 64
 _X = mpoly_ring(RING_NAMES).gens()[0]
 
 
@@ -128,20 +130,30 @@ def _circle(curve: Curve) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     return (cx, cy), (x1 - cx) ** 2 + (y1 - cy) ** 2
 
 
-def circle_copy(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
-    """The exact centre and squared radius of the circle an arc of a sum lies on, when
-    its pair is on an end copy of a circle (a corner's copy of a round pen, a translate:
-    the corner plus the pen's centre), else None.
+def exact_circle(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+    """The exact centre and squared radius of the circle an arc of a sum lies on, else
+    None. Two cases:
+
+    * its pair is on an end copy of a circle (a corner's copy of a round pen, a
+      translate: the corner plus the pen's centre);
+    * both of its pieces are circle arcs, centres a and b, radii r and s (a fillet ⊕ a
+      round tool): J = 0 makes their normals parallel, n_b = ±n_a, so the point is
+      a + b + (r ± s)·n_a, on the circle about a + b of radius |r ± s|. The sign is that
+      of (α − a)·(β − b) = ±r·s at the pair (a certified sign, constant along an arc); a
+      radius whose square is irrational (r·s irrational) or zero gives None.
 
     >>> from minkowski_exact.analysis import minkowski_sum
     >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
-    >>> sorted({circle_copy(a.sample_pair)[1] for a in s.boundary()
-    ...         if circle_copy(a.sample_pair)})
+    >>> sorted({exact_circle(a.sample_pair)[1] for a in s.boundary()
+    ...         if exact_circle(a.sample_pair)})
     [1/16]
+    >>> s = minkowski_sum("cos(t), sin(t)", "cos(t)/2, sin(t)/2")
+    >>> sorted({exact_circle(a.sample_pair)[1] for a in s.sweep.arcs})
+    [1/4, 9/4]
     """
     a, b = pair.chart_a, pair.chart_b
     if not (a.end or b.end):
-        return None
+        return _circle_sum(pair)
     fixed, moving = (a, b) if a.end else (b, a)
     circle = _circle(moving.curve)
     if circle is None:
@@ -149,6 +161,36 @@ def circle_copy(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
     (cx, cy), r2 = circle
     px, py = fixed.curve.point(fixed.rational_ends()[0])
     return (px + cx, py + cy), r2
+
+
+def _circle_sum(pair: Preimage) -> tuple[tuple[fmpq, fmpq], fmpq] | None:
+    """:func:`exact_circle` of a pair of two circle arcs (its second case)."""
+    first, second = _circle(pair.chart_a.curve), _circle(pair.chart_b.curve)
+    if first is None or second is None:
+        return None
+    ((ax, ay), r2), ((bx, by), s2) = first, second
+    rs = _rational_sqrt(r2 * s2)
+    if rs is None:
+        return None
+    balls = pair.balls(_SIGN_BITS)
+    with arb_prec(_SIGN_BITS):
+        px, py = pair.chart_a.curve.point_arb(balls["u"])
+        qx, qy = pair.chart_b.curve.point_arb(balls["v"])
+        dot = (px - arb(ax)) * (qx - arb(bx)) + (py - arb(ay)) * (qy - arb(by))
+    if not (dot > 0 or dot < 0):  # ±r·s ≠ 0: only a huge ball leaves it open
+        return None
+    radius_squared = r2 + s2 + 2 * rs if dot > 0 else r2 + s2 - 2 * rs
+    if radius_squared == 0:
+        return None
+    return (ax + bx, ay + by), radius_squared
+
+
+def _rational_sqrt(q: fmpq) -> fmpq | None:
+    """The exact square root of a non-negative rational, None when it is irrational."""
+    p, n = q.p.sqrtrem(), q.q.sqrtrem()
+    if p[1] != 0 or n[1] != 0:
+        return None
+    return fmpq(p[0], n[0])
 
 
 def _vertex_bound(knots: list[_Knot]) -> float:
@@ -325,7 +367,7 @@ class _ArcApproximator:
                 points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
                 return Polyline(self.arc, points, 1, bound)
         if self.env.convolution.translates_copies:
-            circle = circle_copy(self.arc.sample_pair)
+            circle = exact_circle(self.arc.sample_pair)
             line = None if circle is None else self._on_circle(left, sample, right, *circle)
             if line is not None:
                 return line

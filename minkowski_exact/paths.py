@@ -45,7 +45,7 @@ from dataclasses import dataclass, replace
 from flint import arb, fmpq
 
 from .algebra.polys import arb_prec, certified_sign, eval_poly_arb
-from .approximate import PolylineCache, circle_copy, is_straight
+from .approximate import PolylineCache, exact_circle, is_straight
 from .beziers import Cubic, ExplicitCurve, fit_cubics, pen_ellipse
 from .convolution import Chart
 from .curves import Curve
@@ -262,9 +262,10 @@ def boundary_curves(degrees: Degrees, tol: float = 1e-6, *,
     inside the region too, after the boundary (:func:`internal_chains`).
 
     >>> from minkowski_exact.analysis import minkowski_sum
-    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")  # no corners
-    >>> sorted({g.kind for p in boundary_curves(s.degrees, 1e-3) for g in p.segments})
-    ['bezier']
+    >>> s = minkowski_sum("cos(t), sin(t)", "1/2*cos(t), 1/2*sin(t)")  # an annulus
+    >>> sorted((g.kind, round(g.radius, 3)) for p in boundary_curves(s.degrees, 1e-3)
+    ...        for g in p.segments)
+    [('arc', 0.5), ('arc', 0.5), ('arc', 1.5), ('arc', 1.5)]
     """
     cache = cache if cache is not None else PolylineCache(degrees.sweep, frame)
     chains = boundary_chains(degrees, membership)
@@ -328,9 +329,13 @@ def _curve_path(degrees: Degrees, steps: list[tuple[Arc, bool]], closed: bool,
         geometry, last = runs.pop()
         runs[0] = (geometry, last + runs[0][1])  # the ring starts inside a run
     if closed and len(runs) == 1 and runs[0][0].kind in ("line", "circle"):
-        # a ring of one line or circle (a whole circle turns past the half turn that
-        # the arcs' orientation test takes): its polylines instead
-        runs = [(_Geometry("other"), runs[0][1])]
+        # a ring of one circle (a circle ⊕ a circle): a whole turn, past what one arc's
+        # orientation test takes, so two arcs, each of its own sweep arcs (a ring has at
+        # least two); else its polylines
+        geometry, ring = runs[0]
+        half = len(ring) // 2
+        runs = ([(geometry, ring[:half]), (geometry, ring[half:])] if half else
+                [(_Geometry("other"), ring)])
     whole = closed and len(runs) == 1  # one polyline around: it closes on itself
     segments = [segment for geometry, run in runs
                 for segment in _segments(degrees, geometry, run, cache, tol, frame, whole)]
@@ -347,7 +352,7 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
         straight = (b if a.end else a) if a.end or b.end else (
             a if a.curve.has_linear_component() else b)
         return _Geometry("line", direction=_direction(straight.curve))
-    circle = circle_copy(pair) if sums else None
+    circle = exact_circle(pair) if sums else None
     if circle is not None:
         center, r2 = circle
         return _Geometry("circle", center=center, radius_squared=r2)

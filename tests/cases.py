@@ -11,6 +11,7 @@
 * Invariants every analysis must satisfy: :func:`check_faces` (face degrees, Lemma 5, the
   boundary split of §7 step 3) and :func:`check_euler` (Euler's formula for the sweep's
   embedding).
+* :func:`rounded_rectangle`: a rectangle with corners rounded to quarter circles.
 * :func:`fixed_examples`: hypothesis settings for the tests that fix their own examples.
 * :func:`one_glyph_font`: a TrueType font of one glyph, made with fontTools' FontBuilder.
 * :func:`dxf_rings`: the rings of a DXF region file, its lines and arcs flattened by ezdxf.
@@ -29,6 +30,7 @@ from hypothesis import HealthCheck, settings
 
 from minkowski_exact import MinkowskiSumAnalysis
 from minkowski_exact.algebra.real_algebraic import RealAlgebraic
+from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.sweep import Sweep, rotation
 
 # -- curve specs and windows ------------------------------------------------------------
@@ -259,3 +261,18 @@ def dxf_rings(doc: Any, distance: float = 1e-9) -> list[list[tuple[float, float]
             ring = []
         ring += points[1:] if ring else points
     return [*rings, ring] if ring else rings
+
+
+def rounded_rectangle(w: Fraction, h: Fraction, r: Fraction) -> PiecewiseCurve:
+    """The rectangle [-w, w] × [-h, h] with corners rounded to radius r < min(w, h),
+    counter-clockwise: four sides joined smoothly to four quarter circles."""
+    a, b = w - r, h - r
+    return PiecewiseCurve.parse(
+        f"{w}, {-b} + {2 * b}*t; t in [0, 1] | "
+        f"{a} + {r}*cos(t), {b} + {r}*sin(t); t in [0, pi/2] | "
+        f"{a} - {2 * a}*t, {h}; t in [0, 1] | "
+        f"{-a} + {r}*cos(t), {b} + {r}*sin(t); t in [pi/2, pi] | "
+        f"{-w}, {b} - {2 * b}*t; t in [0, 1] | "
+        f"{-a} + {r}*cos(t), {-b} + {r}*sin(t); t in [pi, 3*pi/2] | "
+        f"{-a} + {2 * a}*t, {-h}; t in [0, 1] | "
+        f"{a} + {r}*cos(t), {-b} + {r}*sin(t); t in [-pi/2, 0]")

@@ -261,15 +261,20 @@ def test_svg_region_round_trip(drawing, tmp_path):
     assert len(back) == 1
     vertices = [tuple(float(c) for c in p.point(0)) for p in back[0].pieces]
     assert vertices == [tuple(c) for c in region.exterior.coords[:-1]]
-    # as curves (the default): the pen's copies along the disk are cubics (C, no A: no
-    # corner), which the parser reads back exactly, cubic for cubic
+    # as curves (the default): the pen's copies along the disk are on the circle of
+    # radius 1 about the disk's centre (a pair of two circles: exact arcs, SVG A), which
+    # the parser reads back as exact rational arcs of that very circle
     s.write_region(tmp_path / "curves.svg", 1e-4)
     (path,) = s.boundary_curves(1e-4)
     (contour,) = Shape.from_svg(str(tmp_path / "curves.svg"), "region").contours
-    assert {seg.kind for seg in path.segments} == {"bezier"}
-    assert [p.degree for p in contour.pieces] == [3] * len(path.segments)
-    assert [tuple(float(c) for c in p.point(0)) for p in contour.pieces] == [
-        seg.start for seg in path.segments]
+    assert {seg.kind for seg in path.segments} == {"arc"}
+    assert {(seg.center, seg.radius) for seg in path.segments} == {((-2.0, -0.5), 1.0)}
+    assert contour.pieces and {p.degree for p in contour.pieces} == {2}
+    for piece in contour.pieces:
+        lo, hi = piece.domain.bounds
+        for k in range(5):
+            x, y = piece.point(lo + (hi - lo) * k / 4)
+            assert (x + 2) ** 2 + (y + fmpq(1, 2)) ** 2 == 1
 
 
 @pytest.mark.parametrize("svg, message", [

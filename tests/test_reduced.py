@@ -13,7 +13,7 @@ from shapely.ops import unary_union
 
 from benchmarks.polygon_sums import random_simple
 from minkowski_exact import minkowski_sum
-from minkowski_exact.approximate import circle_copy
+from minkowski_exact.approximate import exact_circle
 from minkowski_exact.cli import main
 from minkowski_exact.curves import Curve, PiecewiseCurve, Shape
 from minkowski_exact.errors import OnEnvelopeError
@@ -168,7 +168,7 @@ def test_cli_l_profile_offset_gives_the_outer_offset_and_says_what_it_cannot(cap
 
 def test_circle_copies_are_chords_of_the_exact_circle():
     """A round pen's corner copies are approximated by chords of the exact circle
-    (`approximate.circle_copy`, no fibers solved): every point of their polylines is on
+    (`approximate.exact_circle`, no fibers solved): every point of their polylines is on
     the circle about the corner to float rounding, the bound holds, few points suffice,
     and the filled square ⊕ disk has Steiner's area."""
     s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
@@ -176,7 +176,7 @@ def test_circle_copies_are_chords_of_the_exact_circle():
     region = s.region(tol)
     assert region.area == pytest.approx(1 + 1 + math.pi / 16, abs=2 * tol * region.length)
     corners = {(0, 0), (1, 0), (1, 1), (0, 1)}
-    arcs = [a for a in s.boundary() if circle_copy(a.sample_pair) is not None]
+    arcs = [a for a in s.boundary() if exact_circle(a.sample_pair) is not None]
     assert len(arcs) >= 4
     for arc in arcs:
         line = s.polylines.get(arc, tol)

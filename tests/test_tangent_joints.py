@@ -24,24 +24,10 @@ from hypothesis import strategies as st
 from minkowski_exact import minkowski_sum
 from minkowski_exact.curves import PiecewiseCurve, Shape
 from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from tests.cases import rounded_rectangle
 
 STADIUM = ("2*t, -1; t in [0, 1] | 2 + (1 - t**2)/(1 + t**2), 2*t/(1 + t**2); t in [-1, 1] | "
            "2 - 2*t, 1; t in [0, 1] | -(1 - t**2)/(1 + t**2), -2*t/(1 + t**2); t in [-1, 1]")
-
-
-def rounded_rectangle(w: Fraction, h: Fraction, r: Fraction) -> PiecewiseCurve:
-    """The rectangle [-w, w] × [-h, h] with corners rounded to radius r < min(w, h),
-    counter-clockwise: four sides joined smoothly to four quarter circles."""
-    a, b = w - r, h - r
-    return PiecewiseCurve.parse(
-        f"{w}, {-b} + {2 * b}*t; t in [0, 1] | "
-        f"{a} + {r}*cos(t), {b} + {r}*sin(t); t in [0, pi/2] | "
-        f"{a} - {2 * a}*t, {h}; t in [0, 1] | "
-        f"{-a} + {r}*cos(t), {b} + {r}*sin(t); t in [pi/2, pi] | "
-        f"{-w}, {b} - {2 * b}*t; t in [0, 1] | "
-        f"{-a} + {r}*cos(t), {-b} + {r}*sin(t); t in [pi, 3*pi/2] | "
-        f"{-a} + {2 * a}*t, {-h}; t in [0, 1] | "
-        f"{a} + {r}*cos(t), {-b} + {r}*sin(t); t in [-pi/2, 0]")
 
 
 def rectangle(a: Fraction, b: Fraction) -> PiecewiseCurve:
