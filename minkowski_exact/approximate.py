@@ -31,8 +31,9 @@ from functools import cached_property
 from flint import arb, fmpq
 
 from .algebra.krawczyk import SquareSystem
-from .algebra.polys import MpolyEvaluator, arb_prec, mpoly_ring
+from .algebra.polys import MpolyEvaluator, arb_prec, eval_poly_arb, mpoly_ring
 from .algebra.real_algebraic import RealAlgebraic
+from .beziers import ExplicitCurve, pen_ellipse
 from .convolution import RING_NAMES, Chart
 from .curves import Curve
 from .envelope import Preimage
@@ -40,14 +41,16 @@ from .errors import InternalConsistencyError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
-__all__ = ["Polyline", "PolylineCache", "approximate_arc", "exact_circle", "hausdorff_bound",
-           "is_straight"]
+__all__ = ["Polyline", "PolylineCache", "approximate_arc", "exact_circle", "explicit_curve",
+           "hausdorff_bound", "is_straight"]
 
 # Relative size of float rounding of a knot's midpoint, added to every bound.
 _FLOAT_ROUNDING = 4 * 2.0**-52
 _MAX_KNOTS = 200_000
 # Precision of the sign that tells a circle ⊕ circle arc's radius (|r ± s|).
 _SIGN_BITS = 64
+# Precision of the side of a pen's copy along a piece (explicit_curve).
+_EXPLICIT_BITS = 128
 _X = mpoly_ring(RING_NAMES).gens()[0]
 
 
@@ -191,6 +194,41 @@ def _rational_sqrt(q: fmpq) -> fmpq | None:
     if p[1] != 0 or n[1] != 0:
         return None
     return fmpq(p[0], n[0])
+
+
+def explicit_curve(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
+    """The arc of a sum through a pair as a curve of one piece's parameter ("u" or "v"),
+    when it is one (module docstring of :mod:`~minkowski_exact.beziers`): an end copy is
+    a translate of the moving piece; a pair with an ellipse (a circle, an elliptic nib) is
+    that ellipse's copy along the other piece, on the side the sample pair's point of the
+    ellipse is (the sign of (b − c)·N, ±sqrt(NᵀGN) exactly); else None. Sums only (a
+    product's copies turn).
+
+    >>> from minkowski_exact.analysis import minkowski_sum
+    >>> s = minkowski_sum("polygon(0 0, 1 0, 1 1, 0 1)", "cos(t)/4, sin(t)/4", filled=True)
+    >>> sorted({explicit_curve(a.sample_pair)[1] for a in s.boundary()})
+    ['u', 'v']
+
+    (the pen's copies along the edges, in the edges' parameter u; the corners' copies of
+    the pen, in its v)
+    """
+    a, b = pair.chart_a, pair.chart_b
+    if a.end or b.end:
+        fixed, moving, name = (a, b, "v") if a.end else (b, a, "u")
+        return ExplicitCurve(moving.curve, fixed.curve.point(fixed.rational_ends()[0])), name
+    balls = pair.balls(_EXPLICIT_BITS)
+    for pen, piece, name, other in ((b, a, "u", "v"), (a, b, "v", "u")):
+        ellipse = pen_ellipse(pen.curve)
+        if ellipse is None:
+            continue
+        (cx, cy), matrix = ellipse
+        with arb_prec(_EXPLICIT_BITS):
+            px, py = pen.curve.point_arb(balls[other])
+            dx, dy = (eval_poly_arb(q, balls[name]) for q in piece.curve.tangent())
+            side = (px - arb(cx)) * -dy + (py - arb(cy)) * dx
+        if side > 0 or side < 0:
+            return ExplicitCurve(piece.curve, (cx, cy), matrix, 1 if side > 0 else -1), name
+    return None
 
 
 def _vertex_bound(knots: list[_Knot]) -> float:
@@ -369,6 +407,9 @@ class _ArcApproximator:
         if self.env.convolution.translates_copies:
             circle = exact_circle(self.arc.sample_pair)
             line = None if circle is None else self._on_circle(left, sample, right, *circle)
+            explicit = explicit_curve(self.arc.sample_pair) if line is None else None
+            if explicit is not None:
+                line = self._along(left, sample, right, *explicit)
             if line is not None:
                 return line
         bound = 0.0
@@ -435,6 +476,68 @@ class _ArcApproximator:
             return None
         points = [(float(x.mid()), float(y.mid())) for x, y in balls]
         return Polyline(self.arc, points, index, bound)
+
+
+    def _along(self, left: _Knot, sample: _Knot, right: _Knot, curve: ExplicitCurve,
+               name: str) -> Polyline | None:
+        """An arc that is an explicit curve P(w) of one piece's parameter ``name``
+        (:func:`explicit_curve`): knots at rational w between its pairs' parameters, each
+        a ball of P(w), no fiber solved. The chord of P over [a, b] is within
+        (b − a)²/8 · sup|P″| of it (|P(w) − L(w)| ≤ (w − a)(b − w)/2 · sup|P″| for the
+        interpolation L(w) on the chord, and the other way round), sup|P″| = 2|c₂| from
+        P's Taylor series on the ball [a, b], plus its knots' radii and rounding; or the
+        bounding box's bound (:func:`hausdorff_bound`), the smaller. The arc is the image
+        of the w between its ends (no cusp inside a strip: P′ ≠ 0). None when its end
+        pairs are not on the same curve (in the same chart of the piece) or the sample's w
+        is not certified between the ends' (the general method then decides)."""
+        arc = self.arc
+        pairs = (arc.left_pair, arc.sample_pair, arc.right_pair)
+        if any(explicit_curve(p) != (curve, name) for p in (pairs[0], pairs[2])):
+            return None  # another piece's, another side's, or the piece's other chart
+        with arb_prec(self.bits + 64):
+            ws = [p.balls(self.bits)[name] for p in pairs]
+            way = 1 if ws[0] < ws[1] else -1
+            if not (way * ws[0] < way * ws[1] and way * ws[1] < way * ws[2]):
+                return None
+            knots = [(w, (kn.x, kn.y)) for w, kn in zip(ws, (left, sample, right), strict=True)]
+            bound = 0.0
+            k = 0
+            while k < len(knots) - 1:
+                (wa, p), (wb, q) = knots[k], knots[k + 1]
+                b = hausdorff_bound(p, q)
+                if b > self.tol:
+                    b = min(b, _chord_bound(curve, wa, wb, p, q))
+                if b <= self.tol:
+                    bound = max(bound, b)
+                    k += 1
+                    continue
+                if len(knots) > _MAX_KNOTS:
+                    raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
+                m = fmpq(*((float(wa.mid()) + float(wb.mid())) / 2).as_integer_ratio())
+                series = curve.series(arb(m), arb(0), 1)
+                if not (way * wa < way * arb(m) and way * arb(m) < way * wb) or series is None:
+                    return None
+                point = (series[0].coeffs()[0], series[1].coeffs()[0])
+                knots.insert(k + 1, (arb(m), point))
+        index = next(i for i, (_, p) in enumerate(knots) if p[0] is sample.x)
+        points = [(float(x.mid()), float(y.mid())) for _, (x, y) in knots]
+        return Polyline(self.arc, points, index, bound)
+
+
+def _chord_bound(curve: ExplicitCurve, a: arb, b: arb, p: tuple[arb, arb],
+                 q: tuple[arb, arb]) -> float:
+    """The bound of :meth:`_ArcApproximator._along` for the chord between the float
+    midpoints of the balls p = P(a) and q = P(b); infinity when the series on [a, b]
+    cannot be made."""
+    series = curve.series(a.union(b), arb(1), 3)
+    if series is None:
+        return math.inf
+    c2x, c2y = (c.coeffs()[2] if len(c.coeffs()) > 2 else arb(0) for c in series)
+    span = abs(b - a)  # the balls' radii included
+    slack = sum((c.rad() for c in (*p, *q)), arb(0)) * 2
+    scale = max(abs(c).upper() for c in (*p, *q))
+    value = span * span / 4 * (c2x * c2x + c2y * c2y).sqrt() + slack + scale * _FLOAT_ROUNDING
+    return float(value.upper()) * (1 + 1e-15) if value.is_finite() else math.inf
 
 
 def approximate_arc(sweep: Sweep, arc: Arc, tol: float = 1e-6) -> Polyline:

@@ -44,8 +44,8 @@ from dataclasses import dataclass, replace
 
 from flint import arb, fmpq
 
-from .algebra.polys import arb_prec, certified_sign, eval_poly_arb
-from .approximate import PolylineCache, exact_circle, is_straight
+from .algebra.polys import arb_prec, certified_sign
+from .approximate import PolylineCache, exact_circle, explicit_curve, is_straight
 from .beziers import Cubic, ExplicitCurve, fit_cubics, pen_ellipse
 from .convolution import Chart
 from .curves import Curve
@@ -356,7 +356,7 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
     if circle is not None:
         center, r2 = circle
         return _Geometry("circle", center=center, radius_squared=r2)
-    explicit = _explicit(pair) if sums else None
+    explicit = explicit_curve(pair) if sums else None
     if explicit is None:
         return _Geometry("other")
     curve, name = explicit
@@ -367,31 +367,6 @@ def _geometry(arc: Arc, sums: bool) -> _Geometry:
         return _Geometry("ellipse", center=(cx + curve.shift[0], cy + curve.shift[1]),
                          matrix=matrix)
     return _Geometry("explicit", curve=curve, parameter=name)
-
-
-def _explicit(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
-    """The arc as a curve of one piece's parameter, when it is one (module docstring of
-    :mod:`~minkowski_exact.beziers`): an end copy is a translate of the moving piece; a
-    pair with an ellipse (a circle, an elliptic nib) is that ellipse's copy along the other
-    piece, on the side the sample pair's point of the ellipse is (the sign of (b − c)·N,
-    ±sqrt(NᵀGN) exactly)."""
-    a, b = pair.chart_a, pair.chart_b
-    if a.end or b.end:
-        fixed, moving, name = (a, b, "v") if a.end else (b, a, "u")
-        return ExplicitCurve(moving.curve, fixed.curve.point(fixed.rational_ends()[0])), name
-    balls = pair.balls(_BITS)
-    for pen, piece, name, other in ((b, a, "u", "v"), (a, b, "v", "u")):
-        ellipse = pen_ellipse(pen.curve)
-        if ellipse is None:
-            continue
-        (cx, cy), matrix = ellipse
-        with arb_prec(_BITS):
-            px, py = pen.curve.point_arb(balls[other])
-            dx, dy = (eval_poly_arb(p, balls[name]) for p in piece.curve.tangent())
-            side = (px - arb(cx)) * -dy + (py - arb(cy)) * dx
-        if side > 0 or side < 0:
-            return ExplicitCurve(piece.curve, (cx, cy), matrix, 1 if side > 0 else -1), name
-    return None
 
 
 def _direction(curve: Curve) -> tuple[fmpq, fmpq]:
@@ -437,8 +412,9 @@ def _other_chart(step: tuple[Arc, bool], parameter: str
     """An arc of a closed piece whose end pairs are (one or both) in the piece's other
     chart (s = −1/t: the arc runs through the sample chart's point at infinity) as a curve
     of that chart's parameter: the parameters of its ends there (balls; t ↦ −1/t for an end
-    in the sample's chart) and the copy in that chart (:func:`_explicit` of such an end's
-    pair, the same branch). None when the charts are not one curve's two, or the sample's
+    in the sample's chart) and the copy in that chart
+    (:func:`~minkowski_exact.approximate.explicit_curve` of such an end's pair, the same
+    branch). None when the charts are not one curve's two, or the sample's
     parameter is not certified strictly between the ends' (the arc would pass that chart's
     own infinity)."""
     arc, forward = step
@@ -472,7 +448,7 @@ def _other_chart(step: tuple[Arc, bool], parameter: str
         lo, hi = sorted(ends, key=lambda v: float(v.mid()))  # type: ignore[union-attr]
         if not (lo < sample and sample < hi):  # type: ignore[operator]
             return None
-    explicit = _explicit(first if chart(first) == other else last)
+    explicit = explicit_curve(first if chart(first) == other else last)
     if explicit is None:
         return None
     return [e for e in ends if e is not None], explicit[0]
@@ -484,7 +460,7 @@ def _by_copy(run: list[tuple[Arc, bool]]
     runs of one explicit translate each, with it."""
     groups: list[tuple[list[tuple[Arc, bool]], tuple[ExplicitCurve, str]]] = []
     for step in run:
-        explicit = _explicit(step[0].sample_pair)
+        explicit = explicit_curve(step[0].sample_pair)
         assert explicit is not None  # an end copy
         if groups and groups[-1][1] == explicit:
             groups[-1][0].append(step)

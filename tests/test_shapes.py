@@ -15,8 +15,10 @@ import math
 import random
 from fractions import Fraction
 
+import numpy as np
 import pyclipper
 import pytest
+import shapely
 import shapely.geometry
 from flint import fmpq
 
@@ -274,3 +276,53 @@ def test_in_region_refuses_the_boundary_of_a_configuration_space(point):
                                                               for c in point)))
     with pytest.raises(OnEnvelopeError, match=f"the point \\({point[0]}, {point[1]}\\)"):
         c_space.in_region(point)
+
+
+def _outline(char: str, samples: int) -> tuple[shapely.MultiLineString, float]:
+    """Every contour of a glyph as a polyline through ``samples`` points of each of its
+    exact (line or quadratic) Bézier pieces, equally spaced in t, and how far it may be
+    from them: a chord over Δt is within Δt²/8 · |B″| of a quadratic piece, B″ = 2(P0 − 2P1
+    + P2)."""
+    t = np.linspace(0.0, 1.0, samples)[:, None]
+    lines, sagitta = [], 0.0
+    for k in range(len(GLYPHS["glyphs"][char])):
+        points = []
+        for piece in glyph_pieces(char, k):
+            ctrl = np.array([[float(x), float(y)] for x, y in piece])
+            if len(ctrl) == 2:
+                points.append((1 - t) * ctrl[0] + t * ctrl[1])
+                continue
+            points.append((1 - t) ** 2 * ctrl[0] + 2 * (1 - t) * t * ctrl[1] + t**2 * ctrl[2])
+            second = 2 * np.hypot(*(ctrl[0] - 2 * ctrl[1] + ctrl[2]))
+            sagitta = max(sagitta, second / (8 * (samples - 1) ** 2))
+        lines.append(np.concatenate(points))
+    return shapely.MultiLineString(lines), sagitta
+
+
+@pytest.mark.parametrize("char", ["S", "o"])
+def test_region_of_a_glyph_is_at_the_pens_distance_within_its_bound(char, monkeypatch):
+    """A filled glyph ⊕ a disk of radius r = 1/50: its boundary is where the distance to the
+    outline is r. Every vertex and chord midpoint of the rings of ``region(1e-6)`` is at
+    distance r within 1e-6 (shapely's distance to the outline's polyline through 2000
+    points of each exact piece, within its sagitta of it). Every arc is an explicit curve of a
+    piece's parameter (a pen's copy along it, a corner's translate of the pen), so its
+    knots are that curve's points: no fiber is solved (the continuation, which the
+    general method tries first, is never called)."""
+    from minkowski_exact.approximate import _ArcApproximator
+
+    def no_continuation(*args):
+        raise AssertionError("a fiber was solved")
+
+    monkeypatch.setattr(_ArcApproximator, "continued", no_continuation)
+    s = minkowski_sum(glyph_shape(char), PEN, filled=True)
+    tol, r = 1e-6, 1 / 50
+    region = s.region(tol)
+    outline, sagitta = _outline(char, 2000)
+    assert sagitta < 1e-8
+    polygons = list(getattr(region, "geoms", [region]))
+    for ring in [p.exterior for p in polygons] + [h for p in polygons for h in p.interiors]:
+        points = np.array(ring.coords)
+        probes = np.concatenate([points, (points[1:] + points[:-1]) / 2])
+        distances = shapely.distance(outline, shapely.points(probes))
+        assert np.abs(distances - r).max() <= tol + sagitta + 1e-12
+    assert len(polygons) == 1 and len(polygons[0].interiors) == (0 if char == "S" else 1)
