@@ -35,7 +35,8 @@ Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's ti
   :mod:`benchmarks.batch_font`, without turning it: the library turns internally where it
   must). Default characters ``o e S 8``; ``--all-glyphs`` takes the 62 digits and letters;
   ``--case glyph_S`` names every contour of one character. No CGAL peer (its offset takes
-  polygons only). The report gives the time per contour, its median, p95, max and total.
+  polygons only). The report gives the time per contour, its median, p95, max and total;
+  then, outside that span, ``region_s``: ``s.region(1e-6)`` of the tube (median, total).
 
 The growth exponent k of time ≈ c·N^k is fitted by least squares of log time on log N over
 the n-gon cases that finished, for ours (wall and CPU) and CGAL; it is printed and stored in
@@ -178,8 +179,8 @@ def inset_area(points: list[tuple[Fraction, Fraction]], r: Fraction) -> float:
 
 def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
              region_tol: float = REGION_TOL) -> dict:
-    """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs); for an
-    n-gon or a tube, then its region at ``region_tol`` (``region_s``, not in the total)."""
+    """Time our sum of ``case`` to its face degrees ``repeat`` times (cold runs); then its
+    region at ``region_tol`` (``region_s``, not in the total)."""
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
@@ -201,15 +202,15 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
     def describe(s) -> dict:
         info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
+        start = time.perf_counter()
+        region = s.region(region_tol)
+        info["region_s"] = time.perf_counter() - start
+        info["region_tol"] = region_tol
         if case.kind in ("ngon", "tube"):
-            start = time.perf_counter()
-            region = s.region(region_tol)
-            info["region_s"] = time.perf_counter() - start
             exact = steiner_area(points, RADIUS)
             if case.kind == "tube":
                 exact -= inset_area(points, RADIUS)
-            info.update(polygon_sums.region_info(region), region_tol=region_tol,
-                        exact_area=exact)
+            info.update(polygon_sums.region_info(region), exact_area=exact)
         return info
 
     return polygon_sums.timed_runs(compute, repeat, emit, describe)
@@ -298,13 +299,16 @@ def glyph_stats(doc: dict) -> dict | None:
         return None
     wall = [o["total_s"] for o in done]
     cpu = [o["total_cpu_s"] for o in done]
+    region = [o["region_s"] for o in done if "region_s" in o]  # (not in runs before session 18)
     failed = sum(1 for c in doc["shape_cases"]
                  if c["kind"] == "glyph" and c["ours"].get("status") != "ok")
     return {"contours": len(done), "failed": failed,
             "chars": "".join(dict.fromkeys(c["char"] for c in doc["shape_cases"] if c["kind"] == "glyph")),
             "total_s": math.fsum(wall), "median_s": statistics.median(wall),
             "p95_s": percentile(wall, 95), "max_s": max(wall), "total_cpu_s": math.fsum(cpu),
-            "p95_cpu_s": percentile(cpu, 95), "max_cpu_s": max(cpu)}
+            "p95_cpu_s": percentile(cpu, 95), "max_cpu_s": max(cpu),
+            "region_median_s": statistics.median(region) if region else None,
+            "region_total_s": math.fsum(region) if region else None}
 
 
 # ----------------------------------------------------------------- the group
@@ -417,13 +421,14 @@ NGON_COLUMNS = ("n", "status", "arcs", "faces", "ours s", "ours cpu s", "region 
                 "|ours − exact|", "|CGAL − exact|", "CGAL exact s", "CGAL exact inset s",
                 "(ours + region)/exact", "peak MB")
 GLYPH_COLUMNS = ("contours", "chars", "median s", "p95 s", "max s", "total s", "total cpu s",
-                 "failed")
+                 "region median s", "region total s", "failed")
 
 
 def _glyph_row(st: dict) -> list[str]:
     chars = "the 62 digits and letters" if set(st["chars"]) == set(ALL_GLYPHS) else st["chars"]
     return [str(st["contours"]), chars, _g(st["median_s"]), _g(st["p95_s"]),
-            _g(st["max_s"]), _g(st["total_s"]), _g(st["total_cpu_s"]), str(st["failed"])]
+            _g(st["max_s"]), _g(st["total_s"]), _g(st["total_cpu_s"]),
+            _g(st.get("region_median_s")), _g(st.get("region_total_s")), str(st["failed"])]
 
 
 def _growth_line(doc: dict) -> str:

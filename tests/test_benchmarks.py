@@ -64,8 +64,9 @@ def test_shapes_group_ngon_glyph_and_peer(tmp_path):
     assert shapes.plot(doc, tmp_path / "plot.png").stat().st_size > 0
     if shapes.font_note() is None:
         dot = shapes.get_shape_cases(["glyph_i_1"])[0]
-        res = shapes.run_ours(dot, repeat=1)
+        res = shapes.run_ours(dot, repeat=1, region_tol=1e-3)
         assert res["status"] == "ok" and res["faces"] >= 2
+        assert res["region_s"] > 0 and res["region_tol"] == 1e-3
 
 
 def test_shapes_group_tube_area_is_offset_minus_inset():
