@@ -513,10 +513,13 @@ class _ArcApproximator:
                     continue
                 if len(knots) > _MAX_KNOTS:
                     raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
-                m = fmpq(*((float(wa.mid()) + float(wb.mid())) / 2).as_integer_ratio())
+                middle = (float(wa.mid()) + float(wb.mid())) / 2
+                if not math.isfinite(middle):
+                    return None
+                m = fmpq(*middle.as_integer_ratio())
                 series = curve.series(arb(m), arb(0), 1)
                 if not (way * wa < way * arb(m) and way * arb(m) < way * wb) or series is None:
-                    return None
+                    return None  # the balls are too close for floats to split them
                 point = (series[0].coeffs()[0], series[1].coeffs()[0])
                 knots.insert(k + 1, (arb(m), point))
         index = next(i for i, (_, p) in enumerate(knots) if p[0] is sample.x)
