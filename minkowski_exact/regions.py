@@ -138,6 +138,8 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
     lo, hi = piece.domain.bounds or (None, None)
     if lo is not None and hi is not None and (across(lo) == 0 or across(hi) == 0):
         raise _SpecialRay  # through an end of the piece: a joint of the contour
+    if across.degree() == 1:  # a segment: one rational root, simple (most shapes' pieces)
+        return _linear_crossing(piece, across, along, lo, hi, skip)
     slope = across.derivative()
     total = 0
     for root, multiplicity in real_roots_with_multiplicity(across, lo, hi):
@@ -152,6 +154,21 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
         if side > 0:
             total += root.sign_at(slope) * weight  # the sign of d × α' there
     return total
+
+
+def _linear_crossing(piece: Curve, across: fmpq_poly, along: fmpq_poly, lo: fmpq | None,
+                     hi: fmpq | None, skip: fmpq | None) -> int:
+    """:func:`_crossings` where ``across`` has degree 1: its root r = −a₀/a₁ is rational
+    and simple, and the signs at it are exact rational evaluations (no root isolation)."""
+    a0, a1 = across.coeffs()
+    root = -a0 / a1
+    if (lo is not None and root < lo) or (hi is not None and root > hi) or root == skip:
+        return 0
+    weight = 1 if piece.W(root) > 0 else -1  # W has no root on the curve's domain
+    ahead = along(root) * weight
+    if ahead == 0:
+        raise InternalConsistencyError("the point of a region test lies on a contour")
+    return (1 if a1 * weight > 0 else -1) if ahead > 0 else 0
 
 
 @dataclass(frozen=True)
