@@ -26,7 +26,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from fractions import Fraction
 
 from flint import arb, fmpq, fmpz_mpoly
 
@@ -75,17 +74,21 @@ class Rotation:
                     ) -> tuple[list[tuple[float, float]], float]:
         """Rᵀ of float points, each coordinate rounded once from its exact value (floats
         are exact rationals), and the most any point moved by that rounding."""
-        c, s = Fraction(int(self.c.p), int(self.c.q)), Fraction(int(self.s.p), int(self.s.q))
+        # In integers: c = cp/cq, s = sp/sq, a float is n/d (d a power of two), and Python's
+        # int / int is correctly rounded (10 times faster than Fractions).
+        cp, cq, sp, sq = int(self.c.p), int(self.c.q), int(self.s.p), int(self.s.q)
         out = []
         moved = 0.0
         identity = self.is_identity
         for px, py in points:
-            if identity:  # the points as they are (Fractions would cost 10 µs each)
+            if identity:  # the points as they are
                 rx, ry = px, py
             else:
-                fx, fy = Fraction(px), Fraction(py)
-                x, y = c * fx + s * fy, c * fy - s * fx
-                rx, ry = float(x), float(y)
+                (nx, dx), (ny, dy) = px.as_integer_ratio(), py.as_integer_ratio()
+                cx, sx, cy, sy = cp * sq * nx * dy, sp * cq * nx * dy, cp * sq * ny * dx, \
+                    sp * cq * ny * dx
+                common = cq * sq * dx * dy
+                rx, ry = (cx + sy) / common, (cy - sx) / common
             out.append((rx, ry))
             # each rounding is within half an ulp; the hypot of two ulps bounds the move
             moved = max(moved, math.hypot(math.ulp(rx), math.ulp(ry)))

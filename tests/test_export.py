@@ -21,6 +21,8 @@ import numpy as np
 import pytest
 import shapely.geometry
 import shapely.ops
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from shapely.validation import explain_validity
 
 from minkowski_exact.approximate import approximate_arc
@@ -340,3 +342,36 @@ def test_jupyter_shows_an_analysis_as_its_picture(circles):
     svg = circles._repr_svg_()
     assert svg is not None and "<svg" in svg and "</svg>" in svg
     assert minkowski_sum("cos(t), sin(t)", "cos(t), sin(t)")._repr_svg_() is None  # Example 2
+
+
+_FLOATS = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_FLOATS, _FLOATS), min_size=0, max_size=12))
+def test_exact_shoelace_is_the_rounded_exact_sum(coords):
+    """The integer shoelace of a float ring equals the exact sum in Fractions, rounded
+    once (so its sign is the exact area's)."""
+    from minkowski_exact.export import _exact_shoelace
+
+    exact = sum((Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
+                 for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True)),
+                Fraction(0))
+    assert _exact_shoelace(coords) == float(exact)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_FLOATS, _FLOATS), min_size=1, max_size=8),
+       st.sampled_from(range(4)))
+def test_points_mapped_back_are_the_exact_images_rounded_once(points, k):
+    """``Rotation.back_floats`` in integers: each coordinate is Rᵀ of the float point in
+    exact Fractions, rounded once, and the move is within the ulps it reports."""
+    from minkowski_exact.frame import ROTATIONS
+
+    frame = ROTATIONS[k]
+    c, s = (Fraction(int(q.p), int(q.q)) for q in (frame.c, frame.s))
+    out, moved = frame.back_floats(points)
+    for (px, py), (rx, ry) in zip(points, out, strict=True):
+        x, y = c * Fraction(px) + s * Fraction(py), c * Fraction(py) - s * Fraction(px)
+        assert (rx, ry) == (float(x), float(y))
+        assert math.hypot(float(x - Fraction(rx)), float(y - Fraction(ry))) <= moved
