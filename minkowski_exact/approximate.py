@@ -25,8 +25,10 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TypeVar
 
 from flint import arb, fmpq
 
@@ -412,25 +414,21 @@ class _ArcApproximator:
                 line = self._along(left, sample, right, *explicit)
             if line is not None:
                 return line
-        bound = 0.0
-        k = 0
-        while k < len(knots) - 1:
-            p, q = knots[k], knots[k + 1]
+
+        def segment_bound(p: _Knot, q: _Knot) -> float:
             b = hausdorff_bound((p.x, p.y), (q.x, q.y))
-            if b > self.tol:
-                b = min(b, self.curvature_bound(p, q) or b)
-            if b <= self.tol:
-                bound = max(bound, b)
-                k += 1
-                continue
-            if len(knots) > _MAX_KNOTS:
-                raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
+            return min(b, self.curvature_bound(p, q) or b) if b > self.tol else b
+
+        def split(p: _Knot, q: _Knot) -> _Knot:
             c = _rational_midpoint(p.x_value, q.x_value)
-            knot = self.continued(p, c) or self.continued(q, c) or self.knot_at(c)
-            knots.insert(k + 1, self._normalized(knot))
+            return self._normalized(self.continued(p, c) or self.continued(q, c)
+                                    or self.knot_at(c))
+
+        largest = _subdivided(knots, self.tol, segment_bound, split)
+        assert largest is not None  # this split never gives up
         index = next(i for i, kn in enumerate(knots) if kn is sample)
         points = [(float(kn.x.mid()), float(kn.y.mid())) for kn in knots]
-        return Polyline(self.arc, points, index, bound)
+        return Polyline(self.arc, points, index, largest)
 
 
     def _on_circle(self, left: _Knot, sample: _Knot, right: _Knot,
@@ -500,31 +498,53 @@ class _ArcApproximator:
             if not (way * ws[0] < way * ws[1] and way * ws[1] < way * ws[2]):
                 return None
             knots = [(w, (kn.x, kn.y)) for w, kn in zip(ws, (left, sample, right), strict=True)]
-            bound = 0.0
-            k = 0
-            while k < len(knots) - 1:
-                (wa, p), (wb, q) = knots[k], knots[k + 1]
-                b = hausdorff_bound(p, q)
-                if b > self.tol:
-                    b = min(b, _chord_bound(curve, wa, wb, p, q))
-                if b <= self.tol:
-                    bound = max(bound, b)
-                    k += 1
-                    continue
-                if len(knots) > _MAX_KNOTS:
-                    raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
-                middle = (float(wa.mid()) + float(wb.mid())) / 2
+
+            def segment_bound(a: _Sample, b: _Sample) -> float:
+                bound = hausdorff_bound(a[1], b[1])
+                return (min(bound, _chord_bound(curve, a[0], b[0], a[1], b[1]))
+                        if bound > self.tol else bound)
+
+            def split(a: _Sample, b: _Sample) -> _Sample | None:
+                middle = (float(a[0].mid()) + float(b[0].mid())) / 2
                 if not math.isfinite(middle):
                     return None
-                m = fmpq(*middle.as_integer_ratio())
-                series = curve.series(arb(m), arb(0), 1)
-                if not (way * wa < way * arb(m) and way * arb(m) < way * wb) or series is None:
+                m = arb(fmpq(*middle.as_integer_ratio()))
+                series = curve.series(m, arb(0), 1)
+                if not (way * a[0] < way * m and way * m < way * b[0]) or series is None:
                     return None  # the balls are too close for floats to split them
-                point = (series[0].coeffs()[0], series[1].coeffs()[0])
-                knots.insert(k + 1, (arb(m), point))
+                return m, (series[0].coeffs()[0], series[1].coeffs()[0])
+
+            bound = _subdivided(knots, self.tol, segment_bound, split)
+        if bound is None:
+            return None
         index = next(i for i, (_, p) in enumerate(knots) if p[0] is sample.x)
         points = [(float(x.mid()), float(y.mid())) for _, (x, y) in knots]
         return Polyline(self.arc, points, index, bound)
+
+
+#: A knot of an explicit arc: its parameter w and the ball of P(w).
+_Sample = tuple[arb, tuple[arb, arb]]
+_K = TypeVar("_K")
+
+
+def _subdivided(knots: list[_K], tol: float, bound: Callable[[_K, _K], float],
+                split: Callable[[_K, _K], _K | None]) -> float | None:
+    """Put knots between consecutive ``knots`` (in place, by ``split``) until every
+    segment's ``bound`` is at most ``tol``; the largest bound, or None when ``split``
+    gives up."""
+    largest, k = 0.0, 0
+    while k < len(knots) - 1:
+        b = bound(knots[k], knots[k + 1])
+        if b <= tol:
+            largest, k = max(largest, b), k + 1
+            continue
+        if len(knots) > _MAX_KNOTS:
+            raise PrecisionCapError(f"more than {_MAX_KNOTS} knots on one arc")
+        knot = split(knots[k], knots[k + 1])
+        if knot is None:
+            return None
+        knots.insert(k + 1, knot)
+    return largest
 
 
 def _chord_bound(curve: ExplicitCurve, a: arb, b: arb, p: tuple[arb, arb],
