@@ -164,9 +164,10 @@ def _linear_crossing(piece: Curve, across: fmpq_poly, along: fmpq_poly, lo: fmpq
     root = -a0 / a1
     if (lo is not None and root < lo) or (hi is not None and root > hi) or root == skip:
         return 0
-    weight = 1 if piece.W(root) > 0 else -1  # W has no root on the curve's domain
+    w = piece.W(root)  # W has no root on the curve's domain
+    weight = 1 if w > 0 else -1
     ahead = along(root) * weight
-    if ahead == 0:
+    if ahead == 0 or w == 0:
         raise InternalConsistencyError("the point of a region test lies on a contour")
     return (1 if a1 * weight > 0 else -1) if ahead > 0 else 0
 
