@@ -233,6 +233,17 @@ def explicit_curve(pair: Preimage) -> tuple[ExplicitCurve, str] | None:
     return None
 
 
+def _chart_at_infinity(charts: list[Chart], main: Chart) -> Chart | None:
+    """The chart at s = ∞ of a closed piece whose main chart is ``main``, among a curve's
+    ``charts`` (:func:`~minkowski_exact.convolution.charts` puts it right after the main
+    one); None for a piece without one. (Not "the second of two charts": a shape of two
+    pieces has two main charts, and a knot moved to the other piece's is another point.)"""
+    k = next((k for k, chart in enumerate(charts) if chart is main), None)
+    if k is None or main.at_infinity or k + 1 == len(charts) or not charts[k + 1].at_infinity:
+        return None
+    return charts[k + 1]
+
+
 def _vertex_bound(knots: list[_Knot]) -> float:
     """Hausdorff bound between a straight arc through exact points P_k (in that order) and
     the polyline of their float midpoints: each vertex moves by at most its enclosure's
@@ -292,8 +303,9 @@ class _ArcApproximator:
         charts = list(knot.charts)
         uv = dict(knot.uv)
         for i, (var, own) in enumerate((("u", self.env.charts_a), ("v", self.env.charts_b))):
-            if len(own) == 2 and charts[i] is own[0] and abs(uv[var]) > 2:
-                charts[i], uv[var] = own[1], -1 / uv[var]
+            at_infinity = _chart_at_infinity(own, charts[i])
+            if at_infinity is not None and abs(uv[var]) > 2:
+                charts[i], uv[var] = at_infinity, -1 / uv[var]
         return _Knot(knot.x_value, knot.x, knot.y, (charts[0], charts[1]), uv)
 
     def _system(self, charts: tuple[Chart, Chart]) -> SquareSystem:

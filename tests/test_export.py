@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 import shapely.geometry
 import shapely.ops
+from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.validation import explain_validity
@@ -375,3 +376,39 @@ def test_points_mapped_back_are_the_exact_images_rounded_once(points, k):
         x, y = c * Fraction(px) + s * Fraction(py), c * Fraction(py) - s * Fraction(px)
         assert (rx, ry) == (float(x), float(y))
         assert math.hypot(float(x - Fraction(rx)), float(y - Fraction(ry))) <= moved
+
+
+def test_regression_a_knot_of_a_two_piece_shape_stays_on_its_piece(monkeypatch):
+    """A shape of exactly two pieces has two charts per curve, which the polylines' knot
+    normalization took for a closed curve and its chart at infinity: a knot with |t| > 2
+    moved to the *other* piece at −1/t, and the continuation from it followed that
+    piece's arc (0.4 away, with a bound of 4e-4). Here the lens (two arcs with t in
+    [1/3, 3]) ⊕ a circle in three arcs, with the exact-circle and explicit shortcuts off so
+    that every arc goes through the general method: every point of every arc's polyline
+    lies in the box of the arc's end vertices (each arc is x- and y-monotone), within its
+    bound."""
+    import minkowski_exact.approximate as approximate
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve, Shape
+
+    monkeypatch.setattr(approximate, "exact_circle", lambda pair: None)
+    monkeypatch.setattr(approximate, "explicit_curve", lambda pair: None)
+    split = PiecewiseCurve.parse("cos(t), sin(t); t in [0, pi/2] | cos(t), sin(t); t in "
+                                 "[pi/2, pi] | cos(t), sin(t); t in [-pi, 0]")
+    lens = PiecewiseCurve.parse(
+        "(59/560*t^2 - t/2 + 269/560)/(t^2 + 1), (-29/80*t^2 + 3/8*t + 11/80)/(t^2 + 1); "
+        "t in [1/3, 3] | (-109/560*t^2 - t/2 + 101/560)/(t^2 + 1), "
+        "(-11/80*t^2 + 3/8*t + 29/80)/(t^2 + 1); t in [-3, -1/3]")
+    s = minkowski_sum(Shape((split,)), Shape((lens,)), filled=True)
+    s.faces()
+    frame = s.frame
+    for arc in s.sweep.arcs:
+        line = s.polylines.get(arc, 1e-3)
+        ends = [s.sweep.vertices[v] for v in (arc.left, arc.right)]
+        xs = sorted(float(v.x.mid()) for v in ends)
+        ys = sorted(float(v.y.mid()) for v in ends)
+        slack = line.bound + 1e-9
+        for point in line.points:  # the user's frame: back to the sweep's
+            x, y = (float(c) for c in frame.turn_point(
+                tuple(fmpq(*p.as_integer_ratio()) for p in point)))
+            assert xs[0] - slack <= x <= xs[1] + slack and ys[0] - slack <= y <= ys[1] + slack
