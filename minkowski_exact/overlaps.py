@@ -16,7 +16,8 @@ covering segments' orientations give both sides, exactly — turned to run with 
 on its left, and chains the kept edges into closed contours (at every vertex as many run
 in as out). The winding number of the result is 1 in the region and 0 outside, under
 either fill rule. Shapes whose segments do not overlap are returned as they are; curved
-pieces are not cut, so a shape with curved pieces and overlapping segments is refused.
+pieces are not cut, so a shape with curved pieces and overlapping segments is refused. A
+curved contour drawn several times the same way is counted first (:func:`_without_repeats`).
 Written here because shapely's polygon union is in floats.
 
 >>> from minkowski_exact.curves import PiecewiseCurve, Shape
@@ -49,6 +50,7 @@ def resolved_contours(operand: Operand, rule: str) -> Operand:
     """The operand with the overlapping segments of its contours resolved (module
     docstring): closed contours whose winding number is 1 in the region and 0 outside;
     the operand itself when no two segments overlap."""
+    operand = _without_repeats(operand, rule)
     pieces = curve_pieces(operand)
     by_line: dict[Line, list[Curve]] = {}
     for piece in pieces:
@@ -67,6 +69,54 @@ def resolved_contours(operand: Operand, rule: str) -> Operand:
                          "empty")
     return Shape(tuple(PiecewiseCurve(tuple(Curve.bezier([p, q]) for p, q in _merged(ring)))
                        for ring in _rings(edges)))
+
+
+def _without_repeats(operand: Operand, rule: str) -> Operand:
+    """The operand with each curved contour drawn several times the same way (the same
+    pieces, from any of them on) counted as its copies add up, exactly: under the
+    even-odd rule an odd number of copies is one, an even number none; under the
+    nonzero rule k copies are one when the shape has no other contour. Under the nonzero
+    rule with other contours the region depends on k (a hole drawn twice against its
+    outer contour drawn once fills), which the sum's one copy of Γ cannot carry: refused.
+    Repeated polygons are left to the segments' resolution (which counts them exactly).
+
+    >>> circle = Curve.circle(1)
+    >>> len(_without_repeats(Shape((circle, circle, circle)), "evenodd").contours)
+    1
+    """
+    if not isinstance(operand, Shape):
+        return operand
+    classes: list[list[int]] = []
+    for k, contour in enumerate(operand.contours):
+        if all(is_segment(p) for p in curve_pieces(contour)):
+            classes.append([k])
+            continue
+        same = next((c for c in classes if _same_contour(operand.contours[c[0]], contour)),
+                    None)
+        if same is None:
+            classes.append([k])
+        else:
+            same.append(k)
+    if all(len(c) == 1 for c in classes):
+        return operand
+    if rule == "nonzero" and len(classes) > 1:
+        k = next(c for c in classes if len(c) > 1)
+        raise UnsupportedError(
+            f"contour {k[0] + 1} of a filled shape is drawn {len(k)} times the same way: "
+            f"under the nonzero rule its winding number counts {len(k)} times against the "
+            "other contours; draw it once, or use the evenodd rule")
+    kept = [operand.contours[c[0]] for c in classes if rule == "nonzero" or len(c) % 2]
+    if not kept:
+        raise InputError("the contours of a filled shape cancel each other: its region is "
+                         "empty")
+    return Shape(tuple(kept))
+
+
+def _same_contour(first: Curve | PiecewiseCurve, second: Curve | PiecewiseCurve) -> bool:
+    """Whether two contours are the same pieces in the same order from some piece on
+    (exact equality of the curves and their ranges)."""
+    a, b = curve_pieces(first), curve_pieces(second)
+    return len(a) == len(b) and any(b[k:] + b[:k] == a for k in range(len(b)))
 
 
 def _ends(segment: Curve) -> tuple[Point, Point]:

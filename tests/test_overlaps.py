@@ -12,16 +12,18 @@ the pen (convex hulls).
 from __future__ import annotations
 
 import itertools
+import math
 
 import pytest
 import shapely.geometry
 import shapely.ops
+from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
-from minkowski_exact.curves import PiecewiseCurve, Shape
-from minkowski_exact.errors import InputError
+from minkowski_exact.curves import Curve, PiecewiseCurve, Shape
+from minkowski_exact.errors import InputError, UnsupportedError
 from minkowski_exact.overlaps import resolved_contours
 from minkowski_exact.regions import is_inside
 
@@ -79,6 +81,48 @@ def test_contours_that_cancel_everywhere_are_an_empty_region():
     shape = Shape((SQUARE, PiecewiseCurve.polygon([(0, 0), (0, 1), (1, 1), (1, 0)])))
     with pytest.raises(InputError, match="region is empty"):
         filled(shape, SQUARE)
+
+
+def _steiner_within(region, area: float, perimeter: float, tol: float) -> None:
+    """The region of a convex sum, polylines within ``tol`` of the exact boundary: its
+    area within tol × perimeter of Steiner's (the shape's area + perimeter·r + πr²)."""
+    assert area - 2 * tol * perimeter <= region.area <= area + 2 * tol * perimeter
+
+
+def test_regression_a_circle_drawn_twice_was_refused_as_a_cusp():
+    """The unit circle twice one way ⊕ the circle of radius 1/2 was a misleading
+    ``NonGenericError`` ("several branches … meet at a cusp or vertical tangent"): under
+    the nonzero rule it is the disk of radius 3/2 (π·9/4), under even-odd the copies
+    cancel (an empty region, a clear error)."""
+    circle, pen = Curve.circle(1), Curve.circle(fmpq(1, 2))
+    _steiner_within(filled(Shape((circle, circle)), pen), math.pi * 9 / 4, 3 * math.pi, 1e-9)
+    with pytest.raises(InputError, match="region is empty"):
+        filled(Shape((circle, circle)), pen, "evenodd")
+
+
+def test_a_curved_contour_drawn_three_times_from_other_pieces_is_one_under_evenodd():
+    """A half disk (its diameter, then its arc) drawn three times, twice starting at the
+    arc: one copy under even-odd; ⊕ the disk of radius 1/4 its area is Steiner's,
+    π/2 + (π + 2)/4 + π/16 (the shape is convex)."""
+    half_disk = PiecewiseCurve.parse("t, 0; t in [-1, 1] | cos(t), sin(t); t in [0, pi]")
+    diameter, arc = half_disk.pieces
+    d, turned = PiecewiseCurve((diameter, arc)), PiecewiseCurve((arc, diameter))
+    assert len(resolved_contours(Shape((d, turned, turned)), "evenodd").contours) == 1
+    region = filled(Shape((d, turned, turned)), Curve.circle(fmpq(1, 4)), "evenodd")
+    _steiner_within(region, math.pi / 2 + (math.pi + 2) / 4 + math.pi / 16,
+                    math.pi + 2 + math.pi / 2, 1e-9)
+
+
+def test_a_hole_drawn_twice_cancels_under_evenodd_and_is_refused_under_nonzero():
+    """A ring (radii 2 and 1) with its hole drawn twice: under even-odd the two copies
+    cancel (the disk of radius 2, ⊕ the unit circle π·9); under the nonzero rule the
+    region depends on how often the hole counts, which one copy of Γ cannot carry: a
+    clear refusal."""
+    outer, hole = Curve.circle(2), Curve.circle(1)
+    _steiner_within(filled(Shape((outer, hole, hole)), Curve.circle(1), "evenodd"),
+                    math.pi * 9, 6 * math.pi, 1e-9)
+    with pytest.raises(UnsupportedError, match="drawn 2 times the same way"):
+        filled(Shape((outer, hole, hole)), Curve.circle(1))
 
 
 def test_shapes_without_overlapping_edges_are_kept_as_they_are():
