@@ -100,11 +100,11 @@ def _without_repeats(operand: Operand, rule: str) -> Operand:
     if all(len(c) == 1 for c in classes):
         return operand
     if rule == "nonzero" and len(classes) > 1:
-        k = next(c for c in classes if len(c) > 1)
+        copies = next(c for c in classes if len(c) > 1)
         raise UnsupportedError(
-            f"contour {k[0] + 1} of a filled shape is drawn {len(k)} times the same way: "
-            f"under the nonzero rule its winding number counts {len(k)} times against the "
-            "other contours; draw it once, or use the evenodd rule")
+            f"contour {copies[0] + 1} of a filled shape is drawn {len(copies)} times the "
+            f"same way: under the nonzero rule its winding number counts {len(copies)} "
+            "times against the other contours; draw it once, or use the evenodd rule")
     kept = [operand.contours[c[0]] for c in classes if rule == "nonzero" or len(c) % 2]
     if not kept:
         raise InputError("the contours of a filled shape cancel each other: its region is "
