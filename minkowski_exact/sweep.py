@@ -187,7 +187,7 @@ class Sweep:
         last = len(self.lines) - 1
         for i, line in enumerate(self.lines):
             self._progress(f"sweep: points on critical line {i + 1} of {len(self.lines)}")
-            groups = self._points_on_line(i, line)
+            groups = self._points_on_line(i, line, right_of[i - 1] if 0 < i < last else None)
             rights: list[_Branch] = []
             lefts: list[_Branch] = []
             for k, group in enumerate(groups):
@@ -225,16 +225,50 @@ class Sweep:
                 return record
         return None
 
-    def _points_on_line(self, i: int, line: RealAlgebraic) -> list[list[Preimage]]:
-        """Groups (points of the plane) of Γ ∩ R on the i-th line, sorted by y exactly."""
+    def _points_on_line(self, i: int, line: RealAlgebraic,
+                        arriving: list[_Branch] | None) -> list[list[Preimage]]:
+        """Groups (points of the plane) of Γ ∩ R on the i-th line, sorted by y exactly:
+        the line's fiber, or for a line inside the window with no border point those of
+        the arcs ``arriving`` from the strip on its left and of the pieces starting on it
+        when every piece is a segment (:meth:`_continued`)."""
         env = self.envelope
         # On the window's own vertical sides x is exact; only y is tested there.
         exact = "x" if not env.window.turned and line in env.window.x_range else None
         # A border point's pairs can only be met on its own line (a pair is one point).
         border = [q for p in self._records_on.get(i, []) if p.side is not None
                   for q in p.preimages if q.side is not None]
-        groups = [g for g in env.fiber_at(line).points if self._in_window(g, exact, border)]
+        groups = None if border or arriving is None else self._continued(i, line, arriving)
+        if groups is None:
+            groups = [g for g in env.fiber_at(line).points
+                      if self._in_window(g, exact, border)]
         return self._sorted_by_y(groups, lambda g: g[0])
+
+    def _continued(self, i: int, line: RealAlgebraic, arriving: list[_Branch]
+                   ) -> list[list[Preimage]] | None:
+        """The points of a segment sweep's i-th line (every piece a segment that is not
+        vertical, with rational ends; the line rational, inside the window, without
+        border points) from the line on its left, with no fiber solved: a segment
+        meeting the line either starts on it (:meth:`Envelope.segments_starting_at`) or
+        crosses the strip on its left, where it is one of the arcs ``arriving`` (the
+        fiber of that line was complete) and ends on this line at its exact point there.
+        The pairs are grouped by their exact points, every characteristic point of the
+        line must be one of them; None where this does not apply."""
+        env = self.envelope
+        x = line.as_rational()
+        starts = None if x is None else env.segments_starting_at(x)
+        records = self._records_on.get(i, [])
+        targets = [env.exact_point(record.preimages[0]) for record in records]
+        if starts is None or x is None or any(t is None for t in targets):
+            return None
+        by_point: dict[tuple[fmpq, fmpq] | None, list[Preimage]] = {}
+        for pair in (*(env.along_straight_piece(b.pair, x) for b in arriving), *starts):
+            if pair is None:
+                return None
+            by_point.setdefault(env.exact_point(pair), []).append(pair)
+        if any(t not in by_point for t in targets):
+            raise InternalConsistencyError(f"a characteristic point on x = {x} is on no "
+                                           "segment arriving or starting there")
+        return list(by_point.values())
 
     def _in_window(self, group: list[Preimage], exact: str | None,
                    border: list[Preimage]) -> bool:
@@ -387,7 +421,7 @@ class Sweep:
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
                        vertices: dict[tuple, Vertex]) -> list[Arc]:
         c = self.strip_x[i]
-        samples = [[p] for p in self.points_across(c)]
+        samples = [[p] for p in self._samples(c, rights)]
         if not (len(samples) == len(rights) == len(lefts)):
             raise InternalConsistencyError(
                 f"strip {i}: {len(rights)} arcs leave the left line, {len(samples)} cross "
@@ -402,6 +436,24 @@ class Sweep:
             arcs.append(Arc(len(arcs), i, start.vertex, end.vertex, sid, c, start.pair,
                             end.pair, group[0], direction))
         return arcs
+
+    def _samples(self, c: fmpq, rights: list[_Branch]) -> list[Preimage]:
+        """The pairs of a strip's arcs on its sample line x = c, bottom to top. The arcs
+        are the branches leaving its left line (``rights``, bottom to top: the fiber of a
+        critical line is complete); one along a segment meets x = c at the segment's one
+        point there, so a strip of segments (a polygon sum's) needs no fiber of x = c,
+        only the exact check that those points are in order. Other strips take the fiber
+        (:meth:`points_across`), whose count is checked against the branches."""
+        env = self.envelope
+        along = [env.along_straight_piece(branch.pair, c) for branch in rights]
+        if not all(pair is not None for pair in along):
+            return self.points_across(c)
+        ys = [point[1] for pair in along if pair is not None
+              and (point := env.exact_point(pair)) is not None]
+        if any(a >= b for a, b in itertools.pairwise(ys)):
+            raise InternalConsistencyError(f"the segments leaving a critical line are not in "
+                                           f"order on x = {c}")
+        return [pair for pair in along if pair is not None]
 
     def _rise_sign(self, start: Preimage, sample: Preimage) -> int:
         """The sign of y(sample) - y(start) for an arc's left end and its sample: the arc

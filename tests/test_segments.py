@@ -71,7 +71,9 @@ def _value(p, u: fmpq, v: fmpq) -> fmpq:
 def test_the_exact_sweep_of_a_polygon_sum_has_the_general_ones_arcs():
     """With the closed forms and the exact orders, the sweep of a random simple pair
     puts on each rational sample line its pieces' points in increasing y: as many arcs
-    as the general solver finds points of the kept pieces there, at the same heights."""
+    as the general solver finds points of the kept pieces there, at the same heights
+    (the sweep takes them along the segments leaving the strip's left line,
+    ``Sweep._samples``, with no fiber of the sample line: this recounts them)."""
     from benchmarks.polygon_sums import random_simple
 
     s = _filled(random_simple(12, 7, 40), random_simple(6, 8, 20))
@@ -87,6 +89,41 @@ def test_the_exact_sweep_of_a_polygon_sum_has_the_general_ones_arcs():
                     u, v = p.u.as_rational(), p.v.as_rational()
                     general.append(_value(ny, u, v) / _value(den, u, v))
         assert ys == sorted(general) and len(set(ys)) == len(ys)
+
+
+@settings(max_examples=15, deadline=None)
+@given(polygon_pairs())
+def test_a_segment_sweeps_lines_without_fibers_have_the_fibers_points(pair):
+    """On the critical lines a polygon sum's sweep takes from the arcs arriving from the
+    left and the segments starting there (``Sweep._continued``, no fiber solved), the
+    points and their pairs are the line's fiber's: the same exact points, each with the
+    same pairs (the same pieces and parameters). Every interior line without border
+    points is taken so."""
+    _, a, b = pair
+    sw = _filled(a, b).sweep
+    env = sw.envelope
+    taken = []
+    original = sw._continued
+
+    def recorded(i, line, arriving):
+        groups = original(i, line, arriving)
+        taken.append((i, line, groups))
+        return groups
+
+    with mock.patch.object(sw, "_continued", recorded):
+        sw.arcs  # noqa: B018 (builds the graph)
+    inner = [i for i in range(1, len(sw.lines) - 1)
+             if not any(r.side for r in sw._records_on.get(i, []))]
+    assert [i for i, _, _ in taken] == inner
+    for _, line, groups in taken:
+        assert groups is not None, "every piece of a polygon sum is a segment"
+        fiber = [g for g in env.fiber_at(line).points if env.in_window(g[0])]
+
+        def key(group):
+            return (env.exact_point(group[0]),
+                    sorted((id(p.chart_a), id(p.chart_b), str(p.u), str(p.v)) for p in group))
+
+        assert sorted(map(key, groups)) == sorted(map(key, fiber))
 
 
 @settings(max_examples=10, deadline=None)

@@ -94,7 +94,8 @@ class Envelope:
     * points and lines: :meth:`characteristic_points` (:meth:`points_for_axes` for a
       user in another frame),
       :meth:`critical_preimages`,
-      :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`, :meth:`solve`,
+      :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`,
+      :meth:`along_straight_piece`, :meth:`segments_starting_at`, :meth:`solve`,
       :meth:`in_window`;
     * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
       :meth:`map_gradients`, :meth:`second_derivative`, :meth:`exact_jet`,
@@ -370,6 +371,16 @@ class Envelope:
         """The pairs of the points of Γ in the window on x = c, for a rational c strictly
         between two critical lines (one simple pair each; unsorted, not cached)."""
         return self.fibers.points_on_rational_line(c)
+
+    def segments_starting_at(self, c: fmpq) -> list[Preimage] | None:
+        """The pairs at the left ends on x = c of the pieces when all are segments, else
+        None (:meth:`Fibers.segments_starting_at`: a segment sweep's new arcs)."""
+        return self.fibers.segments_starting_at(c)
+
+    def along_straight_piece(self, pair: Preimage, c: fmpq) -> Preimage | None:
+        """The pair of ``pair``'s piece on x = c if it is a non-vertical segment, else
+        None (:meth:`Fibers.along_straight_piece`: for an arc inside its strip)."""
+        return self.fibers.along_straight_piece(pair, c)
 
     def solve(self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
               known: Sequence[Preimage] = (), *, in_window_only: bool = True,

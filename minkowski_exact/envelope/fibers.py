@@ -54,6 +54,7 @@ from .pieces import (
     solving_domain,
 )
 from .records import Preimage
+from .segments import StraightPiece
 from .solving import PieceSolver, SortedRoots
 
 __all__ = ["Fiber", "Fibers", "compose_x"]
@@ -192,11 +193,44 @@ class Fibers:
         point = piece.point(w)
         if self.solver.window.point_outside(point):
             return []
-        moving, fixed = RealAlgebraic.from_rational(w), piece.fixed_number
-        u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
-        box = {piece.moving: (w - 1, w + 1),
-               "v" if piece.moving == "u" else "u": piece.fixed_box}
-        return [Preimage(ca, cb, u, v, box, exact=point)]
+        return [_straight_pair(piece, ca, cb, w, point)]
+
+    def segments_starting_at(self, c: fmpq) -> list[Preimage] | None:
+        """When every piece is a segment that is not vertical with rational ends (a
+        polygon sum's), the pairs at the left ends on the line x = c of those in the
+        window and able to bound the sum (the filters of a fiber); None otherwise."""
+        starts = self._segment_starts
+        if starts is None:
+            return None
+        return [p for p in starts.get(c, []) if self.solver.in_window(p) and self.bounding(p)]
+
+    @cached_property
+    def _segment_starts(self) -> dict[fmpq, list[Preimage]] | None:
+        """Every piece's pair at its left end, by its x, when all are segments that are
+        not vertical with rational ranges; None otherwise."""
+        out: dict[fmpq, list[Preimage]] = {}
+        for ca, cb in self.pieces.pieces:
+            piece = self.solver.geometry.straight(ca, cb)
+            x_span = None if piece is None else piece.x_span
+            if piece is None or piece.span is None or x_span is None:
+                return None
+            w = piece.span[0] if piece.direction[0] > 0 else piece.span[1]
+            out.setdefault(x_span[0], []).append(_straight_pair(piece, ca, cb, w,
+                                                                piece.point(w)))
+        return out
+
+    def along_straight_piece(self, pair: Preimage, c: fmpq) -> Preimage | None:
+        """The pair of ``pair``'s piece on the line x = c when that piece is a segment
+        that is not vertical (None otherwise), with no range or window test: for a
+        sweep arc leaving a point along such a piece, its one point on a line x = c of
+        its strip (between two critical lines the arc neither ends nor leaves the
+        window: those are characteristic points)."""
+        ca, cb = pair.chart_a, pair.chart_b
+        piece = self.solver.geometry.straight(ca, cb)
+        w = None if piece is None else piece.parameter_at_x(c)
+        if piece is None or w is None:
+            return None
+        return _straight_pair(piece, ca, cb, w, piece.point(w))
 
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
@@ -341,6 +375,15 @@ class Fibers:
                 found = None
             self._tangents[key] = found
         return self._tangents[key]
+
+
+def _straight_pair(piece: StraightPiece, ca: Chart, cb: Chart, w: fmpq,
+                   point: tuple[fmpq, fmpq]) -> Preimage:
+    """The pair of a straight piece at its rational parameter w, with its exact point."""
+    moving, fixed = RealAlgebraic.from_rational(w), piece.fixed_number
+    u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
+    box = {piece.moving: (w - 1, w + 1), "v" if piece.moving == "u" else "u": piece.fixed_box}
+    return Preimage(ca, cb, u, v, box, exact=point)
 
 
 def _coefficients(m: fmpz_mpoly) -> list[int]:
