@@ -251,24 +251,37 @@ class Sweep:
         meeting the line either starts on it (:meth:`Envelope.segments_starting_at`) or
         crosses the strip on its left, where it is one of the arcs ``arriving`` (the
         fiber of that line was complete) and ends on this line at its exact point there.
-        The pairs are grouped by their exact points, every characteristic point of the
-        line must be one of them; None where this does not apply."""
+        The pairs are grouped by their exact heights (sorted: hashing an fmpq makes a
+        Fraction), bottom to top; every characteristic point of the line must be one of
+        them. None where this does not apply."""
         env = self.envelope
         x = line.as_rational()
         starts = None if x is None else env.segments_starting_at(x)
-        records = self._records_on.get(i, [])
-        targets = [env.exact_point(record.preimages[0]) for record in records]
+        targets = [env.exact_point(record.preimages[0])
+                   for record in self._records_on.get(i, [])]
         if starts is None or x is None or any(t is None for t in targets):
             return None
-        by_point: dict[tuple[fmpq, fmpq] | None, list[Preimage]] = {}
+        found: list[tuple[fmpq, Preimage]] = []
         for pair in (*(env.along_straight_piece(b.pair, x) for b in arriving), *starts):
-            if pair is None:
+            point = None if pair is None else env.exact_point(pair)
+            if pair is None or point is None:
                 return None
-            by_point.setdefault(env.exact_point(pair), []).append(pair)
-        if any(t not in by_point for t in targets):
-            raise InternalConsistencyError(f"a characteristic point on x = {x} is on no "
-                                           "segment arriving or starting there")
-        return list(by_point.values())
+            found.append((point[1], pair))
+        found.sort(key=lambda item: item[0])
+        groups: list[list[Preimage]] = []
+        ys: list[fmpq] = []
+        for y, pair in found:
+            if not ys or y != ys[-1]:
+                groups.append([])
+                ys.append(y)
+            groups[-1].append(pair)
+        for target in targets:
+            assert target is not None  # (tested above)
+            k = bisect.bisect_left(ys, target[1])
+            if k == len(ys) or ys[k] != target[1]:
+                raise InternalConsistencyError(f"a characteristic point on x = {x} is on no "
+                                               "segment arriving or starting there")
+        return groups
 
     def _in_window(self, group: list[Preimage], exact: str | None,
                    border: list[Preimage]) -> bool:
