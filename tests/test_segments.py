@@ -11,6 +11,7 @@ import itertools
 import threading
 from unittest import mock
 
+import pytest
 from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -124,6 +125,36 @@ def test_a_segment_sweeps_lines_without_fibers_have_the_fibers_points(pair):
                     sorted((id(p.chart_a), id(p.chart_b), str(p.u), str(p.v)) for p in group))
 
         assert sorted(map(key, groups)) == sorted(map(key, fiber))
+
+
+@pytest.mark.parametrize("filled", [True, False])
+def test_a_window_cutting_a_segment_sweep_gives_the_fibers_graph(filled):
+    """A window through a random pair's sum (its sides cut arcs: border points on their
+    own lines, which take the fiber) gives the same graph with and without the lines
+    taken from their left neighbours: the same vertices and arcs, and the same faces
+    (degrees, or the region test of each face)."""
+    from benchmarks.polygon_sums import random_simple
+
+    a, b = random_simple(12, 7, 40), random_simple(6, 8, 20)
+    window = ("7/3", "101/3", "5/2", "61/2")
+
+    def graph(continued: bool):
+        s = minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b),
+                          window=window, filled=filled)
+        with contextlib.ExitStack() as stack:
+            if not continued:
+                stack.enter_context(mock.patch.object(type(s.sweep), "_continued",
+                                                      lambda *args: None))
+            sw, faces = s.sweep, s.faces()
+            vertices = sorted((str(v.x.mid()), str(v.y.mid()), v.kind)
+                              for v in sw.vertices.values())
+            arcs = [(arc.left, arc.right, str(arc.sample_pair.u), str(arc.sample_pair.v))
+                    for arc in sw.arcs]
+            return vertices, arcs, [(f.degree, f.sample) for f in faces], s.region(1e-9).area
+
+    with_lines, without = graph(True), graph(False)
+    assert with_lines == without
+    assert any(v[2] == "border" for v in with_lines[0]), "the window cuts arcs"
 
 
 @settings(max_examples=10, deadline=None)
