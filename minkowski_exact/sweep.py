@@ -5,7 +5,10 @@
    are vertical; a window turned with the curves, :class:`~minkowski_exact.envelope.
    SweepWindow`, has four corners on four lines and sides in general directions).
 2. On each critical line, every point of Γ in R (``Envelope.fiber_at``): the
-   characteristic points and the regular crossings, each with its generating pairs.
+   characteristic points and the regular crossings, each with its generating pairs. When
+   every piece is a segment (a polygon sum), a line inside the window takes them from the
+   line before it instead: the arcs arriving and the segments starting there
+   (:meth:`Sweep._continued`, exact rationals, no fiber solved).
 3. Between two consecutive lines, Γ ∩ R is a union of disjoint x- and y-monotone arcs
    that run from the left line to the right line (no characteristic point inside). Their
    number is the number of points of Γ on a rational line x = c inside the strip, and
