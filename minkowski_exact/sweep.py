@@ -370,6 +370,11 @@ class Sweep:
                     - env.second_derivative(b.pair, bits),
                     env.prec_cap,
                     NonGenericError("an end copy osculates the envelope where it ends"))
+            if env.exact_point(a.pair) is not None and env.exact_point(b.pair) is not None:
+                # two segments (at rational parameters): their slopes are exact
+                jets = env.exact_jet(a.pair), env.exact_jet(b.pair)
+                if jets[0] is not None and jets[1] is not None:
+                    return _exact_order(jets[0], jets[1], direction)
             for bits in precision_ladder(env.prec_cap):
                 sa, sb = self._slope(a.pair, bits), self._slope(b.pair, bits)
                 if sa < sb:
