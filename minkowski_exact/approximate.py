@@ -39,7 +39,7 @@ from .beziers import ExplicitCurve, pen_ellipse
 from .convolution import RING_NAMES, Chart
 from .curves import Curve
 from .envelope import Preimage
-from .errors import InternalConsistencyError, PrecisionCapError
+from .errors import InputError, InternalConsistencyError, PrecisionCapError
 from .frame import IDENTITY, Rotation
 from .sweep import Arc, Sweep
 
@@ -411,6 +411,15 @@ class _ArcApproximator:
         lines = self.sweep.lines
         left = self.knot_at_vertex(self.arc.left, lines[self.arc.strip])
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])
+        # A monotone arc stays in its ends' box: a segment at its larger end carries that
+        # end's float rounding, which no subdivision makes smaller.
+        scale = max(float(abs(c).upper()) for knot in (left, right) for c in (knot.x, knot.y))
+        if scale * _FLOAT_ROUNDING >= self.tol:
+            raise InputError(
+                f"a tolerance of {self.tol:g} is below the float rounding of coordinates of "
+                f"size {scale:.3g} ({scale * _FLOAT_ROUNDING:.2g}): a polyline of floats "
+                "cannot be certified closer; ask for more, or move the shapes nearer the "
+                "origin", hint="")
         sample = self._normalized(self.knot_at(self.arc.sample_x, self.arc.sample_pair))
         knots = [left, sample, right]
         if is_straight(self.arc.sample_pair, self.env.convolution.translates_copies):

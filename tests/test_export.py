@@ -412,3 +412,25 @@ def test_regression_a_knot_of_a_two_piece_shape_stays_on_its_piece(monkeypatch):
             x, y = (float(c) for c in frame.turn_point(
                 tuple(fmpq(*p.as_integer_ratio()) for p in point)))
             assert xs[0] - slack <= x <= xs[1] + slack and ys[0] - slack <= y <= ys[1] + slack
+
+
+def test_regression_a_tolerance_below_the_float_rounding_ground_through_knots(tmp_path, capsys):
+    """A triangle at (10⁸, 10⁸) ⊕ a unit triangle (hunt of session 19): at tol 1e-9 the
+    float rounding of the coordinates (≈ 1.2e-7) alone exceeds the tolerance, so no
+    subdivision can meet it; the polylines split each segment 200,000 times for tens of
+    seconds and then raised "more than 200000 knots on one arc". Now a clear InputError at
+    once, and a tolerance above the rounding is met (area 4.5 up to the floats' area)."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.errors import InputError
+
+    m = 10**8
+    s = minkowski_sum(PiecewiseCurve.polygon([(m, m), (m + 2, m), (m, m + 2)]),
+                      PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)]), filled=True)
+    with pytest.raises(InputError, match="below the float rounding of coordinates"):
+        s.region(1e-9)
+    assert s.region(1e-6).area == pytest.approx(4.5, abs=1e-5)
+    assert main(["region", "polygon(100000000 100000000, 100000002 100000000, "
+                 "100000000 100000002)", "polygon(0 0, 1 0, 0 1)", "--filled", "--tol",
+                 "1e-9", "--out", str(tmp_path / "sum.geojson")]) == 2
+    assert "below the float rounding" in capsys.readouterr().err
