@@ -466,15 +466,19 @@ class Sweep:
         only the exact check that those points are in order. Other strips take the fiber
         (:meth:`points_across`), whose count is checked against the branches."""
         env = self.envelope
-        along = [env.along_straight_piece(branch.pair, c) for branch in rights]
-        if not all(pair is not None for pair in along):
-            return self.points_across(c)
-        ys = [point[1] for pair in along if pair is not None
-              and (point := env.exact_point(pair)) is not None]
+        along: list[Preimage] = []
+        ys: list[fmpq] = []
+        for branch in rights:
+            pair = env.along_straight_piece(branch.pair, c)
+            point = None if pair is None else env.exact_point(pair)
+            if pair is None or point is None:
+                return self.points_across(c)  # (at the first arc that is not a segment)
+            along.append(pair)
+            ys.append(point[1])
         if any(a >= b for a, b in itertools.pairwise(ys)):
             raise InternalConsistencyError(f"the segments leaving a critical line are not in "
                                            f"order on x = {c}")
-        return [pair for pair in along if pair is not None]
+        return along
 
     def _rise_sign(self, start: Preimage, sample: Preimage) -> int:
         """The sign of y(sample) - y(start) for an arc's left end and its sample: the arc
