@@ -45,7 +45,7 @@ from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pi
 from .errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
 __all__ = ["FILL_RULES", "RegionSides", "is_inside", "is_segment", "region_sides",
-           "winding_beside", "winding_number"]
+           "segments_meet", "winding_beside", "winding_number"]
 
 #: How the contours of a shape bound its region.
 FILL_RULES = ("nonzero", "evenodd")
@@ -335,7 +335,7 @@ def _edges_meet_at_joints_only(operand: Operand) -> bool:
             if max(c[1], d[1]) < ylo or min(c[1], d[1]) > yhi:
                 continue
             joined = (ids[j], ids[k]) in joints or (ids[k], ids[j]) in joints
-            if _segments_meet(edges[j][0], (p, q), joined):
+            if segments_meet(edges[j][0], (p, q), joined):
                 return False
         active.append(k)
     return True
@@ -345,7 +345,7 @@ def _cross(o: Point, a: Point, b: Point) -> fmpq:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
-def _segments_meet(s: tuple[Point, Point], t: tuple[Point, Point], joined: bool) -> bool:
+def segments_meet(s: tuple[Point, Point], t: tuple[Point, Point], joined: bool) -> bool:
     """Whether two closed segments meet (exactly); for ``joined`` ones (consecutive
     edges, one's end the other's start), whether they meet anywhere else."""
     (a, b), (c, d) = s, t

@@ -48,7 +48,7 @@ from ..curves import (
 )
 from ..errors import ComplexityLimitError, NonGenericError, UnsupportedError
 from ..options import MAX_CURVE_DEGREE
-from ..regions import RegionSides, region_sides
+from ..regions import RegionSides, is_segment, region_sides
 from .collinear import (
     Segment,
     StraightCopies,
@@ -59,6 +59,7 @@ from .collinear import (
     straight_copies,
 )
 from .fans import fan_charts
+from .interior import Interior
 from .records import Joints, Preimage, same_parameters
 from .window import Window, float_x_range, range_box
 
@@ -105,6 +106,7 @@ class Pieces:
         #: shape's region (:mod:`minkowski_exact.regions`), and only the pairs that can
         #: bound the filled sum are pieces (:meth:`sides_of`)
         self.sides: tuple[RegionSides, RegionSides] | None = None
+        self._rule = support or "nonzero"
         if support is not None:
             side_a, side_b = region_sides(a, support), region_sides(b, support)
             if side_a.by_piece and side_b.by_piece:  # pairs will be dropped
@@ -226,8 +228,24 @@ class Pieces:
     def end_copies(self) -> list[ChartPair]:
         """For a bounded arc, the end charts of its ends paired with the other curve's
         charts (curve u = end or v = end: the end copies); the straight copies of a line
-        that carries several are replaced by disjoint ones (:mod:`.collinear`)."""
-        return self._straight.pieces
+        that carries several are replaced by disjoint ones (:mod:`.collinear`). For a
+        sum of filled polygonal shapes, the copies proven inside it are left out
+        (:mod:`.interior`)."""
+        copies = self._straight.pieces
+        if not self._filled_polygons:
+            return copies
+        segments = [_copy_segment(ca, cb) for ca, cb in copies]
+        inside = Interior(self.a, self.b, self._rule).inside(
+            [s for s in segments if s is not None])
+        proven = iter(inside)
+        return [piece for piece, s in zip(copies, segments, strict=True)
+                if s is None or not next(proven)]
+
+    @cached_property
+    def _filled_polygons(self) -> bool:
+        """Whether this is a sum of filled polygonal shapes whose pairs are reduced."""
+        return (self.reduces and self.convolution.translates_copies
+                and all(is_segment(p) for p in (*curve_pieces(self.a), *curve_pieces(self.b))))
 
     @property
     def parallel_sums(self) -> list[Segment]:
@@ -666,6 +684,21 @@ def has_bounded_range(chart: Chart) -> bool:
     arc's piece or an end chart (not a whole line, nor the chart at s = ∞, which only
     counts at s = 0)."""
     return chart.lo is not None and not chart.at_infinity
+
+
+def _copy_segment(ca: Chart, cb: Chart) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]] | None:
+    """The ends of an end copy of a straight piece over its chart's rational range (the
+    corner plus the piece's ends), None for other pieces."""
+    fixed, moving = (ca, cb) if ca.end else (cb, ca)
+    if not fixed.end or moving.end or moving.at_infinity or not is_segment(moving.curve):
+        return None
+    lo, hi = moving.lo, moving.hi
+    if not isinstance(lo, fmpq) or not isinstance(hi, fmpq):
+        return None
+    corner = fixed.curve.point(end_value(fixed))
+    ends = [moving.curve.point(t) for t in (lo, hi)]
+    return ((corner[0] + ends[0][0], corner[1] + ends[0][1]),
+            (corner[0] + ends[1][0], corner[1] + ends[1][1]))
 
 
 def is_end_copy(ca: Chart, cb: Chart) -> bool:

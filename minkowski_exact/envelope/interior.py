@@ -1,0 +1,131 @@
+"""Segments of a filled polygon sum that lie inside it, found before the arrangement.
+
+The reduced convolution (:mod:`.fans`, the support pairs) keeps every piece whose normals
+agree locally, and most of a random polygon pair's lie deep inside the sum: of random
+40 ⊕ 20's 180 pieces, 147 carry no boundary arc, yet every crossing among them is a
+critical line of the sweep. Behar and Lien drop such parts of the convolution before the
+arrangement; here with a proof. A segment S of Γ with S − b ⊂ int(A) for a vertex b of
+B lies in int(A) + b ⊂ int(A ⊕ B) (likewise S − a ⊂ int(B) for a vertex a of A): it holds
+no boundary point of the filled sum, so without it the arrangement has the same
+boundary and each of its faces is still wholly inside or outside (decided by the exact
+test at its sample, as before). A segment is a candidate only if a translate is inside.
+
+The proof is exact: S − b meets no edge of A (closed segments, exact orientations:
+:func:`~minkowski_exact.regions.segments_meet`) and its midpoint is inside A by its exact
+winding number under the fill rule. Floats only choose what to prove: shapely's
+containment of the translated segments (vectorized, one call per vertex) in the shape's
+polygons. Written here: no library certifies a segment inside a polygon in exact
+rationals.
+
+>>> from minkowski_exact.curves import PiecewiseCurve
+>>> square = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
+>>> dot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
+>>> inside = Interior(square, dot, "nonzero")
+>>> [inside.holds(s) for s in (((fmpq(1), fmpq(2)), (fmpq(3), fmpq(2))),   # deep inside
+...                            ((fmpq(0), fmpq(5)), (fmpq(4), fmpq(5))))]  # on the top
+[True, False]
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+
+from flint import fmpq
+
+from ..curves import Operand, arc_ends, contours, curve_pieces
+from ..errors import NonGenericError
+from ..regions import is_inside, segments_meet, winding_number
+
+__all__ = ["Interior"]
+
+Point = tuple[fmpq, fmpq]
+Segment = tuple[Point, Point]
+
+
+class _Shape:
+    """One filled polygonal shape: its edges exactly, its vertices, and its contours'
+    polygons as shapely floats (their even-odd union: only a guide)."""
+
+    def __init__(self, operand: Operand, rule: str) -> None:
+        import shapely
+
+        self.operand, self.rule = operand, rule
+        self.edges: list[Segment] = []
+        for piece in curve_pieces(operand):
+            lo, hi = arc_ends(piece)
+            self.edges.append((piece.point(lo), piece.point(hi)))
+        self.vertices = [p for p, _ in self.edges]
+        rings = [[(float(x), float(y)) for piece in curve_pieces(contour)
+                  for x, y in (piece.point(arc_ends(piece)[0]),)]
+                 for contour in contours(operand)]
+        try:
+            polygons = [shapely.make_valid(shapely.Polygon(ring)) for ring in rings]
+            self.floats = functools.reduce(shapely.symmetric_difference, polygons)
+            shapely.prepare(self.floats)
+        except (shapely.errors.GEOSException, ValueError):
+            self.floats = None  # no guide: nothing is tried (the filter only saves work)
+
+    def holds(self, segment: Segment) -> bool:
+        """Whether a closed segment lies in the interior of the region (exactly)."""
+        (px, py), (qx, qy) = segment
+        xlo, xhi, ylo, yhi = min(px, qx), max(px, qx), min(py, qy), max(py, qy)
+        for edge in self.edges:
+            (cx, cy), (dx, dy) = edge
+            if max(cx, dx) < xlo or min(cx, dx) > xhi or max(cy, dy) < ylo or min(cy, dy) > yhi:
+                continue
+            if segments_meet(segment, edge, False):
+                return False
+        try:
+            winding = winding_number(self.operand, ((px + qx) / 2, (py + qy) / 2))
+        except NonGenericError:
+            return False  # every ray from the midpoint is special: not proven
+        return is_inside(winding, self.rule)
+
+
+class Interior:
+    """The test of a segment against the interior of the sum of two filled polygonal
+    shapes, by single translates (module docstring)."""
+
+    def __init__(self, a: Operand, b: Operand, rule: str) -> None:
+        self.shapes = (_Shape(a, rule), _Shape(b, rule))
+
+    def holds(self, segment: Segment) -> bool:
+        """Whether a segment lies in the interior of the filled sum, proven by one
+        translate (False: not proven)."""
+        return self.inside([segment])[0]
+
+    def inside(self, segments: Sequence[Segment]) -> list[bool]:
+        """For each segment, whether a translate by a vertex of one shape lies in the
+        interior of the other (proven exactly; the floats pick the translates, and at most
+        :data:`_TRIES` are proven per segment, so a shape whose floats mislead costs a
+        bounded number of exact tests)."""
+        import numpy as np
+        import shapely
+
+        out = [False] * len(segments)
+        tries = [0] * len(segments)
+        if not segments:
+            return out
+        coords = np.array([[[float(x), float(y)] for x, y in s] for s in segments])
+        for shape, other in ((self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])):
+            if shape.floats is None:
+                continue
+            for vertex in other.vertices:
+                todo = [k for k in range(len(segments)) if not out[k] and tries[k] < _TRIES]
+                if not todo:
+                    return out
+                shift = np.array([float(vertex[0]), float(vertex[1])])
+                lines = shapely.linestrings(coords[todo] - shift)
+                guesses = shapely.contains_properly(shape.floats, lines)
+                for k, guess in zip(todo, guesses, strict=True):
+                    if guess:
+                        tries[k] += 1
+                        (p, q) = segments[k]
+                        out[k] = shape.holds(((p[0] - vertex[0], p[1] - vertex[1]),
+                                              (q[0] - vertex[0], q[1] - vertex[1])))
+        return out
+
+
+#: Translates proven per segment at most (the floats' guess is almost always right).
+_TRIES = 2

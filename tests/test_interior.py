@@ -1,0 +1,122 @@
+"""The segments of a filled polygon sum proven inside it and left out of the arrangement
+(:mod:`minkowski_exact.envelope.interior`, issue 29). Against the sum without the filter:
+a dropped segment meets no boundary arc of it (exactly) and its points are in the region;
+the regions are the same; and the filter drops most of a random pair's pieces."""
+
+from __future__ import annotations
+
+import contextlib
+from unittest import mock
+
+import pytest
+from flint import fmpq
+from hypothesis import given, settings
+
+from minkowski_exact import minkowski_sum
+from minkowski_exact.curves import PiecewiseCurve, Shape
+from minkowski_exact.degree import is_covered
+from minkowski_exact.envelope.interior import Interior
+from minkowski_exact.envelope.pieces import _copy_segment
+from minkowski_exact.regions import segments_meet
+from tests.random_shapes import polygon_pairs
+
+
+def _sum(a, b, filtered: bool, rule: str = "nonzero"):
+    """The filled sum with or without the interior filter, and its region (computed
+    at once)."""
+    with contextlib.ExitStack() as stack:
+        if not filtered:
+            stack.enter_context(mock.patch.object(
+                Interior, "inside", lambda self, segments: [False] * len(segments)))
+        s = minkowski_sum(a, b, filled=True, fill_rule=rule)
+        return s, s.region(1e-9)
+
+
+def _dropped(s) -> list:
+    """The segments of the straight copies the filter left out of ``s``'s pieces, in the
+    user's frame (the sweep's may be turned)."""
+    pieces = s.envelope.pieces
+    kept = {(id(ca), id(cb)) for ca, cb in pieces.end_copies}
+    return [tuple(s.frame.back_point(p) for p in seg) for ca, cb in pieces._straight.pieces
+            if (id(ca), id(cb)) not in kept and (seg := _copy_segment(ca, cb)) is not None]
+
+
+def _boundary_segments(s) -> list:
+    """The boundary arcs of a polygon sum as exact segments (their end vertices, in the
+    user's frame)."""
+    env, sw = s.envelope, s.sweep
+    out = []
+    for arc in s.membership.boundary():
+        ends = [env.exact_point(v.preimages[0]) for v in (sw.vertices[arc.left],
+                                                           sw.vertices[arc.right])]
+        assert all(e is not None for e in ends)
+        out.append(tuple(s.frame.back_point(e) for e in ends))
+    return out
+
+
+def _check_dropped(filtered, plain) -> int:
+    """Every segment dropped from ``filtered`` meets no boundary arc of ``plain`` (the
+    same sum without the filter; exactly) and its midpoint is in the sum (an exact pair
+    of boundary points adds up to it): a connected segment off the boundary with a point
+    in the closed sum lies in its interior. Returns how many were dropped."""
+    boundary = _boundary_segments(plain)
+    dropped = _dropped(filtered)
+    for p, q in dropped:
+        assert not any(segments_meet((p, q), edge, False) for edge in boundary)
+        middle = plain.frame.turn_point(((p[0] + q[0]) / 2, (p[1] + q[1]) / 2))
+        assert is_covered(plain.envelope, middle)
+    return len(dropped)
+
+
+@settings(max_examples=20, deadline=None)
+@given(polygon_pairs())
+def test_dropped_segments_are_inside_the_unfiltered_sum(pair):
+    """Every segment the filter drops lies off the boundary of the sum computed without
+    it (no boundary arc meets it, exactly) and its midpoint and ends are in the region;
+    the two regions are the same (their symmetric difference has no area)."""
+    _, a, b = pair
+    pa, pb = PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b)
+    filtered, region = _sum(pa, pb, True)
+    plain, reference = _sum(pa, pb, False)
+    _check_dropped(filtered, plain)
+    assert region.symmetric_difference(reference).area <= 1e-9 * max(reference.area, 1)
+    assert region.area == pytest.approx(reference.area, rel=1e-12, abs=1e-12)
+
+
+def test_most_of_a_random_pairs_pieces_are_proven_inside():
+    """Random simple 40 ⊕ 20 (the benchmark's): 180 pieces, of which 33 carry the
+    boundary; the filter leaves at most 80 (112 proven inside by one translate) and the
+    region is the unfiltered one."""
+    from benchmarks.polygon_sums import random_simple
+
+    a = PiecewiseCurve.polygon(random_simple(40, 3))
+    b = PiecewiseCurve.polygon(random_simple(20, 4, 40))
+    filtered, region = _sum(a, b, True)
+    plain, reference = _sum(a, b, False)
+    assert len(plain.envelope.pieces.pieces) == 180
+    assert len(filtered.envelope.pieces.pieces) <= 80
+    assert _check_dropped(filtered, plain) >= 100
+    assert len(filtered.sweep.arcs) < len(plain.sweep.arcs) / 3
+    assert region.symmetric_difference(reference).area <= 1e-9 * reference.area
+
+
+@pytest.mark.parametrize("rule", ["nonzero", "evenodd"])
+def test_a_segment_inside_a_hole_is_not_inside(rule):
+    """A frame (a square with a square hole) ⊕ a small triangle: a segment across the
+    hole's middle is in no translate's interior (the hole is outside the region), one in
+    the frame's wall is; the exact proof refuses one in the hole, one crossing the hole's
+    edge and one touching its corner."""
+    outer = PiecewiseCurve.polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
+    hole = PiecewiseCurve.polygon([(2, 2), (2, 8), (8, 8), (8, 2)])
+    dot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
+    inside = Interior(Shape((outer, hole)), dot, rule)
+    across = ((fmpq(4), fmpq(5)), (fmpq(6), fmpq(5)))
+    wall = ((fmpq(1, 2), fmpq(3)), (fmpq(1, 2), fmpq(6)))
+    assert inside.inside([across, wall]) == [False, True]
+    # The exact proof itself (the floats' guess aside): in the hole, across its edge,
+    # touching it at a corner, in the wall.
+    frame = inside.shapes[0]
+    corner = ((fmpq(1), fmpq(1)), (fmpq(2), fmpq(2)))
+    through = ((fmpq(1), fmpq(5)), (fmpq(3), fmpq(5)))
+    assert [frame.holds(s) for s in (across, through, corner, wall)] == [False, False,
+                                                                          False, True]
