@@ -873,13 +873,23 @@ class PiecewiseCurve:
     @classmethod
     def polygon(cls, points: Sequence[tuple[ExactNumber, ExactNumber]]) -> PiecewiseCurve:
         """The closed polygon through the points (exact rationals), one straight piece of
-        degree 1 on t in [0, 1] per edge.
+        degree 1 on t in [0, 1] per edge. A vertex repeated right after itself (the
+        closing vertex of a GeoJSON ring, a doubled point of a CAD export) is one vertex:
+        an edge of length 0 is no piece.
 
         >>> square = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
         >>> len(square.pieces), square.is_closed, square.pieces[1].point(fmpq(1, 2))
         (4, True, (1, 1/2))
+        >>> len(PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 0), (1, 1), (0, 0)]).pieces)
+        3
         """
-        ring = [(to_fmpq(x), to_fmpq(y)) for x, y in points]
+        given = [(to_fmpq(x), to_fmpq(y)) for x, y in points]
+        ring = [p for k, p in enumerate(given) if k == 0 or p != given[k - 1]]
+        while len(ring) > 1 and ring[-1] == ring[0]:
+            ring.pop()
+        if len(ring) < 3:
+            raise CurveSpecError(f"a polygon needs three distinct vertices or more, got "
+                                 f"{len(ring) or 1} ({', '.join(map(str, given[:4]))})")
         return cls(tuple(Curve.bezier([p, q]) for p, q in zip(ring, ring[1:] + ring[:1],
                                                                strict=True)))
 

@@ -304,3 +304,16 @@ def test_a_whole_straight_line_is_refused_with_a_hint_that_fits():
     with pytest.raises(NonGenericError, match="whole straight line") as refused:
         minkowski_sum("t, 0", "cos(t)/4, sin(t)/4", (-1, 1, -1, 1))
     assert "segment" in refused.value.hint and "rotat" not in refused.value.hint
+
+
+def test_regression_a_repeated_polygon_vertex_was_a_single_point_error():
+    """A vertex given twice in a row (hunt of session 19; a GeoJSON ring's closing
+    vertex, a doubled point of an export) made an edge of length 0, refused as "the
+    curve is a single point" without saying where; it is one vertex, and fewer than three
+    distinct vertices are refused by name."""
+    plain = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 3), (0, 3)])
+    for doubled in ([(0, 0), (4, 0), (4, 0), (4, 3), (0, 3)],
+                    [(0, 0), (4, 0), (4, 3), (0, 3), (0, 0)]):
+        assert PiecewiseCurve.polygon(doubled).pieces == plain.pieces
+    with pytest.raises(CurveSpecError, match="three distinct vertices"):
+        PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 0), (0, 0)])
