@@ -257,10 +257,21 @@ def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
 
 
 def region_info(region) -> dict:
-    """Area, rings and holes of a shapely (Multi)Polygon."""
+    """Area, rings and holes of a shapely (Multi)Polygon. The holes are counted as CGAL
+    counts them, the bounded parts of the complement: an island touching a hole's ring at
+    two points splits the hole in two, where OGC's valid form keeps one interior ring
+    and makes the island a polygon of its own (helper-18's hunt, session 19)."""
+    import shapely
+
     polygons = list(getattr(region, "geoms", [region]))
-    return {"area": region.area, "rings": len(polygons),
-            "holes": sum(len(p.interiors) for p in polygons)}
+    if region.is_empty:
+        return {"area": 0.0, "rings": 0, "holes": 0}
+    xmin, ymin, xmax, ymax = region.bounds
+    frame = shapely.box(xmin - 1, ymin - 1, xmax + 1, ymax + 1)
+    rest = frame.difference(region)
+    parts = list(getattr(rest, "geoms", [rest]))
+    holes = sum(1 for part in parts if not part.intersects(frame.exterior))
+    return {"area": region.area, "rings": len(polygons), "holes": holes}
 
 
 # ----------------------------------------------------------------- CGAL peer

@@ -111,3 +111,21 @@ def test_strokes_distance_to_the_outline_is_exact():
     delta = 1e-4
     d = Outline(parabola).distance(np.array([[1.0, 0.5 + delta], [1.0, 0.5 - delta]]))
     assert d == pytest.approx([delta, delta], abs=1e-13)
+
+
+def test_regression_a_hole_split_by_an_island_counts_twice_as_cgal_counts_it():
+    """A frame [0, 10]² with the hole [1, 9]² and an island triangle in it ⊕ a triangle
+    (helper-18's hunt): the island's sum touches the frame's hole at (4, 3) and (5, 9),
+    splitting it into two bounded parts of the complement (areas 10 and 49/2). CGAL counts
+    2 holes; the OGC region has one interior ring and the island as a polygon of its own,
+    and the benchmark's count said 1 (a false disagreement). Area 193/2."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve, Shape
+
+    rings = [[(0, 0), (10, 0), (10, 10), (0, 10)], [(1, 1), (1, 9), (9, 9), (9, 1)],
+             [(3, 3), (4, 4), (4, 7)]]
+    s = minkowski_sum(Shape(tuple(PiecewiseCurve.polygon(r) for r in rings)),
+                      PiecewiseCurve.polygon([(1, 2), (0, 1), (1, 0)]), filled=True)
+    info = polygon_sums.region_info(s.region(1e-9))
+    assert info["holes"] == 2 and info["area"] == pytest.approx(96.5, abs=1e-9)
+    assert not s.in_region((3, 6)) and not s.in_region((7, 6)) and s.in_region(("9/2", 6))
