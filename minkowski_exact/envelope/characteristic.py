@@ -166,8 +166,8 @@ class LocalSearch:
         (t**4 gives a triple root otherwise). A straight piece along the normal's
         perpendicular (a condition that vanishes identically) has none isolated."""
         fa, fb = (squarefree_part(p) for p in self.pieces.convolution.turning(ca, cb, normal))
-        if fa.is_zero() or fb.is_zero():
-            return []
+        if fa.is_zero() or fb.is_zero() or fa.is_constant() or fb.is_constant():
+            return []  # (a non-zero constant: a segment's tangent is never along it)
         return self.solver.solve(fa, fb, ca, cb, in_window_only=in_window_only)
 
     def cusp_pairs(self, ca: Chart, cb: Chart, in_window_only: bool = True) -> list[Preimage]:
@@ -204,8 +204,8 @@ class LocalSearch:
         curve, so it has no cusps; its inflections are not characteristic)."""
         fu, fv = self.pieces.convolution.turning(ca, cb, normal)
         moving = squarefree_part(fv if ca.end else fu)
-        if moving.is_zero():
-            return []
+        if moving.is_zero() or moving.is_constant():
+            return []  # (a non-zero constant: a segment's tangent is never along it)
         return self.solver.solve(moving, jac, ca, cb)
 
     def _endpoints(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
