@@ -31,7 +31,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from .approximate import Polyline, PolylineCache
+from .approximate import Polyline, PolylineCache, is_straight
 from .degree import Degrees, Membership
 from .envelope import CharacteristicPoint
 from .errors import MissingExtraError, PrecisionCapError
@@ -155,6 +155,16 @@ class _FaceGeometry:
                 twins = set(loop)
                 if all((b, a) in twins for a, b in loop):
                     continue  # both sides of dangling edges only: no area
+                # Points on a segment between its ends are no vertices of the ring: a
+                # straight arc's sample, and a regular crossing of a critical line
+                # between two straight arcs (one piece goes on); the ring starts at a
+                # vertex that stays.
+                passing = {b for (_, b), (_, c) in zip(loop, loop[1:] + loop[:1], strict=True)
+                           if self._passes(b, c)}
+                first = next((k for k, (a, _) in enumerate(loop)
+                              if a[0] != "s" and a not in passing), None)
+                if first is not None:
+                    loop = loop[first:] + loop[:first]
                 coords: list[tuple[float, float]] = []
                 slack = 0.0
                 for a, b in loop:
@@ -165,9 +175,40 @@ class _FaceGeometry:
                         # ≤ the bound along the chord): 2·bound·length leaves room for
                         # the points' enclosures and rounding
                         slack += 2 * self.lines[arc.id].bound * _length(pts)
-                    coords += pts if not coords else pts[1:]
+                    new = pts if not coords else pts[1:]
+                    if first is not None and (b in passing or (
+                            arc is not None and b == arc.sample and self._straight(arc))):
+                        new = new[:-1]
+                    coords += new
                 out.append((loop, coords, slack))
         return out
+
+    def _straight(self, arc: Arc) -> bool:
+        """Whether an arc is a segment whose polyline is its chord through its sample."""
+        translates = self.degrees.envelope.convolution.translates_copies
+        return len(self.lines[arc.id].points) == 3 and is_straight(arc.sample_pair, translates)
+
+    def _passes(self, vertex: tuple, sample: tuple) -> bool:
+        """Whether a ring runs straight through ``vertex`` into the arc of ``sample``: the
+        vertex has two arcs here, both straight, and one segment goes on (a regular
+        crossing: one pair) or two collinear ones meet (their directions parallel,
+        exactly)."""
+        ring = self.ring.get(vertex, ())
+        after = self.by_sample.get(sample)
+        if vertex[0] != "p" or len(ring) != 2 or after is None:
+            return False
+        before = self.by_sample.get(ring[0] if ring[1] == sample else ring[1])
+        if before is None or not (self._straight(after) and self._straight(before)):
+            return False
+        if self.vertices[vertex].kind == "regular":
+            return True
+        geometry = self.degrees.envelope.geometry
+        pieces = [geometry.straight(a.sample_pair.chart_a, a.sample_pair.chart_b)
+                  for a in (before, after)]
+        if pieces[0] is None or pieces[1] is None:
+            return False
+        (ax, ay), (bx, by) = pieces[0].direction, pieces[1].direction
+        return ax * by == ay * bx
 
     def cycles(self) -> list[tuple[list[tuple], list[tuple[float, float]], int]]:
         """(half-edges, closed coordinate ring, orientation ±1) of each simple face loop

@@ -434,3 +434,29 @@ def test_regression_a_tolerance_below_the_float_rounding_ground_through_knots(tm
                  "100000000 100000002)", "polygon(0 0, 1 0, 0 1)", "--filled", "--tol",
                  "1e-9", "--out", str(tmp_path / "sum.geojson")]) == 2
     assert "below the float rounding" in capsys.readouterr().err
+
+
+def test_a_polygon_sums_region_has_its_corners_only():
+    """A filled polygon sum's region rings had every sample of a straight arc and every
+    regular crossing of a critical line as vertices (545 points for random 40 ⊕ 20,
+    helper-18's hunt): now only the corners — as many as shapely's simplify(0) leaves,
+    which drops collinear points — and the same region. [0, 2] × [0, 1] ⊕ the unit square
+    is the rectangle [0, 3] × [0, 2] with its four corners."""
+    from benchmarks.polygon_sums import random_simple
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import PiecewiseCurve
+
+    def region(a, b):
+        return minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b),
+                             filled=True).region(1e-9)
+
+    box = region([(0, 0), (2, 0), (2, 1), (0, 1)], [(0, 0), (1, 0), (1, 1), (0, 1)])
+    corners = sorted((round(x, 12) + 0.0, round(y, 12) + 0.0) for x, y in box.exterior.coords[:-1])
+    assert corners == [(0, 0), (0, 2), (3, 0), (3, 2)]  # (the map back rounds: 1e-16)
+    r = region(random_simple(40, 3), random_simple(20, 4, 40))
+    rings = [p.exterior for p in getattr(r, "geoms", [r])]
+    simple = r.simplify(0)
+    assert sum(len(g.coords) for g in rings) == sum(
+        len(p.exterior.coords) for p in getattr(simple, "geoms", [simple]))
+    assert r.symmetric_difference(simple).area < 1e-9
+    assert r.area == pytest.approx(14452.8277110, rel=1e-12)
