@@ -85,8 +85,8 @@ def test_dropped_segments_are_inside_the_unfiltered_sum(pair):
 
 def test_most_of_a_random_pairs_pieces_are_proven_inside():
     """Random simple 40 ⊕ 20 (the benchmark's): 180 pieces, of which 33 carry the
-    boundary; the filter leaves at most 80 (112 proven inside by one translate) and the
-    region is the unfiltered one."""
+    boundary; the filter leaves at most 60 (126 proven inside by one translate, each
+    checked here against the unfiltered sum) and the region is the unfiltered one."""
     from benchmarks.polygon_sums import random_simple
 
     a = PiecewiseCurve.polygon(random_simple(40, 3))
@@ -94,8 +94,8 @@ def test_most_of_a_random_pairs_pieces_are_proven_inside():
     filtered, region = _sum(a, b, True)
     plain, reference = _sum(a, b, False)
     assert len(plain.envelope.pieces.pieces) == 180
-    assert len(filtered.envelope.pieces.pieces) <= 80
-    assert _check_dropped(filtered, plain) >= 100
+    assert len(filtered.envelope.pieces.pieces) <= 60
+    assert _check_dropped(filtered, plain) >= 120
     assert len(filtered.sweep.arcs) < len(plain.sweep.arcs) / 3
     assert region.symmetric_difference(reference).area <= 1e-9 * reference.area
 

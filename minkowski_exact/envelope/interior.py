@@ -4,16 +4,17 @@ The reduced convolution (:mod:`.fans`, the support pairs) keeps every piece whos
 agree locally, and most of a random polygon pair's lie deep inside the sum: of random
 40 ⊕ 20's 180 pieces, 147 carry no boundary arc, yet every crossing among them is a
 critical line of the sweep. Behar and Lien drop such parts of the convolution before the
-arrangement; here with a proof. A segment S of Γ with S − b ⊂ int(A) for a vertex b of
-B lies in int(A) + b ⊂ int(A ⊕ B) (likewise S − a ⊂ int(B) for a vertex a of A): it holds
+arrangement; here with a proof. A segment S of Γ with S − b ⊂ int(A) for a point b of B
+lies in int(A) + b ⊂ int(A ⊕ B) (likewise S − a ⊂ int(B) for a point a of A): it holds
 no boundary point of the filled sum, so without it the arrangement has the same
 boundary and each of its faces is still wholly inside or outside (decided by the exact
-test at its sample, as before). A segment is a candidate only if a translate is inside.
+test at its sample, as before). The points tried are the vertices and the points at a third
+and two thirds of each edge.
 
 The proof is exact: S − b meets no edge of A (closed segments, exact orientations:
 :func:`~minkowski_exact.regions.segments_meet`) and its midpoint is inside A by its exact
 winding number under the fill rule. Floats only choose what to prove: shapely's
-containment of the translated segments (vectorized, one call per vertex) in the shape's
+containment of the translated segments (vectorized, one call per point) in the shape's
 polygons. Written here: no library certifies a segment inside a polygon in exact
 rationals.
 
@@ -44,7 +45,7 @@ Segment = tuple[Point, Point]
 
 
 class _Shape:
-    """One filled polygonal shape: its edges exactly, its vertices, and its contours'
+    """One filled polygonal shape: its edges exactly, points of its contours, and their
     polygons as shapely floats (their even-odd union: only a guide)."""
 
     def __init__(self, operand: Operand, rule: str) -> None:
@@ -55,7 +56,11 @@ class _Shape:
         for piece in curve_pieces(operand):
             lo, hi = arc_ends(piece)
             self.edges.append((piece.point(lo), piece.point(hi)))
-        self.vertices = [p for p, _ in self.edges]
+        #: the points of the contours the other shape is translated by: the vertices,
+        #: and the points at a third and two thirds of each edge (more single translates
+        #: prove more segments: random 40 ⊕ 20 keeps 54 pieces, not 68)
+        self.points = [(p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+                       for p, q in self.edges for t in _FRACTIONS]
         rings = [[(float(x), float(y)) for piece in curve_pieces(contour)
                   for x, y in (piece.point(arc_ends(piece)[0]),)]
                  for contour in contours(operand)]
@@ -96,7 +101,7 @@ class Interior:
         return self.inside([segment])[0]
 
     def inside(self, segments: Sequence[Segment]) -> list[bool]:
-        """For each segment, whether a translate by a vertex of one shape lies in the
+        """For each segment, whether a translate by a point of one shape lies in the
         interior of the other (proven exactly; the floats pick the translates, and at most
         :data:`_TRIES` are proven per segment, so a shape whose floats mislead costs a
         bounded number of exact tests)."""
@@ -111,21 +116,23 @@ class Interior:
         for shape, other in ((self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])):
             if shape.floats is None:
                 continue
-            for vertex in other.vertices:
+            for point in other.points:
                 todo = [k for k in range(len(segments)) if not out[k] and tries[k] < _TRIES]
                 if not todo:
                     return out
-                shift = np.array([float(vertex[0]), float(vertex[1])])
+                shift = np.array([float(point[0]), float(point[1])])
                 lines = shapely.linestrings(coords[todo] - shift)
                 guesses = shapely.contains_properly(shape.floats, lines)
                 for k, guess in zip(todo, guesses, strict=True):
                     if guess:
                         tries[k] += 1
                         (p, q) = segments[k]
-                        out[k] = shape.holds(((p[0] - vertex[0], p[1] - vertex[1]),
-                                              (q[0] - vertex[0], q[1] - vertex[1])))
+                        out[k] = shape.holds(((p[0] - point[0], p[1] - point[1]),
+                                              (q[0] - point[0], q[1] - point[1])))
         return out
 
 
 #: Translates proven per segment at most (the floats' guess is almost always right).
 _TRIES = 2
+#: Where along each edge a shape's points for the translates are.
+_FRACTIONS = (fmpq(0), fmpq(1, 3), fmpq(2, 3))
