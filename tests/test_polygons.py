@@ -256,3 +256,19 @@ def test_convex_ngon_sum_has_only_points_of_gamma():
     assert kinds.count("endpoint") == 4 * n and kinds.count("self_intersection") == n
     assert set(kinds) == {"endpoint", "self_intersection", "turning_horizontal",
                           "turning_vertical"}
+
+
+def test_a_pocket_closed_by_the_pen_is_a_hole():
+    """The simple 8-gon (0,0),(8,0),(8,8),(5,6),(0,8),(2,7),(3,1),(1,6) ⊕ the triangle
+    (1,-2),(2,-4),(2,-3) (helper-19's hunt): the pen closes the pocket between (2,7),
+    (3,1) and (1,6) into a hole. Area 5843/77 — CGAL's minkowski_sum_2 by decomposition
+    and a shapely union agree, its default reduced convolution says 153/2 with no hole —
+    and a point of the hole is outside: p − B misses A (the pair count is exact)."""
+    a = [(0, 0), (8, 0), (8, 8), (5, 6), (0, 8), (2, 7), (3, 1), (1, 6)]
+    b = [(1, -2), (2, -4), (2, -3)]
+    s = minkowski_sum(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), filled=True)
+    region = s.region(1e-9)
+    assert region.area == pytest.approx(5843 / 77, rel=1e-12)
+    assert region.geom_type == "Polygon" and len(region.interiors) == 1
+    assert not s.in_region(("3479/1000", "2065/1000"))
+    assert s.in_region((7, 0)) and not s.in_region((-1, -1))  # (6, 2) + (1, -2); x < 1
