@@ -463,9 +463,12 @@ class Sweep:
         are the branches leaving its left line (``rights``, bottom to top: the fiber of a
         critical line is complete); one along a segment meets x = c at the segment's one
         point there, so a strip of segments (a polygon sum's) needs no fiber of x = c,
-        only the exact check that those points are in order. Other strips take the fiber
-        (:meth:`points_across`), whose count is checked against the branches."""
+        only the exact check that those points are in order. Other strips, and empty
+        ones, take the fiber (:meth:`points_across`), whose count is checked against the
+        branches."""
         env = self.envelope
+        if not rights:
+            return self.points_across(c)  # an empty strip keeps its recount
         along: list[Preimage] = []
         ys: list[fmpq] = []
         for branch in rights:

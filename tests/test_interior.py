@@ -15,8 +15,8 @@ from hypothesis import given, settings
 from minkowski_exact import minkowski_sum
 from minkowski_exact.curves import PiecewiseCurve, Shape
 from minkowski_exact.degree import is_covered
+from minkowski_exact.envelope.collinear import copy_ends
 from minkowski_exact.envelope.interior import Interior
-from minkowski_exact.envelope.pieces import _copy_segment
 from minkowski_exact.regions import segments_meet
 from tests.random_shapes import polygon_pairs
 
@@ -38,7 +38,7 @@ def _dropped(s) -> list:
     pieces = s.envelope.pieces
     kept = {(id(ca), id(cb)) for ca, cb in pieces.end_copies}
     return [tuple(s.frame.back_point(p) for p in seg) for ca, cb in pieces._straight.pieces
-            if (id(ca), id(cb)) not in kept and (seg := _copy_segment(ca, cb)) is not None]
+            if (id(ca), id(cb)) not in kept and (seg := copy_ends((ca, cb))) is not None]
 
 
 def _boundary_segments(s) -> list:

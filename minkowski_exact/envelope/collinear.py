@@ -57,8 +57,8 @@ from ..convolution import Chart
 from ..curves import Curve, arc_ends
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
-__all__ = ["Line", "Segment", "StraightCopies", "cross", "is_straight", "parallel",
-           "side_near_end", "straight_copies"]
+__all__ = ["Line", "Segment", "StraightCopies", "copy_ends", "cross", "is_straight",
+           "parallel", "side_near_end", "straight_copies"]
 
 #: A piece of the augmented envelope: the chart of the first curve and of the second.
 ChartPair = tuple[Chart, Chart]
@@ -261,16 +261,26 @@ def _parameter_at(curve: Curve, shift: tuple[fmpq, fmpq], line: Line, s: fmpq) -
     return -equation[0] / equation[1]
 
 
-def _straight_copy(piece: ChartPair) -> _Copy | None:
-    """The copy as a segment with its change along N, if its moving piece is straight."""
+def copy_ends(piece: ChartPair) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]] | None:
+    """The ends of an end copy whose moving piece is straight (the corner plus the
+    piece's ends over its chart's range, exactly), None for other pieces."""
     ca, cb = piece
     fixed, moving = (ca, cb) if ca.end else (cb, ca)
-    if moving.end or moving.at_infinity or not is_straight(moving.curve):
+    if not fixed.end or moving.end or moving.at_infinity or not is_straight(moving.curve):
         return None
     lo, hi = moving.rational_ends()  # a straight piece is an arc
     point = fixed.curve.point(fixed.rational_ends()[0])
-    tangent = moving.curve.tangent_at(lo)
-    ends = [_plus(point, moving.curve.point(t)) for t in (lo, hi)]
+    return _plus(point, moving.curve.point(lo)), _plus(point, moving.curve.point(hi))
+
+
+def _straight_copy(piece: ChartPair) -> _Copy | None:
+    """The copy as a segment with its change along N, if its moving piece is straight."""
+    ends = copy_ends(piece)
+    if ends is None:
+        return None
+    ca, cb = piece
+    fixed, moving = (ca, cb) if ca.end else (cb, ca)
+    tangent = moving.curve.tangent_at(moving.rational_ends()[0])
     line = Line.through(ends[0], tangent)
     s0, s1 = sorted(line.coordinate(e) for e in ends)
     sides = _sides(fixed)

@@ -52,6 +52,7 @@ from ..regions import RegionSides, is_segment, region_sides
 from .collinear import (
     Segment,
     StraightCopies,
+    copy_ends,
     cross,
     is_straight,
     parallel,
@@ -234,7 +235,7 @@ class Pieces:
         copies = self._straight.pieces
         if not self._filled_polygons:
             return copies
-        segments = [_copy_segment(ca, cb) for ca, cb in copies]
+        segments = [copy_ends(piece) for piece in copies]
         inside = Interior(self.a, self.b, self._rule).inside(
             [s for s in segments if s is not None])
         proven = iter(inside)
@@ -684,21 +685,6 @@ def has_bounded_range(chart: Chart) -> bool:
     arc's piece or an end chart (not a whole line, nor the chart at s = ∞, which only
     counts at s = 0)."""
     return chart.lo is not None and not chart.at_infinity
-
-
-def _copy_segment(ca: Chart, cb: Chart) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]] | None:
-    """The ends of an end copy of a straight piece over its chart's rational range (the
-    corner plus the piece's ends), None for other pieces."""
-    fixed, moving = (ca, cb) if ca.end else (cb, ca)
-    if not fixed.end or moving.end or moving.at_infinity or not is_segment(moving.curve):
-        return None
-    lo, hi = moving.lo, moving.hi
-    if not isinstance(lo, fmpq) or not isinstance(hi, fmpq):
-        return None
-    corner = fixed.curve.point(end_value(fixed))
-    ends = [moving.curve.point(t) for t in (lo, hi)]
-    return ((corner[0] + ends[0][0], corner[1] + ends[0][1]),
-            (corner[0] + ends[1][0], corner[1] + ends[1][1]))
 
 
 def is_end_copy(ca: Chart, cb: Chart) -> bool:
