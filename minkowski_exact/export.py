@@ -156,9 +156,8 @@ class _FaceGeometry:
                 if all((b, a) in twins for a, b in loop):
                     continue  # both sides of dangling edges only: no area
                 # Points on a segment between its ends are no vertices of the ring: a
-                # straight arc's sample, and a regular crossing of a critical line
-                # between two straight arcs (one piece goes on); the ring starts at a
-                # vertex that stays.
+                # straight arc's sample, and a vertex where the ring runs straight on
+                # (:meth:`_passes`); the ring starts at a vertex that stays.
                 passing = {b for (_, b), (_, c) in zip(loop, loop[1:] + loop[:1], strict=True)
                            if self._passes(b, c)}
                 first = next((k for k, (a, _) in enumerate(loop)
