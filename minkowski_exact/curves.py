@@ -889,7 +889,7 @@ class PiecewiseCurve:
             ring.pop()
         if len(ring) < 3:
             raise CurveSpecError(f"a polygon needs three distinct vertices or more, got "
-                                 f"{len(ring) or 1} ({', '.join(map(str, given[:4]))})")
+                                 f"{len(ring)} ({', '.join(map(str, given[:4]))})")
         return cls(tuple(Curve.bezier([p, q]) for p, q in zip(ring, ring[1:] + ring[:1],
                                                                strict=True)))
 
