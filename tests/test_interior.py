@@ -6,6 +6,7 @@ the regions are the same; and the filter drops most of a random pair's pieces.""
 from __future__ import annotations
 
 import contextlib
+import sys
 from unittest import mock
 
 import pytest
@@ -17,6 +18,7 @@ from minkowski_exact.curves import PiecewiseCurve, Shape
 from minkowski_exact.degree import is_covered
 from minkowski_exact.envelope.collinear import copy_ends
 from minkowski_exact.envelope.interior import Interior
+from minkowski_exact.errors import OnEnvelopeError
 from minkowski_exact.regions import segments_meet
 from tests.random_shapes import polygon_pairs
 
@@ -120,3 +122,31 @@ def test_a_segment_inside_a_hole_is_not_inside(rule):
     through = ((fmpq(1), fmpq(5)), (fmpq(3), fmpq(5)))
     assert [frame.holds(s) for s in (across, through, corner, wall)] == [False, False,
                                                                           False, True]
+
+
+def test_without_shapely_the_filled_polygon_sum_is_answered_without_the_filter(monkeypatch):
+    """shapely is an extra ('geo'); the filter only uses it to choose translates, so
+    without it a filled polygon sum keeps all its pieces (where importing it raised) and
+    answers as with it: the same exact membership on a grid of points off Γ."""
+    from benchmarks.polygon_sums import random_simple
+
+    a = PiecewiseCurve.polygon(random_simple(12, 7, 40))
+    b = PiecewiseCurve.polygon(random_simple(6, 8, 20))
+    grid = [(fmpq(x, 3), fmpq(y, 3)) for x in range(-10, 180, 7) for y in range(-10, 180, 7)]
+
+    def answers(s) -> list:
+        out = []
+        for z in grid:
+            try:
+                out.append(s.in_region(z))
+            except OnEnvelopeError:
+                out.append(None)
+        return out
+
+    with_guide = minkowski_sum(a, b, filled=True)
+    expected = answers(with_guide)
+    monkeypatch.setitem(sys.modules, "shapely", None)  # import shapely raises ImportError
+    plain = minkowski_sum(a, b, filled=True)
+    assert len(plain.envelope.pieces.end_copies) == len(plain.envelope.pieces._straight.pieces)
+    assert len(with_guide.envelope.pieces.end_copies) < len(plain.envelope.pieces.end_copies)
+    assert answers(plain) == expected and True in expected and False in expected

@@ -49,8 +49,6 @@ class _Shape:
     polygons as shapely floats (their even-odd union: only a guide)."""
 
     def __init__(self, operand: Operand, rule: str) -> None:
-        import shapely
-
         self.operand, self.rule = operand, rule
         self.edges: list[Segment] = []
         for piece in curve_pieces(operand):
@@ -64,12 +62,7 @@ class _Shape:
         rings = [[(float(x), float(y)) for piece in curve_pieces(contour)
                   for x, y in (piece.point(arc_ends(piece)[0]),)]
                  for contour in contours(operand)]
-        try:
-            polygons = [shapely.make_valid(shapely.Polygon(ring)) for ring in rings]
-            self.floats = functools.reduce(shapely.symmetric_difference, polygons)
-            shapely.prepare(self.floats)
-        except (shapely.errors.GEOSException, ValueError):
-            self.floats = None  # no guide: nothing is tried (the filter only saves work)
+        self.floats = _guide(rings)
 
     def holds(self, segment: Segment) -> bool:
         """Whether a closed segment lies in the interior of the region (exactly)."""
@@ -86,6 +79,23 @@ class _Shape:
         except NonGenericError:
             return False  # every ray from the midpoint is special: not proven
         return is_inside(winding, self.rule)
+
+
+def _guide(rings: list[list[tuple[float, float]]]) -> object | None:
+    """The even-odd union of the rings as a prepared shapely geometry; None without
+    shapely (the 'geo' extra) or where it fails: then nothing is tried (the filter only
+    saves work)."""
+    try:
+        import shapely
+    except ImportError:
+        return None
+    try:
+        polygons = [shapely.make_valid(shapely.Polygon(ring)) for ring in rings]
+        floats = functools.reduce(shapely.symmetric_difference, polygons)
+        shapely.prepare(floats)
+    except (shapely.errors.GEOSException, ValueError):
+        return None
+    return floats
 
 
 class Interior:
@@ -105,17 +115,15 @@ class Interior:
         interior of the other (proven exactly; the floats pick the translates, and at most
         :data:`_TRIES` are proven per segment, so a shape whose floats mislead costs a
         bounded number of exact tests)."""
-        import numpy as np
-        import shapely
-
         out = [False] * len(segments)
         tries = [0] * len(segments)
-        if not segments:
+        if not segments or any(shape.floats is None for shape in self.shapes):
             return out
+        import numpy as np  # (shapely's own dependency: there when the guide is)
+        import shapely
+
         coords = np.array([[[float(x), float(y)] for x, y in s] for s in segments])
         for shape, other in ((self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])):
-            if shape.floats is None:
-                continue
             for point in other.points:
                 todo = [k for k in range(len(segments)) if not out[k] and tries[k] < _TRIES]
                 if not todo:
