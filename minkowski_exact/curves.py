@@ -721,6 +721,11 @@ class Curve:
         >>> Curve.parse("t, 2*t + 1").has_linear_component()
         True
         """
+        return self._is_straight
+
+    @cached_property
+    def _is_straight(self) -> bool:
+        # Computed once: a polygon sum asks it of every edge at every copy and crossing.
         return self.curvature_numerator().is_zero()
 
     def angle_ball(self, value: arb, at_infinity: bool = False) -> arb:

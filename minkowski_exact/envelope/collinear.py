@@ -4,7 +4,7 @@ For two parallel straight pieces (a rectangle ⊕ a rectangle: every edge of one
 parallel to two of the other) J vanishes on their whole pair of ranges. Their sum is a
 segment swept by a one-parameter family of pairs, which has no preimage off its line: it
 changes no degree on either side and is not a piece of Γ; only a point on it has no finite
-degree (:attr:`StraightCopies.parallel_sums`). Its ends are carried by the end copies
+degree (:func:`parallel_sum`). Its ends are carried by the end copies
 through it — a corner of one shape plus the straight piece of the other, a segment on the
 same line — and those overlap each other and the copies of other corners that happen to
 be collinear (the teeth of a comb), which the sweep cannot take (two arcs on one set of
@@ -58,7 +58,7 @@ from ..curves import Curve, arc_ends
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
 __all__ = ["Line", "Segment", "StraightCopies", "copy_ends", "cross", "is_straight",
-           "parallel", "side_near_end", "straight_copies"]
+           "parallel", "parallel_sum", "side_near_end", "straight_copies"]
 
 #: A piece of the augmented envelope: the chart of the first curve and of the second.
 ChartPair = tuple[Chart, Chart]
@@ -130,15 +130,14 @@ class StraightCopies:
 
     ``pieces`` are the end copies (the untouched ones, then the merged ones); ``merged``
     gives, by the charts' identities, the line and the exact degree change crossing
-    upwards (along N: the lines are not vertical) of each merged copy; ``parallel_sums``
-    are the segments of the parallel pairs; ``half_folds`` the segments of the copies
+    upwards (along N: the lines are not vertical) of each merged copy; ``half_folds``
+    the segments of the copies
     that a curved side is tangent to, kept or not (where such copies cancel there is no
     arc, but a point there is a multiple solution of that side's pair).
     """
 
     pieces: list[ChartPair]
     merged: dict[tuple[int, int], tuple[Line, int]]
-    parallel_sums: list[Segment]
     half_folds: list[Segment]
 
 
@@ -156,11 +155,12 @@ def parallel(a: Curve, b: Curve) -> bool:
 
 
 def straight_copies(end_copies: Sequence[ChartPair],
-                    parallel_pairs: Sequence[ChartPair]) -> StraightCopies:
+                    sums: Sequence[Segment]) -> StraightCopies:
     """Merge the straight copies of each line that carries several of them or a parallel
-    sum into disjoint ones (see the module docstring); other copies are kept as they are.
-    Raises :class:`UnsupportedError` where a parallel sum is not covered by copies (its
-    end is a smooth joint) or a curved piece is tangent to a straight copy at its end."""
+    sum (``sums``: :func:`parallel_sum` of each parallel pair) into disjoint ones (see
+    the module docstring); other copies are kept as they are. Raises
+    :class:`UnsupportedError` where a parallel sum is not covered by copies (its end is a
+    smooth joint) or a curved piece is tangent to a straight copy at its end."""
     by_line: dict[Line, list[_Copy]] = {}
     kept: list[ChartPair] = []
     half_folds: list[Segment] = []
@@ -172,7 +172,6 @@ def straight_copies(end_copies: Sequence[ChartPair],
             by_line.setdefault(copy.segment.line, []).append(copy)
             if copy.half_fold:
                 half_folds.append(copy.segment)
-    sums = [_parallel_sum(ca.curve, cb.curve) for ca, cb in parallel_pairs]
     sums_on: dict[Line, list[Segment]] = {}
     for segment in sums:
         sums_on.setdefault(segment.line, []).append(segment)
@@ -190,7 +189,7 @@ def straight_copies(end_copies: Sequence[ChartPair],
             # N = (-d_y, d_x) points upwards (d_x > 0): crossing along N is crossing up.
             merged[(id(piece[0]), id(piece[1]))] = (line, change)
             out.append(piece)
-    return StraightCopies(kept + out, merged, sums, half_folds)
+    return StraightCopies(kept + out, merged, half_folds)
 
 
 @dataclass
@@ -337,7 +336,7 @@ def side_near_end(curve: Curve, t: fmpq, lower: int, direction: tuple[fmpq, fmpq
     return 1 if bend > 0 else -1
 
 
-def _parallel_sum(a: Curve, b: Curve) -> Segment:
+def parallel_sum(a: Curve, b: Curve) -> Segment:
     """The sum of two parallel straight pieces: a segment on their common line."""
     points = [_plus(a.point(s), b.point(t)) for s in arc_ends(a) for t in arc_ends(b)]
     line = Line.through(points[0], a.tangent_at(arc_ends(a)[0]))

@@ -56,6 +56,7 @@ from .collinear import (
     cross,
     is_straight,
     parallel,
+    parallel_sum,
     side_near_end,
     straight_copies,
 )
@@ -216,14 +217,14 @@ class Pieces:
         ends = [p for ea in end_charts(self.a) for p in self._copies_of(ea, self.charts_b, True)]
         ends += [p for eb in end_charts(self.b) for p in self._copies_of(eb, self.charts_a, False)]
         if not self.convolution.translates_copies:
-            return StraightCopies(ends, {}, [], [])
+            return StraightCopies(ends, {}, [])
         for joint, moving, of_a in self.tangent_joints:
             ends += [(joint, c) if of_a else (c, joint) for c in moving]
         # With sides the copies dropped before are no help either: every point of one is
         # inside the filled sum, so where the kept copies' changes cancel along a line no
         # boundary of it can run (there the whole Γ's change is theirs, and a boundary
         # point changes the degree from 0).
-        return straight_copies(ends, self.parallel_pairs)
+        return straight_copies(ends, self.parallel_sums)
 
     @cached_property
     def end_copies(self) -> list[ChartPair]:
@@ -248,10 +249,12 @@ class Pieces:
         return (self.reduces and self.convolution.translates_copies
                 and all(is_segment(p) for p in (*curve_pieces(self.a), *curve_pieces(self.b))))
 
-    @property
+    @cached_property
     def parallel_sums(self) -> list[Segment]:
-        """The segments swept by the parallel pairs."""
-        return self._straight.parallel_sums
+        """The segments swept by the parallel pairs (without the copies' merge: an exact
+        count of a filled sum asks for these on the whole Γ, whose copies it never
+        merges)."""
+        return [parallel_sum(ca.curve, cb.curve) for ca, cb in self.parallel_pairs]
 
     @property
     def half_folds(self) -> list[Segment]:
