@@ -567,6 +567,20 @@ class Curve:
         w = self.W(t)
         return self.X(t) / w, self.Y(t) / w
 
+    def end_points(self) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]:
+        """The exact points at the two ends of an arc (a curve on ``[a, b]``).
+
+        >>> Curve.parse("t, t**2; t in [0, 1/2]").end_points()
+        ((0, 0), (1/2, 1/4))
+        """
+        return self._end_points
+
+    @cached_property
+    def _end_points(self) -> tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]:
+        # Computed once: a polygon's winding tests ask for every edge's ends each time.
+        lo, hi = arc_ends(self)
+        return self.point(lo), self.point(hi)
+
     def point_arb(self, t: arb) -> tuple[arb, arb]:
         """Ball enclosures of ``(x(t), y(t))`` for a ball ``t``.
 

@@ -55,7 +55,7 @@ def resolved_contours(operand: Operand, rule: str) -> Operand:
     by_line: dict[Line, list[Curve]] = {}
     for piece in pieces:
         if is_segment(piece):
-            start, end = _ends(piece)
+            start, end = piece.end_points()
             by_line.setdefault(Line.through(start, _minus(end, start)), []).append(piece)
     if not any(_overlap(line, segments) for line, segments in by_line.items()):
         return operand
@@ -119,18 +119,13 @@ def _same_contour(first: Curve | PiecewiseCurve, second: Curve | PiecewiseCurve)
     return len(a) == len(b) and any(b[k:] + b[:k] == a for k in range(len(b)))
 
 
-def _ends(segment: Curve) -> tuple[Point, Point]:
-    lo, hi = arc_ends(segment)
-    return segment.point(lo), segment.point(hi)
-
-
 def _minus(p: Point, q: Point) -> Point:
     return p[0] - q[0], p[1] - q[1]
 
 
 def _span(line: Line, segment: Curve) -> tuple[fmpq, fmpq]:
     """The segment's coordinates along its line, low end first."""
-    a, b = (line.coordinate(p) for p in _ends(segment))
+    a, b = (line.coordinate(p) for p in segment.end_points())
     return (a, b) if a < b else (b, a)
 
 
@@ -170,7 +165,7 @@ def _boundary_on(line: Line, segments: list[Curve], pieces: Sequence[Curve],
         if not covering:
             continue
         left = _winding_left(line, lo, hi, covering, pieces, normal)
-        right = left - sum(line.along(_minus(*reversed(_ends(s)))) for s in covering)
+        right = left - sum(line.along(_minus(*reversed(s.end_points()))) for s in covering)
         inside_left, inside_right = is_inside(left, rule), is_inside(right, rule)
         if inside_left != inside_right:
             a, b = _point(line, lo), _point(line, hi)
@@ -195,7 +190,7 @@ def _winding_left(line: Line, lo: fmpq, hi: fmpq, covering: list[Curve],
 def _meeting(segment: Curve, other: Curve) -> Point | None:
     """The point where two segments that are not parallel meet, exactly (None when
     they are parallel or do not meet)."""
-    (a, b), (c, d) = _ends(segment), _ends(other)
+    (a, b), (c, d) = segment.end_points(), other.end_points()
     r, q = _minus(b, a), _minus(d, c)
     det = r[0] * q[1] - r[1] * q[0]
     if det == 0:
@@ -218,7 +213,7 @@ def _point(line: Line, s: fmpq) -> Point:
 def _parameter(line: Line, segment: Curve, s: fmpq) -> fmpq:
     """The segment's parameter at the point of coordinate s (it is affine in it)."""
     lo, hi = arc_ends(segment)
-    a, b = (line.coordinate(p) for p in _ends(segment))
+    a, b = (line.coordinate(p) for p in segment.end_points())
     return lo + (hi - lo) * (s - a) / (b - a)
 
 

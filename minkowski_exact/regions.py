@@ -126,6 +126,8 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
     +1 where the piece crosses it counter-clockwise about the point, -1 clockwise (the
     piece's parameter ``skip``, the ray's own start on it, left out)."""
     (px, py), (dx, dy) = point, direction
+    if piece.W.degree() == 0 and is_segment(piece):
+        return _segment_crossing(piece, point, direction, skip)
     rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
     across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
     along = rx * dx + ry * dy  # W·(d · (α − p)): positive on the ray itself
@@ -154,6 +156,28 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
         if side > 0:
             total += root.sign_at(slope) * weight  # the sign of d × α' there
     return total
+
+
+def _segment_crossing(piece: Curve, point: Point, direction: tuple,
+                      skip: fmpq | None) -> int:
+    """:func:`_crossings` for a segment α(t) = a + (t − lo)/(hi − lo)·(b − a) (W constant):
+    the exact orientations c = d × (end − p) of its two ends decide, four products each
+    and no polynomial (a polygon's winding test runs over every edge)."""
+    (px, py), (dx, dy) = point, direction
+    lo, hi = arc_ends(piece)
+    (ax, ay), (bx, by) = piece.end_points()
+    c0, c1 = dx * (ay - py) - dy * (ax - px), dx * (by - py) - dy * (bx - px)
+    if c0 == 0 or c1 == 0:
+        raise _SpecialRay  # through an end of the piece, or the piece on the ray's line
+    if (c0 > 0) == (c1 > 0):
+        return 0  # both ends on one side of the ray's line
+    s = c0 / (c0 - c1)  # where it crosses the line, 0 < s < 1
+    if skip is not None and lo + s * (hi - lo) == skip:
+        return 0
+    ahead = dx * (ax + s * (bx - ax) - px) + dy * (ay + s * (by - ay) - py)
+    if ahead == 0:
+        raise InternalConsistencyError("the point of a region test lies on a contour")
+    return (1 if c1 > c0 else -1) if ahead > 0 else 0
 
 
 def _linear_crossing(piece: Curve, across: fmpq_poly, along: fmpq_poly, lo: fmpq | None,
@@ -307,16 +331,11 @@ def _orientation(conic: Curve) -> int:
     return 1 if cross > 0 else -1
 
 
-def _ends(segment: Curve) -> tuple[Point, Point]:
-    lo, hi = arc_ends(segment)
-    return segment.point(lo), segment.point(hi)
-
-
 def _edges_meet_at_joints_only(operand: Operand) -> bool:
     """Whether no two edges of a polygonal shape meet but consecutive edges of a contour
     at their joint (exact rationals; only edges whose boxes meet are compared). Then
     every contour is a simple polygon and no two contours meet."""
-    edges = [(_ends(p), k) for k, p in enumerate(curve_pieces(operand))]
+    edges = [(p.end_points(), k) for k, p in enumerate(curve_pieces(operand))]
     joints = set()
     for contour in contours(operand):
         assert isinstance(contour, PiecewiseCurve)

@@ -11,6 +11,7 @@ hull of their vertex sums.
 
 from __future__ import annotations
 
+import itertools
 import math
 import random
 from fractions import Fraction
@@ -21,6 +22,8 @@ import pytest
 import shapely
 import shapely.geometry
 from flint import fmpq
+from hypothesis import assume, given, reject, settings
+from hypothesis import strategies as st
 
 from minkowski_exact import (
     CurveSpecError,
@@ -31,7 +34,7 @@ from minkowski_exact import (
 )
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve
-from minkowski_exact.errors import OnEnvelopeError, UnsupportedError
+from minkowski_exact.errors import OnEnvelopeError, RegularityError, UnsupportedError
 from minkowski_exact.regions import winding_number
 from tests.cases import TRIANGLE
 from tests.test_axes import GLYPHS, bezier_point, glyph_curve, glyph_pieces, tube_count
@@ -185,6 +188,42 @@ def test_winding_numbers_exactly():
     # are replaced by the next direction.
     points = (("1/2", "1/2"), (2, 0), (-1, 0), (-1, 1), (4, 0))
     assert [winding_number(shape, z) for z in points] == [2, 1, 1, 1, 0]
+
+
+def _edges(points: list) -> list:
+    return list(itertools.pairwise([*points, points[0]]))
+
+
+def _recount_winding(points: list[tuple[int, int]], z: tuple[Fraction, Fraction]) -> int:
+    """Sunday's crossing rule with exact fractions: an edge crossing the horizontal ray
+    from z to the right upwards counts +1, downwards -1 (half-open in y)."""
+    total = 0
+    for (ax, ay), (bx, by) in _edges(points):
+        left = (bx - ax) * (z[1] - ay) - (z[0] - ax) * (by - ay)  # z left of a → b
+        if ay <= z[1] < by and left > 0:
+            total += 1
+        elif by <= z[1] < ay and left < 0:
+            total -= 1
+    return total
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.integers(-4, 4), st.integers(-4, 4)), min_size=3, max_size=8),
+       st.tuples(st.integers(-13, 13), st.integers(-13, 13)))
+def test_winding_number_of_a_polygon_equals_an_exact_recount(points, z3):
+    """The segments' orientation test (regions._segment_crossing) against an independent
+    recount, self-crossing polygons and rays through vertices included."""
+    points = [p for p, q in _edges(points) if p != q]
+    z = (Fraction(z3[0], 3), Fraction(z3[1], 3))
+    assume(len(points) >= 3)
+    assume(not any((bx - ax) * (z[1] - ay) == (z[0] - ax) * (by - ay)
+                   and min(ax, bx) <= z[0] <= max(ax, bx) and min(ay, by) <= z[1] <= max(ay, by)
+                   for (ax, ay), (bx, by) in _edges(points)))
+    try:
+        polygon = PiecewiseCurve.polygon(points)
+    except RegularityError:  # an edge turning back on the one before
+        reject()
+    assert winding_number(polygon, z) == _recount_winding(points, z)
 
 
 def test_filled_needs_closed_contours_a_sum_and_a_known_rule():

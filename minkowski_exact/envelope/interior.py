@@ -34,7 +34,7 @@ from collections.abc import Sequence
 
 from flint import fmpq
 
-from ..curves import Operand, arc_ends, contours, curve_pieces
+from ..curves import Operand, contours, curve_pieces
 from ..errors import NonGenericError
 from ..regions import is_inside, segments_meet, winding_number
 
@@ -52,15 +52,14 @@ class _Shape:
         self.operand, self.rule = operand, rule
         self.edges: list[Segment] = []
         for piece in curve_pieces(operand):
-            lo, hi = arc_ends(piece)
-            self.edges.append((piece.point(lo), piece.point(hi)))
+            self.edges.append(piece.end_points())
         #: the points of the contours the other shape is translated by: the vertices,
         #: and the points at a third and two thirds of each edge (more single translates
         #: prove more segments: random 40 ⊕ 20 keeps 54 pieces, not 68)
         self.points = [(p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
                        for p, q in self.edges for t in _FRACTIONS]
         rings = [[(float(x), float(y)) for piece in curve_pieces(contour)
-                  for x, y in (piece.point(arc_ends(piece)[0]),)]
+                  for x, y in piece.end_points()[:1]]
                  for contour in contours(operand)]
         self.floats = _guide(rings)
 
