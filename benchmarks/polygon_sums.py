@@ -243,9 +243,9 @@ def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
-    a = Shape(tuple(PiecewiseCurve.polygon(c) for c in case.contours))
-
     def compute():
+        # the shapes made afresh too: a curve keeps data derived from it once asked
+        a = Shape(tuple(PiecewiseCurve.polygon(c) for c in case.contours))
         s = minkowski_sum(a, PiecewiseCurve.polygon(case.b), filled=True)
         return s, s.region(TOL)
 

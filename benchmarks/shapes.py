@@ -186,16 +186,15 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
     if case.kind in ("ngon", "tube"):
         points = rational_ngon(case.n)
-        polygon = PiecewiseCurve.polygon(points)
 
         def compute():
-            s = minkowski_sum(polygon, CIRCLE, filled=case.kind == "ngon")
+            # the curves made afresh too: a curve keeps data derived from it once asked
+            s = minkowski_sum(PiecewiseCurve.polygon(points), CIRCLE, filled=case.kind == "ngon")
             s.faces()
             return s
     else:
-        contour = Shape.from_glyph(font, case.char).contours[case.contour]
-
         def compute():
+            contour = Shape.from_glyph(font, case.char).contours[case.contour]
             s = minkowski_sum(contour, GLYPH_PEN)
             s.faces()
             return s

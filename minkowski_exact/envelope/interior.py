@@ -114,29 +114,36 @@ class Interior:
         interior of the other (proven exactly; the floats pick the translates, and at most
         :data:`_TRIES` are proven per segment, so a shape whose floats mislead costs a
         bounded number of exact tests)."""
-        out = [False] * len(segments)
-        tries = [0] * len(segments)
         if not segments or any(shape.floats is None for shape in self.shapes):
-            return out
+            return [False] * len(segments)
         import numpy as np  # (shapely's own dependency: there when the guide is)
         import shapely
 
         coords = np.array([[[float(x), float(y)] for x, y in s] for s in segments])
+        low, high = coords.min(axis=1), coords.max(axis=1)
+        proven = np.zeros(len(segments), dtype=bool)
+        tries = np.zeros(len(segments), dtype=int)
         for shape, other in ((self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])):
+            xmin, ymin, xmax, ymax = shapely.bounds(shape.floats)
             for point in other.points:
-                todo = [k for k in range(len(segments)) if not out[k] and tries[k] < _TRIES]
-                if not todo:
-                    return out
+                open_ = ~proven & (tries < _TRIES)
+                if not open_.any():
+                    return proven.tolist()
                 shift = np.array([float(point[0]), float(point[1])])
-                lines = shapely.linestrings(coords[todo] - shift)
-                guesses = shapely.contains_properly(shape.floats, lines)
-                for k, guess in zip(todo, guesses, strict=True):
-                    if guess:
-                        tries[k] += 1
-                        (p, q) = segments[k]
-                        out[k] = shape.holds(((p[0] - point[0], p[1] - point[1]),
-                                              (q[0] - point[0], q[1] - point[1])))
-        return out
+                # only translates within the shape's box can be inside it (a guide too)
+                fits = (((low - shift) > (xmin, ymin)).all(axis=1)
+                        & ((high - shift) < (xmax, ymax)).all(axis=1))
+                todo = np.flatnonzero(open_ & fits)
+                if not todo.size:
+                    continue
+                guesses = shapely.contains_properly(shape.floats,
+                                                    shapely.linestrings(coords[todo] - shift))
+                for k in todo[guesses]:
+                    tries[k] += 1
+                    (p, q) = segments[k]
+                    proven[k] = shape.holds(((p[0] - point[0], p[1] - point[1]),
+                                             (q[0] - point[0], q[1] - point[1])))
+        return proven.tolist()
 
 
 #: Translates proven per segment at most (the floats' guess is almost always right).

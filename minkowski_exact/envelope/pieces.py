@@ -104,6 +104,16 @@ class Pieces:
                  support: str | None = None) -> None:
         # An arc that closes up (alpha(a) = alpha(b)) is a closed curve with one joint.
         a, b = (_closed_arc_as_piecewise(c) for c in (a, b))
+        # Refusals first: a straight piece on an axis is refused in most frames tried,
+        # before the regions' sides and joints are worked out.
+        for curve in (*curve_pieces(a), *curve_pieces(b)):
+            if curve.degree > max_degree:
+                raise ComplexityLimitError(
+                    f"a curve of degree {curve.degree} exceeds the limit {max_degree} "
+                    "(the eliminations grow like the product of the degrees); pass "
+                    "max_degree=... to try anyway"
+                )
+        convolution.check_curves(a, b)
         #: with ``support`` (the fill rule of a sum of filled shapes): the sides of each
         #: shape's region (:mod:`minkowski_exact.regions`), and only the pairs that can
         #: bound the filled sum are pieces (:meth:`sides_of`)
@@ -128,14 +138,6 @@ class Pieces:
             ((first, arc_ends(first)[1]), (second, arc_ends(second)[0]))
             for curve in (*contours(a), *contours(b)) if isinstance(curve, PiecewiseCurve)
             for first, second in curve.joints)
-        for curve in (*curve_pieces(a), *curve_pieces(b)):
-            if curve.degree > max_degree:
-                raise ComplexityLimitError(
-                    f"a curve of degree {curve.degree} exceeds the limit {max_degree} "
-                    "(the eliminations grow like the product of the degrees); pass "
-                    "max_degree=... to try anyway"
-                )
-        convolution.check_curves(a, b)
         self._maps: dict[tuple[int, int], tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]] = {}
         self._jacobians: dict[tuple[int, int], fmpz_mpoly] = {}
         self._parameter_lines: dict[str, list[ParameterLine]] = {}
@@ -278,9 +280,13 @@ class Pieces:
     @cached_property
     def envelope_pairs(self) -> list[ChartPair]:
         """The chart pairs whose curve J = 0 is not empty for a reason known at once: a
-        non-zero constant J (two straight pieces in different directions) has no point."""
+        non-zero constant J (two straight pieces in different directions) has no point.
+        Two segments of degree 1 with W constant (polygons' edges: n·m pairs) have
+        constant tangents, so J is that constant, not zero (the parallel pairs are not
+        chart pairs), without computing it."""
         return [(ca, cb) for ca, cb in self.chart_pairs
-                if not self.jacobian(ca, cb).is_constant()]
+                if not (_affine(ca.curve) and _affine(cb.curve))
+                and not self.jacobian(ca, cb).is_constant()]
 
     @cached_property
     def pieces(self) -> list[ChartPair]:
@@ -739,6 +745,11 @@ def outside_range(ball: arb, chart: Chart) -> bool:
     lo, hi = chart.outer_range()
     assert lo is not None and hi is not None
     return bool(ball < arb(lo) or ball > arb(hi))
+
+
+def _affine(curve: Curve) -> bool:
+    """Whether α(t) is affine in t (X, Y of degree at most 1, W constant): α' is constant."""
+    return curve.W.degree() == 0 and curve.degree <= 1
 
 
 def in_range(value: RealAlgebraic | fmpq, chart: Chart) -> bool:
