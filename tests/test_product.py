@@ -136,3 +136,21 @@ def test_product_of_two_arcs_against_an_independent_count():
             if -1 <= r <= 1 and (zy * bx - zx * by).subs(t, r) >= 0:
                 count += 1
         assert face.degree == count
+
+
+def test_product_of_two_polygons_keeps_the_pairs_of_their_edges():
+    """Regression: the shortcut for two polygons' edges (J = α' × β' constant, sums only)
+    was taken for a product too, whose J = α'β × αβ' is not constant: every pair of
+    edges was dropped. Here J is computed for each pair (its factors in one parameter
+    without a zero in the range divided out, as the pieces do)."""
+    from minkowski_exact.convolution import MinkowskiProduct
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.pieces import Pieces
+
+    a = PiecewiseCurve.polygon([(2, 0), (3, 0), (3, 1)])
+    b = PiecewiseCurve.polygon([(1, 1), (2, 1), (2, 3), (1, 2)])
+    pieces = Pieces(a, b, MinkowskiProduct())
+    varying = [(ca, cb) for ca, cb in pieces.chart_pairs
+               if not pieces.jacobian(ca, cb).is_constant()]
+    assert len(varying) == 8
+    assert pieces.envelope_pairs == varying

@@ -281,11 +281,10 @@ class Pieces:
     def envelope_pairs(self) -> list[ChartPair]:
         """The chart pairs whose curve J = 0 is not empty for a reason known at once: a
         non-zero constant J (two straight pieces in different directions) has no point.
-        Two segments of degree 1 with W constant (polygons' edges: n·m pairs) have
-        constant tangents, so J is that constant, not zero (the parallel pairs are not
-        chart pairs), without computing it."""
+        For the n·m pairs of two polygons' edges it is known without computing J
+        (:meth:`_constant_jacobian`; not zero: the parallel pairs are not chart pairs)."""
         return [(ca, cb) for ca, cb in self.chart_pairs
-                if not (_affine(ca.curve) and _affine(cb.curve))
+                if not self._constant_jacobian(ca, cb)
                 and not self.jacobian(ca, cb).is_constant()]
 
     @cached_property
@@ -559,6 +558,13 @@ class Pieces:
             self._jacobians[key] = jac
         return self._jacobians[key]
 
+    def _constant_jacobian(self, ca: Chart, cb: Chart) -> bool:
+        """Whether J is known to be constant without computing it: for a sum (J = α' × β')
+        of two pieces affine in their parameters (X, Y of degree at most 1, W constant:
+        polygons' edges), whose tangents are constant."""
+        return self.convolution.translates_copies and all(
+            c.curve.W.degree() == 0 and c.curve.degree <= 1 for c in (ca, cb))
+
     def parameter_lines(self, var: str) -> list[ParameterLine]:
         """Lines ``var`` = const of J = 0 (products only), at-infinity charts only at
         s = 0, against the main charts of the other curve (found once per variable: the
@@ -572,6 +578,8 @@ class Pieces:
         pairs = [(ca, cb) for ca, cb in self.chart_pairs
                  if not (cb.at_infinity if var == "u" else ca.at_infinity)]
         for ca, cb in pairs:
+            if self._constant_jacobian(ca, cb):
+                continue  # no line
             chart = ca if var == "u" else cb
             content = content_in(self.jacobian(ca, cb), var)
             if content.is_constant():
@@ -745,11 +753,6 @@ def outside_range(ball: arb, chart: Chart) -> bool:
     lo, hi = chart.outer_range()
     assert lo is not None and hi is not None
     return bool(ball < arb(lo) or ball > arb(hi))
-
-
-def _affine(curve: Curve) -> bool:
-    """Whether α(t) is affine in t (X, Y of degree at most 1, W constant): α' is constant."""
-    return curve.W.degree() == 0 and curve.degree <= 1
 
 
 def in_range(value: RealAlgebraic | fmpq, chart: Chart) -> bool:
