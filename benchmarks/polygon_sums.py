@@ -210,16 +210,19 @@ def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
 # ----------------------------------------------------------------- ours (in the worker)
 def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
                describe: Callable[[Any], dict] | None = None) -> dict:
-    """Time ``compute()`` ``repeat`` times, each run cold (the library's caches emptied):
-    the medians of ``total_s`` (wall) and ``total_cpu_s`` (CPU of this process), the peak
-    RSS, and ``describe(result)`` of the first run (outside the timed span). A library
-    error ends it as ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
+    """Time ``compute()`` ``repeat`` times after a first run, each run cold (the library's
+    caches emptied): the medians of ``total_s`` (wall) and ``total_cpu_s`` (CPU of this
+    process), the first run's apart (``first_s``, ``first_cpu_s``: it also pays the
+    process's one-time costs — lazy imports, FLINT's first calls — which a user pays once
+    per process, and CGAL's peer times its sum inside a running process), the peak RSS,
+    and ``describe(result)`` of the first run (outside the timed span). A library error
+    ends it as ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
     from benchmarks.common import clear_caches, rss_mb
     from minkowski_exact.errors import MinkowskiError
 
     runs = []
     info: dict = {}
-    for k in range(repeat):
+    for k in range(repeat + 1):
         clear_caches()
         start, cpu = time.perf_counter(), time.process_time()
         try:
@@ -233,9 +236,11 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
         except MinkowskiError as exc:
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
                     "peak_rss_mb": rss_mb()}
-    return {"status": "ok", **info, "runs": len(runs), "peak_rss_mb": rss_mb(),
+    first, timed = runs[0], runs[1:]
+    return {"status": "ok", **info, "runs": len(timed), "peak_rss_mb": rss_mb(),
             "load_average": list(os.getloadavg()),
-            **{key: statistics.median(r[key] for r in runs) for key in ("total_s", "total_cpu_s")}}
+            "first_s": first["total_s"], "first_cpu_s": first["total_cpu_s"],
+            **{key: statistics.median(r[key] for r in timed) for key in ("total_s", "total_cpu_s")}}
 
 
 def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:
