@@ -272,6 +272,26 @@ class _ArcApproximator:
     def index_in_strip(self) -> int:
         return [a.id for a in self.sweep.arcs if a.strip == self.arc.strip].index(self.arc.id)
 
+    def _exact_segment(self) -> Polyline | None:
+        """A straight arc whose end vertices and sample point are exact rational points (a
+        polygon sum's): its polyline is their floats, each within its rounding (4 ulps of
+        the largest coordinate: no enclosures to add). None for other arcs, and where that
+        rounding reaches the tolerance (the general path then refuses it)."""
+        if not is_straight(self.arc.sample_pair, self.env.convolution.translates_copies):
+            return None
+        exact = [self._exact_vertex(self.arc.left), self.env.exact_point(self.arc.sample_pair),
+                 self._exact_vertex(self.arc.right)]
+        if any(p is None for p in exact):
+            return None
+        points = [(float(x), float(y)) for x, y in exact]  # type: ignore[misc]
+        bound = max(abs(c) for p in points for c in p) * _FLOAT_ROUNDING * (1 + 1e-15)
+        return Polyline(self.arc, points, 1, bound) if bound < self.tol else None
+
+    def _exact_vertex(self, vid: tuple) -> tuple[fmpq, fmpq] | None:
+        """The exact point of a vertex from one of its pairs on a straight piece, or None."""
+        pairs = self.sweep.vertices[vid].preimages
+        return next((p for p in map(self.env.exact_point, pairs) if p is not None), None)
+
     def knot_at_vertex(self, vid: tuple, line: RealAlgebraic) -> _Knot:
         vertex = self.sweep.vertices[vid]
         x, y = self.env.point_ball(vertex.preimages[0], self.bits)
@@ -408,6 +428,9 @@ class _ArcApproximator:
         return nx(uv) / d, ny(uv) / d
 
     def run(self) -> Polyline:
+        exact = self._exact_segment()
+        if exact is not None:
+            return exact
         lines = self.sweep.lines
         left = self.knot_at_vertex(self.arc.left, lines[self.arc.strip])
         right = self.knot_at_vertex(self.arc.right, lines[self.arc.strip + 1])

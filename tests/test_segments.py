@@ -319,3 +319,26 @@ def test_gc_paused_collects_at_an_inner_end_once_the_pause_lasted_max_pause_s(mo
         assert gc.isenabled()
     finally:
         (gc.enable if enabled else gc.disable)()
+
+
+@settings(max_examples=15, deadline=None)
+@given(polygon_pairs())
+def test_a_polygon_sums_straight_arcs_are_the_floats_of_their_exact_points(pair):
+    """The polyline of a straight arc between exact rational vertices is the floats of its
+    two ends and its sample point (approximate._ArcApproximator._exact_segment): the same
+    points as the general path's float midpoints of their enclosures, within a bound no
+    larger than that path's, and the float rounding of those exact points."""
+    from minkowski_exact.approximate import _ArcApproximator, approximate_arc
+
+    _, a, b = pair
+    s = _filled(a, b)
+    sweep = s.sweep
+    tol = 1e-9
+    for arc in s.boundary():
+        fast = approximate_arc(sweep, arc, tol)
+        with mock.patch.object(_ArcApproximator, "_exact_segment", lambda self: None):
+            general = approximate_arc(sweep, arc, tol)
+        assert fast.points == general.points and fast.sample_index == general.sample_index
+        assert fast.bound <= general.bound <= tol
+        scale = max(abs(c) for p in fast.points for c in p)
+        assert fast.bound <= scale * 2.0**-49
