@@ -17,6 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact import minkowski_sum
+from minkowski_exact.algebra.real_algebraic import RealAlgebraic
 from minkowski_exact.curves import PiecewiseCurve
 from minkowski_exact.degree import degree_at, is_covered
 from minkowski_exact.envelope.coincidence import Coincidence
@@ -342,3 +343,57 @@ def test_a_polygon_sums_straight_arcs_are_the_floats_of_their_exact_points(pair)
         assert fast.bound <= general.bound <= tol
         scale = max(abs(c) for p in fast.points for c in p)
         assert fast.bound <= scale * 2.0**-49
+
+
+def _crossing_records(env) -> set:
+    """The self-intersections found, as (exact points, pairs) each, a pair as its piece's
+    place among the pieces and its parameters."""
+    place = {(id(ca), id(cb)): k for k, (ca, cb) in enumerate(env.pieces.pieces)}
+    return {(frozenset(env.geometry.exact_point(p) for p in f.preimages),
+             frozenset((place[id(p.chart_a), id(p.chart_b)], p.u.as_rational(),
+                        p.v.as_rational()) for p in f.preimages))
+            for f in env._self_intersections}
+
+
+@settings(max_examples=25, deadline=None)
+@given(polygon_pairs())
+def test_a_segment_sweeps_crossings_are_the_candidate_lines_self_intersections(pair):
+    """The self-intersections of a polygon sum by Cramer's rule on its segments
+    (Fibers.segment_crossings) are those the candidate lines' fibers find: the same points
+    with the same pairs, and the same merged characteristic points."""
+    from minkowski_exact.envelope.fibers import Fibers
+
+    _, a, b = pair
+    fast = _filled(a, b).envelope
+    general = _filled(a, b).envelope
+    with mock.patch.object(Fibers, "segment_crossings", lambda self: None):
+        expected = _crossing_records(general)
+        expected_points = [(p.kind, p.also, p.x_exact, len(p.preimages))
+                           for p in general.characteristic_points()]
+    assert _crossing_records(fast) == expected
+    assert [(p.kind, p.also, p.x_exact, len(p.preimages))
+            for p in fast.characteristic_points()] == expected_points
+
+
+@settings(max_examples=15, deadline=None)
+@given(polygon_pairs())
+def test_a_segment_sweeps_fibers_are_the_general_ones(pair):
+    """On the sweep's critical lines and on rational lines between them, a segment
+    sweep's fiber in closed form (Fibers._segment_fiber) groups the very pairs the
+    general method finds into the same points (its candidate lines never made)."""
+    from minkowski_exact.envelope.fibers import Fibers
+
+    def points(fiber) -> set:
+        place = {(id(ca), id(cb)): k for k, (ca, cb) in enumerate(env.pieces.pieces)}
+        return {frozenset((place[id(p.chart_a), id(p.chart_b)], p.u.as_rational(),
+                           p.v.as_rational()) for p in group) for group in fiber.points}
+
+    _, a, b = pair
+    s = _filled(a, b)
+    env = s.envelope
+    lines = s.sweep.lines
+    xs = [*lines, *(RealAlgebraic.from_rational(c) for c in s.sweep.strip_x)]
+    fast = [points(env.fiber_at(x)) for x in xs]
+    assert "factors" not in env.lines.__dict__, "no candidate lines made"
+    with mock.patch.object(Fibers, "_segment_fiber", lambda self, c: None):
+        assert fast == [points(env.fiber_at(x)) for x in xs]

@@ -217,6 +217,15 @@ class Envelope:
     @cached_property
     def _self_intersections(self) -> list[FoundPoint]:
         found = []
+        crossings = self.fibers.segment_crossings()
+        if crossings is not None:  # a segment sweep: exact points, no candidate lines
+            for group in crossings:
+                point = self.geometry.exact_point(group[0])
+                assert point is not None, "a straight piece's pair at a rational parameter"
+                if len(distinct_pairs(group, self.joints)) > 1 and self.in_window(group[0]):
+                    found.append(FoundPoint("self_intersection", group,
+                                            RealAlgebraic.from_rational(point[0])))
+            return found
         for k, line_groups in self.fibers.candidate_fibers.items():
             for group in line_groups:
                 if len(distinct_pairs(group, self.joints)) > 1 and self.in_window(group[0]):
@@ -294,13 +303,18 @@ class Envelope:
     def exact_x(self, point: CharacteristicPoint) -> RealAlgebraic:
         """The x-coordinate of a characteristic point as an exact real algebraic number.
 
-        Singular points and vertical tangents lie on the lines of D; border points on the
-        top/bottom sides have x a root of F(x, y_side); other points get x from the
-        minimal polynomials of their parameters by resultants.
+        A point with an exact rational point (a straight piece's at a rational parameter)
+        has that x. Singular points and vertical tangents lie on the lines of D; border
+        points on the top/bottom sides have x a root of F(x, y_side); other points get x
+        from the minimal polynomials of their parameters by resultants.
         """
         if point.x_exact is not None:
             return point.x_exact
         pre = point.preimages[0]
+        exact = next(filter(None, map(self.geometry.exact_point, point.preimages)), None)
+        if exact is not None:  # a point of a straight piece at a rational parameter
+            point.x_exact = RealAlgebraic.from_rational(exact[0])
+            return point.x_exact
         xmin, xmax, ymin, ymax = self.window.box
         candidates: list[RealAlgebraic] | SortedRoots
         if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:

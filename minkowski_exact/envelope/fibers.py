@@ -128,6 +128,10 @@ class Fibers:
 
     def fiber_at(self, line: RealAlgebraic) -> Fiber:
         """The fiber of the vertical line x = ``line`` over every piece."""
+        c = line.as_rational()
+        points = None if c is None else self._segment_fiber(c)
+        if points is not None:
+            return Fiber(line, points)
         place = self.lines.candidate_place(line)
         if place is not None:
             f, k = place
@@ -156,6 +160,22 @@ class Fibers:
         roots, groups = self._other[key]
         k = next(i for i, r in enumerate(roots) if r == line)
         return Fiber(line, groups.get(k, []))
+
+    def _segment_fiber(self, c: fmpq) -> list[list[Preimage]] | None:
+        """When every piece is a segment that is not vertical with rational ends, the
+        fiber of the rational line x = c in closed form, grouped by exact point: each
+        piece over the line has one exact pair there (:meth:`straight_on_line`), and
+        pairs at one point are a group — no candidate lines, so the implicit envelope
+        of a segment sweep is never made. None for other sweeps."""
+        if self._segments is None:
+            return None
+        at: dict[tuple[int, int], list[Preimage]] = {}
+        for ca, cb in self.pieces.over_lines(self.pieces.pieces, [c]):
+            for pair in self.straight_on_line(ca, cb, c) or ():
+                if self.bounding(pair):
+                    y = self.solver.geometry.exact_point(pair)[1]  # type: ignore[index]
+                    at.setdefault((int(y.p), int(y.q)), []).append(pair)
+        return list(at.values())
 
     def points_on_rational_line(self, c: fmpq) -> list[Preimage]:
         """The pairs generating the points of Γ in the window on x = c, for a rational c
@@ -208,16 +228,60 @@ class Fibers:
     def _segment_starts(self) -> dict[fmpq, list[Preimage]] | None:
         """Every piece's pair at its left end, by its x, when all are segments that are
         not vertical with rational ranges; None otherwise."""
+        segments = self._segments
+        if segments is None:
+            return None
         out: dict[fmpq, list[Preimage]] = {}
+        for ca, cb, piece in segments:
+            assert piece.span is not None and piece.x_span is not None  # (_segments)
+            w = piece.span[0] if piece.direction[0] > 0 else piece.span[1]
+            out.setdefault(piece.x_span[0], []).append(_straight_pair(piece, ca, cb, w,
+                                                                      piece.point(w)))
+        return out
+
+    @cached_property
+    def _segments(self) -> list[tuple[Chart, Chart, StraightPiece]] | None:
+        """Every piece with its closed form when all are segments that are not vertical
+        with rational ranges (a polygon sum's); None otherwise."""
+        out = []
         for ca, cb in self.pieces.pieces:
             piece = self.solver.geometry.straight(ca, cb)
-            x_span = None if piece is None else piece.x_span
-            if piece is None or piece.span is None or x_span is None:
+            if piece is None or piece.span is None or piece.x_span is None:
                 return None
-            w = piece.span[0] if piece.direction[0] > 0 else piece.span[1]
-            out.setdefault(x_span[0], []).append(_straight_pair(piece, ca, cb, w,
-                                                                piece.point(w)))
+            out.append((ca, cb, piece))
         return out
+
+    def segment_crossings(self) -> list[list[Preimage]] | None:
+        """When every piece is a segment that is not vertical with rational ends (a
+        polygon sum's), the points where two of them on different lines meet (crossing,
+        touching or sharing an end), each as the group of the pairs of every piece through
+        it that can bound the sum: Cramer's rule on the pieces' closed forms, exact
+        rationals (two on one line are copies merged to meet end to end only, one
+        implicit factor: left to the endpoints, as the candidate lines do). Pairs whose
+        boxes do not meet are not solved. None for other sweeps (:attr:`candidate_fibers`
+        finds theirs)."""
+        segments = self._segments
+        if segments is None:
+            return None
+        boxes = [_box(piece) for _, _, piece in segments]
+        order = sorted(range(len(segments)), key=lambda k: boxes[k][0])
+        # by the point's exact coordinates as integers (hashing an fmpq makes a Fraction)
+        at: dict[tuple[int, ...], dict[tuple[int, int], Preimage]] = {}
+        active: list[int] = []
+        for k in order:
+            x0, _, y0, y1 = boxes[k]
+            active = [a for a in active if boxes[a][1] >= x0]
+            for a in active:
+                if boxes[a][2] > y1 or boxes[a][3] < y0:
+                    continue
+                for index, w, point in _crossing(segments[a][2], segments[k][2]):
+                    ca, cb, piece = segments[(a, k)[index]]
+                    key = tuple(int(n) for c in point for n in (c.p, c.q))
+                    at.setdefault(key, {})[id(ca), id(cb)] = _straight_pair(
+                        piece, ca, cb, w, point)
+            active.append(k)
+        groups = [[p for p in pairs.values() if self.bounding(p)] for pairs in at.values()]
+        return [g for g in groups if g]
 
     def along_straight_piece(self, pair: Preimage, c: fmpq) -> Preimage | None:
         """The pair of ``pair``'s piece on the line x = c when that piece is a segment
@@ -384,6 +448,31 @@ def _straight_pair(piece: StraightPiece, ca: Chart, cb: Chart, w: fmpq,
     u, v = (moving, fixed) if piece.moving == "u" else (fixed, moving)
     box = {piece.moving: (w - 1, w + 1), "v" if piece.moving == "u" else "u": piece.fixed_box}
     return Preimage(ca, cb, u, v, box, exact=point)
+
+
+def _box(piece: StraightPiece) -> tuple[fmpq, fmpq, fmpq, fmpq]:
+    """(xmin, xmax, ymin, ymax) of a segment with a rational range."""
+    assert piece.span is not None
+    (ax, ay), (bx, by) = (piece.point(w) for w in piece.span)
+    return min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
+
+
+def _crossing(first: StraightPiece, second: StraightPiece
+              ) -> list[tuple[int, fmpq, tuple[fmpq, fmpq]]]:
+    """Where two segments on different lines meet: (0 or 1 for the piece, its parameter,
+    the point) for each, or nothing (parallel lines, or the point outside a range)."""
+    (ox, oy), (dx, dy) = first.origin, first.direction
+    (px, py), (ex, ey) = second.origin, second.direction
+    cross = dx * ey - dy * ex
+    if cross == 0:
+        return []
+    rx, ry = px - ox, py - oy
+    s, t = (rx * ey - ry * ex) / cross, (rx * dy - ry * dx) / cross
+    assert first.span is not None and second.span is not None  # segments
+    if not (first.span[0] <= s <= first.span[1] and second.span[0] <= t <= second.span[1]):
+        return []
+    point = first.point(s)
+    return [(0, s, point), (1, t, point)]
 
 
 def _coefficients(m: fmpz_mpoly) -> list[int]:
