@@ -514,6 +514,16 @@ class Curve:
         return max(self.X.degree(), self.Y.degree(), self.W.degree())
 
     @property
+    def is_affine(self) -> bool:
+        """Whether the point is affine in the parameter (X, Y of degree at most 1, W
+        constant: a polygon's edge), so that the tangent is constant.
+
+        >>> Curve.parse("1 + 2*t, 3 - t").is_affine, Curve.circle().is_affine
+        (True, False)
+        """
+        return self.W.degree() == 0 and self.degree <= 1
+
+    @property
     def is_closed(self) -> bool:
         """Whether the domain is closed. ``Curve.circle().is_closed is True``."""
         return self._domain.kind == "closed"

@@ -338,7 +338,7 @@ def side_near_end(curve: Curve, t: fmpq, lower: int, direction: tuple[fmpq, fmpq
 
 def parallel_sum(a: Curve, b: Curve) -> Segment:
     """The sum of two parallel straight pieces: a segment on their common line."""
-    points = [_plus(a.point(s), b.point(t)) for s in arc_ends(a) for t in arc_ends(b)]
+    points = [_plus(p, q) for p in a.end_points() for q in b.end_points()]
     line = Line.through(points[0], a.tangent_at(arc_ends(a)[0]))
     coords = [line.coordinate(p) for p in points]
     return Segment(line, min(coords), max(coords))

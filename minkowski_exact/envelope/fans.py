@@ -71,31 +71,38 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None,
         return None
     following, start = corner.joint
     sides = (corner.curve.tangent_at(corner.rational_ends()[0]), following.tangent_at(start))
+    corner_side, moving_side = support
+    convex = corner_side * (sides[0][0] * sides[1][1] - sides[0][1] * sides[1][0]) > 0
+
+    def in_fan(before: fmpq, after: fmpq) -> bool:  # a × b₋, a × b₊ at one parameter
+        if corner_side:  # the support fan only
+            return convex and -moving_side * before > 0 < moving_side * after
+        return (before > 0) != (after > 0)  # the two sides' signs differ: Δ = ±2
+
+    if straight:  # a segment: one tangent direction, the crosses are numbers
+        ax, ay = curve.tangent_at(arc_ends(curve)[0])
+        before, after = (ax * t[1] - ay * t[0] for t in sides)
+        if before == 0 or after == 0:
+            return None
+        return None if in_fan(before, after) else []
     dx, dy = curve.tangent()
     crosses = [dx * t[1] - dy * t[0] for t in sides]  # a × b₋, a × b₊
     if any(g.is_zero() for g in crosses):
         return None
-    corner_side, moving_side = support
-    convex = corner_side * (sides[0][0] * sides[1][1] - sides[0][1] * sides[1][0]) > 0
 
-    def in_fan(t: fmpq) -> bool:  # the two sides' signs differ: Δ = ±2
-        if corner_side:  # the support fan only
-            return convex and -moving_side * crosses[0](t) > 0 < moving_side * crosses[1](t)
-        return (crosses[0](t) > 0) != (crosses[1](t) > 0)
-
-    if straight:  # a segment of degree 1: one tangent direction
-        return None if in_fan(arc_ends(curve)[0]) else []
+    def in_fan_at(t: fmpq) -> bool:
+        return in_fan(crosses[0](t), crosses[1](t))
 
     product = crosses[0] * crosses[1]
     if curve.domain.kind == "arc":
         lo, hi = arc_ends(curve)
         roots = real_roots(product, lo, hi, lo_open=True, hi_open=True)
-        return _arc_runs(curve, lo, hi, roots, in_fan)
+        return _arc_runs(curve, lo, hi, roots, in_fan_at)
     assert closed is not None
     at_infinity = closed.chart_at_infinity().tangent_at(fmpq(0))
     if any(t[0] * at_infinity[1] - t[1] * at_infinity[0] == 0 for t in sides):
         return None
-    return _closed_runs(curve, real_roots(product), in_fan)
+    return _closed_runs(curve, real_roots(product), in_fan_at)
 
 
 def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],

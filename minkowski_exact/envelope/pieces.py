@@ -410,7 +410,12 @@ class Pieces:
         span = own if chart.at_infinity else (chart.lo, chart.hi)
         key = (id(curve), *span)
         if key not in self._curve_boxes:
-            self._curve_boxes[key] = range_box(curve, *span)
+            lo, hi = span
+            if curve.is_affine and isinstance(lo, fmpq) and isinstance(hi, fmpq):
+                (ax, ay), (bx, by) = curve.point(lo), curve.point(hi)  # a segment's ends
+                self._curve_boxes[key] = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
+            else:
+                self._curve_boxes[key] = range_box(curve, *span)
         return self._curve_boxes[key]
 
     @cached_property
@@ -562,8 +567,7 @@ class Pieces:
         """Whether J is known to be constant without computing it: for a sum (J = α' × β')
         of two pieces affine in their parameters (X, Y of degree at most 1, W constant:
         polygons' edges), whose tangents are constant."""
-        return self.convolution.translates_copies and all(
-            c.curve.W.degree() == 0 and c.curve.degree <= 1 for c in (ca, cb))
+        return self.convolution.translates_copies and ca.curve.is_affine and cb.curve.is_affine
 
     def parameter_lines(self, var: str) -> list[ParameterLine]:
         """Lines ``var`` = const of J = 0 (products only), at-infinity charts only at
