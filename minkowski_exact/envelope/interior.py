@@ -34,6 +34,7 @@ from collections.abc import Sequence
 
 from flint import fmpq
 
+from ..algebra.polys import outward_floats
 from ..curves import Operand, contours, curve_pieces
 from ..errors import NonGenericError
 from ..regions import is_inside, segments_meet, winding_number
@@ -58,6 +59,11 @@ class _Shape:
         #: prove more segments: random 40 ⊕ 20 keeps 54 pieces, not 68)
         self.points = [(p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
                        for p, q in self.edges for t in _FRACTIONS]
+        #: each edge's box as floats rounded outward (x0, x1, y0, y1): a cheap "cannot
+        #: meet" before the exact test
+        self.edge_boxes = [(*outward_floats(min(p[0], q[0]), max(p[0], q[0])),
+                            *outward_floats(min(p[1], q[1]), max(p[1], q[1])))
+                           for p, q in self.edges]
         rings = [[(float(x), float(y)) for piece in curve_pieces(contour)
                   for x, y in piece.end_points()[:1]]
                  for contour in contours(operand)]
@@ -66,11 +72,11 @@ class _Shape:
     def holds(self, segment: Segment) -> bool:
         """Whether a closed segment lies in the interior of the region (exactly)."""
         (px, py), (qx, qy) = segment
-        xlo, xhi, ylo, yhi = min(px, qx), max(px, qx), min(py, qy), max(py, qy)
-        for edge in self.edges:
-            (cx, cy), (dx, dy) = edge
-            if max(cx, dx) < xlo or min(cx, dx) > xhi or max(cy, dy) < ylo or min(cy, dy) > yhi:
-                continue
+        xlo, xhi = outward_floats(min(px, qx), max(px, qx))
+        ylo, yhi = outward_floats(min(py, qy), max(py, qy))
+        for edge, (x0, x1, y0, y1) in zip(self.edges, self.edge_boxes, strict=True):
+            if x1 < xlo or x0 > xhi or y1 < ylo or y0 > yhi:
+                continue  # the boxes are apart
             if segments_meet(segment, edge, False):
                 return False
         try:
