@@ -147,7 +147,7 @@ class Envelope:
     @cached_property
     def lines(self) -> CandidateLines:
         """The candidate vertical lines: the roots of disc_y F · lc_y F."""
-        return CandidateLines(self.implicit, self.pieces, self.geometry, self.window,
+        return CandidateLines(lambda: self.implicit, self.pieces, self.geometry, self.window,
                               self.progress)
 
     @cached_property

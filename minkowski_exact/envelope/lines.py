@@ -99,10 +99,11 @@ class LineFactor:
 class CandidateLines:
     """The factors of D and their roots, and which line a point of Γ lies on."""
 
-    def __init__(self, implicit: ImplicitEquation, pieces: Pieces, geometry: LocalGeometry,
-                 window: SweepWindow, progress: Callable[[str], None] = lambda message: None,
-                 ) -> None:
-        self.implicit = implicit
+    def __init__(self, implicit: ImplicitEquation | Callable[[], ImplicitEquation],
+                 pieces: Pieces, geometry: LocalGeometry, window: SweepWindow,
+                 progress: Callable[[str], None] = lambda message: None) -> None:
+        # F, or how to make it when first asked (a segment sweep's fibers never ask)
+        self._implicit = implicit
         self.pieces = pieces
         self.geometry = geometry
         self.window = window
@@ -112,6 +113,11 @@ class CandidateLines:
         # it for every cusp and vertical tangent once per factor of D.
         self._factor_of: dict[int, tuple[Preimage, int]] = {}
         self._reached_roots: dict[int, list[RealAlgebraic]] = {}
+
+    @cached_property
+    def implicit(self) -> ImplicitEquation:
+        """The implicit envelope F whose discriminant's roots are the lines."""
+        return self._implicit if isinstance(self._implicit, ImplicitEquation) else self._implicit()
 
     @cached_property
     def factors(self) -> list[LineFactor]:
