@@ -17,7 +17,7 @@ on its left, and chains the kept edges into closed contours (at every vertex as 
 in as out). The winding number of the result is 1 in the region and 0 outside, under
 either fill rule. Shapes whose segments do not overlap are returned as they are; curved
 pieces are not cut, so a shape with curved pieces and overlapping segments is refused. A
-curved contour drawn several times the same way is counted first (:func:`_without_repeats`).
+curved contour drawn several times, either way, is counted first (:func:`_without_repeats`).
 Written here because shapely's polygon union is in floats.
 
 >>> from minkowski_exact.curves import PiecewiseCurve, Shape
@@ -32,8 +32,9 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Sequence
+from dataclasses import replace
 
-from flint import fmpq
+from flint import fmpq, fmpq_poly
 
 from .curves import Curve, Operand, PiecewiseCurve, Shape, arc_ends, curve_pieces
 from .envelope.collinear import Line
@@ -72,13 +73,16 @@ def resolved_contours(operand: Operand, rule: str) -> Operand:
 
 
 def _without_repeats(operand: Operand, rule: str) -> Operand:
-    """The operand with each curved contour drawn several times the same way (the same
-    pieces, from any of them on) counted as its copies add up, exactly: under the
-    even-odd rule an odd number of copies is one, an even number none; under the
-    nonzero rule k copies are one when the shape has no other contour. Under the nonzero
-    rule with other contours the region depends on k (a hole drawn twice against its
-    outer contour drawn once fills), which the sum's one copy of Γ cannot carry: refused.
-    Repeated polygons are left to the segments' resolution (which counts them exactly).
+    """The operand with each curved contour drawn several times (the same pieces from any
+    of them on, run the same way or backwards: :func:`_copy_sign`) counted as its copies
+    add up, exactly. Under the even-odd rule an odd number of copies is one, an even
+    number none, whatever their directions; under the nonzero rule the copies' windings
+    add up to a net n (+1 per copy one way, -1 the other): n = 0 is no contour, and a
+    nonzero n is one copy run the way of its sign when the shape has no other contour,
+    or when |n| = 1. Otherwise (|n| ≥ 2 against other contours: a hole drawn twice
+    against its outer contour drawn once fills) the region depends on n, which the
+    sum's one copy of Γ cannot carry: refused. Repeated polygons are left to the
+    segments' resolution (which counts them exactly).
 
     >>> circle = Curve.circle(1)
     >>> len(_without_repeats(Shape((circle, circle, circle)), "evenodd").contours)
@@ -86,37 +90,67 @@ def _without_repeats(operand: Operand, rule: str) -> Operand:
     """
     if not isinstance(operand, Shape):
         return operand
-    classes: list[list[int]] = []
+    # per class of copies: (its contours' indices, each one's direction against the first)
+    classes: list[tuple[list[int], list[int]]] = []
     for k, contour in enumerate(operand.contours):
-        if all(is_segment(p) for p in curve_pieces(contour)):
-            classes.append([k])
-            continue
-        same = next((c for c in classes if _same_contour(operand.contours[c[0]], contour)),
-                    None)
-        if same is None:
-            classes.append([k])
+        if not all(is_segment(p) for p in curve_pieces(contour)):
+            for members, signs in classes:
+                sign = _copy_sign(operand.contours[members[0]], contour)
+                if sign:
+                    members.append(k)
+                    signs.append(sign)
+                    break
+            else:
+                classes.append(([k], [1]))
         else:
-            same.append(k)
-    if all(len(c) == 1 for c in classes):
+            classes.append(([k], [1]))
+    if all(len(members) == 1 for members, _ in classes):
         return operand
-    if rule == "nonzero" and len(classes) > 1:
-        copies = next(c for c in classes if len(c) > 1)
-        raise UnsupportedError(
-            f"contour {copies[0] + 1} of a filled shape is drawn {len(copies)} times the "
-            f"same way: under the nonzero rule its winding number counts {len(copies)} "
-            "times against the other contours; draw it once, or use the evenodd rule")
-    kept = [operand.contours[c[0]] for c in classes if rule == "nonzero" or len(c) % 2]
+    kept = []
+    for members, signs in classes:
+        net = sum(signs)
+        if rule == "evenodd" or net == 0:
+            keep = len(members) % 2 == 1 if rule == "evenodd" else False
+        elif abs(net) >= 2 and len(classes) > 1:
+            how = "the same way" if len(set(signs)) == 1 else "in both directions"
+            raise UnsupportedError(
+                f"contour {members[0] + 1} of a filled shape is drawn {len(members)} times "
+                f"{how}: under the nonzero rule its winding number counts {abs(net)} times "
+                "against the other contours; draw it once, or use the evenodd rule")
+        else:
+            keep = True
+        if keep:  # a copy run the way of the net (any one under even-odd)
+            kept.append(operand.contours[next(m for m, sign in zip(members, signs, strict=True)
+                                              if net == 0 or sign * net > 0)])
     if not kept:
         raise InputError("the contours of a filled shape cancel each other: its region is "
                          "empty")
     return Shape(tuple(kept))
 
 
-def _same_contour(first: Curve | PiecewiseCurve, second: Curve | PiecewiseCurve) -> bool:
-    """Whether two contours are the same pieces in the same order from some piece on
-    (exact equality of the curves and their ranges)."""
+def _copy_sign(first: Curve | PiecewiseCurve, second: Curve | PiecewiseCurve) -> int:
+    """+1 when two contours are the same pieces in the same order from some piece on,
+    -1 when the second runs them backwards (each piece reversed, :func:`_reversed`), 0
+    otherwise (exact equality of the curves and their ranges: a copy parametrized
+    otherwise is not recognized)."""
     a, b = curve_pieces(first), curve_pieces(second)
-    return len(a) == len(b) and any(b[k:] + b[:k] == a for k in range(len(b)))
+    if len(a) != len(b):
+        return 0
+    back = [_reversed(p) for p in reversed(b)]
+    for candidate, sign in ((list(b), 1), (back, -1)):
+        if any(candidate[k:] + candidate[:k] == list(a) for k in range(len(b))):
+            return sign
+    return 0
+
+
+def _reversed(piece: Curve) -> Curve:
+    """The piece's points run backwards: t ↦ lo + hi − t on an arc [lo, hi], t ↦ −t on a
+    closed curve (a trigonometric one's half-angle parameter: θ ↦ 2·offset − θ). Only for
+    comparing contours (the parameter's display angle is not the reversed curve's)."""
+    assert piece.domain is not None
+    lo, hi = piece.domain.bounds or (fmpq(0), fmpq(0))
+    back = fmpq_poly([lo + hi, -1])
+    return replace(piece, X=piece.X(back), Y=piece.Y(back), W=piece.W(back))
 
 
 def _minus(p: Point, q: Point) -> Point:

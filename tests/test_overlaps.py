@@ -125,6 +125,38 @@ def test_a_hole_drawn_twice_cancels_under_evenodd_and_is_refused_under_nonzero()
         filled(Shape((outer, hole, hole)), Curve.circle(1))
 
 
+def test_regression_a_circle_drawn_both_ways_was_refused_as_a_cusp():
+    """The unit circle drawn once each way (cos t, ±sin t) was the misleading
+    ``NonGenericError`` of a cusp: its windings cancel under the nonzero rule and its two
+    copies under even-odd (an empty region, a clear error); three copies, two one way,
+    are one under both rules (⊕ the circle of radius 1/2: π·9/4)."""
+    ccw, cw, pen = Curve.circle(1), Curve.parse("cos(t), -sin(t)"), Curve.circle(fmpq(1, 2))
+    for rule in ("nonzero", "evenodd"):
+        with pytest.raises(InputError, match="region is empty"):
+            filled(Shape((ccw, cw)), pen, rule)
+        _steiner_within(filled(Shape((cw, ccw, cw)), pen, rule), math.pi * 9 / 4, 3 * math.pi,
+                        1e-9)
+
+
+def test_a_hole_drawn_once_each_way_is_no_hole_under_nonzero_and_a_hole_under_evenodd():
+    """A disk of radius 2 with the unit circle drawn once each way inside: under the
+    nonzero rule the two windings cancel (the disk, ⊕ the circle of radius 1/4:
+    π·(9/4)²); under even-odd they are two copies of one contour, none left either.
+    Drawn three times (twice clockwise), it is one clockwise hole under the nonzero rule:
+    a ring of radii 2 and 1, ⊕ the circle of radius 1/4 (hole radius 3/4); four times
+    (three clockwise) it counts twice against the disk: refused."""
+    outer, pen = Curve.circle(2), Curve.circle(fmpq(1, 4))
+    ccw, cw = Curve.circle(1), Curve.parse("cos(t), -sin(t)")
+    for rule in ("nonzero", "evenodd"):
+        _steiner_within(filled(Shape((outer, ccw, cw)), pen, rule), math.pi * 81 / 16,
+                        math.pi * 9 / 2, 1e-9)
+    ring = filled(Shape((outer, cw, ccw, cw)), pen)
+    assert holes(ring) == [1]
+    _steiner_within(ring, math.pi * (81 / 16 - 9 / 16), math.pi * (9 / 2 + 3 / 2), 1e-9)
+    with pytest.raises(UnsupportedError, match="drawn 4 times in both directions"):
+        filled(Shape((outer, cw, ccw, cw, cw)), pen)
+
+
 def test_shapes_without_overlapping_edges_are_kept_as_they_are():
     ring = Shape((PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)]),
                   PiecewiseCurve.polygon([(1, 1), (1, 3), (3, 3), (3, 1)])))
