@@ -46,6 +46,7 @@ from the JSON and draws ``docs/img/shapes_scaling.png``.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -193,8 +194,11 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
             s.faces()
             return s
     else:
+        glyph = Shape.from_glyph(font, case.char).contours[case.contour]
+
         def compute():
-            contour = Shape.from_glyph(font, case.char).contours[case.contour]
+            # fresh curves (a curve keeps data derived from it), the font read once
+            contour = PiecewiseCurve(tuple(dataclasses.replace(p) for p in glyph.pieces))
             s = minkowski_sum(contour, GLYPH_PEN)
             s.faces()
             return s
