@@ -202,6 +202,8 @@ class LocalSearch:
         """Turning pairs of an end copy: the moving curve's tangent is normal to ``normal``
         (the copy is a translated, or for products a scaled and rotated, copy of a regular
         curve, so it has no cusps; its inflections are not characteristic)."""
+        if (cb if ca.end else ca).curve.is_affine:
+            return []  # a segment's copy: a constant tangent, never or always along it
         fu, fv = self.pieces.convolution.turning(ca, cb, normal)
         moving = squarefree_part(fv if ca.end else fu)
         if moving.is_zero() or moving.is_constant():
