@@ -282,8 +282,10 @@ class MinkowskiSumAnalysis:
                     self.envelope = Envelope(a, b, window, self._convolution, self.options,
                                              self._support)
                     #: the envelope of the whole Γ, for exact counts: the sweep's own,
-                    #: but for a filled sum whose sweep keeps only its bounding pairs
-                    self.counting = (Envelope(a, b, window, self._convolution, self.options)
+                    #: but for a filled sum whose sweep keeps only its bounding pairs (in
+                    #: the sweep's window, made once)
+                    self.counting = (Envelope(a, b, self.envelope.window, self._convolution,
+                                              self.options)
                                      if self.envelope.pieces.reduces else self.envelope)
                     self._stale = False
                 return step()
