@@ -116,6 +116,7 @@ class _FaceGeometry:
             for v, ws in ring.items() if v[0] != "s" or v in kept_samples
         }
         self.by_sample = {a.sample: a for a in arcs}
+        self._straight_arcs: dict[int, bool] = {}
 
     def line(self, arc: Arc) -> Polyline:
         """The polyline of ``arc`` the rings are made of (at ``tol`` or finer)."""
@@ -183,9 +184,13 @@ class _FaceGeometry:
         return out
 
     def _straight(self, arc: Arc) -> bool:
-        """Whether an arc is a segment whose polyline is its chord through its sample."""
-        translates = self.degrees.envelope.convolution.translates_copies
-        return len(self.lines[arc.id].points) == 3 and is_straight(arc.sample_pair, translates)
+        """Whether an arc is a segment whose polyline is its chord through its sample
+        (asked for every half-edge of a ring: kept by arc)."""
+        if arc.id not in self._straight_arcs:
+            translates = self.degrees.envelope.convolution.translates_copies
+            self._straight_arcs[arc.id] = (len(self.lines[arc.id].points) == 3
+                                           and is_straight(arc.sample_pair, translates))
+        return self._straight_arcs[arc.id]
 
     def _passes(self, vertex: tuple, sample: tuple) -> bool:
         """Whether a ring runs straight through ``vertex`` into the arc of ``sample``: the
@@ -244,6 +249,7 @@ class _FaceGeometry:
         for i, arc_tol in finer.items():
             self.arc_tol[i] = arc_tol
             self.lines[i] = self.cache.get(arcs[i], arc_tol)
+            self._straight_arcs.pop(i, None)  # (its polyline changed)
 
 
 def _length(points: list[tuple[float, float]]) -> float:

@@ -143,7 +143,9 @@ class Pieces:
         self._parameter_lines: dict[str, list[ParameterLine]] = {}
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
-        self._curve_boxes: dict[tuple, Window] = {}
+        #: chart boxes by the chart's identity (the entry keeps its chart alive: hashing
+        #: its range would hash fmpqs, which make Fractions)
+        self._curve_boxes: dict[int, tuple[Chart, Window]] = {}
         #: image-box indexes of lists of pairs (by identity; each entry keeps its list)
         self._image_indexes: dict[int, tuple[Sequence[ChartPair], _PointGrid]] = {}
 
@@ -408,15 +410,16 @@ class Pieces:
             return None
         own = curve.domain.bounds or (None, None)
         span = own if chart.at_infinity else (chart.lo, chart.hi)
-        key = (id(curve), *span)
-        if key not in self._curve_boxes:
+        known = self._curve_boxes.get(id(chart))
+        if known is None:
             lo, hi = span
             if curve.is_affine and isinstance(lo, fmpq) and isinstance(hi, fmpq):
                 (ax, ay), (bx, by) = curve.point(lo), curve.point(hi)  # a segment's ends
-                self._curve_boxes[key] = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
+                box = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
             else:
-                self._curve_boxes[key] = range_box(curve, *span)
-        return self._curve_boxes[key]
+                box = range_box(curve, *span)
+            known = self._curve_boxes[id(chart)] = (chart, box)
+        return known[1]
 
     @cached_property
     def copy_at(self) -> dict[tuple[int, fmpq], Chart]:
