@@ -81,9 +81,20 @@ class Polyline:
     points: list[tuple[float, float]]
     sample_index: int
     bound: float
+    #: the exact points that ``points`` round, when known (a segment between exact
+    #: vertices: then the polyline is the arc itself, but for that rounding)
+    exact: list[tuple[fmpq, fmpq]] | None = None
 
     def __repr__(self) -> str:
         return f"Polyline(arc {self.arc.id}, {len(self.points)} points, bound {self.bound:.2g})"
+
+
+def _rounded(arc: Arc, exact: list[tuple[fmpq, fmpq]], sample_index: int) -> Polyline:
+    """The polyline of exact points on a straight arc: their floats, each within its
+    rounding (4 ulps of the largest coordinate bound every point's move)."""
+    points = [(float(x), float(y)) for x, y in exact]
+    bound = max(abs(c) for p in points for c in p) * _FLOAT_ROUNDING * (1 + 1e-15)
+    return Polyline(arc, points, sample_index, bound, exact)
 
 
 def hausdorff_bound(p: tuple[arb, arb], q: tuple[arb, arb]) -> float:
@@ -283,9 +294,8 @@ class _ArcApproximator:
                  self._exact_vertex(self.arc.right)]
         if any(p is None for p in exact):
             return None
-        points = [(float(x), float(y)) for x, y in exact]  # type: ignore[misc]
-        bound = max(abs(c) for p in points for c in p) * _FLOAT_ROUNDING * (1 + 1e-15)
-        return Polyline(self.arc, points, 1, bound) if bound < self.tol else None
+        line = _rounded(self.arc, exact, 1)  # type: ignore[arg-type]
+        return line if line.bound < self.tol else None
 
     def _exact_vertex(self, vid: tuple) -> tuple[fmpq, fmpq] | None:
         """The exact point of a vertex from one of its pairs on a straight piece, or None."""
@@ -651,11 +661,16 @@ class PolylineCache:
 
     def get(self, arc: Arc, tol: float) -> Polyline:
         """:func:`~minkowski_exact.approximate.approximate_arc` of ``arc`` at ``tol``, in
-        the user's frame (the rounding of the map back added to the bound)."""
+        the user's frame (the rounding of the map back added to the bound; a polyline of
+        exact points is mapped back exactly, then rounded once: a user's integer corner
+        stays an integer)."""
         key = (arc.id, tol)
         if key not in self._lines:
             line = approximate_arc(self.sweep, arc, tol)
-            if not self.frame.is_identity:
+            if line.exact is not None and not self.frame.is_identity:
+                line = _rounded(arc, [self.frame.back_point(p) for p in line.exact],
+                                line.sample_index)
+            elif not self.frame.is_identity:
                 points, moved = self.frame.back_floats(line.points)
                 line = Polyline(arc, points, line.sample_index, line.bound + moved)
             self._lines[key] = line

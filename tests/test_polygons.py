@@ -258,6 +258,24 @@ def test_convex_ngon_sum_has_only_points_of_gamma():
                           "turning_vertical"}
 
 
+def test_regression_a_turned_frames_region_corners_carried_float_noise():
+    """Axis-parallel edges turn the sweep's frame (3/5, 4/5); the region's corners were
+    the sweep's floats rotated back, -8.9e-17 where the exact coordinate is 0. A
+    segment's exact points are now mapped back exactly and rounded once: the sum of the
+    rectangle [0, 2] × [0, 1] and the unit square is [0, 3] × [0, 2] exactly, and the L
+    ⊕ the unit square has its six integer corners."""
+    square = PiecewiseCurve.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+    rectangle = PiecewiseCurve.polygon([(0, 0), (2, 0), (2, 1), (0, 1)])
+    s = minkowski_sum(rectangle, square, filled=True)
+    assert not s.frame.is_identity
+    corners = set(s.region(1e-9).exterior.coords)
+    assert corners == {(0.0, 0.0), (3.0, 0.0), (3.0, 2.0), (0.0, 2.0)}
+    ell = PiecewiseCurve.polygon([(0, 0), (3, 0), (3, 1), (1, 1), (1, 3), (0, 3)])
+    corners = set(minkowski_sum(ell, square, filled=True).region(1e-9).exterior.coords)
+    assert corners == {(0.0, 0.0), (4.0, 0.0), (4.0, 2.0), (2.0, 2.0), (2.0, 4.0),
+                       (0.0, 4.0)}
+
+
 def test_a_pocket_closed_by_the_pen_is_a_hole():
     """The simple 8-gon (0,0),(8,0),(8,8),(5,6),(0,8),(2,7),(3,1),(1,6) ⊕ the triangle
     (1,-2),(2,-4),(2,-3) (helper-19's hunt): the pen closes the pocket between (2,7),
