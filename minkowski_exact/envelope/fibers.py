@@ -14,7 +14,10 @@ the lines of m are the solutions of {m(x(u, v)) = 0, J = 0}. Two strategies solv
   gcd proves that no point of its line s = 0 maps into a line of m.
 
 The points of one line are then grouped into points of the plane (:mod:`.coincidence`):
-a :class:`Fiber`.
+a :class:`Fiber`. When every piece is a segment with rational ends (a polygon sum), none
+of this is needed: a rational line meets each piece in one exact pair, grouped by exact
+point, and two segments meet where Cramer's rule says (:meth:`Fibers.segment_crossings`),
+so such a sweep never makes the candidate lines.
 
 >>> from minkowski_exact.envelope import Envelope
 >>> from minkowski_exact.curves import Curve
@@ -172,9 +175,10 @@ class Fibers:
         at: dict[tuple[int, int], list[Preimage]] = {}
         for ca, cb in self.pieces.over_lines(self.pieces.pieces, [c]):
             for pair in self.straight_on_line(ca, cb, c) or ():
+                point = self.solver.geometry.exact_point(pair)
+                assert point is not None, "a straight piece's pair at a rational parameter"
                 if self.bounding(pair):
-                    y = self.solver.geometry.exact_point(pair)[1]  # type: ignore[index]
-                    at.setdefault((int(y.p), int(y.q)), []).append(pair)
+                    at.setdefault((int(point[1].p), int(point[1].q)), []).append(pair)
         return list(at.values())
 
     def points_on_rational_line(self, c: fmpq) -> list[Preimage]:
