@@ -93,17 +93,14 @@ def _without_repeats(operand: Operand, rule: str) -> Operand:
     # per class of copies: (its contours' indices, each one's direction against the first)
     classes: list[tuple[list[int], list[int]]] = []
     for k, contour in enumerate(operand.contours):
-        if not all(is_segment(p) for p in curve_pieces(contour)):
-            for members, signs in classes:
-                sign = _copy_sign(operand.contours[members[0]], contour)
-                if sign:
-                    members.append(k)
-                    signs.append(sign)
-                    break
-            else:
-                classes.append(([k], [1]))
-        else:
+        curved = not all(is_segment(p) for p in curve_pieces(contour))
+        copy = next(((members, signs, sign) for members, signs in classes if curved
+                     and (sign := _copy_sign(operand.contours[members[0]], contour))), None)
+        if copy is None:
             classes.append(([k], [1]))
+        else:
+            copy[0].append(k)
+            copy[1].append(copy[2])
     if all(len(members) == 1 for members, _ in classes):
         return operand
     kept = []
