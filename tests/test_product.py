@@ -154,3 +154,16 @@ def test_product_of_two_polygons_keeps_the_pairs_of_their_edges():
                if not pieces.jacobian(ca, cb).is_constant()]
     assert len(varying) == 8
     assert pieces.envelope_pairs == varying
+
+
+def test_regression_edges_on_lines_through_the_origin_were_called_parallel():
+    """A product's J vanishes on a pair of edges that both lie on lines through the
+    origin (their product is a segment of one line), not on parallel ones: the refusal
+    named parallel pieces and sums. (1, 0)-(2, 0) and (1, 1)-(2, 2) are such edges."""
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.errors import UnsupportedError
+
+    a = PiecewiseCurve.polygon([(1, 0), (2, 0), (2, 1)])
+    b = PiecewiseCurve.polygon([(1, 1), (2, 2), (1, 2)])
+    with pytest.raises(UnsupportedError, match="line through the origin"):
+        minkowski_product(a, b).edges()

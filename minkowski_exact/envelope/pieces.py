@@ -532,11 +532,13 @@ class Pieces:
             jac = self.convolution.jacobian(ca, cb)
             if jac.is_zero():
                 if ca.curve.has_linear_component() and cb.curve.has_linear_component():
-                    # (no coordinates: they may be those of a turned frame)
+                    # (no coordinates: they may be those of a turned frame). A sum's
+                    # parallel pairs are no chart pairs: this is a product's, whose J
+                    # vanishes where both lines pass through the origin.
                     raise UnsupportedError(
-                        "a straight piece of the first curve is parallel to one of the "
-                        "second: J vanishes on their whole pair, which only sums treat "
-                        "(parallel_pairs)")
+                        "a straight piece of each curve lies on a line through the origin: "
+                        "their product sweeps a segment of one line (J vanishes on their "
+                        "whole pair), which is not supported; move a curve off such lines")
                 raise NonGenericError("the Jacobian condition vanishes identically")
             for name, chart in (("u", ca), ("v", cb)):
                 content = content_in(jac, name)
