@@ -290,17 +290,14 @@ class _ArcApproximator:
         rounding reaches the tolerance (the general path then refuses it)."""
         if not is_straight(self.arc.sample_pair, self.env.convolution.translates_copies):
             return None
-        exact = [self._exact_vertex(self.arc.left), self.env.exact_point(self.arc.sample_pair),
-                 self._exact_vertex(self.arc.right)]
-        if any(p is None for p in exact):
+        vertices = self.sweep.vertices
+        left, right = (self.env.exact_point_of(vertices[v].preimages)
+                       for v in (self.arc.left, self.arc.right))
+        sample = self.env.exact_point(self.arc.sample_pair)
+        if left is None or right is None or sample is None:
             return None
-        line = _rounded(self.arc, exact, 1)  # type: ignore[arg-type]
+        line = _rounded(self.arc, [left, sample, right], 1)
         return line if line.bound < self.tol else None
-
-    def _exact_vertex(self, vid: tuple) -> tuple[fmpq, fmpq] | None:
-        """The exact point of a vertex from one of its pairs on a straight piece, or None."""
-        pairs = self.sweep.vertices[vid].preimages
-        return next((p for p in map(self.env.exact_point, pairs) if p is not None), None)
 
     def knot_at_vertex(self, vid: tuple, line: RealAlgebraic) -> _Knot:
         vertex = self.sweep.vertices[vid]

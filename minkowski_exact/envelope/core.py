@@ -32,7 +32,7 @@ of :class:`Envelope` listed in its docstring.
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterator, Sequence
+from collections.abc import Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -97,7 +97,8 @@ class Envelope:
       :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`,
       :meth:`along_straight_piece`, :meth:`segments_starting_at`, :meth:`solve`,
       :meth:`in_window`;
-    * local geometry at a pair: :meth:`point_ball`, :meth:`flow_derivatives`,
+    * local geometry at a pair: :meth:`point_ball`, :meth:`exact_point` (of a group:
+      :meth:`exact_point_of`), :meth:`flow_derivatives`,
       :meth:`map_gradients`, :meth:`second_derivative`, :meth:`exact_jet`,
       :meth:`fold_side`, :meth:`range_end_side`, :meth:`on_end_copy`, :meth:`same_pair`,
       :meth:`tangent_pair`, and on an end copy :meth:`copied_end`, :meth:`corner_twin`,
@@ -311,7 +312,7 @@ class Envelope:
         if point.x_exact is not None:
             return point.x_exact
         pre = point.preimages[0]
-        exact = next(filter(None, map(self.geometry.exact_point, point.preimages)), None)
+        exact = self.exact_point_of(point.preimages)
         if exact is not None:  # a point of a straight piece at a rational parameter
             point.x_exact = RealAlgebraic.from_rational(exact[0])
             return point.x_exact
@@ -415,6 +416,11 @@ class Envelope:
     def exact_point(self, pre: Preimage) -> tuple[fmpq, fmpq] | None:
         """f(u, v) exactly on a straight piece at a rational parameter, else None."""
         return self.geometry.exact_point(pre)
+
+    def exact_point_of(self, pairs: Iterable[Preimage]) -> tuple[fmpq, fmpq] | None:
+        """The exact point of a point of Γ from any of its pairs that has one
+        (:meth:`exact_point`), else None."""
+        return next(filter(None, map(self.geometry.exact_point, pairs)), None)
 
     def flow_derivatives(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls of (dx/ds, dy/ds) along J = 0 (see :class:`LocalGeometry`)."""
