@@ -145,7 +145,7 @@ class Pieces:
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         #: chart boxes by the chart's identity (the entry keeps its chart alive: hashing
         #: its range would hash fmpqs, which make Fractions)
-        self._curve_boxes: dict[int, tuple[Chart, Window]] = {}
+        self._chart_boxes: dict[int, tuple[Chart, Window]] = {}
         #: image-box indexes of lists of pairs (by identity; each entry keeps its list)
         self._image_indexes: dict[int, tuple[Sequence[ChartPair], _PointGrid]] = {}
 
@@ -410,7 +410,7 @@ class Pieces:
             return None
         own = curve.domain.bounds or (None, None)
         span = own if chart.at_infinity else (chart.lo, chart.hi)
-        known = self._curve_boxes.get(id(chart))
+        known = self._chart_boxes.get(id(chart))
         if known is None:
             lo, hi = span
             if curve.is_affine and isinstance(lo, fmpq) and isinstance(hi, fmpq):
@@ -418,7 +418,7 @@ class Pieces:
                 box = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
             else:
                 box = range_box(curve, *span)
-            known = self._curve_boxes[id(chart)] = (chart, box)
+            known = self._chart_boxes[id(chart)] = (chart, box)
         return known[1]
 
     @cached_property
