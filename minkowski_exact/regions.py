@@ -126,7 +126,7 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
     +1 where the piece crosses it counter-clockwise about the point, -1 clockwise (the
     piece's parameter ``skip``, the ray's own start on it, left out)."""
     (px, py), (dx, dy) = point, direction
-    if piece.W.degree() == 0 and is_segment(piece):
+    if piece.is_affine and is_segment(piece):
         return _segment_crossing(piece, point, direction, skip)
     rx, ry = piece.X - piece.W * px, piece.Y - piece.W * py  # W·(α − p)
     across = ry * dx - rx * dy  # W·(d × (α − p)): zero on the ray's line
