@@ -6,8 +6,12 @@ from __future__ import annotations
 
 import json
 import math
+from fractions import Fraction
+from unittest import mock
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
@@ -16,8 +20,10 @@ from minkowski_exact import minkowski_sum
 from minkowski_exact.approximate import exact_circle
 from minkowski_exact.cli import main
 from minkowski_exact.curves import Curve, PiecewiseCurve, Shape
+from minkowski_exact.envelope.pieces import Pieces
 from minkowski_exact.errors import OnEnvelopeError
 from minkowski_exact.regions import region_sides
+from tests.random_shapes import clipper_filled_offset, counter_clockwise, simple_polygons
 from tests.test_polygons import L_SHAPE, SQUARE, Point, region_parts
 from tests.test_shapes import polygon_spec
 
@@ -193,13 +199,14 @@ def test_pairs_that_cannot_bound_are_pruned_not_lost(polygon):
     """The solvers' pruning of pairs with opposite normals (``bounding_only``) drops
     exactly what the filled sum's bounding test drops afterwards: on rational lines
     through a polygon ⊕ disk, the pruned solve gives the unpruned pairs that can bound,
-    the same parameters; and it does prune (the other half of the main pairs)."""
+    the same parameters; and it does prune (the other half of the domain pairs, which
+    the sweep does not even have: they are proven to hold no bounding pair)."""
     from flint import fmpq
 
     s = minkowski_sum(PiecewiseCurve.polygon(polygon), "cos(t)/3, sin(t)/3", filled=True)
     env = s.envelope
     solver, pieces, keep = env.solver, env.pieces, env.geometry.can_bound_filled_sum
-    main = [(ca, cb) for ca, cb in pieces.pieces
+    main = [(ca, cb) for ca, cb in pieces.chart_pairs
             if env.geometry.cannot_bound_test(ca, cb) is not None]
     assert main, "the edges ⊕ the circle have region sides"
     x0, x1 = env.window.x_range
@@ -224,7 +231,7 @@ def test_can_bound_filled_sum_agrees_with_the_map_gradients():
     seen = set()
     for point in s.characteristic_points():
         for pre in point.preimages:
-            agreement = env.geometry._agreement_numerators(pre.chart_a, pre.chart_b)
+            agreement = env.pieces.agreement(pre.chart_a, pre.chart_b)
             if agreement is None:
                 continue
             g = env.geometry.map_gradients(pre, 128)
@@ -303,3 +310,68 @@ def test_regression_vertical_tangent_at_a_pieces_end_turns_the_frame(points):
     area, outer, holes, bound = clipper_filled_offset(pieces, Fraction(1, 2))
     assert abs(region.area - area) <= bound + 2 * TOL * region.length
     assert region_parts(region) == (outer, holes)
+
+
+def _pairs_with_inward_normals_kept():
+    """The sweep keeping every domain pair (no pair proven never to bound the sum)."""
+    return mock.patch.object(Pieces, "_never_bounds", lambda self, ca, cb: False)
+
+
+def _normal_agreements(s, pairs) -> list[float]:
+    """For pairs of a polygon's edge (first) with a half of a circle about the origin
+    (second): the float α'·β' at the pair's line of J = 0 (a rotation of the outward
+    normals' product: the polygon runs counter-clockwise, the circle too), one per line."""
+    out = []
+    for ca, cb in pairs:
+        lines = s.envelope.pieces._j_lines(ca, cb)
+        assert lines is not None and lines[0] == "v"
+        (dx, dy) = (float(c) for c in ca.curve.tangent_at(ca.lo))
+        for root in lines[1]:
+            x, y = (float(c.mid()) for c in cb.curve.point_arb(root.to_arb(64)))
+            out.append(dx * -y + dy * x)  # the circle's tangent at (x, y) is (−y, x)
+    return out
+
+
+def test_edge_and_circle_half_with_inward_normals_are_no_pieces():
+    """A counter-clockwise 12-gon ⊕ the circle of radius 3, filled: the circle is cut in
+    two halves, and of an edge's two pairs with them, the one whose parallel tangent
+    runs the other way (its point is c − r·n/|n|, inside the sum) is proven to hold no
+    pair that bounds it: no piece of the sweep, one per edge (their tangents checked in
+    floats, far from 0); the other pairs all run the same way. The region is the one
+    computed with every pair, and pyclipper's offset of the polygon."""
+    points = counter_clockwise(random_simple(12, 5, 40))
+    s = minkowski_sum(PiecewiseCurve.polygon(points), "3*cos(t), 3*sin(t)", filled=True)
+    region = s.region(TOL)
+    pieces = s.envelope.pieces
+    kept = {(id(ca), id(cb)) for ca, cb in pieces.envelope_pairs}
+    dropped = [p for p in pieces.chart_pairs if (id(p[0]), id(p[1])) not in kept]
+    assert len(pieces.chart_pairs) == 24 and len(dropped) == 12
+    assert all(d < -1 for d in _normal_agreements(s, dropped))
+    assert all(d > 1 for d in _normal_agreements(s, pieces.envelope_pairs))
+    with _pairs_with_inward_normals_kept():
+        every = minkowski_sum(PiecewiseCurve.polygon(points), "3*cos(t), 3*sin(t)",
+                              filled=True)
+        reference = every.region(TOL)
+        assert len(every.envelope.pieces.envelope_pairs) == 24
+    assert region_parts(region) == region_parts(reference)
+    assert region.symmetric_difference(reference).area <= 1e-9 * reference.area
+    edges = [((Fraction(x0), Fraction(y0)), (Fraction(x1), Fraction(y1)))
+             for (x0, y0), (x1, y1) in zip(points, points[1:] + points[:1], strict=True)]
+    area, outer, holes, bound = clipper_filled_offset(edges, Fraction(3))
+    assert (outer, holes) == (1, 0) == region_parts(region)
+    assert region.area == pytest.approx(area, abs=bound + 2 * TOL * region.length)
+
+
+@settings(max_examples=8, deadline=None)
+@given(simple_polygons((3, 6)), st.sampled_from(["1", "5/2"]), st.booleans())
+def test_dropping_pairs_that_never_bound_keeps_the_region(points, radius, disk_first):
+    """Random simple polygons (either orientation) ⊕ a circle, filled, the circle first
+    or second (J in u or in v alone): the region with the pairs proven never to bound
+    dropped is the region computed with every pair."""
+    polygon, circle = PiecewiseCurve.polygon(points), f"{radius}*cos(t), {radius}*sin(t)"
+    first, second = (circle, polygon) if disk_first else (polygon, circle)
+    region = minkowski_sum(first, second, filled=True).region(TOL)
+    with _pairs_with_inward_normals_kept():
+        reference = minkowski_sum(first, second, filled=True).region(TOL)
+    assert region_parts(region) == region_parts(reference)
+    assert region.symmetric_difference(reference).area <= 1e-9 * reference.area

@@ -38,7 +38,7 @@ from ..algebra.precision import DEFAULT_PREC_CAP, START_BITS
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError
-from .pieces import Pieces, is_end_copy, range_end
+from .pieces import Pieces, agreement_ball, range_end
 from .records import Preimage
 from .segments import AffinePair, StraightPiece, affine_pair, straight_piece
 
@@ -54,7 +54,6 @@ class LocalGeometry:
         self.pieces = pieces
         self.prec_cap = prec_cap
         self._straight: dict[tuple[int, int], StraightPiece | None] = {}
-        self._agreement: dict[tuple[int, int], tuple[int, tuple[fmpz_mpoly, ...]] | None] = {}
         self._affine: dict[tuple[int, int], AffinePair | None] = {}
 
     def straight(self, ca: Chart, cb: Chart) -> StraightPiece | None:
@@ -133,31 +132,6 @@ class LocalGeometry:
                 out[var] = (gx, gy)
         return out
 
-    def _agreement_numerators(self, ca: Chart, cb: Chart
-                              ) -> tuple[int, tuple[fmpz_mpoly, ...]] | None:
-        """σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of the map's partial
-        derivatives, ∂f/∂w = G_w / D² (G_w = N_w D − N D_w): σ_a σ_b α'·β' has the sign of
-        σ_a σ_b G_u·G_v (D⁴ > 0). None for pieces whose pairs are all kept (no region
-        sides, end copies); cached by the charts' identity."""
-        key = (id(ca), id(cb))
-        if key not in self._agreement:
-            side_a, side_b = self.pieces.sides_of(ca, cb)
-            if is_end_copy(ca, cb) or not (side_a and side_b):
-                self._agreement[key] = None
-            else:
-                nx, ny, den = self.pieces.map(ca, cb)
-                numerators = tuple(derivative(num, var) * den - num * derivative(den, var)
-                                   for var in ("u", "v") for num in (nx, ny))
-                self._agreement[key] = (side_a * side_b, numerators)
-        return self._agreement[key]
-
-    @staticmethod
-    def _agreement_ball(sign: int, numerators: tuple[fmpz_mpoly, ...],
-                        vals: dict[str, arb]) -> arb:
-        """A ball of the sign σ_a σ_b G_u·G_v on balls of (u, v), at the working precision."""
-        gux, guy, gvx, gvy = (eval_mpoly_arb(g, vals) for g in numerators)
-        return sign * (gux * gvx + guy * gvy)
-
     def cannot_bound_test(self, ca: Chart, cb: Chart) -> Callable[[arb, arb], bool] | None:
         """For a solver's pruning: whether a box of (u, v) balls certainly holds no pair
         that :meth:`can_bound_filled_sum` keeps (σ_a σ_b α'·β' < 0 on the whole box: an
@@ -165,13 +139,13 @@ class LocalGeometry:
         normals). None for the pieces whose pairs are all kept (no region sides, end
         copies). The callers drop those pairs after solving anyway; this saves the solving
         (half the pairs of a filled polygon ⊕ disk have opposite normals)."""
-        agreement = self._agreement_numerators(ca, cb)
+        agreement = self.pieces.agreement(ca, cb)
         if agreement is None:
             return None
 
         def hopeless(ub: arb, vb: arb) -> bool:
             with arb_prec(START_BITS + 64):
-                return bool(self._agreement_ball(*agreement, {"u": ub, "v": vb}) < 0)
+                return bool(agreement_ball(agreement, {"u": ub, "v": vb}) < 0)
 
         return hopeless
 
@@ -183,13 +157,13 @@ class LocalGeometry:
         the region near a plus a point of B just inside b covers a neighbourhood of
         a + b. End copies (cut to their support fans already) and pairs without sides
         are kept."""
-        agreement = self._agreement_numerators(pre.chart_a, pre.chart_b)
+        agreement = self.pieces.agreement(pre.chart_a, pre.chart_b)
         if agreement is None:
             return True
 
         def dot(bits: int) -> arb:
             with arb_prec(bits + 64):
-                return self._agreement_ball(*agreement, pre.balls(bits))
+                return agreement_ball(agreement, pre.balls(bits))
 
         return certified_sign(dot, self.prec_cap, NonGenericError(
             "a tangent of a shape vanishes at a pair of the envelope"), start=16) > 0

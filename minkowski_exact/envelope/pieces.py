@@ -29,11 +29,15 @@ from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 from ..algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
+    certified_sign,
+    derivative,
+    eval_mpoly_arb,
     irreducible_factors,
     mpoly_ring,
     outward_floats,
     to_fmpz_poly,
 )
+from ..algebra.precision import DEFAULT_PREC_CAP
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
 from ..curves import (
@@ -66,9 +70,11 @@ from .records import Joints, Preimage, same_parameters
 from .window import Window, float_x_range, range_box
 
 __all__ = [
+    "Agreement",
     "ChartPair",
     "ParameterLine",
     "Pieces",
+    "agreement_ball",
     "content_in",
     "end_value",
     "has_bounded_range",
@@ -85,6 +91,10 @@ __all__ = [
 ChartPair = tuple[Chart, Chart]
 #: A line ``var`` = const of J = 0: (its chart pair, the chart of ``var``, the value).
 ParameterLine = tuple[ChartPair, Chart, RealAlgebraic]
+
+#: σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of a pair's map derivatives
+#: (:meth:`Pieces.agreement`)
+Agreement = tuple[int, tuple[fmpz_mpoly, ...]]
 
 _RING = mpoly_ring(RING_NAMES)
 _X, _Y, _U, _V = _RING.gens()
@@ -143,6 +153,8 @@ class Pieces:
         self._parameter_lines: dict[str, list[ParameterLine]] = {}
         self._boxes: dict[tuple[int, int], Window | None] = {}
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
+        self._agreement: dict[tuple[int, int], Agreement | None] = {}
+        self._lines_of_j: dict[tuple[int, int], tuple[str, list[RealAlgebraic]] | None] = {}
         #: chart boxes by the chart's identity (the entry keeps its chart alive: hashing
         #: its range would hash fmpqs, which make Fractions)
         self._chart_boxes: dict[int, tuple[Chart, Window]] = {}
@@ -284,10 +296,63 @@ class Pieces:
         """The chart pairs whose curve J = 0 is not empty for a reason known at once: a
         non-zero constant J (two straight pieces in different directions) has no point.
         For the n·m pairs of two polygons' edges it is known without computing J
-        (:meth:`_constant_jacobian`; not zero: the parallel pairs are not chart pairs)."""
+        (:meth:`_constant_jacobian`; not zero: the parallel pairs are not chart pairs).
+        When pairs are dropped (:attr:`reduces`), neither are the pairs proven to hold no
+        pair that can bound the filled sum (:meth:`_never_bounds`)."""
         return [(ca, cb) for ca, cb in self.chart_pairs
                 if not self._constant_jacobian(ca, cb)
-                and not self.jacobian(ca, cb).is_constant()]
+                and not self.jacobian(ca, cb).is_constant()
+                and not self._never_bounds(ca, cb)]
+
+    def _never_bounds(self, ca: Chart, cb: Chart) -> bool:
+        """Whether a domain pair with region sides is proven to hold no pair that can
+        bound the filled sum (:meth:`agreement` negative on all of its J = 0), for a pair
+        whose J is in one parameter w only (one of the pieces is straight: J = 0 is the
+        lines w = r of :meth:`_j_lines`): along such a line the other piece's tangent
+        keeps its direction and never vanishes (else J would vanish on the whole line of
+        the other parameter), so σ_a σ_b α'·β' keeps the sign it has at one point of the
+        line, a certified sign there. No line (an empty piece) holds none either. Half
+        of the domain pairs of a polygon ⊕ disk are such (an edge with the half of the
+        circle where its normal points inwards): a quarter of that sum's time went to
+        solving them and dropping what they gave. Every other pair is kept (False),
+        as is one whose sign is not certified at the cap."""
+        agreement = self.agreement(ca, cb)
+        lines = None if agreement is None else self._j_lines(ca, cb)
+        if agreement is None or lines is None:
+            return False
+        w, roots = lines
+        z, other = ("u", ca) if w == "v" else ("v", cb)
+        z0 = _inner_point(other)
+        if z0 is None:
+            return False
+
+        def sign_at(root: RealAlgebraic) -> int:
+            return certified_sign(
+                lambda bits: agreement_ball(agreement, {
+                    z: arb(z0), w: root.refine_bits(bits).to_arb(bits + 64)}),
+                DEFAULT_PREC_CAP, _Undecided())
+
+        try:
+            return all(sign_at(r) < 0 for r in roots)
+        except _Undecided:
+            return False
+
+    def agreement(self, ca: Chart, cb: Chart) -> Agreement | None:
+        """σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of the map's partial
+        derivatives, ∂f/∂w = G_w / D² (G_w = N_w D − N D_w): σ_a σ_b α'·β' has the sign of
+        σ_a σ_b G_u·G_v (D⁴ > 0; :func:`agreement_ball`). None for pieces whose pairs are
+        all kept (no region sides, end copies); cached by the charts' identity."""
+        key = (id(ca), id(cb))
+        if key not in self._agreement:
+            side_a, side_b = self.sides_of(ca, cb)
+            if is_end_copy(ca, cb) or not (side_a and side_b):
+                self._agreement[key] = None
+            else:
+                nx, ny, den = self.map(ca, cb)
+                numerators = tuple(derivative(num, var) * den - num * derivative(den, var)
+                                   for var in ("u", "v") for num in (nx, ny))
+                self._agreement[key] = (side_a * side_b, numerators)
+        return self._agreement[key]
 
     @cached_property
     def pieces(self) -> list[ChartPair]:
@@ -379,23 +444,39 @@ class Pieces:
 
     def _line_points(self, ca: Chart, cb: Chart) -> tuple[bool, list[Window]] | None:
         """For a pair whose J depends on one parameter only: whether it is v (the lines
-        are v = const), and a box of that curve's point on each line of J = 0 (at s = ∞
-        only s = 0 counts); None for other pairs."""
-        jac = self.jacobian(ca, cb)
-        degrees = jac.degrees()
-        for k, chart in ((3, cb), (2, ca)):
-            if degrees[5 - k] != 0 or degrees[k] == 0:  # J in the other parameter too
-                continue
-            line = to_fmpz_poly(content_in(jac, RING_NAMES[k]))
-            roots = ([RealAlgebraic.from_rational(fmpq(0))] if line(0) == 0 else []
-                     ) if chart.at_infinity else real_roots(line, chart.lo, chart.hi)
-            boxes = []
-            with arb_prec(128):
-                for r in roots:
-                    x, y = chart.curve.point_arb(r.refine_bits(64).to_arb(128))
-                    boxes.append((*arb_to_fmpq_interval(x), *arb_to_fmpq_interval(y)))
-            return k == 3, boxes
-        return None
+        are v = const), and a box of that curve's point on each line of J = 0
+        (:meth:`_j_lines`); None for other pairs."""
+        lines = self._j_lines(ca, cb)
+        if lines is None:
+            return None
+        w, roots = lines
+        chart = cb if w == "v" else ca
+        boxes = []
+        with arb_prec(128):
+            for r in roots:
+                x, y = chart.curve.point_arb(r.refine_bits(64).to_arb(128))
+                boxes.append((*arb_to_fmpq_interval(x), *arb_to_fmpq_interval(y)))
+        return w == "v", boxes
+
+    def _j_lines(self, ca: Chart, cb: Chart) -> tuple[str, list[RealAlgebraic]] | None:
+        """For a pair whose J depends on one parameter w only: w ("u" or "v") and the
+        roots r in its chart's range of the lines w = r that make up J = 0 (at s = ∞ only
+        s = 0 counts); None for other pairs. Cached by the charts' identity."""
+        key = (id(ca), id(cb))
+        if key not in self._lines_of_j:
+            jac = self.jacobian(ca, cb)
+            degrees = jac.degrees()
+            found = None
+            for k, chart in ((3, cb), (2, ca)):
+                if degrees[5 - k] != 0 or degrees[k] == 0:  # J in the other parameter too
+                    continue
+                line = to_fmpz_poly(content_in(jac, RING_NAMES[k]))
+                roots = ([RealAlgebraic.from_rational(fmpq(0))] if line(0) == 0 else []
+                         ) if chart.at_infinity else real_roots(line, chart.lo, chart.hi)
+                found = RING_NAMES[k], roots
+                break
+            self._lines_of_j[key] = found
+        return self._lines_of_j[key]
 
     def _chart_box(self, chart: Chart) -> Window | None:
         """Bounds of a chart's curve points: the point of an end chart, the box of the
@@ -704,6 +785,29 @@ class Pieces:
 
 
 # -- predicates on charts ------------------------------------------------------------------
+
+
+def agreement_ball(agreement: Agreement, vals: dict[str, arb]) -> arb:
+    """A ball of σ_a σ_b G_u·G_v (:meth:`Pieces.agreement`) on balls of (u, v), at the
+    working precision: its sign is that of σ_a σ_b α'·β'."""
+    sign, (gux, guy, gvx, gvy) = agreement[0], (eval_mpoly_arb(g, vals) for g in agreement[1])
+    return sign * (gux * gvx + guy * gvy)
+
+
+class _Undecided(Exception):
+    """A sign not certified at the precision cap (:meth:`Pieces._never_bounds` keeps
+    the pair)."""
+
+
+def _inner_point(chart: Chart) -> fmpq | None:
+    """A rational parameter of a main chart's piece: 0 at s = ∞ (the point that counts
+    there) and on a whole line, the middle of a range with rational ends; None for other
+    ranges."""
+    if chart.at_infinity or (chart.lo is None and chart.hi is None):
+        return fmpq(0)
+    if isinstance(chart.lo, fmpq) and isinstance(chart.hi, fmpq):
+        return (chart.lo + chart.hi) / 2
+    return None
 
 
 def has_bounded_range(chart: Chart) -> bool:
