@@ -209,14 +209,18 @@ def get_polygon_cases(names: list[str] | None) -> list[PolygonCase]:
 
 # ----------------------------------------------------------------- ours (in the worker)
 def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
-               describe: Callable[[Any], dict] | None = None) -> dict:
+               describe: Callable[[Any], dict] | None = None,
+               then: Callable[[Any], object] | None = None) -> dict:
     """Time ``compute()`` ``repeat`` times after a first run, each run cold (the library's
     caches emptied): the medians of ``total_s`` (wall) and ``total_cpu_s`` (CPU of this
     process), the first run's apart (``first_s``, ``first_cpu_s``: it also pays the
     process's one-time costs — lazy imports, FLINT's first calls — which a user pays once
     per process, and CGAL's peer times its sum inside a running process), the peak RSS,
-    and ``describe(result)`` of the first run (outside the timed span). A library error
-    ends it as ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
+    and ``describe(result)`` of the first run (outside the timed span). ``then(result)``,
+    when given, is a further stage timed apart on every run (the shapes group's region):
+    its median ``then_s``, the first run's ``first_then_s`` (which pays that stage's own
+    imports: shapely's, the approximation's). A library error ends it as
+    ``{"status": "error", ...}``. Shared by the polygon and shapes groups."""
     from benchmarks.common import clear_caches, rss_mb
     from minkowski_exact.errors import MinkowskiError
 
@@ -229,6 +233,10 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
             result = compute()
             runs.append({"total_s": time.perf_counter() - start,
                          "total_cpu_s": time.process_time() - cpu})
+            if then is not None:
+                start = time.perf_counter()
+                then(result)
+                runs[-1]["then_s"] = time.perf_counter() - start
             if emit:
                 emit({"run": k, **runs[-1]})
             if k == 0 and describe is not None:
@@ -237,10 +245,12 @@ def timed_runs(compute: Callable[[], Any], repeat: int, emit=None,
             return {"status": "error", "error": type(exc).__name__, "message": str(exc)[:300],
                     "peak_rss_mb": rss_mb()}
     first, timed = runs[0], runs[1:]
+    keys = ("total_s", "total_cpu_s", *(("then_s",) if then is not None else ()))
     return {"status": "ok", **info, "runs": len(timed), "peak_rss_mb": rss_mb(),
             "load_average": list(os.getloadavg()),
             "first_s": first["total_s"], "first_cpu_s": first["total_cpu_s"],
-            **{key: statistics.median(r[key] for r in timed) for key in ("total_s", "total_cpu_s")}}
+            **({"first_then_s": first["then_s"]} if then is not None else {}),
+            **{key: statistics.median(r[key] for r in timed) for key in keys}}
 
 
 def run_ours(case: PolygonCase, repeat: int, emit=None) -> dict:

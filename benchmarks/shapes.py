@@ -10,9 +10,11 @@ Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's ti
   of the filled polygon by 1/5. N = 12, 24, 48, 96 by default; 200 and 400 with
   ``--large`` or by name. Ours: construction → every face degree (``s.faces()``) is the
   timed span (``total_s`` wall, ``total_cpu_s`` CPU, median over ``--repeat`` cold runs);
-  then, once and outside that span, its own stage ``region_s``: ``s.region(1e-6)``
-  (shapely polygon whose boundary is within 1e-6 of the exact one, as CGAL's ε) and its
-  area. ``exact_area`` is Steiner's formula area(P) + r·perimeter(P) + π r² of the offset
+  then, outside that span, its own stage ``region_s``: ``s.region(1e-6)``
+  (shapely polygon whose boundary is within 1e-6 of the exact one, as CGAL's ε), timed
+  after the faces of every run (the median; ``first_region_s`` is the first run's, which
+  also imports shapely and the approximation: before session 21 that one was reported,
+  0.11 s too much at N = 12), and its area. ``exact_area`` is Steiner's formula area(P) + r·perimeter(P) + π r² of the offset
   of a convex polygon, the reference for both areas.
   CGAL: ``cgal_peer/polygon_offset.cpp`` — ``approximated_offset_2`` (Gps_circle_segment_traits_2
   over Epeck, ε = 1e-6), ``TIME compute`` = the offset and its area (median over
@@ -53,7 +55,6 @@ import os
 import statistics
 import string
 import sys
-import time
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -205,9 +206,7 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
     def describe(s) -> dict:
         info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
-        start = time.perf_counter()
         region = s.region(region_tol)
-        info["region_s"] = time.perf_counter() - start
         info["region_tol"] = region_tol
         if case.kind in ("ngon", "tube"):
             exact = steiner_area(points, RADIUS)
@@ -216,7 +215,11 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
             info.update(polygon_sums.region_info(region), exact_area=exact)
         return info
 
-    return polygon_sums.timed_runs(compute, repeat, emit, describe)
+    out = polygon_sums.timed_runs(compute, repeat, emit, describe,
+                                  then=lambda s: s.region(region_tol))
+    if "then_s" in out:  # the region's stage, every run's after its faces
+        out["region_s"], out["first_region_s"] = out.pop("then_s"), out.pop("first_then_s")
+    return out
 
 
 # ----------------------------------------------------------------- CGAL peer
