@@ -36,7 +36,7 @@ from ..limits import check_deadline
 from .geometry import LocalGeometry
 from .pieces import Pieces, in_range, outside_range, parameters_at_infinity, solving_domain
 from .records import Preimage
-from .window import SweepWindow
+from .window import SIDES, SweepWindow
 
 __all__ = ["PieceSolver", "SortedRoots", "unique_hit"]
 
@@ -49,6 +49,9 @@ class PieceSolver:
         self.pieces: Pieces = geometry.pieces
         self.window = window
         self.prec_cap = geometry.prec_cap
+        #: whether a piece's envelope boxes lie strictly inside the window (by the
+        #: charts' identity; :meth:`in_window`)
+        self._inside: dict[tuple[int, int], bool] = {}
 
     def solve(
         self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
@@ -122,6 +125,8 @@ class PieceSolver:
         exact = None if self.window.turned else self.geometry.exact_point(pre)
         if exact is not None:
             return self._exact_in_window(exact, exact_side)
+        if self._inside_window(pre.chart_a, pre.chart_b):
+            return True
         for bits in precision_ladder(self.prec_cap):
             xb, yb = self.window.user_balls(*self.geometry.point_ball(pre, bits))
             decided = []
@@ -136,6 +141,19 @@ class PieceSolver:
             if all(decided):
                 return True
         raise _on_side()
+
+    def _inside_window(self, ca: Chart, cb: Chart) -> bool:
+        """Whether every point of a piece lies strictly inside the window: its envelope
+        boxes (which hold its part of Γ) are each strictly inside every side's half-plane,
+        exact rational tests made once per piece. The default window holds a bounded sum
+        with a margin, so its pairs need no balls to be located (a point ball per pair
+        was 5 % of a polygon ⊕ disk)."""
+        key = (id(ca), id(cb))
+        if key not in self._inside:
+            boxes = self.pieces.envelope_boxes(ca, cb)
+            self._inside[key] = boxes is not None and all(
+                self.window.clear_of_side(side, box) for box in boxes for side in SIDES)
+        return self._inside[key]
 
     def _exact_in_window(self, point: tuple[fmpq, fmpq], exact_side: str | None) -> bool:
         """:meth:`in_window` for an exact point of an unturned window."""
