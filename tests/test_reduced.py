@@ -337,8 +337,9 @@ def test_edge_and_circle_half_with_inward_normals_are_no_pieces():
     two halves, and of an edge's two pairs with them, the one whose parallel tangent
     runs the other way (its point is c − r·n/|n|, inside the sum) is proven to hold no
     pair that bounds it: no piece of the sweep, one per edge (their tangents checked in
-    floats, far from 0); the other pairs all run the same way. The region is the one
-    computed with every pair, and pyclipper's offset of the polygon."""
+    floats, far from 0); the other pairs all run the same way, and are proven to bound
+    everywhere. The region is the one computed with every pair, and pyclipper's offset
+    of the polygon."""
     points = counter_clockwise(random_simple(12, 5, 40))
     s = minkowski_sum(PiecewiseCurve.polygon(points), "3*cos(t), 3*sin(t)", filled=True)
     region = s.region(TOL)
@@ -348,6 +349,8 @@ def test_edge_and_circle_half_with_inward_normals_are_no_pieces():
     assert len(pieces.chart_pairs) == 24 and len(dropped) == 12
     assert all(d < -1 for d in _normal_agreements(s, dropped))
     assert all(d > 1 for d in _normal_agreements(s, pieces.envelope_pairs))
+    # and those are proven to bound everywhere, once per pair: no test per point
+    assert all(pieces.always_bounds(ca, cb) for ca, cb in pieces.envelope_pairs)
     with _pairs_with_inward_normals_kept():
         every = minkowski_sum(PiecewiseCurve.polygon(points), "3*cos(t), 3*sin(t)",
                               filled=True)

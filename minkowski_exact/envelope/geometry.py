@@ -137,10 +137,10 @@ class LocalGeometry:
         that :meth:`can_bound_filled_sum` keeps (σ_a σ_b α'·β' < 0 on the whole box: an
         interval bound, so a box is only dropped when every pair in it has opposite
         normals). None for the pieces whose pairs are all kept (no region sides, end
-        copies). The callers drop those pairs after solving anyway; this saves the solving
-        (half the pairs of a filled polygon ⊕ disk have opposite normals)."""
+        copies, a pair proven to bound everywhere: :meth:`Pieces.always_bounds`). The
+        callers drop those pairs after solving anyway; this saves the solving."""
         agreement = self.pieces.agreement(ca, cb)
-        if agreement is None:
+        if agreement is None or self.pieces.always_bounds(ca, cb):
             return None
 
         def hopeless(ub: arb, vb: arb) -> bool:
@@ -155,10 +155,11 @@ class LocalGeometry:
         (a certified sign: on J = 0 it vanishes only where α' or β' does, which the
         pieces with sides never do). Opposite normals put the pair inside the filled sum:
         the region near a plus a point of B just inside b covers a neighbourhood of
-        a + b. End copies (cut to their support fans already) and pairs without sides
-        are kept."""
+        a + b. End copies (cut to their support fans already), pairs without sides and
+        those of a piece proven to bound everywhere (:meth:`Pieces.always_bounds`, one
+        sign per line of its J = 0) are kept."""
         agreement = self.pieces.agreement(pre.chart_a, pre.chart_b)
-        if agreement is None:
+        if agreement is None or self.pieces.always_bounds(pre.chart_a, pre.chart_b):
             return True
 
         def dot(bits: int) -> arb:

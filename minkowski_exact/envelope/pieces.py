@@ -155,6 +155,7 @@ class Pieces:
         self._envelope_boxes: dict[tuple[int, int], list[Window] | None] = {}
         self._agreement: dict[tuple[int, int], Agreement | None] = {}
         self._lines_of_j: dict[tuple[int, int], tuple[str, list[RealAlgebraic]] | None] = {}
+        self._signs_of_lines: dict[tuple[int, int], list[int] | None] = {}
         #: chart boxes by the chart's identity (the entry keeps its chart alive: hashing
         #: its range would hash fmpqs, which make Fractions)
         self._chart_boxes: dict[int, tuple[Chart, Window]] = {}
@@ -306,25 +307,44 @@ class Pieces:
 
     def _never_bounds(self, ca: Chart, cb: Chart) -> bool:
         """Whether a domain pair with region sides is proven to hold no pair that can
-        bound the filled sum (:meth:`agreement` negative on all of its J = 0), for a pair
-        whose J is in one parameter w only (one of the pieces is straight: J = 0 is the
-        lines w = r of :meth:`_j_lines`): along such a line the other piece's tangent
-        keeps its direction and never vanishes (else J would vanish on the whole line of
-        the other parameter), so σ_a σ_b α'·β' keeps the sign it has at one point of the
-        line, a certified sign there. No line (an empty piece) holds none either. Half
+        bound the filled sum: its J is in one parameter only and every line of J = 0 has
+        opposite normals (:meth:`_line_signs`), or it has no line (an empty piece). Half
         of the domain pairs of a polygon ⊕ disk are such (an edge with the half of the
         circle where its normal points inwards): a quarter of that sum's time went to
-        solving them and dropping what they gave. Every other pair is kept (False),
-        as is one whose sign is not certified at the cap."""
+        solving them and dropping what they gave."""
+        signs = self._line_signs(ca, cb)
+        return signs is not None and all(sign < 0 for sign in signs)
+
+    def always_bounds(self, ca: Chart, cb: Chart) -> bool:
+        """Whether every pair of a domain pair with region sides can bound the filled sum,
+        proven once for the pair (:meth:`_line_signs`, every line positive): its pairs
+        then need no test of their own, and the solvers nothing to prune."""
+        signs = self._line_signs(ca, cb)
+        return signs is not None and bool(signs) and all(sign > 0 for sign in signs)
+
+    def _line_signs(self, ca: Chart, cb: Chart) -> list[int] | None:
+        """For a domain pair with region sides whose J is in one parameter w only (one of
+        the pieces is straight: J = 0 is the lines w = r of :meth:`_j_lines`), the sign
+        of σ_a σ_b α'·β' (:meth:`agreement`) on each line: along one the straight piece's
+        tangent keeps its direction and never vanishes (else J would vanish on the whole
+        line of the other parameter), so the sign at one point of the line, certified,
+        is the line's. None for other pairs, and when a sign is not certified at the
+        cap. Cached by the charts' identity."""
+        key = (id(ca), id(cb))
+        if key not in self._signs_of_lines:
+            self._signs_of_lines[key] = self._find_line_signs(ca, cb)
+        return self._signs_of_lines[key]
+
+    def _find_line_signs(self, ca: Chart, cb: Chart) -> list[int] | None:
         agreement = self.agreement(ca, cb)
         lines = None if agreement is None else self._j_lines(ca, cb)
         if agreement is None or lines is None:
-            return False
+            return None
         w, roots = lines
         z, other = ("u", ca) if w == "v" else ("v", cb)
         z0 = _inner_point(other)
         if z0 is None:
-            return False
+            return None
 
         def sign_at(root: RealAlgebraic) -> int:
             return certified_sign(
@@ -333,9 +353,9 @@ class Pieces:
                 DEFAULT_PREC_CAP, _Undecided())
 
         try:
-            return all(sign_at(r) < 0 for r in roots)
+            return [sign_at(r) for r in roots]
         except _Undecided:
-            return False
+            return None
 
     def agreement(self, ca: Chart, cb: Chart) -> Agreement | None:
         """σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of the map's partial
@@ -795,8 +815,8 @@ def agreement_ball(agreement: Agreement, vals: dict[str, arb]) -> arb:
 
 
 class _Undecided(Exception):
-    """A sign not certified at the precision cap (:meth:`Pieces._never_bounds` keeps
-    the pair)."""
+    """A sign not certified at the precision cap (:meth:`Pieces._line_signs`: the pair's
+    pairs are then tested one by one)."""
 
 
 def _inner_point(chart: Chart) -> fmpq | None:
