@@ -44,8 +44,8 @@ from .algebra.systems import solve_2d
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
-__all__ = ["FILL_RULES", "RegionSides", "is_inside", "is_segment", "region_sides",
-           "segments_meet", "winding_beside", "winding_number"]
+__all__ = ["FILL_RULES", "RegionSides", "is_inside", "is_segment", "open_segment_meets",
+           "region_sides", "segments_meet", "winding_beside", "winding_number"]
 
 #: How the contours of a shape bound its region.
 FILL_RULES = ("nonzero", "evenodd")
@@ -384,6 +384,33 @@ def segments_meet(s: tuple[Point, Point], t: tuple[Point, Point], joined: bool) 
         return True
     return any(cr == 0 and _within(p, q, r) for cr, (p, q, r) in
                ((d1, (c, d, a)), (d2, (c, d, b)), (d3, (a, b, c)), (d4, (a, b, d))))
+
+
+def open_segment_meets(s: tuple[Point, Point], t: tuple[Point, Point]) -> bool:
+    """Whether the open segment s (its two ends left out) meets the closed segment t,
+    exactly: they cross properly, an end of t lies inside s, or they overlap on their
+    common line beyond s's ends.
+
+    >>> square_top = ((fmpq(0), fmpq(4)), (fmpq(4), fmpq(4)))
+    >>> up = ((fmpq(2), fmpq(2)), (fmpq(2), fmpq(4)))  # ends on the top edge
+    >>> open_segment_meets(up, square_top), segments_meet(up, square_top, False)
+    (False, True)
+    >>> open_segment_meets(((fmpq(2), fmpq(2)), (fmpq(2), fmpq(5))), square_top)
+    True
+    """
+    (a, b), (c, d) = s, t
+    d1, d2, d3, d4 = _cross(c, d, a), _cross(c, d, b), _cross(a, b, c), _cross(a, b, d)
+    if ((d1 > 0) != (d2 > 0) and d1 != 0 and d2 != 0
+            and (d3 > 0) != (d4 > 0) and d3 != 0 and d4 != 0):
+        return True
+    if d3 == 0 and d4 == 0:  # on one line: t's extent along s, s being [0, 1]
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        along = [((r[0] - a[0]) * dx + (r[1] - a[1]) * dy) / (dx * dx + dy * dy)
+                 for r in (c, d)]
+        return min(along) < 1 and max(along) > 0
+    # else the lines meet in one point: inside s only if it is an end of t there
+    return any(cr == 0 and r != a and r != b and _within(a, b, r)
+               for cr, r in ((d3, c), (d4, d)))
 
 
 def _within(p: Point, q: Point, r: Point) -> bool:

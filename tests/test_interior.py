@@ -19,7 +19,7 @@ from minkowski_exact.degree import is_covered
 from minkowski_exact.envelope.collinear import copy_ends
 from minkowski_exact.envelope.interior import Interior
 from minkowski_exact.errors import OnEnvelopeError
-from minkowski_exact.regions import segments_meet
+from minkowski_exact.regions import open_segment_meets
 from tests.random_shapes import polygon_pairs
 
 
@@ -58,13 +58,14 @@ def _boundary_segments(s) -> list:
 
 def _check_dropped(filtered, plain) -> int:
     """Every segment dropped from ``filtered`` meets no boundary arc of ``plain`` (the
-    same sum without the filter; exactly) and its midpoint is in the sum (an exact pair
-    of boundary points adds up to it): a connected segment off the boundary with a point
-    in the closed sum lies in its interior. Returns how many were dropped."""
+    same sum without the filter; exactly) but perhaps at its ends, and its midpoint is in
+    the sum (an exact pair of boundary points adds up to it): a connected open segment off
+    the boundary with a point in the closed sum lies in its interior. Returns how many
+    were dropped."""
     boundary = _boundary_segments(plain)
     dropped = _dropped(filtered)
     for p, q in dropped:
-        assert not any(segments_meet((p, q), edge, False) for edge in boundary)
+        assert not any(open_segment_meets((p, q), edge) for edge in boundary)
         middle = plain.frame.turn_point(((p[0] + q[0]) / 2, (p[1] + q[1]) / 2))
         assert is_covered(plain.envelope, middle)
     return len(dropped)
@@ -74,8 +75,9 @@ def _check_dropped(filtered, plain) -> int:
 @given(polygon_pairs())
 def test_dropped_segments_are_inside_the_unfiltered_sum(pair):
     """Every segment the filter drops lies off the boundary of the sum computed without
-    it (no boundary arc meets it, exactly) and its midpoint and ends are in the region;
-    the two regions are the same (their symmetric difference has no area)."""
+    it but perhaps for its ends (no boundary arc meets the rest, exactly) and its
+    midpoint is in the region; the two regions are the same (their symmetric difference
+    has no area)."""
     _, a, b = pair
     pa, pb = PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b)
     filtered, region = _sum(pa, pb, True)
@@ -107,7 +109,8 @@ def test_a_segment_inside_a_hole_is_not_inside(rule):
     """A frame (a square with a square hole) ⊕ a small triangle: a segment across the
     hole's middle is in no translate's interior (the hole is outside the region), one in
     the frame's wall is; the exact proof refuses one in the hole, one crossing the hole's
-    edge and one touching its corner."""
+    edge, one along its edge and one through its corner; one that ends at the corner is
+    proven (its ends may be boundary points)."""
     outer = PiecewiseCurve.polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
     hole = PiecewiseCurve.polygon([(2, 2), (2, 8), (8, 8), (8, 2)])
     dot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
@@ -120,8 +123,10 @@ def test_a_segment_inside_a_hole_is_not_inside(rule):
     frame = inside.shapes[0]
     corner = ((fmpq(1), fmpq(1)), (fmpq(2), fmpq(2)))
     through = ((fmpq(1), fmpq(5)), (fmpq(3), fmpq(5)))
-    assert [frame.holds(s) for s in (across, through, corner, wall)] == [False, False,
-                                                                          False, True]
+    along = ((fmpq(2), fmpq(1)), (fmpq(2), fmpq(3)))  # up the hole's left edge from y = 2
+    past = ((fmpq(1), fmpq(1)), (fmpq(3), fmpq(3)))  # through the corner into the hole
+    assert [frame.holds(s) for s in (across, through, along, past, corner, wall)] == [
+        False, False, False, False, True, True]
 
 
 def test_without_shapely_the_filled_polygon_sum_is_answered_without_the_filter(monkeypatch):
@@ -150,3 +155,22 @@ def test_without_shapely_the_filled_polygon_sum_is_answered_without_the_filter(m
     assert len(plain.envelope.pieces.end_copies) == len(plain.envelope.pieces._straight.pieces)
     assert len(with_guide.envelope.pieces.end_copies) < len(plain.envelope.pieces.end_copies)
     assert answers(plain) == expected and True in expected and False in expected
+
+
+def test_copies_that_end_on_the_boundary_are_dropped():
+    """Comb 8 ⊕ a 3 × 1 bar (the benchmark's): the bar closes the gaps between the teeth,
+    and the copies inside the closed gaps end on the sum's top, so no closed segment of
+    theirs is inside it; their open parts are, so they are dropped too: of 96 pieces at
+    most 32 are kept (64 when only closed segments were proven), each dropped one checked
+    against the unfiltered sum, and the region is the unfiltered one, of area 264."""
+    from benchmarks.polygon_sums import comb
+
+    a = PiecewiseCurve.polygon(comb(8))
+    b = PiecewiseCurve.polygon([(0, 0), (3, 0), (3, 1), (0, 1)])
+    filtered, region = _sum(a, b, True)
+    plain, reference = _sum(a, b, False)
+    assert len(plain.envelope.pieces.pieces) == 96
+    assert len(filtered.envelope.pieces.pieces) <= 32
+    assert _check_dropped(filtered, plain) >= 64
+    assert region.area == pytest.approx(264, abs=1e-9) == reference.area
+    assert region.symmetric_difference(reference).area <= 1e-9
