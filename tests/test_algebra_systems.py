@@ -371,6 +371,45 @@ def test_linear_systems_over_irrational_roots_match_the_general_method(
     _assert_same_solutions(direct, general)
 
 
+@settings(max_examples=60, deadline=None)
+@given(g_coeffs=st.tuples(st.integers(1, 5), st.integers(-6, 6), st.integers(-9, -1)),
+       f_coeffs=st.lists(st.integers(-5, 5), min_size=4, max_size=4),
+       pinned=st.sampled_from(["u", "v"]))
+def test_two_univariate_equations_match_the_general_method(g_coeffs, f_coeffs, pinned):
+    """g in one variable with irrational roots and f in the other alone, of any degree
+    (a turning pair: both curves' tangents along one direction): every pair of their
+    roots, the general method's solutions with the same values, count and order, found
+    without it."""
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    w, z = (u, v) if pinned == "u" else (v, u)
+    p, q, r = g_coeffs  # p w² + q w + r with p > 0 > r: two real roots
+    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)  # irrational ones
+    g = p * w**2 + q * w + r
+    f = sum((c * z**k for k, c in enumerate(f_coeffs)), ring.from_dict({}))
+    assume(not f.is_constant())
+    bounds = {"u": (fmpq(-20), fmpq(20)), "v": (fmpq(-20), fmpq(20))}
+    try:
+        general = _solve_by_slots(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, (), None)
+    except NonGenericError:  # a multiple root of f: the direct method leaves it too
+        assert _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None) is None
+        return
+    direct = _solve_triangular(f, g, ("u", "v"), bounds, DEFAULT_PREC_CAP, None)
+    assert direct is not None
+    _assert_same_solutions(direct, general)
+    assert len(direct) == len(real_roots(to_fmpz_poly(f), -20, 20)) * 2
+
+
+def test_two_coprime_equations_in_one_variable_have_no_solution(monkeypatch):
+    """A piece's end v = 1/2 against a J in v alone that does not vanish there: no
+    solution, known at once (the general method is not asked); with a common root the
+    solutions are a whole line, refused."""
+    monkeypatch.setattr("minkowski_exact.algebra.systems._solve_by_slots", None)
+    assert solve_2d(2 * v - 1, v**2 + 3 * v - 1, UV, {"u": (0, 1), "v": (-1, 1)}) == []
+    with pytest.raises(NonGenericError, match="not zero-dimensional"):
+        solve_2d(2 * v - 1, (2 * v - 1) * (v + 3), UV)
+
+
 @settings(max_examples=40, deadline=None)
 @given(g_coeffs=st.tuples(st.integers(1, 4), st.integers(-5, 5), st.integers(-7, -1)),
        a_coeffs=st.lists(st.integers(-3, 3), min_size=2, max_size=2),

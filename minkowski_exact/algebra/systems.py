@@ -187,6 +187,11 @@ def solve_2d(
         )
     if f.is_constant() or g.is_constant():
         return []  # a nonzero constant never vanishes
+    names = f.context().names()
+    if len({n for p in (f, g) for n, d in zip(names, p.degrees(), strict=True) if d > 0}) == 1:
+        # Both in one variable and coprime: no common root (a piece's end w = e against
+        # its J in w alone, where J(e) ≠ 0; a common one would be a whole line of them).
+        return []
     if not known:
         triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside)
         if triangular is not None:
@@ -363,15 +368,18 @@ def _solve_over_roots(
     prec_cap: int, outside: Callable[[arb, arb], bool] | None,
 ) -> list[Solution2D] | None:
     """The solutions above the simple roots r of ``eliminant`` (in w): the roots z of the
-    first of ``equations`` not identically 0 on w = r, exactly for a rational r
-    (simple roots only), by :func:`_linear_solution` of the first equation that decides
-    for an irrational one; None when a root is multiple or no equation decides."""
+    first of ``equations`` not identically 0 on w = r, exactly for a rational r or when
+    that equation is free of w (the system is then two univariate ones: a turning pair,
+    an end's pair on lines of J in the other parameter; simple roots only), by
+    :func:`_linear_solution` of the first equation that decides for another irrational
+    one; None when a root is multiple or no equation decides."""
     out = []
+    free = equations[0].degrees()[equations[0].context().names().index(w)] == 0
     for ws in _slots(eliminant, *bounds[w]):
         if ws.mult > 1:
             return None
         r = ws.root.as_rational()
-        if r is None:
+        if r is None and not free:
             # the first equation that decides (one vanishing on the whole line does not)
             linear = next((found for eq in equations if (found := _linear_solution(
                 eq, w, z, ws, bounds[z], prec_cap)) is not None), None)
@@ -379,8 +387,9 @@ def _solve_over_roots(
                 return None
             z_slots = linear
         else:
-            on_line = next((q for q in (to_fmpz_poly(substitute(eq, w, r)) for eq in equations)
-                            if not q.is_zero()), None)
+            on_line = (to_fmpz_poly(equations[0]) if r is None else next(
+                (q for q in (to_fmpz_poly(substitute(eq, w, r)) for eq in equations)
+                 if not q.is_zero()), None))
             if on_line is None:
                 return None
             z_slots = _slots(on_line, *bounds[z])
