@@ -342,6 +342,17 @@ def test_systems_pinned_to_rational_lines_match_the_general_method(roots, coeffs
     _assert_same_solutions(direct, general)
 
 
+def _irrational_quadratic(g_coeffs: tuple[int, int, int], pinned: str):
+    """(ring, w, z, g) with g = p w² + q w + r in the ``pinned`` variable w, p > 0 > r so
+    that it has two real roots, assumed irrational (hypothesis draws again otherwise)."""
+    ring = mpoly_ring(("u", "v"))
+    u, v = ring.gens()
+    w, z = (u, v) if pinned == "u" else (v, u)
+    p, q, r = g_coeffs
+    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)
+    return ring, w, z, p * w**2 + q * w + r
+
+
 @settings(max_examples=80, deadline=None)
 @given(g_coeffs=st.tuples(st.integers(1, 5), st.integers(-6, 6), st.integers(-9, -1)),
        a_coeffs=st.lists(st.integers(-4, 4), min_size=3, max_size=3),
@@ -354,12 +365,7 @@ def test_linear_systems_over_irrational_roots_match_the_general_method(
     solutions with the same values, count and order, each box holding its solution. Only
     an a that vanishes at a root of g (no solution above it) may leave the system to the
     general method."""
-    ring = mpoly_ring(("u", "v"))
-    u, v = ring.gens()
-    w, z = (u, v) if pinned == "u" else (v, u)
-    p, q, r = g_coeffs  # p w² + q w + r with p > 0 > r: two real roots
-    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)  # irrational ones
-    g = p * w**2 + q * w + r
+    ring, w, z, g = _irrational_quadratic(g_coeffs, pinned)
     a = sum((c * w**k for k, c in enumerate(a_coeffs)), ring.from_dict({}))
     b = sum((c * w**k for k, c in enumerate(b_coeffs)), ring.from_dict({}))
     f = a * z + b
@@ -380,12 +386,7 @@ def test_two_univariate_equations_match_the_general_method(g_coeffs, f_coeffs, p
     (a turning pair: both curves' tangents along one direction): every pair of their
     roots, the general method's solutions with the same values, count and order, found
     without it."""
-    ring = mpoly_ring(("u", "v"))
-    u, v = ring.gens()
-    w, z = (u, v) if pinned == "u" else (v, u)
-    p, q, r = g_coeffs  # p w² + q w + r with p > 0 > r: two real roots
-    assume(math.isqrt(q * q - 4 * p * r) ** 2 != q * q - 4 * p * r)  # irrational ones
-    g = p * w**2 + q * w + r
+    ring, _, z, g = _irrational_quadratic(g_coeffs, pinned)
     f = sum((c * z**k for k, c in enumerate(f_coeffs)), ring.from_dict({}))
     assume(not f.is_constant())
     bounds = {"u": (fmpq(-20), fmpq(20)), "v": (fmpq(-20), fmpq(20))}

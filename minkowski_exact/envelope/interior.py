@@ -14,7 +14,7 @@ inside or outside (decided by the exact test at its sample, as before). The poin
 are the vertices and the points at a third and two thirds of each edge. Letting S's ends
 touch the boundary matters where copies end on it: in a comb ⊕ a bar that closes its
 gaps, the copies inside the closed gaps end on the sum's top (comb 8 ⊕ 3 × 1: 304 arcs
-with closed segments, 74 with open ones).
+with closed segments, 67 with open ones).
 
 The proof is exact: S° − b meets no edge of A (exact orientations:
 :func:`~minkowski_exact.regions.open_segment_meets`) and its midpoint is inside A by its
