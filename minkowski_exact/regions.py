@@ -44,8 +44,9 @@ from .algebra.systems import solve_2d
 from .curves import Curve, Operand, PiecewiseCurve, arc_ends, contours, curve_pieces, to_fmpq
 from .errors import InternalConsistencyError, NonGenericError, PrecisionCapError
 
-__all__ = ["FILL_RULES", "RegionSides", "is_inside", "is_segment", "open_segment_meets",
-           "region_sides", "segments_meet", "winding_beside", "winding_number"]
+__all__ = ["FILL_RULES", "PolygonEdges", "RegionSides", "is_inside", "is_segment",
+           "open_segment_meets", "region_sides", "segments_meet", "winding_beside",
+           "winding_number"]
 
 #: How the contours of a shape bound its region.
 FILL_RULES = ("nonzero", "evenodd")
@@ -160,24 +161,87 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
 
 def _segment_crossing(piece: Curve, point: Point, direction: tuple,
                       skip: fmpq | None) -> int:
-    """:func:`_crossings` for a segment α(t) = a + (t − lo)/(hi − lo)·(b − a) (W constant):
-    the exact orientations c = d × (end − p) of its two ends decide, four products each
-    and no polynomial (a polygon's winding test runs over every edge)."""
-    (px, py), (dx, dy) = point, direction
+    """:func:`_crossings` for a segment α(t) = a + (t − lo)/(hi − lo)·(b − a) (W
+    constant), by :func:`_ends_crossing`."""
     lo, hi = arc_ends(piece)
-    (ax, ay), (bx, by) = piece.end_points()
+    a, b = piece.end_points()
+    return _ends_crossing(a, b, point, direction, None if skip is None else (skip - lo) / (hi - lo))
+
+
+def _ends_crossing(a: Point, b: Point, point: Point, direction: tuple,
+                   skip: fmpq | None = None) -> int:
+    """The signed crossing of the ray from ``point`` along ``direction`` with the segment
+    from a to b (the point a + s·(b − a) at s = ``skip`` left out): the exact
+    orientations c = d × (end − p) of its two ends decide, four products each and no
+    polynomial (a polygon's winding test runs over every edge)."""
+    (px, py), (dx, dy) = point, direction
+    (ax, ay), (bx, by) = a, b
     c0, c1 = dx * (ay - py) - dy * (ax - px), dx * (by - py) - dy * (bx - px)
     if c0 == 0 or c1 == 0:
         raise _SpecialRay  # through an end of the piece, or the piece on the ray's line
     if (c0 > 0) == (c1 > 0):
         return 0  # both ends on one side of the ray's line
     s = c0 / (c0 - c1)  # where it crosses the line, 0 < s < 1
-    if skip is not None and lo + s * (hi - lo) == skip:
+    if s == skip:
         return 0
     ahead = dx * (ax + s * (bx - ax) - px) + dy * (ay + s * (by - ay) - py)
     if ahead == 0:
         raise InternalConsistencyError("the point of a region test lies on a contour")
     return (1 if c1 > c0 else -1) if ahead > 0 else 0
+
+
+@dataclass(frozen=True)
+class PolygonEdges:
+    """Contours of segments (each edge from its start to its end) in integers: the
+    edges' coordinates times ``scale``, the least common denominator of them all. Python
+    integers are several times faster than rationals here, where a polygon's winding
+    test runs over and over (the interior filter's proofs).
+
+    >>> square = PolygonEdges.of([((0, 0), (1, 0)), ((1, 0), (1, 1)), ((1, 1), (0, 1)),
+    ...                           ((0, 1), (0, 0))])
+    >>> square.winding((fmpq(1, 2), fmpq(1, 3))), square.winding((fmpq(2), fmpq(0)))
+    (1, 0)
+    """
+
+    scale: int
+    edges: tuple[tuple[int, int, int, int], ...]
+
+    @classmethod
+    def of(cls, edges: Sequence[tuple[Sequence[object], Sequence[object]]]) -> PolygonEdges:
+        """From the edges' rational end points."""
+        ends = [(to_fmpq(a[0]), to_fmpq(a[1]), to_fmpq(b[0]), to_fmpq(b[1])) for a, b in edges]
+        scale = math.lcm(*(int(c.q) for e in ends for c in e)) if ends else 1
+        return cls(scale, tuple(tuple(int(c * scale) for c in e) for e in ends))  # type: ignore[misc]
+
+    def winding(self, point: Point) -> int:
+        """:func:`winding_number` of the contours around a rational point on none of them,
+        by the same exact rays: for each edge the orientations c = d × (end − p) of its
+        ends and the side of the ray's start its crossing is on, all times the common
+        denominator of the point and the edges."""
+        px, py = point
+        d = math.lcm(int(px.q), int(py.q))
+        x, y = int(px * d) * self.scale, int(py * d) * self.scale
+        edges = [(ax * d - x, ay * d - y, bx * d - x, by * d - y) for ax, ay, bx, by in self.edges]
+        for dx, dy in _RAYS:
+            total = 0
+            for ax, ay, bx, by in edges:
+                c0, c1 = dx * ay - dy * ax, dx * by - dy * bx
+                if c0 == 0 or c1 == 0:
+                    break  # through an end of an edge, or an edge on the ray's line
+                if (c0 > 0) == (c1 > 0):
+                    continue  # both ends on one side of the ray's line
+                # the crossing a + s·(b − a), s = c0/(c0 − c1), ahead of the start when
+                # d·(a + s·(b − a)) > 0: times (c0 − c1)
+                ahead = (dx * (ax * (c0 - c1) + c0 * (bx - ax))
+                         + dy * (ay * (c0 - c1) + c0 * (by - ay)))
+                if ahead == 0:
+                    raise InternalConsistencyError("the point of a region test lies on a contour")
+                if (ahead > 0) == (c0 > c1):
+                    total += 1 if c1 > c0 else -1
+            else:
+                return total
+        raise NonGenericError(f"every test ray from ({px}, {py}) meets a vertex of the "
+                              "polygon or runs along an edge")
 
 
 def _linear_crossing(piece: Curve, across: fmpq_poly, along: fmpq_poly, lo: fmpq | None,

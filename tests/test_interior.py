@@ -1,7 +1,8 @@
-"""The segments of a filled polygon sum proven inside it and left out of the arrangement
-(:mod:`minkowski_exact.envelope.interior`, issue 29). Against the sum without the filter:
-a dropped segment meets no boundary arc of it (exactly) and its points are in the region;
-the regions are the same; and the filter drops most of a random pair's pieces."""
+"""The segments of a filled polygon sum proven inside it, and the parts of others, left
+out of the arrangement (:mod:`minkowski_exact.envelope.interior`, issue 29). Against the
+sum without the filter: a dropped segment or part meets no boundary arc of it (exactly)
+and its points are in the region; the regions are the same; and the filter drops most of
+a random pair's pieces and most of a knife's arcs."""
 
 from __future__ import annotations
 
@@ -17,30 +18,52 @@ from minkowski_exact import minkowski_sum
 from minkowski_exact.curves import PiecewiseCurve, Shape
 from minkowski_exact.degree import is_covered
 from minkowski_exact.envelope.collinear import copy_ends
-from minkowski_exact.envelope.interior import Interior
+from minkowski_exact.envelope.interior import Interior, Kept
 from minkowski_exact.errors import OnEnvelopeError
 from minkowski_exact.regions import open_segment_meets
 from tests.random_shapes import polygon_pairs
 
 
 def _sum(a, b, filtered: bool, rule: str = "nonzero"):
-    """The filled sum with or without the interior filter, and its region (computed
-    at once)."""
+    """The filled sum with or without the interior filter (whole segments and trimmed
+    parts), and its region (computed at once)."""
     with contextlib.ExitStack() as stack:
         if not filtered:
             stack.enter_context(mock.patch.object(
-                Interior, "inside", lambda self, segments: [False] * len(segments)))
+                Interior, "kept", lambda self, segments: [Kept.WHOLE] * len(segments)))
         s = minkowski_sum(a, b, filled=True, fill_rule=rule)
         return s, s.region(1e-9)
 
 
+def _span(segment, part) -> tuple | None:
+    """Where a segment ``part`` lies on ``segment`` from P to Q: (t₀, t₁) of its ends
+    P + t·(Q − P), exactly, or None when it is not on it."""
+    (px, py), (qx, qy) = segment
+    dx, dy = qx - px, qy - py
+    if any((x - px) * dy - (y - py) * dx != 0 for x, y in part):
+        return None
+    ts = sorted(((x - px) * dx + (y - py) * dy) / (dx * dx + dy * dy) for x, y in part)
+    return (ts[0], ts[1]) if ts[0] >= 0 and ts[1] <= 1 else None
+
+
 def _dropped(s) -> list:
-    """The segments of the straight copies the filter left out of ``s``'s pieces, in the
-    user's frame (the sweep's may be turned)."""
+    """The parts of the straight copies the filter left out of ``s``'s pieces, whole
+    segments and trimmed ends, in the user's frame (the sweep's may be turned): what of
+    each copy's segment no kept copy covers."""
     pieces = s.envelope.pieces
-    kept = {(id(ca), id(cb)) for ca, cb in pieces.end_copies}
-    return [tuple(s.frame.back_point(p) for p in seg) for ca, cb in pieces._straight.pieces
-            if (id(ca), id(cb)) not in kept and (seg := copy_ends((ca, cb))) is not None]
+    kept = [seg for piece in pieces.end_copies if (seg := copy_ends(piece)) is not None]
+    out = []
+    for piece in pieces._straight.pieces:
+        segment = copy_ends(piece)
+        if segment is None:
+            continue
+        spans = sorted(span for part in kept if (span := _span(segment, part)) is not None)
+        at = fmpq(0)
+        for lo, hi in [*spans, (fmpq(1), fmpq(1))]:
+            if lo > at:
+                out.append(Kept(at, lo).of(segment))
+            at = max(at, hi)
+    return [tuple(s.frame.back_point(p) for p in seg) for seg in out]
 
 
 def _boundary_segments(s) -> list:
@@ -174,3 +197,49 @@ def test_copies_that_end_on_the_boundary_are_dropped():
     assert _check_dropped(filtered, plain) >= 64
     assert region.area == pytest.approx(264, abs=1e-9) == reference.area
     assert region.symmetric_difference(reference).area <= 1e-9
+
+
+def test_a_segment_half_inside_keeps_its_outer_half():
+    """A square [0, 4]² ⊕ a small triangle: the segment from (2, 2) to (2, 8) is inside
+    the sum up to y = 5 (the square moved up by the triangle's vertex (0, 1)); the trim
+    proves it up to the step t = 1/2 (y = 5) exactly and keeps the rest, 1/2 <= t <= 1.
+    A segment along the top y = 5 is proven nowhere (it is the boundary)."""
+    square = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
+    dot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
+    inside = Interior(square, dot, "nonzero")
+    up = ((fmpq(2), fmpq(2)), (fmpq(2), fmpq(8)))
+    top = ((fmpq(1), fmpq(5)), (fmpq(3), fmpq(5)))
+    assert inside.kept([up, top]) == [Kept(fmpq(1, 2), fmpq(1)), Kept.WHOLE]
+    assert Kept(fmpq(1, 2), fmpq(1)).of(up) == ((2, 5), (2, 8))
+
+
+def test_a_segment_covered_by_two_translates_is_dropped():
+    """A square [0, 4]² ⊕ a triangle (0, 0), (1, −5), (2, 0): the segment y = 2,
+    1 <= x <= 5 lies in no single translate's interior by the points tried (the whole
+    test refuses it), but its start is inside the square itself up to x = 4 (t < 3/4)
+    and its end inside the square moved by (2, 0) from x = 2 (t > 1/4): the two open
+    parts overlap and cover it, so nothing of it is kept."""
+    square = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
+    tall = PiecewiseCurve.polygon([(0, 0), (1, -5), (2, 0)])
+    inside = Interior(square, tall, "nonzero")
+    across = ((fmpq(1), fmpq(2)), (fmpq(5), fmpq(2)))
+    assert inside.inside([across]) == [False]
+    assert inside.kept([across]) == [None]
+
+
+def test_blades_inside_past_their_crossing_are_trimmed():
+    """A knife of 8 thin blades ⊕ a 12-gon (the benchmark's knife, smaller): the offset
+    sides of two neighbouring blades cross, and below the crossing both run inside the
+    sum down to the valley; no whole side is inside, but their lower parts are, each in
+    one translate of the knife. Trimmed, the arrangement has 680 arcs, not 929 (the
+    benchmark's 30 blades: 2,743, not 5,394); each dropped part is checked against the
+    unfiltered sum, and the regions agree."""
+    from benchmarks.polygon_sums import circle_gon, knife
+
+    a = PiecewiseCurve.polygon([(100 * x, 100 * y) for x, y in knife(8)])
+    b = PiecewiseCurve.polygon(circle_gon(12, 100))
+    filtered, region = _sum(a, b, True)
+    plain, reference = _sum(a, b, False)
+    assert len(filtered.sweep.arcs) < 0.75 * len(plain.sweep.arcs)
+    assert _check_dropped(filtered, plain) >= 14  # the two lower sides of each valley
+    assert region.symmetric_difference(reference).area <= 1e-9 * reference.area

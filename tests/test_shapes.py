@@ -35,7 +35,7 @@ from minkowski_exact import (
 from minkowski_exact.convolution import MinkowskiProduct
 from minkowski_exact.curves import Curve
 from minkowski_exact.errors import OnEnvelopeError, RegularityError, UnsupportedError
-from minkowski_exact.regions import winding_number
+from minkowski_exact.regions import PolygonEdges, winding_number
 from tests.cases import TRIANGLE
 from tests.test_axes import GLYPHS, bezier_point, glyph_curve, glyph_pieces, tube_count
 
@@ -211,8 +211,10 @@ def _recount_winding(points: list[tuple[int, int]], z: tuple[Fraction, Fraction]
 @given(st.lists(st.tuples(st.integers(-4, 4), st.integers(-4, 4)), min_size=3, max_size=8),
        st.tuples(st.integers(-13, 13), st.integers(-13, 13)))
 def test_winding_number_of_a_polygon_equals_an_exact_recount(points, z3):
-    """The segments' orientation test (regions._segment_crossing) against an independent
-    recount, self-crossing polygons and rays through vertices included."""
+    """The segments' orientation test (regions._segment_crossing) and its integer twin
+    (regions.PolygonEdges, on the polygon and point halved too: rational vertices)
+    against an independent recount, self-crossing polygons and rays through vertices
+    included."""
     points = [p for p, q in _edges(points) if p != q]
     z = (Fraction(z3[0], 3), Fraction(z3[1], 3))
     assume(len(points) >= 3)
@@ -223,7 +225,12 @@ def test_winding_number_of_a_polygon_equals_an_exact_recount(points, z3):
         polygon = PiecewiseCurve.polygon(points)
     except RegularityError:  # an edge turning back on the one before
         reject()
-    assert winding_number(polygon, z) == _recount_winding(points, z)
+    expected = _recount_winding(points, z)
+    assert winding_number(polygon, z) == expected
+    halved = [(fmpq(x, 2), fmpq(y, 2)) for x, y in points]
+    for edges, point in ((_edges(points), z), (_edges(halved), (z[0] / 2, z[1] / 2))):
+        assert PolygonEdges.of(edges).winding(tuple(fmpq(c.numerator, c.denominator)
+                                                    for c in point)) == expected
 
 
 def test_filled_needs_closed_contours_a_sum_and_a_known_rule():

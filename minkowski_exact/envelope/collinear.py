@@ -58,7 +58,7 @@ from ..curves import Curve, arc_ends
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
 __all__ = ["Line", "Segment", "StraightCopies", "copy_ends", "cross", "is_straight",
-           "parallel", "parallel_sum", "side_near_end", "straight_copies"]
+           "parallel", "parallel_sum", "side_near_end", "straight_copies", "trimmed_copy"]
 
 #: A piece of the augmented envelope: the chart of the first curve and of the second.
 ChartPair = tuple[Chart, Chart]
@@ -237,9 +237,37 @@ def _merge_line(line: Line, copies: list[_Copy],
 def _restricted(copy: _Copy, line: Line, lo: fmpq, hi: fmpq) -> ChartPair:
     """The copy's piece over the part lo <= s <= hi of its segment (a new chart of the
     moving piece; the copy itself when that is all of it)."""
-    ca, cb = copy.piece
     if (lo, hi) == (copy.segment.lo, copy.segment.hi):
         return copy.piece
+    return _over(copy.piece, line, lo, hi)
+
+
+def trimmed_copy(piece: ChartPair, start: fmpq, end: fmpq) -> ChartPair:
+    """An end copy whose moving piece is straight over the part P + t·(Q − P),
+    ``start`` <= t <= ``end``, of its segment from P to Q (:func:`copy_ends`): a new
+    chart of the moving piece.
+
+    >>> from minkowski_exact.curves import PiecewiseCurve
+    >>> from minkowski_exact.convolution import charts, end_charts
+    >>> edge = PiecewiseCurve.polygon([(0, 0), (4, 0), (0, 4)])
+    >>> corner, moving = end_charts(edge)[0], charts(edge.pieces[0])[0]
+    >>> copy_ends((corner, moving))  # the corner (4, 0) plus the first edge
+    ((4, 0), (8, 0))
+    >>> copy_ends(trimmed_copy((corner, moving), fmpq(1, 4), fmpq(1, 2)))
+    ((5, 0), (6, 0))
+    """
+    ends = copy_ends(piece)
+    assert ends is not None, "an end copy with a straight moving piece"
+    p, q = ends
+    line = Line.through(p, (q[0] - p[0], q[1] - p[1]))
+    s0, s1 = line.coordinate(p), line.coordinate(q)
+    return _over(piece, line, s0 + (s1 - s0) * start, s0 + (s1 - s0) * end)
+
+
+def _over(piece: ChartPair, line: Line, lo: fmpq, hi: fmpq) -> ChartPair:
+    """An end copy on ``line`` over its points lo <= s <= hi (a new chart of the moving
+    piece)."""
+    ca, cb = piece
     fixed, moving = (ca, cb) if ca.end else (cb, ca)
     point = fixed.curve.point(fixed.rational_ends()[0])
     params = sorted(_parameter_at(moving.curve, point, line, s) for s in (lo, hi))

@@ -1,4 +1,5 @@
-"""Segments of a filled polygon sum that lie inside it, found before the arrangement.
+"""Segments of a filled polygon sum that lie inside it, or parts of them, found before the
+arrangement.
 
 The reduced convolution (:mod:`.fans`, the support pairs) keeps every piece whose normals
 agree locally, and most of a random polygon pair's lie deep inside the sum: of random
@@ -16,12 +17,20 @@ touch the boundary matters where copies end on it: in a comb ⊕ a bar that clos
 gaps, the copies inside the closed gaps end on the sum's top (comb 8 ⊕ 3 × 1: 304 arcs
 with closed segments, 67 with open ones).
 
+The same holds for a part of S: a segment that is not inside as a whole may be inside
+from its start up to t₀ and from t₁ to its end (each part in one translate), and then
+only [t₀, t₁] is kept (:meth:`Interior.kept`, :func:`~.collinear.trimmed_copy`; nothing
+when t₁ <= t₀). Where two blades of a knife ⊕ a 12-gon close their valley, the offset
+sides of the two blades cross and run on inside the sum down to the valley: trimmed there,
+the benchmark's knife has 2,743 arcs, not 5,394 (random 40 ⊕ 20: 152, not 619).
+
 The proof is exact: S° − b meets no edge of A (exact orientations:
 :func:`~minkowski_exact.regions.open_segment_meets`) and its midpoint is inside A by its
-exact winding number under the fill rule. Floats only choose what to prove: shapely's
-containment of the translated segments, shortened a little at both ends (vectorized, one
-call per point), in the shape's polygons. Written here: no library certifies a segment
-inside a polygon in exact rationals.
+exact winding number under the fill rule (:class:`~minkowski_exact.regions.PolygonEdges`,
+in integers). Floats only choose what to prove: shapely's containment of the translated
+segments or parts, shortened a little at both ends (vectorized over all the pairs of a
+segment and a point at once), in the shape's polygons eroded a little. Written here: no
+library certifies a segment inside a polygon in exact rationals.
 
 >>> from minkowski_exact.curves import PiecewiseCurve
 >>> square = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
@@ -31,21 +40,28 @@ inside a polygon in exact rationals.
 ...                            ((fmpq(0), fmpq(5)), (fmpq(4), fmpq(5))),   # on the top
 ...                            ((fmpq(2), fmpq(2)), (fmpq(2), fmpq(5))))]  # ends on it
 [True, False, True]
+>>> inside.kept([((fmpq(2), fmpq(2)), (fmpq(2), fmpq(8)))])  # inside up to y = 5
+[Kept(start=1/2, end=1)]
 """
 
 from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, ClassVar
 
 from flint import fmpq
 
 from ..algebra.polys import outward_floats
 from ..curves import Operand, contours, curve_pieces
 from ..errors import NonGenericError
-from ..regions import is_inside, open_segment_meets, winding_number
+from ..regions import PolygonEdges, is_inside, open_segment_meets
 
-__all__ = ["Interior"]
+if TYPE_CHECKING:
+    import numpy as np
+
+__all__ = ["Interior", "Kept"]
 
 Point = tuple[fmpq, fmpq]
 Segment = tuple[Point, Point]
@@ -56,15 +72,17 @@ class _Shape:
     polygons as shapely floats (their even-odd union: only a guide)."""
 
     def __init__(self, operand: Operand, rule: str) -> None:
-        self.operand, self.rule = operand, rule
-        self.edges: list[Segment] = []
-        for piece in curve_pieces(operand):
-            self.edges.append(piece.end_points())
+        self.rule = rule
+        self.edges: list[Segment] = [piece.end_points() for piece in curve_pieces(operand)]
+        #: the same edges in integers, for the exact winding numbers
+        self.contours = PolygonEdges.of(self.edges)
         #: the points of the contours the other shape is translated by: the vertices,
         #: and the points at a third and two thirds of each edge (more single translates
         #: prove more segments: random 40 ⊕ 20 keeps 54 pieces, not 68)
         self.points = [(p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
                        for p, q in self.edges for t in _FRACTIONS]
+        #: the vertices alone: the translates that trim a segment (:meth:`Interior.kept`)
+        self.vertices = [p for p, _ in self.edges]
         #: each edge's box as floats rounded outward (x0, x1, y0, y1): a cheap "cannot
         #: meet" before the exact test
         self.edge_boxes = [(*outward_floats(min(p[0], q[0]), max(p[0], q[0])),
@@ -87,16 +105,18 @@ class _Shape:
             if open_segment_meets(segment, edge):
                 return False
         try:
-            winding = winding_number(self.operand, ((px + qx) / 2, (py + qy) / 2))
+            winding = self.contours.winding(((px + qx) / 2, (py + qy) / 2))
         except NonGenericError:
             return False  # every ray from the midpoint is special: not proven
         return is_inside(winding, self.rule)
 
 
 def _guide(rings: list[list[tuple[float, float]]]) -> object | None:
-    """The even-odd union of the rings as a prepared shapely geometry; None without
-    shapely (the 'geo' extra) or where it fails: then nothing is tried (the filter only
-    saves work)."""
+    """The even-odd union of the rings, eroded by :data:`_ERODE` of its extent, as a
+    prepared shapely geometry; None without shapely (the 'geo' extra) or where it fails:
+    then nothing is tried (the filter only saves work). Eroded: a translated copy of an
+    edge lies on the boundary, and the floats, rounded, often put it inside (each such
+    guess cost an exact proof that failed: 218 of the knife ⊕ 12-gon's trims)."""
     try:
         import shapely
     except ImportError:
@@ -104,10 +124,42 @@ def _guide(rings: list[list[tuple[float, float]]]) -> object | None:
     try:
         polygons = [shapely.make_valid(shapely.Polygon(ring)) for ring in rings]
         floats = functools.reduce(shapely.symmetric_difference, polygons)
-        shapely.prepare(floats)
+        xmin, ymin, xmax, ymax = floats.bounds
+        eroded = floats.buffer(-_ERODE * max(xmax - xmin, ymax - ymin), join_style="mitre")
+        shapely.prepare(eroded)
     except (shapely.errors.GEOSException, ValueError):
         return None
-    return floats
+    return eroded
+
+
+@dataclass(frozen=True)
+class Kept:
+    """The part P + t·(Q − P), ``start`` <= t <= ``end``, of a segment from P to Q that
+    may carry boundary points of the filled sum (0 <= start < end <= 1): the rest is
+    proven inside it but perhaps for its ends.
+
+    >>> Kept.WHOLE.start, Kept.WHOLE.end
+    (0, 1)
+    """
+
+    start: fmpq
+    end: fmpq
+
+    WHOLE: ClassVar[Kept]
+
+    @property
+    def is_whole(self) -> bool:
+        """Whether nothing of the segment is proven inside."""
+        return self.start == 0 and self.end == 1
+
+    def of(self, segment: Segment) -> Segment:
+        """The kept part as a segment, exactly."""
+        (px, py), (qx, qy) = segment
+        return ((px + (qx - px) * self.start, py + (qy - py) * self.start),
+                (px + (qx - px) * self.end, py + (qy - py) * self.end))
+
+
+Kept.WHOLE = Kept(fmpq(0), fmpq(1))
 
 
 class Interior:
@@ -122,6 +174,10 @@ class Interior:
         proven by one translate (False: not proven)."""
         return self.inside([segment])[0]
 
+    def _pairs(self) -> tuple[tuple[_Shape, _Shape], tuple[_Shape, _Shape]]:
+        """(shape, other): the shape whose interior holds translates by the other's points."""
+        return (self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])
+
     def inside(self, segments: Sequence[Segment]) -> list[bool]:
         """For each segment, whether a translate by a point of one shape lies in the
         interior of the other but perhaps for its ends (proven exactly; the floats pick
@@ -132,39 +188,137 @@ class Interior:
         import numpy as np  # (shapely's own dependency: there when the guide is)
         import shapely
 
-        coords = np.array([[[float(x), float(y)] for x, y in s] for s in segments])
-        # the guide's segments are shortened a little: their ends may touch the boundary
-        coords += (coords[:, ::-1] - coords) * _SHORTEN
+        coords = _shortened(_floats(segments))
         low, high = coords.min(axis=1), coords.max(axis=1)
         proven = np.zeros(len(segments), dtype=bool)
         tries = np.zeros(len(segments), dtype=int)
-        for shape, other in ((self.shapes[0], self.shapes[1]), (self.shapes[1], self.shapes[0])):
-            xmin, ymin, xmax, ymax = shapely.bounds(shape.floats)
-            for point in other.points:
-                open_ = ~proven & (tries < _TRIES)
-                if not open_.any():
-                    return proven.tolist()
-                shift = np.array([float(point[0]), float(point[1])])
-                # only translates within the shape's box can be inside it (a guide too)
-                fits = (((low - shift) > (xmin, ymin)).all(axis=1)
-                        & ((high - shift) < (xmax, ymax)).all(axis=1))
-                todo = np.flatnonzero(open_ & fits)
-                if not todo.size:
-                    continue
-                guesses = shapely.contains_properly(shape.floats,
-                                                    shapely.linestrings(coords[todo] - shift))
-                for k in todo[guesses]:
+        for shape, other in self._pairs():
+            todo = np.flatnonzero(~proven & (tries < _TRIES))
+            shifts = np.array([[float(x), float(y)] for x, y in other.points])
+            box = shapely.bounds(shape.floats)
+            # the pairs (segment, point) whose translate is within the shape's box (only
+            # those can be inside it), all at once, in the order of the points
+            fits = (((low[todo, None] - shifts) > box[:2]).all(axis=2)
+                    & ((high[todo, None] - shifts) < box[2:]).all(axis=2))
+            rows, points = np.nonzero(fits)
+            guesses = shapely.contains_properly(shape.floats, shapely.linestrings(
+                coords[todo[rows]] - shifts[points, None]))
+            for k, j in zip(todo[rows[guesses]].tolist(), points[guesses].tolist(), strict=True):
+                if not proven[k] and tries[k] < _TRIES:
                     tries[k] += 1
-                    (p, q) = segments[k]
-                    proven[k] = shape.holds(((p[0] - point[0], p[1] - point[1]),
-                                             (q[0] - point[0], q[1] - point[1])))
+                    proven[k] = shape.holds(_shifted(segments[k], other.points[j]))
         return proven.tolist()
 
+    def kept(self, segments: Sequence[Segment]) -> list[Kept | None]:
+        """For each segment, the part of it that may carry boundary points (None: none).
+        A segment not proven inside as a whole (:meth:`inside`) may be proven so on a
+        part at its start, 0 < t < t₀, and one at its end, t₁ < t < 1, each by one
+        translate by a vertex; the rest [t₀, t₁] is kept, and nothing when the two parts
+        overlap (t₁ <= t₀: the open segment but perhaps t₀ is inside, and a boundary
+        point there would be isolated on it). The floats choose the translate of each
+        part and t₀, t₁ among the multiples of 1/:data:`_STEPS` (the largest proper
+        containment of a shortened part, found by bisection); the proofs are exact."""
+        whole = self.inside(segments)
+        out: list[Kept | None] = [None if w else Kept.WHOLE for w in whole]
+        rest = [segments[k] for k, w in enumerate(whole) if not w]
+        if not rest or any(shape.floats is None for shape in self.shapes):
+            return out
+        starts = self._trim(rest)
+        ends = self._trim([(q, p) for p, q in rest])
+        remaining = iter(zip(starts, ends, strict=True))
+        for k, w in enumerate(whole):
+            if w:
+                continue
+            t0, u1 = next(remaining)
+            if t0 or u1:
+                out[k] = None if 1 - u1 <= t0 else Kept(t0, 1 - u1)
+        return out
 
-#: Translates proven per segment at most (the floats' guess is almost always right).
+    def _trim(self, segments: list[Segment]) -> list[fmpq]:
+        """For each segment from P to Q, the largest t₀ (a multiple of 1/:data:`_STEPS`,
+        at least :data:`_LEAST_TRIM` of them, or 0) with P + t·(Q − P), 0 < t < t₀, proven
+        inside the filled sum by one translate."""
+        import numpy as np
+        import shapely
+
+        coords = _floats(segments)
+        direction = coords[:, 1] - coords[:, 0]
+        options: list[list[tuple[int, _Shape, Point]]] = [[] for _ in segments]
+        for shape, other in self._pairs():
+            shifts = np.array([[float(x), float(y)] for x, y in other.vertices])
+            box = shapely.bounds(shape.floats)
+            starts = coords[:, None, 0] - shifts  # (segment, vertex, xy)
+            rows, cols = np.nonzero(((starts > box[:2]) & (starts < box[2:])).all(axis=2))
+
+            # first the least part worth a trim (most pairs fail it), then bisection on
+            # the steps: the parts [0, t] proper in the floats shrink with t, so each pair
+            # has one largest step
+            least = _contained(shape, starts[rows, cols], direction[rows],
+                               np.full(len(rows), _LEAST_TRIM))
+            rows, cols = rows[least], cols[least]
+            lo, hi = np.full(len(rows), _LEAST_TRIM), np.full(len(rows), _STEPS)
+            while (open_ := np.flatnonzero(hi > lo)).size:
+                mid = (lo[open_] + hi[open_] + 1) // 2
+                ok = _contained(shape, starts[rows[open_], cols[open_]],
+                                direction[rows[open_]], mid)
+                lo[open_[ok]] = mid[ok]
+                hi[open_[~ok]] = mid[~ok] - 1
+            for k, j, steps in zip(rows.tolist(), cols.tolist(), lo.tolist(), strict=True):
+                options[k].append((steps, shape, other.vertices[j]))
+        out = []
+        for segment, tried in zip(segments, options, strict=True):
+            t0 = fmpq(0)
+            for steps, shape, point in sorted(tried, key=lambda o: -o[0])[:_TRIES]:
+                part = Kept(fmpq(0), fmpq(steps, _STEPS)).of(segment)
+                if shape.holds(_shifted(part, point)):
+                    t0 = fmpq(steps, _STEPS)
+                    break
+            out.append(t0)
+        return out
+
+
+def _contained(shape: _Shape, starts: np.ndarray, directions: np.ndarray,
+               steps: np.ndarray) -> np.ndarray:
+    """Whether the float parts from ``starts`` along ``directions`` over ``steps`` of
+    1/:data:`_STEPS`, shortened, lie in the shape's guide properly (arrays, one row each)."""
+    import numpy as np
+    import shapely
+
+    parts = np.stack([starts, starts + directions * (steps / _STEPS)[:, None]], axis=1)
+    return shapely.contains_properly(shape.floats, shapely.linestrings(_shortened(parts)))
+
+
+def _floats(segments: Sequence[Segment]) -> np.ndarray:
+    """The segments as a float array of shape (n, 2, 2)."""
+    import numpy as np
+
+    return np.array([[[float(x), float(y)] for x, y in s] for s in segments], dtype=float)
+
+
+def _shortened(coords: np.ndarray) -> np.ndarray:
+    """Float segments (an array of shape (n, 2, 2)) shortened a little at both ends: the
+    guide's containment is proper, and the ends of the exact segments may touch the
+    boundary."""
+    return coords + (coords[:, ::-1] - coords) * _SHORTEN
+
+
+def _shifted(segment: Segment, point: Point) -> Segment:
+    """The segment translated by −point, exactly."""
+    (p, q) = segment
+    return (p[0] - point[0], p[1] - point[1]), (q[0] - point[0], q[1] - point[1])
+
+
+#: Translates proven per segment (or per part of one) at most (the floats' guess is
+#: almost always right).
 _TRIES = 2
 #: Where along each edge a shape's points for the translates are.
 _FRACTIONS = (fmpq(0), fmpq(1, 3), fmpq(2, 3))
 #: How much of its length the float guide cuts off each end of a segment (the exact
 #: proof takes the segment as it is).
 _SHORTEN = 1e-7
+#: How far the float guide's shapes are eroded, in parts of their extent.
+_ERODE = 1e-12
+#: The steps a segment's part proven inside ends on (multiples of 1/_STEPS of it).
+_STEPS = 16
+#: The least part, in steps, worth a trim (each trim's end is a new critical line).
+_LEAST_TRIM = 3

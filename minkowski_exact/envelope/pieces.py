@@ -63,9 +63,10 @@ from .collinear import (
     parallel_sum,
     side_near_end,
     straight_copies,
+    trimmed_copy,
 )
 from .fans import fan_charts
-from .interior import Interior
+from .interior import Interior, Kept
 from .records import Joints, Preimage, same_parameters
 from .window import Window, float_x_range, range_box
 
@@ -248,17 +249,25 @@ class Pieces:
         """For a bounded arc, the end charts of its ends paired with the other curve's
         charts (curve u = end or v = end: the end copies); the straight copies of a line
         that carries several are replaced by disjoint ones (:mod:`.collinear`). For a
-        sum of filled polygonal shapes, the copies proven inside it are left out
-        (:mod:`.interior`)."""
+        sum of filled polygonal shapes, the copies proven inside it are left out and
+        those proven inside at an end trimmed (:mod:`.interior`)."""
         copies = self._straight.pieces
         if not self._filled_polygons:
             return copies
         segments = [copy_ends(piece) for piece in copies]
-        inside = Interior(self.a, self.b, self._rule).inside(
-            [s for s in segments if s is not None])
-        proven = iter(inside)
-        return [piece for piece, s in zip(copies, segments, strict=True)
-                if s is None or not next(proven)]
+        parts = iter(Interior(self.a, self.b, self._rule).kept(
+            [s for s in segments if s is not None]))
+        out = []
+        for piece, segment in zip(copies, segments, strict=True):
+            part = Kept.WHOLE if segment is None else next(parts)
+            if part is None:
+                continue
+            # a merged copy keeps its whole range: its degree change and its line are
+            # known by its charts (StraightCopies.merged)
+            merged = (id(piece[0]), id(piece[1])) in self._straight.merged
+            out.append(piece if part.is_whole or merged
+                       else trimmed_copy(piece, part.start, part.end))
+        return out
 
     @cached_property
     def _filled_polygons(self) -> bool:
