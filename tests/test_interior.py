@@ -200,17 +200,18 @@ def test_copies_that_end_on_the_boundary_are_dropped():
 
 
 def test_a_segment_half_inside_keeps_its_outer_half():
-    """A square [0, 4]² ⊕ a small triangle: the segment from (2, 2) to (2, 8) is inside
+    """A square [0, 4]² ⊕ a small triangle: the segment from (2, 2) to (2, 9) is inside
     the sum up to y = 5 (the square moved up by the triangle's vertex (0, 1)); the trim
-    proves it up to the step t = 1/2 (y = 5) exactly and keeps the rest, 1/2 <= t <= 1.
-    A segment along the top y = 5 is proven nowhere (it is the boundary)."""
+    proves it up to there, t = 3/7 exactly (where it leaves that translate, not a
+    float's step), and keeps the rest. A segment along the top y = 5 is proven nowhere
+    (it is the boundary)."""
     square = PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
     dot = PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)])
     inside = Interior(square, dot, "nonzero")
-    up = ((fmpq(2), fmpq(2)), (fmpq(2), fmpq(8)))
+    up = ((fmpq(2), fmpq(2)), (fmpq(2), fmpq(9)))
     top = ((fmpq(1), fmpq(5)), (fmpq(3), fmpq(5)))
-    assert inside.kept([up, top]) == [Kept(fmpq(1, 2), fmpq(1)), Kept.WHOLE]
-    assert Kept(fmpq(1, 2), fmpq(1)).of(up) == ((2, 5), (2, 8))
+    assert inside.kept([up, top]) == [Kept(fmpq(3, 7), fmpq(1)), Kept.WHOLE]
+    assert Kept(fmpq(3, 7), fmpq(1)).of(up) == ((2, 5), (2, 9))
 
 
 def test_a_segment_covered_by_two_translates_is_dropped():

@@ -47,7 +47,7 @@ library certifies a segment inside a polygon in exact rationals.
 from __future__ import annotations
 
 import functools
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar
 
@@ -93,22 +93,55 @@ class _Shape:
                  for contour in contours(operand)]
         self.floats = _guide(rings)
 
-    def holds(self, segment: Segment) -> bool:
-        """Whether a segment but perhaps its ends lies in the interior of the region
-        (exactly)."""
+    def _edges_near(self, segment: Segment) -> Iterator[Segment]:
+        """The edges whose boxes meet the segment's (the others cannot meet it)."""
         (px, py), (qx, qy) = segment
         xlo, xhi = outward_floats(min(px, qx), max(px, qx))
         ylo, yhi = outward_floats(min(py, qy), max(py, qy))
         for edge, (x0, x1, y0, y1) in zip(self.edges, self.edge_boxes, strict=True):
-            if x1 < xlo or x0 > xhi or y1 < ylo or y0 > yhi:
-                continue  # the boxes are apart
-            if open_segment_meets(segment, edge):
-                return False
+            if not (x1 < xlo or x0 > xhi or y1 < ylo or y0 > yhi):
+                yield edge
+
+    def holds(self, segment: Segment) -> bool:
+        """Whether a segment but perhaps its ends lies in the interior of the region
+        (exactly)."""
+        if any(open_segment_meets(segment, edge) for edge in self._edges_near(segment)):
+            return False
+        (px, py), (qx, qy) = segment
         try:
             winding = self.contours.winding(((px + qx) / 2, (py + qy) / 2))
         except NonGenericError:
             return False  # every ray from the midpoint is special: not proven
         return is_inside(winding, self.rule)
+
+    def exit(self, segment: Segment) -> fmpq:
+        """The least t > 0 at which P + t·(Q − P) meets an edge, exactly; 0 when it runs
+        along one from P, 1 when it meets none before Q. For a segment starting inside,
+        where it leaves the region: a trim cut there ends on that edge, on a crossing
+        the sweep has anyway when the edge's copy bounds the sum (the knife's valleys).
+
+        >>> from minkowski_exact.curves import PiecewiseCurve
+        >>> square = _Shape(PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)]), "nonzero")
+        >>> square.exit(((fmpq(1), fmpq(1)), (fmpq(1), fmpq(9))))
+        3/8
+        """
+        (px, py), (qx, qy) = segment
+        dx, dy = qx - px, qy - py
+        first = fmpq(1)
+        for (cx, cy), (ex, ey) in self._edges_near(segment):
+            ex, ey, wx, wy = ex - cx, ey - cy, cx - px, cy - py
+            den = dx * ey - dy * ex
+            if den == 0:
+                if wx * dy - wy * dx == 0:  # on the segment's line: where it begins
+                    ts = [(wx * dx + wy * dy) / (dx * dx + dy * dy),
+                          ((wx + ex) * dx + (wy + ey) * dy) / (dx * dx + dy * dy)]
+                    if max(ts) > 0:
+                        first = min(first, max(min(ts), fmpq(0)))
+                continue
+            t, u = (wx * ey - wy * ex) / den, (wx * dy - wy * dx) / den
+            if 0 <= u <= 1 and t > 0:
+                first = min(first, t)
+        return first
 
 
 def _guide(rings: list[list[tuple[float, float]]]) -> object | None:
@@ -268,10 +301,12 @@ class Interior:
         out = []
         for segment, tried in zip(segments, options, strict=True):
             t0 = fmpq(0)
-            for steps, shape, point in sorted(tried, key=lambda o: -o[0])[:_TRIES]:
-                part = Kept(fmpq(0), fmpq(steps, _STEPS)).of(segment)
-                if shape.holds(_shifted(part, point)):
-                    t0 = fmpq(steps, _STEPS)
+            for _, shape, point in sorted(tried, key=lambda o: -o[0])[:_TRIES]:
+                # cut where the translate's boundary is (the floats' step only chose it)
+                shifted = _shifted(segment, point)
+                exit_ = shape.exit(shifted)
+                if exit_ > 0 and shape.holds(Kept(fmpq(0), exit_).of(shifted)):
+                    t0 = exit_
                     break
             out.append(t0)
         return out
