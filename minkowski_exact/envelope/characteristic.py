@@ -259,11 +259,13 @@ class LocalSearch:
         """Where Γ meets a side of the window (a transversal crossing, or WindowError).
         A side whose half-plane holds the piece's envelope boxes strictly has none (the
         default window holds every bounded sum with a margin): not solved."""
-        nx, ny, den = self.pieces.map(ca, cb)
         window, boxes = self.solver.window, self.pieces.envelope_boxes(ca, cb)
-        for side in SIDES:
-            if boxes is not None and all(window.clear_of_side(side, b) for b in boxes):
-                continue
+        sides = [side for side in SIDES if boxes is None
+                 or not all(window.clear_of_side(side, b) for b in boxes)]
+        if not sides:
+            return  # (before the map: a polygon sum's many pieces need none)
+        nx, ny, den = self.pieces.map(ca, cb)
+        for side in sides:
             eq = window.side_equation(side, nx, ny, den)
             try:
                 pres = self.solver.solve(eq, jac, ca, cb)

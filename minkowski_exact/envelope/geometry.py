@@ -40,7 +40,7 @@ from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError
 from .pieces import Pieces, agreement_ball, range_end
 from .records import Preimage
-from .segments import AffinePair, StraightPiece, affine_pair, straight_piece
+from .segments import AffinePair, StraightPiece, affine_pair, straight_piece, translated_segment
 
 __all__ = ["LocalGeometry"]
 
@@ -61,7 +61,9 @@ class LocalGeometry:
         for other pieces; cached by the charts' identity."""
         key = (id(ca), id(cb))
         if key not in self._straight:
-            self._straight[key] = straight_piece(*self.pieces.map(ca, cb), ca, cb)
+            piece = (translated_segment(ca, cb) if self.pieces.convolution.translates_copies
+                     else None)
+            self._straight[key] = piece or straight_piece(*self.pieces.map(ca, cb), ca, cb)
         return self._straight[key]
 
     def affine(self, ca: Chart, cb: Chart) -> AffinePair | None:

@@ -50,7 +50,7 @@ from flint import fmpq, fmpz_mpoly
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import RING_NAMES, Chart
 
-__all__ = ["AffinePair", "StraightPiece", "affine_pair", "straight_piece"]
+__all__ = ["AffinePair", "StraightPiece", "affine_pair", "straight_piece", "translated_segment"]
 
 Point = tuple[fmpq, fmpq]
 
@@ -132,6 +132,35 @@ def straight_piece(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly,
             else None)
     return StraightPiece(moving, fixed, (x0 / scale, y0 / scale), (dx / scale, dy / scale),
                          span)
+
+
+def translated_segment(ca: Chart, cb: Chart) -> StraightPiece | None:
+    """:func:`straight_piece` for a Minkowski sum (f(u, v) = α(u) + β(v)) without the
+    map: the pinned chart's point plus the moving chart's curve, when that curve is
+    affine in its parameter (a polygon's edge); None for any other piece, whose map
+    decides (a polygon sum's hundreds of copies each built the map's polynomials only
+    to read these four numbers off it).
+
+    >>> from minkowski_exact.curves import PiecewiseCurve
+    >>> from minkowski_exact.envelope.pieces import Pieces
+    >>> from minkowski_exact.convolution import MinkowskiSum
+    >>> a = PiecewiseCurve.polygon([(0, 0), (3, 1), (1, 2)])
+    >>> pieces = Pieces(a, PiecewiseCurve.polygon([(0, 0), (2, -1), (1, 3)]), MinkowskiSum())
+    >>> all(translated_segment(ca, cb) == straight_piece(*pieces.map(ca, cb), ca, cb)
+    ...     for ca, cb in pieces.end_copies)
+    True
+    """
+    if ca.end == cb.end or ca.at_infinity or cb.at_infinity:
+        return None
+    (end, chart, moving) = (ca, cb, "v") if ca.end else (cb, ca, "u")
+    fixed, curve = end.lo, chart.curve
+    if not isinstance(fixed, fmpq) or not curve.is_affine:
+        return None
+    (px, py), scale = end.curve.point(fixed), curve.W[0]
+    span = ((chart.lo, chart.hi) if isinstance(chart.lo, fmpq) and isinstance(chart.hi, fmpq)
+            else None)
+    return StraightPiece(moving, fixed, (px + curve.X[0] / scale, py + curve.Y[0] / scale),
+                         (curve.X[1] / scale, curve.Y[1] / scale), span)
 
 
 @dataclass(frozen=True)
