@@ -61,10 +61,29 @@ __all__ = [
     "contours",
     "curve_pieces",
     "parse_curve",
+    "rational_key",
     "to_fmpq",
 ]
 
 ExactNumber: TypeAlias = "int | Fraction | str | fmpq | fmpz | sympy.Rational | float"
+
+
+def rational_key(q: fmpq) -> tuple[fmpz, fmpz]:
+    """A dictionary key of an exact rational: its numerator and denominator (in lowest
+    terms, so equal rationals have equal keys). An fmpq's own hash, equal to the
+    Fraction's, takes a modular inverse: 3 µs, five times this key's (the joints of a
+    shape of hundreds of pieces and their curves are hashed in every inner loop).
+
+    >>> rational_key(fmpq(6, -4)) == rational_key(fmpq(-3, 2))
+    True
+    """
+    return q.p, q.q
+
+
+def _poly_key(p: fmpq_poly) -> tuple:
+    """A hashable key of a rational polynomial: its integer numerator's coefficients and
+    its denominator (canonical: equal polynomials, equal keys)."""
+    return tuple(p.numer().coeffs()), p.denom()
 
 
 def _is_sympy(value: object) -> bool:
@@ -110,6 +129,10 @@ class Domain:
 
     kind: str
     bounds: tuple[fmpq, fmpq] | None = None
+
+    def __hash__(self) -> int:
+        # by rational_key: a curve's hash holds its domain's
+        return hash((self.kind, self.bounds and tuple(map(rational_key, self.bounds))))
 
     def __post_init__(self) -> None:
         if self.kind not in ("closed", "line", "arc") or (self.kind == "arc") != bool(self.bounds):
@@ -278,17 +301,8 @@ class Curve:
     @cached_property
     def _hash(self) -> int:
         # Computed once: charts keyed by their curve are hashed in every inner loop.
-        return hash(
-            (
-                str(self.X),
-                str(self.Y),
-                str(self.W),
-                self.param,
-                self.domain,
-                self.trig,
-                str(self.theta_offset),
-            )
-        )
+        return hash((_poly_key(self.X), _poly_key(self.Y), _poly_key(self.W), self.param,
+                     self.domain, self.trig, str(self.theta_offset)))
 
     # -- construction ------------------------------------------------------------------
 

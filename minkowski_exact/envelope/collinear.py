@@ -54,7 +54,7 @@ from math import gcd, lcm
 from flint import fmpq
 
 from ..convolution import Chart
-from ..curves import Curve, arc_ends
+from ..curves import Curve, arc_ends, rational_key
 from ..errors import TURN_HINT, NonGenericError, UnsupportedError
 
 __all__ = ["Line", "Segment", "StraightCopies", "copy_ends", "cross", "is_straight",
@@ -77,6 +77,10 @@ class Line:
 
     direction: tuple[int, int]
     offset: fmpq
+
+    def __hash__(self) -> int:
+        # by rational_key: the copies are grouped by their line in a dictionary
+        return hash((self.direction, rational_key(self.offset)))
 
     @classmethod
     def through(cls, point: tuple[fmpq, fmpq], tangent: tuple[fmpq, fmpq]) -> Line:
@@ -177,7 +181,8 @@ def straight_copies(end_copies: Sequence[ChartPair],
         sums_on.setdefault(segment.line, []).append(segment)
     merged: dict[tuple[int, int], tuple[Line, int]] = {}
     out: list[ChartPair] = []
-    for line in by_line.keys() | sums_on.keys():
+    # in the order first met (not a set's: its order would follow the lines' hashes)
+    for line in [*by_line, *(line for line in sums_on if line not in by_line)]:
         copies = by_line.get(line, [])
         if len(copies) == 1 and line not in sums_on:
             if copies[0].change != 0:  # a straight phantom (outside its fan) is dropped
@@ -209,8 +214,9 @@ def _merge_line(line: Line, copies: list[_Copy],
     along N of the copies over it: one elementary interval between consecutive ends after
     another, a run kept on one copy while it covers and the sum stays (a new run on the
     copy that reaches farthest)."""
-    ends = sorted({e for c in copies for e in (c.segment.lo, c.segment.hi)}
-                  | {e for s in sums for e in (s.lo, s.hi)})
+    ends = sorted([e for c in copies for e in (c.segment.lo, c.segment.hi)]
+                  + [e for s in sums for e in (s.lo, s.hi)])
+    ends = [e for k, e in enumerate(ends) if k == 0 or e != ends[k - 1]]  # (no fmpq hash)
     runs: list[_Run] = []
     for lo, hi in itertools.pairwise(ends):
         over = [c for c in copies if c.segment.lo <= lo and hi <= c.segment.hi]

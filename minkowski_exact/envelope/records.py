@@ -25,7 +25,7 @@ from flint import arb, fmpq
 
 from ..algebra.real_algebraic import RealAlgebraic
 from ..convolution import Chart
-from ..curves import Curve
+from ..curves import Curve, rational_key
 
 __all__ = [
     "KIND_ORDER",
@@ -170,18 +170,20 @@ class Joints:
         for (curve_end, end), (curve_start, start) in self.pairs:
             self.by_piece.setdefault(id(curve_end), []).append((end, id(curve_start), start))
             self.by_piece.setdefault(id(curve_start), []).append((start, id(curve_end), end))
-        # For pair_key: the joint sides as (piece by value, parameter) — equal pieces are
-        # one curve for same_parameters — grouped into the components of the joints.
-        neighbours: dict[tuple[Curve, fmpq], list[tuple[Curve, fmpq]]] = {}
-        for a, b in self.pairs:
+        # For pair_key: the joint sides as (piece by value, parameter's rational_key) —
+        # equal pieces are one curve for same_parameters — grouped into the components
+        # of the joints.
+        neighbours: dict[tuple[Curve, tuple], list[tuple[Curve, tuple]]] = {}
+        for (curve_a, ta), (curve_b, tb) in self.pairs:
+            a, b = (curve_a, rational_key(ta)), (curve_b, rational_key(tb))
             neighbours.setdefault(a, []).append(b)
             neighbours.setdefault(b, []).append(a)
-        #: per joint side: the number of its component
-        self.component: dict[tuple[Curve, fmpq], int] = {}
+        #: per joint side (piece, rational_key of its parameter): its component's number
+        self.component: dict[tuple[Curve, tuple], int] = {}
         #: per piece (by value): the parameters of its joint sides
         self.sides_of: dict[Curve, list[fmpq]] = {}
         for number, first in enumerate(neighbours):
-            self.sides_of.setdefault(first[0], []).append(first[1])
+            self.sides_of.setdefault(first[0], []).append(fmpq(*first[1]))
             todo = [first]
             while todo:  # numbered by the first side reached: components are disjoint
                 side = todo.pop()
@@ -240,7 +242,7 @@ def _point_key(chart: Chart, t: RealAlgebraic, joints: Joints) -> Hashable:
     here = next((q for q in joints.sides_of.get(chart.curve, ()) if t == q), None)
     if here is None:
         return "piece", chart.curve
-    return "joint", joints.component[(chart.curve, here)]
+    return "joint", joints.component[(chart.curve, rational_key(here))]
 
 
 def distinct_pairs(group: list[Preimage],

@@ -24,12 +24,12 @@ envelope's own ring, and what is needed is the closed form of one of them.
 >>> a = PiecewiseCurve.polygon([(0, 0), (3, 1), (1, 2)])
 >>> b = PiecewiseCurve.polygon([(0, 0), (2, -1), (1, 3)])
 >>> pieces = Pieces(a, b, MinkowskiSum())
->>> ca, cb = pieces.end_copies[0]  # an edge of a ⊕ a corner of b
+>>> ca, cb = next(p for p in pieces.end_copies if p[1].end)  # an edge of a ⊕ a corner of b
 >>> piece = straight_piece(*pieces.map(ca, cb), ca, cb)
->>> piece.moving, piece.origin, piece.direction
-('u', (4, 4), (-2, 1))
+>>> piece.moving, piece.origin, piece.direction  # (0, 0) → (3, 1) at (2, -1)
+('u', (2, -1), (3, 1))
 >>> piece.point(piece.parameter_at_x(fmpq(3)))
-(3, 9/2)
+(3, -2/3)
 
 Two edges summed, a chart pair of the face test, are an affine map of (u, v): a point
 of their parallelogram has one pair, by Cramer's rule.
