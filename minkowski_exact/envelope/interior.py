@@ -249,8 +249,9 @@ class Interior:
         translate by a vertex; the rest [t₀, t₁] is kept, and nothing when the two parts
         overlap (t₁ <= t₀: the open segment but perhaps t₀ is inside, and a boundary
         point there would be isolated on it). The floats choose the translate of each
-        part and t₀, t₁ among the multiples of 1/:data:`_STEPS` (the largest proper
-        containment of a shortened part, found by bisection); the proofs are exact."""
+        part (the one whose proper containment of a shortened part reaches farthest, in
+        multiples of 1/:data:`_STEPS`, by bisection); t₀ and t₁ are exact, where the
+        segment leaves that translate (:meth:`_Shape.exit`), and so are the proofs."""
         whole = self.inside(segments)
         out: list[Kept | None] = [None if w else Kept.WHOLE for w in whole]
         rest = [segments[k] for k, w in enumerate(whole) if not w]
@@ -268,9 +269,10 @@ class Interior:
         return out
 
     def _trim(self, segments: list[Segment]) -> list[fmpq]:
-        """For each segment from P to Q, the largest t₀ (a multiple of 1/:data:`_STEPS`,
-        at least :data:`_LEAST_TRIM` of them, or 0) with P + t·(Q − P), 0 < t < t₀, proven
-        inside the filled sum by one translate."""
+        """For each segment from P to Q, a t₀ with P + t·(Q − P), 0 < t < t₀, proven
+        inside the filled sum by one translate by a vertex (where the segment leaves it),
+        or 0: the translates tried are those the floats find holding at least
+        :data:`_LEAST_TRIM` steps of it, farthest first, at most :data:`_TRIES`."""
         import numpy as np
         import shapely
 
@@ -355,5 +357,5 @@ _SHORTEN = 1e-7
 _ERODE = 1e-12
 #: The steps a segment's part proven inside ends on (multiples of 1/_STEPS of it).
 _STEPS = 16
-#: The least part, in steps, worth a trim (each trim's end is a new critical line).
+#: The least part, in steps, worth a trim (a trim's end may be a new critical line).
 _LEAST_TRIM = 3
