@@ -117,8 +117,9 @@ class _Shape:
     def exit(self, segment: Segment) -> fmpq:
         """The least t > 0 at which P + t·(Q − P) meets an edge, exactly; 0 when it runs
         along one from P, 1 when it meets none before Q. For a segment starting inside,
-        where it leaves the region: a trim cut there ends on that edge, on a crossing
-        the sweep has anyway when the edge's copy bounds the sum (the knife's valleys).
+        where it leaves the region: a trim cut there ends on that edge — on a crossing
+        the sweep has anyway when the edge's copy is a kept piece (the knife's valleys),
+        else a new end and perhaps a new critical line.
 
         >>> from minkowski_exact.curves import PiecewiseCurve
         >>> square = _Shape(PiecewiseCurve.polygon([(0, 0), (4, 0), (4, 4), (0, 4)]), "nonzero")
@@ -355,7 +356,8 @@ _FRACTIONS = (fmpq(0), fmpq(1, 3), fmpq(2, 3))
 _SHORTEN = 1e-7
 #: How far the float guide's shapes are eroded, in parts of their extent.
 _ERODE = 1e-12
-#: The steps a segment's part proven inside ends on (multiples of 1/_STEPS of it).
+#: The steps of the float guide's bisection (multiples of 1/_STEPS of a segment): they
+#: rank the translates of a trim; its cut is the exact exit.
 _STEPS = 16
 #: The least part, in steps, worth a trim (a trim's end may be a new critical line).
 _LEAST_TRIM = 3
