@@ -161,28 +161,19 @@ def _crossings(piece: Curve, point: Point, direction: tuple, skip: fmpq | None =
 
 def _segment_crossing(piece: Curve, point: Point, direction: tuple,
                       skip: fmpq | None) -> int:
-    """:func:`_crossings` for a segment α(t) = a + (t − lo)/(hi − lo)·(b − a) (W
-    constant), by :func:`_ends_crossing`."""
-    lo, hi = arc_ends(piece)
-    a, b = piece.end_points()
-    return _ends_crossing(a, b, point, direction, None if skip is None else (skip - lo) / (hi - lo))
-
-
-def _ends_crossing(a: Point, b: Point, point: Point, direction: tuple,
-                   skip: fmpq | None = None) -> int:
-    """The signed crossing of the ray from ``point`` along ``direction`` with the segment
-    from a to b (the point a + s·(b − a) at s = ``skip`` left out): the exact
-    orientations c = d × (end − p) of its two ends decide, four products each and no
-    polynomial (a polygon's winding test runs over every edge)."""
+    """:func:`_crossings` for a segment α(t) = a + (t − lo)/(hi − lo)·(b − a) (W constant):
+    the exact orientations c = d × (end − p) of its two ends decide, four products each
+    and no polynomial (a polygon's winding test runs over every edge)."""
     (px, py), (dx, dy) = point, direction
-    (ax, ay), (bx, by) = a, b
+    lo, hi = arc_ends(piece)
+    (ax, ay), (bx, by) = piece.end_points()
     c0, c1 = dx * (ay - py) - dy * (ax - px), dx * (by - py) - dy * (bx - px)
     if c0 == 0 or c1 == 0:
         raise _SpecialRay  # through an end of the piece, or the piece on the ray's line
     if (c0 > 0) == (c1 > 0):
         return 0  # both ends on one side of the ray's line
     s = c0 / (c0 - c1)  # where it crosses the line, 0 < s < 1
-    if s == skip:
+    if skip is not None and lo + s * (hi - lo) == skip:
         return 0
     ahead = dx * (ax + s * (bx - ax) - px) + dy * (ay + s * (by - ay) - py)
     if ahead == 0:
