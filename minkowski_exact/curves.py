@@ -137,6 +137,9 @@ class Domain:
     def __post_init__(self) -> None:
         if self.kind not in ("closed", "line", "arc") or (self.kind == "arc") != bool(self.bounds):
             raise CurveSpecError(f"invalid domain {self.kind!r}: use closed, line or arc(a, b)")
+        if self.bounds is not None:
+            # exact rationals whatever was given (ints too): the hash reads them as such
+            object.__setattr__(self, "bounds", tuple(map(to_fmpq, self.bounds)))
 
     @classmethod
     def closed(cls) -> Domain:

@@ -148,6 +148,14 @@ def test_domains_of_rational_curves() -> None:
         Curve.from_sympy(t, t**2, t, Domain.closed())
 
 
+def test_a_domain_built_with_int_bounds_hashes_as_its_rationals() -> None:
+    # Domain.__hash__ reads the bounds as fmpq: built directly with ints, it raised
+    direct = Domain("arc", (0, 1))
+    assert direct.bounds == (fmpq(0), fmpq(1)) and isinstance(direct.bounds[1], fmpq)
+    assert hash(direct) == hash(Domain.arc(0, 1)) and direct == Domain.arc(0, 1)
+    assert {direct: 1}[Domain.arc(fmpq(0), "1")] == 1
+
+
 def test_poles_are_refused() -> None:
     with pytest.raises(CurveSpecError, match="t = 1"):
         Curve.parse("1/(t-1), t")

@@ -244,3 +244,23 @@ def test_blades_inside_past_their_crossing_are_trimmed():
     assert len(filtered.sweep.arcs) < 0.75 * len(plain.sweep.arcs)
     assert _check_dropped(filtered, plain) >= 14  # the two lower sides of each valley
     assert region.symmetric_difference(reference).area <= 1e-9 * reference.area
+
+
+def test_the_guide_in_blocks_of_one_segment_proves_what_it_proves_at_once(monkeypatch):
+    """The float guide handles its (segment, point) pairs in blocks (its memory is
+    bounded: all at once, random 100 ⊕ 50 took 17 MB): with blocks of one segment, the
+    whole and trimmed parts proven are the same as in one block, on segments between
+    sums of vertices of random 40 ⊕ 20 (inside, across and along the boundary)."""
+    import minkowski_exact.envelope.interior as interior
+    from benchmarks.polygon_sums import random_simple
+
+    a, b = random_simple(40, 3), random_simple(20, 4, 40)
+    sums = [(fmpq(p[0] + q[0]), fmpq(p[1] + q[1])) for p in a[::3] for q in b[::4]]
+    segments = [(p, q) for p, q in zip(sums, sums[11:] + sums[:11], strict=True) if p != q]
+    shape = Interior(PiecewiseCurve.polygon(a), PiecewiseCurve.polygon(b), "nonzero")
+    at_once = shape.kept(segments)
+    assert sum(k is None for k in at_once) >= 30  # some proven inside, some trimmed,
+    assert sum(k is not None and not k.is_whole for k in at_once) >= 20
+    assert sum(k == Kept.WHOLE for k in at_once) >= 1  # some not at all
+    monkeypatch.setattr(interior, "_PAIRS", 1)
+    assert shape.kept(segments) == at_once

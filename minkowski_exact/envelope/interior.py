@@ -227,20 +227,23 @@ class Interior:
         proven = np.zeros(len(segments), dtype=bool)
         tries = np.zeros(len(segments), dtype=int)
         for shape, other in self._pairs():
-            todo = np.flatnonzero(~proven & (tries < _TRIES))
             shifts = np.array([[float(x), float(y)] for x, y in other.points])
             box = shapely.bounds(shape.floats)
-            # the pairs (segment, point) whose translate is within the shape's box (only
-            # those can be inside it), all at once, in the order of the points
-            fits = (((low[todo, None] - shifts) > box[:2]).all(axis=2)
-                    & ((high[todo, None] - shifts) < box[2:]).all(axis=2))
-            rows, points = np.nonzero(fits)
-            guesses = shapely.contains_properly(shape.floats, shapely.linestrings(
-                coords[todo[rows]] - shifts[points, None]))
-            for k, j in zip(todo[rows[guesses]].tolist(), points[guesses].tolist(), strict=True):
-                if not proven[k] and tries[k] < _TRIES:
-                    tries[k] += 1
-                    proven[k] = shape.holds(_shifted(segments[k], other.points[j]))
+            for block in _blocks(len(segments), len(shifts)):
+                todo = block[~proven[block] & (tries[block] < _TRIES)]
+                # the pairs (segment, point) whose translate is within the shape's box
+                # (only those can be inside it), a block of segments at once, each
+                # segment's in the order of the points
+                fits = (((low[todo, None] - shifts) > box[:2]).all(axis=2)
+                        & ((high[todo, None] - shifts) < box[2:]).all(axis=2))
+                rows, points = np.nonzero(fits)
+                guesses = shapely.contains_properly(shape.floats, shapely.linestrings(
+                    coords[todo[rows]] - shifts[points, None]))
+                for k, j in zip(todo[rows[guesses]].tolist(), points[guesses].tolist(),
+                                strict=True):
+                    if not proven[k] and tries[k] < _TRIES:
+                        tries[k] += 1
+                        proven[k] = shape.holds(_shifted(segments[k], other.points[j]))
         return proven.tolist()
 
     def kept(self, segments: Sequence[Segment]) -> list[Kept | None]:
@@ -283,24 +286,25 @@ class Interior:
         for shape, other in self._pairs():
             shifts = np.array([[float(x), float(y)] for x, y in other.vertices])
             box = shapely.bounds(shape.floats)
-            starts = coords[:, None, 0] - shifts  # (segment, vertex, xy)
-            rows, cols = np.nonzero(((starts > box[:2]) & (starts < box[2:])).all(axis=2))
-
-            # first the least part worth a trim (most pairs fail it), then bisection on
-            # the steps: the parts [0, t] proper in the floats shrink with t, so each pair
-            # has one largest step
-            least = _contained(shape, starts[rows, cols], direction[rows],
-                               np.full(len(rows), _LEAST_TRIM))
-            rows, cols = rows[least], cols[least]
-            lo, hi = np.full(len(rows), _LEAST_TRIM), np.full(len(rows), _STEPS)
-            while (open_ := np.flatnonzero(hi > lo)).size:
-                mid = (lo[open_] + hi[open_] + 1) // 2
-                ok = _contained(shape, starts[rows[open_], cols[open_]],
-                                direction[rows[open_]], mid)
-                lo[open_[ok]] = mid[ok]
-                hi[open_[~ok]] = mid[~ok] - 1
-            for k, j, steps in zip(rows.tolist(), cols.tolist(), lo.tolist(), strict=True):
-                options[k].append((steps, shape, other.vertices[j]))
+            for block in _blocks(len(segments), len(shifts)):
+                starts = coords[block, None, 0] - shifts  # (segment, vertex, xy)
+                rows, cols = np.nonzero(((starts > box[:2]) & (starts < box[2:])).all(axis=2))
+                # first the least part worth a trim (most pairs fail it), then bisection
+                # on the steps: the parts [0, t] proper in the floats shrink with t, so
+                # each pair has one largest step
+                least = _contained(shape, starts[rows, cols], direction[block[rows]],
+                                   np.full(len(rows), _LEAST_TRIM))
+                rows, cols = rows[least], cols[least]
+                lo, hi = np.full(len(rows), _LEAST_TRIM), np.full(len(rows), _STEPS)
+                while (open_ := np.flatnonzero(hi > lo)).size:
+                    mid = (lo[open_] + hi[open_] + 1) // 2
+                    ok = _contained(shape, starts[rows[open_], cols[open_]],
+                                    direction[block[rows[open_]]], mid)
+                    lo[open_[ok]] = mid[ok]
+                    hi[open_[~ok]] = mid[~ok] - 1
+                for k, j, steps in zip(block[rows].tolist(), cols.tolist(), lo.tolist(),
+                                       strict=True):
+                    options[k].append((steps, shape, other.vertices[j]))
         out = []
         for segment, tried in zip(segments, options, strict=True):
             t0 = fmpq(0)
@@ -324,6 +328,21 @@ def _contained(shape: _Shape, starts: np.ndarray, directions: np.ndarray,
 
     parts = np.stack([starts, starts + directions * (steps / _STEPS)[:, None]], axis=1)
     return shapely.contains_properly(shape.floats, shapely.linestrings(_shortened(parts)))
+
+
+def _blocks(rows: int, per_row: int) -> Iterator[np.ndarray]:
+    """The indices 0 … rows − 1 in consecutive blocks of at most :data:`_PAIRS` //
+    ``per_row`` (at least one): the guide's arrays of (segment, point) pairs stay that
+    small whatever the shapes' sizes (all at once, random 100 ⊕ 50 took 17 MB).
+
+    >>> [b.tolist() for b in _blocks(5, _PAIRS // 2)]
+    [[0, 1], [2, 3], [4]]
+    """
+    import numpy as np
+
+    size = max(1, _PAIRS // max(per_row, 1))
+    for start in range(0, rows, size):
+        yield np.arange(start, min(start + size, rows))
 
 
 def _floats(segments: Sequence[Segment]) -> np.ndarray:
@@ -361,3 +380,5 @@ _ERODE = 1e-12
 _STEPS = 16
 #: The least part, in steps, worth a trim (a trim's end may be a new critical line).
 _LEAST_TRIM = 3
+#: (segment, point) pairs the float guide handles at once, at most (about 100 bytes each).
+_PAIRS = 50_000
