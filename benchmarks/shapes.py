@@ -32,6 +32,16 @@ Cases (:func:`get_shape_cases`), each in a fresh subprocess with the runner's ti
   floats). The peer is CGAL's exact ``offset_polygon_2`` + ``inset_polygon_2`` (the tube
   is the offset minus the inset; both are timed), and ``(ours + region)/exact`` is against
   their sum. N = 12, 24, 48, 96 by default (``--case tubes``); 200 and 400 with ``--large``.
+* ``offset_N``: a random simple N-gon, not convex (:func:`benchmarks.polygon_sums.random_simple`
+  on a 200 × 200 grid, seed 7: a quarter to a half of its corners reflex, 46 of 96) ⊕ the circle of
+  radius 5, filled: the offset a tool path takes, where the copies of neighbouring edges
+  overlap, cross and leave holes. Timed as ``ngon_N``; there is no closed form of its area,
+  so the area is compared with CGAL's approximated offset (``|Δ area|``, within ε times the
+  boundary's length); the exact peer is timed only (its ``area_double`` comes from 64-point
+  polylines of the conic arcs and was 0.09 off on the 48-gon, where ours and the
+  approximated offset agree to 4·10⁻⁵, and pyclipper's offset of it is 3·10⁻⁴ from ours,
+  within its own bound of 0.013). N = 12, 24, 48 by default (``--case offsets``);
+  96 with ``--large``.
 * ``glyph_C_K``: contour K of the glyph of C in DejaVu Sans (:func:`minkowski_exact.outlines.glyph_outline`,
   em = 1, exact) ⊕ the circle of radius 1/50 em, the curve sum to its face degrees (as in
   :mod:`benchmarks.batch_font`, without turning it: the library turns internally where it
@@ -67,6 +77,11 @@ CIRCLE = "cos(t)/5, sin(t)/5"
 GLYPH_PEN = "cos(t)/50, sin(t)/50"  # radius 1/50 em
 NGON_NS = (12, 24, 48, 96, 200, 400)
 DEFAULT_NS = (12, 24, 48, 96)
+OFFSET_NS = (12, 24, 48, 96)
+DEFAULT_OFFSET_NS = (12, 24, 48)
+OFFSET_RADIUS = Fraction(5)
+OFFSET_CIRCLE = "5*cos(t), 5*sin(t)"
+OFFSET_GRID, OFFSET_SEED = 200, 7
 DEFAULT_GLYPHS = "oeS8"
 ALL_GLYPHS = string.digits + string.ascii_letters
 FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
@@ -78,7 +93,7 @@ PLOT = Path(__file__).resolve().parent.parent / "docs" / "img" / "shapes_scaling
 @dataclass
 class ShapeCase:
     name: str
-    kind: str  # "ngon" or "glyph"
+    kind: str  # "ngon", "tube", "offset" or "glyph"
     n: int = 0  # pieces of the polygon or of the contour
     char: str = ""
     contour: int = 0
@@ -92,6 +107,19 @@ def ngon_case(n: int) -> ShapeCase:
 def tube_case(n: int) -> ShapeCase:
     return ShapeCase(f"tube_{n}", "tube", n,
                      note=f"convex {n}-gon's boundary ⊕ circle r = 1/5 (curve sum: the tube)")
+
+
+def offset_case(n: int) -> ShapeCase:
+    return ShapeCase(f"offset_{n}", "offset", n,
+                     note=f"random simple {n}-gon (reflex corners) ⊕ circle r = 5, filled")
+
+
+def polygon_of(case: ShapeCase) -> list[tuple[Fraction, Fraction]]:
+    """The polygon of an n-gon, tube or offset case (exact vertices, counter-clockwise)."""
+    if case.kind == "offset":
+        return [(Fraction(x), Fraction(y))
+                for x, y in polygon_sums.random_simple(case.n, OFFSET_SEED, OFFSET_GRID)]
+    return rational_ngon(case.n)
 
 
 def glyph_cases(chars: str, font: str = FONT) -> list[ShapeCase]:
@@ -111,22 +139,25 @@ def font_note(font: str = FONT) -> str | None:
 
 def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bool = False,
                     font: str = FONT) -> list[ShapeCase]:
-    """The named cases (``ngon_N``, ``tube_N``, ``glyph_C`` for every contour of C,
-    ``glyph_C_K``; ``ngons`` / ``tubes`` / ``glyphs`` for those of the set), or the set:
-    n-gons and tubes 12 … 96 (to 400 with ``large``) and the contours of o e S 8 (of all
-    62 characters with ``all_glyphs``)."""
+    """The named cases (``ngon_N``, ``tube_N``, ``offset_N``, ``glyph_C`` for every contour
+    of C, ``glyph_C_K``; ``ngons`` / ``tubes`` / ``offsets`` / ``glyphs`` for those of the
+    set), or the set: n-gons and tubes 12 … 96 (to 400 with ``large``), offsets 12 … 48 (to
+    96) and the contours of o e S 8 (of all 62 characters with ``all_glyphs``)."""
     glyphs = font_note(font) is None
-    names = names or ["ngons", "tubes", "glyphs"]
+    names = names or ["ngons", "tubes", "offsets", "glyphs"]
     cases = []
     for name in names:
         kind, _, rest = name.partition("_")
         if name in ("ngons", "tubes"):
             make = ngon_case if name == "ngons" else tube_case
             cases += [make(n) for n in (NGON_NS if large else DEFAULT_NS)]
+        elif name == "offsets":
+            cases += [offset_case(n) for n in (OFFSET_NS if large else DEFAULT_OFFSET_NS)]
         elif name == "glyphs":
             cases += glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font) if glyphs else []
-        elif kind in ("ngon", "tube") and rest.isdigit() and int(rest) >= 3:
-            cases.append((ngon_case if kind == "ngon" else tube_case)(int(rest)))
+        elif kind in ("ngon", "tube", "offset") and rest.isdigit() and int(rest) >= 3:
+            make = {"ngon": ngon_case, "tube": tube_case, "offset": offset_case}[kind]
+            cases.append(make(int(rest)))
         elif kind == "glyph" and glyphs and rest[:1] in ALL_GLYPHS and rest[1:2] in ("", "_"):
             found = [c for c in glyph_cases(rest[0], font)
                      if c.name == name or len(rest) == 1]
@@ -135,9 +166,9 @@ def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bo
                                  f"0 … {len(glyph_cases(rest[0], font)) - 1}")
             cases += found
         else:
-            raise SystemExit(f"unknown shape case {name}: ngons, tubes, glyphs, ngon_N or tube_N "
-                             f"(N ≥ 3; the table's {', '.join(map(str, NGON_NS))}), glyph_C or "
-                             f"glyph_C_K"
+            raise SystemExit(f"unknown shape case {name}: ngons, tubes, offsets, glyphs, ngon_N, "
+                             f"tube_N or offset_N (N ≥ 3; the table's {', '.join(map(str, NGON_NS))}), "
+                             f"glyph_C or glyph_C_K"
                              + ("" if glyphs else f" ({font_note(font)})"))
     return cases
 
@@ -186,12 +217,13 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
-    if case.kind in ("ngon", "tube"):
-        points = rational_ngon(case.n)
+    if case.kind in ("ngon", "tube", "offset"):
+        points = polygon_of(case)
+        pen = OFFSET_CIRCLE if case.kind == "offset" else CIRCLE
 
         def compute():
             # the curves made afresh too: a curve keeps data derived from it once asked
-            s = minkowski_sum(PiecewiseCurve.polygon(points), CIRCLE, filled=case.kind == "ngon")
+            s = minkowski_sum(PiecewiseCurve.polygon(points), pen, filled=case.kind != "tube")
             s.faces()
             return s
     else:
@@ -208,7 +240,9 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
         info = {"arcs": len(s.edges()), "faces": len(s.faces()) - 1, "pieces": case.n}
         region = s.region(region_tol)
         info["region_tol"] = region_tol
-        if case.kind in ("ngon", "tube"):
+        if case.kind == "offset":  # no closed form: against CGAL's (compare)
+            info.update(polygon_sums.region_info(region))
+        elif case.kind in ("ngon", "tube"):
             exact = steiner_area(points, RADIUS)
             if case.kind == "tube":
                 exact -= inset_area(points, RADIUS)
@@ -224,9 +258,10 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
 # ----------------------------------------------------------------- CGAL peer
 def write_offset_input(case: ShapeCase, path: Path) -> None:
+    radius = OFFSET_RADIUS if case.kind == "offset" else RADIUS
     path.write_text("\n".join([f"# {case.name}: {case.note}", "A",
-                               *(f"{x} {y}" for x, y in rational_ngon(case.n)),
-                               f"radius {RADIUS}"]) + "\n")
+                               *(f"{x} {y}" for x, y in polygon_of(case)),
+                               f"radius {radius}"]) + "\n")
 
 
 def run_cgal(binary: Path, path: Path, repeat: int, timeout: float, *,
@@ -262,7 +297,8 @@ def compare(ours: dict, cgal: dict, exact: dict | None = None, tube: bool = Fals
     if ours.get("status") == "ok" and "median_s" in cgal:
         out["ratio_total"] = ours["total_s"] / peer_s(cgal)
         out["area_diff"] = abs(ours["area"] - peer_area(cgal))
-        out["cgal_exact_diff"] = abs(peer_area(cgal) - ours["exact_area"])
+        if "exact_area" in ours:
+            out["cgal_exact_diff"] = abs(peer_area(cgal) - ours["exact_area"])
     if ours.get("status") == "ok" and "exact_area" in ours:
         out["ours_exact_diff"] = abs(ours["area"] - ours["exact_area"])
     return out
@@ -347,7 +383,7 @@ def main(args) -> int:
                            for key in ("total_s", "total_cpu_s") if runs})
         rec = {"name": case.name, "kind": case.kind, "n": case.n, "char": case.char,
                "contour": case.contour, "note": case.note, "ours": result}
-        if cgal_dir is not None and case.kind in ("ngon", "tube"):
+        if cgal_dir is not None and case.kind in ("ngon", "tube", "offset"):
             path = workdir / f"offset_{case.name}.txt"
             write_offset_input(case, path)
             rec["cgal"] = run_cgal(cgal_dir / peers.OFFSET_BINARY, path,
@@ -357,7 +393,7 @@ def main(args) -> int:
                                          exact=True)
             rec["compare"] = compare(result, rec["cgal"], rec["cgal_exact"],
                                      tube=case.kind == "tube")
-        elif case.kind in ("ngon", "tube"):
+        elif case.kind in ("ngon", "tube", "offset"):
             rec["compare"] = compare(result, {})
         doc["shape_cases"].append(rec)
         doc["growth"], doc["glyphs"] = growth(doc), glyph_stats(doc)
@@ -375,7 +411,7 @@ def merged(docs: list[dict]) -> dict:
     by_name: dict = {}
     for doc in docs:
         by_name.update({c["name"]: c for c in doc["shape_cases"]})
-    order = {"ngon": 0, "tube": 1, "glyph": 2}
+    order = {"ngon": 0, "tube": 1, "offset": 2, "glyph": 3}
     cases = sorted(by_name.values(), key=lambda c: (order[c["kind"]], c["n"], 0)
                    if c["kind"] != "glyph"
                    else (order["glyph"], ALL_GLYPHS.find(c["char"]), c["contour"]))
@@ -400,7 +436,8 @@ def _g(v, digits=3) -> str:
 
 
 def ngon_rows(doc: dict, kind: str = "ngon") -> list[list[str]]:
-    """The table rows of the n-gon (``kind`` "ngon") or tube ("tube") cases."""
+    """The table rows of the n-gon (``kind`` "ngon"), tube ("tube") or offset ("offset")
+    cases."""
     rows = []
     for c in doc["shape_cases"]:
         if c["kind"] != kind:
@@ -411,7 +448,7 @@ def ngon_rows(doc: dict, kind: str = "ngon") -> list[list[str]]:
         cgal = _g(g.get("median_s")) if "median_s" in g else g.get("error", "—")
         exact = _g(e.get("median_s")) if "median_s" in e else e.get("error", "—")
         # a tube's area is the offset's minus the inset's
-        cgal_area = g.get("area") if "area" not in g or kind == "ngon" else g["area"] - g["inset_area"]
+        cgal_area = g.get("area") if "area" not in g or kind != "tube" else g["area"] - g["inset_area"]
         rows.append([str(c["n"]), status, str(o.get("arcs", "—")), str(o.get("faces", "—")),
                      _g(o.get("total_s")), _g(o.get("total_cpu_s")), _g(o.get("region_s")),
                      cgal, _g(g.get("inset_s")), _g(cmp.get("ratio_total"), 4),
@@ -467,6 +504,14 @@ def print_report(doc: dict, console=None) -> None:
         for row in ngon_rows(doc, "tube"):
             t.add_row(*row)
         console.print(t)
+    if ngon_rows(doc, "offset"):
+        t = Table(title=f"offset: random simple n-gon ⊕ circle r = {OFFSET_RADIUS}, filled (areas "
+                        "against CGAL's approximated offset; no closed form)")
+        for col in NGON_COLUMNS:
+            t.add_column(col, justify="left" if col == "status" else "right")
+        for row in ngon_rows(doc, "offset"):
+            t.add_row(*row)
+        console.print(t)
     glyphs = [c for c in doc["shape_cases"] if c["kind"] == "glyph"]
     if glyphs:
         g = Table(title="glyph contours ⊕ circle r = 1/50 em (DejaVu Sans), to face degrees")
@@ -501,6 +546,10 @@ def markdown(doc: dict) -> str:
     if ngon_rows(doc, "tube"):
         lines += ["", "The tube (curve sum; CGAL: offset + inset, areas offset − inset):", "",
                   *table(NGON_COLUMNS, ngon_rows(doc, "tube"))]
+    if ngon_rows(doc, "offset"):
+        lines += ["", f"Offsets of random simple n-gons (reflex corners) by r = {OFFSET_RADIUS} "
+                  "(areas against CGAL's approximated offset):", "",
+                  *table(NGON_COLUMNS, ngon_rows(doc, "offset"))]
     st = doc.get("glyphs") or glyph_stats(doc)
     if st:
         lines += ["", *table(GLYPH_COLUMNS, [_glyph_row(st)])]

@@ -1,5 +1,6 @@
 """Smoke test of the benchmark runner: one tiny case in-process, no timing asserts."""
 
+import math
 from fractions import Fraction
 
 import numpy as np
@@ -94,6 +95,34 @@ def test_shapes_group_tube_area_is_offset_minus_inset():
                             "cgal_exact": peer, "compare": cmp}]}
     md = shapes.markdown(doc)  # no n-gon table without n-gon cases
     assert md.lstrip().startswith("The tube") and "| 5 | ok |" in md
+
+
+def test_shapes_group_offset_of_a_polygon_with_reflex_corners(tmp_path):
+    """An offset case (a random simple 10-gon with reflex corners ⊕ the circle of radius
+    5): the area and holes against pyclipper's round offset of the same polygon (its own
+    error bound plus the region's), the peer's input with the radius 5, and the compare
+    without a closed-form area."""
+    from benchmarks import shapes
+    from tests.random_shapes import clipper_filled_offset
+
+    case = shapes.get_shape_cases(["offset_10"])[0]
+    points = shapes.polygon_of(case)
+    assert sum(1 for k in range(10) if polygon_sums._cross(
+        points[k - 1], points[k], points[(k + 1) % 10]) < 0) >= 2  # reflex corners
+    res = shapes.run_ours(case, repeat=1, region_tol=1e-3)
+    edges = [[p, q] for p, q in zip(points, points[1:] + points[:1], strict=True)]
+    area, outer, holes, bound = clipper_filled_offset(edges, shapes.OFFSET_RADIUS)
+    assert (res["status"], res["rings"], res["holes"]) == ("ok", outer, holes)
+    # the region's boundary: edges' copies (at most the perimeter) and arcs of radius 5
+    # turning less than π at each of the 10 corners
+    length = sum(math.dist(p, q) for p, q in edges) + 10 * math.pi * 5
+    assert abs(res["area"] - area) <= bound + 2e-3 * length
+    assert "exact_area" not in res
+    path = tmp_path / "offset.txt"
+    shapes.write_offset_input(case, path)
+    assert path.read_text().splitlines()[-1] == "radius 5"
+    cgal = {"median_s": 1.0, "inset_s": 1.0, "area": area, "inset_area": 0.0}
+    assert set(shapes.compare(res, cgal)) == {"ratio_total", "area_diff"}
 
 
 def test_strokes_distance_to_the_outline_is_exact():
