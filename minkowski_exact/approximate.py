@@ -488,9 +488,12 @@ class _ArcApproximator:
         equal angles between its end vertices and its sample point, computed on the
         circle in arb, no fiber solved. Two points within ε of the circle, closer than its
         diameter, are within sagitta(d) = r − sqrt(r² − d²/4) + ε of the minor arc
-        between them (d their distance): the bound of each chord, its enclosures' radii
-        and float rounding included. None when the angles do not run one way (the
-        general method then decides)."""
+        between them (d their distance): the bound of each chord with an end vertex or
+        the sample, its enclosures' radii and float rounding included. Between two knots
+        of the circle the chord's sagitta is r·(1 − cos(θ/2)) for their angle θ: one
+        bound for all of them, at the widest θ and the largest radius and coordinate
+        (computed once: a chord at a time was most of a region of offsets). None when the
+        angles do not run one way (the general method then decides)."""
         with arb_prec(self.bits + 64):
             cx, cy, r = arb(center[0]), arb(center[1]), arb(r2).sqrt()
             angles = [math.atan2(float((kn.y - cy).mid()), float((kn.x - cx).mid()))
@@ -501,23 +504,45 @@ class _ArcApproximator:
             r_float = float(r.mid())
             step = 2 * math.acos(max(0.0, 1 - self.tol / (2 * r_float)))  # sagitta tol/2
             balls = [(left.x, left.y)]
+            chords = []  # the chords from or to a vertex or the sample: bounded one by one
+            widest, radius, scale = arb(0), arb(0), arb(0)  # of the knots on the circle
             for start, turn, end in ((angles[0], turns[0], sample), (angles[1], turns[1], right)):
                 count = max(1, math.ceil(abs(turn) / step))
+                chords.append(len(balls) - 1)
+                before = None
                 for j in range(1, count):
                     phi = arb(start + turn * j / count)
-                    balls.append((cx + r * phi.cos(), cy + r * phi.sin()))
+                    if before is not None:  # (the difference of two floats: exact)
+                        widest = widest.union(abs(phi - before))
+                    before = phi
+                    x, y = cx + r * phi.cos(), cy + r * phi.sin()
+                    # (radii and upper ends are exact points: ">" decides, but for ties)
+                    for rad, top in ((x.rad(), abs(x).upper()), (y.rad(), abs(y).upper())):
+                        radius = rad if rad > radius else radius
+                        scale = top if top > scale else scale
+                    balls.append((x, y))
+                if count > 1:
+                    chords.append(len(balls) - 1)
                 balls.append((end.x, end.y))
                 if end is sample:
                     index = len(balls) - 1
             bound = 0.0
-            for (px, py), (qx, qy) in itertools.pairwise(balls):
+            for k in chords:
+                (px, py), (qx, qy) = balls[k], balls[k + 1]
                 half = ((qx - px) ** 2 + (qy - py) ** 2).sqrt() / 2
                 if not half < r:
                     return None
                 sagitta = r - (r * r - half * half).sqrt()
                 slack = sum((c.rad() for c in (px, py, qx, qy)), arb(0)) * 2
-                scale = max(abs(c).upper() for c in (px, py, qx, qy))
-                value = sagitta + slack + scale * _FLOAT_ROUNDING
+                top = max(abs(c).upper() for c in (px, py, qx, qy))
+                value = sagitta + slack + top * _FLOAT_ROUNDING
+                if not value.is_finite():
+                    return None
+                bound = max(bound, float(value.upper()) * (1 + 1e-15))
+            if len(balls) > len(chords) + 1:  # chords between two knots of the circle
+                if not widest < arb.pi():
+                    return None
+                value = r * (1 - (widest / 2).cos()) + 8 * radius + scale * _FLOAT_ROUNDING
                 if not value.is_finite():
                     return None
                 bound = max(bound, float(value.upper()) * (1 + 1e-15))

@@ -12,6 +12,7 @@ polylines per tolerance.
 
 from __future__ import annotations
 
+import itertools
 import math
 from fractions import Fraction
 from itertools import combinations
@@ -460,3 +461,30 @@ def test_a_polygon_sums_region_has_its_corners_only():
         len(p.exterior.coords) for p in getattr(simple, "geoms", [simple]))
     assert r.symmetric_difference(simple).area < 1e-9
     assert r.area == pytest.approx(14452.8277110, rel=1e-12)
+
+
+def test_a_round_corners_polyline_has_every_chord_within_its_bound():
+    """The offset of a polygon with reflex corners by r = 5 at 1e-6: the arcs on exact
+    circles (corner copies, `approximate.exact_circle`) have thousands of knots on their
+    circle, whose chords share one bound (their widest angle's sagitta); every knot lies
+    within the bound of its circle and so does every chord's midpoint (its sagitta), and
+    the bound is at most the tolerance."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.approximate import exact_circle
+    from minkowski_exact.curves import PiecewiseCurve
+
+    polygon = [(0, 0), (60, 0), (60, 40), (35, 12), (20, 45), (0, 30)]
+    s = minkowski_sum(PiecewiseCurve.polygon(polygon), "5*cos(t), 5*sin(t)", filled=True)
+    tol, knots = 1e-6, 0
+    for line in s.boundary_polylines(tol):
+        circle = exact_circle(line.arc.sample_pair)
+        if circle is None:
+            continue
+        # (the sweep's frame may be turned: the polylines are the user's)
+        (cx, cy), r = map(float, s.frame.back_point(circle[0])), math.sqrt(float(circle[1]))
+        assert line.bound <= tol
+        knots += len(line.points)
+        for (x0, y0), (x1, y1) in itertools.pairwise(line.points):
+            for x, y in ((x0, y0), ((x0 + x1) / 2, (y0 + y1) / 2)):
+                assert abs(math.hypot(x - cx, y - cy) - r) <= line.bound + 1e-12
+    assert knots > 5_000  # the region's cost: why the chords share one bound
