@@ -278,11 +278,49 @@ def _orientation(coords: list[tuple[float, float]], slack: float) -> int:
 
 def _exact_shoelace(coords: list[tuple[float, float]]) -> float:
     """Twice the signed area of a closed float polyline, summed exactly and rounded once:
-    each float is n/2^k, so each product x0·y1 is an integer over a power of two; the
-    terms are brought to the largest of those powers and added as integers (Python's
-    int / int is correctly rounded; Fractions took 10 times as long).
+    each product x0·y1 is the sum of two floats exactly (Dekker's TwoProduct, in numpy,
+    exact while every non-zero coordinate lies between 2^-300 and 2^300 in size, which is
+    checked) and ``math.fsum`` adds all of them exactly, rounding once. Outside that range
+    :func:`_integer_shoelace` decides (three times slower on the 46,000 knots of a round
+    offset's ring).
 
     >>> _exact_shoelace([(0.0, 0.0), (0.1, 0.0), (0.0, 0.3)]) == 0.1 * 0.3
+    True
+    """
+    import numpy as np  # (shapely's dependency: a region needs shapely anyway)
+
+    if not coords:
+        return 0.0
+    xy = np.asarray(coords, dtype=float)
+    size = np.abs(xy[xy != 0])
+    if not (np.isfinite(size).all() and (size.size == 0 or (
+            size.min() >= 2.0**-300 and size.max() <= 2.0**300))):
+        return _integer_shoelace(coords)
+    x, y = xy[:, 0], xy[:, 1]
+    parts = [*_two_product(x, np.roll(y, -1)), *(-p for p in _two_product(np.roll(x, -1), y))]
+    return math.fsum(np.concatenate(parts).tolist())
+
+
+def _two_product(a: Any, b: Any) -> tuple[Any, Any]:
+    """Arrays p, e of floats with p + e = a·b exactly (Dekker: each factor split into
+    halves of 26 bits by Veltkamp's constant 2^27 + 1; no overflow nor underflow in the
+    range :func:`_exact_shoelace` checks)."""
+    def halves(v: Any) -> tuple[Any, Any]:
+        c = 134217729.0 * v
+        high = c - (c - v)
+        return high, v - high
+
+    p = a * b
+    (ah, al), (bh, bl) = halves(a), halves(b)
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def _integer_shoelace(coords: list[tuple[float, float]]) -> float:
+    """:func:`_exact_shoelace` in integers: each float is n/2^k, so each product x0·y1 is
+    an integer over a power of two; the terms are brought to the largest of those powers
+    and added as integers (Python's int / int is correctly rounded).
+
+    >>> _integer_shoelace([(0.0, 0.0), (1e-320, 0.0), (0.0, 3.0)]) == 3 * 1e-320
     True
     """
     ratios = [(x.as_integer_ratio(), y.as_integer_ratio()) for x, y in coords]

@@ -23,7 +23,7 @@ import pytest
 import shapely.geometry
 import shapely.ops
 from flint import fmpq
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from shapely.validation import explain_validity
 
@@ -349,13 +349,42 @@ def test_jupyter_shows_an_analysis_as_its_picture(circles):
 _FLOATS = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infinity=False)
 
 
-@settings(max_examples=200, deadline=None)
-@given(st.lists(st.tuples(_FLOATS, _FLOATS), min_size=0, max_size=12))
+#: coordinates of every size, from subnormal to 1e150 (the TwoProduct path's range check
+#: sends the extreme ones to the integer sum)
+_WIDE_FLOATS = st.floats(min_value=-1e150, max_value=1e150, allow_nan=False,
+                         allow_infinity=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(_FLOATS, _FLOATS) | st.tuples(_WIDE_FLOATS, _WIDE_FLOATS),
+                min_size=0, max_size=12))
+# tiny coordinates, whose products' low parts underflow: TwoProduct is not exact there
+@example([(-4.72935826013301e-152, 7.220442168506446e-164),
+          (2.697213165703769e-155, -2.2012655822557426e-171),
+          (3.4282295073918514e-169, -6.812001204754377e-153),
+          (-9.1442194132108e-171, 6.471410224665288e-163)])
 def test_exact_shoelace_is_the_rounded_exact_sum(coords):
-    """The integer shoelace of a float ring equals the exact sum in Fractions, rounded
-    once (so its sign is the exact area's)."""
+    """The shoelace of a float ring (TwoProduct and fsum; the integer sum outside its
+    range) and the integer sum itself equal the exact sum in Fractions, rounded once (so
+    its sign is the exact area's)."""
+    from minkowski_exact.export import _exact_shoelace, _integer_shoelace
+
+    exact = sum((Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
+                 for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True)),
+                Fraction(0))
+    assert _exact_shoelace(coords) == float(exact)
+    assert _integer_shoelace(coords) == float(exact)
+
+
+def test_exact_shoelace_of_a_long_ring_with_cancellation():
+    """46,000 knots near (10⁸, 10⁸) (each product ~10¹⁶, the area ~10⁴: the float sum of
+    the products loses everything): the TwoProduct sum equals the exact one."""
+    import random
+
     from minkowski_exact.export import _exact_shoelace
 
+    rng = random.Random(5)
+    coords = [(1e8 + rng.random(), 1e8 + rng.random()) for _ in range(46_000)]
     exact = sum((Fraction(x0) * Fraction(y1) - Fraction(x1) * Fraction(y0)
                  for (x0, y0), (x1, y1) in zip(coords, coords[1:] + coords[:1], strict=True)),
                 Fraction(0))
