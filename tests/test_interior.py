@@ -232,8 +232,8 @@ def test_blades_inside_past_their_crossing_are_trimmed():
     """A knife of 8 thin blades ⊕ a 12-gon (the benchmark's knife, smaller): the offset
     sides of two neighbouring blades cross, and below the crossing both run inside the
     sum down to the valley; no whole side is inside, but their lower parts are, each in
-    one translate of the knife. Trimmed, the arrangement has 680 arcs, not 929 (the
-    benchmark's 30 blades: 2,743, not 5,394); each dropped part is checked against the
+    one translate of the knife. Trimmed, the arrangement has 518 arcs, not 929 (the
+    benchmark's 30 blades: 2,031, not 5,394); each dropped part is checked against the
     unfiltered sum, and the regions agree."""
     from benchmarks.polygon_sums import circle_gon, knife
 
@@ -264,3 +264,17 @@ def test_the_guide_in_blocks_of_one_segment_proves_what_it_proves_at_once(monkey
     assert sum(k == Kept.WHOLE for k in at_once) >= 1  # some not at all
     monkeypatch.setattr(interior, "_PAIRS", 1)
     assert shape.kept(segments) == at_once
+
+
+def test_regression_a_trim_takes_the_farthest_exit_its_translates_prove():
+    """The trims of a knife of 8 blades ⊕ a 12-gon: each part is cut at the farthest exact
+    exit among the translates tried that prove it. Cut at the first proven one (the
+    floats' ranking, not the exits'), 31 of its 599 arcs ran on inside the sum; now
+    what the sweep keeps is all but a few boundary arcs (516 of 518), by the exact
+    membership of the faces on each side."""
+    from benchmarks.polygon_sums import circle_gon, knife
+
+    a = PiecewiseCurve.polygon([(100 * x, 100 * y) for x, y in knife(8)])
+    s = minkowski_sum(a, PiecewiseCurve.polygon(circle_gon(12, 100)), filled=True)
+    boundary = len(s.membership.boundary())
+    assert boundary >= 0.99 * len(s.sweep.arcs)

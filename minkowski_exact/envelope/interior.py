@@ -22,7 +22,7 @@ from its start up to t₀ and from t₁ to its end (each part in one translate),
 only [t₀, t₁] is kept (:meth:`Interior.kept`, :func:`~.collinear.trimmed_copy`; nothing
 when t₁ <= t₀). Where two blades of a knife ⊕ a 12-gon close their valley, the offset
 sides of the two blades cross and run on inside the sum down to the valley: trimmed there,
-the benchmark's knife has 2,743 arcs, not 5,394 (random 40 ⊕ 20: 152, not 619).
+the benchmark's knife has 2,031 arcs, not 5,394 (random 40 ⊕ 20: 117, not 619).
 
 The proof is exact: S° − b meets no edge of A (exact orientations:
 :func:`~minkowski_exact.regions.open_segment_meets`) and its midpoint is inside A by its
@@ -253,9 +253,10 @@ class Interior:
         translate by a vertex; the rest [t₀, t₁] is kept, and nothing when the two parts
         overlap (t₁ <= t₀: the open segment but perhaps t₀ is inside, and a boundary
         point there would be isolated on it). The floats choose the translate of each
-        part (the one whose proper containment of a shortened part reaches farthest, in
-        multiples of 1/:data:`_STEPS`, by bisection); t₀ and t₁ are exact, where the
-        segment leaves that translate (:meth:`_Shape.exit`), and so are the proofs."""
+        part (the :data:`_TRIES` whose proper containment of a shortened part reaches
+        farthest, in multiples of 1/:data:`_STEPS`, by bisection); t₀ and t₁ are exact,
+        the farthest of the points where the segment leaves one of them that is proven
+        (:meth:`_Shape.exit`), and so are the proofs."""
         whole = self.inside(segments)
         out: list[Kept | None] = [None if w else Kept.WHOLE for w in whole]
         rest = [segments[k] for k, w in enumerate(whole) if not w]
@@ -276,7 +277,9 @@ class Interior:
         """For each segment from P to Q, a t₀ with P + t·(Q − P), 0 < t < t₀, proven
         inside the filled sum by one translate by a vertex (where the segment leaves it),
         or 0: the translates tried are those the floats find holding at least
-        :data:`_LEAST_TRIM` steps of it, farthest first, at most :data:`_TRIES`."""
+        :data:`_LEAST_TRIM` steps of it, farthest first, at most :data:`_TRIES`, and t₀
+        is the farthest exact exit among those proven (the floats' ranking is not the
+        exits': taking the first proven left the knife ⊕ 12-gon 346 more arcs)."""
         import numpy as np
         import shapely
 
@@ -312,9 +315,8 @@ class Interior:
                 # cut where the translate's boundary is (the floats' step only chose it)
                 shifted = _shifted(segment, point)
                 exit_ = shape.exit(shifted)
-                if exit_ > 0 and shape.holds(Kept(fmpq(0), exit_).of(shifted)):
+                if exit_ > t0 and shape.holds(Kept(fmpq(0), exit_).of(shifted)):
                     t0 = exit_
-                    break
             out.append(t0)
         return out
 
