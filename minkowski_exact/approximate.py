@@ -512,8 +512,9 @@ class _ArcApproximator:
                 before = None
                 for j in range(1, count):
                     phi = arb(start + turn * j / count)
-                    if before is not None:  # (the difference of two floats: exact)
-                        widest = widest.union(abs(phi - before))
+                    if before is not None:  # (the difference of two floats: exact,
+                        gap = abs(phi - before)  # so the widest is a point, not a ball)
+                        widest = gap if gap > widest else widest
                     before = phi
                     x, y = cx + r * phi.cos(), cy + r * phi.sin()
                     # (radii and upper ends are exact points: ">" decides, but for ties)
@@ -540,7 +541,8 @@ class _ArcApproximator:
                     return None
                 bound = max(bound, float(value.upper()) * (1 + 1e-15))
             if len(balls) > len(chords) + 1:  # chords between two knots of the circle
-                if not widest < arb.pi():
+                # (sagitta grows with the angle below π: the widest's bounds them all)
+                if not (widest.rad() == 0 and widest < arb.pi()):
                     return None
                 value = r * (1 - (widest / 2).cos()) + 8 * radius + scale * _FLOAT_ROUNDING
                 if not value.is_finite():

@@ -517,3 +517,28 @@ def test_a_round_corners_polyline_has_every_chord_within_its_bound():
             for x, y in ((x0, y0), ((x0 + x1) / 2, (y0 + y1) / 2)):
                 assert abs(math.hypot(x - cx, y - cy) - r) <= line.bound + 1e-12
     assert knots > 5_000  # the region's cost: why the chords share one bound
+
+
+def test_regression_the_circle_shortcut_serves_a_tight_tolerance(monkeypatch):
+    """At 1e-9 every arc on a known circle (a disk with the unit circle drawn once each
+    way inside, ⊕ the circle of radius 1/4) gets its polyline from the circle's knots:
+    the shared bound of their chords was once taken on a ball of angles [0, widest]
+    (first order in its radius), over the tolerance, and each arc fell to the general
+    method (93 s instead of 2.6 s)."""
+    import minkowski_exact.approximate as approximate
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.curves import Curve, Shape
+
+    served = []
+    on_circle = approximate._ArcApproximator._on_circle
+
+    def recording(self, *args):
+        line = on_circle(self, *args)
+        served.append(line is not None)
+        return line
+
+    monkeypatch.setattr(approximate._ArcApproximator, "_on_circle", recording)
+    shape = Shape((Curve.circle(2), Curve.circle(1), Curve.parse("cos(t), -sin(t)")))
+    region = minkowski_sum(shape, Curve.circle(fmpq(1, 4)), filled=True).region(1e-9)
+    assert served and all(served)
+    assert abs(region.area - math.pi * 81 / 16) <= 1e-9 * math.pi * 9 / 2 + 1e-12
