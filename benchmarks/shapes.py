@@ -487,31 +487,29 @@ def print_report(doc: dict, console=None) -> None:
     from rich.table import Table
 
     console = console or Console(width=220)
-    t = Table(title=f"n-gon ⊕ circle r = 1/5, filled (s: median wall of {doc['repeat']}; region at "
-                    f"{doc['region_tol']:g}, outside the total; CGAL approximated_offset_2, ε = {doc['cgal_eps']:g})")
-    for col in NGON_COLUMNS:
-        t.add_column(col, justify="left" if col == "status" else "right")
-    for row in ngon_rows(doc):
-        t.add_row(*row)
+
+    def polygon_table(kind: str, title: str) -> Table:
+        t = Table(title=title)
+        for col in NGON_COLUMNS:
+            t.add_column(col, justify="left" if col == "status" else "right")
+        for row in ngon_rows(doc, kind):
+            t.add_row(*row)
+        return t
+
     if ngon_rows(doc):
-        console.print(t)
+        console.print(polygon_table("ngon", (
+            f"n-gon ⊕ circle r = 1/5, filled (s: median wall of {doc['repeat']}; region at "
+            f"{doc['region_tol']:g}, outside the total; CGAL approximated_offset_2, ε = "
+            f"{doc['cgal_eps']:g})")))
         console.print(_growth_line(doc))
     if ngon_rows(doc, "tube"):
-        t = Table(title="tube: n-gon's boundary ⊕ circle r = 1/5, the curve sum (CGAL: offset "
-                        "and inset, their sum in the ratios; areas: offset − inset)")
-        for col in NGON_COLUMNS:
-            t.add_column(col, justify="left" if col == "status" else "right")
-        for row in ngon_rows(doc, "tube"):
-            t.add_row(*row)
-        console.print(t)
+        console.print(polygon_table("tube", (
+            "tube: n-gon's boundary ⊕ circle r = 1/5, the curve sum (CGAL: offset and inset, "
+            "their sum in the ratios; areas: offset − inset)")))
     if ngon_rows(doc, "offset"):
-        t = Table(title=f"offset: random simple n-gon ⊕ circle r = {OFFSET_RADIUS}, filled (areas "
-                        "against CGAL's approximated offset; no closed form)")
-        for col in NGON_COLUMNS:
-            t.add_column(col, justify="left" if col == "status" else "right")
-        for row in ngon_rows(doc, "offset"):
-            t.add_row(*row)
-        console.print(t)
+        console.print(polygon_table("offset", (
+            f"offset: random simple n-gon ⊕ circle r = {OFFSET_RADIUS}, filled (areas against "
+            "CGAL's approximated offset; no closed form)")))
     glyphs = [c for c in doc["shape_cases"] if c["kind"] == "glyph"]
     if glyphs:
         g = Table(title="glyph contours ⊕ circle r = 1/50 em (DejaVu Sans), to face degrees")
