@@ -512,8 +512,8 @@ class _ArcApproximator:
                 before = None
                 for j in range(1, count):
                     phi = arb(start + turn * j / count)
-                    if before is not None:  # (the difference of two floats: exact,
-                        gap = abs(phi - before)  # so the widest is a point, not a ball)
+                    if before is not None:  # the widest angle as a point (a ball
+                        gap = abs(phi - before).upper()  # [0, widest] is first order)
                         widest = gap if gap > widest else widest
                     before = phi
                     x, y = cx + r * phi.cos(), cy + r * phi.sin()
@@ -542,7 +542,7 @@ class _ArcApproximator:
                 bound = max(bound, float(value.upper()) * (1 + 1e-15))
             if len(balls) > len(chords) + 1:  # chords between two knots of the circle
                 # (sagitta grows with the angle below π: the widest's bounds them all)
-                if not (widest.rad() == 0 and widest < arb.pi()):
+                if not widest < arb.pi():
                     return None
                 value = r * (1 - (widest / 2).cos()) + 8 * radius + scale * _FLOAT_ROUNDING
                 if not value.is_finite():
