@@ -121,14 +121,23 @@ def random_simple(n: int, seed: int, size: int = 100) -> list[Point]:
     size × size grid, no three of them collinear: a random order untangled by 2-opt moves
     (reverse the chain between two crossing edges, which shortens the tour, until no two
     edges cross; the approach of CGAL's ``random_polygon_2``), counter-clockwise. Fixed
-    seed: the same polygon every run."""
+    seed: the same polygon every run. A grid too small for n such points (at most 2 per
+    row: 2·size in all) is refused, as is one where random draws stop finding them."""
+    if n > 2 * size:
+        raise ValueError(f"no {n} points of a {size} × {size} grid avoid three on a line "
+                         f"(at most {2 * size})")
     rng = random.Random(seed)
     points: list[Point] = []
-    while len(points) < n:
+    for _ in range(1000 * n):
         p = (rng.randrange(size), rng.randrange(size))
         if p not in points and not any(_cross(q, r, p) == 0 for i, q in enumerate(points)
                                        for r in points[i + 1:]):
             points.append(p)
+        if len(points) == n:
+            break
+    else:
+        raise ValueError(f"{1000 * n} random points of a {size} × {size} grid gave only "
+                         f"{len(points)} of {n} with no three on a line")
     rng.shuffle(points)
     untangled = False
     while not untangled:

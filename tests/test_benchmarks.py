@@ -158,3 +158,14 @@ def test_regression_a_hole_split_by_an_island_counts_twice_as_cgal_counts_it():
     info = polygon_sums.region_info(s.region(1e-9))
     assert info["holes"] == 2 and info["area"] == pytest.approx(96.5, abs=1e-9)
     assert not s.in_region((3, 6)) and not s.in_region((7, 6)) and s.in_region(("9/2", 6))
+
+
+def test_regression_random_simple_refuses_a_grid_too_small_for_its_points():
+    """``random_simple`` drew points until n of them had no three on a line, for ever on
+    a grid with room for fewer (at most two per row); now such a grid is refused, and the
+    benchmark's polygons are those of before (the same draws)."""
+    with pytest.raises(ValueError, match="at most 24"):
+        polygon_sums.random_simple(45, 1, 12)
+    assert polygon_sums.random_simple(6, 3, 12) == polygon_sums.random_simple(6, 3, 12)
+    points = polygon_sums.random_simple(48, 7, 200)
+    assert len(points) == 48 and points[:2] == [(48, 95), (31, 57)]  # as drawn before
