@@ -80,8 +80,9 @@ DEFAULT_NS = (12, 24, 48, 96)
 OFFSET_NS = (12, 24, 48, 96)
 DEFAULT_OFFSET_NS = (12, 24, 48)
 OFFSET_RADIUS = Fraction(5)
-OFFSET_CIRCLE = "5*cos(t), 5*sin(t)"
+OFFSET_CIRCLE = f"{OFFSET_RADIUS}*cos(t), {OFFSET_RADIUS}*sin(t)"
 OFFSET_GRID, OFFSET_SEED = 200, 7
+POLYGON_KINDS = ("ngon", "tube", "offset")  # a polygon ⊕ a circle, beside CGAL's offsets
 DEFAULT_GLYPHS = "oeS8"
 ALL_GLYPHS = string.digits + string.ascii_letters
 FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
@@ -122,6 +123,11 @@ def polygon_of(case: ShapeCase) -> list[tuple[Fraction, Fraction]]:
     return rational_ngon(case.n)
 
 
+def radius_of(case: ShapeCase) -> Fraction:
+    """The circle's radius of an n-gon, tube or offset case."""
+    return OFFSET_RADIUS if case.kind == "offset" else RADIUS
+
+
 def glyph_cases(chars: str, font: str = FONT) -> list[ShapeCase]:
     from minkowski_exact.outlines import glyph_outline
 
@@ -155,7 +161,7 @@ def get_shape_cases(names: list[str] | None, large: bool = False, all_glyphs: bo
             cases += [offset_case(n) for n in (OFFSET_NS if large else DEFAULT_OFFSET_NS)]
         elif name == "glyphs":
             cases += glyph_cases(ALL_GLYPHS if all_glyphs else DEFAULT_GLYPHS, font) if glyphs else []
-        elif kind in ("ngon", "tube", "offset") and rest.isdigit() and int(rest) >= 3:
+        elif kind in POLYGON_KINDS and rest.isdigit() and int(rest) >= 3:
             make = {"ngon": ngon_case, "tube": tube_case, "offset": offset_case}[kind]
             cases.append(make(int(rest)))
         elif kind == "glyph" and glyphs and rest[:1] in ALL_GLYPHS and rest[1:2] in ("", "_"):
@@ -217,7 +223,7 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
     from minkowski_exact import minkowski_sum
     from minkowski_exact.curves import PiecewiseCurve, Shape
 
-    if case.kind in ("ngon", "tube", "offset"):
+    if case.kind in POLYGON_KINDS:
         points = polygon_of(case)
         pen = OFFSET_CIRCLE if case.kind == "offset" else CIRCLE
 
@@ -258,10 +264,9 @@ def run_ours(case: ShapeCase, repeat: int, emit=None, font: str = FONT,
 
 # ----------------------------------------------------------------- CGAL peer
 def write_offset_input(case: ShapeCase, path: Path) -> None:
-    radius = OFFSET_RADIUS if case.kind == "offset" else RADIUS
     path.write_text("\n".join([f"# {case.name}: {case.note}", "A",
                                *(f"{x} {y}" for x, y in polygon_of(case)),
-                               f"radius {radius}"]) + "\n")
+                               f"radius {radius_of(case)}"]) + "\n")
 
 
 def run_cgal(binary: Path, path: Path, repeat: int, timeout: float, *,
@@ -383,7 +388,7 @@ def main(args) -> int:
                            for key in ("total_s", "total_cpu_s") if runs})
         rec = {"name": case.name, "kind": case.kind, "n": case.n, "char": case.char,
                "contour": case.contour, "note": case.note, "ours": result}
-        if cgal_dir is not None and case.kind in ("ngon", "tube", "offset"):
+        if cgal_dir is not None and case.kind in POLYGON_KINDS:
             path = workdir / f"offset_{case.name}.txt"
             write_offset_input(case, path)
             rec["cgal"] = run_cgal(cgal_dir / peers.OFFSET_BINARY, path,
@@ -393,7 +398,7 @@ def main(args) -> int:
                                          exact=True)
             rec["compare"] = compare(result, rec["cgal"], rec["cgal_exact"],
                                      tube=case.kind == "tube")
-        elif case.kind in ("ngon", "tube", "offset"):
+        elif case.kind in POLYGON_KINDS:
             rec["compare"] = compare(result, {})
         doc["shape_cases"].append(rec)
         doc["growth"], doc["glyphs"] = growth(doc), glyph_stats(doc)
