@@ -127,6 +127,34 @@ def test_refine_and_to_arb():
     assert "root of x^2 + (-2)" in repr(r)
 
 
+
+@settings(deadline=None, max_examples=200)
+@given(st.integers(-10**6, 10**6).filter(bool), st.integers(-10**6, 10**6),
+       st.integers(-10**6, 10**6), st.integers(1, 300), st.booleans())
+def test_a_quadratic_root_refines_in_closed_form_to_the_root_bisection_brackets(
+        a, b, c, bits, upper):
+    """The closed form of a quadratic's root (integer square roots) keeps the root: a
+    sign change at the new ends (or the exact rational root), within the width asked
+    for and inside the old interval, and the value bisection alone gives."""
+    p = fmpz_poly([c, b, a])
+    roots = real_roots(p)
+    if len({float(r) for r in roots}) < 2:
+        return  # one double root or none: not a squarefree quadratic's pair of roots
+    r = roots[-1] if upper else roots[0]
+    lo, hi, width = r.lo, r.hi, fmpq(1, 2**bits)
+    reference = RealAlgebraic.isolated(r.poly, lo, hi)
+    r.refine(width)
+    assert lo <= r.lo <= r.hi <= hi and r.hi - r.lo <= width
+    q = r.as_rational()
+    if q is not None:
+        assert p(q) == 0
+    else:
+        assert r.poly.degree() == 2 and r.poly(r.lo) * r.poly(r.hi) < 0
+    while reference.as_rational() is None and reference.hi - reference.lo > width:
+        reference._bisect()  # the method the closed form replaced
+    assert r.compare(reference) == 0 and reference.lo <= r.hi and r.lo <= reference.hi
+
+
 def test_bounds_are_exact():
     p = (X - 1) * (X - 2) * SQRT2
     assert [float(r) for r in real_roots(p, 1, 2)] == [1.0, 1.4142135623730951, 2.0]

@@ -370,8 +370,34 @@ class RealAlgebraic:
             return True
         return False
 
+    def _quadratic(self, width: fmpq) -> None:
+        """Shrink the interval of a root of a quadratic a·x² + b·x + c to width <=
+        ``width`` in closed form: r = (−b + σ·√Δ)/(2a), where σ = sign p'(r) = −(the sign
+        of p at lo) (p changes sign once in the interval, at the simple root), and
+        integer square roots bracket 2^k·√Δ between s and s + 1 (exact). The sweep's
+        pairs are mostly of this kind (an edge ⊕ a conic's point of parallel tangent),
+        and refining each from the solvers' 48 bits to the balls' 64 by bisection was
+        6 % of a polygon ⊕ disk."""
+        assert self._poly is not None  # an exact number
+        c, b, a = (int(k) for k in self._poly.coeffs())
+        disc, sigma = b * b - 4 * a * c, -self._sign_lo
+        root = math.isqrt(disc)
+        if root * root == disc:  # reducible: both roots rational
+            self._make_rational(fmpq(-b + sigma * root, 2 * a))
+            return
+        k = max(0, _bits_of_width(width) - (2 * abs(a)).bit_length() + 2)
+        while True:
+            s = math.isqrt(disc << (2 * k))  # s < 2^k·√Δ < s + 1 (Δ is no square)
+            ends = [fmpq(-(b << k) + sigma * t, (2 * a) << k) for t in (s, s + 1)]
+            lo, hi = min(ends), max(ends)
+            if hi - lo <= width:
+                break
+            k += 1
+        self._lo, self._hi = max(self._lo, lo), min(self._hi, hi)
+
     def refine(self, width: fmpq | int) -> RealAlgebraic:
-        """Shrink the interval to width <= ``width`` (exact bisection, Newton-accelerated).
+        """Shrink the interval to width <= ``width`` (exact bisection, Newton-accelerated;
+        a root of a quadratic in closed form).
 
         >>> r = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2).refine(fmpq(1, 1000))
         >>> r.hi - r.lo <= fmpq(1, 1000)
@@ -386,6 +412,9 @@ class RealAlgebraic:
                 self._lo, self._hi = max(self._lo, narrowed[0]), min(self._hi, narrowed[1])
             if self._hi - self._lo > width:
                 self._exact()  # the source stalled: exact bisection takes over
+        if self._q is None and self._hi - self._lo > width and self._poly is not None \
+                and self._poly.degree() == 2:
+            self._quadratic(width)
         while self._q is None and self._hi - self._lo > width:
             # Newton only pays off when many halvings remain; it falls back to bisection.
             far = _bits_of_width(width) - _bits_of_width(self._hi - self._lo) > 24

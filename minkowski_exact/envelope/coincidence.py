@@ -17,8 +17,6 @@ are the fiber points. Points told apart by their y balls need no system.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from flint import arb, fmpq, fmpq_mat, fmpz, fmpz_mpoly
 
 from ..algebra.krawczyk import box_to_arb, krawczyk_unique
@@ -40,27 +38,6 @@ from .solving import SortedRoots, unique_hit
 from .window import SweepWindow
 
 __all__ = ["Coincidence"]
-
-
-@dataclass
-class _YBall:
-    """A fiber point's y ball at the ladder's first precision, kept while the intervals
-    of its parameters stay as they were (the ball is a function of them and is evaluated
-    again when a refinement changed them: every decision is the one a fresh evaluation
-    gives, and numbers are refined in the same order as without it)."""
-
-    pre: Preimage
-    _state: tuple | None = None
-    _ball: arb | None = None
-
-    def get(self, geometry: LocalGeometry) -> arb:
-        if self._ball is None or self._state != self._intervals():
-            self._ball = geometry.point_ball(self.pre, START_BITS)[1]
-            self._state = self._intervals()  # after the evaluation, which refines first
-        return self._ball
-
-    def _intervals(self) -> tuple:
-        return self.pre.u.lo, self.pre.u.hi, self.pre.v.lo, self.pre.v.hi
 
 
 _PAIR_RING = mpoly_ring(("u1", "v1", "u2", "v2"))
@@ -95,9 +72,14 @@ class Coincidence:
     def _partition(self, pres: list[Preimage], line: RealAlgebraic,
                    all_roots: SortedRoots) -> list[list[Preimage]]:
         """The partition, pair by pair: each joins the first group it is proved to share
-        a point with, or starts one."""
+        a point with, or starts one. Two pairs at one point have y balls that meet (both
+        hold its y), so a group is only tried when the ball of its first pair meets the
+        new pair's (each ball made once, at the ladder's first precision: a ball made
+        before a refinement still holds the value). A line has ~10 points; testing each
+        against every group first, the exact tests and the balls' upkeep were a sixth of
+        an offset with reflex corners."""
         groups: list[list[Preimage]] = []
-        firsts: list[_YBall] = []
+        firsts: list[arb] = []
         # Pairs with rational parameters (straight pieces) have exact points: two of
         # them at different points are told apart at once, without the pair tests (an
         # exact point is only compared with the groups of its own point and those
@@ -105,7 +87,7 @@ class Coincidence:
         inexact: list[int] = []
         at_point: dict[tuple[fmpz, fmpz, fmpz, fmpz], list[int]] = {}
         for p in pres:
-            y = _YBall(p)
+            y = self.geometry.point_ball(p, START_BITS)[1]
             point = (self._rational_point(p)
                      if p.u.is_rational() and p.v.is_rational() else None)
             home = None
@@ -114,17 +96,15 @@ class Coincidence:
             candidates = (range(len(groups)) if where is None
                           else sorted([*inexact, *at_point.get(where, [])]))
             for k in candidates:
-                group, first = groups[k], firsts[k]
+                group = groups[k]
+                if not firsts[k].overlaps(y):
+                    continue  # two points of the plane: every test below says so
                 if self.pieces.same_pair(group[0], p):
                     home = group
                     break
                 same = self._decided_exactly(group[0], p, line)
                 if same is None:
-                    # The ladder's first step with balls evaluated only when their
-                    # parameters changed (a line has ~10 points; each point's ball was
-                    # evaluated again for every group): balls apart are two points.
-                    same = (first.get(self.geometry).overlaps(y.get(self.geometry))
-                            and self._same_by_balls(group[0], p, line, all_roots))
+                    same = self._same_by_balls(group[0], p, line, all_roots)
                 if same:
                     home = group
                     break
