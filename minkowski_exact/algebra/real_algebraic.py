@@ -321,6 +321,19 @@ class RealAlgebraic:
             self.minimal_polynomial()
         return self._q is not None
 
+    def known_rational(self) -> fmpq | None:
+        """The value when it is known to be rational already, else None — without the
+        factoring :meth:`as_rational` may need to decide (so None does not mean
+        irrational): for shortcuts that other tests back up.
+
+        >>> RealAlgebraic(fmpz_poly([-1, 3]), 0, 1).known_rational()
+        1/3
+        >>> r = RealAlgebraic(fmpz_poly([-1, 3]) * fmpz_poly([-2, 0, 1]), 0, 1)
+        >>> r.known_rational() is None, r.as_rational(), r.known_rational()
+        (True, 1/3, 1/3)
+        """
+        return self._q
+
     def as_rational(self) -> fmpq | None:
         """The exact rational value, or None if the number is irrational.
 

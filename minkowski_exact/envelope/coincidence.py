@@ -55,7 +55,10 @@ class Coincidence:
     def groups(self, pres: list[Preimage], line: RealAlgebraic,
                all_roots: SortedRoots) -> list[list[Preimage]]:
         """Partition the fiber points of one line into points of the plane (exactly)."""
-        if not all(p.u.is_rational() and p.v.is_rational() for p in pres):
+        # (known rational: asking would factor the pairs' polynomials, and the
+        # partition's exact tests back the shortcut up)
+        if not all(p.u.known_rational() is not None and p.v.known_rational() is not None
+                   for p in pres):
             return self._partition(pres, line, all_roots)
         # Every point exact (straight pieces on a rational line, the whole fiber of a
         # polygon sum): only pairs at one point of the plane can be one point, so each
@@ -88,8 +91,8 @@ class Coincidence:
         at_point: dict[tuple[fmpz, fmpz, fmpz, fmpz], list[int]] = {}
         for p in pres:
             y = self.geometry.point_ball(p, START_BITS)[1]
-            point = (self._rational_point(p)
-                     if p.u.is_rational() and p.v.is_rational() else None)
+            point = (self._rational_point(p) if p.u.known_rational() is not None
+                     and p.v.known_rational() is not None else None)
             home = None
             # keyed by numerators and denominators (an fmpq hashes as a Fraction: slow)
             where = None if point is None else (point[0].p, point[0].q, point[1].p, point[1].q)
