@@ -461,25 +461,31 @@ class Sweep:
     def _samples(self, c: fmpq, rights: list[_Branch]) -> list[Preimage]:
         """The pairs of a strip's arcs on its sample line x = c, bottom to top. The arcs
         are the branches leaving its left line (``rights``, bottom to top: the fiber of a
-        critical line is complete); one along a segment meets x = c at the segment's one
-        point there, so a strip of segments (a polygon sum's) needs no fiber of x = c,
-        only the exact check that those points are in order. Other strips, and empty
-        ones, take the fiber (:meth:`points_across`), whose count is checked against the
-        branches."""
+        critical line is complete); one along a piece that tells its point on x = c in
+        closed form (a segment, an edge's offset by a curve's point, a corner's copy
+        met once: :meth:`Envelope.along_piece`) meets x = c there, so such a strip (a
+        polygon sum's, a polygon ⊕ disk's) needs no fiber of x = c, only the check that
+        those points are in order (exact for exact points, else certified balls). Other
+        strips, and empty ones, take the fiber (:meth:`points_across`), whose count is
+        checked against the branches."""
         env = self.envelope
         if not rights:
             return self.points_across(c)  # an empty strip keeps its recount
         along: list[Preimage] = []
-        ys: list[fmpq] = []
         for branch in rights:
-            pair = env.along_straight_piece(branch.pair, c)
-            point = None if pair is None else env.exact_point(pair)
-            if pair is None or point is None:
-                return self.points_across(c)  # (at the first arc that is not a segment)
+            pair = env.along_piece(branch.pair, c)
+            if pair is None:
+                return self.points_across(c)  # (at the first arc its piece cannot follow)
             along.append(pair)
-            ys.append(point[1])
-        if any(a >= b for a, b in itertools.pairwise(ys)):
-            raise InternalConsistencyError(f"the segments leaving a critical line are not in "
+        exact = [env.exact_point(pair) for pair in along]
+        if all(point is not None for point in exact):
+            ys = [point[1] for point in exact if point is not None]
+            in_order = all(a < b for a, b in itertools.pairwise(ys))
+        else:  # sorting sorted items compares neighbours only
+            ordered = self._sorted_by_y(along, lambda pair: pair)
+            in_order = all(a is b for a, b in zip(ordered, along, strict=True))
+        if not in_order:
+            raise InternalConsistencyError(f"the arcs leaving a critical line are not in "
                                            f"order on x = {c}")
         return along
 

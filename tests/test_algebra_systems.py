@@ -17,11 +17,13 @@ from minkowski_exact.algebra.polys import arb_prec, eval_mpoly_arb, mpoly_ring, 
 from minkowski_exact.algebra.real_algebraic import real_roots
 from minkowski_exact.algebra.systems import (
     DEFAULT_PREC_CAP,
+    PinnedRoots,
     Solution2D,
     _solve_by_slots,
     _solve_triangular,
     solve_2d,
     solve_2d_linear_in,
+    solve_above,
     solve_linear_on_lines,
 )
 from minkowski_exact.errors import NonGenericError, PrecisionCapError
@@ -486,3 +488,35 @@ def test_systems_linear_in_one_variable_match_the_general_method(coeffs, z_name)
         return
     assert general is not None
     _assert_same_solutions(direct, general)
+
+
+@settings(deadline=None, max_examples=60)
+@given(st.integers(0, 10**6), st.sampled_from(["u", "v"]))
+def test_pinned_roots_and_solve_above_give_the_solutions_of_solve_2d(seed, w):
+    """Systems {f = 0, g(w) = 0} with f linear in the other parameter (a straight piece
+    on a line): with the roots of g made once (PinnedRoots) solve_2d returns the same
+    solutions, whose w is one of the pinned numbers, and above each root solve_above
+    finds the same other coordinate (exactly), in the root's slot."""
+    rng = random.Random(seed)
+    gen, other = (u, v) if w == "u" else (v, u)
+    g = sum((rng.randint(-6, 6) * gen**k for k in range(rng.randint(2, 3))), RING.constant(0))
+    g += rng.randint(1, 4) * gen ** rng.randint(2, 3)
+    a = sum((rng.randint(-4, 4) * gen**k for k in range(2)), RING.constant(0)) + 3
+    f = a * other + sum((rng.randint(-5, 5) * gen**k for k in range(3)), RING.constant(0))
+    domain = {"u": (-4, 4), "v": (-5, 6)}
+    try:
+        general = solve_2d(f, g, UV, domain)
+    except NonGenericError:
+        return  # a common factor: no pinned solve either
+    pinned = PinnedRoots(g, w, *domain[w])
+    shared = solve_2d(f, g, UV, domain, pinned=pinned)
+    _assert_same_solutions(shared, general)
+    assert all(any(s.values[w] is r for r in pinned.roots) for s in shared)
+    z = "v" if w == "u" else "u"
+    for root in pinned.roots:
+        above = solve_above(f, UV, w, root, pinned.box_of(root), domain[z])
+        if above is None:
+            continue  # not decided directly (a(root) = 0): solve_2d's other methods
+        expected = [s.values[z] for s in general if s.values[w] == root]
+        assert [s.values[z] for s in above] == expected
+        assert all(s.box[w] == pinned.box_of(root) for s in above)

@@ -571,3 +571,48 @@ def test_regression_reprs_of_arcs_polylines_and_pairs_are_short(star):
     cusp = next(p for p in star.characteristic_points() if p.kind == "cusp")
     assert repr(cusp.preimages[0]).startswith("Preimage(u: θ=")
     assert all(len(repr(v)) < 120 for v in star.sweep.vertices.values())
+
+
+@pytest.mark.parametrize("polygon, pen", [
+    ([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)], "cos(t)/2, sin(t)/2"),  # reflex corners
+    ([(0, 0), (4, 0), (4, 3), (0, 3)], "cos(t), sin(t)/2"),  # an ellipse pen
+])
+def test_samples_along_pieces_are_the_points_of_the_strip_fibers(polygon, pen):
+    """A filled polygon ⊕ conic's strips take their samples along the pieces (closed
+    forms: edges' offsets and the corners' copies, Sweep._samples): on every strip they
+    are exactly the pairs of the fiber of its sample line, bottom to top, and every
+    strip was sampled so but those where a corner's copy has two arcs (around its
+    vertical tangent: two roots in its range), which take the fiber."""
+    from minkowski_exact.curves import PiecewiseCurve
+
+    s = minkowski_sum(PiecewiseCurve.polygon(polygon), pen, filled=True)
+    sw = s.sweep
+    sw.arcs  # noqa: B018 (builds the graph)
+    env, followed = sw.envelope, 0
+    for i, c in enumerate(sw.strip_x):
+        arcs = sorted((a for a in sw.arcs if a.strip == i),
+                      key=lambda a: sw.vertices[a.sample].y.mid())
+        fiber = sw.points_across(c)
+        assert len(fiber) == len(arcs)
+        for arc, pair in zip(arcs, fiber, strict=True):
+            assert arc.sample_pair.same_as(pair)
+        pieces = Counter((id(a.left_pair.chart_a), id(a.left_pair.chart_b)) for a in arcs)
+        along = all(env.along_piece(a.left_pair, c) is not None for a in arcs)
+        assert along == all(n == 1 for n in pieces.values())
+        followed += along
+    assert followed >= len(sw.strip_x) - 4
+
+
+def test_regression_a_sample_line_through_a_whole_copys_point_at_infinity():
+    """The curve sum of a pentagon and a circle of radius 1/3 samples a strip on x = 2,
+    which meets the copy of the circle at the corner (11/5, 23/5) at its parameter's
+    point at infinity (θ = π) and at v = 3/4: the copy's main chart has one root there,
+    but its two arcs are two points. A sample taken along such a piece gave both arcs
+    the one root (\"two points of the envelope cannot be ordered\"); whole copies are
+    sampled by the fiber."""
+    from minkowski_exact.curves import PiecewiseCurve
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (5, 1), (2, 2), (4, 5), (0, 3)]),
+                      "cos(t)/3, sin(t)/3")
+    assert fmpq(2) in s.sweep.strip_x
+    assert (len(s.sweep.arcs), len(s.faces())) == (218, 9)  # (the fiber-sampled sweep)

@@ -55,11 +55,13 @@ from minkowski_exact.errors import InternalConsistencyError, NonGenericError, Pr
 __all__ = [
     "COLUMN_MIN_DEGREE",
     "DEFAULT_PREC_CAP",
+    "PinnedRoots",
     "Solution2D",
     "coefficients_in",
     "solve_2d",
     "solve_2d_at",
     "solve_2d_linear_in",
+    "solve_above",
     "solve_linear_on_lines",
 ]
 
@@ -136,6 +138,54 @@ def _slots(eliminant: fmpz_poly, lo: fmpq | None, hi: fmpq | None) -> list[_Slot
     return _inside(slots, (lo, hi))
 
 
+
+class PinnedRoots:
+    """The slots of the real roots of a polynomial g in one variable w inside [lo, hi]
+    (each isolating, pairwise disjoint), made once for many systems with that g: a
+    piece's J in one parameter (a polygon's edge ⊕ a curve: the curve's points of
+    parallel tangent), or its end w = e, against the vertical lines of a sweep. Each
+    solve took them afresh (isolation and separation), and each solution refined its
+    own copy of the same root; with these, every solution above a root shares its
+    number (:func:`solve_2d` and :func:`solve_linear_on_lines` take them as ``pinned``).
+
+    >>> from minkowski_exact.algebra.polys import mpoly_ring
+    >>> u, v = mpoly_ring(("u", "v")).gens()
+    >>> pinned = PinnedRoots(v**2 - 2, "v", 0, None)
+    >>> [s.values["v"] is pinned.roots[0] for c in (1, 2)
+    ...  for s in solve_2d(u - c * v, v**2 - 2, ("u", "v"), {"v": (0, None)}, pinned=pinned)]
+    [True, True]
+    """
+
+    __slots__ = ("bounds", "polynomial", "slots", "variable")
+
+    def __init__(self, g: fmpz_mpoly, variable: str, lo: fmpq | int | None,
+                 hi: fmpq | int | None) -> None:
+        self.variable, self.polynomial = variable, to_fmpz_poly(g)
+        self.bounds = tuple(None if b is None else fmpq(b) for b in (lo, hi))
+        self.slots = _slots(self.polynomial, *self.bounds)
+
+    @property
+    def roots(self) -> list[RealAlgebraic]:
+        """The roots, increasing."""
+        return [slot.root for slot in self.slots]
+
+    def box_of(self, root: RealAlgebraic) -> tuple[fmpq, fmpq] | None:
+        """The isolating interval of one of the roots (the same number or an equal one),
+        None for a number that is none of them."""
+        for slot in self.slots:
+            if slot.root is root or slot.root == root:
+                return slot.lo, slot.hi
+        return None
+
+    def slots_for(self, eliminant: fmpz_poly, w: str, bounds: tuple[fmpq | None, ...]
+                  ) -> list[_Slot]:
+        """These slots when they are the roots of ``eliminant`` in ``w`` within ``bounds``
+        (the caller's system has this g), else slots made afresh."""
+        if w == self.variable and tuple(bounds) == self.bounds and eliminant == self.polynomial:
+            return self.slots
+        return _slots(eliminant, *bounds)
+
+
 def _check_variables(p: fmpz_mpoly, variables: tuple[str, str]) -> None:
     names = p.context().names()
     extra = [n for n, d in zip(names, p.degrees(), strict=True) if d > 0 and n not in variables]
@@ -152,6 +202,7 @@ def solve_2d(
     prec_cap: int = DEFAULT_PREC_CAP,
     known: Sequence[dict[str, RealAlgebraic]] = (),
     outside: Callable[[arb, arb], bool] | None = None,
+    pinned: PinnedRoots | None = None,
 ) -> list[Solution2D]:
     """All real solutions of {f = 0, g = 0} in the closed ``domain`` box, certified.
 
@@ -162,6 +213,8 @@ def solve_2d(
     in the result means "not determined").
     ``outside(u_ball, v_ball)`` may prove that a whole box is of no interest to the caller
     (e.g. its image leaves a window): such boxes are dropped with what they contain.
+    ``pinned``, the roots of a g in one variable made once (:class:`PinnedRoots`), are
+    used when g is theirs.
 
     Sorted by (first variable, second variable). Raises NonGenericError if f and g share
     a factor (not zero-dimensional) or a solution looks tangential at the cap, and
@@ -193,7 +246,7 @@ def solve_2d(
         # its J in w alone, where J(e) ≠ 0; a common one would be a whole line of them).
         return []
     if not known:
-        triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside)
+        triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside, pinned)
         if triangular is not None:
             return triangular
     return _solve_by_slots(f, g, variables, bounds, prec_cap, known, outside)
@@ -313,7 +366,7 @@ def _solve_by_slots(
 def _solve_triangular(
     f: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
     bounds: Mapping[str, tuple[fmpq | None, ...]], prec_cap: int,
-    outside: Callable[[arb, arb], bool] | None,
+    outside: Callable[[arb, arb], bool] | None, pinned: PinnedRoots | None = None,
 ) -> list[Solution2D] | None:
     """The solutions of a system whose g is in one variable w only (an end copy gives
     one: J = w - end; a straight piece of one curve: J in the other's parameter), or None
@@ -332,7 +385,8 @@ def _solve_triangular(
         return None
     w = alone[0]
     z = variables[1] if w == variables[0] else variables[0]
-    return _solve_over_roots(to_fmpz_poly(g), [f], w, z, variables, bounds, prec_cap, outside)
+    return _solve_over_roots(to_fmpz_poly(g), [f], w, z, variables, bounds, prec_cap, outside,
+                             pinned)
 
 
 def solve_2d_linear_in(
@@ -366,6 +420,7 @@ def _solve_over_roots(
     eliminant: fmpz_poly, equations: list[fmpz_mpoly], w: str, z: str,
     variables: tuple[str, str], bounds: Mapping[str, tuple[fmpq | None, ...]],
     prec_cap: int, outside: Callable[[arb, arb], bool] | None,
+    pinned: PinnedRoots | None = None,
 ) -> list[Solution2D] | None:
     """The solutions above the simple roots r of ``eliminant`` (in w): the roots z of the
     first of ``equations`` not identically 0 on w = r, exactly for a rational r or when
@@ -375,32 +430,70 @@ def _solve_over_roots(
     one; None when a root is multiple or no equation decides."""
     out = []
     free = equations[0].degrees()[equations[0].context().names().index(w)] == 0
-    for ws in _slots(eliminant, *bounds[w]):
+    slots = (_slots(eliminant, *bounds[w]) if pinned is None
+             else pinned.slots_for(eliminant, w, bounds[w]))
+    for ws in slots:
         if ws.mult > 1:
             return None
-        r = ws.root.as_rational()
-        if r is None and not free:
-            # the first equation that decides (one vanishing on the whole line does not)
-            linear = next((found for eq in equations if (found := _linear_solution(
-                eq, w, z, ws, bounds[z], prec_cap)) is not None), None)
-            if linear is None:
-                return None
-            z_slots = linear
-        else:
-            on_line = (to_fmpz_poly(equations[0]) if r is None else next(
-                (q for q in (to_fmpz_poly(substitute(eq, w, r)) for eq in equations)
-                 if not q.is_zero()), None))
-            if on_line is None:
-                return None
-            z_slots = _slots(on_line, *bounds[z])
-            if any(zs.mult > 1 for zs in z_slots):
-                return None
+        z_slots = _above(ws, equations, w, z, bounds[z], prec_cap, free)
+        if z_slots is None:
+            return None
         for zs in z_slots:
             box = {w: (ws.lo, ws.hi), z: (zs.lo, zs.hi)}
             # the pruning asks about the solution itself: the narrowest intervals
             if not _pruned(outside, variables, {w: ws.tight(), z: zs.tight()}):
                 out.append(Solution2D({w: ws.root, z: zs.root}, box))
     return _sorted_by_values(out, variables)
+
+
+
+def _above(ws: _Slot, equations: list[fmpz_mpoly], w: str, z: str,
+           z_bounds: tuple[fmpq | None, ...], prec_cap: int, free: bool) -> list[_Slot] | None:
+    """The slots of the roots z above the simple root of ``ws`` (see
+    :func:`_solve_over_roots`; ``free``: the first equation is free of w), or None when
+    no equation decides or a root is multiple."""
+    r = ws.root.as_rational()
+    if r is None and not free:
+        # the first equation that decides (one vanishing on the whole line does not)
+        return next((found for eq in equations if (found := _linear_solution(
+            eq, w, z, ws, z_bounds, prec_cap)) is not None), None)
+    on_line = (to_fmpz_poly(equations[0]) if r is None else next(
+        (q for q in (to_fmpz_poly(substitute(eq, w, r)) for eq in equations)
+         if not q.is_zero()), None))
+    if on_line is None:
+        return None
+    z_slots = _slots(on_line, *z_bounds)
+    return None if any(zs.mult > 1 for zs in z_slots) else z_slots
+
+
+def solve_above(f: fmpz_mpoly, variables: tuple[str, str], w: str, root: RealAlgebraic,
+                w_box: tuple[fmpq, fmpq], z_bounds: tuple[fmpq | int | None, ...], *,
+                prec_cap: int = DEFAULT_PREC_CAP) -> list[Solution2D] | None:
+    """The solutions of f = 0 above w = ``root``, a simple root of the caller's g(w)
+    isolated among its roots by ``w_box`` (the other coordinate z within ``z_bounds``):
+    the simple roots of f(root, z) for a rational root, z = −b(root)/a(root) for an f =
+    a·z + b linear in z above an irrational one, as :func:`solve_2d` finds them for {f,
+    g} (each box is ``w_box`` times a slot of z). For a caller that knows the root of g
+    already (the sweep's next point along a piece); None when this does not decide (a
+    multiple root, f vanishing on the line, f not linear above an irrational root). No
+    pruning: all solutions are returned.
+
+    >>> from minkowski_exact.algebra.polys import mpoly_ring
+    >>> u, v = mpoly_ring(("u", "v")).gens()
+    >>> root = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)     # v = √2
+    >>> [s.values["u"].enclosure(4) for s in solve_above(u - 3 * v, ("u", "v"), "v", root,
+    ...                                                 (fmpq(1), fmpq(2)), (None, None))]
+    [('4.24264', '4.24265')]
+    """
+    z = variables[1] if w == variables[0] else variables[0]
+    ws = _Slot(root, 1)
+    ws.lo, ws.hi = max(ws.lo, w_box[0]), min(ws.hi, w_box[1])
+    bounds = tuple(None if b is None else fmpq(b) for b in z_bounds)
+    free = f.degrees()[f.context().names().index(w)] == 0
+    z_slots = _above(ws, [f], w, z, bounds, prec_cap, free)
+    if z_slots is None:
+        return None
+    return [Solution2D({w: root, z: zs.root}, {w: w_box, z: (zs.lo, zs.hi)}) for zs in z_slots]
 
 
 def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
@@ -476,7 +569,7 @@ def solve_linear_on_lines(
     num: fmpz_mpoly, den: fmpz_mpoly, g: fmpz_mpoly, variables: tuple[str, str],
     parameter: str, m: fmpz_poly, roots: Sequence[RealAlgebraic],
     domain: Mapping[str, tuple[fmpq | None, fmpq | None]], *, prec_cap: int = DEFAULT_PREC_CAP,
-    outside: Callable[[arb, arb], bool] | None = None,
+    outside: Callable[[arb, arb], bool] | None = None, pinned: PinnedRoots | None = None,
 ) -> list[list[Solution2D]] | None:
     """:func:`~minkowski_exact.algebra.parametric.solve_on_lines` for a g in one variable w
     with simple roots and num, den of degree at most 1 in the other, z (a straight piece's
@@ -489,7 +582,8 @@ def solve_linear_on_lines(
     num - r·den has one zero. One list per root of m, sorted by (u, v); None when the
     method does not apply (a multiple root of g) or does not decide by ``prec_cap`` bits
     (A(s) - r C(s) = 0: a vertical segment on the line): the general methods decide.
-    As for the line method, den must not vanish at a solution (the caller's map)."""
+    As for the line method, den must not vanish at a solution (the caller's map).
+    ``pinned``: the roots of g made once (:class:`PinnedRoots`)."""
     names = num.context().names()
     alone = [name for name in variables if g.degrees()[names.index(name)] > 0]
     if len(alone) != 1:
@@ -504,7 +598,10 @@ def solve_linear_on_lines(
     on_lines = None  # made at the first root of g not pruned (often there is none)
     out: list[list[Solution2D]] = [[] for _ in roots]
     z_lo, z_hi = domain[z]
-    for ws in _slots(to_fmpz_poly(g), *domain[w]):
+    w_bounds = _rational_bounds(domain, variables)[w]
+    slots = (_slots(to_fmpz_poly(g), *w_bounds) if pinned is None
+             else pinned.slots_for(to_fmpz_poly(g), w, w_bounds))
+    for ws in slots:
         if ws.mult > 1:
             return None
         if z_lo is not None and z_hi is not None:

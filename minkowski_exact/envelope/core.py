@@ -95,7 +95,8 @@ class Envelope:
       user in another frame),
       :meth:`critical_preimages`,
       :meth:`exact_x`, :meth:`fiber_at`, :meth:`points_on_rational_line`,
-      :meth:`along_straight_piece`, :meth:`segments_starting_at`, :meth:`solve`,
+      :meth:`along_straight_piece`, :meth:`along_piece`, :meth:`segments_starting_at`,
+      :meth:`solve`,
       :meth:`in_window`;
     * local geometry at a pair: :meth:`point_ball`, :meth:`exact_point` (of a group:
       :meth:`exact_point_of`), :meth:`flow_derivatives`,
@@ -396,6 +397,11 @@ class Envelope:
         """The pair of ``pair``'s piece on x = c if it is a non-vertical segment, else
         None (:meth:`Fibers.along_straight_piece`: for an arc inside its strip)."""
         return self.fibers.along_straight_piece(pair, c)
+
+    def along_piece(self, pair: Preimage, c: fmpq) -> Preimage | None:
+        """The pair on x = c of the arc leaving a critical line at ``pair``, when its
+        piece tells it in closed form, else None (:meth:`Fibers.along_piece`)."""
+        return self.fibers.along_piece(pair, c)
 
     def solve(self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
               known: Sequence[Preimage] = (), *, in_window_only: bool = True,

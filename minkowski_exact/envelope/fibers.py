@@ -42,7 +42,7 @@ from ..algebra.polys import (
     to_fmpz_poly,
 )
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
-from ..algebra.systems import solve_linear_on_lines
+from ..algebra.systems import solve_above, solve_linear_on_lines
 from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError, PrecisionCapError
 from ..limits import check_deadline
@@ -51,6 +51,7 @@ from .coincidence import Coincidence
 from .lines import CandidateLines
 from .pieces import (
     ChartPair,
+    has_bounded_range,
     in_range,
     is_end_copy,
     parameters_at_infinity,
@@ -300,6 +301,52 @@ class Fibers:
             return None
         return _straight_pair(piece, ca, cb, w, piece.point(w))
 
+    def along_piece(self, pair: Preimage, c: fmpq) -> Preimage | None:
+        """The pair of the arc leaving a critical line at ``pair`` on the rational line
+        x = c inside its strip, when the piece tells it in closed form (None otherwise:
+        the sweep solves the line's fiber). Inside the strip the arc neither ends,
+        turns nor leaves the window (those are characteristic points), so it is the
+        piece's one point on x = c where the piece has only one there:
+
+        * a non-vertical segment: :meth:`along_straight_piece`;
+        * a piece whose curve J = 0 of the parameter plane is in one parameter w alone
+          (an edge ⊕ a curve at one of the curve's points of parallel tangent: a
+          segment too, at an algebraic w), at ``pair``'s own w: the root of x = c
+          linear in the other parameter (:func:`~minkowski_exact.algebra.systems.
+          solve_above`; its number is shared, and so is its refinement);
+        * an end copy (w = e: a corner's copy of the other curve), when x = c has one
+          root in its range, a bounded one (a filled sum's fan: the main chart of a
+          closed curve leaves out its point at infinity, which x = c may pass through).
+
+        On such a piece the pairs keep the one that can bound a filled sum (an end
+        copy's are all kept; a segment's normals are constant along it), so no test."""
+        straight = self.along_straight_piece(pair, c)
+        if straight is not None:
+            return straight
+        ca, cb = pair.chart_a, pair.chart_b
+        pinned = self.solver.pinned(ca, cb)
+        if pinned is None:
+            return None
+        w = pinned.variable
+        z = "v" if w == "u" else "u"
+        if not has_bounded_range(cb if z == "v" else ca):
+            # A closed curve's main chart leaves out its point at s = ∞, which the line may
+            # meet (a corner's whole copy of a circle): not the one root it seems.
+            return None
+        own = getattr(pair, w)
+        box = pinned.box_of(own)  # (isolating among the roots of J, as a solver's box)
+        if box is None:
+            return None
+        nx, _, den = self.pieces.map(ca, cb)
+        found = solve_above(nx * c.q - den * c.p, ("u", "v"), w, own, box,
+                            solving_domain(ca, cb)[z], prec_cap=self.solver.prec_cap)
+        inside = [] if found is None else [
+            s for s in found if in_range(s.values[z], cb if z == "v" else ca)]
+        if len(inside) != 1:
+            return None
+        s = inside[0]
+        return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
+
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
         """The points of Γ on the lines x = roots[k] (the real roots of m in the window),
@@ -397,7 +444,8 @@ class Fibers:
         # lines of pairs that cannot bound a filled sum skipped (dropped below anyway).
         found = (None if any(tangent) else solve_linear_on_lines(
             nx, den, jac, ("u", "v"), "x", line, roots, domain, prec_cap=cap,
-            outside=self.solver.outside_test(ca, cb, bounding_only=True)))
+            outside=self.solver.outside_test(ca, cb, bounding_only=True),
+            pinned=self.solver.pinned(ca, cb)))
         if found is None:
             found = solve_on_lines(nx, den, jac, ("u", "v"), "x", line, roots, domain,
                                    prec_cap=cap, outside=prune, tangent=tangent)

@@ -29,7 +29,7 @@ from flint import arb, fmpq, fmpz_mpoly
 from ..algebra.polys import arb_to_fmpq_interval, eval_mpoly_arb
 from ..algebra.precision import precision_ladder
 from ..algebra.real_algebraic import RealAlgebraic
-from ..algebra.systems import solve_2d, solve_2d_at, solve_2d_linear_in
+from ..algebra.systems import PinnedRoots, solve_2d, solve_2d_at, solve_2d_linear_in
 from ..convolution import RING_NAMES, Chart
 from ..errors import WindowError
 from ..limits import check_deadline
@@ -52,6 +52,7 @@ class PieceSolver:
         #: whether a piece's envelope boxes lie strictly inside the window (by the
         #: charts' identity; :meth:`in_window`)
         self._inside: dict[tuple[int, int], bool] = {}
+        self._pinned: dict[tuple[int, int], PinnedRoots | None] = {}
 
     def solve(
         self, f: fmpz_mpoly, g: fmpz_mpoly, ca: Chart, cb: Chart,
@@ -80,10 +81,28 @@ class PieceSolver:
             sols = solve_2d_at(f, g, ("u", "v"), fixed, domain, prec_cap=self.prec_cap,
                                known=known_values, outside=outside)
         elif sols is None:
+            own = g is self.pieces.jacobian(ca, cb)  # (the piece's curve: cached, one object)
             sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap,
-                            known=known_values, outside=outside)
+                            known=known_values, outside=outside,
+                            pinned=self.pinned(ca, cb) if own else None)
         return [Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box)) for s in sols
                 if in_range(s.values["u"], ca) and in_range(s.values["v"], cb)]
+
+    def pinned(self, ca: Chart, cb: Chart) -> PinnedRoots | None:
+        """The roots of a piece's curve J = 0 of the parameter plane when it is in one
+        parameter alone (an end copy's w = e; J of an edge ⊕ a curve, in the curve's
+        parameter), made once for the piece's solves on every line; None for other
+        pieces and those with a chart at infinity (solved on s = 0)."""
+        key = (id(ca), id(cb))
+        if key not in self._pinned:
+            jac, domain = self.pieces.jacobian(ca, cb), solving_domain(ca, cb)
+            alone = [name for name, d in zip(RING_NAMES, jac.degrees(), strict=True)
+                     if d > 0]
+            self._pinned[key] = (
+                PinnedRoots(jac, alone[0], *domain[alone[0]])
+                if len(alone) == 1 and alone[0] in ("u", "v")
+                and not parameters_at_infinity(ca, cb) else None)
+        return self._pinned[key]
 
     def _straight_parameter(self, ca: Chart, cb: Chart) -> str | None:
         """The parameter of the straight piece of a pair of pieces (J depends on the other
