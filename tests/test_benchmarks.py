@@ -169,3 +169,31 @@ def test_regression_random_simple_refuses_a_grid_too_small_for_its_points():
     assert polygon_sums.random_simple(6, 3, 12) == polygon_sums.random_simple(6, 3, 12)
     points = polygon_sums.random_simple(48, 7, 200)
     assert len(points) == 48 and points[:2] == [(48, 95), (31, 57)]  # as drawn before
+
+
+def test_fingerprint_compare_tells_refinement_from_a_different_result(tmp_path):
+    """--compare: byte-equal files are identical; balls' last digits and the order of
+    a list (a refinement changed) are equal at 12 digits; another value is different."""
+    import json
+
+    from benchmarks.fingerprint import compare, main
+
+    before, after = tmp_path / "before", tmp_path / "after"
+    before.mkdir()
+    after.mkdir()
+    doc = {"points": [{"x": ["0.125000000000000000031", "0.125000000000000000093"]},
+                      {"x": ["1.000000000000000000000", "1.000000000000000000000"]}]}
+    moved = {"points": [{"x": ["1.000000000000000000000", "1.000000000000000000000"]},
+                        {"x": ["0.125000000000000000012", "0.125000000000000000051"]}]}
+    wrong = {"points": [{"x": ["0.125000000100000000000", "0.125000000100000000000"]},
+                        {"x": ["1.000000000000000000000", "1.000000000000000000000"]}]}
+    for name, new in (("same", doc), ("moved", moved), ("wrong", wrong)):
+        (before / f"{name}.json").write_text(json.dumps(doc))
+        (after / f"{name}.json").write_text(json.dumps(new))
+    (before / "gone.json").write_text("{}")
+    assert compare(before, after) == {"gone": "missing", "moved": "equal at 12 digits",
+                                      "same": "identical", "wrong": "different"}
+    assert main([str(after), "--compare", str(before)]) == 1
+    (before / "gone.json").unlink()
+    (before / "wrong.json").unlink()
+    assert main([str(after), "--compare", str(before)]) == 0
