@@ -429,8 +429,10 @@ class RealAlgebraic:
                 and self._poly.degree() == 2:
             self._quadratic(width)
         while self._q is None and self._hi - self._lo > width:
-            # Newton only pays off when many halvings remain; it falls back to bisection.
-            far = _bits_of_width(width) - _bits_of_width(self._hi - self._lo) > 24
+            # Newton pays off once more than 8 halvings remain (the sweep's usual step,
+            # the solvers' 48 bits to the balls' 64 at degree 4: 16 exact signs against
+            # one arb iteration and two signs); it falls back to bisection.
+            far = _bits_of_width(width) - _bits_of_width(self._hi - self._lo) > 8
             if far and self._newton(width):
                 continue
             for _ in range(8):
