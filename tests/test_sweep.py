@@ -616,3 +616,44 @@ def test_regression_a_sample_line_through_a_whole_copys_point_at_infinity():
                       "cos(t)/3, sin(t)/3")
     assert fmpq(2) in s.sweep.strip_x
     assert (len(s.sweep.arcs), len(s.faces())) == (218, 9)  # (the fiber-sampled sweep)
+
+
+def test_a_corners_copy_on_lines_is_its_composed_fiber():
+    """Fibers.copy_on_lines (a corner's copy of a circle pinned to a rational end: one
+    polynomial in its parameter) finds on every candidate line of a filled polygon ⊕
+    disk the pairs the composed system finds, on the same lines."""
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.pieces import is_end_copy
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)]),
+                      "cos(t)/2, sin(t)/2", filled=True)
+    from minkowski_exact.algebra.polys import mpoly_ring
+    from minkowski_exact.algebra.real_algebraic import real_roots
+    from minkowski_exact.convolution import RING_NAMES
+
+    fibers = s.sweep.envelope.fibers
+    lines, compared = fibers.lines, 0
+    ring, x_range = mpoly_ring(RING_NAMES), s.sweep.envelope.window.x_range
+    # the candidate lines, and the sweep's lines by their minimal polynomials (fiber_at)
+    systems = [(f.polynomial, f.roots, lines.sorted_line_roots) for f in lines.candidates]
+    for line in s.sweep.lines:
+        if lines.candidate_place(line) is not None:
+            continue  # solved with its candidate factor
+        minimal = line.minimal_polynomial()
+        roots = real_roots(minimal, *x_range)
+        systems.append((ring.from_dict({(i, 0, 0, 0): c for i, c in enumerate(minimal.coeffs())
+                                        if c != 0}), roots, lines.sorted_line_roots.plus(roots)))
+    for m, roots, all_roots in systems:
+        outside = lines.roots_outside(m)
+        for ca, cb in fibers.pieces.over_lines(fibers.pieces.pieces, roots):
+            if not is_end_copy(ca, cb):
+                continue
+            direct = fibers.copy_on_lines(m, roots, all_roots, outside, ca, cb)
+            general = fibers.composed(m, roots, all_roots, outside, ca, cb,
+                                      fibers.critical_pairs_on(m))
+            if direct is None:
+                continue  # a vertical tangent on a line: left to the composed system
+            assert [k for k, _ in direct] == [k for k, _ in general]
+            assert all(p.same_as(q) for (_, p), (_, q) in zip(direct, general, strict=True))
+            compared += 1
+    assert compared >= 20

@@ -169,6 +169,11 @@ class PinnedRoots:
         """The roots, increasing."""
         return [slot.root for slot in self.slots]
 
+    @property
+    def multiple(self) -> bool:
+        """Whether one of the roots is multiple."""
+        return any(slot.mult > 1 for slot in self.slots)
+
     def box_of(self, root: RealAlgebraic) -> tuple[fmpq, fmpq] | None:
         """The isolating interval of one of the roots (the same number or an equal one),
         None for a number that is none of them."""

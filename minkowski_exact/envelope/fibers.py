@@ -42,7 +42,7 @@ from ..algebra.polys import (
     to_fmpz_poly,
 )
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
-from ..algebra.systems import solve_above, solve_linear_on_lines
+from ..algebra.systems import PinnedRoots, solve_above, solve_linear_on_lines
 from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError, PrecisionCapError
 from ..limits import check_deadline
@@ -369,6 +369,8 @@ class Fibers:
                 straight = None if rational is None else self.straight_on_line(ca, cb, rational)
                 found = None if straight is None else [(0, pre) for pre in straight]
                 if found is None:
+                    found = self.copy_on_lines(m, roots, all_roots, outside, ca, cb)
+                if found is None:
                     found = self.line_by_line(m, roots, all_roots, outside, ca, cb, known)
                 if found is None and self.empty_at_infinity(m, ca, cb):
                     found = []
@@ -391,6 +393,51 @@ class Fibers:
             return []
         return [c.pair for c in self.search.points.critical
                 if c.vertical and self.lines.factor_of(c.pair) == target]
+
+    def copy_on_lines(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
+                      all_roots: SortedRoots, outside: list[RealAlgebraic],
+                      ca: Chart, cb: Chart) -> _LineSolutions | None:
+        """The fiber of an end copy pinned to a rational end e (a corner's copy of the
+        other curve) on the lines of m: the copy is a curve of one parameter w, so its
+        points there are the real roots of D(e, w)^d·m(Nx(e, w)/D(e, w)) in its range —
+        one polynomial in w, with no system, Jacobian or box — each assigned to its line
+        (:meth:`CandidateLines.line_of`) and dropped when its ball is certainly outside
+        the window (the solvers' pruning). None for other pieces, a chart at infinity, an
+        irrational end, and a multiple root (a vertical tangent of the copy on a line:
+        :meth:`composed` takes those as known)."""
+        pinned = self.solver.pinned(ca, cb)
+        if pinned is None or not is_end_copy(ca, cb):
+            return None
+        e = pinned.roots[0].known_rational()
+        if e is None:
+            return None
+        w, chart = ("v", cb) if ca.end else ("u", ca)
+        pin = RING_NAMES.index("u" if w == "v" else "v")
+        nx, _, den = self.pieces.map(ca, cb)
+        scale = max(nx.degrees()[pin], den.degrees()[pin])
+        on_copy = [_at_rational(p, pin, e, scale) for p in (nx, den)]
+        polynomial = homogeneous_composition(_coefficients(m), *on_copy)
+        if polynomial.is_zero():
+            return None
+        slots = PinnedRoots(polynomial, w, *solving_domain(ca, cb)[w])
+        if slots.multiple:
+            return None
+        fixed = pinned.roots[0]
+        prune = self.solver.outside_test(ca, cb)
+        out: _LineSolutions = []
+        for root in slots.roots:
+            if not in_range(root, chart):
+                continue
+            u, v = (fixed, root) if w == "v" else (root, fixed)
+            box = {w: slots.box_of(root), "u" if w == "v" else "v": (e - 1, e + 1)}
+            pre = Preimage(ca, cb, u, v, box)
+            balls = pre.balls(16)
+            if prune(balls["u"], balls["v"]):
+                continue
+            line = self.lines.line_of(pre, roots, all_roots, outside)
+            if line is not None:
+                out.append((line, pre))
+        return out
 
     def composed(self, m: fmpz_mpoly, roots: list[RealAlgebraic],
                   all_roots: SortedRoots, outside: list[RealAlgebraic],
@@ -539,6 +586,22 @@ def compose_x(m: fmpz_mpoly, nx: fmpz_mpoly, den: fmpz_mpoly) -> fmpz_mpoly:
     total = homogeneous_composition(coeffs, nx, den)
     register_composition(total, coeffs, nx, den, ("u", "v"))
     return total
+
+
+def _at_rational(p: fmpz_mpoly, k: int, q: fmpq, scale: int) -> fmpz_mpoly:
+    """q.q^scale · p with the k-th variable = q, exactly (scale >= its degree in p: two
+    polynomials of one map keep their common factor, as x = Nx/D needs).
+
+    >>> _, _, u, v = _RING.gens()
+    >>> _at_rational(u**2 * v + u, 2, fmpq(1, 2), 2) == v + 2   # 4 · (v/4 + 1/2)
+    True
+    """
+    out: dict[tuple[int, ...], int] = {}
+    for monom, c in p.terms():
+        rest = tuple(0 if i == k else d for i, d in enumerate(monom))
+        out[rest] = out.get(rest, 0) + int(c) * int(q.p) ** monom[k] * int(q.q) ** (
+            scale - monom[k])
+    return _RING.from_dict(out)
 
 
 def _at_zero(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
