@@ -174,13 +174,14 @@ class PinnedRoots:
         """Whether one of the roots is multiple."""
         return any(slot.mult > 1 for slot in self.slots)
 
+    def boxes(self) -> list[tuple[RealAlgebraic, tuple[fmpq, fmpq]]]:
+        """Each root, increasing, with its isolating interval (among all the roots)."""
+        return [(slot.root, (slot.lo, slot.hi)) for slot in self.slots]
+
     def box_of(self, root: RealAlgebraic) -> tuple[fmpq, fmpq] | None:
         """The isolating interval of one of the roots (the same number or an equal one),
         None for a number that is none of them."""
-        for slot in self.slots:
-            if slot.root is root or slot.root == root:
-                return slot.lo, slot.hi
-        return None
+        return next((box for r, box in self.boxes() if r is root or r == root), None)
 
     def slots_for(self, eliminant: fmpz_poly, w: str, bounds: tuple[fmpq | None, ...]
                   ) -> list[_Slot]:

@@ -425,11 +425,11 @@ class Fibers:
         fixed = pinned.roots[0]
         prune = self.solver.outside_test(ca, cb)
         out: _LineSolutions = []
-        for root in slots.roots:
+        for root, isolating in slots.boxes():
             if not in_range(root, chart):
                 continue
             u, v = (fixed, root) if w == "v" else (root, fixed)
-            box = {w: slots.box_of(root), "u" if w == "v" else "v": (e - 1, e + 1)}
+            box = {w: isolating, "u" if w == "v" else "v": (e - 1, e + 1)}
             pre = Preimage(ca, cb, u, v, box)
             balls = pre.balls(16)
             if prune(balls["u"], balls["v"]):
