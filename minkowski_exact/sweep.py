@@ -467,7 +467,8 @@ class Sweep:
         polygon sum's, a polygon ⊕ disk's) needs no fiber of x = c, only the check that
         those points are in order (exact for exact points, else certified balls). Other
         strips, and empty ones, take the fiber (:meth:`points_across`), whose count is
-        checked against the branches."""
+        checked against the branches too; every strip checks the arcs leaving its left
+        line against those reaching its right line (:meth:`_connect_strip`)."""
         env = self.envelope
         if not rights:
             return self.points_across(c)  # an empty strip keeps its recount

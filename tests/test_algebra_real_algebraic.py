@@ -155,6 +155,25 @@ def test_a_quadratic_root_refines_in_closed_form_to_the_root_bisection_brackets(
     assert r.compare(reference) == 0 and reference.lo <= r.hi and r.lo <= reference.hi
 
 
+@pytest.mark.parametrize("coefficients, lo, hi, value", [
+    ([-4, 0, 1], 1, 3, fmpq(2)),          # reducible: the closed form finds the rational root
+    ([6, -5, 1], fmpq(5, 2), 4, fmpq(3)),  # (x − 2)(x − 3)
+    ([2, 0, -1], 1, 2, None),              # a negative leading coefficient: √2
+    ([-2, 0, 4], -1, 0, None),             # not primitive: −1/√2
+])
+def test_a_quadratic_closed_form_takes_any_quadratic_the_solvers_hand_it(coefficients, lo, hi,
+                                                                        value):
+    """RealAlgebraic.isolated trusts its caller: the closed form must hold for reducible,
+    non-primitive and negatively led quadratics too (the sign rule σ = −sign p(lo))."""
+    p = fmpz_poly(coefficients)
+    r = RealAlgebraic.isolated(p, fmpq(lo), fmpq(hi)).refine(fmpq(1, 2**80))
+    if value is not None:
+        assert r.as_rational() == value
+    else:
+        assert r.as_rational() is None and p(r.lo) * p(r.hi) < 0
+        assert r.hi - r.lo <= fmpq(1, 2**80) and fmpq(lo) <= r.lo and r.hi <= fmpq(hi)
+
+
 def test_bounds_are_exact():
     p = (X - 1) * (X - 2) * SQRT2
     assert [float(r) for r in real_roots(p, 1, 2)] == [1.0, 1.4142135623730951, 2.0]

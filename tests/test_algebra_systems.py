@@ -9,7 +9,7 @@ import random
 import mpmath
 import pytest
 from flint import arb, fmpq, fmpz_poly
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact.algebra.parametric import solve_on_lines
@@ -492,6 +492,7 @@ def test_systems_linear_in_one_variable_match_the_general_method(coeffs, z_name)
 
 @settings(deadline=None, max_examples=60)
 @given(st.integers(0, 10**6), st.sampled_from(["u", "v"]))
+@example(45, "u")  # g = u³ − 2u² + u: a double root, solved by the general method
 def test_pinned_roots_and_solve_above_give_the_solutions_of_solve_2d(seed, w):
     """Systems {f = 0, g(w) = 0} with f linear in the other parameter (a straight piece
     on a line): with the roots of g made once (PinnedRoots) solve_2d returns the same
@@ -511,7 +512,8 @@ def test_pinned_roots_and_solve_above_give_the_solutions_of_solve_2d(seed, w):
     pinned = PinnedRoots(g, w, *domain[w])
     shared = solve_2d(f, g, UV, domain, pinned=pinned)
     _assert_same_solutions(shared, general)
-    assert all(any(s.values[w] is r for r in pinned.roots) for s in shared)
+    if not pinned.multiple:  # (a multiple root of g: the general method's own numbers)
+        assert all(any(s.values[w] is r for r in pinned.roots) for s in shared)
     z = "v" if w == "u" else "u"
     for root in pinned.roots:
         above = solve_above(f, UV, w, root, pinned.box_of(root), domain[z])
