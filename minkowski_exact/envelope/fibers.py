@@ -412,9 +412,9 @@ class Fibers:
         if e is None:
             return None
         w, chart = ("v", cb) if ca.end else ("u", ca)
-        pin = RING_NAMES.index("u" if w == "v" else "v")
+        pin = "u" if w == "v" else "v"
         nx, _, den = self.pieces.map(ca, cb)
-        scale = max(nx.degrees()[pin], den.degrees()[pin])
+        scale = max(p.degrees()[RING_NAMES.index(pin)] for p in (nx, den))
         on_copy = [_at_rational(p, pin, e, scale) for p in (nx, den)]
         polynomial = homogeneous_composition(_coefficients(m), *on_copy)
         if polynomial.is_zero():
@@ -516,7 +516,7 @@ class Fibers:
         for name in fixed:
             # Not `substitute`: it makes the result primitive, and x = Nx/D needs both
             # with their common scale.
-            nx, den, jac = (_at_zero(p, name) for p in (nx, den, jac))
+            nx, den, jac = (_at_rational(p, name, fmpq(0)) for p in (nx, den, jac))
         on_lines = homogeneous_composition(_coefficients(m), nx, den)
         if jac.is_zero() or on_lines.is_zero():
             return False
@@ -588,23 +588,22 @@ def compose_x(m: fmpz_mpoly, nx: fmpz_mpoly, den: fmpz_mpoly) -> fmpz_mpoly:
     return total
 
 
-def _at_rational(p: fmpz_mpoly, k: int, q: fmpq, scale: int) -> fmpz_mpoly:
-    """q.q^scale · p with the k-th variable = q, exactly (scale >= its degree in p: two
-    polynomials of one map keep their common factor, as x = Nx/D needs).
+def _at_rational(p: fmpz_mpoly, var: str, q: fmpq, scale: int | None = None) -> fmpz_mpoly:
+    """q.q^scale · p with ``var`` = q, exactly (no normalization). ``scale``, at least the
+    degree of p in var (that degree by default), is one for the polynomials of one map:
+    they keep their common factor, as x = Nx/D needs. At q = 0: the terms free of var.
 
     >>> _, _, u, v = _RING.gens()
-    >>> _at_rational(u**2 * v + u, 2, fmpq(1, 2), 2) == v + 2   # 4 · (v/4 + 1/2)
+    >>> _at_rational(u**2 * v + u, "u", fmpq(1, 2)) == v + 2   # 4 · (v/4 + 1/2)
+    True
+    >>> _at_rational(u**2 * v + u + v, "u", fmpq(0)) == v
     True
     """
+    k = RING_NAMES.index(var)
+    scale = p.degrees()[k] if scale is None else scale
     out: dict[tuple[int, ...], int] = {}
     for monom, c in p.terms():
         rest = tuple(0 if i == k else d for i, d in enumerate(monom))
         out[rest] = out.get(rest, 0) + int(c) * int(q.p) ** monom[k] * int(q.q) ** (
             scale - monom[k])
     return _RING.from_dict(out)
-
-
-def _at_zero(p: fmpz_mpoly, var: str) -> fmpz_mpoly:
-    """p with ``var`` = 0, exactly (the terms free of it; no normalization)."""
-    k = RING_NAMES.index(var)
-    return _RING.from_dict({monom: c for monom, c in p.terms() if monom[k] == 0})

@@ -100,8 +100,7 @@ class PieceSolver:
                      if d > 0]
             self._pinned[key] = (
                 PinnedRoots(jac, alone[0], *domain[alone[0]])
-                if len(alone) == 1 and alone[0] in ("u", "v")
-                and not parameters_at_infinity(ca, cb) else None)
+                if len(alone) == 1 and not parameters_at_infinity(ca, cb) else None)
         return self._pinned[key]
 
     def _straight_parameter(self, ca: Chart, cb: Chart) -> str | None:
