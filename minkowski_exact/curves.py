@@ -138,8 +138,14 @@ class Domain:
         if self.kind not in ("closed", "line", "arc") or (self.kind == "arc") != bool(self.bounds):
             raise CurveSpecError(f"invalid domain {self.kind!r}: use closed, line or arc(a, b)")
         if self.bounds is not None:
-            # exact rationals whatever was given (ints too): the hash reads them as such
-            object.__setattr__(self, "bounds", tuple(map(to_fmpq, self.bounds)))
+            # exact rationals whatever was given (ints too): the hash reads them as such;
+            # checked here, so that every way of making a domain is (not only arc())
+            if len(self.bounds) != 2:
+                raise CurveSpecError(f"an arc's domain is two bounds (a, b), got {self.bounds!r}")
+            lo, hi = map(to_fmpq, self.bounds)
+            if not lo < hi:
+                raise CurveSpecError(f"an arc [a, b] needs a < b, got [{lo}, {hi}]")
+            object.__setattr__(self, "bounds", (lo, hi))
 
     @classmethod
     def closed(cls) -> Domain:
@@ -154,10 +160,7 @@ class Domain:
     @classmethod
     def arc(cls, a: ExactNumber, b: ExactNumber) -> Domain:
         """The interval ``[a, b]``, ``a < b`` exact rationals. ``Domain.arc(0, 1).bounds``."""
-        lo, hi = to_fmpq(a), to_fmpq(b)
-        if not lo < hi:
-            raise CurveSpecError(f"an arc [a, b] needs a < b, got [{lo}, {hi}]")
-        return cls("arc", (lo, hi))
+        return cls("arc", (a, b))  # (converted and checked by __post_init__)
 
     def contains(self, t: fmpq) -> bool:
         """Whether the finite parameter ``t`` is in the domain.

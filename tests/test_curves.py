@@ -156,6 +156,14 @@ def test_a_domain_built_with_int_bounds_hashes_as_its_rationals() -> None:
     assert {direct: 1}[Domain.arc(fmpq(0), "1")] == 1
 
 
+
+@pytest.mark.parametrize("bounds, message", [((1, 0), "a < b"), ((0, 0), "a < b"),
+                                             ((0,), "two bounds"), ((0, 1, 2), "two bounds")])
+def test_regression_a_domain_built_directly_checks_its_bounds(bounds, message) -> None:
+    # Domain.arc checked a < b, Domain("arc", ...) did not: a reversed arc went on
+    with pytest.raises(CurveSpecError, match=message):
+        Domain("arc", bounds)
+
 def test_poles_are_refused() -> None:
     with pytest.raises(CurveSpecError, match="t = 1"):
         Curve.parse("1/(t-1), t")
