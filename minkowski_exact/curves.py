@@ -160,7 +160,7 @@ class Domain:
     @classmethod
     def arc(cls, a: ExactNumber, b: ExactNumber) -> Domain:
         """The interval ``[a, b]``, ``a < b`` exact rationals. ``Domain.arc(0, 1).bounds``."""
-        return cls("arc", (a, b))  # (converted and checked by __post_init__)
+        return cls("arc", (to_fmpq(a), to_fmpq(b)))  # (checked by __post_init__)
 
     def contains(self, t: fmpq) -> bool:
         """Whether the finite parameter ``t`` is in the domain.
