@@ -657,3 +657,74 @@ def test_a_corners_copy_on_lines_is_its_composed_fiber():
             assert all(p.same_as(q) for (_, p), (_, q) in zip(direct, general, strict=True))
             compared += 1
     assert compared >= 20
+
+
+def _line_systems(s):
+    """(m, roots, all_roots) of every candidate factor (its roots together and each
+    alone) and of every other sweep line (its minimal polynomial's roots in the window)."""
+    from minkowski_exact.algebra.polys import mpoly_ring
+    from minkowski_exact.algebra.real_algebraic import real_roots
+    from minkowski_exact.convolution import RING_NAMES
+
+    lines = s.sweep.envelope.fibers.lines
+    ring, x_range = mpoly_ring(RING_NAMES), s.sweep.envelope.window.x_range
+    systems = [(f.polynomial, roots, lines.sorted_line_roots) for f in lines.candidates
+               for roots in (f.roots, *([r] for r in f.roots))]
+    for line in s.sweep.lines:
+        if lines.candidate_place(line) is None:
+            minimal = line.minimal_polynomial()
+            roots = real_roots(minimal, *x_range)
+            m = ring.from_dict({(i, 0, 0, 0): c for i, c in enumerate(minimal.coeffs()) if c})
+            systems.append((m, roots, lines.sorted_line_roots.plus(roots)))
+    return systems
+
+
+def test_a_monotone_arc_on_lines_is_its_solved_fiber():
+    """Fibers.monotone_arc (an edge's offset, a corner's copy without a vertical tangent:
+    one arc, x monotone between two found ends) answers on a line outside its x-range
+    with nothing and on an end's line with that end, as the composed system does on
+    every candidate and sweep line of a filled reflex hexagon ⊕ disk; lines crossing an
+    arc inside are left to the solvers, and the copies that turn are not arcs."""
+    from minkowski_exact.curves import PiecewiseCurve
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)]),
+                      "cos(t)/2, sin(t)/2", filled=True)
+    fibers = s.sweep.envelope.fibers
+    pieces = fibers.pieces.pieces
+    arcs = {id(p): fibers.monotone_arc(*p) for p in pieces}
+    bent = [p for p in pieces if (id(p[0]), id(p[1])) in fibers._bent]
+    assert bent and all(arcs[id(p)] is None for p in bent)
+    ends = outside = inside = 0
+    for m, roots, all_roots in _line_systems(s):
+        lines_out = fibers.lines.roots_outside(m)
+        for piece in fibers.pieces.over_lines(pieces, roots):
+            arc = arcs[id(piece)]
+            found = None if arc is None else arc.on_lines(roots)
+            if found is None:
+                inside += arc is not None
+                continue
+            general = [(k, p) for k, p in fibers.composed(
+                m, roots, all_roots, lines_out, *piece, fibers.critical_pairs_on(m))
+                if fibers.bounding(p)]
+            assert [k for k, _ in found] == [k for k, _ in general]
+            assert all(p.same_as(q) for (_, p), (_, q) in zip(found, general, strict=True))
+            ends += len(found)
+            outside += len(roots) - len(found)
+    assert ends >= 20 and outside >= 3 and inside >= 5
+
+
+def test_a_piece_the_window_cuts_is_no_monotone_arc():
+    """A piece leaving the window may turn outside it, where no vertical tangent was
+    looked for: such a piece is never taken as a monotone arc (its fibers are solved),
+    while the same pieces inside a window holding the whole sum are."""
+    from minkowski_exact.curves import PiecewiseCurve
+
+    hexagon = PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)])
+    for window, cut in ((None, False), ((-1, 4, -1, 7), True)):
+        s = minkowski_sum(hexagon, "cos(t)/2, sin(t)/2", filled=True, window=window)
+        fibers, box = s.sweep.envelope.fibers, s.sweep.envelope.window
+        leaving = [p for p in fibers.pieces.pieces
+                   if not all(box.contains_box(b) for b in fibers.pieces.envelope_boxes(*p))]
+        assert bool(leaving) is cut
+        assert all(fibers.monotone_arc(*p) is None for p in leaving)
+        assert sum(fibers.monotone_arc(*p) is not None for p in fibers.pieces.pieces) >= 4

@@ -36,14 +36,12 @@ from collections.abc import Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
+from flint import arb, fmpq, fmpz_mpoly
 
-from ..algebra.polys import mpoly_ring, resultant, squarefree_part, substitute, to_fmpz_poly
-from ..algebra.precision import START_BITS, precision_ladder
+from ..algebra.precision import START_BITS
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
-from ..convolution import RING_NAMES, Chart, Convolution, MinkowskiSum
+from ..convolution import Chart, Convolution, MinkowskiSum
 from ..curves import Operand
-from ..errors import PrecisionCapError
 from ..frame import Rotation
 from ..limits import check_deadline
 from ..options import Options
@@ -62,7 +60,7 @@ from .records import (
     distinct_pairs,
     pair_key,
 )
-from .solving import PieceSolver, SortedRoots, unique_hit
+from .solving import PieceSolver, SortedRoots, x_polynomial
 from .window import SweepWindow, Window, default_window, image_box
 
 __all__ = ["Envelope"]
@@ -76,9 +74,6 @@ class _Merged:
     kinds: set[str]
     pairs: list[tuple[Preimage, Hashable]]
     x_exact: RealAlgebraic | None
-
-_RING = mpoly_ring(RING_NAMES)
-_X = _RING.gens()[0]
 
 
 class Envelope:
@@ -322,26 +317,16 @@ class Envelope:
         if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
             candidates = self.lines.sorted_line_roots
         elif point.side is not None and self.window.turned:
-            candidates = real_roots(self._x_polynomial(pre))  # a side is a general line
+            candidates = real_roots(x_polynomial(self.pieces, pre))  # a side is a general line
         elif point.side in ("left", "right"):
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
         elif point.side in ("bottom", "top"):
             side = ymin if point.side == "bottom" else ymax
             candidates = real_roots(self.implicit.restricted("y", side))
         else:
-            candidates = real_roots(self._x_polynomial(pre))
-        point.x_exact = self._x_among(pre, candidates)
+            candidates = real_roots(x_polynomial(self.pieces, pre))
+        point.x_exact = self.solver.x_among(pre, candidates)
         return point.x_exact
-
-    def _x_among(self, pre: Preimage, candidates: list[RealAlgebraic] | SortedRoots
-                 ) -> RealAlgebraic:
-        """The one exact x among ``candidates`` that the point of a pair has."""
-        for bits in precision_ladder(self.prec_cap):
-            xb, _ = self.point_ball(pre, bits)
-            hit = unique_hit(xb, candidates, bits)
-            if hit is not None:
-                return hit
-        raise PrecisionCapError("cannot identify the exact x of a characteristic point")
 
     @cached_property
     def hidden_lines(self) -> list[RealAlgebraic]:
@@ -351,26 +336,9 @@ class Envelope:
         two critical lines meets such a pair, where the fiber system has a double
         solution. Empty without region sides."""
         keep = self.geometry.can_bound_filled_sum
-        return [self._x_among(c.pair, self.lines.sorted_line_roots)
+        return [self.solver.x_among(c.pair, self.lines.sorted_line_roots)
                 for c in self.search.points.critical
                 if c.vertical and not keep(c.pair) and self.in_window(c.pair)]
-
-    def _x_polynomial(self, pre: Preimage) -> fmpz_poly:
-        """An integer polynomial vanishing at x(u0, v0), by resultants with the minimal
-        polynomials of u0 and v0."""
-        nx, _, den = self.map(pre.chart_a, pre.chart_b)
-        eq = _X * den - nx
-        for var, value in (("v", pre.v), ("u", pre.u)):
-            q = value.as_rational()
-            if q is not None:
-                eq = substitute(eq, var, q)
-            else:
-                k = RING_NAMES.index(var)
-                minimal = _RING.from_dict({tuple(i if j == k else 0 for j in range(4)): c
-                                           for i, c in enumerate(
-                                               value.minimal_polynomial().coeffs()) if c != 0})
-                eq = resultant(eq, minimal, var)
-        return to_fmpz_poly(squarefree_part(eq))
 
     def fiber_at(self, line: RealAlgebraic) -> Fiber:
         """The points of Γ in the window on the vertical line x = ``line``, as groups of

@@ -17,7 +17,9 @@ The points of one line are then grouped into points of the plane (:mod:`.coincid
 a :class:`Fiber`. When every piece is a segment with rational ends (a polygon sum), none
 of this is needed: a rational line meets each piece in one exact pair, grouped by exact
 point, and two segments meet where Cramer's rule says (:meth:`Fibers.segment_crossings`),
-so such a sweep never makes the candidate lines.
+so such a sweep never makes the candidate lines. Neither is any solving for a piece
+that is one arc with x monotone between two known ends (:class:`MonotoneArc`: an edge's
+offset, a corner's copy in its fan) on a line outside its x-range or at one of its ends.
 
 >>> from minkowski_exact.envelope import Envelope
 >>> from minkowski_exact.curves import Curve
@@ -57,16 +59,50 @@ from .pieces import (
     parameters_at_infinity,
     solving_domain,
 )
-from .records import Preimage
+from .records import FoundPoint, Preimage
 from .segments import StraightPiece
 from .solving import PieceSolver, SortedRoots
 
-__all__ = ["Fiber", "Fibers", "compose_x"]
+__all__ = ["Fiber", "Fibers", "MonotoneArc", "compose_x"]
 
 _RING = mpoly_ring(RING_NAMES)
 
 #: Fiber solutions of one piece on the lines of one factor: (index of the line, pair).
 _LineSolutions = list[tuple[int, Preimage]]
+
+
+@dataclass(frozen=True)
+class MonotoneArc:
+    """A piece whose pairs the sweep sees are one arc along which x is strictly monotone,
+    from its end ``ends[0]`` at x = ``xs[0]`` to ``ends[1]`` at x = ``xs[1]`` (xs[0] <
+    xs[1], exact): a vertical line meets it once strictly inside that x-range, at an end
+    on the end's own line, and not at all outside (:meth:`Fibers.monotone_arc`)."""
+
+    ends: tuple[Preimage, Preimage]
+    xs: tuple[RealAlgebraic, RealAlgebraic]
+
+    def on_lines(self, roots: Sequence[RealAlgebraic]) -> _LineSolutions | None:
+        """The arc's pairs on the lines x = roots[k] as (k, pair) — an end on its line,
+        nothing outside [xs[0], xs[1]] — or None when a line crosses it inside (solved).
+
+        >>> from minkowski_exact import minkowski_sum
+        >>> from minkowski_exact.curves import PiecewiseCurve
+        >>> triangle = PiecewiseCurve.polygon([(0, 0), (3, 1), (1, 2)])
+        >>> fibers = minkowski_sum(triangle, "cos(t), sin(t)", filled=True).envelope.fibers
+        >>> arc = next(a for p in fibers.pieces.pieces if (a := fibers.monotone_arc(*p)))
+        >>> far = RealAlgebraic.from_rational(fmpq(10))
+        >>> arc.on_lines([arc.xs[0], far]) == [(0, arc.ends[0])]
+        True
+        """
+        out: _LineSolutions = []
+        for k, r in enumerate(roots):
+            low = r.compare(self.xs[0])
+            high = r.compare(self.xs[1]) if low > 0 else -1
+            if low == 0 or high == 0:
+                out.append((k, self.ends[0] if low == 0 else self.ends[1]))
+            elif low > 0 > high:
+                return None
+        return out
 
 
 @dataclass
@@ -109,6 +145,8 @@ class Fibers:
         self._full: dict[tuple[int, int], dict[int, list[list[Preimage]]]] = {}
         #: fibers of other lines, by the coefficients of their minimal polynomial
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
+        #: :meth:`monotone_arc` by the charts' identity
+        self._arcs: dict[tuple[int, int], MonotoneArc | None] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -347,6 +385,67 @@ class Fibers:
         s = inside[0]
         return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
 
+    def monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
+        """The piece as a :class:`MonotoneArc`, when it is one: its J is in one parameter
+        w and a filled sum keeps the pairs of one line w = s of J = 0 only
+        (:meth:`Pieces.bounding_lines`; an end copy's is its end), the other parameter's
+        range is bounded and both its ends are endpoints found in the window, its
+        envelope boxes lie inside the window (so its cusp and vertical turning pairs
+        were all found: the solvers prune none) and it has none, and its two ends have
+        different exact x. On such an arc x is strictly monotone: it is critical only
+        at those pairs (:meth:`Envelope.critical_preimages`). None otherwise; made once
+        per piece. The exact x of each end is kept on its found point for the sweep."""
+        key = (id(ca), id(cb))
+        if key not in self._arcs:
+            self._arcs[key] = self._find_monotone_arc(ca, cb)
+        return self._arcs[key]
+
+    def _find_monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
+        key = (id(ca), id(cb))
+        lines = None if parameters_at_infinity(ca, cb) else self.pieces.bounding_lines(ca, cb)
+        boxes = self.pieces.envelope_boxes(ca, cb)
+        if (lines is None or len(lines[1]) != 1 or boxes is None or key in self._bent
+                or not all(self.solver.window.contains_box(b) for b in boxes)):
+            return None
+        w, (line,) = lines
+        z, chart = ("v", cb) if w == "u" else ("u", ca)
+        if not has_bounded_range(chart):
+            return None
+        ends = [(p, point) for p, point in self._ends_of.get(key, [])
+                if getattr(p, w) == line]
+        low, high = (next(((p, point) for p, point in ends if getattr(p, z) == bound), None)
+                     for bound in (chart.lo, chart.hi))
+        if low is None or high is None:
+            return None
+        xs = []
+        for p, point in (low, high):
+            x = self.solver.exact_x(p)
+            point.x_exact = point.x_exact or x  # (the sweep's exact_x of its record)
+            xs.append(x)
+        order = xs[0].compare(xs[1])
+        if order == 0:
+            return None
+        if order < 0:
+            return MonotoneArc((low[0], high[0]), (xs[0], xs[1]))
+        return MonotoneArc((high[0], low[0]), (xs[1], xs[0]))
+
+    @cached_property
+    def _bent(self) -> set[tuple[int, int]]:
+        """The pieces with a cusp or a vertical turning pair (by the charts' identity)."""
+        return {(id(c.pair.chart_a), id(c.pair.chart_b)) for c in self.search.points.critical
+                if c.vertical}
+
+    @cached_property
+    def _ends_of(self) -> dict[tuple[int, int], list[tuple[Preimage, FoundPoint]]]:
+        """The pairs of the endpoints found (in the window, able to bound), by their
+        charts' identity, each with its found point."""
+        out: dict[tuple[int, int], list[tuple[Preimage, FoundPoint]]] = {}
+        for point in self.search.points.found:
+            if point.kind == "endpoint":
+                for p in point.preimages:
+                    out.setdefault((id(p.chart_a), id(p.chart_b)), []).append((p, point))
+        return out
+
     def groups(self, m: fmpz_mpoly, roots: list[RealAlgebraic], all_roots: SortedRoots,
                pieces: Sequence[ChartPair] | None = None) -> dict[int, list[list[Preimage]]]:
         """The points of Γ on the lines x = roots[k] (the real roots of m in the window),
@@ -368,6 +467,9 @@ class Fibers:
             if slot not in self._solutions:
                 straight = None if rational is None else self.straight_on_line(ca, cb, rational)
                 found = None if straight is None else [(0, pre) for pre in straight]
+                if found is None:
+                    arc = self.monotone_arc(ca, cb)
+                    found = None if arc is None else arc.on_lines(roots)
                 if found is None:
                     found = self.copy_on_lines(m, roots, all_roots, outside, ca, cb)
                 if found is None:

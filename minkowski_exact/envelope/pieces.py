@@ -331,6 +331,21 @@ class Pieces:
         signs = self._line_signs(ca, cb)
         return signs is not None and bool(signs) and all(sign > 0 for sign in signs)
 
+    def bounding_lines(self, ca: Chart, cb: Chart) -> tuple[str, list[RealAlgebraic]] | None:
+        """For a pair whose J is in one parameter w only (:meth:`_j_lines`): w and the
+        roots r of the lines w = r of J = 0 whose pairs a filled sum keeps — every line
+        for pieces whose pairs are all kept (no region sides, end copies), those of
+        positive sign otherwise (:meth:`_line_signs`). None for other pairs and when a
+        sign is not certified."""
+        lines = self._j_lines(ca, cb)
+        if lines is None or self.agreement(ca, cb) is None:
+            return lines
+        signs = self._line_signs(ca, cb)
+        if signs is None:
+            return None
+        w, roots = lines
+        return w, [r for r, sign in zip(roots, signs, strict=True) if sign > 0]
+
     def _line_signs(self, ca: Chart, cb: Chart) -> list[int] | None:
         """For a domain pair with region sides whose J is in one parameter w only (one of
         the pieces is straight: J = 0 is the lines w = r of :meth:`_j_lines`), the sign

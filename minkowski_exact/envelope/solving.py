@@ -24,21 +24,32 @@ import bisect
 import functools
 from collections.abc import Callable, Sequence
 
-from flint import arb, fmpq, fmpz_mpoly
+from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
 
-from ..algebra.polys import arb_to_fmpq_interval, eval_mpoly_arb
+from ..algebra.polys import (
+    arb_to_fmpq_interval,
+    eval_mpoly_arb,
+    mpoly_ring,
+    resultant,
+    squarefree_part,
+    substitute,
+    to_fmpz_poly,
+)
 from ..algebra.precision import precision_ladder
-from ..algebra.real_algebraic import RealAlgebraic
+from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..algebra.systems import PinnedRoots, solve_2d, solve_2d_at, solve_2d_linear_in
 from ..convolution import RING_NAMES, Chart
-from ..errors import WindowError
+from ..errors import PrecisionCapError, WindowError
 from ..limits import check_deadline
 from .geometry import LocalGeometry
 from .pieces import Pieces, in_range, outside_range, parameters_at_infinity, solving_domain
 from .records import Preimage
 from .window import SIDES, SweepWindow
 
-__all__ = ["PieceSolver", "SortedRoots", "unique_hit"]
+__all__ = ["PieceSolver", "SortedRoots", "unique_hit", "x_polynomial"]
+
+_RING = mpoly_ring(RING_NAMES)
+_X = _RING.gens()[0]
 
 
 class PieceSolver:
@@ -102,6 +113,26 @@ class PieceSolver:
                 PinnedRoots(jac, alone[0], *domain[alone[0]])
                 if len(alone) == 1 and not parameters_at_infinity(ca, cb) else None)
         return self._pinned[key]
+
+    def exact_x(self, pre: Preimage) -> RealAlgebraic:
+        """The x of a pair's point as an exact real algebraic number: a straight piece's
+        rational x at a rational parameter, else the root of :func:`x_polynomial` that
+        the point's ball singles out (:meth:`x_among`)."""
+        exact = self.geometry.exact_point(pre)
+        if exact is not None:
+            return RealAlgebraic.from_rational(exact[0])
+        return self.x_among(pre, real_roots(x_polynomial(self.pieces, pre)))
+
+    def x_among(self, pre: Preimage, candidates: Sequence[RealAlgebraic] | SortedRoots
+                ) -> RealAlgebraic:
+        """The one exact x among ``candidates`` (numbers one of which is the x of the
+        pair's point) whose isolating interval the point's ball meets, up the ladder."""
+        for bits in precision_ladder(self.prec_cap):
+            xb, _ = self.geometry.point_ball(pre, bits)
+            hit = unique_hit(xb, candidates, bits)
+            if hit is not None:
+                return hit
+        raise PrecisionCapError("cannot identify the exact x of a characteristic point")
 
     def _straight_parameter(self, ca: Chart, cb: Chart) -> str | None:
         """The parameter of the straight piece of a pair of pieces (J depends on the other
@@ -244,3 +275,21 @@ def unique_hit(ball: arb, roots: Sequence[RealAlgebraic] | SortedRoots,
         if ball.overlaps(r.to_arb(bits + 64)):
             hits.append(r)
     return hits[0] if len(hits) == 1 else None
+
+
+def x_polynomial(pieces: Pieces, pre: Preimage) -> fmpz_poly:
+    """An integer polynomial vanishing at x(u0, v0) of a pair, by resultants with the
+    minimal polynomials of u0 and v0."""
+    nx, _, den = pieces.map(pre.chart_a, pre.chart_b)
+    eq = _X * den - nx
+    for var, value in (("v", pre.v), ("u", pre.u)):
+        q = value.as_rational()
+        if q is not None:
+            eq = substitute(eq, var, q)
+        else:
+            k = RING_NAMES.index(var)
+            minimal = _RING.from_dict({tuple(i if j == k else 0 for j in range(4)): c
+                                       for i, c in enumerate(
+                                           value.minimal_polynomial().coeffs()) if c != 0})
+            eq = resultant(eq, minimal, var)
+    return to_fmpz_poly(squarefree_part(eq))
