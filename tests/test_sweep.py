@@ -711,6 +711,11 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
             ends += len(found)
             outside += len(roots) - len(found)
     assert ends >= 20 and outside >= 3 and inside >= 5
+    # the side each end sends its arc to, without a sign: the certified sign's
+    env = s.sweep.envelope
+    for arc in filter(None, arcs.values()):
+        assert [env.range_end_side(e) for e in arc.ends] == [1, -1]
+        assert [env.geometry.range_end_side(e) for e in arc.ends] == [1, -1]
 
 
 def test_a_piece_the_window_cuts_is_no_monotone_arc():

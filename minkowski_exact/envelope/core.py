@@ -429,7 +429,13 @@ class Envelope:
                    for chart, value in ((pre.chart_a, pre.u), (pre.chart_b, pre.v)))
 
     def range_end_side(self, pre: Preimage) -> int | None:
-        """Which side of its vertical line a piece goes on from a range end (or None)."""
+        """Which side of its vertical line a piece goes on from a range end (or None): at
+        an end of a :class:`~.fibers.MonotoneArc` (the very pair the fibers hand out
+        there) the arc goes right from its left end and left from its right one, with
+        no sign to certify; elsewhere :meth:`LocalGeometry.range_end_side`."""
+        arc = self.fibers.monotone_arc(pre.chart_a, pre.chart_b)
+        if arc is not None and (pre is arc.ends[0] or pre is arc.ends[1]):
+            return 1 if pre is arc.ends[0] else -1
         return self.geometry.range_end_side(pre)
 
     def on_end_copy(self, pre: Preimage) -> bool:
