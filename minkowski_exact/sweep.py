@@ -45,7 +45,7 @@ from flint import arb, fmpq
 
 from .algebra.polys import arb_prec, certified_sign
 from .algebra.precision import DEFAULT_PREC_CAP, START_BITS, precision_ladder
-from .algebra.real_algebraic import RealAlgebraic, rational_between
+from .algebra.real_algebraic import RealAlgebraic, rational_between, sorted_exactly
 from .envelope import SIDES, CharacteristicPoint, Envelope, Preimage
 from .errors import TURN_HINT, InternalConsistencyError, NonGenericError, WindowError
 from .frame import Rotation
@@ -155,8 +155,7 @@ class Sweep:
         env = self.envelope
         xs = [RealAlgebraic.from_rational(x) for x in env.window.corner_xs]
         xs += [env.exact_x(p) for p in env.characteristic_points()]
-        xs += env.hidden_lines
-        xs.sort(key=functools.cmp_to_key(RealAlgebraic.compare))
+        xs = sorted_exactly([*xs, *env.hidden_lines])
         return [x for k, x in enumerate(xs) if k == 0 or x != xs[k - 1]]
 
     @cached_property

@@ -20,9 +20,10 @@ True
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections import OrderedDict
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from fractions import Fraction
 from functools import cmp_to_key
 from typing import Protocol, cast
@@ -51,6 +52,7 @@ __all__ = [
     "real_roots",
     "real_roots_with_multiplicity",
     "sign_at_rational",
+    "sorted_exactly",
 ]
 
 
@@ -1109,6 +1111,24 @@ def _in_range(r: RealAlgebraic, lo: object, hi: object, lo_open: bool, hi_open: 
         if c > 0 or (c == 0 and hi_open):
             return False
     return True
+
+
+def sorted_exactly(numbers: Iterable[RealAlgebraic]) -> list[RealAlgebraic]:
+    """``numbers`` in exact increasing order. They are sorted by the lower ends of their
+    isolating intervals (rationals: no exact test), then each adjacent pair is compared
+    exactly: all in order means the list is sorted (the order is transitive), n − 1
+    exact comparisons instead of n log n — thousands of roots of distinct factors have
+    disjoint intervals. An adjacent pair out of order (overlapping intervals) has the
+    list sorted by exact comparisons. Equal numbers may come in any order.
+
+    >>> roots = real_roots(fmpz_poly([-2, 0, 1])) + [RealAlgebraic.from_rational(fmpq(0))]
+    >>> [float(r) for r in sorted_exactly(roots)] == sorted(float(r) for r in roots)
+    True
+    """
+    out = sorted(numbers, key=lambda r: r.lo)
+    if all(a.compare(b) <= 0 for a, b in itertools.pairwise(out)):
+        return out
+    return sorted(out, key=cmp_to_key(RealAlgebraic.compare))
 
 
 def real_roots_with_multiplicity(

@@ -59,7 +59,7 @@ from .pieces import (
     parameters_at_infinity,
     solving_domain,
 )
-from .records import FoundPoint, Preimage
+from .records import FoundPoint, Preimage, pair_key
 from .segments import StraightPiece
 from .solving import PieceSolver, SortedRoots
 
@@ -147,6 +147,8 @@ class Fibers:
         self._other: dict[tuple[int, ...], tuple[list[RealAlgebraic], dict]] = {}
         #: :meth:`monotone_arc` by the charts' identity
         self._arcs: dict[tuple[int, int], MonotoneArc | None] = {}
+        #: the exact x of the arcs' ends, by :func:`pair_key` (:meth:`_end_x`)
+        self._end_xs: dict[tuple, list[tuple[Preimage, RealAlgebraic]]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -419,7 +421,7 @@ class Fibers:
             return None
         xs = []
         for p, point in (low, high):
-            x = self.solver.exact_x(p)
+            x = self._end_x(p)
             point.x_exact = point.x_exact or x  # (the sweep's exact_x of its record)
             xs.append(x)
         order = xs[0].compare(xs[1])
@@ -428,6 +430,18 @@ class Fibers:
         if order < 0:
             return MonotoneArc((low[0], high[0]), (xs[0], xs[1]))
         return MonotoneArc((high[0], low[0]), (xs[1], xs[0]))
+
+    def _end_x(self, p: Preimage) -> RealAlgebraic:
+        """The exact x of an arc's end, made once per pair of curve points: the two
+        pieces meeting at a joint end at the same pair (an edge's offset and the
+        corner's copy), which maps to one point."""
+        key = pair_key(p, self.pieces.joints)
+        known = self._end_xs.setdefault(key, [])
+        x = next((x for q, x in known if self.pieces.same_pair(p, q)), None)
+        if x is None:
+            x = self.solver.exact_x(p)
+            known.append((p, x))
+        return x
 
     @cached_property
     def _bent(self) -> set[tuple[int, int]]:

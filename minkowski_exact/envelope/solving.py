@@ -21,7 +21,6 @@ certainly outside the window, and keeps the solutions in the exact parameter ran
 from __future__ import annotations
 
 import bisect
-import functools
 from collections.abc import Callable, Sequence
 
 from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
@@ -36,7 +35,7 @@ from ..algebra.polys import (
     to_fmpz_poly,
 )
 from ..algebra.precision import precision_ladder
-from ..algebra.real_algebraic import RealAlgebraic, real_roots
+from ..algebra.real_algebraic import RealAlgebraic, real_roots, sorted_exactly
 from ..algebra.systems import PinnedRoots, solve_2d, solve_2d_at, solve_2d_linear_in
 from ..convolution import RING_NAMES, Chart
 from ..errors import PrecisionCapError, WindowError
@@ -238,7 +237,7 @@ class SortedRoots:
     """
 
     def __init__(self, roots: Sequence[RealAlgebraic]) -> None:
-        self.roots = sorted(roots, key=functools.cmp_to_key(RealAlgebraic.compare))
+        self.roots = sorted_exactly(roots)
         self.extra: list[RealAlgebraic] = []
 
     def plus(self, extra: Sequence[RealAlgebraic]) -> SortedRoots:
