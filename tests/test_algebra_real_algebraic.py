@@ -20,6 +20,7 @@ from minkowski_exact.algebra.real_algebraic import (
     rational_between,
     real_roots,
     real_roots_with_multiplicity,
+    sorted_exactly,
 )
 
 X = fmpz_poly([0, 1])
@@ -358,3 +359,28 @@ def test_enclosure_is_canonical():
     a = RealAlgebraic(SQRT2, 1, 2)
     b = real_roots(SQRT2)[1]
     assert a.enclosure(12) == b.enclosure(12) == ("1.4142135623730", "1.4142135623731")
+
+
+@given(st.lists(st.tuples(st.integers(-6, 6), st.integers(-6, 6)), min_size=1, max_size=12),
+       st.booleans())
+@settings(max_examples=60, deadline=None)
+def test_sorted_exactly_is_the_exact_order(quadratics, widen):
+    """sorted_exactly puts roots of x² + b·x + c (many equal, some rational, intervals
+    overlapping when ``widen`` keeps them coarse) in the exact order: each is ≤ the
+    next, and it holds the same numbers as the list given."""
+    numbers = [r for b, c in quadratics for r in real_roots(fmpz_poly([c, b, 1]))]
+    if not widen:
+        for r in numbers:
+            r.refine_bits(40)
+    ordered = sorted_exactly(numbers)
+    assert all(a.compare(b) <= 0 for a, b in itertools.pairwise(ordered))
+    assert sorted(map(id, ordered)) == sorted(map(id, numbers))
+
+
+def test_sorted_exactly_sorts_numbers_whose_intervals_mislead():
+    """A number whose isolating interval starts left of a smaller one (a wide interval)
+    comes first by the lower ends; the check of adjacent pairs catches it."""
+    wide = RealAlgebraic(fmpz_poly([-2, 0, 1]), 0, 2)      # √2 in [0, 2]
+    small = RealAlgebraic.from_rational(fmpq(1, 2))
+    assert sorted([small, wide], key=lambda r: r.lo) == [wide, small]  # by the ends alone
+    assert [float(r) for r in sorted_exactly([small, wide])] == [0.5, math.sqrt(2)]
