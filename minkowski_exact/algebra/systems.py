@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from functools import cmp_to_key
 from typing import cast
 
-from flint import arb, fmpq, fmpz, fmpz_mpoly, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz, fmpz_mpoly, fmpz_poly
 
 from minkowski_exact.algebra.krawczyk import SquareSystem, box_to_arb
 from minkowski_exact.algebra.polys import (
@@ -523,6 +523,9 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     if f.degrees()[names.index(z)] != 1:
         return None
     b, a = coefficients_in(f, w, z)
+    if ws.root.minimal_polynomial().degree() == 2:
+        found = _in_quadratic_field(a, b, ws)
+        return None if found is None else _inside(found, z_bounds)
     m_w = _in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
     h = to_fmpz_poly(resultant(f, m_w, w))
     if h.is_zero():  # f vanishes on the whole line w = r
@@ -553,6 +556,33 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
         if root is not None:
             return _inside([_Slot(root, 1)], z_bounds)
     return None
+
+
+def _in_quadratic_field(a: fmpz_poly, b: fmpz_poly, ws: _Slot) -> list[_Slot] | None:
+    """:func:`_linear_solution` above a root s of degree 2 (its minimal polynomial m), in
+    closed form: z = -b(s)/a(s) = α + β·s in ℚ(s), reduced modulo m with FLINT's
+    extended gcd; for β ≠ 0 its minimal polynomial is m((x - α)/β), and the image of the
+    slot's interval under the affine bijection s -> α + β·s isolates it (the slot holds
+    no other root of m). No resultant, ball or sign test. A list of z's slot, [] when
+    a(s) = 0 != b(s), None when f vanishes on the whole line (a(s) = b(s) = 0).
+
+    >>> root = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)   # s = √2; z = (1 + s)/s
+    >>> a, b = fmpz_poly([0, -1]), fmpz_poly([1, 1])       # f = -s·z + (1 + s)
+    >>> [slot.root.enclosure(4) for slot in _in_quadratic_field(a, b, _Slot(root, 1))]
+    [('1.70710', '1.70711')]
+    """
+    m = fmpq_poly(ws.root.minimal_polynomial())
+    a_s, b_s = fmpq_poly(a) % m, fmpq_poly(b) % m
+    if a_s.is_zero():
+        return None if b_s.is_zero() else []
+    gcd, inverse, _ = a_s.xgcd(m)  # inverse·a + _·m = gcd, a non-zero constant
+    z = (-b_s * inverse * (1 / gcd.coeffs()[0])) % m
+    alpha, beta = [*z.coeffs(), fmpq(0), fmpq(0)][:2]
+    if beta == 0:
+        return [_Slot(RealAlgebraic.from_rational(alpha), 1)]
+    poly = to_fmpz_poly(m(fmpq_poly([-alpha / beta, 1 / beta])))
+    lo, hi = sorted((alpha + beta * ws.lo, alpha + beta * ws.hi))
+    return [_Slot(RealAlgebraic.isolated(poly, lo, hi, minimal=True), 1)]
 
 
 def _root_in_hull(h: fmpz_poly, ball: arb, *, minimal: bool = False) -> RealAlgebraic | None:
