@@ -150,3 +150,34 @@ def test_regression_time_limit_is_checked_where_fibers_locate_pairs():
             env.lines.factor_of(pair)
         with pytest.raises(TimeLimitError):
             env.lines.line_of(pair, env.lines.line_roots, env.lines.line_roots, [])
+
+
+def test_an_edge_offsets_eliminant_is_its_lines_alone():
+    """For a J in one parameter (an edge ⊕ an ellipse: J = 0 is the lines v = r of
+    parallel tangent), the eliminant traced along the edge at each root of J is the
+    offset lines' polynomial: one of the factors that eliminating v first gives (which
+    also pairs one root's x with the other's y), and the one the witnesses keep there."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.algebra.polys import irreducible_factors, resultant
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.implicit import _X, _Y, _eliminant_factors
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (5, 1), (2, 4)]), "2*cos(t), sin(t)",
+                      filled=True)
+    pieces = s.envelope.pieces
+    kept = s.envelope.implicit.factors
+    compared = 0
+    for ca, cb in pieces.main_pairs:
+        nx, ny, den = pieces.map(ca, cb)
+        jac = pieces.jacobian(ca, cb)
+        if jac.degrees()[2] != 0:
+            continue
+        both = resultant(resultant(nx - _X * den, jac, "v"), resultant(ny - _Y * den, jac, "v"),
+                         "u")
+        crossed = [f for f, _ in irreducible_factors(both) if f.degrees()[0] + f.degrees()[1]]
+        traced = _eliminant_factors(pieces, ca, cb)
+        assert len(traced) < len(crossed)
+        assert all(any(f == g for g in crossed) for f in traced)
+        assert all(any(f == g for g in kept) for f in traced)
+        compared += 1
+    assert compared == 3

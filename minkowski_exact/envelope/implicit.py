@@ -134,20 +134,41 @@ def _eliminant_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]
     """Irreducible factors in (x, y) of the eliminant of (u, v) in one chart pair."""
     nx, ny, den = pieces.map(ca, cb)
     jac = pieces.jacobian(ca, cb)
-    # Eliminate first a parameter that J contains, the one of lower degree.
     deg_u, deg_v = jac.degrees()[2], jac.degrees()[3]
-    first, second = ("u", "v") if 0 < deg_u <= deg_v or deg_v == 0 else ("v", "u")
-    ex = resultant(nx - _X * den, jac, first)
-    ey = resultant(ny - _Y * den, jac, first)
-    # ex, ey have no y resp. no x, so a common factor depends on the remaining parameter
-    # alone (e.g. a common denominator): it carries no arc of Γ and would make the
-    # resultant vanish identically.
-    common = ex.gcd(ey)
-    if not common.is_constant():
-        ex, ey = ex / common, ey / common
-    eliminant = resultant(ex, ey, second)
+    eliminant = _lines_eliminant(nx, ny, den, jac, deg_u, deg_v)
+    if eliminant is None:
+        # Eliminate first a parameter that J contains, the one of lower degree.
+        first, second = ("u", "v") if 0 < deg_u <= deg_v or deg_v == 0 else ("v", "u")
+        ex = resultant(nx - _X * den, jac, first)
+        ey = resultant(ny - _Y * den, jac, first)
+        # ex, ey have no y resp. no x, so a common factor depends on the remaining
+        # parameter alone (e.g. a common denominator): it carries no arc of Γ and would
+        # make the resultant vanish identically.
+        common = ex.gcd(ey)
+        if not common.is_constant():
+            ex, ey = ex / common, ey / common
+        eliminant = resultant(ex, ey, second)
     return [f for f, _ in irreducible_factors(eliminant)
             if f.degrees()[0] + f.degrees()[1] > 0]
+
+
+def _lines_eliminant(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly, jac: fmpz_mpoly,
+                     deg_u: int, deg_v: int) -> fmpz_mpoly | None:
+    """For a J in one parameter w only (J = 0 is the lines w = r: an edge ⊕ a curve at
+    the curve's points of parallel tangent), Res_w(Res_z(Nx - x·D, Ny - y·D), J): the
+    curve traced by the other parameter z at each root of J, with no factor pairing the
+    x of one root's branch with the y of another's (which eliminating w first makes,
+    and the witnesses then discard): a 96-gon ⊕ disk's eliminants were twice the degree
+    and ten times the time. None for other pairs, and when the map does not move with z
+    (the first resultant vanishes)."""
+    if (deg_u == 0) == (deg_v == 0):
+        return None
+    w, z = ("v", "u") if deg_u == 0 else ("u", "v")
+    traced = resultant(nx - _X * den, ny - _Y * den, z)
+    if traced.is_zero():
+        return None
+    eliminant = resultant(traced, jac, w)
+    return None if eliminant.is_zero() else eliminant
 
 
 def _copy_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
