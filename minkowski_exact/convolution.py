@@ -25,6 +25,7 @@ u^2 - 8*u*v^3 - 1
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
 from functools import cached_property
 from math import lcm
@@ -288,7 +289,7 @@ class MinkowskiSum(Convolution):
                 box_a[2] + box_b[2], box_a[3] + box_b[3])
 
     def sum_map(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
-        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         nx = ca.x * cb.w + cb.x * ca.w
         ny = ca.y * cb.w + cb.y * ca.w
         den = ca.w * cb.w
@@ -296,17 +297,17 @@ class MinkowskiSum(Convolution):
         return nx_z, ny_z, den_z
 
     def jacobian(self, a: Chart, b: Chart) -> fmpz_mpoly:
-        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         return _integral(ca.dx * cb.dy - ca.dy * cb.dx)
 
     def curvature_sum(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly]:
-        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         kx = ca.kx * cb.kden + cb.kx * ca.kden
         ky = ca.ky * cb.kden + cb.ky * ca.kden
         return _integral(kx), _integral(ky)
 
     def turning(self, a: Chart, b: Chart, normal: Normal) -> tuple[fmpz_mpoly, fmpz_mpoly]:
-        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         return (_integral(_along(normal, ca.dx, ca.dy)),
                 _integral(_along(normal, cb.dx, cb.dy)))
 
@@ -373,7 +374,7 @@ class MinkowskiProduct(Convolution):
         return x[0], x[1], y[0], y[1]
 
     def sum_map(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly, fmpz_mpoly]:
-        ca, cb = _Lifted(a.curve, "u"), _Lifted(b.curve, "v")
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         nx = ca.x * cb.x - ca.y * cb.y
         ny = ca.x * cb.y + ca.y * cb.x
         nx_z, ny_z, den_z = _common_integral(nx, ny, ca.w * cb.w)
@@ -555,6 +556,25 @@ def _common_integral(*polys: fmpq_mpoly) -> tuple[fmpz_mpoly, ...]:
     return tuple(
         _RING.from_dict({m: (c * den).p for m, c in p.to_dict().items()}) for p in polys
     )
+
+
+#: the curves' lifts by identity, most recent last (an entry keeps its curve alive, so
+#: ids stay unique): the maps, Jacobians and turning conditions of a shape's pieces ask
+#: for them again and again (a 96-gon ⊕ disk lifted 5,000 polynomials)
+_LIFTS: OrderedDict[tuple[int, str], _Lifted] = OrderedDict()
+_LIFTS_SIZE = 1024
+
+
+def _lifted(curve: Curve, var: str) -> _Lifted:
+    """The curve's :class:`_Lifted` data in ``var``, made once (while cached)."""
+    key = (id(curve), var)
+    hit = _LIFTS.get(key)
+    if hit is None or hit.curve is not curve:
+        hit = _LIFTS[key] = _Lifted(curve, var)
+        if len(_LIFTS) > _LIFTS_SIZE:
+            _LIFTS.popitem(last=False)
+    _LIFTS.move_to_end(key)
+    return hit
 
 
 @dataclass(frozen=True)
