@@ -6,15 +6,17 @@ import itertools
 import math
 from fractions import Fraction
 
+import flint
 import mpmath
 import pytest
 from flint import fmpq, fmpq_poly, fmpz_poly
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from minkowski_exact.algebra.polys import mpoly_ring
+from minkowski_exact.algebra.polys import eval_poly_arb, irreducible_factors, mpoly_ring
 from minkowski_exact.algebra.real_algebraic import (
     RealAlgebraic,
+    quadratic_field_value,
     rational_above,
     rational_below,
     rational_between,
@@ -384,3 +386,30 @@ def test_sorted_exactly_sorts_numbers_whose_intervals_mislead():
     small = RealAlgebraic.from_rational(fmpq(1, 2))
     assert sorted([small, wide], key=lambda r: r.lo) == [wide, small]  # by the ends alone
     assert [float(r) for r in sorted_exactly([small, wide])] == [0.5, math.sqrt(2)]
+
+
+@given(st.tuples(st.integers(1, 4), st.integers(-5, 5), st.integers(-9, -1)),
+       st.lists(st.integers(-6, 6), min_size=1, max_size=4),
+       st.lists(st.integers(-6, 6), min_size=1, max_size=4))
+@settings(max_examples=80, deadline=None)
+def test_a_quadratic_field_value_is_the_number_num_over_den(quadratic, num, den):
+    """quadratic_field_value(num, den, s) for s a root of a x² + b x + c (c < 0: real
+    roots; irrational ones only) is num(s)/den(s): its ball holds the value computed in
+    arb at 300 bits, and its interval isolates one root of its polynomial, which is
+    irreducible (or it is rational); None exactly when den(s) = 0."""
+    a, b, c = quadratic
+    for s in real_roots(fmpz_poly([c, b, a])):
+        if s.as_rational() is not None:
+            continue
+        value = quadratic_field_value(fmpq_poly(num), fmpq_poly(den), s)
+        with flint.ctx.workprec(300):
+            sb = s.to_arb(300)
+            den_ball = eval_poly_arb(fmpq_poly(den), sb)
+            if value is None:
+                assert (fmpq_poly(den) % fmpq_poly(s.minimal_polynomial())).is_zero()
+                continue
+            assert not den_ball.contains(0)
+            assert value.to_arb(300).overlaps(eval_poly_arb(fmpq_poly(num), sb) / den_ball)
+        if value.as_rational() is None:
+            assert len(irreducible_factors(value.poly)) == 1
+            assert len(real_roots(value.poly, value.lo, value.hi)) == 1

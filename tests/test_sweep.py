@@ -711,11 +711,21 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
             ends += len(found)
             outside += len(roots) - len(found)
     assert ends >= 20 and outside >= 3 and inside >= 5
-    # the side each end sends its arc to, without a sign: the certified sign's
+    # the side each end sends its arc to, without a sign: the certified sign's; the
+    # ends' x in closed form (a rational parameter and a quadratic one): the x polynomial's
+    from minkowski_exact.algebra.real_algebraic import real_roots
+    from minkowski_exact.envelope.solving import x_polynomial
+
     env = s.sweep.envelope
+    closed = 0
     for arc in filter(None, arcs.values()):
         assert [env.range_end_side(e) for e in arc.ends] == [1, -1]
         assert [env.geometry.range_end_side(e) for e in arc.ends] == [1, -1]
+        for end, x in zip(arc.ends, arc.xs, strict=True):
+            general = env.solver.x_among(end, real_roots(x_polynomial(env.pieces, end)))
+            assert x == general
+            closed += env.solver._x_in_quadratic_field(end) is not None
+    assert closed >= 6  # (8: the other ends have both parameters rational)
 
 
 def test_a_piece_the_window_cuts_is_no_monotone_arc():

@@ -36,6 +36,7 @@ from minkowski_exact.algebra.polys import (
     arb_to_fmpq_interval,
     eval_poly_arb,
     irreducible_factors,
+    primitive_part,
     squarefree_part,
     to_fmpz_poly,
 )
@@ -46,6 +47,7 @@ __all__ = [
     "ImplicitSource",
     "RealAlgebraic",
     "clear_caches",
+    "quadratic_field_value",
     "rational_above",
     "rational_below",
     "rational_between",
@@ -1191,6 +1193,34 @@ def _upper_rational(a: RealAlgebraic | fmpq) -> fmpq:
 
 def _lower_rational(a: RealAlgebraic | fmpq) -> fmpq:
     return a if isinstance(a, fmpq) else a.lo
+
+
+def quadratic_field_value(num: fmpq_poly, den: fmpq_poly, s: RealAlgebraic
+                          ) -> RealAlgebraic | None:
+    """The number num(s)/den(s) for an s of degree 2 (its minimal polynomial m), in closed
+    form: reduced modulo m with FLINT's extended gcd it is α + β·s; for β ≠ 0 its minimal
+    polynomial is m((x - α)/β) and the image of s's isolating interval under the affine
+    bijection s -> α + β·s isolates it (the interval holds no other root of m). No
+    resultant, root isolation or ball. None when den(s) = 0.
+
+    >>> s = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)                 # √2
+    >>> quadratic_field_value(fmpq_poly([1, 1]), fmpq_poly([0, 1]), s)  # (1 + √2)/√2
+    RealAlgebraic(1.70710678118655 root of 2*x^2 + (-4)*x + 1)
+    """
+    m = fmpq_poly(s.minimal_polynomial())
+    if m.degree() != 2:
+        raise ValueError("s is not of degree 2")
+    num_s, den_s = num % m, den % m
+    if den_s.is_zero():
+        return None
+    _, inverse, _ = den_s.xgcd(m)  # inverse·den + _·m = 1 (monic gcd: m irreducible)
+    value = (num_s * inverse) % m
+    alpha, beta = [*value.coeffs(), fmpq(0), fmpq(0)][:2]
+    if beta == 0:
+        return RealAlgebraic.from_rational(alpha)
+    lo, hi = sorted((alpha + beta * s.lo, alpha + beta * s.hi))
+    poly = m(fmpq_poly([-alpha / beta, 1 / beta])).numer()
+    return RealAlgebraic.isolated(primitive_part(poly), lo, hi, minimal=True)
 
 
 def rational_between(a: object, b: object) -> fmpq:

@@ -43,6 +43,7 @@ from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP, precision_ladder
 from minkowski_exact.algebra.real_algebraic import (
     RealAlgebraic,
     factors_cached,
+    quadratic_field_value,
     real_roots,
     real_roots_with_multiplicity,
     sign_at_rational,
@@ -559,30 +560,15 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
 
 
 def _in_quadratic_field(a: fmpz_poly, b: fmpz_poly, ws: _Slot) -> list[_Slot] | None:
-    """:func:`_linear_solution` above a root s of degree 2 (its minimal polynomial m), in
-    closed form: z = -b(s)/a(s) = α + β·s in ℚ(s), reduced modulo m with FLINT's
-    extended gcd; for β ≠ 0 its minimal polynomial is m((x - α)/β), and the image of the
-    slot's interval under the affine bijection s -> α + β·s isolates it (the slot holds
-    no other root of m). No resultant, ball or sign test. A list of z's slot, [] when
-    a(s) = 0 != b(s), None when f vanishes on the whole line (a(s) = b(s) = 0).
-
-    >>> root = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)   # s = √2; z = (1 + s)/s
-    >>> a, b = fmpz_poly([0, -1]), fmpz_poly([1, 1])       # f = -s·z + (1 + s)
-    >>> [slot.root.enclosure(4) for slot in _in_quadratic_field(a, b, _Slot(root, 1))]
-    [('1.70710', '1.70711')]
-    """
-    m = fmpq_poly(ws.root.minimal_polynomial())
-    a_s, b_s = fmpq_poly(a) % m, fmpq_poly(b) % m
-    if a_s.is_zero():
-        return None if b_s.is_zero() else []
-    gcd, inverse, _ = a_s.xgcd(m)  # inverse·a + _·m = gcd, a non-zero constant
-    z = (-b_s * inverse * (1 / gcd.coeffs()[0])) % m
-    alpha, beta = [*z.coeffs(), fmpq(0), fmpq(0)][:2]
-    if beta == 0:
-        return [_Slot(RealAlgebraic.from_rational(alpha), 1)]
-    poly = to_fmpz_poly(m(fmpq_poly([-alpha / beta, 1 / beta])))
-    lo, hi = sorted((alpha + beta * ws.lo, alpha + beta * ws.hi))
-    return [_Slot(RealAlgebraic.isolated(poly, lo, hi, minimal=True), 1)]
+    """:func:`_linear_solution` above a root s of degree 2, in closed form: z = -b(s)/a(s)
+    (:func:`~minkowski_exact.algebra.real_algebraic.quadratic_field_value`: no resultant,
+    ball or sign test). A list of z's slot, [] when a(s) = 0 != b(s), None when f
+    vanishes on the whole line (a(s) = b(s) = 0)."""
+    z = quadratic_field_value(-fmpq_poly(b), fmpq_poly(a), ws.root)
+    if z is None:
+        m = fmpq_poly(ws.root.minimal_polynomial())
+        return None if (fmpq_poly(b) % m).is_zero() else []
+    return [_Slot(z, 1)]
 
 
 def _root_in_hull(h: fmpz_poly, ball: arb, *, minimal: bool = False) -> RealAlgebraic | None:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import bisect
 from collections.abc import Callable, Sequence
 
-from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz_mpoly, fmpz_poly
 
 from ..algebra.polys import (
     arb_to_fmpq_interval,
@@ -35,8 +35,19 @@ from ..algebra.polys import (
     to_fmpz_poly,
 )
 from ..algebra.precision import precision_ladder
-from ..algebra.real_algebraic import RealAlgebraic, real_roots, sorted_exactly
-from ..algebra.systems import PinnedRoots, solve_2d, solve_2d_at, solve_2d_linear_in
+from ..algebra.real_algebraic import (
+    RealAlgebraic,
+    quadratic_field_value,
+    real_roots,
+    sorted_exactly,
+)
+from ..algebra.systems import (
+    PinnedRoots,
+    coefficients_in,
+    solve_2d,
+    solve_2d_at,
+    solve_2d_linear_in,
+)
 from ..convolution import RING_NAMES, Chart
 from ..errors import PrecisionCapError, WindowError
 from ..limits import check_deadline
@@ -120,7 +131,29 @@ class PieceSolver:
         exact = self.geometry.exact_point(pre)
         if exact is not None:
             return RealAlgebraic.from_rational(exact[0])
+        quadratic = self._x_in_quadratic_field(pre)
+        if quadratic is not None:
+            return quadratic
         return self.x_among(pre, real_roots(x_polynomial(self.pieces, pre)))
+
+    def _x_in_quadratic_field(self, pre: Preimage) -> RealAlgebraic | None:
+        """For a pair with one parameter rational and the other s of degree 2 (a joint of
+        an edge's offset and a corner's copy of a conic), x = Nx/D there in closed form
+        (:func:`~minkowski_exact.algebra.real_algebraic.quadratic_field_value`), else
+        None."""
+        for fixed, moving in (("u", "v"), ("v", "u")):
+            q, s = getattr(pre, fixed).known_rational(), getattr(pre, moving)
+            if (q is None or s.is_implicit or s.known_rational() is not None
+                    or s.poly.degree() != 2 or s.minimal_polynomial().degree() != 2):
+                continue
+            nx, _, den = self.pieces.map(pre.chart_a, pre.chart_b)
+            # x·D - Nx = a(s)·x + b(s) once the rational parameter is in (one scaling)
+            coefficients = coefficients_in(substitute(_X * den - nx, fixed, q), moving, "x")
+            if len(coefficients) != 2:
+                return None
+            b, a = coefficients
+            return quadratic_field_value(-fmpq_poly(b), fmpq_poly(a), s)
+        return None
 
     def x_among(self, pre: Preimage, candidates: Sequence[RealAlgebraic] | SortedRoots
                 ) -> RealAlgebraic:
@@ -292,3 +325,4 @@ def x_polynomial(pieces: Pieces, pre: Preimage) -> fmpz_poly:
                                            value.minimal_polynomial().coeffs()) if c != 0})
             eq = resultant(eq, minimal, var)
     return to_fmpz_poly(squarefree_part(eq))
+
