@@ -430,10 +430,10 @@ class Envelope:
 
     def range_end_side(self, pre: Preimage) -> int | None:
         """Which side of its vertical line a piece goes on from a range end (or None): at
-        an end of a :class:`~.fibers.MonotoneArc` (the very pair the fibers hand out
-        there) the arc goes right from its left end and left from its right one, with
+        an end of a :class:`~.fibers.MonotoneArc` the fibers made (the very pair they hand
+        out there) the arc goes right from its left end and left from its right one, with
         no sign to certify; elsewhere :meth:`LocalGeometry.range_end_side`."""
-        arc = self.fibers.monotone_arc(pre.chart_a, pre.chart_b)
+        arc = self.fibers.made_monotone_arc(pre.chart_a, pre.chart_b)
         if arc is not None and (pre is arc.ends[0] or pre is arc.ends[1]):
             return 1 if pre is arc.ends[0] else -1
         return self.geometry.range_end_side(pre)

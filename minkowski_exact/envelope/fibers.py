@@ -402,6 +402,11 @@ class Fibers:
             self._arcs[key] = self._find_monotone_arc(ca, cb)
         return self._arcs[key]
 
+    def made_monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
+        """:meth:`monotone_arc` if the fibers made it already (solving a line over the
+        piece), else None without making it: a polygon sum's pieces never need it."""
+        return self._arcs.get((id(ca), id(cb)))
+
     def _find_monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
         key = (id(ca), id(cb))
         lines = None if parameters_at_infinity(ca, cb) else self.pieces.bounding_lines(ca, cb)
