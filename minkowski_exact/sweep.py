@@ -143,7 +143,7 @@ class Sweep:
         #: the window's boundary in the framed graph: its "lower" and "upper" chains
         #: (vertex ids from the leftmost corner to the rightmost, x increasing)
         self.frame_chains: dict[str, list[tuple]] = {}
-        # Balls per (kind, id(pair), bits); an entry keeps its pair alive, so ids stay unique.
+        # Slope balls per (kind, id(pair), bits); an entry keeps its pair alive (ids unique).
         self._balls: dict[tuple[str, int, int], tuple[Preimage, object]] = {}
 
     # -- critical lines ------------------------------------------------------------------
@@ -404,12 +404,9 @@ class Sweep:
         return self._cached("slope", pair, bits, compute)
 
     def _point_ball(self, pair: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
-        """``Envelope.point_ball``, cached: the sorts and the vertices ask for the same
-        balls (a ball stays a valid enclosure when its pair is refined later)."""
-        if self.envelope.exact_point(pair) is not None:  # cheaper than a cache entry
-            return self.envelope.point_ball(pair, bits)
-        return self._cached("point", pair, bits,
-                            lambda: self.envelope.point_ball(pair, bits))
+        """``Envelope.point_ball`` (kept on the pair: the sorts and the vertices ask for
+        the same balls, and a ball stays a valid enclosure when its pair is refined)."""
+        return self.envelope.point_ball(pair, bits)
 
     def _cached(self, kind: str, pair: Preimage, bits: int, compute: Callable[[], object]):
         key = (kind, id(pair), bits)

@@ -93,11 +93,16 @@ class LocalGeometry:
         if exact is not None:
             with arb_prec(bits + 64):
                 return arb(exact[0]), arb(exact[1])
+        known = pre.point_balls.get(bits)
+        if known is not None:  # (the fibers' grouping, the sorts and the records ask again)
+            return known
         nx, ny, den = self.pieces.map(pre.chart_a, pre.chart_b)
         with arb_prec(bits + 64):
             vals = pre.balls(bits)
             d = eval_mpoly_arb(den, vals)
-            return eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
+            ball = eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d
+        pre.point_balls[bits] = ball
+        return ball
 
     def flow_derivatives(self, pre: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
         """Balls of (dx/ds, dy/ds) along J = 0 at a preimage, for the flow

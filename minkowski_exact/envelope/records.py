@@ -73,6 +73,10 @@ class Preimage:
     #: the exact point f(u, v) once known (a straight piece at a rational parameter), ()
     #: once known not to be (:meth:`LocalGeometry.exact_point` fills it in)
     exact: tuple[fmpq, fmpq] | tuple[()] | None = field(default=None, compare=False)
+    #: balls of the point f(u, v) by precision (:meth:`LocalGeometry.point_ball`): a ball
+    #: made before a refinement still holds the point
+    point_balls: dict[int, tuple[arb, arb]] = field(default_factory=dict, compare=False,
+                                                    repr=False)
 
     def __repr__(self) -> str:
         # short: the charts hold whole curves; the parameters as the points table shows them
