@@ -10,7 +10,7 @@ import flint
 import mpmath
 import pytest
 from flint import fmpq, fmpq_poly, fmpz_poly
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact.algebra.polys import eval_poly_arb, irreducible_factors, mpoly_ring
@@ -22,6 +22,7 @@ from minkowski_exact.algebra.real_algebraic import (
     rational_between,
     real_roots,
     real_roots_with_multiplicity,
+    sign_at_rational,
     sorted_exactly,
 )
 
@@ -413,3 +414,27 @@ def test_a_quadratic_field_value_is_the_number_num_over_den(quadratic, num, den)
         if value.as_rational() is None:
             assert len(irreducible_factors(value.poly)) == 1
             assert len(real_roots(value.poly, value.lo, value.hi)) == 1
+
+
+@given(st.integers(1, 10**6), st.integers(-10**9, 10**9), st.integers(-10**9, 10**9))
+@settings(max_examples=150, deadline=None)
+def test_a_quadratics_roots_are_isolated_in_closed_form(a, b, c):
+    """The fresh isolating intervals of an irreducible quadratic's roots (integer square
+    roots of its discriminant, no Descartes bisection) hold its roots, increasing, one
+    each, with rational ends that are no roots, and about 50 significant bits."""
+    f = fmpz_poly([c, b, a])
+    factors = irreducible_factors(f)
+    assume(len(factors) == 1 and factors[0][0].degree() == 2 and factors[0][1] == 1)
+    f = factors[0][0]
+    intervals = _ra._quadratic_root_intervals(f)
+    disc = b * b - 4 * a * c
+    assert len(intervals) == (2 if disc > 0 else 0)
+    with mpmath.workdps(60):
+        roots = (sorted((-b + s * mpmath.sqrt(disc)) / (2 * a) for s in (-1, 1))
+                 if disc > 0 else [])
+        for (lo, hi), root in zip(intervals, roots, strict=True):
+            assert _mp(lo) < root < _mp(hi)
+            assert sign_at_rational(f, lo) * sign_at_rational(f, hi) < 0
+            assert (hi - lo) * 2**50 <= max(abs(lo), abs(hi))
+    if len(intervals) == 2:
+        assert intervals[0][1] < intervals[1][0]

@@ -404,9 +404,7 @@ class RealAlgebraic:
             return
         k = max(0, _bits_of_width(width) - (2 * abs(a)).bit_length() + 2)
         while True:
-            s = math.isqrt(disc << (2 * k))  # s < 2^k·√Δ < s + 1 (Δ is no square)
-            ends = [fmpq(-(b << k) + sigma * t, (2 * a) << k) for t in (s, s + 1)]
-            lo, hi = min(ends), max(ends)
+            lo, hi = _quadratic_bracket(a, b, disc, sigma, k)
             if hi - lo <= width:
                 break
             k += 1
@@ -1022,8 +1020,41 @@ def _narrowed(f: fmpz_poly, lo: fmpq, hi: fmpq) -> tuple[fmpq, fmpq]:
 
 def _factor_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
     """Isolating intervals of the real roots of the irreducible f (degree >= 2), each
-    narrowed to about _FRESH_BITS significant bits."""
+    narrowed to about _FRESH_BITS significant bits (a quadratic's in closed form)."""
+    if f.degree() == 2:
+        return _quadratic_root_intervals(f)
     return [_narrowed(f, lo, hi) for lo, hi in _coarse_root_intervals(f)]
+
+
+def _quadratic_bracket(a: int, b: int, disc: int, sigma: int, k: int) -> tuple[fmpq, fmpq]:
+    """The interval of the root (−b + σ·√Δ)/(2a) of a·x² + b·x + c (Δ = b² − 4ac > 0 no
+    square) from the integer square root s < 2^k·√Δ < s + 1: its ends are rational, the
+    root is strictly inside, and a larger k gives a sub-interval."""
+    s = math.isqrt(disc << (2 * k))
+    ends = [fmpq(-(b << k) + sigma * t, (2 * a) << k) for t in (s, s + 1)]
+    return min(ends), max(ends)
+
+
+def _quadratic_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
+    """The isolating intervals of the two real roots of an irreducible quadratic (none
+    for a negative discriminant), increasing, each of about _FRESH_BITS significant bits
+    (:func:`_quadratic_bracket`: no sign test, no Descartes bisection). The two are
+    apart: at k = 0 their brackets are (−b ∓ (s + 1), −b ∓ s)/(2a) with s ≥ 1 (Δ ≥ 2), and
+    each later one lies inside its first."""
+    c, b, a = (int(k) for k in f.coeffs())
+    disc = b * b - 4 * a * c
+    if disc < 0:
+        return []
+    out = []
+    for sigma in ((-1, 1) if a > 0 else (1, -1)):
+        k = max(0, _FRESH_BITS - (2 * abs(a)).bit_length())
+        while True:
+            lo, hi = _quadratic_bracket(a, b, disc, sigma, k)
+            if (hi - lo) * 2**_FRESH_BITS <= max(abs(lo), abs(hi)):
+                break
+            k += 16
+        out.append((lo, hi))
+    return out
 
 
 def _coarse_root_intervals(f: fmpz_poly) -> list[tuple[fmpq, fmpq]]:
