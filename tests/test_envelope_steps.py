@@ -181,3 +181,28 @@ def test_an_edge_offsets_eliminant_is_its_lines_alone():
         assert all(any(f == g for g in kept) for f in traced)
         compared += 1
     assert compared == 3
+
+
+def test_a_copys_turning_pairs_without_a_root_in_its_fan_are_none():
+    """A corner's copy whose fan holds no parameter of a vertical or horizontal tangent
+    is not solved (its range is tested exactly): the same turning pairs as the solver
+    gives for every copy of a filled reflex hexagon ⊕ ellipse, most of them none."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.algebra.polys import squarefree_part
+    from minkowski_exact.curves import PiecewiseCurve
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)]),
+                      "cos(t), sin(t)/2", filled=True)
+    env = s.envelope
+    empty = found = 0
+    for ca, cb in env.pieces.end_copies:
+        jac = env.pieces.jacobian(ca, cb)
+        for normal in ("x", "y"):
+            fast = env.search._copy_turning_pairs(ca, cb, jac, normal)
+            fu, fv = env.pieces.convolution.turning(ca, cb, normal)
+            moving = squarefree_part(fv if ca.end else fu)
+            solved = [] if moving.is_constant() else env.solver.solve(moving, jac, ca, cb)
+            assert [(p.u, p.v) for p in fast] == [(p.u, p.v) for p in solved]
+            empty += not fast
+            found += len(fast)
+    assert empty >= 6 and found >= 2

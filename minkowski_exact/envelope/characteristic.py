@@ -30,7 +30,7 @@ from functools import cached_property
 from flint import fmpz_mpoly
 
 from ..algebra.polys import irreducible_factors, mpoly_ring, squarefree_part, to_fmpz_poly
-from ..algebra.real_algebraic import RealAlgebraic
+from ..algebra.real_algebraic import RealAlgebraic, real_roots
 from ..convolution import RING_NAMES, Chart, Normal
 from ..errors import NonGenericError, WindowError
 from ..frame import Rotation
@@ -208,6 +208,11 @@ class LocalSearch:
         moving = squarefree_part(fv if ca.end else fu)
         if moving.is_zero() or moving.is_constant():
             return []  # (a non-zero constant: a segment's tangent is never along it)
+        chart = cb if ca.end else ca
+        if has_bounded_range(chart) and not real_roots(to_fmpz_poly(moving), chart.lo, chart.hi):
+            # No turning parameter in the copy's range (a corner's fan mostly has none):
+            # the system has no solution there, as the solver would find (exact bounds).
+            return []
         return self.solver.solve(moving, jac, ca, cb)
 
     def _endpoints(self, ca: Chart, cb: Chart, jac: fmpz_mpoly) -> Iterator[FoundPoint]:
