@@ -183,26 +183,45 @@ def test_an_edge_offsets_eliminant_is_its_lines_alone():
     assert compared == 3
 
 
+def _copy_turning_pairs_against_the_solver(envelope) -> tuple[int, int]:
+    """Asserts that every end copy's turning pairs are those the solver finds for its
+    system; returns (how many were none, how many pairs)."""
+    from minkowski_exact.algebra.polys import squarefree_part
+
+    empty = found = 0
+    for ca, cb in envelope.pieces.end_copies:
+        jac = envelope.pieces.jacobian(ca, cb)
+        for normal in ("x", "y"):
+            fast = envelope.search._copy_turning_pairs(ca, cb, jac, normal)
+            fu, fv = envelope.pieces.convolution.turning(ca, cb, normal)
+            moving = squarefree_part(fv if ca.end else fu)
+            solved = [] if moving.is_constant() else envelope.solver.solve(moving, jac, ca, cb)
+            assert [(p.u, p.v) for p in fast] == [(p.u, p.v) for p in solved]
+            empty += not fast
+            found += len(fast)
+    return empty, found
+
+
 def test_a_copys_turning_pairs_without_a_root_in_its_fan_are_none():
     """A corner's copy whose fan holds no parameter of a vertical or horizontal tangent
     is not solved (its range is tested exactly): the same turning pairs as the solver
     gives for every copy of a filled reflex hexagon ⊕ ellipse, most of them none."""
     from minkowski_exact import minkowski_sum
-    from minkowski_exact.algebra.polys import squarefree_part
     from minkowski_exact.curves import PiecewiseCurve
 
     s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)]),
                       "cos(t), sin(t)/2", filled=True)
-    env = s.envelope
-    empty = found = 0
-    for ca, cb in env.pieces.end_copies:
-        jac = env.pieces.jacobian(ca, cb)
-        for normal in ("x", "y"):
-            fast = env.search._copy_turning_pairs(ca, cb, jac, normal)
-            fu, fv = env.pieces.convolution.turning(ca, cb, normal)
-            moving = squarefree_part(fv if ca.end else fu)
-            solved = [] if moving.is_constant() else env.solver.solve(moving, jac, ca, cb)
-            assert [(p.u, p.v) for p in fast] == [(p.u, p.v) for p in solved]
-            empty += not fast
-            found += len(fast)
+    empty, found = _copy_turning_pairs_against_the_solver(s.envelope)
     assert empty >= 6 and found >= 2
+
+
+def test_regression_a_products_copy_turns_with_both_parameters():
+    """A product's end copy is a scaled, rotated copy: its turning condition holds both
+    parameters, so the range test of a condition in one (a sum's copy) does not apply
+    (it raised "not univariate"); its pairs are the solver's."""
+    from minkowski_exact import minkowski_product
+
+    prod = minkowski_product("2 + cos(t)/2, sin(t)/2; t in [0, pi]",
+                             "1 + t, t**2/2; t in [-1, 1]")
+    _, found = _copy_turning_pairs_against_the_solver(prod.envelope)
+    assert found >= 1

@@ -208,8 +208,11 @@ class LocalSearch:
         moving = squarefree_part(fv if ca.end else fu)
         if moving.is_zero() or moving.is_constant():
             return []  # (a non-zero constant: a segment's tangent is never along it)
-        chart = cb if ca.end else ca
-        if has_bounded_range(chart) and not real_roots(to_fmpz_poly(moving), chart.lo, chart.hi):
+        chart, var = (cb, "v") if ca.end else (ca, "u")
+        alone = all(d == 0 for name, d in zip(RING_NAMES, moving.degrees(), strict=True)
+                    if name != var)  # (a product's copy turns with both parameters)
+        if (alone and has_bounded_range(chart)
+                and not real_roots(to_fmpz_poly(moving), chart.lo, chart.hi)):
             # No turning parameter in the copy's range (a corner's fan mostly has none):
             # the system has no solution there, as the solver would find (exact bounds).
             return []
