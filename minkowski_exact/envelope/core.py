@@ -60,7 +60,7 @@ from .records import (
     distinct_pairs,
     pair_key,
 )
-from .solving import PieceSolver, SortedRoots, x_polynomial
+from .solving import PieceSolver, SortedRoots
 from .window import SweepWindow, Window, default_window, image_box
 
 __all__ = ["Envelope"]
@@ -303,7 +303,8 @@ class Envelope:
         A point with an exact rational point (a straight piece's at a rational parameter)
         has that x. Singular points and vertical tangents lie on the lines of D; border
         points on the top/bottom sides have x a root of F(x, y_side); other points get x
-        from the minimal polynomials of their parameters by resultants.
+        from their parameters (:meth:`PieceSolver.exact_x`: by resultants with their
+        minimal polynomials, in closed form for one rational and one quadratic).
         """
         if point.x_exact is not None:
             return point.x_exact
@@ -316,15 +317,14 @@ class Envelope:
         candidates: list[RealAlgebraic] | SortedRoots
         if point.kinds & {"cusp", "turning_vertical", "self_intersection"}:
             candidates = self.lines.sorted_line_roots
-        elif point.side is not None and self.window.turned:
-            candidates = real_roots(x_polynomial(self.pieces, pre))  # a side is a general line
+        elif point.side is None or self.window.turned:  # (a turned side is a general line)
+            point.x_exact = self.solver.exact_x(pre)
+            return point.x_exact
         elif point.side in ("left", "right"):
             return RealAlgebraic.from_rational(xmin if point.side == "left" else xmax)
-        elif point.side in ("bottom", "top"):
+        else:  # bottom or top
             side = ymin if point.side == "bottom" else ymax
             candidates = real_roots(self.implicit.restricted("y", side))
-        else:
-            candidates = real_roots(x_polynomial(self.pieces, pre))
         point.x_exact = self.solver.x_among(pre, candidates)
         return point.x_exact
 
