@@ -743,3 +743,30 @@ def test_a_piece_the_window_cuts_is_no_monotone_arc():
         assert bool(leaving) is cut
         assert all(fibers.monotone_arc(*p) is None for p in leaving)
         assert sum(fibers.monotone_arc(*p) is not None for p in fibers.pieces.pieces) >= 4
+
+
+@pytest.mark.parametrize("seed, pen", [(7, "cos(t)/2, sin(t)/3"), (11, "3*cos(t)/4, 3*sin(t)/4"),
+                                       (19, "cos(t)/3 + 1/5, sin(t)/2")])
+def test_monotone_arcs_leave_the_answer_as_the_solvers_give_it(seed, pen, monkeypatch):
+    """The fibers taken from monotone arcs (ends and empty lines, no solving) give the same
+    planar graph as solving every piece on every line: random simple polygons with reflex
+    corners ⊕ ellipses and an off-centre circle, filled — faces, arcs and each face's
+    degree, the boundary, and the vertices' balls at 12 digits."""
+    from benchmarks.polygon_sums import random_simple
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.fibers import Fibers
+    from minkowski_exact.serialize import graph_document
+
+    polygon = random_simple(9, seed, 24)
+
+    def document():
+        s = minkowski_sum(PiecewiseCurve.polygon(polygon), pen, filled=True)
+        return graph_document(s.degrees, 12), sorted(arc.id for arc in s.boundary()), s
+
+    with_arcs, boundary, s = document()
+    arcs = [a for p in s.envelope.pieces.pieces if (a := s.envelope.fibers.made_monotone_arc(*p))]
+    assert arcs  # the shortcut ran
+    monkeypatch.setattr(Fibers, "monotone_arc", lambda self, ca, cb: None)
+    monkeypatch.setattr(Fibers, "made_monotone_arc", lambda self, ca, cb: None)
+    solved, solved_boundary, _ = document()
+    assert with_arcs == solved and boundary == solved_boundary
