@@ -195,7 +195,7 @@ class Sweep:
             for k, group in enumerate(groups):
                 vid = ("p", i, k)
                 point = self._record_of(i, group)
-                x, y = self._point_ball(group[0])
+                x, y = self.envelope.point_ball(group[0])
                 kind = point.kind if point is not None else "regular"
                 vertices[vid] = Vertex(vid, kind, x, y, group, point,
                                        point.also if point is not None else ())
@@ -403,11 +403,6 @@ class Sweep:
 
         return self._cached("slope", pair, bits, compute)
 
-    def _point_ball(self, pair: Preimage, bits: int = START_BITS) -> tuple[arb, arb]:
-        """``Envelope.point_ball`` (kept on the pair: the sorts and the vertices ask for
-        the same balls, and a ball stays a valid enclosure when its pair is refined)."""
-        return self.envelope.point_ball(pair, bits)
-
     def _cached(self, kind: str, pair: Preimage, bits: int, compute: Callable[[], object]):
         key = (kind, id(pair), bits)
         if key not in self._balls:
@@ -432,7 +427,7 @@ class Sweep:
             if any(ys[a] == ys[b] for a, b in itertools.pairwise(order)):
                 raise NonGenericError("two points of the envelope cannot be ordered")
             return [items[k] for k in order]
-        return sorted_by_balls(items, lambda item, bits: self._point_ball(pair_of(item), bits)[1],
+        return sorted_by_balls(items, lambda item, bits: env.point_ball(pair_of(item), bits)[1],
                                env.prec_cap)
 
     def _connect_strip(self, i: int, rights: list[_Branch], lefts: list[_Branch],
@@ -447,7 +442,7 @@ class Sweep:
         arcs: list[Arc] = []
         for k, (start, group, end) in enumerate(zip(rights, samples, lefts, strict=True)):
             sid = ("s", i, k)
-            x, y = self._point_ball(group[0])
+            x, y = self.envelope.point_ball(group[0])
             vertices[sid] = Vertex(sid, "sample", x, y, group)
             direction = self._rise_sign(start.pair, group[0])
             arcs.append(Arc(len(arcs), i, start.vertex, end.vertex, sid, c, start.pair,
@@ -496,7 +491,8 @@ class Sweep:
                 raise InternalConsistencyError("an arc's sample has the y of its left end")
             return 1 if exact[0][1] > exact[1][1] else -1
         return certified_sign(
-            lambda bits: self._point_ball(sample, bits)[1] - self._point_ball(start, bits)[1],
+            lambda bits: (self.envelope.point_ball(sample, bits)[1]
+                          - self.envelope.point_ball(start, bits)[1]),
             self.envelope.prec_cap,
             InternalConsistencyError("an arc's sample has the y of its left end"))
 
