@@ -36,9 +36,9 @@ from __future__ import annotations
 
 import itertools
 
-from flint import fmpq
+from flint import fmpq, fmpq_poly
 
-from ..algebra.real_algebraic import RealAlgebraic, rational_between, real_roots
+from ..algebra.real_algebraic import RealAlgebraic, rational_between, real_roots, sorted_exactly
 from ..convolution import Chart
 from ..curves import Curve, arc_ends
 from .collinear import is_straight
@@ -93,16 +93,31 @@ def fan_charts(corner: Chart, moving: list[Chart], closed: Curve | None,
     def in_fan_at(t: fmpq) -> bool:
         return in_fan(crosses[0](t), crosses[1](t))
 
-    product = crosses[0] * crosses[1]
     if curve.domain.kind == "arc":
         lo, hi = arc_ends(curve)
-        roots = real_roots(product, lo, hi, lo_open=True, hi_open=True)
-        return _arc_runs(curve, lo, hi, roots, in_fan_at)
+        return _arc_runs(curve, lo, hi, _roots_of_either(crosses, lo, hi), in_fan_at)
     assert closed is not None
     at_infinity = closed.chart_at_infinity().tangent_at(fmpq(0))
     if any(t[0] * at_infinity[1] - t[1] * at_infinity[0] == 0 for t in sides):
         return None
-    return _closed_runs(curve, real_roots(product), in_fan_at)
+    return _closed_runs(curve, _roots_of_either(crosses), in_fan_at)
+
+
+def _roots_of_either(crosses: list[fmpq_poly], lo: fmpq | None = None,
+                     hi: fmpq | None = None) -> list[RealAlgebraic]:
+    """The distinct real roots of a × b₋ · a × b₊ (strictly between ``lo`` and ``hi``
+    when given), increasing: each factor's alone, then merged exactly. A side's cross is
+    its direction's tangency condition, the same polynomial in the neighbouring corner's
+    fan and (up to a constant) in the side's own J with the piece, so its isolation is
+    found in the roots' cache; the product's was a new polynomial at every corner.
+
+    >>> t = fmpq_poly([0, 1])
+    >>> [str(r.as_rational()) for r in _roots_of_either([t * (t - 1), t - 1], -1, 2)]
+    ['0', '1']
+    """
+    roots = sorted_exactly([r for cross in crosses
+                            for r in real_roots(cross, lo, hi, lo_open=True, hi_open=True)])
+    return [r for k, r in enumerate(roots) if k == 0 or r != roots[k - 1]]
 
 
 def _arc_runs(curve: Curve, lo: fmpq, hi: fmpq, roots: list[RealAlgebraic],

@@ -544,7 +544,7 @@ class Fibers:
         if slots.multiple:
             return None
         fixed = pinned.roots[0]
-        prune = self.solver.outside_test(ca, cb)
+        prune = self.solver.outside_test(ca, cb, on_envelope=True)
         out: _LineSolutions = []
         for root, isolating in slots.boxes():
             if not in_range(root, chart):
@@ -606,13 +606,13 @@ class Fibers:
                 return None  # far outside the window: the composed systems prune there
         nx, _, den = self.pieces.map(ca, cb)
         jac, line = self.pieces.jacobian(ca, cb), to_fmpz_poly(m)
-        domain, prune = solving_domain(ca, cb), self.solver.outside_test(ca, cb)
+        domain, prune = solving_domain(ca, cb), self.solver.outside_test(ca, cb, on_envelope=True)
         cap = self.solver.prec_cap
         # A straight piece's line of J = 0 (no tangent solutions): solved directly, its
         # lines of pairs that cannot bound a filled sum skipped (dropped below anyway).
         found = (None if any(tangent) else solve_linear_on_lines(
             nx, den, jac, ("u", "v"), "x", line, roots, domain, prec_cap=cap,
-            outside=self.solver.outside_test(ca, cb, bounding_only=True),
+            outside=self.solver.outside_test(ca, cb, bounding_only=True, on_envelope=True),
             pinned=self.solver.pinned(ca, cb)))
         if found is None:
             found = solve_on_lines(nx, den, jac, ("u", "v"), "x", line, roots, domain,

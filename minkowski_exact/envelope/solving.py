@@ -91,7 +91,9 @@ class PieceSolver:
         domain = solving_domain(ca, cb)
         known_values = [{"u": p.u, "v": p.v} for p in known
                         if p.chart_a == ca and p.chart_b == cb]
-        outside = self.outside_test(ca, cb, in_window_only, bounding_only=bounding_only)
+        own = g is self.pieces.jacobian(ca, cb)  # (the piece's curve: cached, one object)
+        outside = self.outside_test(ca, cb, in_window_only, bounding_only=bounding_only,
+                                    on_envelope=own)
         # At-infinity charts count only at s = 0 (elsewhere they repeat the main chart):
         # solved on that line, not in the plane.
         fixed: dict[str, fmpq | int] = {name: 0 for name in parameters_at_infinity(ca, cb)}
@@ -102,7 +104,6 @@ class PieceSolver:
             sols = solve_2d_at(f, g, ("u", "v"), fixed, domain, prec_cap=self.prec_cap,
                                known=known_values, outside=outside)
         elif sols is None:
-            own = g is self.pieces.jacobian(ca, cb)  # (the piece's curve: cached, one object)
             sols = solve_2d(f, g, ("u", "v"), domain, prec_cap=self.prec_cap,
                             known=known_values, outside=outside,
                             pinned=self.pinned(ca, cb) if own else None)
@@ -176,14 +177,20 @@ class PieceSolver:
         return "u" if v_in and not u_in else "v" if u_in and not v_in else None
 
     def outside_test(self, ca: Chart, cb: Chart, in_window_only: bool = True, *,
-                     bounding_only: bool = False) -> Callable[[arb, arb], bool]:
+                     bounding_only: bool = False, on_envelope: bool = False
+                     ) -> Callable[[arb, arb], bool]:
         """For the solvers: whether a box of (u, v) balls certainly holds nothing to report
         (outside the charts' ranges or, if ``in_window_only``, mapped outside the window;
         with ``bounding_only``, or holding no pair that can bound a filled sum:
-        :meth:`LocalGeometry.cannot_bound_test`)."""
+        :meth:`LocalGeometry.cannot_bound_test`). With ``on_envelope`` (the system's
+        solutions are pairs of the piece's J = 0, whose points in range lie in its
+        envelope boxes) a piece inside the window (:meth:`_inside_window`) needs no
+        window test: the ranges' test leaves nothing outside the window (the map's balls
+        were more than half of the endpoints' solves on a polygon ⊕ disk)."""
         nx, ny, den = self.pieces.map(ca, cb)
         ball_outside = self.window.ball_outside
         hopeless = self.geometry.cannot_bound_test(ca, cb) if bounding_only else None
+        in_window_only = in_window_only and not (on_envelope and self._inside_window(ca, cb))
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
