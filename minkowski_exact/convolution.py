@@ -33,6 +33,7 @@ from math import lcm
 from flint import acb, arb, fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly
 
 from .algebra.polys import (
+    derivative,
     eval_mpoly_arb,
     eval_poly_arb,
     irreducible_factors,
@@ -217,6 +218,16 @@ class Convolution:
         """Two polynomials whose common zeros are the pairs with k(u) + k(v) = 0."""
         raise NotImplementedError
 
+    def tangents_dot(self, a: Chart, b: Chart) -> fmpz_mpoly:
+        """An integer polynomial in (u, v) with the sign of ∂f/∂u · ∂f/∂v, the dot
+        product of the two copies' tangents at a pair (not made primitive: its sign is
+        what counts). Here from the map: ∂f/∂w = G_w / D² with G_w = N_w D − N D_w, so
+        G_u · G_v (D⁴ > 0)."""
+        nx, ny, den = self.sum_map(a, b)
+        gux, guy, gvx, gvy = (derivative(num, var) * den - num * derivative(den, var)
+                              for var in ("u", "v") for num in (nx, ny))
+        return gux * gvx + guy * gvy
+
     def turning(self, a: Chart, b: Chart, normal: Normal) -> tuple[fmpz_mpoly, fmpz_mpoly]:
         """(n·alpha'(u), n·beta'(v)) numerators for n = (1, 0) (``"x"``), (0, 1) (``"y"``)
         or a rational direction (p, q) (the user's axes seen from a turned frame)."""
@@ -299,6 +310,19 @@ class MinkowskiSum(Convolution):
     def jacobian(self, a: Chart, b: Chart) -> fmpz_mpoly:
         ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
         return _integral(ca.dx * cb.dy - ca.dy * cb.dx)
+
+    def tangents_dot(self, a: Chart, b: Chart) -> fmpz_mpoly:
+        """α'(u) · β'(v) up to a positive factor: ∂f/∂u = α'(u) and ∂f/∂v = β'(v), the
+        curves' own tangents (a product of the map's gradients had four times the
+        degree, and a polygon ⊕ disk spent a fifth of its pieces' set-up on it).
+
+        >>> from minkowski_exact.curves import Curve
+        >>> line, circle = (charts(Curve.parse(c))[0] for c in ("t, 2*t", "cos(t), sin(t)"))
+        >>> str(MinkowskiSum().tangents_dot(line, circle))   # (1, 2)·(-4v, 2 - 2v²)
+        '-4*v^2 - 4*v + 4'
+        """
+        ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")
+        return _common_integral(ca.dx * cb.dx + ca.dy * cb.dy)[0]
 
     def curvature_sum(self, a: Chart, b: Chart) -> tuple[fmpz_mpoly, fmpz_mpoly]:
         ca, cb = _lifted(a.curve, "u"), _lifted(b.curve, "v")

@@ -243,6 +243,32 @@ def test_can_bound_filled_sum_agrees_with_the_map_gradients():
     assert True in seen
 
 
+_TANGENT_CURVES = ("t, 2*t - 1", "cos(t)/3, sin(t)/2", "t, t**3 - t", "(1 - t**2)/(1 + t**2), t")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(_TANGENT_CURVES), st.sampled_from(_TANGENT_CURVES),
+       st.fractions(-3, 3, max_denominator=50), st.fractions(-3, 3, max_denominator=50))
+def test_a_sums_tangents_dot_has_the_sign_of_the_map_gradients(first, second, u, v):
+    """The sum's α'(u)·β'(v) from the curves' own tangents (MinkowskiSum.tangents_dot)
+    has the sign of the generic G_u·G_v of the map's numerators (Convolution's), exactly
+    at rational pairs."""
+    from flint import fmpq
+
+    from minkowski_exact.convolution import Convolution, MinkowskiSum, charts
+
+    ca, cb = charts(Curve.parse(first))[0], charts(Curve.parse(second))[0]
+    at = [fmpq(0), fmpq(0), fmpq(u.numerator, u.denominator), fmpq(v.numerator, v.denominator)]
+
+    def value(p) -> fmpq:  # exactly, at (x, y, u, v) = (0, 0, u, v)
+        return sum((c * math.prod(a**e for a, e in zip(at, monom, strict=True))
+                    for monom, c in p.terms()), fmpq(0))
+
+    own = value(MinkowskiSum().tangents_dot(ca, cb))
+    generic = value(Convolution.tangents_dot(MinkowskiSum(), ca, cb))
+    assert (own > 0, own < 0) == (generic > 0, generic < 0)
+
+
 def _diagonal_polygons(count: int, seed: int) -> list[list[Point]]:
     """Simple counter-clockwise 4- to 6-gons on a 9 × 9 grid with two vertices on one
     vertical line, each at an edge of slope ±1: the roots of D in Q(√2) there come in

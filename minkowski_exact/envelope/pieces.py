@@ -24,21 +24,19 @@ from collections.abc import Iterator, Sequence
 from dataclasses import replace
 from functools import cached_property
 
-from flint import arb, fmpq, fmpz_mpoly, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz_mpoly, fmpz_poly
 
 from ..algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
-    certified_sign,
-    derivative,
     eval_mpoly_arb,
     irreducible_factors,
     mpoly_ring,
     outward_floats,
     to_fmpz_poly,
 )
-from ..algebra.precision import DEFAULT_PREC_CAP
 from ..algebra.real_algebraic import RealAlgebraic, real_roots
+from ..algebra.systems import coefficients_in
 from ..convolution import RING_NAMES, Chart, Convolution, charts, end_charts
 from ..curves import (
     Curve,
@@ -93,9 +91,8 @@ ChartPair = tuple[Chart, Chart]
 #: A line ``var`` = const of J = 0: (its chart pair, the chart of ``var``, the value).
 ParameterLine = tuple[ChartPair, Chart, RealAlgebraic]
 
-#: σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of a pair's map derivatives
-#: (:meth:`Pieces.agreement`)
-Agreement = tuple[int, tuple[fmpz_mpoly, ...]]
+#: σ_a σ_b and a polynomial with the sign of α'·β' at a pair (:meth:`Pieces.agreement`)
+Agreement = tuple[int, fmpz_mpoly]
 
 _RING = mpoly_ring(RING_NAMES)
 _X, _Y, _U, _V = _RING.gens()
@@ -351,9 +348,10 @@ class Pieces:
         the pieces is straight: J = 0 is the lines w = r of :meth:`_j_lines`), the sign
         of σ_a σ_b α'·β' (:meth:`agreement`) on each line: along one the straight piece's
         tangent keeps its direction and never vanishes (else J would vanish on the whole
-        line of the other parameter), so the sign at one point of the line, certified,
-        is the line's. None for other pairs, and when a sign is not certified at the
-        cap. Cached by the charts' identity."""
+        line of the other parameter), so the sign at one point of the line, exact (a
+        polynomial in w at the line's root), is the line's. None for other pairs, and
+        where that sign is 0 (no piece with region sides has one). Cached by the charts'
+        identity."""
         key = (id(ca), id(cb))
         if key not in self._signs_of_lines:
             self._signs_of_lines[key] = self._find_line_signs(ca, cb)
@@ -369,33 +367,27 @@ class Pieces:
         z0 = _inner_point(other)
         if z0 is None:
             return None
-
-        def sign_at(root: RealAlgebraic) -> int:
-            return certified_sign(
-                lambda bits: agreement_ball(agreement, {
-                    z: arb(z0), w: root.refine_bits(bits).to_arb(bits + 64)}),
-                DEFAULT_PREC_CAP, _Undecided())
-
-        try:
-            return [sign_at(r) for r in roots]
-        except _Undecided:
-            return None
+        # σ_a σ_b α'·β' at (z0, w): a polynomial in w, whose exact sign at each root
+        sign, dot = agreement
+        along = sum((fmpq_poly(c) * z0**k for k, c in enumerate(coefficients_in(dot, w, z))),
+                    fmpq_poly())
+        signs = [sign * r.sign_at(along) for r in roots]
+        return None if 0 in signs else signs
 
     def agreement(self, ca: Chart, cb: Chart) -> Agreement | None:
-        """σ_a σ_b and the numerators (G_u,x, G_u,y, G_v,x, G_v,y) of the map's partial
-        derivatives, ∂f/∂w = G_w / D² (G_w = N_w D − N D_w): σ_a σ_b α'·β' has the sign of
-        σ_a σ_b G_u·G_v (D⁴ > 0; :func:`agreement_ball`). None for pieces whose pairs are
-        all kept (no region sides, end copies); cached by the charts' identity."""
+        """σ_a σ_b and a polynomial with the sign of α'·β' (the convolution's
+        :meth:`~minkowski_exact.convolution.Convolution.tangents_dot`): σ_a σ_b α'·β'
+        has the sign of their product (:func:`agreement_ball`). None for pieces whose
+        pairs are all kept (no region sides, end copies); cached by the charts'
+        identity."""
         key = (id(ca), id(cb))
         if key not in self._agreement:
             side_a, side_b = self.sides_of(ca, cb)
             if is_end_copy(ca, cb) or not (side_a and side_b):
                 self._agreement[key] = None
             else:
-                nx, ny, den = self.map(ca, cb)
-                numerators = tuple(derivative(num, var) * den - num * derivative(den, var)
-                                   for var in ("u", "v") for num in (nx, ny))
-                self._agreement[key] = (side_a * side_b, numerators)
+                self._agreement[key] = (side_a * side_b,
+                                        self.convolution.tangents_dot(ca, cb))
         return self._agreement[key]
 
     @cached_property
@@ -832,15 +824,9 @@ class Pieces:
 
 
 def agreement_ball(agreement: Agreement, vals: dict[str, arb]) -> arb:
-    """A ball of σ_a σ_b G_u·G_v (:meth:`Pieces.agreement`) on balls of (u, v), at the
-    working precision: its sign is that of σ_a σ_b α'·β'."""
-    sign, (gux, guy, gvx, gvy) = agreement[0], (eval_mpoly_arb(g, vals) for g in agreement[1])
-    return sign * (gux * gvx + guy * gvy)
-
-
-class _Undecided(Exception):
-    """A sign not certified at the precision cap (:meth:`Pieces._line_signs`: the pair's
-    pairs are then tested one by one)."""
+    """A ball of σ_a σ_b α'·β' up to a positive factor (:meth:`Pieces.agreement`) on
+    balls of (u, v), at the working precision."""
+    return agreement[0] * eval_mpoly_arb(agreement[1], vals)
 
 
 def _inner_point(chart: Chart) -> fmpq | None:
