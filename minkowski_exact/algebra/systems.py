@@ -272,10 +272,10 @@ def _solve_affine(
     which refuses a common factor). No resultant, root isolation or Krawczyk test
     (issue 29: the fibers of a polygon sum are such systems)."""
     u, v = variables
+    if f.total_degree() > 1 or g.total_degree() > 1:
+        return None
     rows = []
     for p in (f, g):
-        if p.total_degree() > 1:
-            return None
         coefficients = {name: fmpz(0) for name in (u, v, "1")}
         names = p.context().names()
         for monomial, c in p.terms():
@@ -439,12 +439,15 @@ def _solve_over_roots(
     free = equations[0].degrees()[equations[0].context().names().index(w)] == 0
     slots = (_slots(eliminant, *bounds[w]) if pinned is None
              else pinned.slots_for(eliminant, w, bounds[w]))
+    shared = None  # an equation free of w has the same roots above every root: found once
     for ws in slots:
         if ws.mult > 1:
             return None
-        z_slots = _above(ws, equations, w, z, bounds[z], prec_cap, free)
+        z_slots = (shared if shared is not None
+                   else _above(ws, equations, w, z, bounds[z], prec_cap, free))
         if z_slots is None:
             return None
+        shared = z_slots if free else None
         for zs in z_slots:
             box = {w: (ws.lo, ws.hi), z: (zs.lo, zs.hi)}
             # the pruning asks about the solution itself: the narrowest intervals

@@ -187,18 +187,19 @@ class PieceSolver:
         envelope boxes) a piece inside the window (:meth:`_inside_window`) needs no
         window test: the ranges' test leaves nothing outside the window (the map's balls
         were more than half of the endpoints' solves on a polygon ⊕ disk)."""
-        nx, ny, den = self.pieces.map(ca, cb)
         ball_outside = self.window.ball_outside
         hopeless = self.geometry.cannot_bound_test(ca, cb) if bounding_only else None
         in_window_only = in_window_only and not (on_envelope and self._inside_window(ca, cb))
+        window_map = self.pieces.map(ca, cb) if in_window_only else None
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
                 return True
             if hopeless is not None and hopeless(ub, vb):
                 return True
-            if not in_window_only:
+            if window_map is None:
                 return False
+            nx, ny, den = window_map
             vals = {"u": ub, "v": vb}
             d = eval_mpoly_arb(den, vals)
             return ball_outside(eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d)
