@@ -298,11 +298,12 @@ def to_fmpz_poly(p: fmpz_mpoly | fmpq_poly | fmpz_poly) -> fmpz_poly:
     if isinstance(p, fmpq_poly):
         return primitive_part(p.numer())
     if isinstance(p, fmpz_mpoly):
-        used = [i for i, d in enumerate(p.degrees()) if d > 0]
+        degrees = p.degrees()
+        used = [i for i, d in enumerate(degrees) if d > 0]
         if len(used) > 1:
             raise ValueError(f"{p} is not univariate")
         k = used[0] if used else 0
-        coeffs: list[int | fmpz] = [0] * (p.degrees()[k] + 1) if p.degrees() else [0]
+        coeffs: list[int | fmpz] = [0] * (degrees[k] + 1) if degrees else [0]
         for monom, c in p.terms():  # terms() is several times faster than to_dict()
             coeffs[monom[k] if monom else 0] = c
         return primitive_part(fmpz_poly(coeffs))

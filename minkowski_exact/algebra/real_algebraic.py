@@ -539,7 +539,8 @@ class RealAlgebraic:
     def _cmp_rational(self, q: fmpq) -> int:
         if self._q is not None:
             return _sign(self._q - q)
-        self._settle(lambda: self._lo <= q <= self._hi)
+        if self._implicit is not None:
+            self._settle(lambda: self._lo <= q <= self._hi)
         if q < self._lo:
             return 1
         if q > self._hi:
@@ -563,13 +564,14 @@ class RealAlgebraic:
         >>> sqrt2.compare(fmpq(141421, 100000)), sqrt2.compare(sqrt2)
         (1, 0)
         """
-        if self._q is not None and type(other) is fmpq:  # two rationals, the usual case
-            return (self._q > other) - (self._q < other)
-        q = _as_fmpq(other)
-        if q is not None:
-            return self._cmp_rational(q)
+        if type(other) is fmpq:  # the usual cases first: a rational, or another number
+            return ((self._q > other) - (self._q < other) if self._q is not None
+                    else self._cmp_rational(other))
         if not isinstance(other, RealAlgebraic):
-            raise TypeError(f"cannot compare RealAlgebraic with {type(other).__name__}")
+            q = _as_fmpq(other)
+            if q is None:
+                raise TypeError(f"cannot compare RealAlgebraic with {type(other).__name__}")
+            return self._cmp_rational(q)
         if other is self:
             return 0
         if other._q is not None:
@@ -604,8 +606,7 @@ class RealAlgebraic:
         return -1 if self._hi < other._lo else 1
 
     def _cmp_or_not_implemented(self, other: object) -> int | None:
-        if type(other) is fmpq or isinstance(other, RealAlgebraic) or _as_fmpq(
-                other) is not None:
+        if isinstance(other, RealAlgebraic | fmpq) or _as_fmpq(other) is not None:
             return self.compare(other)
         return None
 
