@@ -160,7 +160,7 @@ def test_an_edge_offsets_eliminant_is_its_lines_alone():
     from minkowski_exact import minkowski_sum
     from minkowski_exact.algebra.polys import irreducible_factors, resultant
     from minkowski_exact.curves import PiecewiseCurve
-    from minkowski_exact.envelope.implicit import _X, _Y, _eliminant_factors
+    from minkowski_exact.envelope.implicit import _X, _Y, _eliminant
 
     s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (5, 1), (2, 4)]), "2*cos(t), sin(t)",
                       filled=True)
@@ -175,12 +175,56 @@ def test_an_edge_offsets_eliminant_is_its_lines_alone():
         both = resultant(resultant(nx - _X * den, jac, "v"), resultant(ny - _Y * den, jac, "v"),
                          "u")
         crossed = [f for f, _ in irreducible_factors(both) if f.degrees()[0] + f.degrees()[1]]
-        traced = _eliminant_factors(pieces, ca, cb)
+        eliminant = _eliminant(pieces, ca, cb)
+        traced = eliminant.factors
+        assert eliminant.traced
         assert len(traced) < len(crossed)
         assert all(any(f == g for g in crossed) for f in traced)
         assert all(any(f == g for g in kept) for f in traced)
         compared += 1
     assert compared == 3
+
+
+@pytest.mark.parametrize("polygon, pen", [
+    ([(0, 0), (5, 1), (2, 4)], "2*cos(t), sin(t)"),
+    ([(0, 0), (4, 0), (4, 3), (2, 1), (0, 3)], "cos(t)/2 + 1/7, sin(t)/3"),
+])
+def test_a_traced_eliminant_vanishes_at_every_pair_of_its_lines(polygon, pen):
+    """What lets a traced eliminant's single factor own a witness without balls
+    (_Witnesses._owning_factor): at each root r of an edge piece's J and a rational u0
+    along the edge, F(Nx/D, Ny/D)·D^deg F vanishes exactly (the sign of that polynomial
+    in v at r is 0) for one of the pair's factors F — its only one, when it has one,
+    which the implicit equation then keeps."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.algebra.polys import to_fmpz_poly
+    from minkowski_exact.algebra.real_algebraic import real_roots
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.fibers import _at_rational
+    from minkowski_exact.envelope.implicit import _eliminant
+
+    s = minkowski_sum(PiecewiseCurve.polygon(polygon), pen, filled=True)
+    pieces = s.envelope.pieces
+    kept = s.envelope.implicit.factors
+    checked = 0
+    for ca, cb in pieces.main_pairs:
+        eliminant = _eliminant(pieces, ca, cb)
+        jac = pieces.jacobian(ca, cb)
+        if not eliminant.traced or jac.degrees()[2] != 0:
+            continue
+        nx, ny, den = pieces.map(ca, cb)
+        u0 = (ca.lo + ca.hi) / 2
+        along = []  # each factor on the edge's rational point u0, a polynomial in v
+        for factor in eliminant.factors:
+            degree = factor.total_degree()
+            on_map = sum((int(c) * nx**m[0] * ny**m[1] * den**(degree - m[0] - m[1])
+                          for m, c in factor.terms()), 0 * nx)
+            along.append(to_fmpz_poly(_at_rational(on_map, "u", u0)))
+        for r in real_roots(to_fmpz_poly(jac), cb.lo, cb.hi):
+            assert any(r.sign_at(p) == 0 for p in along)
+            checked += 1
+            if len(along) == 1:
+                assert any(f == eliminant.factors[0] for f in kept)
+    assert checked >= 3
 
 
 def _copy_turning_pairs_against_the_solver(envelope) -> tuple[int, int]:

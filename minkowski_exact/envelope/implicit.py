@@ -100,9 +100,13 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
                    if chart.at_infinity]
     seen = PolynomialIndex()
     of_pair: dict[tuple[int, int], list[fmpz_mpoly]] = {}
+    traced: set[tuple[int, int]] = set()  # the pairs whose eliminant holds all their points
     for ca, cb in [*pieces.main_pairs, *at_infinity]:
         own = of_pair.setdefault((id(ca), id(cb)), [])
-        for f in _eliminant_factors(pieces, ca, cb):
+        eliminant = _eliminant(pieces, ca, cb)
+        if eliminant.traced:
+            traced.add((id(ca), id(cb)))
+        for f in eliminant.factors:
             k = seen.index(f)
             if k is None:
                 k = seen.add(f)
@@ -120,7 +124,7 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
             owners.append(set())
         owners[k].add(pieces.piece_key(ca, cb))
 
-    witnesses = _Witnesses(pieces, geometry, factors, of_pair)
+    witnesses = _Witnesses(pieces, geometry, factors, of_pair, traced)
     for ca, cb in pieces.main_pairs:
         for f in witnesses.witnessed_factors(ca, cb):
             keep(f, ca, cb)
@@ -130,12 +134,23 @@ def implicit_equation(pieces: Pieces, geometry: LocalGeometry,
     return ImplicitEquation(kept, owners)
 
 
-def _eliminant_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
-    """Irreducible factors in (x, y) of the eliminant of (u, v) in one chart pair."""
+@dataclass(frozen=True)
+class _Eliminant:
+    """The irreducible factors in (x, y) of one chart pair's eliminant of (u, v), and
+    whether it is :func:`_lines_eliminant` (``traced``): that one vanishes at the image
+    of every pair of J = 0 (nothing divided out), so a single factor holds them all."""
+
+    factors: list[fmpz_mpoly]
+    traced: bool
+
+
+def _eliminant(pieces: Pieces, ca: Chart, cb: Chart) -> _Eliminant:
+    """The eliminant of (u, v) in one chart pair, as its factors in (x, y)."""
     nx, ny, den = pieces.map(ca, cb)
     jac = pieces.jacobian(ca, cb)
     deg_u, deg_v = jac.degrees()[2], jac.degrees()[3]
     eliminant = _lines_eliminant(nx, ny, den, jac, deg_u, deg_v)
+    traced = eliminant is not None
     if eliminant is None:
         # Eliminate first a parameter that J contains, the one of lower degree.
         first, second = ("u", "v") if 0 < deg_u <= deg_v or deg_v == 0 else ("v", "u")
@@ -148,8 +163,8 @@ def _eliminant_factors(pieces: Pieces, ca: Chart, cb: Chart) -> list[fmpz_mpoly]
         if not common.is_constant():
             ex, ey = ex / common, ey / common
         eliminant = resultant(ex, ey, second)
-    return [f for f, _ in irreducible_factors(eliminant)
-            if f.degrees()[0] + f.degrees()[1] > 0]
+    return _Eliminant([f for f, _ in irreducible_factors(eliminant)
+                       if f.degrees()[0] + f.degrees()[1] > 0], traced)
 
 
 def _lines_eliminant(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly, jac: fmpz_mpoly,
@@ -160,7 +175,9 @@ def _lines_eliminant(nx: fmpz_mpoly, ny: fmpz_mpoly, den: fmpz_mpoly, jac: fmpz_
     x of one root's branch with the y of another's (which eliminating w first makes,
     and the witnesses then discard): a 96-gon ⊕ disk's eliminants were twice the degree
     and ten times the time. None for other pairs, and when the map does not move with z
-    (the first resultant vanishes)."""
+    (the first resultant vanishes). It vanishes at f(z, r) for every root r of J (and z
+    where D ≠ 0): Nx − x·D and Ny − y·D share the root z there, and J's leading
+    coefficient is a constant."""
     if (deg_u == 0) == (deg_v == 0):
         return None
     w, z = ("v", "u") if deg_u == 0 else ("u", "v")
@@ -189,12 +206,15 @@ class _Witnesses:
     """Finds, for one main chart pair, the factors of the eliminant that carry Γ."""
 
     def __init__(self, pieces: Pieces, geometry: LocalGeometry, factors: list[fmpz_mpoly],
-                 of_pair: dict[tuple[int, int], list[fmpz_mpoly]]) -> None:
+                 of_pair: dict[tuple[int, int], list[fmpz_mpoly]],
+                 traced: set[tuple[int, int]]) -> None:
         self.pieces = pieces
         self.geometry = geometry
         self.factors = factors
         #: the factors of each chart pair's own eliminant (by the charts' identities)
         self.of_pair = of_pair
+        #: the pairs whose eliminant vanishes at all their points (:class:`_Eliminant`)
+        self.traced = traced
 
     def witnessed_factors(self, ca: Chart, cb: Chart) -> list[fmpz_mpoly]:
         kept: list[fmpz_mpoly] = []
@@ -268,8 +288,12 @@ class _Witnesses:
         """The only factor of its pair's eliminant vanishing at f(pre), or None if the point
         is on several. (The pair's branch through the point lies on one of those; the
         factors of other pairs need no test: a shape of many pieces has thousands. All
-        are tested only where none of the pair's own vanishes.)"""
-        own = self.of_pair.get((id(pre.chart_a), id(pre.chart_b)), self.factors)
+        are tested only where none of the pair's own vanishes; a pair whose eliminant is
+        traced and irreducible needs no test: its one factor holds every point.)"""
+        key = (id(pre.chart_a), id(pre.chart_b))
+        own = self.of_pair.get(key, self.factors)
+        if key in self.traced and len(own) == 1:
+            return own[0]
         for bits in precision_ladder(_WITNESS_PREC):
             xb, yb = self.geometry.point_ball(pre, bits)
             with arb_prec(bits + 64):
