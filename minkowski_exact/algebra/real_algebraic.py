@@ -47,6 +47,8 @@ __all__ = [
     "ImplicitSource",
     "RealAlgebraic",
     "clear_caches",
+    "quadratic_field_coordinates",
+    "quadratic_field_number",
     "quadratic_field_value",
     "rational_above",
     "rational_below",
@@ -1230,14 +1232,27 @@ def _lower_rational(a: RealAlgebraic | fmpq) -> fmpq:
 def quadratic_field_value(num: fmpq_poly, den: fmpq_poly, s: RealAlgebraic
                           ) -> RealAlgebraic | None:
     """The number num(s)/den(s) for an s of degree 2 (its minimal polynomial m), in closed
-    form: reduced modulo m with FLINT's extended gcd it is α + β·s; for β ≠ 0 its minimal
-    polynomial is m((x - α)/β) and the image of s's isolating interval under the affine
-    bijection s -> α + β·s isolates it (the interval holds no other root of m). No
-    resultant, root isolation or ball. None when den(s) = 0.
+    form: α + β·s by :func:`quadratic_field_coordinates`, made a number by
+    :func:`quadratic_field_number`. No resultant, root isolation or ball. None when
+    den(s) = 0.
 
     >>> s = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)                 # √2
     >>> quadratic_field_value(fmpq_poly([1, 1]), fmpq_poly([0, 1]), s)  # (1 + √2)/√2
     RealAlgebraic(1.70710678118655 root of 2*x^2 + (-4)*x + 1)
+    """
+    coordinates = quadratic_field_coordinates(num, den, s)
+    return None if coordinates is None else quadratic_field_number(*coordinates, s)
+
+
+def quadratic_field_coordinates(num: fmpq_poly, den: fmpq_poly, s: RealAlgebraic
+                                ) -> tuple[fmpq, fmpq] | None:
+    """(α, β) with num(s)/den(s) = α + β·s, for an s of degree 2 (its minimal polynomial
+    m): num and den reduced modulo m, den inverted by FLINT's extended gcd (m is
+    irreducible). None when den(s) = 0.
+
+    >>> s = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)                        # √2
+    >>> quadratic_field_coordinates(fmpq_poly([1, 1]), fmpq_poly([0, 1]), s)  # 1 + √2/2
+    (1, 1/2)
     """
     m = fmpq_poly(s.minimal_polynomial())
     if m.degree() != 2:
@@ -1248,8 +1263,21 @@ def quadratic_field_value(num: fmpq_poly, den: fmpq_poly, s: RealAlgebraic
     _, inverse, _ = den_s.xgcd(m)  # inverse·den + _·m = 1 (monic gcd: m irreducible)
     value = (num_s * inverse) % m
     alpha, beta = [*value.coeffs(), fmpq(0), fmpq(0)][:2]
+    return alpha, beta
+
+
+def quadratic_field_number(alpha: fmpq, beta: fmpq, s: RealAlgebraic) -> RealAlgebraic:
+    """α + β·s exactly, for an s of degree 2 (its minimal polynomial m): for β ≠ 0 its
+    minimal polynomial is m((x − α)/β), and the image of s's isolating interval under the
+    affine bijection s ↦ α + β·s isolates it (the interval holds no other root of m).
+
+    >>> s = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)                        # √2
+    >>> quadratic_field_number(fmpq(1), fmpq(-1), s)                          # 1 − √2
+    RealAlgebraic(-0.414213562373095 root of x^2 + (-2)*x + (-1))
+    """
     if beta == 0:
         return RealAlgebraic.from_rational(alpha)
+    m = fmpq_poly(s.minimal_polynomial())
     lo, hi = sorted((alpha + beta * s.lo, alpha + beta * s.hi))
     poly = m(fmpq_poly([-alpha / beta, 1 / beta])).numer()
     return RealAlgebraic.isolated(primitive_part(poly), lo, hi, minimal=True)

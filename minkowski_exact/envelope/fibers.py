@@ -34,7 +34,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
-from flint import fmpq, fmpz_mpoly
+from flint import fmpq, fmpq_poly, fmpz_mpoly
 
 from ..algebra.parametric import solve_on_lines
 from ..algebra.polys import (
@@ -43,8 +43,18 @@ from ..algebra.polys import (
     register_composition,
     to_fmpz_poly,
 )
-from ..algebra.real_algebraic import RealAlgebraic, real_roots
-from ..algebra.systems import PinnedRoots, solve_above, solve_linear_on_lines
+from ..algebra.real_algebraic import (
+    RealAlgebraic,
+    quadratic_field_coordinates,
+    quadratic_field_number,
+    real_roots,
+)
+from ..algebra.systems import (
+    PinnedRoots,
+    coefficients_in,
+    solve_above,
+    solve_linear_on_lines,
+)
 from ..convolution import RING_NAMES, Chart
 from ..errors import NonGenericError, PrecisionCapError
 from ..limits import check_deadline
@@ -149,6 +159,10 @@ class Fibers:
         self._arcs: dict[tuple[int, int], MonotoneArc | None] = {}
         #: the exact x of the arcs' ends, by :func:`pair_key` (:meth:`_end_x`)
         self._end_xs: dict[tuple, list[tuple[Preimage, RealAlgebraic]]] = {}
+        #: :meth:`_affine_along` by the charts' and the root's identity (the entry keeps
+        #: its root alive)
+        self._affine: dict[tuple[int, int, int],
+                           tuple[RealAlgebraic, tuple[fmpq, fmpq, fmpq, fmpq] | None]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -352,8 +366,9 @@ class Fibers:
         * a piece whose curve J = 0 of the parameter plane is in one parameter w alone
           (an edge ⊕ a curve at one of the curve's points of parallel tangent: a
           segment too, at an algebraic w), at ``pair``'s own w: the root of x = c
-          linear in the other parameter (:func:`~minkowski_exact.algebra.systems.
-          solve_above`; its number is shared, and so is its refinement);
+          linear in the other parameter, in closed form in the field of a w of degree 2
+          (:meth:`_affine_along`), else by :func:`~minkowski_exact.algebra.systems.
+          solve_above` (w's number is shared, and so is its refinement);
         * an end copy (w = e: a corner's copy of the other curve), when x = c has one
           root in its range, a bounded one (a filled sum's fan: the main chart of a
           closed curve leaves out its point at infinity, which x = c may pass through).
@@ -377,6 +392,16 @@ class Fibers:
         box = pinned.box_of(own)  # (isolating among the roots of J, as a solver's box)
         if box is None:
             return None
+        affine = self._affine_along(ca, cb, w, own)
+        if affine is not None:  # z = c·κ − μ in the field of the root (degree 2)
+            k0, k1, m0, m1 = affine
+            value = quadratic_field_number(c * k0 - m0, c * k1 - m1, own)
+            if not in_range(value, cb if z == "v" else ca):
+                return None
+            q = value.known_rational()
+            values = {w: own, z: value}
+            return Preimage(ca, cb, values["u"], values["v"], {
+                w: box, z: (value.lo, value.hi) if q is None else (q - 1, q + 1)})
         nx, _, den = self.pieces.map(ca, cb)
         found = solve_above(nx * c.q - den * c.p, ("u", "v"), w, own, box,
                             solving_domain(ca, cb)[z], prec_cap=self.solver.prec_cap)
@@ -386,6 +411,35 @@ class Fibers:
             return None
         s = inside[0]
         return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
+
+    def _affine_along(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic
+                      ) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
+        """For a piece whose x is (A(w)·z + B(w))/E(w) (an edge ⊕ a curve: the map is
+        linear along the edge, with the curve's denominator) and a root s of degree 2 of
+        its J in w: E(s)/A(s) = κ₀ + κ₁·s and B(s)/A(s) = μ₀ + μ₁·s
+        (:func:`~minkowski_exact.algebra.real_algebraic.quadratic_field_coordinates`),
+        so that on x = c the piece is at z = c·κ − μ. None for other pieces and roots,
+        and where A(s) = 0 (x does not move along z). Made once per piece and root: the
+        sweep asks at every strip (it solved f = Nx − c·D above s each time)."""
+        key = (id(ca), id(cb), id(root))
+        if key not in self._affine:
+            self._affine[key] = (root, self._find_affine_along(ca, cb, w, root))
+        return self._affine[key][1]
+
+    def _find_affine_along(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic
+                           ) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
+        if root.known_rational() is not None or root.minimal_polynomial().degree() != 2:
+            return None
+        z = "v" if w == "u" else "u"
+        nx, _, den = self.pieces.map(ca, cb)
+        if nx.degrees()[RING_NAMES.index(z)] != 1 or den.degrees()[RING_NAMES.index(z)] != 0:
+            return None
+        (b, a), (e,) = coefficients_in(nx, w, z), coefficients_in(den, w, z)
+        kappa = quadratic_field_coordinates(fmpq_poly(e), fmpq_poly(a), root)
+        mu = quadratic_field_coordinates(fmpq_poly(b), fmpq_poly(a), root)
+        if kappa is None or mu is None:
+            return None
+        return (*kappa, *mu)
 
     def monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
         """The piece as a :class:`MonotoneArc`, when it is one: its J is in one parameter
