@@ -9,13 +9,14 @@ from fractions import Fraction
 import flint
 import mpmath
 import pytest
-from flint import fmpq, fmpq_poly, fmpz_poly
+from flint import arb, fmpq, fmpq_poly, fmpz_poly
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from minkowski_exact.algebra.polys import eval_poly_arb, irreducible_factors, mpoly_ring
 from minkowski_exact.algebra.real_algebraic import (
     RealAlgebraic,
+    affine_over_quadratic,
     quadratic_field_value,
     rational_above,
     rational_below,
@@ -414,6 +415,36 @@ def test_a_quadratic_field_value_is_the_number_num_over_den(quadratic, num, den)
         if value.as_rational() is None:
             assert len(irreducible_factors(value.poly)) == 1
             assert len(real_roots(value.poly, value.lo, value.hi)) == 1
+
+
+@given(st.tuples(st.integers(1, 4), st.integers(-5, 5), st.integers(-9, -1)),
+       st.lists(st.integers(-3, 3), min_size=2, max_size=3).filter(lambda c: c[-1] != 0),
+       st.tuples(*[st.fractions(-5, 5, max_denominator=7)] * 4))
+@settings(max_examples=60, deadline=None)
+def test_affine_over_quadratic_is_r_kappa_minus_mu(quadratic, line, coordinates):
+    """affine_over_quadratic(r, κ, μ, s) is r·(κ₀ + κ₁ s) − (μ₀ + μ₁ s): implicit for an
+    irrational r, its interval holds the value computed in arb at 300 bits; narrowed, it
+    still does; made exact, its polynomial vanishes there (an arb ball of it at 300 bits
+    holds 0) and its interval isolates one of its roots; equal to the closed form
+    when r is rational."""
+    a, b, c = quadratic
+    k0, k1, m0, m1 = (fmpq(q.numerator, q.denominator) for q in coordinates)
+    for s in real_roots(fmpz_poly([c, b, a])):
+        if s.as_rational() is not None:
+            continue
+        for r in real_roots(fmpz_poly(line)):
+            z = affine_over_quadratic(r, (k0, k1), (m0, m1), s)
+            with flint.ctx.workprec(300):
+                sb, rb = s.to_arb(300), r.to_arb(300)
+                value = rb * (arb(k0) + arb(k1) * sb) - arb(m0) - arb(m1) * sb
+            assert z.is_implicit == (r.as_rational() is None)
+            assert arb(z.lo).union(arb(z.hi)).overlaps(value)
+            z.refine_bits(100)
+            assert arb(z.lo).union(arb(z.hi)).overlaps(value)
+            poly = z.minimal_polynomial()  # (exact now)
+            with flint.ctx.workprec(300):
+                assert eval_poly_arb(poly, value).contains(0)
+            assert len(real_roots(poly, z.lo, z.hi)) == 1
 
 
 @given(st.integers(1, 10**6), st.integers(-10**9, 10**9), st.integers(-10**9, 10**9))

@@ -682,9 +682,11 @@ def _line_systems(s):
 def test_a_monotone_arc_on_lines_is_its_solved_fiber():
     """Fibers.monotone_arc (an edge's offset, a corner's copy without a vertical tangent:
     one arc, x monotone between two found ends) answers on a line outside its x-range
-    with nothing and on an end's line with that end, as the composed system does on
-    every candidate and sweep line of a filled reflex hexagon ⊕ disk; lines crossing an
-    arc inside are left to the solvers, and the copies that turn are not arcs."""
+    with nothing, on an end's line with that end and, for an edge's offset, on a line
+    crossing it inside with its crossing (an implicit number), as the composed system
+    does on every candidate and sweep line of a filled reflex hexagon ⊕ disk; lines
+    crossing a corner's copy inside are left to the solvers, and the copies that turn
+    are not arcs."""
     from minkowski_exact.curves import PiecewiseCurve
 
     s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)]),
@@ -694,7 +696,7 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
     arcs = {id(p): fibers.monotone_arc(*p) for p in pieces}
     bent = [p for p in pieces if (id(p[0]), id(p[1])) in fibers._bent]
     assert bent and all(arcs[id(p)] is None for p in bent)
-    ends = outside = inside = 0
+    ends = outside = inside = crossings = 0
     for m, roots, all_roots in _line_systems(s):
         lines_out = fibers.lines.roots_outside(m)
         for piece in fibers.pieces.over_lines(pieces, roots):
@@ -703,14 +705,18 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
             if found is None:
                 inside += arc is not None
                 continue
-            general = [(k, p) for k, p in fibers.composed(
+            general = sorted(((k, p) for k, p in fibers.composed(
                 m, roots, all_roots, lines_out, *piece, fibers.critical_pairs_on(m))
-                if fibers.bounding(p)]
+                if fibers.bounding(p)), key=lambda item: item[0])
+            found = sorted(found, key=lambda item: item[0])
+            # (counted first: the exact comparison makes an implicit number exact)
+            crossed = [p for _, p in found if p.u.is_implicit or p.v.is_implicit]
             assert [k for k, _ in found] == [k for k, _ in general]
             assert all(p.same_as(q) for (_, p), (_, q) in zip(found, general, strict=True))
-            ends += len(found)
+            crossings += len(crossed)
+            ends += len(found) - len(crossed)
             outside += len(roots) - len(found)
-    assert ends >= 20 and outside >= 3 and inside >= 5
+    assert ends >= 20 and outside >= 3 and inside >= 5 and crossings >= 5
     # the side each end sends its arc to, without a sign: the certified sign's; the
     # ends' x in closed form (a rational parameter and a quadratic one): the x polynomial's
     from minkowski_exact.algebra.real_algebraic import real_roots

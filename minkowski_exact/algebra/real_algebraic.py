@@ -40,12 +40,13 @@ from minkowski_exact.algebra.polys import (
     squarefree_part,
     to_fmpz_poly,
 )
-from minkowski_exact.algebra.precision import precision_ladder
+from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP, START_BITS, precision_ladder
 from minkowski_exact.errors import InternalConsistencyError
 
 __all__ = [
     "ImplicitSource",
     "RealAlgebraic",
+    "affine_over_quadratic",
     "clear_caches",
     "quadratic_field_coordinates",
     "quadratic_field_number",
@@ -1281,6 +1282,80 @@ def quadratic_field_number(alpha: fmpq, beta: fmpq, s: RealAlgebraic) -> RealAlg
     lo, hi = sorted((alpha + beta * s.lo, alpha + beta * s.hi))
     poly = m(fmpq_poly([-alpha / beta, 1 / beta])).numer()
     return RealAlgebraic.isolated(primitive_part(poly), lo, hi, minimal=True)
+
+
+def affine_over_quadratic(r: RealAlgebraic, kappa: tuple[fmpq, fmpq],
+                          mu: tuple[fmpq, fmpq], s: RealAlgebraic) -> RealAlgebraic:
+    """The number r·κ − μ for κ = κ₀ + κ₁·s and μ = μ₀ + μ₁·s in the field of an s of
+    degree 2: in closed form for a rational r (:func:`quadratic_field_number`), else
+    implicitly (:meth:`RealAlgebraic.implicit`): narrowed by balls of r and s, and its
+    polynomial, Res_s(Res_r(κ(s)·r − μ(s) − x, m_r), m_s) of degree 2·deg r, made only
+    when an exact test needs it. For the crossings of an edge's offset with the sweep's
+    lines (the edge's parameter is affine in the line's x, over the root s of its J):
+    most are only ever sorted by their balls.
+
+    >>> sqrt2 = RealAlgebraic(fmpz_poly([-2, 0, 1]), 1, 2)
+    >>> sqrt3 = RealAlgebraic(fmpz_poly([-3, 0, 1]), 1, 2)
+    >>> z = affine_over_quadratic(sqrt3, (fmpq(0), fmpq(1)), (fmpq(1), fmpq(0)), sqrt2)
+    >>> z.is_implicit, z.enclosure(6)                         # √3·√2 − 1
+    (True, ('1.4494897', '1.4494898'))
+    >>> z.minimal_polynomial(), z.is_implicit
+    (x^2 + 2*x + (-5), False)
+    """
+    q = r.known_rational()
+    if q is not None:
+        return quadratic_field_number(q * kappa[0] - mu[0], q * kappa[1] - mu[1], s)
+    source = _AffineOverQuadratic(r, kappa, mu, s)
+    lo, hi = source.interval(START_BITS)
+    return RealAlgebraic.implicit(source, lo, hi)
+
+
+class _AffineOverQuadratic:
+    """The :class:`ImplicitSource` of :func:`affine_over_quadratic`."""
+
+    irrational = False  # (not known)
+
+    def __init__(self, r: RealAlgebraic, kappa: tuple[fmpq, fmpq], mu: tuple[fmpq, fmpq],
+                 s: RealAlgebraic) -> None:
+        self.r, self.kappa, self.mu, self.s = r, kappa, mu, s
+
+    def interval(self, bits: int) -> tuple[fmpq, fmpq]:
+        """A rational interval holding r·κ − μ, from r and s refined to ``bits`` bits."""
+        (k0, k1), (m0, m1) = self.kappa, self.mu
+        with arb_prec(2 * bits + 64):
+            r, s = self.r.refine_bits(bits).to_arb(2 * bits + 64), \
+                self.s.refine_bits(bits).to_arb(2 * bits + 64)
+            return arb_to_fmpq_interval(r * (arb(k0) + arb(k1) * s) - arb(m0) - arb(m1) * s)
+
+    def narrow(self, width: fmpq) -> tuple[fmpq, fmpq] | None:
+        start = max(START_BITS, _bits_of_width(width) + 8)
+        for bits in precision_ladder(max(DEFAULT_PREC_CAP, start), start=start):
+            lo, hi = self.interval(bits)
+            if hi - lo <= width:
+                return lo, hi
+        return None
+
+    def exact(self) -> tuple[fmpz_poly, fmpq, fmpq]:
+        ring = flint.fmpz_mpoly_ctx.get(("z", "r", "s"))
+        z, r, s = ring.gens()
+        (k0, k1), (m0, m1) = self.kappa, self.mu
+        scale = math.lcm(*(int(c.q) for c in (k0, k1, m0, m1)))  # (integer coefficients)
+        line = (int(k0 * scale) * r + int(k1 * scale) * r * s - int(m0 * scale)
+                - int(m1 * scale) * s - scale * z)
+        for name, number in (("r", self.r), ("s", self.s)):
+            k = ("z", "r", "s").index(name)
+            minimal = ring.from_dict({tuple(i if j == k else 0 for j in range(3)): int(c)
+                                      for i, c in enumerate(number.minimal_polynomial().coeffs())
+                                      if c != 0})
+            line = line.resultant(minimal, name)
+        candidates = real_roots(line)  # the number is one of them: the ball picks it
+        for bits in precision_ladder(DEFAULT_PREC_CAP):
+            lo, hi = self.interval(bits)
+            hits = [c for c in candidates if c.refine_bits(bits).lo <= hi and lo <= c.hi]
+            if len(hits) == 1:
+                return hits[0].minimal_polynomial(), hits[0].lo, hits[0].hi
+        raise InternalConsistencyError("r·κ − μ is not told from the other roots of its "
+                                       "polynomial")
 
 
 def rational_between(a: object, b: object) -> fmpq:

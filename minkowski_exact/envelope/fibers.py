@@ -45,6 +45,7 @@ from ..algebra.polys import (
 )
 from ..algebra.real_algebraic import (
     RealAlgebraic,
+    affine_over_quadratic,
     quadratic_field_coordinates,
     quadratic_field_number,
     real_roots,
@@ -90,10 +91,13 @@ class MonotoneArc:
 
     ends: tuple[Preimage, Preimage]
     xs: tuple[RealAlgebraic, RealAlgebraic]
+    #: its pair on a line x = r strictly inside (xs[0], xs[1]), when known in closed form
+    crossing: Callable[[RealAlgebraic], Preimage] | None = None
 
     def on_lines(self, roots: Sequence[RealAlgebraic]) -> _LineSolutions | None:
         """The arc's pairs on the lines x = roots[k] as (k, pair) — an end on its line,
-        nothing outside [xs[0], xs[1]] — or None when a line crosses it inside (solved).
+        nothing outside [xs[0], xs[1]], ``crossing(r)`` on a line strictly inside — or
+        None when a line crosses it inside and there is no ``crossing`` (solved).
 
         >>> from minkowski_exact import minkowski_sum
         >>> from minkowski_exact.curves import PiecewiseCurve
@@ -111,7 +115,9 @@ class MonotoneArc:
             if low == 0 or high == 0:
                 out.append((k, self.ends[0] if low == 0 else self.ends[1]))
             elif low > 0 > high:
-                return None
+                if self.crossing is None:
+                    return None
+                out.append((k, self.crossing(r)))
         return out
 
 
@@ -412,6 +418,32 @@ class Fibers:
         s = inside[0]
         return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
 
+    def _crossing(self, ca: Chart, cb: Chart, root: RealAlgebraic
+                  ) -> Callable[[RealAlgebraic], Preimage] | None:
+        """For a monotone arc along an edge's offset (:meth:`_affine_along` at the root s
+        of its line w = s, the number its ends share): its pair on a line x = r strictly
+        inside its x-range, where it is one point, z = r·κ − μ
+        (:func:`~minkowski_exact.algebra.real_algebraic.affine_over_quadratic`: implicit,
+        no resultant until an exact test needs one) — in range and in the window, as
+        the arc's points all are. None for other arcs."""
+        pinned = self.solver.pinned(ca, cb)
+        w = None if pinned is None else pinned.variable
+        affine = None if w is None else self._affine_along(ca, cb, w, root)
+        box = None if pinned is None else pinned.box_of(root)
+        if w is None or affine is None or box is None:
+            return None
+        z = "v" if w == "u" else "u"
+        kappa, mu = affine[:2], affine[2:]
+
+        def crossing(r: RealAlgebraic) -> Preimage:
+            value = affine_over_quadratic(r, kappa, mu, root)
+            q = value.known_rational()
+            values = {w: root, z: value}
+            return Preimage(ca, cb, values["u"], values["v"], {
+                w: box, z: (value.lo, value.hi) if q is None else (q - 1, q + 1)})
+
+        return crossing
+
     def _affine_along(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic
                       ) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
         """For a piece whose x is (A(w)·z + B(w))/E(w) (an edge ⊕ a curve: the map is
@@ -486,9 +518,10 @@ class Fibers:
         order = xs[0].compare(xs[1])
         if order == 0:
             return None
+        crossing = self._crossing(ca, cb, getattr(low[0], w))
         if order < 0:
-            return MonotoneArc((low[0], high[0]), (xs[0], xs[1]))
-        return MonotoneArc((high[0], low[0]), (xs[1], xs[0]))
+            return MonotoneArc((low[0], high[0]), (xs[0], xs[1]), crossing)
+        return MonotoneArc((high[0], low[0]), (xs[1], xs[0]), crossing)
 
     def _end_x(self, p: Preimage) -> RealAlgebraic:
         """The exact x of an arc's end, made once per pair of curve points: the two
