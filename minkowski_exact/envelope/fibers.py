@@ -91,8 +91,9 @@ class MonotoneArc:
 
     ends: tuple[Preimage, Preimage]
     xs: tuple[RealAlgebraic, RealAlgebraic]
-    #: its pair on a line x = r strictly inside (xs[0], xs[1]), when known in closed form
-    crossing: Callable[[RealAlgebraic], Preimage] | None = None
+    #: its pair on a line x = r strictly inside (xs[0], xs[1]) when known in closed form
+    #: (None: solved)
+    crossing: Callable[[RealAlgebraic], Preimage | None] | None = None
 
     def on_lines(self, roots: Sequence[RealAlgebraic]) -> _LineSolutions | None:
         """The arc's pairs on the lines x = roots[k] as (k, pair) — an end on its line,
@@ -115,9 +116,10 @@ class MonotoneArc:
             if low == 0 or high == 0:
                 out.append((k, self.ends[0] if low == 0 else self.ends[1]))
             elif low > 0 > high:
-                if self.crossing is None:
+                crossed = None if self.crossing is None else self.crossing(r)
+                if crossed is None:
                     return None
-                out.append((k, self.crossing(r)))
+                out.append((k, crossed))
         return out
 
 
@@ -419,24 +421,26 @@ class Fibers:
         return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
 
     def _crossing(self, ca: Chart, cb: Chart, root: RealAlgebraic
-                  ) -> Callable[[RealAlgebraic], Preimage] | None:
-        """For a monotone arc along an edge's offset (:meth:`_affine_along` at the root s
-        of its line w = s, the number its ends share): its pair on a line x = r strictly
-        inside its x-range, where it is one point, z = r·κ − μ
+                  ) -> Callable[[RealAlgebraic], Preimage | None] | None:
+        """For a monotone arc of a piece whose J is in one parameter w, at its line
+        w = s (``root``, the number its ends share): its pair on a line x = r strictly
+        inside its x-range, where it is one point — along an edge's offset
+        (:meth:`_affine_along`, made at the first line asked) z = r·κ − μ
         (:func:`~minkowski_exact.algebra.real_algebraic.affine_over_quadratic`: implicit,
-        no resultant until an exact test needs one) — in range and in the window, as
-        the arc's points all are. None for other arcs."""
+        no resultant until an exact test needs one), in range and in the window as the
+        arc's points all are. The function answers None on other pieces (the line is
+        then solved); None instead of it for a J in both parameters."""
         pinned = self.solver.pinned(ca, cb)
-        w = None if pinned is None else pinned.variable
-        affine = None if w is None else self._affine_along(ca, cb, w, root)
-        box = None if pinned is None else pinned.box_of(root)
-        if w is None or affine is None or box is None:
+        if pinned is None:
             return None
+        w = pinned.variable
         z = "v" if w == "u" else "u"
-        kappa, mu = affine[:2], affine[2:]
 
-        def crossing(r: RealAlgebraic) -> Preimage:
-            value = affine_over_quadratic(r, kappa, mu, root)
+        def crossing(r: RealAlgebraic) -> Preimage | None:
+            affine, box = self._affine_along(ca, cb, w, root), pinned.box_of(root)
+            if affine is None or box is None:
+                return None
+            value = affine_over_quadratic(r, affine[:2], affine[2:], root)
             q = value.known_rational()
             values = {w: root, z: value}
             return Preimage(ca, cb, values["u"], values["v"], {
