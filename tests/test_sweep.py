@@ -15,7 +15,7 @@ from collections import Counter
 import networkx as nx
 import pytest
 import sympy
-from flint import arb, fmpq
+from flint import arb, fmpq, fmpz_poly
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
@@ -776,3 +776,25 @@ def test_monotone_arcs_leave_the_answer_as_the_solvers_give_it(seed, pen, monkey
     monkeypatch.setattr(Fibers, "made_monotone_arc", lambda self, ca, cb: None)
     solved, solved_boundary, _ = document()
     assert with_arcs == solved and boundary == solved_boundary
+
+
+def test_regression_telling_points_apart_leaves_an_edges_crossing_implicit():
+    """Coincidence._decided_exactly asked every parameter of two pairs whether it is
+    rational, an edge's crossing with a line (an implicit number) first: that made it
+    exact (two resultants and a root isolation, 24 times on an offset of 48 corners)
+    though the other parameter, known irrational, decides. Known numbers go first now."""
+    from minkowski_exact.algebra.real_algebraic import RealAlgebraic, affine_over_quadratic
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.records import Preimage
+
+    s = minkowski_sum(PiecewiseCurve.polygon([(0, 0), (5, 1), (2, 4)]), "cos(t)/2, sin(t)/3",
+                      filled=True)
+    env = s.envelope
+    ca, cb = next(p for p in env.pieces.pieces if env.solver.pinned(*p) is not None)
+    root = env.solver.pinned(ca, cb).roots[0]
+    line = RealAlgebraic(fmpz_poly([-3, 0, 1]), 1, 2)  # x = √3
+    crossing = affine_over_quadratic(line, (fmpq(1), fmpq(0)), (fmpq(0), fmpq(1)), root)
+    p = Preimage(ca, cb, crossing, root, {})
+    assert root.as_rational() is None and crossing.is_implicit
+    assert env.fibers.coincidence._decided_exactly(p, p, line) is None
+    assert crossing.is_implicit

@@ -126,7 +126,10 @@ class Coincidence:
         check_deadline()
         if self.pieces.collinear(p, q):  # one non-vertical line: one point at one x
             return True
-        if all(value.is_rational() for value in (p.u, p.v, q.u, q.v)):
+        # Implicit numbers last: asking one whether it is rational makes it exact (an
+        # edge's crossing with the line), and a known irrational one decides first.
+        values = sorted((p.u, p.v, q.u, q.v), key=lambda value: value.is_implicit)
+        if all(value.is_rational() for value in values):
             return self._same_rational_point(p, q, line)
         return None
 
