@@ -418,6 +418,18 @@ def resultant(f: fmpz_mpoly, g: fmpz_mpoly, var: str) -> fmpz_mpoly:
     return f.resultant(g, var)
 
 
+def in_variable(p: fmpz_poly, gen: fmpz_mpoly) -> fmpz_mpoly:
+    """The univariate ``p`` as a polynomial in the ring variable ``gen`` (e.g. a minimal
+    polynomial, to eliminate its number by a resultant).
+
+    >>> x, y = mpoly_ring(("x", "y")).gens()
+    >>> in_variable(fmpz_poly([-2, 0, 1]), y)
+    y^2 - 2
+    """
+    return sum((int(c) * gen**k for k, c in enumerate(p.coeffs()) if c != 0),
+               gen.context().from_dict({}))
+
+
 def substitute(p: fmpz_mpoly, var: str, value: fmpq | int) -> fmpz_mpoly:
     """Exact ``p`` with ``var = value``, denominators cleared, primitive (same ring).
 

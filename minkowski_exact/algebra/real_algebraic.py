@@ -35,8 +35,11 @@ from minkowski_exact.algebra.polys import (
     arb_prec,
     arb_to_fmpq_interval,
     eval_poly_arb,
+    in_variable,
     irreducible_factors,
+    mpoly_ring,
     primitive_part,
+    resultant,
     squarefree_part,
     to_fmpz_poly,
 )
@@ -1336,18 +1339,13 @@ class _AffineOverQuadratic:
         return None
 
     def exact(self) -> tuple[fmpz_poly, fmpq, fmpq]:
-        ring = flint.fmpz_mpoly_ctx.get(("z", "r", "s"))
-        z, r, s = ring.gens()
+        z, r, s = mpoly_ring(("z", "r", "s")).gens()
         (k0, k1), (m0, m1) = self.kappa, self.mu
         scale = math.lcm(*(int(c.q) for c in (k0, k1, m0, m1)))  # (integer coefficients)
         line = (int(k0 * scale) * r + int(k1 * scale) * r * s - int(m0 * scale)
                 - int(m1 * scale) * s - scale * z)
-        for name, number in (("r", self.r), ("s", self.s)):
-            k = ("z", "r", "s").index(name)
-            minimal = ring.from_dict({tuple(i if j == k else 0 for j in range(3)): int(c)
-                                      for i, c in enumerate(number.minimal_polynomial().coeffs())
-                                      if c != 0})
-            line = line.resultant(minimal, name)
+        for gen, name, number in ((r, "r", self.r), (s, "s", self.s)):
+            line = resultant(line, in_variable(number.minimal_polynomial(), gen), name)
         candidates = real_roots(line)  # the number is one of them: the ball picks it
         for bits in precision_ladder(DEFAULT_PREC_CAP):
             lo, hi = self.interval(bits)

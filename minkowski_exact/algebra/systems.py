@@ -34,6 +34,7 @@ from minkowski_exact.algebra.polys import (
     arb_to_fmpq_interval,
     derivative,
     evaluator,
+    in_variable,
     resultant,
     squarefree_part,
     substitute,
@@ -530,7 +531,7 @@ def _linear_solution(f: fmpz_mpoly, w: str, z: str, ws: _Slot,
     if ws.root.minimal_polynomial().degree() == 2:
         found = _in_quadratic_field(a, b, ws)
         return None if found is None else _inside(found, z_bounds)
-    m_w = _in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
+    m_w = in_variable(ws.root.minimal_polynomial(), f.context().gens()[names.index(w)])
     h = to_fmpz_poly(resultant(f, m_w, w))
     if h.is_zero():  # f vanishes on the whole line w = r
         return None
@@ -635,8 +636,8 @@ def solve_linear_on_lines(
             if _pruned(outside, variables, {w: ws.tight(), z: (fmpq(z_lo), fmpq(z_hi))}):
                 continue
         if on_lines is None:
-            on_lines = resultant(num - x * den, _in_variable(m, x), parameter)
-        h = to_fmpz_poly(resultant(on_lines, _in_variable(ws.root.minimal_polynomial(),
+            on_lines = resultant(num - x * den, in_variable(m, x), parameter)
+        h = to_fmpz_poly(resultant(on_lines, in_variable(ws.root.minimal_polynomial(),
                                                           ring.gens()[names.index(w)]), w))
         if h.is_zero():
             return None
@@ -703,12 +704,6 @@ def _sorted_by_values(solutions: list[Solution2D],
 def _padded(coefficients: list[fmpz_poly]) -> tuple[fmpz_poly, fmpz_poly]:
     """(degree 0, degree 1) coefficients of a polynomial of degree at most 1."""
     return coefficients[0], coefficients[1] if len(coefficients) > 1 else fmpz_poly([])
-
-
-def _in_variable(p: fmpz_poly, gen: fmpz_mpoly) -> fmpz_mpoly:
-    """The univariate p as a polynomial in the ring variable ``gen``."""
-    return sum((int(c) * gen**k for k, c in enumerate(p.coeffs()) if c != 0),
-               gen.context().from_dict({}))
 
 
 def _inside(slots: list[_Slot], bounds: tuple[fmpq | None, ...]) -> list[_Slot]:

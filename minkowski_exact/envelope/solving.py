@@ -28,6 +28,7 @@ from flint import arb, fmpq, fmpq_poly, fmpz_mpoly, fmpz_poly
 from ..algebra.polys import (
     arb_to_fmpq_interval,
     eval_mpoly_arb,
+    in_variable,
     mpoly_ring,
     resultant,
     squarefree_part,
@@ -344,10 +345,7 @@ def x_polynomial(pieces: Pieces, pre: Preimage) -> fmpz_poly:
         if q is not None:
             eq = substitute(eq, var, q)
         else:
-            k = RING_NAMES.index(var)
-            minimal = _RING.from_dict({tuple(i if j == k else 0 for j in range(4)): c
-                                       for i, c in enumerate(
-                                           value.minimal_polynomial().coeffs()) if c != 0})
-            eq = resultant(eq, minimal, var)
+            gen = _RING.gens()[RING_NAMES.index(var)]
+            eq = resultant(eq, in_variable(value.minimal_polynomial(), gen), var)
     return to_fmpz_poly(squarefree_part(eq))
 
