@@ -13,7 +13,12 @@ from flint import arb, fmpq, fmpq_poly, fmpz_poly
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from minkowski_exact.algebra.polys import eval_poly_arb, irreducible_factors, mpoly_ring
+from minkowski_exact.algebra.polys import (
+    arb_to_fmpq_interval,
+    eval_poly_arb,
+    irreducible_factors,
+    mpoly_ring,
+)
 from minkowski_exact.algebra.real_algebraic import (
     RealAlgebraic,
     affine_over_quadratic,
@@ -423,10 +428,11 @@ def test_a_quadratic_field_value_is_the_number_num_over_den(quadratic, num, den)
 @settings(max_examples=60, deadline=None)
 def test_affine_over_quadratic_is_r_kappa_minus_mu(quadratic, line, coordinates):
     """affine_over_quadratic(r, κ, μ, s) is r·(κ₀ + κ₁ s) − (μ₀ + μ₁ s): implicit for an
-    irrational r, its interval holds the value computed in arb at 300 bits; narrowed, it
-    still does; made exact, its polynomial vanishes there (an arb ball of it at 300 bits
-    holds 0) and its interval isolates one of its roots; equal to the closed form
-    when r is rational."""
+    irrational r, its interval meets the ball of the value computed in arb at 300 bits
+    (compared as rationals: the ball is 2⁻²⁹⁰ wide); narrowed to 2⁻¹⁰⁰, it still does;
+    made exact, its polynomial vanishes there (an arb ball of it at 300 bits holds 0),
+    its interval still meets the ball and isolates one root of the polynomial; in
+    closed form when r is rational."""
     a, b, c = quadratic
     k0, k1, m0, m1 = (fmpq(q.numerator, q.denominator) for q in coordinates)
     for s in real_roots(fmpz_poly([c, b, a])):
@@ -435,13 +441,15 @@ def test_affine_over_quadratic_is_r_kappa_minus_mu(quadratic, line, coordinates)
         for r in real_roots(fmpz_poly(line)):
             z = affine_over_quadratic(r, (k0, k1), (m0, m1), s)
             with flint.ctx.workprec(300):
-                sb, rb = s.to_arb(300), r.to_arb(300)
+                sb, rb = s.refine_bits(300).to_arb(300), r.refine_bits(300).to_arb(300)
                 value = rb * (arb(k0) + arb(k1) * sb) - arb(m0) - arb(m1) * sb
+            lo, hi = arb_to_fmpq_interval(value)
             assert z.is_implicit == (r.as_rational() is None)
-            assert arb(z.lo).union(arb(z.hi)).overlaps(value)
+            assert z.lo <= hi and lo <= z.hi
             z.refine_bits(100)
-            assert arb(z.lo).union(arb(z.hi)).overlaps(value)
+            assert z.hi - z.lo <= fmpq(1, 2**100) and z.lo <= hi and lo <= z.hi
             poly = z.minimal_polynomial()  # (exact now)
+            assert not z.is_implicit and z.lo <= hi and lo <= z.hi
             with flint.ctx.workprec(300):
                 assert eval_poly_arb(poly, value).contains(0)
             assert len(real_roots(poly, z.lo, z.hi)) == 1

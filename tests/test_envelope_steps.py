@@ -191,10 +191,11 @@ def test_an_edge_offsets_eliminant_is_its_lines_alone():
 ])
 def test_a_traced_eliminant_vanishes_at_every_pair_of_its_lines(polygon, pen):
     """What lets a traced eliminant's single factor own a witness without balls
-    (_Witnesses._owning_factor): at each root r of an edge piece's J and a rational u0
-    along the edge, F(Nx/D, Ny/D)·D^deg F vanishes exactly (the sign of that polynomial
-    in v at r is 0) for one of the pair's factors F — its only one, when it has one,
-    which the implicit equation then keeps."""
+    (_Witnesses._owning_factor): at each root r of an edge piece's J and at a rational
+    u0 along the edge (the witnesses' sample), F(Nx/D, Ny/D)·D^deg F vanishes exactly
+    (the sign of that polynomial in v at r is 0) for one of the pair's factors F — its
+    only one, when it has one (most pairs here), which the implicit equation then
+    keeps."""
     from minkowski_exact import minkowski_sum
     from minkowski_exact.algebra.polys import to_fmpz_poly
     from minkowski_exact.algebra.real_algebraic import real_roots
@@ -205,7 +206,7 @@ def test_a_traced_eliminant_vanishes_at_every_pair_of_its_lines(polygon, pen):
     s = minkowski_sum(PiecewiseCurve.polygon(polygon), pen, filled=True)
     pieces = s.envelope.pieces
     kept = s.envelope.implicit.factors
-    checked = 0
+    checked = single = 0
     for ca, cb in pieces.main_pairs:
         eliminant = _eliminant(pieces, ca, cb)
         jac = pieces.jacobian(ca, cb)
@@ -224,7 +225,50 @@ def test_a_traced_eliminant_vanishes_at_every_pair_of_its_lines(polygon, pen):
             checked += 1
             if len(along) == 1:
                 assert any(f == eliminant.factors[0] for f in kept)
-    assert checked >= 3
+                single += 1
+    assert checked >= 3 and single >= 3
+
+
+def test_solves_on_a_pieces_envelope_without_the_window_test_find_the_same_pairs():
+    """PieceSolver.solve prunes the boxes of a system on a piece's own J = 0 by the
+    charts' ranges alone where the piece lies inside the window (outside_test with
+    on_envelope): on every main piece of a filled reflex hexagon ⊕ disk (in its default
+    window and in one that cuts some pieces) and a curve sum of an ellipse ⊕ a
+    triangle, the end lines u = e, v = e and a turning condition give the same pairs as
+    solve_2d with the window test on every box."""
+    from minkowski_exact import minkowski_sum
+    from minkowski_exact.algebra.systems import solve_2d
+    from minkowski_exact.curves import PiecewiseCurve
+    from minkowski_exact.envelope.pieces import in_range, solving_domain
+
+    u, v = mpoly_ring(RING_NAMES).gens()[2:]
+    compared = skipped = found = 0
+    hexagon = PiecewiseCurve.polygon([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)])
+    for s in (minkowski_sum(hexagon, "cos(t)/2, sin(t)/2", filled=True),
+              minkowski_sum(hexagon, "cos(t)/2, sin(t)/2", filled=True,
+                            window=("-7/3", "53/10", "-9/7", "41/6")),  # some pieces cut
+              minkowski_sum("2*cos(t), sin(t)", PiecewiseCurve.polygon([(0, 0), (1, 0), (0, 1)]))):
+        env = s.envelope
+        solver = env.solver
+        for ca, cb in env.pieces.pieces:
+            if ca.end or cb.end or ca.at_infinity or cb.at_infinity:
+                continue  # (an end copy's J is its end line; a chart at ∞ counts at s = 0)
+            skipped += solver._inside_window(ca, cb)
+            jac = env.pieces.jacobian(ca, cb)
+            systems = [gen * int(end.q) - int(end.p) for chart, gen in ((ca, u), (cb, v))
+                       for end in (chart.lo, chart.hi) if isinstance(end, fmpq)]
+            systems += [f for f in env.pieces.convolution.turning(ca, cb, "y")
+                        if not f.is_constant()][:1]
+            for f in systems:
+                fast = solver.solve(f, jac, ca, cb)
+                full = [p for p in solve_2d(f, jac, ("u", "v"), solving_domain(ca, cb),
+                                            outside=solver.outside_test(ca, cb))
+                        if in_range(p.values["u"], ca) and in_range(p.values["v"], cb)]
+                assert [(p.u, p.v) for p in fast] == [(p.values["u"], p.values["v"])
+                                                      for p in full]
+                compared += 1
+                found += bool(full)
+    assert compared >= 30 and found >= 10 and skipped >= 5
 
 
 def _copy_turning_pairs_against_the_solver(envelope) -> tuple[int, int]:

@@ -224,8 +224,8 @@ def test_pairs_that_cannot_bound_are_pruned_not_lost(polygon):
 
 
 def test_can_bound_filled_sum_agrees_with_the_map_gradients():
-    """The bounding test on the gradients' numerators (one evaluation of four
-    polynomials) gives the sign of σ_a σ_b ∂f/∂u·∂f/∂v from the map's gradients."""
+    """The bounding test on the convolution's tangents_dot (one polynomial: a sum's
+    α'(u)·β'(v)) gives the sign of σ_a σ_b ∂f/∂u·∂f/∂v from the map's gradients."""
     s = minkowski_sum(PiecewiseCurve.polygon(L_SHAPE), "cos(t)/3, sin(t)/3", filled=True)
     env = s.envelope
     seen = set()
@@ -241,6 +241,59 @@ def test_can_bound_filled_sum_agrees_with_the_map_gradients():
             assert env.geometry.can_bound_filled_sum(pre) == bool(dot > 0)
             seen.add(bool(dot > 0))
     assert True in seen
+
+
+@pytest.mark.parametrize("polygon, pen", [
+    (L_SHAPE, "cos(t)/3, sin(t)/3"),
+    ([(0, 0), (7, 1), (3, 2), (6, 6), (2, 3), (0, 5)], "cos(t)/2 + 1/5, sin(t)/3"),
+])
+def test_a_lines_exact_sign_is_the_map_gradients_sign(polygon, pen):
+    """Pieces._line_signs decides a line w = r of a domain pair with a straight piece by
+    the exact sign of tangents_dot at (z₀, r): σ_a σ_b ∂f/∂u·∂f/∂v from the map's
+    gradients (balls at 128 bits) has that sign at the same pair, on every line of every
+    such pair, both signs met."""
+    from minkowski_exact.algebra.real_algebraic import RealAlgebraic
+    from minkowski_exact.envelope.pieces import _inner_point
+    from minkowski_exact.envelope.records import Preimage
+
+    s = minkowski_sum(PiecewiseCurve.polygon(polygon), pen, filled=True)
+    env = s.envelope
+    seen = []
+    for ca, cb in env.pieces.chart_pairs:
+        signs = env.pieces._line_signs(ca, cb)
+        if signs is None:
+            continue
+        w, roots = env.pieces._j_lines(ca, cb)
+        z0 = RealAlgebraic.from_rational(_inner_point(ca if w == "v" else cb))
+        for root, sign in zip(roots, signs, strict=True):
+            pre = Preimage(ca, cb, z0 if w == "v" else root, root if w == "v" else z0, {})
+            g = env.geometry.map_gradients(pre, 128)
+            (ux, uy), (vx, vy) = g["u"], g["v"]
+            dot = env.pieces.agreement(ca, cb)[0] * (ux * vx + uy * vy)
+            assert (dot > 0) if sign > 0 else (dot < 0)
+            seen.append(sign)
+    assert 1 in seen and -1 in seen
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(-4, 4), min_size=2, max_size=4).filter(lambda c: c[-1] != 0),
+       st.lists(st.integers(-4, 4), min_size=2, max_size=4).filter(lambda c: c[-1] != 0),
+       st.sampled_from([(None, None), (-1, 1), (0, 3)]))
+def test_a_fans_roots_factor_by_factor_are_the_products(first, second, bounds):
+    """fans._roots_of_either (each side's tangency condition isolated alone, merged
+    exactly) gives the distinct real roots of their product (strictly inside a range
+    when given), in order — common roots once."""
+    from flint import fmpq, fmpq_poly
+
+    from minkowski_exact.algebra.real_algebraic import real_roots
+    from minkowski_exact.envelope.fans import _roots_of_either
+
+    crosses = [fmpq_poly(first), fmpq_poly(second) * fmpq_poly(first[:2])]  # a common root
+    lo, hi = (None if b is None else fmpq(b) for b in bounds)
+    merged = _roots_of_either(crosses, lo, hi)
+    product = real_roots(crosses[0] * crosses[1], lo, hi, lo_open=True, hi_open=True)
+    assert len(merged) == len(product)
+    assert all(a == b for a, b in zip(merged, product, strict=True))
 
 
 _TANGENT_CURVES = ("t, 2*t - 1", "cos(t)/3, sin(t)/2", "t, t**3 - t", "(1 - t**2)/(1 + t**2), t")

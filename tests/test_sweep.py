@@ -696,7 +696,7 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
     arcs = {id(p): fibers.monotone_arc(*p) for p in pieces}
     bent = [p for p in pieces if (id(p[0]), id(p[1])) in fibers._bent]
     assert bent and all(arcs[id(p)] is None for p in bent)
-    ends = outside = inside = crossings = 0
+    ends = outside = inside = crossings = implicit = 0
     for m, roots, all_roots in _line_systems(s):
         lines_out = fibers.lines.roots_outside(m)
         for piece in fibers.pieces.over_lines(pieces, roots):
@@ -710,13 +710,14 @@ def test_a_monotone_arc_on_lines_is_its_solved_fiber():
                 if fibers.bounding(p)), key=lambda item: item[0])
             found = sorted(found, key=lambda item: item[0])
             # (counted first: the exact comparison makes an implicit number exact)
-            crossed = [p for _, p in found if p.u.is_implicit or p.v.is_implicit]
+            implicit += sum(p.u.is_implicit or p.v.is_implicit for _, p in found)
             assert [k for k, _ in found] == [k for k, _ in general]
             assert all(p.same_as(q) for (_, p), (_, q) in zip(found, general, strict=True))
-            crossings += len(crossed)
-            ends += len(found) - len(crossed)
+            at_ends = sum(any(p is e for e in arc.ends) for _, p in found)
+            ends += at_ends
+            crossings += len(found) - at_ends
             outside += len(roots) - len(found)
-    assert ends >= 20 and outside >= 3 and inside >= 5 and crossings >= 5
+    assert ends >= 20 and outside >= 3 and inside >= 5 and crossings >= implicit >= 5
     # the side each end sends its arc to, without a sign: the certified sign's; the
     # ends' x in closed form (a rational parameter and a quadratic one): the x polynomial's
     from minkowski_exact.algebra.real_algebraic import real_roots

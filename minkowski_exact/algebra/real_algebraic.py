@@ -44,7 +44,7 @@ from minkowski_exact.algebra.polys import (
     to_fmpz_poly,
 )
 from minkowski_exact.algebra.precision import DEFAULT_PREC_CAP, START_BITS, precision_ladder
-from minkowski_exact.errors import InternalConsistencyError
+from minkowski_exact.errors import InternalConsistencyError, PrecisionCapError
 
 __all__ = [
     "ImplicitSource",
@@ -1346,14 +1346,15 @@ class _AffineOverQuadratic:
                 - int(m1 * scale) * s - scale * z)
         for gen, name, number in ((r, "r", self.r), (s, "s", self.s)):
             line = resultant(line, in_variable(number.minimal_polynomial(), gen), name)
-        candidates = real_roots(line)  # the number is one of them: the ball picks it
+        # The number is a root of it in its first interval; a narrower one singles it out.
+        candidates = real_roots(line, *self.interval(START_BITS))
         for bits in precision_ladder(DEFAULT_PREC_CAP):
             lo, hi = self.interval(bits)
             hits = [c for c in candidates if c.refine_bits(bits).lo <= hi and lo <= c.hi]
             if len(hits) == 1:
                 return hits[0].minimal_polynomial(), hits[0].lo, hits[0].hi
-        raise InternalConsistencyError("r·κ − μ is not told from the other roots of its "
-                                       "polynomial")
+        raise PrecisionCapError("an edge's crossing with a line is not told from the other "
+                                f"roots of its polynomial at {DEFAULT_PREC_CAP} bits")
 
 
 def rational_between(a: object, b: object) -> fmpq:

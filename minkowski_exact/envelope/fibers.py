@@ -47,7 +47,6 @@ from ..algebra.real_algebraic import (
     RealAlgebraic,
     affine_over_quadratic,
     quadratic_field_coordinates,
-    quadratic_field_number,
     real_roots,
 )
 from ..algebra.systems import (
@@ -80,6 +79,8 @@ _RING = mpoly_ring(RING_NAMES)
 
 #: Fiber solutions of one piece on the lines of one factor: (index of the line, pair).
 _LineSolutions = list[tuple[int, Preimage]]
+#: (κ, μ), each (c₀, c₁) for c₀ + c₁·s, of an edge's offset along x (Fibers._affine_along)
+_Affine = tuple[tuple[fmpq, fmpq], tuple[fmpq, fmpq]]
 
 
 @dataclass(frozen=True)
@@ -91,14 +92,15 @@ class MonotoneArc:
 
     ends: tuple[Preimage, Preimage]
     xs: tuple[RealAlgebraic, RealAlgebraic]
-    #: its pair on a line x = r strictly inside (xs[0], xs[1]) when known in closed form
-    #: (None: solved)
+    #: its pair on a line x = r strictly inside (xs[0], xs[1]), where the piece tells it
+    #: without solving (:meth:`Fibers._edge_crossing`; None: solved)
     crossing: Callable[[RealAlgebraic], Preimage | None] | None = None
 
     def on_lines(self, roots: Sequence[RealAlgebraic]) -> _LineSolutions | None:
         """The arc's pairs on the lines x = roots[k] as (k, pair) — an end on its line,
         nothing outside [xs[0], xs[1]], ``crossing(r)`` on a line strictly inside — or
-        None when a line crosses it inside and there is no ``crossing`` (solved).
+        None when a line crosses it inside and ``crossing`` is None or answers None
+        (solved).
 
         >>> from minkowski_exact import minkowski_sum
         >>> from minkowski_exact.curves import PiecewiseCurve
@@ -169,8 +171,7 @@ class Fibers:
         self._end_xs: dict[tuple, list[tuple[Preimage, RealAlgebraic]]] = {}
         #: :meth:`_affine_along` by the charts' and the root's identity (the entry keeps
         #: its root alive)
-        self._affine: dict[tuple[int, int, int],
-                           tuple[RealAlgebraic, tuple[fmpq, fmpq, fmpq, fmpq] | None]] = {}
+        self._affine: dict[tuple[int, int, int], tuple[RealAlgebraic, _Affine | None]] = {}
 
     @cached_property
     def candidate_fibers(self) -> dict[int, list[list[Preimage]]]:
@@ -400,16 +401,10 @@ class Fibers:
         box = pinned.box_of(own)  # (isolating among the roots of J, as a solver's box)
         if box is None:
             return None
-        affine = self._affine_along(ca, cb, w, own)
-        if affine is not None:  # z = c·κ − μ in the field of the root (degree 2)
-            k0, k1, m0, m1 = affine
-            value = quadratic_field_number(c * k0 - m0, c * k1 - m1, own)
-            if not in_range(value, cb if z == "v" else ca):
-                return None
-            q = value.known_rational()
-            values = {w: own, z: value}
-            return Preimage(ca, cb, values["u"], values["v"], {
-                w: box, z: (value.lo, value.hi) if q is None else (q - 1, q + 1)})
+        if self._affine_along(ca, cb, w, own) is not None:
+            pre = self._on_edge(ca, cb, w, own, RealAlgebraic.from_rational(c))
+            in_piece = pre is not None and in_range(getattr(pre, z), cb if z == "v" else ca)
+            return pre if in_piece else None
         nx, _, den = self.pieces.map(ca, cb)
         found = solve_above(nx * c.q - den * c.p, ("u", "v"), w, own, box,
                             solving_domain(ca, cb)[z], prec_cap=self.solver.prec_cap)
@@ -420,50 +415,57 @@ class Fibers:
         s = inside[0]
         return Preimage(ca, cb, s.values["u"], s.values["v"], dict(s.box))
 
-    def _crossing(self, ca: Chart, cb: Chart, root: RealAlgebraic
-                  ) -> Callable[[RealAlgebraic], Preimage | None] | None:
-        """For a monotone arc of a piece whose J is in one parameter w, at its line
-        w = s (``root``, the number its ends share): its pair on a line x = r strictly
-        inside its x-range, where it is one point — along an edge's offset
-        (:meth:`_affine_along`, made at the first line asked) z = r·κ − μ
-        (:func:`~minkowski_exact.algebra.real_algebraic.affine_over_quadratic`: implicit,
-        no resultant until an exact test needs one), in range and in the window as the
-        arc's points all are. The function answers None on other pieces (the line is
-        then solved); None instead of it for a J in both parameters."""
+    def _edge_crossing(self, ca: Chart, cb: Chart, root: RealAlgebraic
+                       ) -> Callable[[RealAlgebraic], Preimage | None] | None:
+        """For a monotone arc of a piece whose J is in one parameter w, at its line w = s
+        (``root``, the number its ends share): the function that gives its pair on a
+        line x = r strictly inside its x-range (where it is one point, in range and in
+        the window as all the arc's points are) along an edge's offset
+        (:meth:`_on_edge`), and None on other pieces (the line is then solved). None for
+        a piece with a J in both parameters."""
         pinned = self.solver.pinned(ca, cb)
         if pinned is None:
             return None
         w = pinned.variable
+        return lambda r: self._on_edge(ca, cb, w, root, r)
+
+    def _on_edge(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic,
+                 line: RealAlgebraic) -> Preimage | None:
+        """The pair of an edge's offset above the root s of its J in w on the line
+        x = ``line``: z = r·κ − μ (:meth:`_affine_along`), in closed form for a rational
+        r, else implicit (:func:`~minkowski_exact.algebra.real_algebraic.
+        affine_over_quadratic`: no resultant until an exact test needs one); its box is
+        s's isolating interval among the roots of J times one about z (above s the line
+        meets the edge once). Not tested against the piece's range. None for other
+        pieces and roots."""
+        affine = self._affine_along(ca, cb, w, root)
+        pinned = self.solver.pinned(ca, cb)
+        box = None if pinned is None else pinned.box_of(root)
+        if affine is None or box is None:
+            return None
+        value = affine_over_quadratic(line, *affine, root)
         z = "v" if w == "u" else "u"
-
-        def crossing(r: RealAlgebraic) -> Preimage | None:
-            affine, box = self._affine_along(ca, cb, w, root), pinned.box_of(root)
-            if affine is None or box is None:
-                return None
-            value = affine_over_quadratic(r, affine[:2], affine[2:], root)
-            q = value.known_rational()
-            values = {w: root, z: value}
-            return Preimage(ca, cb, values["u"], values["v"], {
-                w: box, z: (value.lo, value.hi) if q is None else (q - 1, q + 1)})
-
-        return crossing
+        q = value.known_rational()
+        values = {w: root, z: value}
+        return Preimage(ca, cb, values["u"], values["v"], {
+            w: box, z: (value.lo, value.hi) if q is None else (q - 1, q + 1)})
 
     def _affine_along(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic
-                      ) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
+                      ) -> _Affine | None:
         """For a piece whose x is (A(w)·z + B(w))/E(w) (an edge ⊕ a curve: the map is
         linear along the edge, with the curve's denominator) and a root s of degree 2 of
-        its J in w: E(s)/A(s) = κ₀ + κ₁·s and B(s)/A(s) = μ₀ + μ₁·s
+        its J in w: (κ, μ) with E(s)/A(s) = κ₀ + κ₁·s and B(s)/A(s) = μ₀ + μ₁·s
         (:func:`~minkowski_exact.algebra.real_algebraic.quadratic_field_coordinates`),
-        so that on x = c the piece is at z = c·κ − μ. None for other pieces and roots,
+        so that on x = r the piece is at z = r·κ − μ. None for other pieces and roots,
         and where A(s) = 0 (x does not move along z). Made once per piece and root: the
-        sweep asks at every strip (it solved f = Nx − c·D above s each time)."""
+        sweep asks at every strip and at every line that crosses the edge."""
         key = (id(ca), id(cb), id(root))
         if key not in self._affine:
             self._affine[key] = (root, self._find_affine_along(ca, cb, w, root))
         return self._affine[key][1]
 
     def _find_affine_along(self, ca: Chart, cb: Chart, w: str, root: RealAlgebraic
-                           ) -> tuple[fmpq, fmpq, fmpq, fmpq] | None:
+                           ) -> _Affine | None:
         if root.known_rational() is not None or root.minimal_polynomial().degree() != 2:
             return None
         z = "v" if w == "u" else "u"
@@ -473,9 +475,7 @@ class Fibers:
         (b, a), (e,) = coefficients_in(nx, w, z), coefficients_in(den, w, z)
         kappa = quadratic_field_coordinates(fmpq_poly(e), fmpq_poly(a), root)
         mu = quadratic_field_coordinates(fmpq_poly(b), fmpq_poly(a), root)
-        if kappa is None or mu is None:
-            return None
-        return (*kappa, *mu)
+        return None if kappa is None or mu is None else (kappa, mu)
 
     def monotone_arc(self, ca: Chart, cb: Chart) -> MonotoneArc | None:
         """The piece as a :class:`MonotoneArc`, when it is one: its J is in one parameter
@@ -522,7 +522,7 @@ class Fibers:
         order = xs[0].compare(xs[1])
         if order == 0:
             return None
-        crossing = self._crossing(ca, cb, getattr(low[0], w))
+        crossing = self._edge_crossing(ca, cb, getattr(low[0], w))
         if order < 0:
             return MonotoneArc((low[0], high[0]), (xs[0], xs[1]), crossing)
         return MonotoneArc((high[0], low[0]), (xs[1], xs[0]), crossing)

@@ -78,6 +78,7 @@ __all__ = [
     "end_value",
     "has_bounded_range",
     "in_range",
+    "inside_range",
     "is_end_copy",
     "leading_coefficient",
     "outside_range",
@@ -333,7 +334,7 @@ class Pieces:
         roots r of the lines w = r of J = 0 whose pairs a filled sum keeps — every line
         for pieces whose pairs are all kept (no region sides, end copies), those of
         positive sign otherwise (:meth:`_line_signs`). None for other pairs and when a
-        sign is not certified."""
+        line's sign is 0 (:meth:`_line_signs` says None)."""
         lines = self._j_lines(ca, cb)
         if lines is None or self.agreement(ca, cb) is None:
             return lines
@@ -896,6 +897,17 @@ def outside_range(ball: arb, chart: Chart) -> bool:
     lo, hi = chart.outer_range()
     assert lo is not None and hi is not None
     return bool(ball < arb(lo) or ball > arb(hi))
+
+
+def inside_range(ball: arb, chart: Chart) -> bool:
+    """Whether a ball lies certainly inside a chart's closed range (any ball for an
+    unbounded one): within the inner ends of its ends' isolating intervals."""
+    if not has_bounded_range(chart):
+        return True
+    assert chart.lo is not None and chart.hi is not None, "a bounded range"
+    lo = chart.lo.hi if isinstance(chart.lo, RealAlgebraic) else chart.lo
+    hi = chart.hi.lo if isinstance(chart.hi, RealAlgebraic) else chart.hi
+    return bool(ball >= arb(lo) and ball <= arb(hi))
 
 
 def in_range(value: RealAlgebraic | fmpq, chart: Chart) -> bool:

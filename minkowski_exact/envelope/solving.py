@@ -53,7 +53,14 @@ from ..convolution import RING_NAMES, Chart
 from ..errors import PrecisionCapError, WindowError
 from ..limits import check_deadline
 from .geometry import LocalGeometry
-from .pieces import Pieces, in_range, outside_range, parameters_at_infinity, solving_domain
+from .pieces import (
+    Pieces,
+    in_range,
+    inside_range,
+    outside_range,
+    parameters_at_infinity,
+    solving_domain,
+)
 from .records import Preimage
 from .window import SIDES, SweepWindow
 
@@ -187,22 +194,23 @@ class PieceSolver:
         with ``bounding_only``, or holding no pair that can bound a filled sum:
         :meth:`LocalGeometry.cannot_bound_test`). With ``on_envelope`` (the system's
         solutions are pairs of the piece's J = 0, whose points in range lie in its
-        envelope boxes) a piece inside the window (:meth:`_inside_window`) needs no
-        window test: the ranges' test leaves nothing outside the window (the map's balls
-        were more than half of the endpoints' solves on a polygon ⊕ disk)."""
+        envelope boxes) a box certainly inside the ranges of a piece inside the window
+        (:meth:`_inside_window`) needs no window test: it maps into the window (the map's
+        balls were more than half of the endpoints' solves on a polygon ⊕ disk). Boxes in
+        the solvers' widened domains past a range end keep it."""
         ball_outside = self.window.ball_outside
         hopeless = self.geometry.cannot_bound_test(ca, cb) if bounding_only else None
-        in_window_only = in_window_only and not (on_envelope and self._inside_window(ca, cb))
-        window_map = self.pieces.map(ca, cb) if in_window_only else None
+        inside = on_envelope and self._inside_window(ca, cb)
 
         def outside(ub: arb, vb: arb) -> bool:
             if outside_range(ub, ca) or outside_range(vb, cb):
                 return True
             if hopeless is not None and hopeless(ub, vb):
                 return True
-            if window_map is None:
+            if not in_window_only or (inside and inside_range(ub, ca)
+                                      and inside_range(vb, cb)):
                 return False
-            nx, ny, den = window_map
+            nx, ny, den = self.pieces.map(ca, cb)
             vals = {"u": ub, "v": vb}
             d = eval_mpoly_arb(den, vals)
             return ball_outside(eval_mpoly_arb(nx, vals) / d, eval_mpoly_arb(ny, vals) / d)
