@@ -282,7 +282,8 @@ def primitive_part(p: fmpz_poly | fmpz_mpoly) -> fmpz_poly | fmpz_mpoly:
     if isinstance(p, fmpz_mpoly):
         _, q = p.primitive()
     else:
-        q = p / p.content()
+        content = p.content()
+        q = p if content == 1 else p / content  # (most are primitive already: no copy)
     return -q if q.leading_coefficient() < 0 else q
 
 

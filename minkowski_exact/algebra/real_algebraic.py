@@ -612,28 +612,35 @@ class RealAlgebraic:
         return -1 if self._hi < other._lo else 1
 
     def _cmp_or_not_implemented(self, other: object) -> int | None:
+        """compare(other) for numbers (the comparisons ask :meth:`compare` directly for
+        the exact types in :data:`_NUMBERS`, the usual case), None for other objects."""
         if isinstance(other, RealAlgebraic | fmpq) or _as_fmpq(other) is not None:
             return self.compare(other)
         return None
 
     def __eq__(self, other: object) -> bool:
-        c = self._cmp_or_not_implemented(other)
+        c = (self.compare(other) if type(other) in _NUMBERS
+             else self._cmp_or_not_implemented(other))
         return NotImplemented if c is None else c == 0
 
     def __lt__(self, other: object) -> bool:
-        c = self._cmp_or_not_implemented(other)
+        c = (self.compare(other) if type(other) in _NUMBERS
+             else self._cmp_or_not_implemented(other))
         return NotImplemented if c is None else c < 0
 
     def __le__(self, other: object) -> bool:
-        c = self._cmp_or_not_implemented(other)
+        c = (self.compare(other) if type(other) in _NUMBERS
+             else self._cmp_or_not_implemented(other))
         return NotImplemented if c is None else c <= 0
 
     def __gt__(self, other: object) -> bool:
-        c = self._cmp_or_not_implemented(other)
+        c = (self.compare(other) if type(other) in _NUMBERS
+             else self._cmp_or_not_implemented(other))
         return NotImplemented if c is None else c > 0
 
     def __ge__(self, other: object) -> bool:
-        c = self._cmp_or_not_implemented(other)
+        c = (self.compare(other) if type(other) in _NUMBERS
+             else self._cmp_or_not_implemented(other))
         return NotImplemented if c is None else c >= 0
 
     def __hash__(self) -> int:
@@ -688,6 +695,10 @@ class RealAlgebraic:
             self.refine_bits(bits)
             if self._q is not None:
                 return sign_at_rational(pz, self._q)
+
+
+#: The operand types the comparisons hand to :meth:`RealAlgebraic.compare` at once
+_NUMBERS = (fmpq, RealAlgebraic)
 
 
 def _dyadic_exact(x: arb) -> fmpq:
