@@ -89,7 +89,8 @@ def gc_paused() -> Iterator[None]:
     every one of them: a third of a 100 ⊕ 50 polygon sum's time went there (9.8 of
     31.6 s). Objects
     are still freed by reference counting; only reference cycles wait for the collector,
-    which is on again (if it was) when the outermost block ends. Re-entrant and
+    which is on again (if it was) when the outermost block ends, with what the block
+    made in its oldest generation (:func:`_to_oldest_generation`). Re-entrant and
     thread-safe: the process counts its open blocks; when blocks of several threads
     overlap for long, one collection runs at a block's end every :data:`MAX_PAUSE_S`.
     The pause is the whole process's (Python has one collector): other threads run
@@ -121,6 +122,7 @@ def gc_paused() -> Iterator[None]:
                 _Pause.depth -= 1
                 if _Pause.depth == 0:
                     if _Pause.was_enabled:
+                        _to_oldest_generation()
                         gc.enable()
                 elif (_Pause.was_enabled
                       and time.monotonic() - _Pause.collected > MAX_PAUSE_S):
@@ -128,6 +130,18 @@ def gc_paused() -> Iterator[None]:
                     _Pause.collected = time.monotonic()
         if collect:  # outside the lock: the other threads go on meanwhile
             gc.collect()
+
+
+def _to_oldest_generation() -> None:
+    """Move every tracked object to the collector's oldest generation without a
+    collection (``gc.freeze`` then ``gc.unfreeze``, two list splices), when nothing is
+    frozen already (a caller's own ``gc.freeze`` is left alone). Everything a paused
+    block made is then old: the first young collection after the block walked all of
+    it, a twelfth of a 64-vertex knife ⊕ 12-gon's time. Reference cycles made in the
+    block wait for the next full collection instead."""
+    if gc.get_freeze_count() == 0:
+        gc.freeze()
+        gc.unfreeze()
 
 
 #: Net allocations since the last collection above which :func:`collect_abandoned` runs

@@ -300,6 +300,30 @@ def test_gc_paused_nests_and_restores_the_collector_across_threads():
         (gc.enable if enabled else gc.disable)()
 
 
+def test_gc_paused_leaves_what_the_block_made_in_the_oldest_generation():
+    """At the outermost block's end the objects made inside join the oldest generation
+    (a young collection would walk them all), and a caller's own frozen objects stay
+    frozen."""
+    enabled = gc.isenabled()
+    gc.enable()
+    try:
+        with gc_paused():
+            made = [[k] for k in range(1000)]
+        young = {id(o) for o in gc.get_objects(generation=0)}
+        oldest = {id(o) for o in gc.get_objects(generation=2)}
+        assert id(made) not in young and id(made) in oldest
+        gc.freeze()  # a caller's own freeze
+        try:
+            frozen = gc.get_freeze_count()
+            with gc_paused():
+                pass
+            assert gc.get_freeze_count() == frozen > 0
+        finally:
+            gc.unfreeze()
+    finally:
+        (gc.enable if enabled else gc.disable)()
+
+
 def test_gc_paused_collects_at_an_inner_end_once_the_pause_lasted_max_pause_s(monkeypatch):
     """Overlapping blocks (of a batch's threads) may keep the collector off for good: an
     inner block's end collects once the pause has lasted MAX_PAUSE_S (here −1 s: at
