@@ -60,6 +60,7 @@ __all__ = [
     "PinnedRoots",
     "Solution2D",
     "coefficients_in",
+    "coprime_in_one_variable",
     "solve_2d",
     "solve_2d_at",
     "solve_2d_linear_in",
@@ -201,6 +202,22 @@ def _check_variables(p: fmpz_mpoly, variables: tuple[str, str]) -> None:
         raise ValueError(f"{p} involves variables {extra} besides {variables}")
 
 
+def coprime_in_one_variable(f: fmpz_mpoly, g: fmpz_mpoly) -> bool:
+    """Whether f and g are in one and the same variable (or constant) with no common root,
+    by the exact gcd of the univariate polynomials: then {f = 0, g = 0} has no solution
+    (a piece's end w = e against its J in w alone, where J(e) ≠ 0; a common root would be
+    a whole line of solutions, which :func:`solve_2d` refuses).
+
+    >>> from minkowski_exact.algebra.polys import mpoly_ring
+    >>> u, v = mpoly_ring(("u", "v")).gens()
+    >>> coprime_in_one_variable(2 * v - 1, v**2 + v - 1), coprime_in_one_variable(v, u)
+    (True, False)
+    """
+    used = {k for p in (f, g) for k, d in enumerate(p.degrees()) if d > 0}
+    return len(used) == 1 and not any(p.is_zero() for p in (f, g)) and to_fmpz_poly(
+        f).gcd(to_fmpz_poly(g)).degree() < 1
+
+
 def solve_2d(
     f: fmpz_mpoly,
     g: fmpz_mpoly,
@@ -237,6 +254,8 @@ def solve_2d(
         raise ValueError("f and g must belong to the same ring")
     for p in (f, g):
         _check_variables(p, variables)
+    if coprime_in_one_variable(f, g):
+        return []
     bounds = _rational_bounds(domain or {}, variables)
     affine = None if known else _solve_affine(f, g, variables, bounds, outside)
     if affine is not None:
@@ -248,11 +267,6 @@ def solve_2d(
         )
     if f.is_constant() or g.is_constant():
         return []  # a nonzero constant never vanishes
-    names = f.context().names()
-    if len({n for p in (f, g) for n, d in zip(names, p.degrees(), strict=True) if d > 0}) == 1:
-        # Both in one variable and coprime: no common root (a piece's end w = e against
-        # its J in w alone, where J(e) ≠ 0; a common one would be a whole line of them).
-        return []
     if not known:
         triangular = _solve_triangular(f, g, variables, bounds, prec_cap, outside, pinned)
         if triangular is not None:

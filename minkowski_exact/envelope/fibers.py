@@ -401,10 +401,9 @@ class Fibers:
         box = pinned.box_of(own)  # (isolating among the roots of J, as a solver's box)
         if box is None:
             return None
-        if self._affine_along(ca, cb, w, own) is not None:
-            pre = self._on_edge(ca, cb, w, own, RealAlgebraic.from_rational(c))
-            in_piece = pre is not None and in_range(getattr(pre, z), cb if z == "v" else ca)
-            return pre if in_piece else None
+        edge = self._on_edge(ca, cb, w, own, RealAlgebraic.from_rational(c))
+        if edge is not None:  # (an edge's offset: in closed form)
+            return edge if in_range(getattr(edge, z), cb if z == "v" else ca) else None
         nx, _, den = self.pieces.map(ca, cb)
         found = solve_above(nx * c.q - den * c.p, ("u", "v"), w, own, box,
                             solving_domain(ca, cb)[z], prec_cap=self.solver.prec_cap)

@@ -45,6 +45,7 @@ from ..algebra.real_algebraic import (
 from ..algebra.systems import (
     PinnedRoots,
     coefficients_in,
+    coprime_in_one_variable,
     solve_2d,
     solve_2d_at,
     solve_2d_linear_in,
@@ -96,7 +97,7 @@ class PieceSolver:
         ``bounding_only`` (for callers that keep only the pairs that can bound a filled
         sum), solutions that certainly cannot may be left out."""
         check_deadline()
-        if _coprime_in_one_variable(f, g):
+        if coprime_in_one_variable(f, g):
             return []  # (half the endpoints' systems: a piece's end w = e, its J in w alone)
         domain = solving_domain(ca, cb)
         known_values = [{"u": p.u, "v": p.v} for p in known
@@ -270,21 +271,6 @@ class PieceSolver:
         if not inside:
             raise _on_side()
         return True
-
-
-def _coprime_in_one_variable(f: fmpz_mpoly, g: fmpz_mpoly) -> bool:
-    """Whether f and g are in one and the same variable (or constant) with no common root,
-    by the exact gcd of the univariate polynomials: then the system has no solution
-    (:func:`~minkowski_exact.algebra.systems.solve_2d` finds that after its general
-    checks; a common root would be a whole line of solutions, which it refuses).
-
-    >>> x, y, u, v = _RING.gens()
-    >>> _coprime_in_one_variable(2 * v - 1, v**2 + v - 1), _coprime_in_one_variable(v, u)
-    (True, False)
-    """
-    used = {k for p in (f, g) for k, d in enumerate(p.degrees()) if d > 0}
-    return len(used) == 1 and not any(p.is_zero() for p in (f, g)) and to_fmpz_poly(
-        f).gcd(to_fmpz_poly(g)).degree() < 1
 
 
 def _on_side() -> WindowError:
